@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.16)
+project(silclip VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(SILCLIP_TESTS "Build the GoogleTest suite" ON)
+option(SILCLIP_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Every executable lands in BUILD/bin, whatever BUILD is.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+include(cmake/SilclipDependencies.cmake)
+
+set(SILCLIP_WARNINGS -Wall -Wextra)
+
+# --- silclip_core: everything that is not GL -----------------------------------------------
+file(GLOB SILCLIP_CORE_SOURCES CONFIGURE_DEPENDS
+  lib/mesh/*.cpp lib/geom/*.cpp lib/hull/*.cpp lib/bake/*.cpp
+  lib/silhouette/*.cpp lib/stencil/*.cpp lib/io/*.cpp)
+add_library(silclip_core STATIC ${SILCLIP_CORE_SOURCES})
+target_include_directories(silclip_core PUBLIC ${CMAKE_SOURCE_DIR}/lib)
+target_compile_options(silclip_core PRIVATE ${SILCLIP_WARNINGS})
+target_compile_definitions(silclip_core PUBLIC _USE_MATH_DEFINES)
+target_link_libraries(silclip_core
+  PUBLIC OpenMeshCore glm::glm
+  PRIVATE OpenMeshTools tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF
+          PkgConfig::OIIO embree CGAL::CGAL Threads::Threads)
+set_target_properties(silclip_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# --- silclip_render: the OpenGL passes (the only GL in lib/) -------------------------------
+file(GLOB SILCLIP_RENDER_SOURCES CONFIGURE_DEPENDS lib/render/*.cpp)
+add_library(silclip_render STATIC ${SILCLIP_RENDER_SOURCES})
+target_include_directories(silclip_render PUBLIC ${CMAKE_SOURCE_DIR}/lib)
+target_compile_options(silclip_render PRIVATE ${SILCLIP_WARNINGS})
+target_compile_definitions(silclip_render PUBLIC
+  SILCLIP_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
+target_link_libraries(silclip_render PUBLIC silclip_core PkgConfig::EPOXY glm::glm)
+
+# --- silclip_ui: the immediate-mode toolkit (depends on nothing in lib/) -------------------
+file(GLOB SILCLIP_UI_SOURCES CONFIGURE_DEPENDS ui/*.cpp)
+if(SILCLIP_UI_SOURCES)
+  add_library(silclip_ui STATIC ${SILCLIP_UI_SOURCES})
+  target_compile_options(silclip_ui PRIVATE ${SILCLIP_WARNINGS})
+  set(SILCLIP_UI_SCOPE PUBLIC)
+else()
+  # The toolkit is issue 7; until its first file lands the target is an empty interface.
+  add_library(silclip_ui INTERFACE)
+  set(SILCLIP_UI_SCOPE INTERFACE)
+endif()
+target_include_directories(silclip_ui ${SILCLIP_UI_SCOPE} ${CMAKE_SOURCE_DIR})
+target_link_libraries(silclip_ui ${SILCLIP_UI_SCOPE} PkgConfig::EPOXY glfw PkgConfig::STB)
+
+# --- the executable ------------------------------------------------------------------------
+file(GLOB SILCLIP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+add_executable(silclip ${SILCLIP_APP_SOURCES})
+target_include_directories(silclip PRIVATE ${CMAKE_SOURCE_DIR}/app)
+target_compile_options(silclip PRIVATE ${SILCLIP_WARNINGS})
+target_link_libraries(silclip PRIVATE silclip_render silclip_ui silclip_core glfw
+  nlohmann_json::nlohmann_json)
+
+if(SILCLIP_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,81 @@
+#include "cli_args.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "mesh/input_error.h"
+
+namespace silclip {
+
+std::string CliArgs::value(const std::string& name, const std::string& fallback) const {
+  auto it = values.find(name);
+  return it == values.end() ? fallback : it->second;
+}
+
+long long CliArgs::integer(const std::string& name, long long fallback, long long lo, long long hi) const {
+  auto it = values.find(name);
+  if (it == values.end()) return fallback;
+  const char* s = it->second.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s, &end, 10);
+  if (it->second.empty() || *end != '\0' || errno == ERANGE)
+    throw InputError(name + " expects a whole number, got '" + it->second + "'");
+  if (v < lo || v > hi)
+    throw InputError(name + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                     ", got " + it->second);
+  return v;
+}
+
+double CliArgs::number(const std::string& name, double fallback, double lo, double hi) const {
+  auto it = values.find(name);
+  if (it == values.end()) return fallback;
+  const char* s = it->second.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (it->second.empty() || *end != '\0' || !std::isfinite(v))
+    throw InputError(name + " expects a number, got '" + it->second + "'");
+  if (v < lo || v > hi)
+    throw InputError(name + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                     ", got " + it->second);
+  return v;
+}
+
+CliArgs parse_cli_args(const std::string& command, const std::vector<std::string>& args,
+                       const std::vector<OptionSpec>& spec) {
+  CliArgs out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string a = args[i];
+    if (a == "-o") a = "--output";
+    if (a.size() < 2 || a[0] != '-' || a == "-") {
+      out.positional.push_back(a);
+      continue;
+    }
+    std::string name = a, inline_value;
+    bool has_inline = false;
+    if (auto eq = a.find('='); eq != std::string::npos) {
+      name = a.substr(0, eq);
+      inline_value = a.substr(eq + 1);
+      has_inline = true;
+    }
+    const OptionSpec* s = nullptr;
+    for (const auto& o : spec)
+      if (o.name == name) s = &o;
+    if (!s) throw InputError("unknown option " + name + " for '" + command + "'; see silclip " + command + " --help");
+    if (s->takes_value) {
+      if (has_inline) {
+        out.values[name] = inline_value;
+      } else {
+        if (i + 1 >= args.size()) throw InputError(name + " needs a value; see silclip " + command + " --help");
+        out.values[name] = args[++i];
+      }
+    } else {
+      if (has_inline) throw InputError(name + " takes no value");
+      out.flags.insert(name);
+    }
+  }
+  return out;
+}
+
+}  // namespace silclip

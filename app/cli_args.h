@@ -1,0 +1,33 @@
+// silclip — command-line arguments of one subcommand, checked against what it accepts.
+#pragma once
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace silclip {
+
+struct OptionSpec {
+  std::string name;   // "--faces"
+  bool takes_value;   // --faces N, or a flag such as --json
+};
+
+struct CliArgs {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> values;
+  std::set<std::string> flags;
+
+  bool flag(const std::string& name) const { return flags.count(name) != 0; }
+  bool has(const std::string& name) const { return values.count(name) != 0; }
+  std::string value(const std::string& name, const std::string& fallback = "") const;
+  // Typed getters: a malformed or out-of-range value is an InputError naming the option.
+  long long integer(const std::string& name, long long fallback, long long lo, long long hi) const;
+  double number(const std::string& name, double fallback, double lo, double hi) const;
+};
+
+// args excludes the program and command names. Accepts "--opt value" and "--opt=value";
+// "-o" is an alias of "--output". Unknown options are an InputError.
+CliArgs parse_cli_args(const std::string& command, const std::vector<std::string>& args,
+                       const std::vector<OptionSpec>& spec);
+
+}  // namespace silclip

@@ -1,0 +1,27 @@
+// silclip — the subcommands of the executable. Each takes its arguments (without the program
+// and command names), returns the exit status, and throws InputError for bad usage or input
+// (main prints the one line and exits with 2).
+#pragma once
+#include <string>
+#include <vector>
+
+namespace silclip {
+
+using Args = std::vector<std::string>;
+
+int cmd_info(const Args& args);
+int cmd_view(const Args& args);
+
+struct CommandInfo {
+  const char* name;
+  const char* summary;
+  const char* usage;  // the full --help text
+  int (*run)(const Args&);
+};
+
+const std::vector<CommandInfo>& commands();
+
+// Peak resident set size of this process in MiB (Linux: VmHWM), 0 when unknown.
+double peak_rss_mb();
+
+}  // namespace silclip

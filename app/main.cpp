@@ -1,0 +1,126 @@
+// silclip — the executable: subcommand dispatch, help, and the one place where bad input
+// becomes a single line on stderr and exit status 2.
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <new>
+
+#include "commands.h"
+#include "mesh/input_error.h"
+
+namespace silclip {
+
+namespace {
+
+const char* kInfoUsage =
+    "usage: silclip info MODEL [--close-holes] [--split-vertices] [--weld-epsilon E] [--json]\n"
+    "\n"
+    "Reads MODEL (a .obj .ply .off .stl .gltf .glb file, or builtin:knot, builtin:holes3,\n"
+    "builtin:sphere[?level=N]), cleans it and reports counts and validation: vertices, faces,\n"
+    "edges, boundary loops and their lengths, components, genus, closed, oriented, manifold,\n"
+    "the faces and vertices cleaning removed, volume and bounding box.\n"
+    "\n"
+    "  --close-holes      close each boundary loop with a fan around its centroid\n"
+    "  --split-vertices   give each fan of faces at a non-manifold vertex its own vertex\n"
+    "  --weld-epsilon E   also weld vertices closer than E x bounding-box diagonal (default 0:\n"
+    "                     exactly coincident vertices only)\n"
+    "  --json             print one JSON object on stdout instead of the text report\n"
+    "\n"
+    "Exit status 2 with one line on stderr when MODEL is unusable (missing, unreadable,\n"
+    "non-manifold, inconsistently oriented, ...).\n";
+
+const char* kViewUsage =
+    "usage: silclip [view] [MODEL] [--close-holes] [--size WxH] [--screenshot FILE.png]\n"
+    "\n"
+    "Opens the desktop application on MODEL (default builtin:knot): the model shaded, with an\n"
+    "orbit camera. Left drag orbits, right/middle or shift+left drag pans, the wheel zooms,\n"
+    "F frames the model, R resets the view, W toggles the wireframe, Esc quits.\n"
+    "\n"
+    "  --close-holes         close boundary loops first\n"
+    "  --size WxH            window size (default 1280x800)\n"
+    "  --screenshot FILE     draw a few frames, save the window as PNG and exit\n";
+
+}  // namespace
+
+const std::vector<CommandInfo>& commands() {
+  static const std::vector<CommandInfo> list = {
+      {"view", "the desktop application (the default command)", kViewUsage, cmd_view},
+      {"info", "counts and validation of a mesh", kInfoUsage, cmd_info},
+  };
+  return list;
+}
+
+double peak_rss_mb() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+}  // namespace silclip
+
+namespace {
+
+void print_help() {
+  std::printf(
+      "silclip — silhouette clipping (Sander, Gu, Gortler, Hoppe, Snyder, SIGGRAPH 2000)\n\n"
+      "usage: silclip [COMMAND] [MODEL] [options]     (no command: the desktop application)\n\n"
+      "commands:\n");
+  for (const auto& c : silclip::commands()) std::printf("  %-12s %s\n", c.name, c.summary);
+  std::printf(
+      "\nMODEL is a mesh file (.obj .ply .off .stl .gltf .glb) or builtin:knot, builtin:holes3,\n"
+      "builtin:sphere[?level=N]. 'silclip COMMAND --help' describes one command.\n"
+      "Not yet available (see the open issues): hull, silhouette, bake, render, export, bench.\n");
+}
+
+bool wants_help(const silclip::Args& a) {
+  for (const auto& s : a)
+    if (s == "--help" || s == "-h") return true;
+  return false;
+}
+
+int run(int argc, char** argv) {
+  silclip::Args args(argv + 1, argv + argc);
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
+    if (args.size() > 1 && args[0] == "help") args = {args[1], "--help"};
+    else return print_help(), 0;
+  }
+  if (!args.empty() && args[0] == "--version") return std::printf("silclip 0.1.0\n"), 0;
+  const silclip::CommandInfo* cmd = nullptr;
+  if (!args.empty())
+    for (const auto& c : silclip::commands())
+      if (args[0] == c.name) cmd = &c;
+  if (cmd) {
+    args.erase(args.begin());
+  } else if (!args.empty() && args[0][0] != '-' && args[0].rfind("builtin:", 0) != 0 &&
+             !std::filesystem::exists(args[0])) {
+    static const char* later[] = {"hull", "silhouette", "bake", "render", "export", "bench"};
+    for (const char* l : later)
+      if (args[0] == l)
+        throw silclip::InputError("'" + args[0] + "' is not available yet in this build; see silclip --help");
+    throw silclip::InputError("unknown command or missing file '" + args[0] + "'; see silclip --help");
+  } else {
+    cmd = &silclip::commands()[0];  // silclip [MODEL]: the application
+  }
+  if (wants_help(args)) return std::fputs(cmd->usage, stdout), 0;
+  return cmd->run(args);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const silclip::InputError& e) {
+    std::fprintf(stderr, "silclip: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "silclip: out of memory (the input is too large for this machine)\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "silclip: internal error: %s (please report it)\n", e.what());
+    return 1;
+  }
+}

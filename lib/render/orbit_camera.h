@@ -1,0 +1,180 @@
+// silclip — OrbitCamera: the turntable camera of the viewer, as pure math (GLM, no GL).
+//
+// The camera looks at `target` from `distance` away; the eye sits at yaw `yaw` about the world
+// up axis (+Y) and elevation `pitch` above the horizontal plane. Turntable: the horizon stays
+// level, and the pitch is kept strictly inside (-90°, 90°), so the basis never degenerates at
+// the poles. Everything is in double precision and in world coordinates; view_matrix() takes
+// an `origin` so a renderer whose vertex buffers hold positions relative to the model's centre
+// (to keep float precision at large offsets) gets a float-safe model-view matrix.
+//
+// Conventions: right-handed, camera looks along its -Z, OpenGL clip depth [-1, 1]. Screen
+// deltas are in window units with y pointing down (as GLFW reports the cursor).
+//
+// Header-only so the GL-free test program can use it without linking silclip_render.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace silclip {
+
+struct OrbitCamera {
+  glm::dvec3 target{0.0};
+  double distance = 3.0;      // eye to target
+  double yaw = 0.0;           // radians about +Y; 0 puts the eye on +Z of the target
+  double pitch = 0.0;         // radians above the horizontal plane, |pitch| <= max_pitch
+  double fov_y = 0.6981317;   // vertical field of view, radians (40°, as in DESIGN.md)
+  double max_pitch = 1.5533430;  // 89°: the turntable never flips over the pole
+  double min_distance = 1e-3, max_distance = 1e3;  // zoom clamp, set by frame_bounds()
+  glm::dvec3 scene_center{0.0};  // bounding sphere of what is drawn: near/far planes
+  double scene_radius = 1.0;
+};
+
+// The view from a 3/4 angle above the model that reset_camera() restores.
+constexpr double kDefaultYaw = 0.5235988;    // 30°
+constexpr double kDefaultPitch = 0.3490659;  // 20°
+
+// Unit vector from the target towards the eye.
+inline glm::dvec3 camera_back(const OrbitCamera& c) {
+  const double cp = std::cos(c.pitch);
+  return {cp * std::sin(c.yaw), std::sin(c.pitch), cp * std::cos(c.yaw)};
+}
+// Camera +X in world space; depends on yaw only, so it is well defined at any pitch.
+inline glm::dvec3 camera_right(const OrbitCamera& c) {
+  return {std::cos(c.yaw), 0.0, -std::sin(c.yaw)};
+}
+// Camera +Y in world space.
+inline glm::dvec3 camera_up(const OrbitCamera& c) {
+  return glm::cross(camera_back(c), camera_right(c));
+}
+inline glm::dvec3 camera_eye(const OrbitCamera& c) {
+  return c.target + c.distance * camera_back(c);
+}
+
+// World -> eye, for world positions given relative to `origin` (pass the offset that was
+// subtracted from the vertex positions; zero for true world coordinates).
+inline glm::dmat4 view_matrix(const OrbitCamera& c, const glm::dvec3& origin = glm::dvec3(0.0)) {
+  const glm::dvec3 r = camera_right(c), u = camera_up(c), b = camera_back(c);
+  const glm::dvec3 eye_rel = camera_eye(c) - origin;
+  glm::dmat4 m(1.0);  // column-major: m[col][row]
+  for (int i = 0; i < 3; ++i) {
+    m[i][0] = r[i];
+    m[i][1] = u[i];
+    m[i][2] = b[i];
+  }
+  m[3][0] = -glm::dot(r, eye_rel);
+  m[3][1] = -glm::dot(u, eye_rel);
+  m[3][2] = -glm::dot(b, eye_rel);
+  return m;
+}
+
+// Near and far planes that enclose the scene's bounding sphere from the current eye; when the
+// eye is inside the sphere the near plane falls back to a small fraction of the far plane.
+inline void clip_planes(const OrbitCamera& c, double* near_plane, double* far_plane) {
+  const double to_center = glm::length(camera_eye(c) - c.scene_center);
+  const double r = 1.02 * c.scene_radius;
+  const double f = std::max(to_center + r, 1e-6);
+  *far_plane = f;
+  *near_plane = std::max(to_center - r, f * 1e-4);
+}
+
+// Eye -> clip, perspective, aspect = width / height of the framebuffer.
+inline glm::dmat4 projection_matrix(const OrbitCamera& c, double aspect) {
+  double n = 0, f = 0;
+  clip_planes(c, &n, &f);
+  return glm::perspective(c.fov_y, aspect > 0 ? aspect : 1.0, n, f);
+}
+
+// Turntable rotation: yaw about world up, pitch clamped to ±max_pitch. Radians.
+inline void orbit(OrbitCamera& c, double d_yaw, double d_pitch) {
+  if (!std::isfinite(d_yaw) || !std::isfinite(d_pitch)) return;
+  c.yaw = std::remainder(c.yaw + d_yaw, 6.283185307179586);
+  c.pitch = std::clamp(c.pitch + d_pitch, -c.max_pitch, c.max_pitch);
+}
+
+// World length of one window unit at the target's depth (viewport height in window units).
+inline double units_per_pixel(const OrbitCamera& c, double viewport_height) {
+  return 2.0 * c.distance * std::tan(0.5 * c.fov_y) / std::max(viewport_height, 1.0);
+}
+
+// Moves target and eye together in the view plane so that the point under the cursor at the
+// target's depth follows it: dx right, dy down, in window units.
+inline void pan(OrbitCamera& c, double dx, double dy, double viewport_height) {
+  if (!std::isfinite(dx) || !std::isfinite(dy)) return;
+  const double s = units_per_pixel(c, viewport_height);
+  c.target += s * (-dx * camera_right(c) + dy * camera_up(c));
+}
+
+// Exponential dolly towards the target: `steps` > 0 moves closer (one wheel notch = 1 step,
+// about 15% of the distance), clamped to [min_distance, max_distance].
+inline void zoom(OrbitCamera& c, double steps) {
+  if (!std::isfinite(steps)) return;
+  c.distance = std::clamp(c.distance * std::exp(-0.15 * steps), c.min_distance, c.max_distance);
+}
+
+// Looks at the centre of the box [lo, hi] from the current direction, from the nearest
+// distance at which all eight corners of the box lie inside the view frustum with a margin of
+// `margin` (a fraction of the half-extent of the screen) on every side; also sets the scene
+// sphere (near/far planes) and the zoom clamp from the box. aspect = width / height.
+inline void frame_bounds(OrbitCamera& c, const glm::dvec3& lo, const glm::dvec3& hi, double aspect,
+                         double margin = 0.1) {
+  const glm::dvec3 center = 0.5 * (lo + hi);
+  double radius = 0.5 * glm::length(hi - lo);
+  if (!(radius > 0) || !std::isfinite(radius)) radius = 1.0;
+  if (!(aspect > 0) || !std::isfinite(aspect)) aspect = 1.0;
+  const double shrink = 1.0 - std::clamp(margin, 0.0, 0.9);
+  const double tan_y = std::tan(0.5 * c.fov_y) * shrink;
+  const double tan_x = std::tan(0.5 * c.fov_y) * aspect * shrink;
+  const glm::dvec3 r = camera_right(c), u = camera_up(c), b = camera_back(c);
+  // Corner k at (x, y, z) in the camera basis around the centre is inside the (shrunk)
+  // frustum of an eye at distance d along b when |x| <= (d - z) tan_x and |y| <= (d - z) tan_y.
+  double d = 0.0;
+  const glm::dvec3 half = 0.5 * (hi - lo);
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner((k & 1) ? half.x : -half.x, (k & 2) ? half.y : -half.y,
+                            (k & 4) ? half.z : -half.z);
+    const double x = glm::dot(corner, r), y = glm::dot(corner, u), z = glm::dot(corner, b);
+    d = std::max(d, z + std::max(std::abs(x) / tan_x, std::abs(y) / tan_y));
+  }
+  if (!(d > 0) || !std::isfinite(d)) d = radius / std::sin(0.5 * c.fov_y);
+  c.target = center;
+  c.scene_center = center;
+  c.scene_radius = radius;
+  c.distance = d;
+  c.min_distance = 0.01 * radius;
+  c.max_distance = std::max(100.0 * d, 10.0 * radius);
+}
+
+// frame_bounds, then moves in as far as the actual points allow: the nearest distance at
+// which every one of the `count` points (xyz doubles) is inside the shrunk frustum, still
+// looking at the centre of [lo, hi]. Tighter than the box for shapes that fill little of their
+// box in projection (a knot seen at an angle); O(count).
+inline void frame_points(OrbitCamera& c, const glm::dvec3& lo, const glm::dvec3& hi, double aspect,
+                         const double* xyz, std::size_t count, double margin = 0.1) {
+  frame_bounds(c, lo, hi, aspect, margin);
+  if (count == 0 || !xyz) return;
+  if (!(aspect > 0) || !std::isfinite(aspect)) aspect = 1.0;
+  const double shrink = 1.0 - std::clamp(margin, 0.0, 0.9);
+  const double tan_y = std::tan(0.5 * c.fov_y) * shrink;
+  const double tan_x = std::tan(0.5 * c.fov_y) * aspect * shrink;
+  const glm::dvec3 r = camera_right(c), u = camera_up(c), b = camera_back(c);
+  double d = 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const glm::dvec3 p = glm::dvec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]) - c.target;
+    const double x = glm::dot(p, r), y = glm::dot(p, u), z = glm::dot(p, b);
+    d = std::max(d, z + std::max(std::abs(x) / tan_x, std::abs(y) / tan_y));
+  }
+  if (d > 0 && std::isfinite(d)) c.distance = std::clamp(d, c.min_distance, c.distance);
+}
+
+// The default 3/4 view, framed on [lo, hi].
+inline void reset_camera(OrbitCamera& c, const glm::dvec3& lo, const glm::dvec3& hi, double aspect) {
+  c.yaw = kDefaultYaw;
+  c.pitch = kDefaultPitch;
+  frame_bounds(c, lo, hi, aspect);
+}
+
+}  // namespace silclip

@@ -1,0 +1,36 @@
+include(GoogleTest)
+
+# CPU tests: one file per library part, test_<part>.cpp.
+file(GLOB SILCLIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(silclip_tests ${SILCLIP_TEST_SOURCES} test_support.cpp)
+target_compile_options(silclip_tests PRIVATE ${SILCLIP_WARNINGS})
+target_include_directories(silclip_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(silclip_tests PRIVATE silclip_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(silclip_tests PRIVATE
+  SILCLIP_BINARY="$<TARGET_FILE:silclip>"
+  SILCLIP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(silclip_tests silclip)
+gtest_discover_tests(silclip_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
+
+# GL tests: gltest_<part>.cpp, run under xvfb-run (Mesa llvmpipe) by ctest.
+file(GLOB SILCLIP_GLTEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltest_*.cpp)
+if(SILCLIP_GLTEST_SOURCES)
+  add_executable(silclip_gl_tests ${SILCLIP_GLTEST_SOURCES} test_support.cpp)
+  target_compile_options(silclip_gl_tests PRIVATE ${SILCLIP_WARNINGS})
+  target_include_directories(silclip_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(silclip_gl_tests PRIVATE silclip_render silclip_core glfw GTest::gtest_main
+    nlohmann_json::nlohmann_json)
+  target_compile_definitions(silclip_gl_tests PRIVATE
+    SILCLIP_BINARY="$<TARGET_FILE:silclip>"
+    SILCLIP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(silclip_gl_tests silclip)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME gl_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+             $<TARGET_FILE:silclip_gl_tests>)
+  else()
+    message(WARNING "xvfb-run not found (apt-get install xvfb): GL tests run on the current display")
+    add_test(NAME gl_tests COMMAND $<TARGET_FILE:silclip_gl_tests>)
+  endif()
+  set_tests_properties(gl_tests PROPERTIES LABELS gl ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+endif()

@@ -1,0 +1,260 @@
+// Tests for render/orbit_camera.h: the viewer's turntable camera (pure math, no GL).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "render/orbit_camera.h"
+
+using silclip::OrbitCamera;
+
+namespace {
+
+bool finite(const glm::dmat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+// The rotation part is orthonormal with determinant +1.
+void expect_rigid(const glm::dmat4& view) {
+  const glm::dmat3 r(view);
+  const glm::dmat3 rtr = glm::transpose(r) * r;
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(rtr[c][k], c == k ? 1.0 : 0.0, 1e-12);
+  EXPECT_NEAR(glm::determinant(r), 1.0, 1e-12);
+}
+
+// Clip coordinates of world point p.
+glm::dvec4 to_clip(const OrbitCamera& cam, double aspect, const glm::dvec3& p) {
+  return silclip::projection_matrix(cam, aspect) * silclip::view_matrix(cam) * glm::dvec4(p, 1.0);
+}
+
+bool in_frustum(const glm::dvec4& clip) {
+  return clip.w > 0 && std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w &&
+         std::abs(clip.z) <= clip.w;
+}
+
+std::vector<glm::dvec3> corners(const glm::dvec3& lo, const glm::dvec3& hi) {
+  std::vector<glm::dvec3> out;
+  for (int k = 0; k < 8; ++k)
+    out.emplace_back((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
+  return out;
+}
+
+struct Box {
+  glm::dvec3 lo, hi;
+};
+
+const Box kBoxes[] = {
+    {{-1, -1, -1}, {1, 1, 1}},
+    {{-3, -0.2, -0.5}, {3, 0.2, 0.5}},        // long and thin
+    {{0, 0, 0}, {2, 2, 0}},                   // flat
+    {{1e6, -2e6, 3e5}, {1e6 + 4, -2e6 + 1, 3e5 + 2}},  // far from the origin
+    {{-1e-4, -1e-4, -1e-4}, {1e-4, 1e-4, 1e-4}},        // tiny
+};
+const double kAspects[] = {0.4, 1.0, 1.6, 3.0};
+const double kAngles[][2] = {{0, 0}, {0.5236, 0.3491}, {2.5, -1.2}, {-1.0, 1.5}, {3.1, 0.0}};
+
+}  // namespace
+
+TEST(OrbitCamera, FramingPutsTheWholeBoxInTheFrustum) {
+  for (const Box& b : kBoxes)
+    for (double aspect : kAspects)
+      for (const auto& a : kAngles) {
+        OrbitCamera cam;
+        cam.yaw = a[0];
+        cam.pitch = a[1];
+        silclip::frame_bounds(cam, b.lo, b.hi, aspect);
+        EXPECT_EQ(cam.target, 0.5 * (b.lo + b.hi));
+        double max_ndc = 0;
+        for (const glm::dvec3& p : corners(b.lo, b.hi)) {
+          const glm::dvec4 clip = to_clip(cam, aspect, p);
+          EXPECT_TRUE(in_frustum(clip)) << "aspect " << aspect << " yaw " << a[0];
+          max_ndc = std::max({max_ndc, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w)});
+        }
+        // Tight: some corner touches the margin (10% of the half-screen).
+        EXPECT_NEAR(max_ndc, 0.9, 1e-6);
+      }
+}
+
+TEST(OrbitCamera, FramingOnPointsIsInsideAndNoFartherThanTheBox) {
+  // A ring in the XY plane: its box is much larger in projection than the ring itself.
+  std::vector<double> xyz;
+  for (int i = 0; i < 64; ++i) {
+    const double t = 2 * M_PI * i / 64;
+    xyz.insert(xyz.end(), {3 * std::cos(t), 3 * std::sin(t), 0.3 * std::sin(3 * t)});
+  }
+  const glm::dvec3 lo(-3, -3, -0.3), hi(3, 3, 0.3);
+  OrbitCamera box_cam, pts_cam;
+  silclip::reset_camera(box_cam, lo, hi, 1.5);
+  pts_cam.yaw = box_cam.yaw;
+  pts_cam.pitch = box_cam.pitch;
+  silclip::frame_points(pts_cam, lo, hi, 1.5, xyz.data(), xyz.size() / 3);
+  EXPECT_LE(pts_cam.distance, box_cam.distance);
+  EXPECT_EQ(pts_cam.target, box_cam.target);
+  for (std::size_t i = 0; i < xyz.size() / 3; ++i)
+    EXPECT_TRUE(in_frustum(to_clip(pts_cam, 1.5, {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]})));
+}
+
+TEST(OrbitCamera, ResetRestoresTheDefaultViewAndFrames) {
+  OrbitCamera cam;
+  cam.yaw = 2.0;
+  cam.pitch = -1.0;
+  cam.target = {5, 5, 5};
+  silclip::reset_camera(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  EXPECT_DOUBLE_EQ(cam.yaw, silclip::kDefaultYaw);
+  EXPECT_DOUBLE_EQ(cam.pitch, silclip::kDefaultPitch);
+  EXPECT_EQ(cam.target, glm::dvec3(0.0));
+  EXPECT_GT(cam.distance, std::sqrt(3.0));  // the eye is outside the box's sphere here
+}
+
+TEST(OrbitCamera, ViewMatrixPutsTheEyeAtTheOriginLookingDownMinusZ) {
+  OrbitCamera cam;
+  cam.target = {1, 2, 3};
+  cam.distance = 7;
+  cam.yaw = 0.7;
+  cam.pitch = -0.4;
+  const glm::dmat4 v = silclip::view_matrix(cam);
+  expect_rigid(v);
+  const glm::dvec4 eye = v * glm::dvec4(silclip::camera_eye(cam), 1.0);
+  const glm::dvec4 target = v * glm::dvec4(cam.target, 1.0);
+  EXPECT_NEAR(glm::length(glm::dvec3(eye)), 0.0, 1e-12);
+  EXPECT_NEAR(target.x, 0.0, 1e-12);
+  EXPECT_NEAR(target.y, 0.0, 1e-12);
+  EXPECT_NEAR(target.z, -7.0, 1e-12);
+  // The horizon is level: world up has no component along camera right.
+  EXPECT_NEAR(glm::dot(silclip::camera_right(cam), glm::dvec3(0, 1, 0)), 0.0, 1e-15);
+  // Yaw 0, pitch 0: the eye is on +Z of the target.
+  OrbitCamera front;
+  EXPECT_NEAR(silclip::camera_eye(front).z, front.distance, 1e-15);
+}
+
+TEST(OrbitCamera, OriginOffsetGivesTheSameEyeSpace) {
+  OrbitCamera cam;
+  silclip::frame_bounds(cam, {1e6, -2e6, 3e5}, {1e6 + 4, -2e6 + 1, 3e5 + 2}, 1.3);
+  const glm::dvec3 origin(1e6 + 2, -2e6 + 0.5, 3e5 + 1);
+  const glm::dvec3 p(1e6 + 3.25, -2e6 + 0.75, 3e5 + 0.5);
+  const glm::dvec4 a = silclip::view_matrix(cam) * glm::dvec4(p, 1.0);
+  const glm::dvec4 b = silclip::view_matrix(cam, origin) * glm::dvec4(p - origin, 1.0);
+  EXPECT_NEAR(glm::length(glm::dvec3(a - b)), 0.0, 1e-8);
+  // The float matrix the renderer uploads keeps sub-millimetre accuracy near the origin.
+  const glm::mat4 f(silclip::view_matrix(cam, origin));
+  const glm::vec4 c = f * glm::vec4(glm::vec3(p - origin), 1.0f);
+  EXPECT_NEAR(glm::length(glm::dvec3(a) - glm::dvec3(glm::vec3(c))), 0.0, 1e-5);
+}
+
+TEST(OrbitCamera, OrbitKeepsTheDistanceAndTheTarget) {
+  OrbitCamera cam;
+  cam.target = {0.5, -1, 2};
+  cam.distance = 4.5;
+  const glm::dvec3 target = cam.target;
+  for (int i = 0; i < 100; ++i) {
+    silclip::orbit(cam, 0.37 * (i % 7 - 3), 0.21 * (i % 5 - 2));
+    EXPECT_NEAR(glm::length(silclip::camera_eye(cam) - cam.target), 4.5, 1e-12);
+    EXPECT_EQ(cam.target, target);
+    EXPECT_LE(std::abs(cam.yaw), M_PI + 1e-12);  // wrapped, never grows without bound
+  }
+}
+
+TEST(OrbitCamera, PitchIsClamped) {
+  OrbitCamera cam;
+  silclip::orbit(cam, 0, 10.0);
+  EXPECT_DOUBLE_EQ(cam.pitch, cam.max_pitch);
+  silclip::orbit(cam, 0, 0.1);
+  EXPECT_DOUBLE_EQ(cam.pitch, cam.max_pitch);
+  silclip::orbit(cam, 0, -25.0);
+  EXPECT_DOUBLE_EQ(cam.pitch, -cam.max_pitch);
+  EXPECT_LT(cam.max_pitch, M_PI / 2);
+}
+
+TEST(OrbitCamera, NoNaNAtThePoles) {
+  for (double pitch : {M_PI / 2, -M_PI / 2, 1.5533430, -1.5533430}) {
+    OrbitCamera cam;
+    cam.yaw = 0.3;
+    cam.pitch = pitch;  // even exactly at the pole (bypassing the clamp)
+    const glm::dmat4 v = silclip::view_matrix(cam);
+    ASSERT_TRUE(finite(v));
+    expect_rigid(v);
+    ASSERT_TRUE(finite(silclip::projection_matrix(cam, 1.0)));
+    silclip::pan(cam, 10, -5, 800);
+    silclip::orbit(cam, 0.1, 0.1);
+    EXPECT_TRUE(finite(silclip::view_matrix(cam)));
+    EXPECT_TRUE(std::isfinite(cam.target.x + cam.target.y + cam.target.z));
+  }
+  // Non-finite input leaves the camera as it was.
+  OrbitCamera cam;
+  const OrbitCamera before = cam;
+  silclip::orbit(cam, NAN, 0.1);
+  silclip::pan(cam, INFINITY, 0, 800);
+  silclip::zoom(cam, NAN);
+  EXPECT_EQ(cam.yaw, before.yaw);
+  EXPECT_EQ(cam.pitch, before.pitch);
+  EXPECT_EQ(cam.target, before.target);
+  EXPECT_EQ(cam.distance, before.distance);
+}
+
+TEST(OrbitCamera, PanMovesTheTargetInTheViewPlaneAndFollowsTheCursor) {
+  OrbitCamera cam;
+  silclip::reset_camera(cam, {-1, -2, -1}, {3, 1, 2}, 1.6);
+  const double height = 800, width = 1.6 * height;
+  const glm::dvec3 t0 = cam.target, e0 = silclip::camera_eye(cam), back = silclip::camera_back(cam);
+  const double d0 = cam.distance;
+  const double dx = 40, dy = -25;
+  silclip::pan(cam, dx, dy, height);
+  const glm::dvec3 delta = cam.target - t0;
+  EXPECT_NEAR(glm::dot(delta, back), 0.0, 1e-12);                 // in the view plane
+  EXPECT_NEAR(glm::length(silclip::camera_eye(cam) - e0 - delta), 0.0, 1e-12);  // eye moves too
+  EXPECT_DOUBLE_EQ(cam.distance, d0);
+  EXPECT_NEAR(glm::length(delta),
+              std::hypot(dx, dy) * silclip::units_per_pixel(cam, height), 1e-12);
+  // The old target, at the target's depth, is now dx right and dy down on the screen.
+  const glm::dvec4 clip = to_clip(cam, width / height, t0);
+  const double sx = (clip.x / clip.w) * 0.5 * width;   // pixels right of the centre
+  const double sy = -(clip.y / clip.w) * 0.5 * height;  // pixels below the centre
+  EXPECT_NEAR(sx, dx, 1e-9);
+  EXPECT_NEAR(sy, dy, 1e-9);
+  // Farther away, the same drag pans proportionally farther.
+  OrbitCamera far = cam;
+  far.distance *= 3;
+  const glm::dvec3 t1 = far.target;
+  silclip::pan(far, dx, dy, height);
+  EXPECT_NEAR(glm::length(far.target - t1), 3 * glm::length(delta), 1e-9);
+}
+
+TEST(OrbitCamera, ZoomIsExponentialAndClamped) {
+  OrbitCamera cam;
+  silclip::frame_bounds(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  const double d0 = cam.distance;
+  silclip::zoom(cam, 1);
+  const double d1 = cam.distance;
+  silclip::zoom(cam, 1);
+  EXPECT_LT(d1, d0);
+  EXPECT_NEAR(cam.distance / d1, d1 / d0, 1e-12);  // the same ratio per notch
+  silclip::zoom(cam, -2);
+  EXPECT_NEAR(cam.distance, d0, 1e-12);            // in and out cancel
+  const glm::dvec3 t = cam.target;
+  silclip::zoom(cam, 1000);
+  EXPECT_DOUBLE_EQ(cam.distance, cam.min_distance);
+  EXPECT_GT(cam.min_distance, 0.0);
+  silclip::zoom(cam, -1000);
+  EXPECT_DOUBLE_EQ(cam.distance, cam.max_distance);
+  EXPECT_EQ(cam.target, t);  // a dolly towards the target never moves it
+}
+
+TEST(OrbitCamera, ClipPlanesEncloseTheSceneOrFallBackInside) {
+  OrbitCamera cam;
+  silclip::frame_bounds(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  double n = 0, f = 0;
+  silclip::clip_planes(cam, &n, &f);
+  const double to_center = glm::length(silclip::camera_eye(cam) - cam.scene_center);
+  EXPECT_GT(n, 0.0);
+  EXPECT_LE(n, to_center - cam.scene_radius);
+  EXPECT_GE(f, to_center + cam.scene_radius);
+  silclip::zoom(cam, 1000);  // the eye inside the scene sphere
+  silclip::clip_planes(cam, &n, &f);
+  EXPECT_GT(n, 0.0);
+  EXPECT_LT(n, f);
+  EXPECT_TRUE(finite(silclip::projection_matrix(cam, 1.0)));
+}

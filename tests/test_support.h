@@ -1,0 +1,27 @@
+// Shared helpers for the test programs: temporary files, the shared data folder, running the
+// silclip executable.
+#pragma once
+#include <string>
+
+namespace silclip_test {
+
+// A fresh, empty directory for one test, under the build's tests/tmp.
+std::string temp_dir(const std::string& name);
+// Writes text (or bytes) to dir/name and returns the path.
+std::string write_file(const std::string& dir, const std::string& name, const std::string& bytes);
+// $SILCLIP_DATA_DIR/relative, or "" when the variable is unset or the file is missing.
+std::string shared_model(const std::string& relative);
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+// Runs the built silclip with the given argument string (shell-quoted by the caller).
+RunResult run_silclip(const std::string& args);
+
+}  // namespace silclip_test
+
+// Skips the current test when a shared model is not available.
+#define SILCLIP_REQUIRE_SHARED(var, rel)                                              \
+  const std::string var = silclip_test::shared_model(rel);                            \
+  if (var.empty()) GTEST_SKIP() << "SILCLIP_DATA_DIR unset or " << rel << " missing"
