@@ -30,8 +30,16 @@ target_compile_definitions(silclip_core PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(silclip_core
   PUBLIC OpenMeshCore glm::glm
   PRIVATE OpenMeshTools tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF
-          PkgConfig::OIIO embree CGAL::CGAL Threads::Threads)
+          embree CGAL::CGAL Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(silclip_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# OpenImageIO is loaded on demand (lib/io/image_io.cpp): linked directly, its ~260 shared
+# libraries would add ~0.4 s to the start of every silclip process.
+add_library(silclip_oiio MODULE lib/io/plugin/oiio_plugin.cpp)
+target_compile_options(silclip_oiio PRIVATE ${SILCLIP_WARNINGS})
+target_link_libraries(silclip_oiio PRIVATE PkgConfig::OIIO)
+add_dependencies(silclip_core silclip_oiio)
+target_compile_definitions(silclip_core PRIVATE SILCLIP_OIIO_PLUGIN="$<TARGET_FILE:silclip_oiio>")
 
 # --- silclip_render: the OpenGL passes (the only GL in lib/) -------------------------------
 file(GLOB SILCLIP_RENDER_SOURCES CONFIGURE_DEPENDS lib/render/*.cpp)

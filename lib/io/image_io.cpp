@@ -1,9 +1,10 @@
 #include "io/image_io.h"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <unistd.h>
 
 #include <filesystem>
-#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
@@ -12,11 +13,46 @@
 namespace silclip {
 namespace {
 
-std::string one_line(std::string s) {
-  for (char& ch : s)
-    if (ch == '\n' || ch == '\r') ch = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
+struct OiioPlugin {
+  int (*can_write)(const char*) = nullptr;
+  int (*write_rgba8)(const char*, int, int, const unsigned char*, char*, int) = nullptr;
+  int (*read_rgba8)(const char*, int*, int*, int*, unsigned char**, char*, int) = nullptr;
+  void (*release)(void*) = nullptr;
+  std::string error;
+};
+
+// Candidates, in order: the path the build wrote it to, next to the executable's lib/ folder,
+// and the loader's own search path.
+const OiioPlugin& plugin() {
+  static OiioPlugin p;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    std::vector<std::string> candidates;
+#ifdef SILCLIP_OIIO_PLUGIN
+    candidates.push_back(SILCLIP_OIIO_PLUGIN);
+#endif
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) candidates.push_back((exe.parent_path().parent_path() / "lib" / "libsilclip_oiio.so").string());
+    candidates.push_back("libsilclip_oiio.so");
+    void* handle = nullptr;
+    for (const auto& c : candidates)
+      if ((handle = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL))) break;
+    if (!handle) {
+      const char* why = dlerror();
+      p.error = std::string("cannot load the image plugin libsilclip_oiio.so (") + (why ? why : "not found") +
+                "); rebuild silclip";
+      return;
+    }
+    p.can_write = reinterpret_cast<int (*)(const char*)>(dlsym(handle, "silclip_oiio_can_write"));
+    p.write_rgba8 = reinterpret_cast<decltype(p.write_rgba8)>(dlsym(handle, "silclip_oiio_write_rgba8"));
+    p.read_rgba8 = reinterpret_cast<decltype(p.read_rgba8)>(dlsym(handle, "silclip_oiio_read_rgba8"));
+    p.release = reinterpret_cast<void (*)(void*)>(dlsym(handle, "silclip_oiio_free"));
+    if (!p.can_write || !p.write_rgba8 || !p.read_rgba8 || !p.release)
+      p.error = "the image plugin libsilclip_oiio.so is incomplete; rebuild silclip";
+  });
+  if (!p.error.empty()) throw InputError(p.error);
+  return p;
 }
 
 }  // namespace
@@ -25,34 +61,30 @@ void write_image_rgba8(const std::string& path, int w, int h, const std::uint8_t
   if (w <= 0 || h <= 0 || !rgba)
     throw InputError("cannot write " + path + ": the image is empty (" + std::to_string(w) + "x" +
                      std::to_string(h) + ")");
-  const std::string ext = std::filesystem::path(path).extension().string();
-  {
-    // Ask for a writer before any file is made, so an unknown extension is a clean error.
-    auto probe = OIIO::ImageOutput::create(path);
-    if (!probe) {
-      (void)OIIO::geterror();
-      throw InputError("cannot write " + path + ": no image writer for the extension '" + ext +
-                       "' (use .png)");
-    }
-  }
+  const OiioPlugin& p = plugin();
+  // Ask for a writer before any file is made, so an unknown extension is a clean error.
+  if (!p.can_write(path.c_str()))
+    throw InputError("cannot write " + path + ": no image writer for the extension '" +
+                     std::filesystem::path(path).extension().string() + "' (use .png)");
   write_file_atomically(path, [&](const std::string& tmp) {
-    auto out = OIIO::ImageOutput::create(tmp);
-    if (!out) throw std::runtime_error(one_line(OIIO::geterror()));
-    const bool alpha = out->supports("alpha");
-    const int channels = alpha ? 4 : 3;
-    OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
-    if (alpha) spec.alpha_channel = 3;
-    if (!out->open(tmp, spec)) throw std::runtime_error(one_line(out->geterror()));
-    // A 4-byte pixel stride lets the RGB formats skip alpha without a copy.
-    const OIIO::stride_t xstride = 4, ystride = static_cast<OIIO::stride_t>(4) * w;
-    if (!out->write_image(OIIO::TypeDesc::UINT8, rgba, xstride, ystride)) {
-      std::string why = one_line(out->geterror());
-      out->close();
-      throw std::runtime_error(why);
-    }
-    if (!out->close()) throw std::runtime_error(one_line(out->geterror()));
+    char err[512] = {0};
+    if (!p.write_rgba8(tmp.c_str(), w, h, rgba, err, sizeof err)) throw std::runtime_error(err);
     return true;
   });
+}
+
+ImageRGBA8 read_image_rgba8(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
+  const OiioPlugin& p = plugin();
+  ImageRGBA8 img;
+  unsigned char* pixels = nullptr;
+  char err[512] = {0};
+  if (!p.read_rgba8(path.c_str(), &img.width, &img.height, &img.file_channels, &pixels, err, sizeof err))
+    throw InputError(path + ": not a readable image (" + std::string(err) + ")");
+  img.pixels.assign(pixels, pixels + static_cast<std::size_t>(img.width) * img.height * 4);
+  p.release(pixels);
+  return img;
 }
 
 }  // namespace silclip
