@@ -1,5 +1,5 @@
 // silclip — a triangle mesh in GPU buffers (one VAO: float positions, float normals, uint32
-// indices), plus the CPU-side area-weighted vertex normals that go with it.
+// indices); normals default to mesh/vertex_normals.h.
 //
 // Positions are uploaded relative to the centre of the bounding box (`origin`, kept in double)
 // so that a model far from the world origin keeps its float precision; draw it with
@@ -17,6 +17,8 @@
 
 #include <glm/glm.hpp>
 
+#include "mesh/vertex_normals.h"
+
 namespace silclip {
 
 constexpr GLuint kAttribPosition = 0;
@@ -29,16 +31,6 @@ struct MeshBuffers {
   glm::dvec3 origin{0.0};            // subtracted from every position before the float cast
   glm::dvec3 bbox_min{0.0}, bbox_max{0.0};  // world coordinates (unit box around 0 if empty)
 };
-
-// Area-weighted vertex normals: each face adds its unnormalised normal (the cross product of
-// two edges, whose length is twice its area) to its three corners; the sums are normalised.
-// A vertex on no face, or whose faces cancel, gets (0, 0, 0).
-//   positions  3 * vertex_count doubles
-//   triangles  3 * face_count indices, counter-clockwise from outside
-//   normals    out: 3 * vertex_count floats
-void area_weighted_vertex_normals(const double* positions, std::size_t vertex_count,
-                                  const std::uint32_t* triangles, std::size_t face_count,
-                                  float* normals);
 
 // Uploads the mesh (normals: 3 * vertex_count floats, or null to compute them with
 // area_weighted_vertex_normals). Indices must be < vertex_count (throws GlError otherwise).
