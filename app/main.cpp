@@ -41,12 +41,37 @@ const char* kViewUsage =
     "  --size WxH            window size (default 1280x800)\n"
     "  --screenshot FILE     draw a few frames, save the window as PNG and exit\n";
 
+const char* kHullUsage =
+    "usage: silclip hull MODEL --faces N [--inner] [--close-holes] [--split-vertices] [--verify]\n"
+    "                    [--no-intersection-check] [--max-valence K] [--max-normal-change DEG]\n"
+    "                    -o OUT.obj|OUT.ply [--json]\n"
+    "\n"
+    "Writes the progressive hull of MODEL with N faces (paper section 3): edge collapses by\n"
+    "increasing volume, each merged vertex placed on or outside every face plane around it,\n"
+    "so the hull encloses the original (or, with --inner, is enclosed by it).\n"
+    "\n"
+    "  --faces N                 the face count to reach (it stops earlier only if no valid\n"
+    "                            collapse is left, and says so)\n"
+    "  --inner                   the inner hull instead of the outer one\n"
+    "  --close-holes             close boundary loops first (the hull needs a closed mesh)\n"
+    "  --split-vertices          give each fan at a non-manifold vertex its own vertex\n"
+    "  --verify                  check the nesting independently (winding numbers and edge\n"
+    "                            crossings); exit status 1 if it does not hold\n"
+    "  --no-intersection-check   skip the local self-intersection test of each collapse\n"
+    "  --max-valence K           refuse collapses that make a vertex of valence > K\n"
+    "  --max-normal-change DEG   refuse collapses that turn a face by more than DEG degrees\n"
+    "  -o FILE                   the hull, .obj or .ply, written atomically\n"
+    "  --json                    print one JSON object: time_s, faces, vertices, volume,\n"
+    "                            original_volume, collapses, refused, self_intersections,\n"
+    "                            verified, peak_rss_mb\n";
+
 }  // namespace
 
 const std::vector<CommandInfo>& commands() {
   static const std::vector<CommandInfo> list = {
       {"view", "the desktop application (the default command)", kViewUsage, cmd_view},
       {"info", "counts and validation of a mesh", kInfoUsage, cmd_info},
+      {"hull", "the progressive hull with N faces (outer or inner)", kHullUsage, cmd_hull},
   };
   return list;
 }
@@ -72,7 +97,7 @@ void print_help() {
   std::printf(
       "\nMODEL is a mesh file (.obj .ply .off .stl .gltf .glb) or builtin:knot, builtin:holes3,\n"
       "builtin:sphere[?level=N]. 'silclip COMMAND --help' describes one command.\n"
-      "Not yet available (see the open issues): hull, silhouette, bake, render, export, bench.\n");
+      "Not yet available (see the open issues): silhouette, bake, render, export, bench.\n");
 }
 
 bool wants_help(const silclip::Args& a) {
@@ -96,7 +121,7 @@ int run(int argc, char** argv) {
     args.erase(args.begin());
   } else if (!args.empty() && args[0][0] != '-' && args[0].rfind("builtin:", 0) != 0 &&
              !std::filesystem::exists(args[0])) {
-    static const char* later[] = {"hull", "silhouette", "bake", "render", "export", "bench"};
+    static const char* later[] = {"silhouette", "bake", "render", "export", "bench"};
     for (const char* l : later)
       if (args[0] == l)
         throw silclip::InputError("'" + args[0] + "' is not available yet in this build; see silclip --help");

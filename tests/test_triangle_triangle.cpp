@@ -32,8 +32,8 @@ using Tri = std::array<V3, 3>;
 // ---- exact transforms ----------------------------------------------------------------------
 
 struct Transform {
-  double scale = 1;            // a power of two
-  V3 offset{0, 0, 0};          // added after scaling
+  double scale = 1;    // a power of two
+  V3 offset{0, 0, 0};  // added after scaling
   std::array<int, 3> axes{0, 1, 2};
   std::array<double, 3> sign{1, 1, 1};
 
@@ -58,10 +58,8 @@ struct Transform {
 // Scales near 1e-6 and 1e6, translations by 1e6, every axis order, a mirror.
 std::vector<Transform> exact_transforms() {
   const double kMicro = std::ldexp(1.0, -20), kMega = std::ldexp(1.0, 20);
-  std::vector<Transform> base = {{1, {0, 0, 0}},
-                                 {kMicro, {0, 0, 0}},
-                                 {kMega, {0, 0, 0}},
-                                 {1, {1e6, -1e6, 1e6}}};
+  std::vector<Transform> base = {
+      {1, {0, 0, 0}}, {kMicro, {0, 0, 0}}, {kMega, {0, 0, 0}}, {1, {1e6, -1e6, 1e6}}};
   std::vector<Transform> all;
   const std::array<std::array<int, 3>, 6> perms = {
       {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {1, 0, 2}, {0, 2, 1}, {2, 1, 0}}};
@@ -108,8 +106,7 @@ void expect_pair(const Tri& p, const Tri& q, bool expected, const std::string& w
         }
       }
   }
-  EXPECT_EQ(failures, 0) << what << ": expected " << expected << ", first failure under "
-                         << first;
+  EXPECT_EQ(failures, 0) << what << ": expected " << expected << ", first failure under " << first;
 }
 
 // ---- predicates ----------------------------------------------------------------------------
@@ -208,11 +205,13 @@ TEST(TrianglesIntersect, Coplanar) {
   expect_pair(kBase, {{{3, 3, 0}, {6, 3, 0}, {3, 6, 0}}}, false, "disjoint");
   expect_pair(kBase, {{{3, 2, 0}, {5, 2, 0}, {3, 4, 0}}}, false, "disjoint across the hypotenuse");
   expect_pair(kBase, {{{4, 0, 0}, {0, 4, 0}, {4, 4, 0}}}, true, "sharing an edge");
-  expect_pair(kBase, {{{4, 0, 0}, {6, 0, 0}, {5, -3, 0}}}, true, "sharing a vertex, edges collinear");
+  expect_pair(kBase, {{{4, 0, 0}, {6, 0, 0}, {5, -3, 0}}}, true,
+              "sharing a vertex, edges collinear");
   expect_pair(kBase, {{{2, 2, 0}, {4, 4, 0}, {2, 4, 0}}}, true, "vertex on the hypotenuse");
   expect_pair(kBase, {{{1, 1, 0}, {2, 1, 0}, {1, 2, 0}}}, true, "one inside the other");
   expect_pair(kBase, {{{-1, -1, 0}, {9, -1, 0}, {-1, 9, 0}}}, true, "one around the other");
-  expect_pair(kBase, {{{2, 2 + 1.0 / 1024, 0}, {4, 4, 0}, {2, 4, 0}}}, false, "just off the hypotenuse");
+  expect_pair(kBase, {{{2, 2 + 1.0 / 1024, 0}, {4, 4, 0}, {2, 4, 0}}}, false,
+              "just off the hypotenuse");
 }
 
 TEST(TrianglesIntersect, HardCases) {
@@ -220,11 +219,14 @@ TEST(TrianglesIntersect, HardCases) {
   const double h = 1.0 / 1024, e = std::ldexp(1.0, -30);
   const Tri sliver = {{{0, 0, 0}, {1000, 0, 0}, {500, h, 0}}};
   expect_pair(sliver, {{{500, h, -1}, {500, h, 1}, {500, 5, 0}}}, true, "edge through the apex");
-  expect_pair(sliver, {{{500, h + e, -1}, {500, h + e, 1}, {500, 5, 0}}}, false, "edge past the apex");
+  expect_pair(sliver, {{{500, h + e, -1}, {500, h + e, 1}, {500, 5, 0}}}, false,
+              "edge past the apex");
   expect_pair(sliver, {{{500, h - e, -1}, {500, h - e, 1}, {500, 5, 0}}}, true, "edge just inside");
   // Coplanar slivers meeting at a hair.
-  expect_pair(sliver, {{{500, h, 0}, {1000, 2 * h, 0}, {0, 2 * h, 0}}}, true, "coplanar slivers, apex on edge");
-  expect_pair(sliver, {{{500, h + e, 0}, {1000, 2 * h, 0}, {0, 2 * h, 0}}}, false, "coplanar slivers apart");
+  expect_pair(sliver, {{{500, h, 0}, {1000, 2 * h, 0}, {0, 2 * h, 0}}}, true,
+              "coplanar slivers, apex on edge");
+  expect_pair(sliver, {{{500, h + e, 0}, {1000, 2 * h, 0}, {0, 2 * h, 0}}}, false,
+              "coplanar slivers apart");
 
   // A tilted plane x + 2y + 3z = 6 and a vertex exactly on it, inside, then 2^-30 off it.
   const Tri tilted = {{{6, 0, 0}, {0, 3, 0}, {0, 0, 2}}};
@@ -330,7 +332,7 @@ TEST(TrianglesIntersect, AgreesWithSeparatingAxesOnRandomIntegerTriangles) {
     const int flat = trial % 3;
     std::array<Int3, 6> c;
     for (Int3& p : c) p = s.point(flat);
-    if (trial % 5 == 0) c[3] = c[0];  // a shared corner position
+    if (trial % 5 == 0) c[3] = c[0];   // a shared corner position
     if (trial % 11 == 0) c[2] = c[1];  // a degenerate triangle
     if (int_collinear(c[0], c[1], c[2]) && int_collinear(c[3], c[4], c[5])) continue;
     const bool expected = sat_meet({iv(c[0]), iv(c[1]), iv(c[2])}, {iv(c[3]), iv(c[4]), iv(c[5])});
@@ -366,13 +368,14 @@ TEST(MeshTrianglesIntersect, AgreesWithCutOracleOnRandomSharedCorners) {
   for (int trial = 0; trial < 12000; ++trial) {
     const int flat = trial % 3;
     const int shared = 1 + trial % 2;
-    // p = (u, a, b) with index 0 for u; shared edge: p = (u, v, w), q = (u, v, x).
+    // Shared vertex: p = (s, a, b), q = (s, c, d), s with index 10. Shared edge: p = (u, v, w),
+    // q = (u, v, x), u and v with indices 10 and 11.
     std::array<Int3, 3> p, q;
     for (Int3& c : p) c = s.point(flat);
     for (Int3& c : q) c = s.point(flat);
     q[0] = p[0];
     if (shared == 2) q[1] = p[1];
-    if (trial % 7 == 0) q[2] = p[2];  // the far corners coincide (distinct indices)
+    if (trial % 7 == 0) q[2] = p[2];   // the far corners coincide (distinct indices)
     if (trial % 13 == 0) p[2] = p[1];  // a degenerate face
     // The oracle cuts p, which must then be a true triangle; q may be degenerate.
     const bool p_flat = int_collinear(p[0], p[1], p[2]), q_flat = int_collinear(q[0], q[1], q[2]);
@@ -424,16 +427,17 @@ struct Soup {
   size_t vertices() const { return positions.size() / 3; }
   size_t faces() const { return triangles.size() / 3; }
   bool pair(size_t f, size_t g) const {
-    return silclip::mesh_triangles_intersect(positions.data(), &triangles[3 * f], &triangles[3 * g]);
+    return silclip::mesh_triangles_intersect(positions.data(), &triangles[3 * f],
+                                             &triangles[3 * g]);
   }
   std::vector<FacePair> find(size_t max_pairs = SIZE_MAX) const {
-    return silclip::find_self_intersections(positions.data(), vertices(), triangles.data(),
-                                            faces(), max_pairs);
+    return silclip::find_self_intersections(positions.data(), vertices(), triangles.data(), faces(),
+                                            max_pairs);
   }
 };
 
-// Two faces (s, a, b) and (s, c, d) sharing index 0, or (u, v, w) and (u, v, x) sharing 0 and 1,
-// checked under every exact transform, both face orders and corner rotations.
+// mesh_triangles_intersect of faces f and g over the points `pts` == expected, under every exact
+// transform, every rotation of f's corners, and both face orders.
 void expect_faces(const std::vector<V3>& pts, std::array<uint32_t, 3> f, std::array<uint32_t, 3> g,
                   bool expected, const std::string& what) {
   int failures = 0;
@@ -498,7 +502,8 @@ TEST(MeshTrianglesIntersect, SharedVertex) {
   expect_faces(with({-1, 4, 0}, {-4, 1, 0}), {0, 1, 2}, {0, 3, 4}, false, "coplanar, apart");
   expect_faces(with({-4, 0, 0}, {0, -4, 0}), {0, 1, 2}, {0, 3, 4}, false, "coplanar, opposite");
   expect_faces(with({0, 5, 0}, {-3, 3, 0}), {0, 1, 2}, {0, 3, 4}, true, "coplanar, edges overlap");
-  expect_faces(with({4, 0, 0}, {3, -3, 0}), {0, 1, 2}, {0, 3, 4}, true, "corner positions coincide");
+  expect_faces(with({4, 0, 0}, {3, -3, 0}), {0, 1, 2}, {0, 3, 4}, true,
+               "corner positions coincide");
   expect_faces(with({1, 1, 1}, {-1, 2, 1}), {0, 1, 2}, {0, 3, 4}, false, "above, grazing s");
   // Degenerate faces: a segment from s.
   expect_faces(with({2, 0, 0}, {5, 0, 0}), {0, 1, 2}, {0, 3, 4}, true, "segment along a leg");
@@ -511,8 +516,8 @@ TEST(MeshTrianglesIntersect, SharedVertex) {
                true, "segment through s into the face");
   expect_faces({{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {-2, -1, 1}, {2, 1, -1}}, {0, 1, 2}, {3, 0, 4},
                false, "segment through s, crossing the plane");
-  expect_faces({{0, 0, 0}, {4, 0, 0}, {8, 0, 0}, {2, 0, 0}, {-3, 0, 0}}, {0, 1, 2}, {3, 0, 4},
-               true, "two collinear segments sharing a direction");
+  expect_faces({{0, 0, 0}, {4, 0, 0}, {8, 0, 0}, {2, 0, 0}, {-3, 0, 0}}, {0, 1, 2}, {3, 0, 4}, true,
+               "two collinear segments sharing a direction");
   expect_faces({{0, 0, 0}, {4, 0, 0}, {8, 0, 0}, {-2, 0, 0}, {-3, 0, 0}}, {0, 1, 2}, {3, 0, 4},
                false, "two collinear segments back to back");
 }
@@ -544,7 +549,8 @@ Soup convex_polyhedron(const std::vector<V3>& pts) {
       for (uint32_t c = b + 1; c < n; ++c) {
         int pos = 0, neg = 0;
         for (uint32_t d = 0; d < n; ++d) {
-          const int o = silclip::orient3d(pts[a].data(), pts[b].data(), pts[c].data(), pts[d].data());
+          const int o =
+              silclip::orient3d(pts[a].data(), pts[b].data(), pts[c].data(), pts[d].data());
           pos += o > 0, neg += o < 0;
         }
         if (pos == 0) m.face(a, b, c);
@@ -590,7 +596,8 @@ Soup subdivide_on_sphere(const Soup& in) {
     return midpoint[key] = out.add(p);
   };
   for (size_t f = 0; f < in.faces(); ++f) {
-    const uint32_t a = in.triangles[3 * f], b = in.triangles[3 * f + 1], c = in.triangles[3 * f + 2];
+    const uint32_t a = in.triangles[3 * f], b = in.triangles[3 * f + 1],
+                   c = in.triangles[3 * f + 2];
     const uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
     out.face(a, ab, ca);
     out.face(ab, b, bc);
@@ -617,8 +624,10 @@ TEST(SelfIntersections, FlatGridHasNone) {
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-        if ((i + j) % 2) m.face(a, b, d), m.face(a, d, c);
-        else m.face(a, b, c), m.face(b, d, c);
+        if ((i + j) % 2)
+          m.face(a, b, d), m.face(a, d, c);
+        else
+          m.face(a, b, c), m.face(b, d, c);
       }
     EXPECT_TRUE(m.find().empty()) << "tilted " << tilted;
     // A fold: one more face over an existing edge, on the same side, in the same plane.

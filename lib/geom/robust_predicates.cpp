@@ -1,12 +1,11 @@
 // silclip — exact orientation predicates (see robust_predicates.h).
 //
-// The only translation unit that includes CGAL. GMP is disabled so that the exact fallback is
-// Boost.Multiprecision (header-only): the library links with nothing beyond -pthread. Any other
-// file that ever includes CGAL must define CGAL_DISABLE_GMP the same way, or the two would
-// instantiate different Epick internals under one name.
-#ifndef CGAL_DISABLE_GMP
-#define CGAL_DISABLE_GMP 1
-#endif
+// The only translation unit that includes CGAL. Its exact fallback uses GMP (Mpzf): about
+// 0.5 us an orient3d on exactly coplanar points with full mantissas, against ~4 us with CGAL's
+// header-only MP_Float (CGAL_DISABLE_GMP). The fallback only runs where the floating-point
+// filters cannot decide, but flat regions (holes3's plate, a cube split into coplanar
+// triangles, the hull's flat neighbourhoods) hit it constantly, so GMP is linked (libgmp-dev,
+// through CGAL::CGAL).
 #include "geom/robust_predicates.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

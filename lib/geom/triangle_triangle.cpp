@@ -170,10 +170,13 @@ bool ray_in_corner(Point s, Point r, Point c, Point d) {
 // the rays toward its other corners.
 bool meet_beyond_vertex(Point s, Point a, Point b, Point c, Point d) {
   const int sc = orient3d(s, a, b, c), sd = orient3d(s, a, b, d);
-  const int sa = orient3d(s, c, d, a), sb = orient3d(s, c, d, b);
   if (sc == 0 && sd == 0 && collinear3d(s, a, b))
     return (!same_point(a, s) && ray_in_corner(s, a, c, d)) ||
            (!same_point(b, s) && ray_in_corner(s, b, c, d));
+  // With c and d on the plane of the true triangle sab, face scd lies in that plane, and a, b
+  // in scd's: the signs are known zeros (exactly zero signs are the slow ones to evaluate).
+  const bool coplanar = sc == 0 && sd == 0;
+  const int sa = coplanar ? 0 : orient3d(s, c, d, a), sb = coplanar ? 0 : orient3d(s, c, d, b);
   if (sa == 0 && sb == 0 && collinear3d(s, c, d))
     return (!same_point(c, s) && ray_in_corner(s, c, a, b)) ||
            (!same_point(d, s) && ray_in_corner(s, d, a, b));
@@ -233,16 +236,15 @@ bool triangles_intersect(const double p0[3], const double p1[3], const double p2
   int dq[3], dp[3];  // plane sides of q's corners w.r.t. p, and of p's w.r.t. q
   for (int i = 0; i < 3; ++i) dq[i] = orient3d(p0, p1, p2, q[i]);
   if (strictly_one_side(dq)) return false;
-  for (int i = 0; i < 3; ++i) dp[i] = orient3d(q0, q1, q2, p[i]);
-  if (strictly_one_side(dp)) return false;
-
-  // A degenerate triangle makes every orient3d against it vanish.
-  if (all_zero(dq) && collinear3d(p0, p1, p2)) return edges_meet(p, q);
-  if (all_zero(dp) && collinear3d(q0, q1, q2)) return edges_meet(q, p);
 
   if (all_zero(dq)) {
-    // Coplanar, both non-degenerate. If they meet, an edge of q meets p, or else no boundary
-    // point of q is in p, and p (connected, and meeting q) lies inside q.
+    // A degenerate triangle is the union of its edges (and makes every orient3d against it
+    // vanish, hence the test here only).
+    if (collinear3d(p0, p1, p2)) return edges_meet(p, q);
+    if (collinear3d(q0, q1, q2)) return edges_meet(q, p);
+    // Coplanar, both non-degenerate (dp, known zero, is not evaluated). If they meet, an edge
+    // of q meets p, or else no boundary point of q is in p, and p (connected, and meeting q)
+    // lies inside q.
     const int axis = plane_axis(p0, p1, p2);
     const Flat fp[3] = {flat(p0, axis), flat(p1, axis), flat(p2, axis)};
     const Flat fq[3] = {flat(q0, axis), flat(q1, axis), flat(q2, axis)};
@@ -251,6 +253,12 @@ bool triangles_intersect(const double p0[3], const double p1[3], const double p2
       if (segment_triangle_2d(fq[i], fq[(i + 1) % 3], fp, turn_p)) return true;
     return inside_2d(fp[0], fq, turn_q);
   }
+
+  for (int i = 0; i < 3; ++i) dp[i] = orient3d(q0, q1, q2, p[i]);
+  if (strictly_one_side(dp)) return false;
+  // p is a true triangle (some dq is not zero). All dp zero puts p in q's plane, which for a
+  // true q would put q's corners in p's plane: so q is degenerate.
+  if (all_zero(dp)) return edges_meet(q, p);
 
   // Distinct planes, both non-degenerate: some edge of one meets the other.
   int p_axis = -1, q_axis = -1;
@@ -281,8 +289,7 @@ bool mesh_triangles_intersect(const double p0[3], const double p1[3], const doub
   if (k == 3) return true;
   if (k == 1) {
     const int i = find_index(p_vertices, common[0]), j = find_index(q_vertices, common[0]);
-    return meet_beyond_vertex(p[i], p[(i + 1) % 3], p[(i + 2) % 3], q[(j + 1) % 3],
-                              q[(j + 2) % 3]);
+    return meet_beyond_vertex(p[i], p[(i + 1) % 3], p[(i + 2) % 3], q[(j + 1) % 3], q[(j + 2) % 3]);
   }
   // k == 2. A face with no corner off the shared edge is that edge (a repeated index).
   const int pw = [&] {
@@ -302,12 +309,10 @@ bool mesh_triangles_intersect(const double p0[3], const double p1[3], const doub
 
 bool mesh_triangles_intersect(const double* positions, const std::uint32_t f[3],
                               const std::uint32_t g[3]) {
-  return mesh_triangles_intersect(positions + 3 * std::size_t(f[0]),
-                                  positions + 3 * std::size_t(f[1]),
-                                  positions + 3 * std::size_t(f[2]), f,
-                                  positions + 3 * std::size_t(g[0]),
-                                  positions + 3 * std::size_t(g[1]),
-                                  positions + 3 * std::size_t(g[2]), g);
+  return mesh_triangles_intersect(
+      positions + 3 * std::size_t(f[0]), positions + 3 * std::size_t(f[1]),
+      positions + 3 * std::size_t(f[2]), f, positions + 3 * std::size_t(g[0]),
+      positions + 3 * std::size_t(g[1]), positions + 3 * std::size_t(g[2]), g);
 }
 
 }  // namespace silclip

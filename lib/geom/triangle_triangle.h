@@ -3,7 +3,8 @@
 // Everything is decided by the exact signs of robust_predicates.h: orient3d for plane sides and
 // line–edge sides, orient2d on a coordinate projection chosen (exactly) to be one-to-one on the
 // common plane for the coplanar cases. No epsilon anywhere, so the answers are those of the
-// real-number geometry of the given doubles, at any scale or offset. No allocation.
+// real-number geometry of the given doubles, at any scale or offset. No allocation of their own
+// (the predicates' rare exact fallback may allocate).
 //
 // All sets are closed: touching at a single point counts as intersecting. A triangle whose
 // corners are collinear (or coincide) is the segment or point it spans, and is handled as such.

@@ -62,7 +62,8 @@ std::uint32_t node_count(std::uint32_t n) {
     nodes += at_lo + at_hi;
     const std::uint32_t half = lo / 2;  // children have half or half + 1 faces
     std::uint64_t next_lo = 0, next_hi = 0;
-    for (const auto& [size, count] : {std::pair<std::uint32_t, std::uint64_t>{lo, at_lo}, {lo + 1, at_hi}}) {
+    for (const auto& [size, count] :
+         {std::pair<std::uint32_t, std::uint64_t>{lo, at_lo}, {lo + 1, at_hi}}) {
       if (size <= kLeafSize || count == 0) continue;  // leaves
       for (const std::uint32_t child : {size / 2, size - size / 2})
         (child == half ? next_lo : next_hi) += count;
@@ -132,8 +133,8 @@ class FaceHierarchy {
   };
 
   // Builds node v over items [begin, end) and returns its box.
-  Box build(const std::vector<Box>& boxes, std::uint32_t v, std::uint32_t begin,
-            std::uint32_t end, int parallel_depth) {
+  Box build(const std::vector<Box>& boxes, std::uint32_t v, std::uint32_t begin, std::uint32_t end,
+            int parallel_depth) {
     Node& node = nodes_[v];
     if (end - begin <= kLeafSize) {
       node.index = begin;
@@ -157,8 +158,9 @@ class FaceHierarchy {
     for (int k = 1; k < 3; ++k)
       if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
     const std::uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
-                     [axis](const Item& a, const Item& b) { return a.centre[axis] < b.centre[axis]; });
+    std::nth_element(
+        items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
+        [axis](const Item& a, const Item& b) { return a.centre[axis] < b.centre[axis]; });
     const std::uint32_t second = v + 1 + node_count(mid - begin);
     node.index = second;
     node.count = 0;
@@ -176,7 +178,7 @@ class FaceHierarchy {
     return box;
   }
 
-  std::vector<Item> items_;           // during the build only
+  std::vector<Item> items_;  // during the build only
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> faces_;  // face of each leaf slot
   std::vector<Box> leaf_boxes_;       // its box
@@ -235,7 +237,8 @@ std::vector<FacePair> find_self_intersections(const double* positions, std::size
   std::vector<Box> boxes(n);
   for (std::uint32_t f = 0; f < n; ++f) {
     const double* p[3];
-    for (int c = 0; c < 3; ++c) p[c] = positions + 3 * std::size_t(triangles[3 * std::size_t(f) + c]);
+    for (int c = 0; c < 3; ++c)
+      p[c] = positions + 3 * std::size_t(triangles[3 * std::size_t(f) + c]);
     for (int k = 0; k < 3; ++k) {
       boxes[f].lo[k] = round_down(std::min({p[0][k], p[1][k], p[2][k]}));
       boxes[f].hi[k] = round_up(std::max({p[0][k], p[1][k], p[2][k]}));

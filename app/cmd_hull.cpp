@@ -1,0 +1,107 @@
+// silclip hull: the coarse progressive hull with N faces (issue 3).
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "hull/nesting_check.h"
+#include "hull/progressive_hull.h"
+#include "mesh/input_error.h"
+#include "mesh/load_mesh.h"
+#include "mesh/mesh_measures.h"
+#include "mesh/self_intersections.h"
+#include "mesh/write_mesh.h"
+
+namespace silclip {
+
+namespace {
+
+nlohmann::ordered_json refusals_json(const HullRefusals& r) {
+  return {{"link_condition", r.link_condition}, {"infeasible", r.infeasible}, {"box_limited", r.box_limited},
+          {"rounding", r.rounding},             {"degenerate", r.degenerate}, {"intersection", r.intersection},
+          {"valence", r.valence},               {"normal_change", r.normal_change}};
+}
+
+}  // namespace
+
+int cmd_hull(const Args& argv) {
+  const CliArgs a = parse_cli_args(
+      "hull", argv,
+      {{"--faces", true}, {"--inner", false}, {"--close-holes", false}, {"--split-vertices", false},
+       {"--verify", false}, {"--output", true}, {"--json", false}, {"--no-intersection-check", false},
+       {"--max-valence", true}, {"--max-normal-change", true}});
+  if (a.positional.size() != 1) throw InputError("hull needs exactly one MODEL; see silclip hull --help");
+  if (!a.has("--faces")) throw InputError("hull needs --faces N (the hull's face count); see silclip hull --help");
+  if (!a.has("--output")) throw InputError("hull needs -o OUT.obj (or .ply); see silclip hull --help");
+  const std::string out = a.value("--output");
+  {
+    // Refuse a bad output path before the work, not after it.
+    std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".obj" && ext != ".ply") throw InputError(out + ": cannot write this format; use .obj or .ply");
+  }
+  LoadOptions lo;
+  lo.close_holes = a.flag("--close-holes");
+  lo.split_vertices = a.flag("--split-vertices");
+  lo.require_closed = true;
+  const LoadedMesh lm = load_mesh(a.positional[0], lo);
+  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  const std::size_t n_faces = lm.mesh.face_count();
+  const long long target = a.integer("--faces", 0, 4, static_cast<long long>(n_faces));
+
+  HullOptions ho;
+  ho.target_faces = static_cast<std::size_t>(target);
+  ho.inner = a.flag("--inner");
+  ho.outer = !ho.inner;
+  ho.check_intersections = !a.flag("--no-intersection-check");
+  ho.max_valence = static_cast<std::size_t>(a.integer("--max-valence", 0, 0, 100000));
+  ho.max_normal_change_deg = a.number("--max-normal-change", 0, 0, 180);
+  ProgressiveHull hull = ProgressiveHull::build(lm.mesh, ho);
+  hull.set_level(hull.level_for_faces(ho.target_faces, ho.inner));
+  const RawMesh coarse = hull.mesh();
+  const HullBuildStats& st = ho.inner ? hull.inner_stats() : hull.outer_stats();
+  if (coarse.face_count() > ho.target_faces)
+    std::fprintf(stderr, "silclip: note: stopped at %zu faces: no further collapse is valid (%zu refusals)\n",
+                 coarse.face_count(), st.refused.total());
+  write_mesh_file(out, coarse);
+
+  nlohmann::ordered_json j;
+  j["model"] = lm.report.source;
+  j["direction"] = ho.inner ? "inner" : "outer";
+  j["time_s"] = st.time_s;
+  j["faces"] = coarse.face_count();
+  j["vertices"] = coarse.vertex_count();
+  j["volume"] = signed_volume(coarse);
+  j["original_volume"] = lm.report.volume;
+  j["volume_ratio"] = signed_volume(coarse) / lm.report.volume;
+  j["collapses"] = st.collapses;
+  j["evaluations"] = st.evaluations;
+  j["refused"] = refusals_json(st.refused);
+  j["self_intersections"] =
+      count_self_intersections(coarse.positions.data(), coarse.vertex_count(), coarse.triangles.data(),
+                               coarse.face_count());
+  if (a.flag("--verify")) {
+    const NestingReport nr = ho.inner ? check_enclosure(lm.mesh, coarse) : check_enclosure(coarse, lm.mesh);
+    j["verified"] = nr.nested();
+    j["verify"] = {{"points_tested", nr.points_tested},
+                   {"points_outside", nr.points_outside},
+                   {"edges_tested", nr.edges_tested},
+                   {"edges_crossing", nr.edges_crossing}};
+  }
+  j["output"] = out;
+  j["peak_rss_mb"] = peak_rss_mb();
+  if (a.flag("--json")) {
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s hull of %s: %zu faces, %zu vertices, volume %.6g (original %.6g, ratio %.4f), %zu collapses in %.3f s -> %s\n",
+                ho.inner ? "inner" : "outer", lm.report.source.c_str(), coarse.face_count(), coarse.vertex_count(),
+                signed_volume(coarse), lm.report.volume, signed_volume(coarse) / lm.report.volume, st.collapses,
+                st.time_s, out.c_str());
+    if (j.contains("verified"))
+      std::printf("  verify: %s\n", j["verified"].get<bool>() ? "nested" : "NOT NESTED");
+  }
+  if (j.contains("verified") && !j["verified"].get<bool>()) return 1;
+  return 0;
+}
+
+}  // namespace silclip

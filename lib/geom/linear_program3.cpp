@@ -1,0 +1,374 @@
+// silclip — Seidel's incremental LP in 3 variables for the progressive hull (paper §3).
+//
+// Internal coordinates: x = (v - m) / h, unit constraint normals a, unit objective ĉ, so the
+// problem box B is [-1, 1]^3 and every tolerance below is a plain number (already relative).
+//
+// Constraints (w.plane, in processing order; a . x >= b):
+//   slot 0   the objective threshold -ĉ . x >= -(z + tol) of the nearest-point stages (unused
+//            by the linear stages);
+//   slot 1.. the caller's constraints, shuffled (fixed seed from count), zero normals left out;
+//   and the six faces of the current box [-R, R]^3, handled apart (a = ±e_k needs no dot
+//   product). They come before every slot at the lower levels.
+// Level 3 starts with a point optimal for the box alone (its corner for the linear objective,
+// the origin for the nearest point) and adds the slots one by one. When the current point
+// violates slot i, the optimum of the box and slots < i restricted to plane i is found by
+// level 2, which adds those again, as half-planes of plane i; it is bounded by a square of
+// half-width 2R about the projection q of the origin onto the plane, which holds the whole of
+// plane ∩ box (|q| <= 2R is checked first, else the plane misses the box). Level 1 does the
+// same on the line of a violated half-plane, clipped to that square. Level 2 tests each
+// constraint at the current 3D point (one dot product) and projects only a violated one into
+// the plane; level 1 restricts the constraints to its line in 3D (two dot products each).
+//
+// Correctness of the incremental step (both objectives): if the optimum x of the first i - 1
+// constraints violates constraint i, the optimum of the first i lies on plane i (the segment
+// from any better feasible point to x crosses the plane, and the objective is convex).
+//
+// Tolerances: a constraint counts as violated only when the point lies more than eps inside it;
+// in 1D the exact interval [lo, hi] and the relaxed one [lo - eps/|κ|, hi + eps/|κ|] are both
+// kept: empty relaxed interval → infeasible; empty exact but non-empty relaxed → the midpoint of
+// the conflict, clamped into the relaxed interval. The value eps is a distance in x-space at
+// every level, because the 2D and 1D forms of a constraint are exact restrictions of a . x - b.
+#include "geom/linear_program3.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace silclip {
+namespace {
+
+constexpr int kThresholdSlot = 0;
+constexpr int kFirstReal = 1;
+constexpr int kSlots = kFirstReal + kLinearProgram3MaxConstraints;
+
+// Offsets beyond this (in units of h) are clamped: a plane that far is either satisfied by the
+// whole box or by none of it, and the clamp keeps that while keeping every number small.
+constexpr double kFarOffset = 1e6;
+// Below this (a sine, or a component of a unit vector) a restricted constraint is constant.
+constexpr double kTiny = 1e-150;
+// The same for a constraint restricted to a line p0 + t d with |d| >= kTiny: |kappa t| stays
+// below 1e-40 over the square, and |r / kappa| far from overflow.
+constexpr double kTinyKappa = 1e-200;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Plane {  // a . x >= b, |a| = 1
+  double a[3];
+  double b;
+};
+
+struct Workspace {
+  Plane plane[kSlots];
+  int origin[kSlots];  // the caller's index of a real slot
+  int count = kFirstReal;
+  double eps = 0;
+};
+
+inline double dot3(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+inline double clamp_to(double t, double lo, double hi) { return t < lo ? lo : (t > hi ? hi : t); }
+
+// Box face f (0..5) of [-R, R]^3: sign * x_k >= -R with k = f / 2, sign = +1 for even f.
+inline double face_sign(int f) { return (f & 1) ? -1.0 : 1.0; }
+
+void set_threshold(Workspace& w, const double c[3], double z) {
+  Plane& p = w.plane[kThresholdSlot];
+  p.a[0] = -c[0], p.a[1] = -c[1], p.a[2] = -c[2];
+  p.b = -z;
+}
+
+// Level 1 on the line P0 + t D: adds the first `faces` box faces and slots [begin, end) and picks
+// t: the one nearest 0 (kNearest; P0 is then the line's point nearest the target) or the one
+// minimising g t. False when no t is feasible. The line is bounded by the box faces when all
+// six are among them (one of |D_k| is at least |D| / sqrt(3) > kTinyKappa); the nearest-point
+// search also copes with a half-line or a whole line (t = clamp(0, ...)).
+template <bool kNearest>
+bool solve_line(const Workspace& w, const double P0[3], const double D[3], int faces, int begin,
+                int end, double R, double g, double& t) {
+  const double eps = w.eps;
+  double elo = -kInf, ehi = kInf;  // exact
+  double slo = -kInf, shi = kInf;  // relaxed by eps
+  auto bound = [&](double kappa, double r) {  // kappa t >= r
+    if (kappa > kTinyKappa) {
+      const double ik = 1.0 / kappa;
+      elo = std::max(elo, r * ik);
+      slo = std::max(slo, (r - eps) * ik);
+    } else if (kappa < -kTinyKappa) {
+      const double ik = 1.0 / kappa;
+      ehi = std::min(ehi, r * ik);
+      shi = std::min(shi, (r - eps) * ik);
+    } else if (r > eps) {
+      return false;
+    }
+    return true;
+  };
+  for (int f = 0; f < faces; ++f) {
+    const double sign = face_sign(f);
+    if (!bound(sign * D[f >> 1], -R - sign * P0[f >> 1])) return false;
+  }
+  for (int j = begin; j < end; ++j) {
+    const Plane& Q = w.plane[j];
+    if (!bound(dot3(Q.a, D), Q.b - dot3(Q.a, P0))) return false;
+  }
+  if (slo > shi) return false;
+  if (elo <= ehi) {  // both finite unless kNearest (then clamp copes with infinities)
+    if (kNearest) {
+      t = clamp_to(0.0, elo, ehi);
+    } else {
+      t = g > 0 ? elo : (g < 0 ? ehi : clamp_to(0.0, elo, ehi));
+    }
+  } else {  // elo > ehi: both finite
+    t = clamp_to(0.5 * (elo + ehi), slo, shi);
+  }
+  return true;
+}
+
+// The optimal point of the polygon plane ∩ [-Rp, Rp]^3 for the objective c: the best of the
+// plane's intersections with the cube's twelve edges (ties: the first in a fixed order). False
+// when the plane misses the cube.
+bool polygon_optimum(const double a[3], double b, const double c[3], double Rp, double x[3]) {
+  double best = kInf;
+  for (int k = 0; k < 3; ++k) {  // edges along axis k
+    if (!(std::fabs(a[k]) > kTiny)) continue;
+    const int j = (k + 1) % 3, l = (k + 2) % 3;
+    const double ia = 1.0 / a[k];
+    for (int e = 0; e < 4; ++e) {
+      const double xj = (e & 1) ? Rp : -Rp, xl = (e & 2) ? Rp : -Rp;
+      const double xk = (b - a[j] * xj - a[l] * xl) * ia;
+      if (!(std::fabs(xk) <= Rp)) continue;
+      const double z = c[k] * xk + c[j] * xj + c[l] * xl;
+      if (z < best) {
+        best = z;
+        x[k] = xk, x[j] = xj, x[l] = xl;
+      }
+    }
+  }
+  return best < kInf;
+}
+
+// Level 2: the optimum on plane i subject to the box and the slots before i, written to x.
+// kNearest: the point nearest the origin (on the plane: nearest q = b a, the origin's
+// projection), starting at q and adding the box faces, then the slots; otherwise minimise
+// c . x, starting at the optimal vertex of plane ∩ box (so the box faces need no adding, only
+// bounding each line) and adding the slots.
+template <bool kNearest>
+bool solve_plane(const Workspace& w, int i, const double c[3], double R, double x[3]) {
+  const Plane& P = w.plane[i];
+  const double* a = P.a;
+  const double eps = w.eps;
+  if (kNearest) {
+    for (int k = 0; k < 3; ++k) x[k] = P.b * a[k];
+  } else if (!polygon_optimum(a, P.b, c, R + eps, x)) {
+    return false;  // the plane misses the box (grown by eps), which violates it everywhere
+  }
+  const int first = kNearest ? kThresholdSlot : kFirstReal;
+
+  // Plane (n, d) is violated at x by more than eps: move x to the optimum on the line
+  // plane i ∩ plane (n, d), subject to the constraints added before it.
+  auto to_line = [&](const double n[3], double d, int faces, int begin, int end) -> bool {
+    const double g = dot3(a, n);
+    const double det = 1.0 - g * g;  // |a x n|^2
+    // The line's point nearest the origin is la a + mu n, with la = (P.b - g d) / det and
+    // mu = (d - g P.b) / det, at distance^2 (P.b^2 - 2 g P.b d + d^2) / det. Parallel planes
+    // (the constraint is constant on plane i), or a line farther than 2R from the origin (the
+    // box lies within sqrt(3)·R): every point of plane i ∩ box violates it.
+    if (det < kTiny * kTiny) return false;
+    const double la_det = P.b - g * d, mu_det = d - g * P.b;
+    const double dist2_det = P.b * la_det + d * mu_det;
+    if (dist2_det > 4.0 * R * R * det) return false;
+    const double inv = 1.0 / det;
+    const double la = la_det * inv, mu = mu_det * inv;
+    double P0[3], D[3];
+    for (int k = 0; k < 3; ++k) P0[k] = la * a[k] + mu * n[k];
+    D[0] = a[1] * n[2] - a[2] * n[1];
+    D[1] = a[2] * n[0] - a[0] * n[2];
+    D[2] = a[0] * n[1] - a[1] * n[0];
+    double t;
+    if (!solve_line<kNearest>(w, P0, D, faces, begin, end, R, kNearest ? 0.0 : dot3(c, D), t))
+      return false;
+    for (int k = 0; k < 3; ++k) x[k] = P0[k] + t * D[k];
+    return true;
+  };
+  if (kNearest) {
+    for (int f = 0; f < 6; ++f) {
+      const int k = f >> 1;
+      const double sign = face_sign(f);
+      if (sign * x[k] < -R - eps) {
+        double n[3] = {0, 0, 0};
+        n[k] = sign;
+        if (!to_line(n, -R, f, first, first)) return false;
+      }
+    }
+  }
+  for (int j = first; j < i; ++j) {
+    const Plane& Q = w.plane[j];
+    if (dot3(Q.a, x) < Q.b - eps && !to_line(Q.a, Q.b, 6, first, j)) return false;
+  }
+  return true;
+}
+
+// Level 3 over the box [-R, R]^3 and the slots (from 0 for the nearest point, from 1 for the
+// linear objective).
+template <bool kNearest>
+bool solve_space(const Workspace& w, const double c[3], double R, double x[3]) {
+  for (int k = 0; k < 3; ++k) x[k] = kNearest ? 0.0 : (c[k] > 0 ? -R : (c[k] < 0 ? R : 0.0));
+  const double eps = w.eps;
+  for (int i = kNearest ? kThresholdSlot : kFirstReal; i < w.count; ++i) {
+    const Plane& P = w.plane[i];
+    if (dot3(P.a, x) < P.b - eps) {
+      // The box lies within sqrt(3)·R of the origin: a plane farther away on its positive side
+      // is violated by the whole box (and one on the negative side is never violated).
+      if (P.b > 2.0 * R) return false;
+      if (!solve_plane<kNearest>(w, i, c, R, x)) return false;
+    }
+  }
+  return true;
+}
+
+// Moves the caller's constraints that x lies on (or inside) to the front of the real slots.
+void move_to_front_tight(Workspace& w, const double x[3]) {
+  int front = kFirstReal;
+  for (int s = kFirstReal; s < w.count; ++s) {
+    const Plane& P = w.plane[s];
+    if (dot3(P.a, x) - P.b <= 1e-9) {
+      if (s != front) {
+        std::swap(w.plane[s], w.plane[front]);
+        std::swap(w.origin[s], w.origin[front]);
+      }
+      ++front;
+    }
+  }
+}
+
+// A small fixed generator (splitmix64) for the shuffle.
+inline std::uint64_t next_random(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Normalises n into a; false when n is exactly zero.
+inline bool unit(const double n[3], double a[3]) {
+  const double l2 = dot3(n, n);
+  if (l2 > 1e-280 && l2 < 1e280) {
+    const double r = 1.0 / std::sqrt(l2);
+    a[0] = n[0] * r, a[1] = n[1] * r, a[2] = n[2] * r;
+    return true;
+  }
+  const double s = std::max(std::fabs(n[0]), std::max(std::fabs(n[1]), std::fabs(n[2])));
+  if (s == 0) return false;
+  const double is = 1.0 / s;
+  double t[3] = {n[0] * is, n[1] * is, n[2] * is};
+  const double r = 1.0 / std::sqrt(dot3(t, t));
+  a[0] = t[0] * r, a[1] = t[1] * r, a[2] = t[2] * r;
+  return true;
+}
+
+inline bool finite3(const double p[3]) {
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
+}  // namespace
+
+LinearProgram3Status linear_program3(int count, const double* normals, const double* points,
+                                     const double c[3], const double m[3], double h, double v[3],
+                                     unsigned char* tight, const LinearProgram3Options* options) {
+  const LinearProgram3Options opt = options ? *options : LinearProgram3Options{};
+  const bool m_ok = m && finite3(m);
+  for (int k = 0; k < 3; ++k) v[k] = m_ok ? m[k] : 0.0;
+  if (tight && count > 0 && count <= kLinearProgram3MaxConstraints)
+    std::fill(tight, tight + count, static_cast<unsigned char>(0));
+
+  if (count > kLinearProgram3MaxConstraints) return LinearProgram3Status::TooManyConstraints;
+  if (count < 0 || !m_ok || !c || !finite3(c) || !(h > 0) || !std::isfinite(h) ||
+      (count > 0 && (!normals || !points)) || !(opt.objective_tolerance >= 0) ||
+      !(opt.feasibility_tolerance >= 0) || !(opt.tight_tolerance >= 0) ||
+      !std::isfinite(opt.objective_tolerance) || !std::isfinite(opt.feasibility_tolerance) ||
+      !std::isfinite(opt.tight_tolerance) || !std::isfinite(opt.outward_margin))
+    return LinearProgram3Status::InvalidInput;
+  const double inv_h = 1.0 / h;
+  if (!std::isfinite(inv_h)) return LinearProgram3Status::InvalidInput;
+
+  Workspace w;
+  w.eps = opt.feasibility_tolerance;
+
+  // The caller's constraints, in a fixed pseudo-random order (seeded from count alone).
+  int order[kLinearProgram3MaxConstraints];
+  for (int i = 0; i < count; ++i) order[i] = i;
+  std::uint64_t state = 0x5DEECE66Dull + static_cast<std::uint64_t>(count);
+  for (int i = count - 1; i > 0; --i) {
+    const std::uint64_t r = next_random(state) >> 32;
+    const int j = static_cast<int>((r * static_cast<std::uint64_t>(i + 1)) >> 32);
+    std::swap(order[i], order[j]);
+  }
+  double finite_check = 0;  // stays 0 for finite data, NaN otherwise
+  for (int k = 0; k < count; ++k) {
+    const int i = order[k];
+    const double* n = normals + 3 * i;
+    const double* p = points + 3 * i;
+    const double d[3] = {(p[0] - m[0]) * inv_h, (p[1] - m[1]) * inv_h, (p[2] - m[2]) * inv_h};
+    finite_check += (n[0] - n[0]) + (n[1] - n[1]) + (n[2] - n[2]) + (d[0] - d[0]) +
+                    (d[1] - d[1]) + (d[2] - d[2]);
+    Plane& P = w.plane[w.count];
+    if (!unit(n, P.a)) continue;  // zero area: 0 >= 0, no constraint
+    const double b = dot3(P.a, d) + opt.outward_margin;
+    P.b = clamp_to(b, -kFarOffset, kFarOffset);
+    w.origin[w.count] = i;
+    ++w.count;
+  }
+  if (finite_check != 0) return LinearProgram3Status::InvalidInput;
+
+  double cn[3] = {0, 0, 0};
+  const bool has_objective = unit(c, cn);
+  const double tol = opt.objective_tolerance;
+  double x[3];
+  LinearProgram3Status status = LinearProgram3Status::Optimal;
+
+  if (!has_objective) {
+    set_threshold(w, cn, 1.0);  // 0 >= -1: no threshold
+    if (!solve_space<true>(w, cn, 1.0, x)) return LinearProgram3Status::Infeasible;
+  } else {
+    // Stage 1: the best value over the box twice as wide.
+    if (!solve_space<false>(w, cn, 2.0, x)) return LinearProgram3Status::Infeasible;
+    const double z2 = dot3(cn, x);
+    // Stage 2: the near-optimal point of B nearest m. The constraints tight at stage 1's
+    // optimum go first: they are the likely support of the answer, so the rest are mostly
+    // mere checks (the order only changes the running time, and it is deterministic).
+    move_to_front_tight(w, x);
+    set_threshold(w, cn, z2 + tol);
+    if (!solve_space<true>(w, cn, 1.0, x)) {
+      // Stage 3: B cannot reach that value: the best over B, then its point nearest m.
+      if (!solve_space<false>(w, cn, 1.0, x)) return LinearProgram3Status::Infeasible;
+      const double zB = dot3(cn, x);
+      if (zB > z2 + tol) status = LinearProgram3Status::BoxLimited;
+      set_threshold(w, cn, zB + tol);
+      double y[3];
+      if (solve_space<true>(w, cn, 1.0, y)) x[0] = y[0], x[1] = y[1], x[2] = y[2];
+    }
+  }
+
+  for (int k = 0; k < 3; ++k) v[k] = m[k] + h * x[k];
+  if (tight) {
+    for (int s = kFirstReal; s < w.count; ++s) {
+      const Plane& P = w.plane[s];
+      if (dot3(P.a, x) - P.b <= opt.tight_tolerance) tight[w.origin[s]] = 1;
+    }
+  }
+  return status;
+}
+
+const char* linear_program3_status_name(LinearProgram3Status status) {
+  switch (status) {
+    case LinearProgram3Status::Optimal: return "optimal";
+    case LinearProgram3Status::BoxLimited: return "box_limited";
+    case LinearProgram3Status::Infeasible: return "infeasible";
+    case LinearProgram3Status::TooManyConstraints: return "too_many_constraints";
+    case LinearProgram3Status::InvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+}  // namespace silclip

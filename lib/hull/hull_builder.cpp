@@ -1,0 +1,323 @@
+// The collapse loop of the progressive hull (paper §3): a priority queue of edge collapses by
+// volume increase, each placed by the LP (hull_placement.h), checked, applied on OpenMesh and
+// recorded for the flat sequence.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+
+#include "geom/robust_predicates.h"
+#include "geom/triangle_triangle.h"
+#include "hull/face_box_tree.h"
+#include "hull/hull_placement.h"
+#include "hull/progressive_hull.h"
+#include "mesh/input_error.h"
+#include "mesh/tri_mesh.h"
+
+namespace silclip {
+
+struct HullBuilder {
+  TriMesh m;
+  const HullOptions& opt;
+  HullBuildStats& stats;
+  std::vector<CollapseRecord>& records;
+  std::vector<std::uint32_t>& changed;
+
+  struct Entry {
+    double cost;
+    std::uint32_t halfedge, stamp;
+    bool operator<(const Entry& o) const {  // min-heap on cost; ties by halfedge for determinism
+      return cost != o.cost ? cost > o.cost : halfedge > o.halfedge;
+    }
+  };
+  std::priority_queue<Entry> heap;
+  std::vector<std::uint32_t> stamp;  // per edge
+  // Per edge: its neighbourhood changed since its last evaluation. Edges around the merged
+  // vertex are re-evaluated at once; those one ring further (whose constraint set changed but
+  // whose cost usually moves little) only when they reach the top of the queue: a stale entry
+  // is re-evaluated and pushed again instead of being collapsed.
+  std::vector<std::uint8_t> dirty;
+  std::vector<double> placed;        // per edge: 3 doubles (the position of the last evaluation)
+
+  // Scratch (no allocation in the loop once grown).
+  std::vector<double> old_faces, new_faces;
+  std::vector<TriMesh::FaceHandle> old_handles;
+
+  HullBuilder(const RawMesh& raw, const HullOptions& o, HullBuildStats& s, std::vector<CollapseRecord>& r,
+              std::vector<std::uint32_t>& c)
+      : m(to_trimesh(raw)), opt(o), stats(s), records(r), changed(c) {
+    m.request_vertex_status();
+    m.request_edge_status();
+    m.request_face_status();
+  }
+
+  static void put(std::vector<double>& dst, const TriMesh::Point& p) { dst.insert(dst.end(), {p[0], p[1], p[2]}); }
+
+  // Gathers F^{i+1} (faces around from and to) and F^i (those not on the edge, with `from`
+  // replaced by the merged vertex) for halfedge h: from → to.
+  void gather(TriMesh::HalfedgeHandle h) {
+    const auto from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
+    old_faces.clear();
+    new_faces.clear();
+    old_handles.clear();
+    for (auto vh : {to, from}) {
+      for (auto fh : m.vf_range(vh)) {
+        // Faces around both endpoints appear twice; keep the first.
+        bool has_from = false, has_to = false;
+        for (auto w : m.fv_range(fh)) has_from |= w == from, has_to |= w == to;
+        if (vh == from && has_to) continue;
+        old_handles.push_back(fh);
+        for (auto w : m.fv_range(fh)) put(old_faces, m.point(w));
+        if (has_from && has_to) continue;  // vanishes
+        // Rotate so the merged vertex comes first: (v, q, r).
+        auto hf = m.halfedge_handle(fh);
+        while (m.from_vertex_handle(hf) != vh) hf = m.next_halfedge_handle(hf);
+        put(new_faces, m.point(m.to_vertex_handle(hf)));
+        put(new_faces, m.point(m.to_vertex_handle(m.next_halfedge_handle(hf))));
+      }
+    }
+  }
+
+  double longest_local_edge(TriMesh::HalfedgeHandle h) {
+    double l2 = 0;
+    for (auto vh : {m.from_vertex_handle(h), m.to_vertex_handle(h)})
+      for (auto w : m.vv_range(vh)) l2 = std::max(l2, (m.point(w) - m.point(vh)).sqrnorm());
+    return std::sqrt(l2);
+  }
+
+  // The placement depends only on the neighbourhood, not on which endpoint survives; the link
+  // condition can differ, so the first direction that passes it is taken.
+  void evaluate(TriMesh::EdgeHandle e) {
+    const std::uint32_t s = ++stamp[e.idx()];
+    dirty[e.idx()] = 0;
+    int dir = 0;
+    if (!m.is_collapse_ok(m.halfedge_handle(e, 0))) {
+      dir = 1;
+      if (!m.is_collapse_ok(m.halfedge_handle(e, 1))) {
+        ++stats.refused.link_condition;
+        return;
+      }
+    }
+    const auto h = m.halfedge_handle(e, dir);
+    gather(h);
+    const auto a = m.point(m.from_vertex_handle(h)), b = m.point(m.to_vertex_handle(h));
+    const double pa[3] = {a[0], a[1], a[2]}, pb[3] = {b[0], b[1], b[2]};
+    ++stats.evaluations;
+    const Placement p = place_hull_vertex(old_faces.data(), old_faces.size() / 9, new_faces.data(),
+                                          new_faces.size() / 6, pa, pb,
+                                          opt.box_edge_lengths * longest_local_edge(h));
+    switch (p.status) {
+      case PlacementStatus::kOk: break;
+      case PlacementStatus::kInfeasible: ++stats.refused.infeasible; return;
+      case PlacementStatus::kBoxLimited: ++stats.refused.box_limited; return;
+      case PlacementStatus::kRounding: ++stats.refused.rounding; return;
+      case PlacementStatus::kTooLarge: ++stats.refused.valence; return;
+    }
+    std::copy(p.v, p.v + 3, &placed[3 * e.idx()]);
+    heap.push({std::max(0.0, p.volume_increase), static_cast<std::uint32_t>(h.idx()), s});
+  }
+
+  // The checks that are only worth making for the collapse about to happen.
+  bool acceptable(TriMesh::HalfedgeHandle h, const double v[3]) {
+    const auto from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
+    gather(h);
+    const std::size_t nnew = new_faces.size() / 6;
+    if (opt.max_valence) {
+      const std::size_t valence = m.valence(from) + m.valence(to) - 2;
+      if (valence > opt.max_valence) return ++stats.refused.valence, false;
+    }
+    // New faces must not be degenerate (collinear corners, exactly).
+    for (std::size_t f = 0; f < nnew; ++f)
+      if (collinear3d(v, &new_faces[6 * f], &new_faces[6 * f + 3])) return ++stats.refused.degenerate, false;
+    if (opt.max_normal_change_deg > 0) {
+      const double cos_limit = std::cos(opt.max_normal_change_deg * M_PI / 180.0);
+      // F^i lists the survivors in the order gather met them; pair each with its old face.
+      std::size_t k = 0;
+      for (std::size_t f = 0; f < old_handles.size(); ++f) {
+        const double* t = &old_faces[9 * f];
+        bool vanishes = false;
+        bool has_from = false, has_to = false;
+        for (auto w : m.fv_range(old_handles[f])) has_from |= w == from, has_to |= w == to;
+        vanishes = has_from && has_to;
+        if (vanishes) continue;
+        const double* q = &new_faces[6 * k], *r = &new_faces[6 * k + 3];
+        ++k;
+        const TriMesh::Point n0 = (TriMesh::Point(t[3], t[4], t[5]) - TriMesh::Point(t[0], t[1], t[2])) %
+                                  (TriMesh::Point(t[6], t[7], t[8]) - TriMesh::Point(t[0], t[1], t[2]));
+        const TriMesh::Point n1 = (TriMesh::Point(q[0], q[1], q[2]) - TriMesh::Point(v[0], v[1], v[2])) %
+                                  (TriMesh::Point(r[0], r[1], r[2]) - TriMesh::Point(v[0], v[1], v[2]));
+        const double d = n0.norm() * n1.norm();
+        if (d > 0 && (n0 | n1) < cos_limit * d) return ++stats.refused.normal_change, false;
+      }
+    }
+    if (!opt.check_intersections) return true;
+    // New faces against each other (mesh-aware: shared corners are not contacts) and against
+    // every other face touching the 1-ring of the edge (the faces they could now cut through).
+    std::vector<std::uint32_t> new_ids;  // 3 vertex ids per new face; the merged vertex is `to`
+    new_ids.reserve(3 * nnew);
+    for (auto vh : {to, from})
+      for (auto fh : m.vf_range(vh)) {
+        bool has_from = false, has_to = false;
+        for (auto w : m.fv_range(fh)) has_from |= w == from, has_to |= w == to;
+        if ((vh == from && has_to) || (has_from && has_to)) continue;
+        auto hf = m.halfedge_handle(fh);
+        while (m.from_vertex_handle(hf) != vh) hf = m.next_halfedge_handle(hf);
+        new_ids.push_back(static_cast<std::uint32_t>(to.idx()));
+        new_ids.push_back(static_cast<std::uint32_t>(m.to_vertex_handle(hf).idx()));
+        new_ids.push_back(static_cast<std::uint32_t>(m.to_vertex_handle(m.next_halfedge_handle(hf)).idx()));
+      }
+    for (std::size_t f = 0; f < nnew; ++f)
+      for (std::size_t g = f + 1; g < nnew; ++g)
+        if (mesh_triangles_intersect(v, &new_faces[6 * f], &new_faces[6 * f + 3], &new_ids[3 * f], v,
+                                     &new_faces[6 * g], &new_faces[6 * g + 3], &new_ids[3 * g]))
+          return ++stats.refused.intersection, false;
+    // Against every other face of the current mesh (the tree, then the faces changed since it
+    // was built), except those of F^{i+1}, which the collapse replaces.
+    ++patch_mark;
+    for (auto fh : old_handles) in_patch[fh.idx()] = patch_mark;
+    for (std::size_t f = 0; f < nnew; ++f) {
+      const double* q = &new_faces[6 * f];
+      const double* r = &new_faces[6 * f + 3];
+      double lo[3], hi[3];
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min({v[k], q[k], r[k]});
+        hi[k] = std::max({v[k], q[k], r[k]});
+      }
+      auto hits = [&](std::uint32_t g) {
+        const TriMesh::FaceHandle gh(static_cast<int>(g));
+        if (in_patch[g] == patch_mark || m.status(gh).deleted()) return false;
+        std::uint32_t ids[3];
+        double p[9];
+        int k = 0;
+        for (auto w : m.fv_range(gh)) {
+          const auto& pt = m.point(w);
+          ids[k] = static_cast<std::uint32_t>(w.idx());
+          p[3 * k] = pt[0], p[3 * k + 1] = pt[1], p[3 * k + 2] = pt[2];
+          ++k;
+        }
+        return mesh_triangles_intersect(v, q, r, &new_ids[3 * f], p, p + 3, p + 6, ids);
+      };
+      if (tree.query(lo, hi, hits)) return ++stats.refused.intersection, false;
+      for (std::uint32_t g : recent) {
+        const double* bx = &boxes[6 * static_cast<std::size_t>(g)];
+        if (bx[0] > hi[0] || bx[3] < lo[0] || bx[1] > hi[1] || bx[4] < lo[1] || bx[2] > hi[2] || bx[5] < lo[2]) continue;
+        if (hits(g)) return ++stats.refused.intersection, false;
+      }
+    }
+    return true;
+  }
+
+  // Global intersection index (see face_box_tree.h).
+  FaceBoxTree tree;
+  std::vector<double> boxes;            // 6 per face id, current
+  std::vector<std::uint32_t> recent;    // faces changed since the tree was built
+  std::vector<std::uint32_t> in_patch;  // per face id: patch_mark when in the current F^{i+1}
+  std::uint32_t patch_mark = 0;
+  std::size_t live_faces = 0;
+
+  void update_box(TriMesh::FaceHandle fh) {
+    double* b = &boxes[6 * static_cast<std::size_t>(fh.idx())];
+    for (int k = 0; k < 3; ++k) b[k] = HUGE_VAL, b[3 + k] = -HUGE_VAL;
+    for (auto w : m.fv_range(fh)) {
+      const auto& p = m.point(w);
+      for (int k = 0; k < 3; ++k) b[k] = std::min(b[k], p[k]), b[3 + k] = std::max(b[3 + k], p[k]);
+    }
+  }
+
+  void rebuild_tree() {
+    std::vector<std::uint8_t> live(m.n_faces(), 0);
+    for (auto fh : m.faces())
+      if (!m.status(fh).deleted()) live[fh.idx()] = 1;
+    tree.build(boxes, live);
+    recent.clear();
+  }
+
+  std::vector<TriMesh::FaceHandle> ring_faces;
+
+  void collapse(TriMesh::HalfedgeHandle h, const double v[3], double cost) {
+    const auto from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
+    CollapseRecord r;
+    r.from = static_cast<std::uint32_t>(from.idx());
+    r.to = static_cast<std::uint32_t>(to.idx());
+    const auto& old = m.point(to);
+    for (int k = 0; k < 3; ++k) r.old_position[k] = old[k], r.new_position[k] = v[k];
+    r.volume_increase = cost;
+    r.changed_begin = static_cast<std::uint32_t>(changed.size());
+    int nremoved = 0;
+    for (auto fh : m.vf_range(from)) {
+      bool has_to = false;
+      for (auto w : m.fv_range(fh)) has_to |= w == to;
+      if (has_to) {
+        if (nremoved < 2) r.removed[nremoved++] = static_cast<std::uint32_t>(fh.idx());
+      } else {
+        changed.push_back(static_cast<std::uint32_t>(fh.idx()));
+      }
+    }
+    r.changed_end = static_cast<std::uint32_t>(changed.size());
+    records.push_back(r);
+    for (std::uint32_t f : r.removed)
+      if (f != UINT32_MAX && !tree.stale.empty()) tree.stale[f] = 1;
+    m.collapse(h);
+    m.set_point(to, TriMesh::Point(v[0], v[1], v[2]));
+    ++stats.collapses;
+    live_faces -= (r.removed[0] != UINT32_MAX) + (r.removed[1] != UINT32_MAX);
+    if (opt.check_intersections) {
+      for (auto fh : m.vf_range(to)) {
+        update_box(fh);
+        tree.stale[fh.idx()] = 1;
+        recent.push_back(static_cast<std::uint32_t>(fh.idx()));
+      }
+      if (recent.size() > std::max<std::size_t>(1024, live_faces / 8)) rebuild_tree();
+    }
+    // Every edge whose neighbourhood changed: those with an endpoint in the closed 1-ring of `to`.
+    for (auto w : m.vv_range(to))
+      for (auto e : m.ve_range(w)) dirty[e.idx()] = 1;
+    for (auto e : m.ve_range(to))
+      if (!m.status(e).deleted()) evaluate(e);
+  }
+
+  void run(std::size_t target_faces) {
+    stamp.assign(m.n_edges(), 0);
+    dirty.assign(m.n_edges(), 0);
+    placed.assign(3 * m.n_edges(), 0.0);
+    live_faces = m.n_faces();
+    if (opt.check_intersections) {
+      boxes.assign(6 * m.n_faces(), 0.0);
+      in_patch.assign(m.n_faces(), 0);
+      for (auto fh : m.faces()) update_box(fh);
+      rebuild_tree();
+    }
+    for (auto e : m.edges()) evaluate(e);
+    std::size_t faces = m.n_faces();
+    while (faces > target_faces && !heap.empty()) {
+      const Entry top = heap.top();
+      heap.pop();
+      const auto h = TriMesh::HalfedgeHandle(static_cast<int>(top.halfedge));
+      const auto e = m.edge_handle(h);
+      if (m.status(e).deleted() || stamp[e.idx()] != top.stamp) continue;  // superseded
+      if (dirty[e.idx()]) {
+        evaluate(e);
+        continue;
+      }
+      if (!m.is_collapse_ok(h)) {
+        ++stats.refused.link_condition;
+        continue;
+      }
+      const double* v = &placed[3 * e.idx()];
+      if (!acceptable(h, v)) continue;  // re-evaluated when its neighbourhood changes
+      const std::size_t removed = m.is_boundary(e) ? 1 : 2;
+      collapse(h, v, top.cost);
+      faces -= removed;
+    }
+  }
+};
+
+void build_hull_direction(const RawMesh& raw, const HullOptions& opt, HullBuildStats& stats,
+                          std::vector<CollapseRecord>& records, std::vector<std::uint32_t>& changed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  HullBuilder b(raw, opt, stats, records, changed);
+  b.run(opt.target_faces);
+  stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace silclip

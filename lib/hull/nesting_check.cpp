@@ -1,0 +1,832 @@
+// silclip — the nesting check (see nesting_check.h).
+//
+// Layout: a small face hierarchy with box and segment queries; the exact local tests (point on
+// a face, side of a perturbed point by an exact ray, wedge at an edge); then the three parts
+// (points, inner edges, outer edges), each run over worker threads into per-item results that
+// are reduced in index order, so the report does not depend on scheduling.
+#include "hull/nesting_check.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "geom/robust_predicates.h"
+#include "geom/winding_number.h"
+#include "mesh/input_error.h"
+
+namespace silclip {
+
+namespace {
+
+// ---- small helpers ------------------------------------------------------------------------
+
+std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+double uniform01(std::uint64_t& state) {
+  return static_cast<double>(splitmix64(state) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+unsigned thread_count(unsigned requested, std::size_t items, std::size_t per_thread) {
+  unsigned t = requested ? requested : std::thread::hardware_concurrency();
+  t = std::max(1u, std::min(t, 64u));
+  return static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(t, items / per_thread)));
+}
+
+// Calls fn(i) for i in [0, n) on `threads` threads, in chunks taken in increasing order.
+template <class Fn>
+void parallel_for(std::size_t n, unsigned threads, Fn&& fn) {
+  constexpr std::size_t kChunk = 64;
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (;;) {
+      const std::size_t begin = next.fetch_add(kChunk);
+      if (begin >= n) return;
+      const std::size_t end = std::min(n, begin + kChunk);
+      for (std::size_t i = begin; i < end; ++i) fn(i);
+    }
+  };
+  if (threads <= 1) return work();
+  std::vector<std::thread> pool;
+  pool.reserve(threads - 1);
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+}
+
+// ---- a mesh with what the exact tests need -------------------------------------------------
+
+// Closed boxes over faces, median split of the centroids along the longest axis. Boxes are the
+// exact min and max of the corner coordinates, so a box query is an exact filter; the segment
+// query (for long rays) pads them by `margin`, far more than the rounding of its slab test.
+class FaceHierarchy {
+ public:
+  struct Node {
+    double lo[3], hi[3];
+    std::uint32_t first = 0, count = 0, right = 0;  // right == 0: a leaf
+  };
+
+  FaceHierarchy(const double* positions, const std::uint32_t* triangles, std::size_t face_count)
+      : positions_(positions), triangles_(triangles), order_(face_count) {
+    for (std::size_t f = 0; f < face_count; ++f) order_[f] = static_cast<std::uint32_t>(f);
+    boxes_.resize(6 * face_count);
+    for (std::size_t f = 0; f < face_count; ++f) {
+      double* b = &boxes_[6 * f];
+      for (int k = 0; k < 3; ++k) {
+        b[k] = INFINITY;
+        b[3 + k] = -INFINITY;
+      }
+      for (int c = 0; c < 3; ++c) {
+        const double* p = positions + 3 * static_cast<std::size_t>(triangles[3 * f + c]);
+        for (int k = 0; k < 3; ++k) {
+          b[k] = std::min(b[k], p[k]);
+          b[3 + k] = std::max(b[3 + k], p[k]);
+          max_abs_ = std::max(max_abs_, std::fabs(p[k]));
+        }
+      }
+    }
+    if (face_count) build(0, static_cast<std::uint32_t>(face_count));
+    if (!nodes_.empty()) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) d2 += (nodes_[0].hi[k] - nodes_[0].lo[k]) * (nodes_[0].hi[k] - nodes_[0].lo[k]);
+      diagonal_ = std::sqrt(d2);
+    }
+    margin_ = 1e-9 * diagonal_ + 16 * DBL_EPSILON * max_abs_;
+  }
+
+  bool empty() const { return nodes_.empty(); }
+  const Node& root() const { return nodes_[0]; }
+  double diagonal() const { return diagonal_; }
+
+  // visit(face) for every face whose closed box meets the closed box [lo, hi]; visit returns
+  // false to stop. Returns false when stopped.
+  template <class Visit>
+  bool query_box(const double lo[3], const double hi[3], Visit&& visit) const {
+    if (nodes_.empty()) return true;
+    std::uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const std::uint32_t index = stack[--top];
+      const Node& n = nodes_[index];
+      if (!overlap(n.lo, n.hi, lo, hi)) continue;
+      if (n.right == 0) {
+        for (std::uint32_t k = n.first; k < n.first + n.count; ++k) {
+          const std::uint32_t f = order_[k];
+          if (overlap(&boxes_[6 * f], &boxes_[6 * f + 3], lo, hi) && !visit(f)) return false;
+        }
+        continue;
+      }
+      stack[top++] = n.right;
+      stack[top++] = index + 1;
+    }
+    return true;
+  }
+
+  // visit(face) for every face whose padded box the segment [a, b] may meet (a superset).
+  template <class Visit>
+  bool query_segment(const double a[3], const double b[3], Visit&& visit) const {
+    if (nodes_.empty()) return true;
+    const double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    auto hits = [&](const double* lo, const double* hi) {
+      double t0 = 0, t1 = 1;
+      for (int k = 0; k < 3; ++k) {
+        const double l = lo[k] - margin_, h = hi[k] + margin_;
+        if (d[k] == 0) {
+          if (a[k] < l || a[k] > h) return false;
+          continue;
+        }
+        double u = (l - a[k]) / d[k], v = (h - a[k]) / d[k];
+        if (u > v) std::swap(u, v);
+        t0 = std::max(t0, u);
+        t1 = std::min(t1, v);
+        if (t0 > t1) return false;
+      }
+      return true;
+    };
+    std::uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const std::uint32_t index = stack[--top];
+      const Node& n = nodes_[index];
+      if (!hits(n.lo, n.hi)) continue;
+      if (n.right == 0) {
+        for (std::uint32_t k = n.first; k < n.first + n.count; ++k) {
+          const std::uint32_t f = order_[k];
+          if (hits(&boxes_[6 * f], &boxes_[6 * f + 3]) && !visit(f)) return false;
+        }
+        continue;
+      }
+      stack[top++] = n.right;
+      stack[top++] = index + 1;
+    }
+    return true;
+  }
+
+ private:
+  static bool overlap(const double* alo, const double* ahi, const double* blo, const double* bhi) {
+    return alo[0] <= bhi[0] && blo[0] <= ahi[0] && alo[1] <= bhi[1] && blo[1] <= ahi[1] &&
+           alo[2] <= bhi[2] && blo[2] <= ahi[2];
+  }
+
+  std::uint32_t build(std::uint32_t first, std::uint32_t last) {
+    const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.emplace_back();
+    Node n;
+    n.first = first;
+    n.count = last - first;
+    for (int k = 0; k < 3; ++k) {
+      n.lo[k] = INFINITY;
+      n.hi[k] = -INFINITY;
+    }
+    for (std::uint32_t i = first; i < last; ++i)
+      for (int k = 0; k < 3; ++k) {
+        n.lo[k] = std::min(n.lo[k], boxes_[6 * order_[i] + k]);
+        n.hi[k] = std::max(n.hi[k], boxes_[6 * order_[i] + 3 + k]);
+      }
+    if (last - first > 4) {
+      int axis = 0;
+      for (int k = 1; k < 3; ++k)
+        if (n.hi[k] - n.lo[k] > n.hi[axis] - n.lo[axis]) axis = k;
+      const std::uint32_t mid = first + (last - first) / 2;
+      auto centre = [&](std::uint32_t f) { return boxes_[6 * f + axis] + boxes_[6 * f + 3 + axis]; };
+      std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + last,
+                       [&](std::uint32_t x, std::uint32_t y) {
+                         const double cx = centre(x), cy = centre(y);
+                         return cx != cy ? cx < cy : x < y;
+                       });
+      build(first, mid);
+      n.right = build(mid, last);
+    }
+    nodes_[index] = n;
+    return index;
+  }
+
+  const double* positions_;
+  const std::uint32_t* triangles_;
+  std::vector<std::uint32_t> order_;
+  std::vector<double> boxes_;  // lo xyz, hi xyz per face
+  std::vector<Node> nodes_;
+  double max_abs_ = 0, diagonal_ = 0, margin_ = 0;
+};
+
+// An undirected edge of a mesh and a face that has it.
+struct EdgeFace {
+  std::uint32_t lo, hi, face;
+};
+bool edge_less(const EdgeFace& x, const EdgeFace& y) {
+  return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
+}
+
+struct Mesh {
+  const double* positions = nullptr;
+  const std::uint32_t* triangles = nullptr;
+  std::size_t vertex_count = 0, face_count = 0;
+  std::vector<std::uint8_t> degenerate;  // corners collinear: the face bounds nothing
+  std::vector<EdgeFace> edge_faces;      // sorted
+  bool closed = false;                   // every directed edge matched by its reverse
+  FaceHierarchy hierarchy;
+
+  explicit Mesh(const RawMesh& m)
+      : positions(m.positions.data()),
+        triangles(m.triangles.data()),
+        vertex_count(m.vertex_count()),
+        face_count(m.face_count()),
+        hierarchy(m.positions.data(), m.triangles.data(), m.face_count()) {
+    degenerate.resize(face_count);
+    edge_faces.reserve(3 * face_count);
+    for (std::size_t f = 0; f < face_count; ++f) {
+      const std::uint32_t* t = triangles + 3 * f;
+      degenerate[f] = collinear3d(p(t[0]), p(t[1]), p(t[2])) ? 1 : 0;
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t i = t[c], j = t[(c + 1) % 3];
+        if (i != j)
+          edge_faces.push_back({std::min(i, j), std::max(i, j), static_cast<std::uint32_t>(f)});
+      }
+    }
+    std::sort(edge_faces.begin(), edge_faces.end(), edge_less);
+    closed = true;
+    for (std::size_t k = 0; k < edge_faces.size() && closed;) {
+      std::size_t m = k;
+      long balance = 0;
+      for (; m < edge_faces.size() && edge_faces[m].lo == edge_faces[k].lo &&
+             edge_faces[m].hi == edge_faces[k].hi;
+           ++m)
+        balance += has_directed(edge_faces[m].face, edge_faces[m].lo, edge_faces[m].hi) ? 1 : -1;
+      closed = balance == 0;
+      k = m;
+    }
+  }
+
+  const double* p(std::uint32_t v) const { return positions + 3 * static_cast<std::size_t>(v); }
+  const std::uint32_t* face(std::uint32_t f) const { return triangles + 3 * static_cast<std::size_t>(f); }
+  bool has_directed(std::uint32_t f, std::uint32_t i, std::uint32_t j) const {
+    const std::uint32_t* t = face(f);
+    for (int c = 0; c < 3; ++c)
+      if (t[c] == i && t[(c + 1) % 3] == j) return true;
+    return false;
+  }
+  // Sign of x against the oriented plane of face f: +1 outside, -1 inside, 0 on it.
+  int side(std::uint32_t f, const double x[3]) const {
+    const std::uint32_t* t = face(f);
+    return orient3d(p(t[0]), p(t[1]), p(t[2]), x);
+  }
+};
+
+void validate(const RawMesh& m, const char* name) {
+  if (m.positions.size() % 3 || m.triangles.size() % 3)
+    throw InputError(std::string("check_enclosure: ") + name +
+                     " mesh has a position or index array whose size is not a multiple of 3");
+  for (double x : m.positions)
+    if (!std::isfinite(x))
+      throw InputError(std::string("check_enclosure: ") + name +
+                       " mesh has a coordinate that is not finite; fix or drop that vertex");
+  const std::size_t nv = m.vertex_count();
+  for (std::uint32_t i : m.triangles)
+    if (i >= nv)
+      throw InputError(std::string("check_enclosure: ") + name + " mesh has vertex index " +
+                       std::to_string(i) + " but only " + std::to_string(nv) + " vertices");
+}
+
+// ---- exact local tests ---------------------------------------------------------------------
+
+// Is X (in face f's plane) in the closed triangle f? strict: in its relative interior.
+bool in_closed_face(const Mesh& m, std::uint32_t f, const double* v, const double* r,
+                    bool* strict = nullptr) {
+  const std::uint32_t* t = m.face(f);
+  const double *A = m.p(t[0]), *B = m.p(t[1]), *C = m.p(t[2]);
+  // A coordinate plane onto which the face projects one-to-one (exists: f is not degenerate).
+  int axis = -1, orientation = 0;
+  {
+    const double u[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]};
+    const double w[3] = {C[0] - A[0], C[1] - A[1], C[2] - A[2]};
+    const double n[3] = {std::fabs(u[1] * w[2] - u[2] * w[1]), std::fabs(u[2] * w[0] - u[0] * w[2]),
+                         std::fabs(u[0] * w[1] - u[1] * w[0])};
+    int order[3] = {0, 1, 2};
+    std::sort(order, order + 3, [&](int x, int y) { return n[x] > n[y]; });
+    for (int k : order)
+      if ((orientation = orient2d_projected(A, B, C, k)) != 0) {
+        axis = k;
+        break;
+      }
+  }
+  if (axis < 0) return false;
+  const double* e[4] = {A, B, C, A};
+  bool all_strict = true;
+  for (int k = 0; k < 3; ++k) {
+    int s = orient2d_projected(e[k], e[k + 1], v, axis);
+    if (s == 0 && r) s = orient2d_projected(e[k], e[k + 1], r, axis);
+    if (s * orientation < 0) return false;
+    if (s == 0) all_strict = false;
+  }
+  if (strict) *strict = all_strict;
+  return true;
+}
+
+struct Classification {
+  bool resolved = true;
+  bool on_surface = false;
+  int winding = 0;  // exact, when resolved and not on the surface
+};
+
+// The side of X = v + ε(r − v) (or of v itself, r null) against closed mesh m, exactly: on the
+// surface, or its winding number as the signed count of crossings of the segment from X to a
+// random far point F (every sign exact; a new F when the segment grazes an edge or lies in a
+// face's plane).
+Classification classify(const Mesh& m, const double* v, const double* r, std::uint64_t seed) {
+  Classification out;
+  bool on = false;
+  m.hierarchy.query_box(v, v, [&](std::uint32_t f) {
+    if (m.degenerate[f]) return true;
+    if (m.side(f, v) != 0 || (r && m.side(f, r) != 0)) return true;
+    if (in_closed_face(m, f, v, r)) on = true;
+    return !on;
+  });
+  if (on) {
+    out.on_surface = true;
+    return out;
+  }
+  if (m.hierarchy.empty() || m.hierarchy.diagonal() == 0) return out;  // winding 0
+  const FaceHierarchy::Node& root = m.hierarchy.root();
+  double centre_distance = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double c = 0.5 * (root.lo[k] + root.hi[k]);
+    centre_distance = std::max(centre_distance, std::fabs(v[k] - c));
+  }
+  const double reach = 2 * m.hierarchy.diagonal() + 4 * centre_distance;
+  std::uint64_t state = seed * 0x2545F4914F6CDD1Dull + 0x1234567ull;
+  for (int attempt = 0; attempt < 32; ++attempt) {
+    double dir[3], len2;
+    do {
+      for (double& x : dir) x = 2 * uniform01(state) - 1;
+      len2 = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
+    } while (len2 < 0.01 || len2 > 1);
+    const double len = std::sqrt(len2);
+    const double F[3] = {v[0] + reach * dir[0] / len, v[1] + reach * dir[1] / len,
+                         v[2] + reach * dir[2] / len};
+    bool graze = false;
+    int winding = 0;
+    m.hierarchy.query_segment(v, F, [&](std::uint32_t f) {
+      if (m.degenerate[f]) return true;
+      int s = m.side(f, v);
+      if (s == 0 && r) s = m.side(f, r);
+      const int sF = m.side(f, F);
+      if (s == 0) {  // X in the plane, not on the face: only a segment in the plane can touch
+        graze = sF == 0;
+        return !graze;
+      }
+      if (sF == 0 || sF == s) return true;  // F is outside every face's box: not on f
+      const std::uint32_t* t = m.face(f);
+      const double* e[4] = {m.p(t[0]), m.p(t[1]), m.p(t[2]), m.p(t[0])};
+      int pos = 0, neg = 0, zero = 0;
+      for (int k = 0; k < 3; ++k) {
+        int g = orient3d(v, F, e[k], e[k + 1]);
+        if (g == 0 && r) g = orient3d(r, F, e[k], e[k + 1]);
+        (g > 0 ? pos : g < 0 ? neg : zero)++;
+      }
+      if (pos && neg) return true;  // the line misses the triangle
+      if (zero) {
+        graze = true;
+        return false;
+      }
+      winding += s < 0 ? 1 : -1;  // leaving through f from its inner side: X is one deeper
+      return true;
+    });
+    if (!graze) {
+      out.winding = winding;
+      return out;
+    }
+  }
+  out.resolved = false;
+  return out;
+}
+
+enum class Want { kOutside, kInside };  // the side of m whose strict points an edge must not reach
+
+bool strictly(const Classification& c, Want want) {
+  if (!c.resolved || c.on_surface) return false;
+  return want == Want::kOutside ? c.winding <= 0 : c.winding >= 1;
+}
+
+// Where a vertex of one mesh touches the other: kNone, the one face in whose relative interior
+// it lies, or kBoundary (on an edge or corner of the other mesh, or on several faces).
+constexpr std::int32_t kNone = -1, kBoundary = -2;
+
+std::int32_t contact(const Mesh& m, const double* v) {
+  std::int32_t found = kNone;
+  m.hierarchy.query_box(v, v, [&](std::uint32_t f) {
+    if (m.degenerate[f] || m.side(f, v) != 0) return true;
+    bool strict = false;
+    if (!in_closed_face(m, f, v, nullptr, &strict)) return true;
+    if (found == kNone && strict) {
+      found = static_cast<std::int32_t>(f);
+      return true;
+    }
+    found = kBoundary;
+    return false;
+  });
+  return found;
+}
+
+struct EdgeResult {
+  bool crossing = false;
+  std::int64_t face = -1;
+  int unresolved = 0;
+};
+
+// Does the edge (p, r) have points strictly on the `want` side of closed-or-open mesh m?
+// cp, cr: contacts of p and r with m.
+EdgeResult test_edge(const Mesh& m, const double* p, const double* r, std::int32_t cp,
+                     std::int32_t cr, Want want, std::uint64_t seed) {
+  EdgeResult out;
+  auto wanted = [&](int s) { return want == Want::kOutside ? s > 0 : s < 0; };
+  // The wedge at edge (a, b) of face f, crossed by the line through its relative interior.
+  auto wedge_reached = [&](std::uint32_t f, std::uint32_t a, std::uint32_t b) {
+    const EdgeFace key{std::min(a, b), std::max(a, b), 0};
+    auto it = std::lower_bound(m.edge_faces.begin(), m.edge_faces.end(), key, edge_less);
+    std::uint32_t other = UINT32_MAX;
+    int faces = 0;
+    for (; it != m.edge_faces.end() && it->lo == key.lo && it->hi == key.hi; ++it, ++faces)
+      if (it->face != f) other = it->face;
+    if (faces != 2 || other == UINT32_MAX || !m.has_directed(other, b, a) || m.degenerate[other]) {
+      ++out.unresolved;
+      return true;
+    }
+    const std::uint32_t* tg = m.face(other);
+    std::uint32_t d = tg[0];
+    for (int c = 0; c < 3; ++c)
+      if (tg[c] != a && tg[c] != b) d = tg[c];
+    const int bend = m.side(f, m.p(d));  // < 0 convex, > 0 reflex, 0 flat (or folded)
+    if (bend == 0) {
+      const std::uint32_t* tf = m.face(f);
+      std::uint32_t c = tf[0];
+      for (int k = 0; k < 3; ++k)
+        if (tf[k] != a && tf[k] != b) c = tf[k];
+      bool opposite = false;
+      for (int axis = 0; axis < 3 && !opposite; ++axis) {
+        const int sc = orient2d_projected(m.p(a), m.p(b), m.p(c), axis);
+        if (sc == 0) continue;
+        opposite = sc * orient2d_projected(m.p(a), m.p(b), m.p(d), axis) < 0;
+        break;
+      }
+      if (!opposite) {  // folded: the two faces lie on each other
+        ++out.unresolved;
+        return true;
+      }
+    }
+    for (const double* x : {r, p}) {
+      const int s1 = m.side(f, x), s2 = m.side(other, x);
+      const bool reached = bend == 0 ? wanted(s1)
+                           : (bend < 0) == (want == Want::kOutside)
+                               ? wanted(s1) || wanted(s2)   // convex & outside, reflex & inside
+                               : wanted(s1) && wanted(s2);  // reflex & outside, convex & inside
+      if (reached) return true;
+    }
+    return false;
+  };
+  auto perturbed_reached = [&](const double* base, const double* toward) {
+    if (!m.closed) {  // no exact winding number: conservative
+      ++out.unresolved;
+      return true;
+    }
+    const Classification c = classify(m, base, toward, seed);
+    if (!c.resolved) {
+      ++out.unresolved;
+      return true;
+    }
+    return strictly(c, want);
+  };
+
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::min(p[k], r[k]);
+    hi[k] = std::max(p[k], r[k]);
+  }
+  m.hierarchy.query_box(lo, hi, [&](std::uint32_t f) {
+    if (m.degenerate[f]) return true;
+    const int sp = m.side(f, p), sr = m.side(f, r);
+    if (sp == 0 || sr == 0 || sp == sr) return true;  // touching, or not through the plane
+    const std::uint32_t* t = m.face(f);
+    const std::uint32_t idx[4] = {t[0], t[1], t[2], t[0]};
+    int g[3], pos = 0, neg = 0, zero = 0;
+    for (int k = 0; k < 3; ++k) {
+      g[k] = orient3d(p, r, m.p(idx[k]), m.p(idx[k + 1]));
+      (g[k] > 0 ? pos : g[k] < 0 ? neg : zero)++;
+    }
+    if (pos && neg) return true;
+    bool reached;
+    if (zero == 0) {
+      reached = true;  // through the interior of the face: transversal
+    } else if (zero == 1) {
+      const int k = g[0] == 0 ? 0 : g[1] == 0 ? 1 : 2;
+      reached = wedge_reached(f, idx[k], idx[k + 1]);
+    } else {  // through the corner shared by the two edges with g == 0
+      const int k = g[0] != 0 ? 1 : g[1] != 0 ? 2 : 0;  // g[k] == g[k+1] == 0: corner idx[k+1]
+      const double* corner = m.p(idx[k + 1]);
+      reached = perturbed_reached(corner, r) || perturbed_reached(corner, p);
+    }
+    if (reached) {
+      out.crossing = true;
+      out.face = f;
+    }
+    return !reached;
+  });
+  if (out.crossing) return out;
+  // An endpoint on the surface: does the edge leave it to the wanted side?
+  for (int end = 0; end < 2; ++end) {
+    const double* e = end == 0 ? p : r;
+    const double* o = end == 0 ? r : p;
+    const std::int32_t c = end == 0 ? cp : cr;
+    if (c == kNone) continue;
+    bool reached;
+    if (c >= 0) {
+      reached = wanted(m.side(static_cast<std::uint32_t>(c), o));
+    } else if (!m.closed) {  // on an edge or corner of an open mesh: skipped
+      ++out.unresolved;
+      continue;
+    } else {
+      reached = perturbed_reached(e, o);
+    }
+    if (reached) {
+      out.crossing = true;
+      out.face = c >= 0 ? c : -1;
+      return out;
+    }
+  }
+  return out;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> unique_edges(const RawMesh& m) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  edges.reserve(3 * m.face_count());
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const std::uint32_t i = m.triangles[3 * f + c], j = m.triangles[3 * f + (c + 1) % 3];
+      if (i != j) edges.emplace_back(std::min(i, j), std::max(i, j));
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+// Part (b) or (c): the edges of `e` against mesh m.
+void test_edges(const RawMesh& e, const std::vector<std::int32_t>& contacts, const Mesh& m,
+                Want want, const NestingOptions& options, std::size_t& tested,
+                std::size_t& crossing, NestingReport::Edge& first, std::size_t& unresolved) {
+  const auto edges = unique_edges(e);
+  std::vector<EdgeResult> results(edges.size());
+  parallel_for(edges.size(), thread_count(options.threads, edges.size(), 512), [&](std::size_t i) {
+    const auto [a, b] = edges[i];
+    results[i] = test_edge(m, &e.positions[3 * static_cast<std::size_t>(a)],
+                           &e.positions[3 * static_cast<std::size_t>(b)], contacts[a], contacts[b],
+                           want, options.seed + i);
+  });
+  tested = edges.size();
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    unresolved += static_cast<std::size_t>(results[i].unresolved);
+    if (!results[i].crossing) continue;
+    if (crossing++ == 0) first = {edges[i].first, edges[i].second, results[i].face};
+  }
+}
+
+std::vector<std::int32_t> contacts_with(const RawMesh& of, const Mesh& m, unsigned threads) {
+  std::vector<std::int32_t> c(of.vertex_count(), kNone);
+  parallel_for(c.size(), thread_count(threads, c.size(), 2048),
+               [&](std::size_t v) { c[v] = contact(m, &of.positions[3 * v]); });
+  return c;
+}
+
+// Squared distance from q to triangle (A, B, C), computed relative to q (Ericson, Real-Time
+// Collision Detection, §5.1.5).
+double distance2_to_triangle(const double* Ap, const double* Bp, const double* Cp, const double* q) {
+  const double a[3] = {Ap[0] - q[0], Ap[1] - q[1], Ap[2] - q[2]};
+  const double b[3] = {Bp[0] - q[0], Bp[1] - q[1], Bp[2] - q[2]};
+  const double c[3] = {Cp[0] - q[0], Cp[1] - q[1], Cp[2] - q[2]};
+  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  auto at = [&](double v, double w) {  // |a + v(b - a) + w(c - a)|^2
+    double s = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double x = a[k] + v * (b[k] - a[k]) + w * (c[k] - a[k]);
+      s += x * x;
+    }
+    return s;
+  };
+  const double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double ac[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double ap[3] = {-a[0], -a[1], -a[2]};
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return at(0, 0);
+  const double bp[3] = {-b[0], -b[1], -b[2]};
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return at(1, 0);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return at(d1 / (d1 - d3), 0);
+  const double cp[3] = {-c[0], -c[1], -c[2]};
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return at(0, 1);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return at(0, d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return at(1 - w, w);
+  }
+  const double denom = 1 / (va + vb + vc);
+  return at(vb * denom, vc * denom);
+}
+
+bool within(const Mesh& m, const double* q, double tolerance) {
+  const double lo[3] = {q[0] - tolerance, q[1] - tolerance, q[2] - tolerance};
+  const double hi[3] = {q[0] + tolerance, q[1] + tolerance, q[2] + tolerance};
+  bool found = false;
+  m.hierarchy.query_box(lo, hi, [&](std::uint32_t f) {
+    const std::uint32_t* t = m.face(f);
+    found = distance2_to_triangle(m.p(t[0]), m.p(t[1]), m.p(t[2]), q) <= tolerance * tolerance;
+    return !found;
+  });
+  return found;
+}
+
+}  // namespace
+
+NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_mesh,
+                              const NestingOptions& options) {
+  validate(outer_mesh, "outer");
+  validate(inner_mesh, "inner");
+  NestingReport report;
+  const Mesh outer(outer_mesh);
+  report.outer_closed = outer.closed;
+  const std::size_t inner_vertices = inner_mesh.vertex_count();
+  const std::size_t inner_faces = inner_mesh.face_count();
+  const bool want_inner_contacts = options.test_vertices || options.test_inner_edges;
+  const std::vector<std::int32_t> inner_contacts =
+      want_inner_contacts ? contacts_with(inner_mesh, outer, options.threads)
+                          : std::vector<std::int32_t>(inner_vertices, kNone);
+
+  // ---- (a) points ----
+  const int per_face = (options.test_face_centroids ? 1 : 0) + std::max(0, options.samples_per_face);
+  const std::size_t vertex_points = options.test_vertices ? inner_vertices : 0;
+  const std::size_t n_points = vertex_points + inner_faces * static_cast<std::size_t>(per_face);
+  std::vector<double> points(3 * n_points);
+  std::vector<double> tolerance(n_points, 0.0);  // rounding of a sample's construction
+  if (options.test_vertices)
+    std::copy(inner_mesh.positions.begin(), inner_mesh.positions.end(), points.begin());
+  for (std::size_t f = 0; f < inner_faces && per_face > 0; ++f) {
+    const double* A = &inner_mesh.positions[3 * static_cast<std::size_t>(inner_mesh.triangles[3 * f])];
+    const double* B = &inner_mesh.positions[3 * static_cast<std::size_t>(inner_mesh.triangles[3 * f + 1])];
+    const double* C = &inner_mesh.positions[3 * static_cast<std::size_t>(inner_mesh.triangles[3 * f + 2])];
+    double size = 0, magnitude = 0;
+    for (int k = 0; k < 3; ++k) {
+      size = std::max({size, std::fabs(B[k] - A[k]), std::fabs(C[k] - A[k])});
+      magnitude = std::max({magnitude, std::fabs(A[k]), std::fabs(B[k]), std::fabs(C[k])});
+    }
+    std::uint64_t state = options.seed ^ (0xD1B54A32D192ED03ull * (f + 1));
+    for (int s = 0; s < per_face; ++s) {
+      double beta = 1.0 / 3, gamma = 1.0 / 3;
+      if (s > 0 || !options.test_face_centroids) {  // uniform on the triangle
+        const double r1 = std::sqrt(uniform01(state)), r2 = uniform01(state);
+        beta = r1 * (1 - r2);
+        gamma = r1 * r2;
+      }
+      const std::size_t i = vertex_points + f * static_cast<std::size_t>(per_face) + static_cast<std::size_t>(s);
+      for (int k = 0; k < 3; ++k)
+        points[3 * i + k] = A[k] + (beta * (B[k] - A[k]) + gamma * (C[k] - A[k]));
+      tolerance[i] = 16 * DBL_EPSILON * (magnitude + size);
+    }
+  }
+  std::vector<double> winding(n_points);
+  std::vector<std::uint8_t> near(n_points);
+  WindingNumberOptions wopt;
+  wopt.threads = options.threads;
+  winding_numbers(outer_mesh.positions.data(), outer_mesh.triangles.data(), outer.face_count,
+                  points.data(), n_points, winding.data(), near.data(), wopt);
+  // Per point: 0 inside, 1 outside, 2 on the surface; 3 bit: decided exactly; unresolved bit.
+  enum : std::uint8_t { kInside = 0, kOutside = 1, kOn = 2, kExact = 4, kUnresolved = 8 };
+  std::vector<std::uint8_t> verdict(n_points);
+  std::vector<double> used(n_points);  // the winding number the verdict rests on
+  parallel_for(n_points, thread_count(options.threads, n_points, 1024), [&](std::size_t i) {
+    const double* q = &points[3 * i];
+    const bool is_vertex = i < vertex_points;
+    std::uint8_t v = 0;
+    double w = winding[i];
+    if (is_vertex && inner_contacts[i] != kNone) {
+      v = kOn;
+    } else if (near[i] && outer.closed) {
+      const Classification c = classify(outer, q, nullptr, options.seed + i);
+      if (!c.resolved) {
+        v = kUnresolved | (w >= 0.5 ? kInside : kOutside);
+      } else if (c.on_surface) {
+        v = kOn | kExact;
+      } else {
+        w = c.winding;
+        v = kExact | (w >= 0.5 ? kInside : kOutside);
+      }
+    } else if (near[i] && contact(outer, q) != kNone) {  // an open outer
+      v = kOn | kExact;
+    } else {
+      v = w >= 0.5 ? kInside : kOutside;
+    }
+    if ((v & 3) == kOutside && !is_vertex && within(outer, q, tolerance[i]))
+      v = static_cast<std::uint8_t>((v & ~3) | kOn);  // outside by less than its own rounding
+    if ((v & 3) == kOn) w = 0.5;
+    verdict[i] = v;
+    used[i] = w;
+  });
+  report.points_tested = n_points;
+    for (std::size_t i = 0; i < n_points; ++i) {
+    const std::uint8_t v = verdict[i];
+    report.min_winding = std::min(report.min_winding, used[i]);
+    if (v & kExact) ++report.points_exact;
+    if (v & kUnresolved) ++report.unresolved;
+    if ((v & 3) == kOn) ++report.points_on_surface;
+    if ((v & 3) != kOutside) continue;
+    if (report.points_outside++ > 0) continue;
+    NestingReport::Point& first = report.first_outside;
+    if (i < vertex_points) {
+      first.vertex = static_cast<std::int64_t>(i);
+    } else {
+      first.face = static_cast<std::int64_t>((i - vertex_points) / static_cast<std::size_t>(per_face));
+      first.sample = static_cast<int>((i - vertex_points) % static_cast<std::size_t>(per_face)) +
+                     (options.test_face_centroids ? 0 : 1);
+    }
+    for (int k = 0; k < 3; ++k) first.position[k] = points[3 * i + k];
+    first.winding = used[i];
+  }
+  points.clear();
+  points.shrink_to_fit();
+
+  // ---- (b) edges of inner against outer ----
+  if (options.test_inner_edges)
+    test_edges(inner_mesh, inner_contacts, outer, Want::kOutside, options, report.edges_tested,
+               report.edges_crossing, report.first_crossing, report.unresolved);
+
+  // ---- (c) edges of outer against inner ----
+  {
+    const Mesh inner(inner_mesh);
+    report.inner_closed = inner.closed;
+    if (options.test_outer_edges) {
+      const auto outer_contacts = contacts_with(outer_mesh, inner, options.threads);
+      test_edges(outer_mesh, outer_contacts, inner, Want::kInside, options,
+                 report.outer_edges_tested, report.outer_edges_crossing,
+                 report.first_outer_crossing, report.unresolved);
+    }
+  }
+  return report;
+}
+
+std::string NestingReport::message() const {
+  char buf[512];
+  if (nested()) {
+    std::snprintf(buf, sizeof buf,
+                  "nested: %zu points (%zu on the surface, %zu decided exactly), min winding "
+                  "%.6g; %zu inner edges and %zu outer edges, none crossing%s",
+                  points_tested, points_on_surface, points_exact, min_winding, edges_tested,
+                  outer_edges_tested, unresolved ? " (some decisions conservative)" : "");
+    return buf;
+  }
+  std::string what;
+  if (points_outside) {
+    const Point& p = first_outside;
+    if (p.vertex >= 0)
+      std::snprintf(buf, sizeof buf, "inner vertex %lld", static_cast<long long>(p.vertex));
+    else if (p.sample == 0)
+      std::snprintf(buf, sizeof buf, "the centroid of inner face %lld", static_cast<long long>(p.face));
+    else
+      std::snprintf(buf, sizeof buf, "sample %d of inner face %lld", p.sample,
+                    static_cast<long long>(p.face));
+    what = buf;
+    std::snprintf(buf, sizeof buf, " at (%.17g, %.17g, %.17g) is outside (winding %.6g)",
+                  p.position[0], p.position[1], p.position[2], p.winding);
+    what += buf;
+  } else if (edges_crossing) {
+    std::snprintf(buf, sizeof buf, "inner edge %lld-%lld leaves the outer mesh (through face %lld)",
+                  static_cast<long long>(first_crossing.a), static_cast<long long>(first_crossing.b),
+                  static_cast<long long>(first_crossing.face));
+    what = buf;
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "outer edge %lld-%lld enters the inner mesh (through face %lld)",
+                  static_cast<long long>(first_outer_crossing.a),
+                  static_cast<long long>(first_outer_crossing.b),
+                  static_cast<long long>(first_outer_crossing.face));
+    what = buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "not nested: %s; %zu of %zu points outside, %zu of %zu inner edges and %zu of "
+                "%zu outer edges crossing",
+                what.c_str(), points_outside, points_tested, edges_crossing, edges_tested,
+                outer_edges_crossing, outer_edges_tested);
+  return buf;
+}
+
+}  // namespace silclip

@@ -1,0 +1,126 @@
+// silclip — does one closed mesh enclose another? The progressive hulls' nesting check.
+//
+// Silhouette clipping (Sander, Gu, Gortler, Hoppe, Snyder, SIGGRAPH 2000, §3) is only correct
+// when every coarse outer hull encloses the finer meshes, M^0 ⊇ M^1 ⊇ … ⊇ M^n, and every inner
+// hull is enclosed by the original. The hull builder guarantees it by construction; this check
+// proves it afterwards without trusting the builder: nothing here is shared with lib/hull's
+// placement or queue. For an outer hull call check_enclosure(hull, original); for an inner hull
+// check_enclosure(original, hull).
+//
+// What "outer encloses inner" means here: the closed solid bounded by `outer` (points of
+// winding number >= 1/2, the paper's positive winding rule) contains the closed solid bounded
+// by `inner`. The surfaces may touch and share vertices, edges and faces — hull vertices lie on
+// constraint planes and original vertices lie on hull faces all the time — so points exactly on
+// `outer` count as inside. The check has four parts:
+//  (a) points: every vertex of `inner`, and sample points on each face of `inner` (the centroid,
+//      plus samples_per_face random barycentric points, deterministic in `seed`), must have
+//      winding number of `outer` >= 1/2 or lie on `outer`. The generalised winding number
+//      (geom/winding_number.h) decides every point it does not flag as near the surface. A
+//      flagged vertex is decided exactly: on a face of `outer` by exact predicates
+//      (orient3d == 0 and inside the closed triangle), else by the exact winding number — the
+//      signed count of crossings of a segment from the point to a random far point, every sign
+//      an exact orient3d, a new direction when the segment grazes an edge or corner. A face
+//      sample is itself rounded (it is computed, not given), so a sample found outside by less
+//      than the rounding of its own construction (16 ulps of its coordinates) is counted as on
+//      the surface, and only then.
+//  (b) edges of `inner` against faces of `outer` (bounding-volume hierarchy, closed boxes): an
+//      edge counts as crossing when it has points strictly outside `outer` although it may have
+//      both endpoints inside — it passes out and back in. Decided exactly:
+//      - endpoints strictly on opposite sides of a face's plane (orient3d) and the line through
+//        the interior of the triangle (three orient3d of the same strict sign): crossing;
+//      - an endpoint exactly on the plane: touching, no crossing by that face;
+//      - the line through the relative interior of an edge of the face: crossing when, on
+//        either side of the passage, the edge is strictly outside the wedge of the two faces at
+//        that edge (convex wedge: above either plane; reflex: above both) — so an edge that
+//        slides through a reflex edge of `outer` from inside to inside is not a crossing; at a
+//        non-manifold edge of `outer` the passage is counted as crossing (conservative) and in
+//        `unresolved`;
+//      - the line through a vertex v of the face: the side of the point v + ε(r − v), ε → 0+,
+//        for both endpoints r, by the exact winding number above with a symbolic perturbation;
+//      - an endpoint p that lies on `outer`: the same for p + ε(r − p), so an edge that leaves
+//        the surface outward from a shared vertex (across a notch of `outer`) is caught.
+//  (c) edges of `outer` against faces of `inner` (test_outer_edges): an edge of `outer` that has
+//      points strictly inside `inner` — the outer surface dips into the inner solid, which (a)
+//      and (b) miss when the dip falls inside one face of `inner` between its vertices — the
+//      same cases with the sides exchanged.
+//  (d) nested() = no point outside, no crossing in (b) or (c).
+// Completeness: (a)–(c) together detect every configuration in which the two surfaces cross
+// transversally somewhere or a vertex of `inner` is outside, which covers every non-nested pair
+// of closed meshes in general position; contacts that are degenerate in several ways at once
+// (coplanar faces overlapping across a reflex edge, say) are left to the face samples.
+// The exact parts need closed meshes (every directed edge matched by its reverse); for an open
+// `outer` the flagged points fall back to the on-face test and winding number >= 1/2, a passage
+// through a corner counts as crossing and an endpoint on an edge or corner of `outer` is not
+// followed (both counted in `unresolved`); likewise (c) for an open `inner`.
+//
+// Every decision is exact or relative to the geometry: the result does not change when both
+// meshes are translated by 1e6 or scaled by 1e-4 … 1e4, beyond the rounding such a map does to
+// the coordinates themselves. Work runs on `threads` worker threads; the report, first
+// offenders included, does not depend on the thread count.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "mesh/raw_mesh.h"
+
+namespace silclip {
+
+struct NestingOptions {
+  bool test_vertices = true;        // (a) the vertices of inner
+  bool test_face_centroids = true;  // (a) one sample at each face's centroid
+  int samples_per_face = 0;         // (a) and that many random barycentric samples per face
+  std::uint64_t seed = 1;           // of the random samples
+  bool test_inner_edges = true;     // (b)
+  bool test_outer_edges = true;     // (c)
+  unsigned threads = 0;             // 0: hardware_concurrency, capped at 64
+};
+
+struct NestingReport {
+  // (a) points of inner against outer.
+  std::size_t points_tested = 0;
+  std::size_t points_outside = 0;
+  std::size_t points_on_surface = 0;  // exactly on outer (vertices) or within rounding (samples)
+  std::size_t points_exact = 0;       // flagged near the surface and decided exactly
+  // The smallest winding number of outer over the tested points, points on the surface counted
+  // as 0.5 (so nested() implies min_winding >= 0.5); +infinity when no point was tested.
+  double min_winding = std::numeric_limits<double>::infinity();
+  // (b) distinct edges of inner against the faces of outer.
+  std::size_t edges_tested = 0;
+  std::size_t edges_crossing = 0;
+  // (c) distinct edges of outer against the faces of inner.
+  std::size_t outer_edges_tested = 0;
+  std::size_t outer_edges_crossing = 0;
+  // Decisions that could not be made exactly and were taken conservatively (a passage through
+  // a non-manifold edge counted as crossing; a perturbed test skipped for an open mesh; a point
+  // whose exact ray grazed in every direction tried).
+  std::size_t unresolved = 0;
+  bool outer_closed = false, inner_closed = false;
+
+  // First offenders, the lowest index of each kind (vertices before face samples; edges by
+  // their sorted vertex pair); index -1 when there is none.
+  struct Point {
+    std::int64_t vertex = -1;  // a vertex of inner, or
+    std::int64_t face = -1;    // a sample on this face of inner,
+    int sample = -1;           // 0 the centroid, k >= 1 the k-th random sample
+    double position[3] = {0, 0, 0};
+    double winding = 0;
+  } first_outside;
+  struct Edge {
+    std::int64_t a = -1, b = -1;  // vertex indices of the edge (in its own mesh)
+    std::int64_t face = -1;       // the face of the other mesh it crosses
+  } first_crossing, first_outer_crossing;
+
+  bool nested() const { return points_outside == 0 && edges_crossing == 0 && outer_edges_crossing == 0; }
+  // One line: "nested (…figures…)" or what the first offender is and where.
+  std::string message() const;
+};
+
+// Does `outer` enclose `inner`? Both: positions x y z per vertex, triangles counter-clockwise
+// seen from outside (RawMesh's other fields are ignored). Throws InputError when an index is
+// out of range or a coordinate is not finite.
+NestingReport check_enclosure(const RawMesh& outer, const RawMesh& inner,
+                              const NestingOptions& options = {});
+
+}  // namespace silclip

@@ -1,0 +1,185 @@
+#include "hull/progressive_hull.h"
+
+#include <cstring>
+#include <fstream>
+
+#include "io/atomic_file.h"
+#include "mesh/input_error.h"
+#include "mesh/mesh_measures.h"
+
+namespace silclip {
+
+void build_hull_direction(const RawMesh& raw, const HullOptions& opt, HullBuildStats& stats,
+                          std::vector<CollapseRecord>& records, std::vector<std::uint32_t>& changed);
+
+ProgressiveHull ProgressiveHull::build(const RawMesh& original, const HullOptions& options) {
+  ProgressiveHull h;
+  h.original_.positions = original.positions;
+  h.original_.triangles = original.triangles;
+  if (options.outer) build_hull_direction(h.original_, options, h.outer_stats_, h.outer_, h.outer_changed_);
+  if (options.inner) {
+    // Inner hulls: the outer construction on the reversed mesh; face ids are unchanged by the
+    // flip, so the records apply to the original's face list as they are.
+    RawMesh reversed = h.original_;
+    flip_orientation(reversed);
+    build_hull_direction(reversed, options, h.inner_stats_, h.inner_, h.inner_changed_);
+  }
+  h.positions_ = h.original_.positions;
+  h.triangles_ = h.original_.triangles;
+  h.alive_.assign(h.original_.face_count(), 1);
+  h.live_faces_ = h.original_.face_count();
+  return h;
+}
+
+static std::size_t removed_count(const CollapseRecord& r) {
+  return (r.removed[0] != UINT32_MAX) + (r.removed[1] != UINT32_MAX);
+}
+
+std::size_t ProgressiveHull::faces_at_level(int level) const {
+  std::size_t faces = original_.face_count();
+  const auto& recs = level >= 0 ? outer_ : inner_;
+  const std::size_t n = static_cast<std::size_t>(level >= 0 ? level : -level);
+  for (std::size_t i = 0; i < n && i < recs.size(); ++i) faces -= removed_count(recs[i]);
+  return faces;
+}
+
+int ProgressiveHull::level_for_faces(std::size_t faces, bool inner) const {
+  const auto& recs = inner ? inner_ : outer_;
+  std::size_t f = original_.face_count();
+  int level = 0;
+  for (std::size_t i = 0; i < recs.size() && f > faces; ++i) {
+    f -= removed_count(recs[i]);
+    level = static_cast<int>(i + 1);
+  }
+  return inner ? -level : level;
+}
+
+void ProgressiveHull::apply(const CollapseRecord& r, const std::vector<std::uint32_t>& changed, bool forward) {
+  for (std::uint32_t f : r.removed)
+    if (f != UINT32_MAX) {
+      alive_[f] = forward ? 0 : 1;
+      live_faces_ += forward ? -1 : 1;
+    }
+  const std::uint32_t old_v = forward ? r.from : r.to, new_v = forward ? r.to : r.from;
+  for (std::uint32_t i = r.changed_begin; i < r.changed_end; ++i) {
+    std::uint32_t* t = &triangles_[3 * static_cast<std::size_t>(changed[i])];
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == old_v) t[k] = new_v;
+  }
+  const double* p = forward ? r.new_position : r.old_position;
+  std::memcpy(&positions_[3 * static_cast<std::size_t>(r.to)], p, 3 * sizeof(double));
+}
+
+void ProgressiveHull::set_level(int level) {
+  level = std::max(min_level(), std::min(max_level(), level));
+  while (level_ != level) {
+    if (level_ > 0 && level < level_) {
+      --level_;
+      apply(outer_[level_], outer_changed_, false);
+    } else if (level_ < 0 && level > level_) {
+      ++level_;
+      apply(inner_[-level_], inner_changed_, false);
+    } else if (level > level_) {
+      apply(outer_[level_], outer_changed_, true);
+      ++level_;
+    } else {
+      apply(inner_[-level_], inner_changed_, true);
+      --level_;
+    }
+  }
+}
+
+RawMesh ProgressiveHull::mesh() const {
+  // Vertices keep the original's order (level 0 reproduces the original exactly).
+  RawMesh out;
+  const std::size_t nv = positions_.size() / 3;
+  std::vector<std::uint32_t> remap(nv, UINT32_MAX);
+  for (std::size_t f = 0; f < alive_.size(); ++f)
+    if (alive_[f])
+      for (int k = 0; k < 3; ++k) remap[triangles_[3 * f + k]] = 0;
+  std::uint32_t next = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+    if (remap[v] == 0) {
+      remap[v] = next++;
+      out.positions.insert(out.positions.end(), &positions_[3 * v], &positions_[3 * v] + 3);
+    }
+  out.triangles.reserve(3 * live_faces_);
+  for (std::size_t f = 0; f < alive_.size(); ++f)
+    if (alive_[f])
+      for (int k = 0; k < 3; ++k) out.triangles.push_back(remap[triangles_[3 * f + k]]);
+  return out;
+}
+
+namespace {
+const char kMagic[8] = {'S', 'C', 'P', 'H', 'U', 'L', 'L', '1'};
+
+template <class T>
+void put_vec(std::string& s, const std::vector<T>& v) {
+  const std::uint64_t n = v.size();
+  s.append(reinterpret_cast<const char*>(&n), 8);
+  s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+template <class T>
+std::vector<T> get_vec(const std::string& s, std::size_t& at, const std::string& path) {
+  std::uint64_t n = 0;
+  if (at + 8 > s.size()) throw InputError(path + ": truncated progressive hull file");
+  std::memcpy(&n, s.data() + at, 8);
+  at += 8;
+  if (n > (s.size() - at) / sizeof(T)) throw InputError(path + ": truncated progressive hull file");
+  std::vector<T> v(n);
+  std::memcpy(v.data(), s.data() + at, n * sizeof(T));
+  at += n * sizeof(T);
+  return v;
+}
+}  // namespace
+
+void ProgressiveHull::save(const std::string& path) const {
+  std::string s(kMagic, 8);
+  put_vec(s, original_.positions);
+  put_vec(s, original_.triangles);
+  put_vec(s, outer_);
+  put_vec(s, outer_changed_);
+  put_vec(s, inner_);
+  put_vec(s, inner_changed_);
+  write_text_atomically(path, s);
+}
+
+ProgressiveHull ProgressiveHull::load(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path + ": cannot open for reading");
+  const std::string s((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (s.size() < 8 || std::memcmp(s.data(), kMagic, 8) != 0)
+    throw InputError(path + ": not a silclip progressive hull file");
+  ProgressiveHull h;
+  std::size_t at = 8;
+  h.original_.positions = get_vec<double>(s, at, path);
+  h.original_.triangles = get_vec<std::uint32_t>(s, at, path);
+  h.outer_ = get_vec<CollapseRecord>(s, at, path);
+  h.outer_changed_ = get_vec<std::uint32_t>(s, at, path);
+  h.inner_ = get_vec<CollapseRecord>(s, at, path);
+  h.inner_changed_ = get_vec<std::uint32_t>(s, at, path);
+  // Every index must be in range before any record is applied.
+  const std::size_t nv = h.original_.vertex_count(), nf = h.original_.face_count();
+  if (h.original_.positions.size() % 3 || h.original_.triangles.size() % 3)
+    throw InputError(path + ": corrupt progressive hull file");
+  for (std::uint32_t v : h.original_.triangles)
+    if (v >= nv) throw InputError(path + ": corrupt progressive hull file (face index)");
+  for (auto* pair : {&h.outer_, &h.inner_}) {
+    const auto& changed = pair == &h.outer_ ? h.outer_changed_ : h.inner_changed_;
+    for (const auto& r : *pair) {
+      if (r.from >= nv || r.to >= nv || r.changed_begin > r.changed_end || r.changed_end > changed.size() ||
+          (r.removed[0] != UINT32_MAX && r.removed[0] >= nf) || (r.removed[1] != UINT32_MAX && r.removed[1] >= nf))
+        throw InputError(path + ": corrupt progressive hull file (record)");
+    }
+    for (std::uint32_t f : changed)
+      if (f >= nf) throw InputError(path + ": corrupt progressive hull file (face id)");
+  }
+  h.positions_ = h.original_.positions;
+  h.triangles_ = h.original_.triangles;
+  h.alive_.assign(nf, 1);
+  h.live_faces_ = nf;
+  return h;
+}
+
+}  // namespace silclip

@@ -1,0 +1,98 @@
+// silclip — ProgressiveHull: the nested sequence inner-coarsest … original … outer-coarsest
+// (Sander et al. 2000, §3).
+//
+// Built by edge collapses ordered by the increase in enclosed volume. For the collapse of edge
+// (a, b) into v, each face of the neighbourhood before the collapse (F^{i+1}) constrains v to lie
+// on or outside its plane; among those positions v minimises the volume (a 3-variable LP,
+// hull_placement.h). Every level then encloses the next finer one: M^0 ⊇ M^1 ⊇ … ⊇ M^n. Inner
+// hulls are the same construction on the reversed mesh. A collapse is refused when the program
+// is infeasible or only bounded by its box, when the link condition fails, when the new faces
+// would intersect each other or the faces around them, or when an optional quality guard says
+// no; every refusal is counted by reason.
+//
+// The sequence is the original mesh plus collapse records; level 0 is the original, level +k
+// the outer hull after k collapses, level −k the inner hull after k collapses. set_level()
+// walks there record by record.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hull/collapse_record.h"
+#include "mesh/raw_mesh.h"
+
+namespace silclip {
+
+struct HullOptions {
+  std::size_t target_faces = 0;     // stop when a direction reaches this many faces (0: as far as it goes)
+  bool outer = true, inner = false; // which directions to build
+  bool check_intersections = true;  // refuse collapses whose new faces intersect the faces around them
+  // Quality guards, lenient by default (0 = off); each refusal is counted.
+  std::size_t max_valence = 0;      // of the merged vertex
+  double max_normal_change_deg = 0; // between a face before and after the collapse
+  double box_edge_lengths = 4.0;    // LP box half-width, in multiples of the longest local edge
+};
+
+// Why collapses were refused (candidate evaluations, not distinct edges).
+struct HullRefusals {
+  std::size_t link_condition = 0, infeasible = 0, box_limited = 0, rounding = 0, degenerate = 0,
+              intersection = 0, valence = 0, normal_change = 0, boundary = 0;
+  std::size_t total() const {
+    return link_condition + infeasible + box_limited + rounding + degenerate + intersection + valence +
+           normal_change + boundary;
+  }
+};
+
+struct HullBuildStats {
+  std::size_t collapses = 0;
+  std::size_t evaluations = 0;      // LP placements computed
+  HullRefusals refused;
+  double time_s = 0;
+};
+
+class ProgressiveHull {
+ public:
+  // The original must be closed, oriented and manifold (load_mesh with require_closed).
+  static ProgressiveHull build(const RawMesh& original, const HullOptions& options);
+
+  int min_level() const { return -static_cast<int>(inner_.size()); }
+  int max_level() const { return static_cast<int>(outer_.size()); }
+  int level() const { return level_; }
+  std::size_t faces_at_level(int level) const;
+  // The level whose face count is closest to (and not below, when possible) `faces`.
+  int level_for_faces(std::size_t faces, bool inner) const;
+
+  // Steps record by record; O(valence) per level crossed.
+  void set_level(int level);
+  std::size_t face_count() const { return live_faces_; }
+  // The current level as a compact mesh (unreferenced vertices dropped).
+  RawMesh mesh() const;
+
+  const HullBuildStats& outer_stats() const { return outer_stats_; }
+  const HullBuildStats& inner_stats() const { return inner_stats_; }
+  const RawMesh& original() const { return original_; }
+
+  // Binary file: the original mesh and both record lists. Written atomically.
+  void save(const std::string& path) const;
+  static ProgressiveHull load(const std::string& path);
+
+ private:
+  void apply(const CollapseRecord& r, const std::vector<std::uint32_t>& changed, bool forward);
+
+  RawMesh original_;
+  std::vector<CollapseRecord> outer_, inner_;
+  std::vector<std::uint32_t> outer_changed_, inner_changed_;  // face ids, indexed by records
+  HullBuildStats outer_stats_, inner_stats_;
+  // Current state: positions and faces of the original, updated by records.
+  std::vector<double> positions_;
+  std::vector<std::uint32_t> triangles_;
+  std::vector<std::uint8_t> alive_;
+  std::size_t live_faces_ = 0;
+  int level_ = 0;
+
+  friend struct HullBuilder;
+};
+
+}  // namespace silclip

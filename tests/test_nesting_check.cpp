@@ -1,0 +1,437 @@
+// Tests for geom/winding_number and hull/nesting_check.
+//
+// Every verdict is checked at the file's own units and after maps that move the geometry far
+// from the origin and change its scale (translate by 1e6, scale by 1e-4 and 1e4): the checker's
+// decisions are exact or relative, so the verdicts must not change. Configurations that are
+// degenerate on purpose (an edge through a reflex edge or a vertex of the other mesh, endpoints
+// exactly on its faces) are built from dyadic coordinates and mapped only by exact maps (powers
+// of two, translation by 2^20), since rounding would move them off their degeneracy.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "geom/robust_predicates.h"
+#include "geom/winding_number.h"
+#include "hull/nesting_check.h"
+#include "mesh/builtin_models.h"
+#include "mesh/raw_mesh.h"
+
+namespace {
+
+using silclip::check_enclosure;
+using silclip::NestingOptions;
+using silclip::NestingReport;
+using silclip::RawMesh;
+using V3 = std::array<double, 3>;
+
+// ---- meshes ---------------------------------------------------------------------------------
+
+struct Map {
+  double scale = 1;
+  V3 offset{0, 0, 0};
+  V3 operator()(const V3& p) const {
+    return {p[0] * scale + offset[0], p[1] * scale + offset[1], p[2] * scale + offset[2]};
+  }
+  std::string name() const {
+    return "scale " + std::to_string(scale) + " offset " + std::to_string(offset[0]);
+  }
+};
+
+// The maps the brief names: rounding changes the coordinates by up to 1e-6 of the model's size.
+std::vector<Map> maps() {
+  const V3 far{1e6, -1e6, 1e6};
+  return {{1, {0, 0, 0}}, {1, far}, {1e-4, far}, {1e4, far}, {1e-4, {0, 0, 0}}, {1e4, {0, 0, 0}}};
+}
+// Maps that are exact on dyadic coordinates.
+std::vector<Map> exact_maps() {
+  const double big = std::ldexp(1.0, 20);
+  const V3 far{big, -big, big};
+  return {{1, {0, 0, 0}}, {1, far}, {std::ldexp(1.0, -14), far}, {std::ldexp(1.0, 13), far}};
+}
+
+RawMesh mapped(const RawMesh& m, const Map& map) {
+  RawMesh out = m;
+  for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+    const V3 p = map({m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]});
+    for (int k = 0; k < 3; ++k) out.positions[3 * v + k] = p[k];
+  }
+  return out;
+}
+
+RawMesh scaled(const RawMesh& m, double s) { return mapped(m, Map{s, {0, 0, 0}}); }
+
+V3 position(const RawMesh& m, std::uint32_t v) {
+  return {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]};
+}
+
+std::uint32_t add_vertex(RawMesh& m, const V3& p) {
+  m.positions.insert(m.positions.end(), p.begin(), p.end());
+  return static_cast<std::uint32_t>(m.vertex_count() - 1);
+}
+
+// Adds triangle (a, b, c), turned over if its normal points against `outward`.
+void add_triangle(RawMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, const V3& outward) {
+  const V3 A = position(m, a), B = position(m, b), C = position(m, c);
+  const V3 u{B[0] - A[0], B[1] - A[1], B[2] - A[2]}, w{C[0] - A[0], C[1] - A[1], C[2] - A[2]};
+  const V3 n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+  if (n[0] * outward[0] + n[1] * outward[1] + n[2] * outward[2] < 0) std::swap(b, c);
+  m.triangles.insert(m.triangles.end(), {a, b, c});
+}
+
+// The box [lo, hi]^3 in 12 triangles. Vertex x + 2y + 4z (bits: 0 low, 1 high). The top face's
+// diagonal runs from (lo, lo) to (hi, hi). With `dent`, the top face is replaced by a fan of
+// four triangles from the point `dent` to the top corners.
+RawMesh make_box(double lo, double hi, const V3* dent = nullptr) {
+  RawMesh m;
+  for (int i = 0; i < 8; ++i) add_vertex(m, {i & 1 ? hi : lo, i & 2 ? hi : lo, i & 4 ? hi : lo});
+  auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, V3 out) {
+    add_triangle(m, a, b, c, out);
+    add_triangle(m, a, c, d, out);
+  };
+  quad(0, 2, 3, 1, {0, 0, -1});
+  quad(0, 1, 5, 4, {0, -1, 0});
+  quad(2, 6, 7, 3, {0, 1, 0});
+  quad(0, 4, 6, 2, {-1, 0, 0});
+  quad(1, 3, 7, 5, {1, 0, 0});
+  if (!dent) {
+    quad(4, 5, 7, 6, {0, 0, 1});
+  } else {
+    const std::uint32_t d = add_vertex(m, *dent);
+    add_triangle(m, d, 4, 5, {0, 0, 1});
+    add_triangle(m, d, 5, 7, {0, 0, 1});
+    add_triangle(m, d, 7, 6, {0, 0, 1});
+    add_triangle(m, d, 6, 4, {0, 0, 1});
+  }
+  return m;
+}
+
+RawMesh make_tetrahedron(const V3& a, const V3& b, const V3& c, const V3& d) {
+  RawMesh m;
+  for (const V3& p : {a, b, c, d}) add_vertex(m, p);
+  const V3 centre{(a[0] + b[0] + c[0] + d[0]) / 4, (a[1] + b[1] + c[1] + d[1]) / 4,
+                  (a[2] + b[2] + c[2] + d[2]) / 4};
+  const std::uint32_t faces[4][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+  for (const auto& f : faces) {
+    V3 out{};
+    for (int k = 0; k < 3; ++k)
+      out[k] = (m.positions[3 * f[0] + k] + m.positions[3 * f[1] + k] + m.positions[3 * f[2] + k]) / 3 -
+               centre[k];
+    add_triangle(m, f[0], f[1], f[2], out);
+  }
+  return m;
+}
+
+RawMesh sphere(int level = 2) { return silclip::make_icosphere(level); }
+
+double winding(const RawMesh& m, const V3& q, bool* near = nullptr) {
+  return silclip::winding_number(m.positions.data(), m.triangles.data(), m.face_count(), q.data(),
+                                 near);
+}
+
+NestingOptions points_only_vertices() {
+  NestingOptions o;
+  o.test_face_centroids = false;
+  return o;
+}
+
+// ---- winding numbers ------------------------------------------------------------------------
+
+TEST(WindingNumber, CubeInsideOutsideAndOnAFaceAtAnyScale) {
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh cube = mapped(make_box(-1, 1), map);
+    bool near = false;
+    EXPECT_NEAR(winding(cube, map({0.1, 0.2, -0.3}), &near), 1.0, 1e-9);
+    EXPECT_FALSE(near);
+    EXPECT_NEAR(winding(cube, map({3, 0.2, -0.3}), &near), 0.0, 1e-9);
+    EXPECT_NEAR(winding(cube, map({0.999, 0.5, 0.5}), &near), 1.0, 1e-6);
+    EXPECT_NEAR(winding(cube, map({1.001, 0.5, 0.5}), &near), 0.0, 1e-6);
+    EXPECT_FALSE(near);
+    // Exactly on the face x = +1 (the mapped coordinate of vertex 1), off its diagonal.
+    V3 on = map({1, 0.3, -0.6});
+    on[0] = cube.positions[3 * 1];
+    EXPECT_NEAR(winding(cube, on, &near), 0.5, 1e-9);
+    EXPECT_TRUE(near);
+    // On the top face, and at a corner (interior solid angle 1/8 of the sphere).
+    near = false;
+    V3 top = map({-0.25, 0.5, 1});
+    top[2] = cube.positions[3 * 7 + 2];
+    EXPECT_NEAR(winding(cube, top, &near), 0.5, 1e-9);
+    EXPECT_TRUE(near);
+    near = false;
+    EXPECT_NEAR(winding(cube, position(cube, 7), &near), 0.125, 1e-9);
+    EXPECT_TRUE(near);
+  }
+}
+
+TEST(WindingNumber, SphereHierarchyMatchesBruteForceAtAnyScale) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh s = mapped(sphere(3), map);
+    std::vector<double> q;
+    std::vector<double> expected;
+    for (int i = 0; i < 2000; ++i) {
+      const V3 p{u(rng), u(rng), u(rng)};
+      const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      if (r > 0.95 && r < 1.05) continue;  // the tessellation lies between 0.98 and 1
+      const V3 m = map(p);
+      q.insert(q.end(), m.begin(), m.end());
+      expected.push_back(r < 1 ? 1.0 : 0.0);
+    }
+    const std::size_t n = expected.size();
+    std::vector<double> tree(n), brute(n), serial(n);
+    std::vector<std::uint8_t> near(n);
+    silclip::WindingNumberOptions o;
+    silclip::winding_numbers(s.positions.data(), s.triangles.data(), s.face_count(), q.data(), n,
+                             tree.data(), near.data(), o);
+    o.hierarchical = false;
+    silclip::winding_numbers(s.positions.data(), s.triangles.data(), s.face_count(), q.data(), n,
+                             brute.data(), nullptr, o);
+    o.hierarchical = true;
+    o.threads = 1;
+    silclip::winding_numbers(s.positions.data(), s.triangles.data(), s.face_count(), q.data(), n,
+                             serial.data(), nullptr, o);
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_NEAR(tree[i], expected[i], 1e-9) << i;
+      ASSERT_NEAR(brute[i], expected[i], 1e-9) << i;
+      ASSERT_EQ(tree[i], serial[i]) << "thread count changed the result";
+      ASSERT_EQ(near[i], 0);
+    }
+    // Points on the surface: vertices are flagged and see their interior solid angle (< 1/2
+    // at the convex corners of an icosphere), face points 1/2.
+    std::vector<std::uint8_t> near_v(s.vertex_count());
+    std::vector<double> wv(s.vertex_count());
+    silclip::winding_numbers(s.positions.data(), s.triangles.data(), s.face_count(),
+                             s.positions.data(), s.vertex_count(), wv.data(), near_v.data());
+    for (std::size_t v = 0; v < s.vertex_count(); ++v) {
+      ASSERT_EQ(near_v[v], 1);
+      ASSERT_GT(wv[v], 0.45);
+      ASSERT_LT(wv[v], 0.5);
+    }
+  }
+}
+
+// ---- nesting -------------------------------------------------------------------------------
+
+TEST(NestingCheck, CubeEnclosesASmallerCube) {
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh big = mapped(make_box(-1, 1), map), small = mapped(make_box(-0.5, 0.25), map);
+    const NestingReport r = check_enclosure(big, small);
+    EXPECT_TRUE(r.nested()) << r.message();
+    EXPECT_TRUE(r.outer_closed);
+    EXPECT_TRUE(r.inner_closed);
+    EXPECT_EQ(r.points_tested, 8u + 12u);
+    EXPECT_EQ(r.edges_tested, 18u);
+    EXPECT_EQ(r.outer_edges_tested, 18u);
+    EXPECT_GE(r.min_winding, 1 - 1e-9);
+    const NestingReport back = check_enclosure(small, big);
+    EXPECT_FALSE(back.nested());
+    EXPECT_EQ(back.points_outside, back.points_tested);
+    EXPECT_EQ(back.first_outside.vertex, 0);
+    EXPECT_NE(back.message().find("not nested: inner vertex 0"), std::string::npos) << back.message();
+  }
+}
+
+TEST(NestingCheck, ScaledSpheres) {
+  const RawMesh unit = sphere(3);
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh s = mapped(unit, map);
+    const RawMesh larger = mapped(scaled(unit, 1.01), map), smaller = mapped(scaled(unit, 0.99), map);
+    const NestingReport in = check_enclosure(larger, s);
+    EXPECT_TRUE(in.nested()) << in.message();
+    EXPECT_EQ(in.points_on_surface, 0u);
+    EXPECT_EQ(in.edges_tested, 3 * unit.face_count() / 2);
+    const NestingReport out = check_enclosure(smaller, s);
+    EXPECT_FALSE(out.nested());
+    EXPECT_EQ(out.points_outside, out.points_tested);  // every vertex and centroid
+    EXPECT_EQ(out.first_outside.vertex, 0);
+    // The inner-hull form: the original encloses a smaller copy.
+    EXPECT_TRUE(check_enclosure(s, smaller).nested());
+  }
+}
+
+TEST(NestingCheck, SphereEnclosesItself) {
+  NestingOptions o;
+  o.samples_per_face = 3;
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh s = mapped(sphere(2), map);
+    const NestingReport r = check_enclosure(s, s, o);
+    EXPECT_TRUE(r.nested()) << r.message();
+    EXPECT_EQ(r.points_tested, s.vertex_count() + 4 * s.face_count());
+    EXPECT_GE(r.points_on_surface, s.vertex_count());  // every vertex, exactly
+    EXPECT_GE(r.min_winding, 0.5);
+    EXPECT_EQ(r.unresolved, 0u);
+  }
+}
+
+// Moves vertex v of `inner` (a copy of the convex `outer`) away from `centre` by the relative
+// amount `rel`, then by whole ulps until it is provably outside: strictly beyond the plane of
+// one of the faces of `outer` around v, which for a convex mesh means outside it.
+void poke_out(RawMesh& inner, const RawMesh& outer, std::uint32_t v, const V3& centre, double rel) {
+  double* p = &inner.positions[3 * v];
+  int axis = 0;
+  for (int k = 0; k < 3; ++k) {
+    p[k] = centre[k] + (p[k] - centre[k]) * (1 + rel);
+    if (std::fabs(p[k] - centre[k]) > std::fabs(p[axis] - centre[axis])) axis = k;
+  }
+  auto outside = [&] {
+    for (std::size_t f = 0; f < outer.face_count(); ++f) {
+      const std::uint32_t* t = &outer.triangles[3 * f];
+      if (t[0] != v && t[1] != v && t[2] != v) continue;
+      if (silclip::orient3d(&outer.positions[3 * t[0]], &outer.positions[3 * t[1]],
+                            &outer.positions[3 * t[2]], p) > 0)
+        return true;
+    }
+    return false;
+  };
+  int steps = 0;
+  while (!outside()) {
+    p[axis] = std::nextafter(p[axis], p[axis] > centre[axis] ? INFINITY : -INFINITY);
+    ASSERT_LT(++steps, 1000);
+  }
+}
+
+TEST(NestingCheck, OneProtrudingVertexIsCaughtDownToTheLastBit) {
+  for (const Map& map : maps()) {
+    for (const double rel : {0.1, 1e-6, 1e-12}) {
+      SCOPED_TRACE(map.name() + " poke " + std::to_string(rel));
+      const RawMesh outer = mapped(sphere(2), map);
+      RawMesh inner = outer;
+      poke_out(inner, outer, 5, map({0, 0, 0}), rel);
+      const NestingReport r = check_enclosure(outer, inner);
+      EXPECT_FALSE(r.nested());
+      EXPECT_GE(r.points_outside, 1u);
+      EXPECT_EQ(r.first_outside.vertex, 5) << r.message();
+      // The same with only the edges: the edges from the poked vertex leave the outer mesh.
+      NestingOptions edges_only;
+      edges_only.test_vertices = false;
+      edges_only.test_face_centroids = false;
+      const NestingReport e = check_enclosure(outer, inner, edges_only);
+      EXPECT_GE(e.edges_crossing, 1u) << e.message();
+    }
+  }
+}
+
+// A cube whose top face dips in a cone down to (0, 0, -0.5): its interior near the middle is
+// only below the cone z = -0.5 + 1.5 max(|x|, |y|).
+const V3 kDent{0, 0, -0.5};
+
+TEST(NestingCheck, EdgeThatLeavesAndComesBackIsCaught) {
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh outer = mapped(make_box(-1, 1, &kDent), map);
+    // A thin spike from x = -0.8 to x = 0.8 at height about 0.45: its vertices are below the
+    // cone (inside), its long edges pass above the dip (outside) and back.
+    const RawMesh spike = mapped(make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45},
+                                                  {0.8, 0, 0.4}),
+                                 map);
+    const NestingReport r = check_enclosure(outer, spike, points_only_vertices());
+    EXPECT_EQ(r.points_outside, 0u);
+    EXPECT_EQ(r.edges_crossing, 3u) << r.message();
+    EXPECT_EQ(r.first_crossing.a, 0);
+    EXPECT_FALSE(r.nested());
+    EXPECT_NE(r.message().find("inner edge 0-1 leaves"), std::string::npos) << r.message();
+    // Something genuinely inside the dented cube is nested.
+    const RawMesh block =
+        mapped(make_tetrahedron({-0.5, -0.5, -0.9}, {0.5, -0.5, -0.9}, {0, 0.5, -0.9}, {0, 0, -0.6}), map);
+    const NestingReport ok = check_enclosure(outer, block);
+    EXPECT_TRUE(ok.nested()) << ok.message();
+  }
+}
+
+TEST(NestingCheck, OuterSurfaceDippingIntoAFaceIsCaught) {
+  // The outer cube's top dips to z = 0.99 at (0.4, -0.3), inside one top triangle of the inner
+  // cube, away from its edges and vertices: only the outer edges into the dip show it.
+  const V3 dip{0.4, -0.3, 0.99};
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh outer = mapped(make_box(-1.1, 1.1, &dip), map), inner = mapped(make_box(-1, 1), map);
+    const NestingReport r = check_enclosure(outer, inner, points_only_vertices());
+    EXPECT_EQ(r.points_outside, 0u);
+    EXPECT_EQ(r.edges_crossing, 0u);
+    EXPECT_EQ(r.outer_edges_crossing, 4u) << r.message();
+    EXPECT_FALSE(r.nested());
+    EXPECT_NE(r.message().find("outer edge"), std::string::npos) << r.message();
+    NestingOptions no_outer_edges = points_only_vertices();
+    no_outer_edges.test_outer_edges = false;
+    EXPECT_TRUE(check_enclosure(outer, inner, no_outer_edges).nested());
+  }
+}
+
+TEST(NestingCheck, TouchingThroughAReflexEdgeOrVertexIsNotACrossing) {
+  for (const Map& map : exact_maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh outer = mapped(make_box(-1, 1, &kDent), map);
+    // Edge (0.25, 0.75, 0.25)-(0.75, 0.25, 0.25) passes through (0.5, 0.5, 0.25), the midpoint of
+    // the reflex edge from the dent to the corner (1, 1, 1), below the cone on both sides.
+    const RawMesh through_edge = mapped(make_tetrahedron({0.25, 0.75, 0.25}, {0.75, 0.25, 0.25},
+                                                         {0.5, 0.5, -0.25}, {0.375, 0.375, -0.25}),
+                                        map);
+    const NestingReport e = check_enclosure(outer, through_edge);
+    EXPECT_TRUE(e.nested()) << e.message();
+    EXPECT_EQ(e.unresolved, 0u);
+    // Edge (-0.5, 0, -0.75)-(0.5, 0, -0.25) passes through the dent vertex itself.
+    const RawMesh through_vertex = mapped(make_tetrahedron({-0.5, 0, -0.75}, {0.5, 0, -0.25},
+                                                           {0, 0.25, -0.875}, {0, -0.25, -0.875}),
+                                          map);
+    const NestingReport v = check_enclosure(outer, through_vertex);
+    EXPECT_TRUE(v.nested()) << v.message();
+    EXPECT_EQ(v.unresolved, 0u);
+  }
+}
+
+TEST(NestingCheck, EdgeBetweenTwoSurfacePointsAcrossANotchIsCaught) {
+  for (const Map& map : exact_maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh outer = mapped(make_box(-1, 1, &kDent), map);
+    // (0.5, 0, 0.25) and (-0.5, 0, 0.25) lie exactly on opposite walls of the dip; the edge
+    // between them runs above it. Every other edge of the tetrahedron is inside.
+    const RawMesh bridge = mapped(
+        make_tetrahedron({0.5, 0, 0.25}, {-0.5, 0, 0.25}, {0, 0.5, -0.75}, {0, -0.5, -0.75}), map);
+    const NestingReport r = check_enclosure(outer, bridge, points_only_vertices());
+    EXPECT_EQ(r.points_outside, 0u);
+    EXPECT_EQ(r.points_on_surface, 2u);
+    EXPECT_EQ(r.edges_crossing, 1u) << r.message();
+    EXPECT_EQ(r.first_crossing.a, 0);
+    EXPECT_EQ(r.first_crossing.b, 1);
+  }
+}
+
+TEST(NestingCheck, ReportDoesNotDependOnThreads) {
+  const RawMesh outer = make_box(-1, 1, &kDent);
+  const RawMesh spike = make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45}, {0.8, 0, 0.4});
+  NestingOptions one;
+  one.threads = 1;
+  one.samples_per_face = 50;
+  NestingOptions many = one;
+  many.threads = 8;
+  const NestingReport a = check_enclosure(outer, spike, one), b = check_enclosure(outer, spike, many);
+  EXPECT_EQ(a.message(), b.message());
+  EXPECT_EQ(a.points_outside, b.points_outside);
+  EXPECT_GT(a.points_outside, 0u);
+  EXPECT_EQ(a.first_outside.face, b.first_outside.face);
+  EXPECT_EQ(a.first_outside.sample, b.first_outside.sample);
+}
+
+TEST(NestingCheck, OpenOuterMeshIsReported) {
+  RawMesh open = make_box(-1, 1);
+  open.triangles.resize(open.triangles.size() - 6);  // drop the top face
+  const NestingReport r = check_enclosure(open, make_box(-0.5, 0.5));
+  EXPECT_FALSE(r.outer_closed);
+  EXPECT_TRUE(r.inner_closed);
+  // Five faces of a cube: winding number 5/6 at its centre, inside by the positive rule.
+  EXPECT_EQ(r.points_outside, 0u);
+}
+
+}  // namespace

@@ -1,0 +1,233 @@
+// Progressive hulls (issue 3): every level encloses the next finer one and the original (outer),
+// or is enclosed by them (inner), checked by the independent nesting checker; on the built-in
+// models, on hard cases built here, and at extreme scales and offsets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "hull/nesting_check.h"
+#include "hull/progressive_hull.h"
+#include "mesh/builtin_models.h"
+#include "mesh/clean_mesh.h"
+#include "mesh/input_error.h"
+#include "mesh/load_mesh.h"
+#include "mesh/mesh_measures.h"
+#include "mesh/mesh_topology.h"
+#include "mesh/self_intersections.h"
+#include "test_support.h"
+
+using namespace silclip;
+
+namespace {
+
+std::size_t self_intersections(const RawMesh& m) {
+  return count_self_intersections(m.positions.data(), m.vertex_count(), m.triangles.data(), m.face_count());
+}
+
+bool finite(const RawMesh& m) {
+  for (double x : m.positions)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+// Checks `levels` evenly spaced levels of one direction: each encloses (outer) or is enclosed
+// by (inner) the next finer level and the original, is closed and manifold, creates no
+// intersection the original did not have, and its volume moves monotonically.
+void expect_nested_sequence(ProgressiveHull& h, bool inner, int levels) {
+  const RawMesh& original = h.original();
+  const double v0 = signed_volume(original);
+  const std::size_t base_pairs = self_intersections(original);
+  const int last = inner ? h.min_level() : h.max_level();
+  ASSERT_NE(last, 0) << "no collapse happened";
+  RawMesh finer = original;
+  double previous_volume = v0;
+  for (int i = 1; i <= levels; ++i) {
+    const int level = static_cast<int>(std::lround(static_cast<double>(last) * i / levels));
+    h.set_level(level);
+    const RawMesh coarse = h.mesh();
+    ASSERT_TRUE(finite(coarse)) << "level " << level;
+    const TopologyReport t = analyze_topology(coarse);
+    EXPECT_TRUE(t.closed() && t.manifold() && t.oriented()) << "level " << level;
+    const NestingReport to_finer = inner ? check_enclosure(finer, coarse) : check_enclosure(coarse, finer);
+    EXPECT_TRUE(to_finer.nested()) << "level " << level << " vs the previous: " << to_finer.message();
+    const NestingReport to_original = inner ? check_enclosure(original, coarse) : check_enclosure(coarse, original);
+    EXPECT_TRUE(to_original.nested()) << "level " << level << " vs the original: " << to_original.message();
+    EXPECT_LE(self_intersections(coarse), base_pairs) << "level " << level;
+    const double v = signed_volume(coarse);
+    if (inner) EXPECT_LE(v, previous_volume * (1 + 1e-12)) << "level " << level;
+    else EXPECT_GE(v, previous_volume * (1 - 1e-12)) << "level " << level;
+    previous_volume = v;
+    finer = coarse;
+  }
+}
+
+ProgressiveHull build_both(const RawMesh& m, std::size_t target) {
+  HullOptions o;
+  o.target_faces = target;
+  o.outer = o.inner = true;
+  return ProgressiveHull::build(m, o);
+}
+
+// A cube whose faces are n x n grids of coplanar triangles.
+RawMesh gridded_cube(int n) {
+  RawMesh m;
+  auto vid = [&](double x, double y, double z) {
+    m.positions.insert(m.positions.end(), {x, y, z});
+    return static_cast<std::uint32_t>(m.vertex_count() - 1);
+  };
+  // Six faces; vertices are duplicated along the cube's edges and welded by clean_mesh.
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      std::vector<std::uint32_t> ids((n + 1) * (n + 1));
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+          double p[3];
+          p[axis] = side;
+          p[(axis + 1) % 3] = static_cast<double>(i) / n;
+          p[(axis + 2) % 3] = static_cast<double>(j) / n;
+          ids[i * (n + 1) + j] = vid(p[0], p[1], p[2]);
+        }
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          std::uint32_t a = ids[i * (n + 1) + j], b = ids[(i + 1) * (n + 1) + j], c = ids[(i + 1) * (n + 1) + j + 1],
+                        d = ids[i * (n + 1) + j + 1];
+          if (side == 1) m.triangles.insert(m.triangles.end(), {a, b, c, a, c, d});
+          else m.triangles.insert(m.triangles.end(), {a, c, b, a, d, c});
+        }
+    }
+  clean_mesh(m);
+  if (signed_volume(m) < 0) flip_orientation(m);
+  return m;
+}
+
+// A bipyramid whose two apexes have the given valence.
+RawMesh bipyramid(int valence, double height) {
+  RawMesh m;
+  m.positions = {0, 0, height, 0, 0, -height};
+  for (int i = 0; i < valence; ++i) {
+    const double a = 2 * M_PI * i / valence;
+    m.positions.insert(m.positions.end(), {std::cos(a), std::sin(a), 0});
+  }
+  for (int i = 0; i < valence; ++i) {
+    const std::uint32_t p = 2 + i, q = 2 + (i + 1) % valence;
+    m.triangles.insert(m.triangles.end(), {0, p, q, 1, q, p});
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(ProgressiveHull, SphereOuterAndInnerAreNestedAtEveryLevel) {
+  ProgressiveHull h = build_both(make_icosphere(3), 40);
+  EXPECT_LE(h.faces_at_level(h.max_level()), 44u);
+  expect_nested_sequence(h, false, 8);
+  expect_nested_sequence(h, true, 8);
+}
+
+TEST(ProgressiveHull, SmallKnotAndHoles3AreNested) {
+  for (const RawMesh& m : {make_torus_knot(120, 12), make_holes3(2)}) {
+    ProgressiveHull h = build_both(m, 300);
+    expect_nested_sequence(h, false, 4);
+    expect_nested_sequence(h, true, 4);
+  }
+}
+
+TEST(ProgressiveHull, SteppingRecordByRecordMatchesAFreshWalk) {
+  ProgressiveHull h = build_both(make_icosphere(2), 20);
+  h.set_level(h.max_level());
+  const RawMesh coarsest = h.mesh();
+  h.set_level(h.min_level());
+  h.set_level(0);
+  const RawMesh back = h.mesh();
+  EXPECT_EQ(back.positions, h.original().positions);
+  EXPECT_EQ(back.triangles, h.original().triangles);
+  h.set_level(h.max_level());
+  EXPECT_EQ(h.mesh().positions, coarsest.positions);
+  EXPECT_EQ(h.face_count(), h.faces_at_level(h.max_level()));
+  // Save and load: the same sequence.
+  const std::string path = silclip_test::temp_dir("hull_save") + "/sphere.phull";
+  h.save(path);
+  ProgressiveHull g = ProgressiveHull::load(path);
+  EXPECT_EQ(g.max_level(), h.max_level());
+  EXPECT_EQ(g.min_level(), h.min_level());
+  g.set_level(g.max_level());
+  EXPECT_EQ(g.mesh().positions, coarsest.positions);
+  EXPECT_EQ(g.mesh().triangles, coarsest.triangles);
+  // A truncated file is refused with an InputError, not a crash.
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+  EXPECT_THROW(ProgressiveHull::load(path), InputError);
+}
+
+TEST(ProgressiveHull, FlatCoplanarCubeIsNestedAndStaysACube) {
+  const RawMesh cube = gridded_cube(16);  // 3,072 coplanar-in-sixes triangles
+  ProgressiveHull h = build_both(cube, 12);
+  expect_nested_sequence(h, false, 4);
+  expect_nested_sequence(h, true, 4);
+  h.set_level(h.max_level());
+  // Every face plane is already optimal: the volume cannot grow.
+  EXPECT_NEAR(signed_volume(h.mesh()), 1.0, 1e-9);
+  const BoundingBox b = bounding_box(h.mesh());
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(b.min[k], 0.0, 1e-12);
+    EXPECT_NEAR(b.max[k], 1.0, 1e-12);
+  }
+}
+
+TEST(ProgressiveHull, ThinSlabNeedlesAndHighValence) {
+  // Two parallel sheets 1e-3 apart, joined at the rim: a flattened sphere.
+  RawMesh slab = make_icosphere(3);
+  for (std::size_t v = 0; v < slab.vertex_count(); ++v) slab.positions[3 * v + 2] *= 5e-4;
+  // Needles: a sphere stretched 1000x along one axis.
+  RawMesh needle = make_icosphere(2);
+  for (std::size_t v = 0; v < needle.vertex_count(); ++v) needle.positions[3 * v] *= 1000;
+  for (const RawMesh* m : {&slab, &needle}) {
+    ProgressiveHull h = build_both(*m, 40);
+    expect_nested_sequence(h, false, 4);
+    expect_nested_sequence(h, true, 4);
+  }
+  ProgressiveHull v = build_both(bipyramid(200, 0.5), 8);
+  expect_nested_sequence(v, false, 2);
+}
+
+TEST(ProgressiveHull, ScaleAndOffsetDoNotChangeTheHull) {
+  const RawMesh base = make_icosphere(4);  // 5,120 faces
+  HullOptions o;
+  o.target_faces = 500;
+  ProgressiveHull ref = ProgressiveHull::build(base, o);
+  ref.set_level(ref.max_level());
+  const double ratio = signed_volume(ref.mesh()) / signed_volume(base);
+  const double diagonal = bounding_box(base).diagonal();
+  struct Case { double scale, offset; } cases[] = {{1e-4, 0}, {1e4, 0}, {1, 1000 * diagonal}};
+  for (const auto& c : cases) {
+    RawMesh m = base;
+    for (double& x : m.positions) x = x * c.scale + c.offset;
+    ProgressiveHull h = ProgressiveHull::build(m, o);
+    h.set_level(h.max_level());
+    const RawMesh coarse = h.mesh();
+    ASSERT_TRUE(finite(coarse));
+    EXPECT_LE(coarse.face_count(), 500u);
+    EXPECT_NEAR(signed_volume(coarse) / signed_volume(m), ratio, 0.01 * ratio) << c.scale << " " << c.offset;
+    EXPECT_TRUE(check_enclosure(coarse, m).nested()) << c.scale << " " << c.offset;
+  }
+}
+
+TEST(ProgressiveHull, SharedModelsAt500AreNested) {
+  for (const char* rel : {"stanford-bunny.obj", "fandisk.obj", "cow.obj", "spot/spot_triangulated.obj"}) {
+    const std::string p = silclip_test::shared_model(rel);
+    if (p.empty()) GTEST_SKIP() << "SILCLIP_DATA_DIR unset";
+    LoadOptions lo;
+    lo.close_holes = lo.split_vertices = lo.require_closed = true;
+    const LoadedMesh lm = load_mesh(p, lo);
+    HullOptions o;
+    o.target_faces = 500;
+    o.inner = true;
+    ProgressiveHull h = ProgressiveHull::build(lm.mesh, o);
+    for (bool inner : {false, true}) {
+      h.set_level(h.level_for_faces(500, inner));
+      const RawMesh coarse = h.mesh();
+      const NestingReport r = inner ? check_enclosure(lm.mesh, coarse) : check_enclosure(coarse, lm.mesh);
+      EXPECT_TRUE(r.nested()) << rel << (inner ? " inner: " : " outer: ") << r.message();
+    }
+  }
+}
