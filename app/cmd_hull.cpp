@@ -47,6 +47,11 @@ int cmd_hull(const Args& argv) {
   const LoadedMesh lm = load_mesh(a.positional[0], lo);
   for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
   const std::size_t n_faces = lm.mesh.face_count();
+  const std::size_t input_pairs = count_self_intersections(lm.mesh.positions.data(), lm.mesh.vertex_count(),
+                                                           lm.mesh.triangles.data(), n_faces);
+  if (input_pairs)
+    std::fprintf(stderr, "silclip: warning: %s intersects itself (%zu face pairs): enclosure is not defined there\n",
+                 lm.report.source.c_str(), input_pairs);
   const long long target = a.integer("--faces", 0, 4, static_cast<long long>(n_faces));
 
   HullOptions ho;
@@ -77,13 +82,18 @@ int cmd_hull(const Args& argv) {
   j["collapses"] = st.collapses;
   j["evaluations"] = st.evaluations;
   j["refused"] = refusals_json(st.refused);
-  j["self_intersections"] =
-      count_self_intersections(coarse.positions.data(), coarse.vertex_count(), coarse.triangles.data(),
-                               coarse.face_count());
+  // Pairs of output faces that intersect, less the pairs the input already had (an upper bound
+  // on those inherited: faces of an intersecting input may survive unchanged).
+  const std::size_t output_pairs = count_self_intersections(coarse.positions.data(), coarse.vertex_count(),
+                                                            coarse.triangles.data(), coarse.face_count());
+  j["self_intersections"] = output_pairs > input_pairs ? output_pairs - input_pairs : 0;
+  j["output_self_intersections"] = output_pairs;
+  j["input_self_intersections"] = input_pairs;
   if (a.flag("--verify")) {
     const NestingReport nr = ho.inner ? check_enclosure(lm.mesh, coarse) : check_enclosure(coarse, lm.mesh);
     j["verified"] = nr.nested();
-    j["verify"] = {{"points_tested", nr.points_tested},
+    j["verify"] = {{"message", nr.message()},
+                   {"points_tested", nr.points_tested},
                    {"points_outside", nr.points_outside},
                    {"edges_tested", nr.edges_tested},
                    {"edges_crossing", nr.edges_crossing}};

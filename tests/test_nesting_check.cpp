@@ -408,6 +408,62 @@ TEST(NestingCheck, EdgeBetweenTwoSurfacePointsAcrossANotchIsCaught) {
   }
 }
 
+// A prism along x whose cross-section is the triangle (y0, z0), (y1, z1), (y2, z2); its three
+// long sides are ladders between lines parallel to x, with vertices at the given x values
+// (the first -1, the last 1) on each line. Points on two lines parallel to x are exactly
+// coplanar whatever their coordinates, also after any scaling and translation.
+RawMesh make_prism(const std::array<std::vector<double>, 3>& xs) {
+  const double y[3] = {-0.38406488549618317, -0.382360959651036, -0.5};
+  const double z[3] = {0, 0.030670665212649946, 0.015};
+  RawMesh m;
+  std::array<std::vector<std::uint32_t>, 3> line;
+  for (int l = 0; l < 3; ++l)
+    for (double x : xs[l]) line[l].push_back(add_vertex(m, {x, y[l], z[l]}));
+  const V3 centre{0, (y[0] + y[1] + y[2]) / 3, (z[0] + z[1] + z[2]) / 3};
+  auto out_of = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    const V3 A = position(m, a), B = position(m, b), C = position(m, c);
+    return V3{0, (A[1] + B[1] + C[1]) / 3 - centre[1], (A[2] + B[2] + C[2]) / 3 - centre[2]};
+  };
+  for (int l = 0; l < 3; ++l) {  // the side between line l and line l + 1
+    const auto &a = line[l], &b = line[(l + 1) % 3];
+    std::size_t i = 0, j = 0;
+    while (i + 1 < a.size() || j + 1 < b.size()) {
+      const bool step_a = j + 1 == b.size() ||
+                          (i + 1 < a.size() && xs[l][i + 1] <= xs[(l + 1) % 3][j + 1]);
+      const std::uint32_t c = step_a ? a[i + 1] : b[j + 1];
+      add_triangle(m, a[i], b[j], c, out_of(a[i], b[j], c));
+      (step_a ? i : j)++;
+    }
+  }
+  add_triangle(m, line[0].front(), line[1].front(), line[2].front(), {-1, 0, 0});
+  add_triangle(m, line[0].back(), line[1].back(), line[2].back(), {1, 0, 0});
+  return m;
+}
+
+TEST(NestingCheck, CoplanarFacesOverLongSliversAreOnTheSurface) {
+  // The same prism twice: the outer one's slanted side is a fan of long slivers (one line has
+  // only its two ends), the inner one's a ladder of 40 fair triangles. Every sample on the
+  // inner side lies in the slivers' plane up to its own rounding, about half of them on the
+  // outside; a 3D distance to a sliver is too poorly conditioned to see that they are within
+  // that rounding (about 10% of the samples were reported outside before the in-plane test).
+  std::vector<double> fine, ends{-1, 1};
+  for (int i = 0; i <= 20; ++i) fine.push_back(-1 + 0.1 * i);
+  fine.back() = 1;
+  NestingOptions o;
+  o.samples_per_face = 20;
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh outer = mapped(make_prism({fine, ends, ends}), map);
+    const RawMesh inner = mapped(make_prism({fine, fine, ends}), map);
+    const NestingReport r = check_enclosure(outer, inner, o);
+    EXPECT_TRUE(r.nested()) << r.message();
+    EXPECT_GE(r.points_on_surface, inner.vertex_count());
+    EXPECT_EQ(r.unresolved, 0u);
+    const NestingReport back = check_enclosure(inner, outer, o);
+    EXPECT_TRUE(back.nested()) << back.message();
+  }
+}
+
 TEST(NestingCheck, ReportDoesNotDependOnThreads) {
   const RawMesh outer = make_box(-1, 1, &kDent);
   const RawMesh spike = make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45}, {0.8, 0, 0.4});

@@ -219,6 +219,12 @@ TEST(ProgressiveHull, SharedModelsAt500AreNested) {
     LoadOptions lo;
     lo.close_holes = lo.split_vertices = lo.require_closed = true;
     const LoadedMesh lm = load_mesh(p, lo);
+    // Enclosure is only defined for an embedded surface: the shared cow intersects itself (its
+    // scan has 101 intersecting face pairs), so it is reported, not held to nesting.
+    if (self_intersections(lm.mesh) > 0) {
+      EXPECT_STREQ(rel, "cow.obj") << "a shared model intersects itself";
+      continue;
+    }
     HullOptions o;
     o.target_faces = 500;
     o.inner = true;

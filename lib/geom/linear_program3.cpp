@@ -79,17 +79,30 @@ void set_threshold(Workspace& w, const double c[3], double z) {
   p.b = -z;
 }
 
-// Level 1 on the line P0 + t D: adds the first `faces` box faces and slots [begin, end) and picks
-// t: the one nearest 0 (kNearest; P0 is then the line's point nearest the target) or the one
-// minimising g t. False when no t is feasible. The line is bounded by the box faces when all
-// six are among them (one of |D_k| is at least |D| / sqrt(3) > kTinyKappa); the nearest-point
-// search also copes with a half-line or a whole line (t = clamp(0, ...)).
+// An orthonormal basis (u, v) of the plane orthogonal to the unit vector n (Duff, Burgess,
+// Christensen, Hill, Kensler, Liani, Villemin: "Building an orthonormal basis, revisited",
+// JCGT 2017): continuous except across n_z = 0, accurate for every unit n.
+inline void plane_basis(const double n[3], double u[3], double v[3]) {
+  const double sign = std::copysign(1.0, n[2]);
+  const double a = -1.0 / (sign + n[2]);
+  const double b = n[0] * n[1] * a;
+  u[0] = 1.0 + sign * n[0] * n[0] * a;
+  u[1] = sign * b;
+  u[2] = -sign * n[0];
+  v[0] = b;
+  v[1] = sign + n[1] * n[1] * a;
+  v[2] = -n[1];
+}
+
+// Level 1 on the line P0 + t D, t in [lo, hi] (the square): adds the first `faces` box faces and
+// slots [begin, end) and picks t: the one nearest 0 (kNearest; P0 is then the line's point
+// nearest the target) or the one minimising g t. False when no t is feasible.
 template <bool kNearest>
-bool solve_line(const Workspace& w, const double P0[3], const double D[3], int faces, int begin,
-                int end, double R, double g, double& t) {
+bool solve_line(const Workspace& w, const double P0[3], const double D[3], double lo, double hi,
+                int faces, int begin, int end, double R, double g, double& t) {
   const double eps = w.eps;
-  double elo = -kInf, ehi = kInf;  // exact
-  double slo = -kInf, shi = kInf;  // relaxed by eps
+  double elo = lo, ehi = hi;  // exact
+  double slo = lo, shi = hi;  // relaxed by eps
   auto bound = [&](double kappa, double r) {  // kappa t >= r
     if (kappa > kTinyKappa) {
       const double ik = 1.0 / kappa;
@@ -113,100 +126,102 @@ bool solve_line(const Workspace& w, const double P0[3], const double D[3], int f
     if (!bound(dot3(Q.a, D), Q.b - dot3(Q.a, P0))) return false;
   }
   if (slo > shi) return false;
-  if (elo <= ehi) {  // both finite unless kNearest (then clamp copes with infinities)
+  if (elo <= ehi) {
     if (kNearest) {
       t = clamp_to(0.0, elo, ehi);
     } else {
       t = g > 0 ? elo : (g < 0 ? ehi : clamp_to(0.0, elo, ehi));
     }
-  } else {  // elo > ehi: both finite
+  } else {
     t = clamp_to(0.5 * (elo + ehi), slo, shi);
   }
   return true;
 }
 
-// The optimal point of the polygon plane ∩ [-Rp, Rp]^3 for the objective c: the best of the
-// plane's intersections with the cube's twelve edges (ties: the first in a fixed order). False
-// when the plane misses the cube.
-bool polygon_optimum(const double a[3], double b, const double c[3], double Rp, double x[3]) {
-  double best = kInf;
-  for (int k = 0; k < 3; ++k) {  // edges along axis k
-    if (!(std::fabs(a[k]) > kTiny)) continue;
-    const int j = (k + 1) % 3, l = (k + 2) % 3;
-    const double ia = 1.0 / a[k];
-    for (int e = 0; e < 4; ++e) {
-      const double xj = (e & 1) ? Rp : -Rp, xl = (e & 2) ? Rp : -Rp;
-      const double xk = (b - a[j] * xj - a[l] * xl) * ia;
-      if (!(std::fabs(xk) <= Rp)) continue;
-      const double z = c[k] * xk + c[j] * xj + c[l] * xl;
-      if (z < best) {
-        best = z;
-        x[k] = xk, x[j] = xj, x[l] = xl;
-      }
-    }
-  }
-  return best < kInf;
-}
-
 // Level 2: the optimum on plane i subject to the box and the slots before i, written to x.
-// kNearest: the point nearest the origin (on the plane: nearest q = b a, the origin's
-// projection), starting at q and adding the box faces, then the slots; otherwise minimise
-// c . x, starting at the optimal vertex of plane ∩ box (so the box faces need no adding, only
-// bounding each line) and adding the slots.
+// kNearest: the point nearest the origin; otherwise minimise c . x. The order in which the
+// constraints are added only matters for speed: the nearest-point search starts at the
+// origin's projection, mostly inside the box, so the box faces go first (and are mostly
+// satisfied); the linear search starts at a corner of the square, so the caller's constraints
+// go first (after them the optimum is mostly inside the box) and the box faces last.
 template <bool kNearest>
 bool solve_plane(const Workspace& w, int i, const double c[3], double R, double x[3]) {
   const Plane& P = w.plane[i];
-  const double* a = P.a;
+  double u[3], v[3];
+  plane_basis(P.a, u, v);
+  const double q[3] = {P.b * P.a[0], P.b * P.a[1], P.b * P.a[2]};
+  const double R2 = 2.0 * R;  // |q| <= 2R, and plane ∩ box lies within sqrt(3)·R of q
   const double eps = w.eps;
-  if (kNearest) {
-    for (int k = 0; k < 3; ++k) x[k] = P.b * a[k];
-  } else if (!polygon_optimum(a, P.b, c, R + eps, x)) {
-    return false;  // the plane misses the box (grown by eps), which violates it everywhere
+  double st[2] = {0, 0};
+  if (!kNearest) {
+    const double gs = dot3(c, u), gt = dot3(c, v);
+    st[0] = gs > 0 ? -R2 : (gs < 0 ? R2 : 0.0);
+    st[1] = gt > 0 ? -R2 : (gt < 0 ? R2 : 0.0);
   }
+  for (int k = 0; k < 3; ++k) x[k] = q[k] + st[0] * u[k] + st[1] * v[k];
   const int first = kNearest ? kThresholdSlot : kFirstReal;
 
-  // Plane (n, d) is violated at x by more than eps: move x to the optimum on the line
-  // plane i ∩ plane (n, d), subject to the constraints added before it.
-  auto to_line = [&](const double n[3], double d, int faces, int begin, int end) -> bool {
-    const double g = dot3(a, n);
-    const double det = 1.0 - g * g;  // |a x n|^2
-    // The line's point nearest the origin is la a + mu n, with la = (P.b - g d) / det and
-    // mu = (d - g P.b) / det, at distance^2 (P.b^2 - 2 g P.b d + d^2) / det. Parallel planes
-    // (the constraint is constant on plane i), or a line farther than 2R from the origin (the
-    // box lies within sqrt(3)·R): every point of plane i ∩ box violates it.
-    if (det < kTiny * kTiny) return false;
-    const double la_det = P.b - g * d, mu_det = d - g * P.b;
-    const double dist2_det = P.b * la_det + d * mu_det;
-    if (dist2_det > 4.0 * R * R * det) return false;
-    const double inv = 1.0 / det;
-    const double la = la_det * inv, mu = mu_det * inv;
+  // The half-plane al s + be t >= ga of plane i is violated at x by more than eps: move x to
+  // the optimum on its line, subject to the constraints added before it.
+  auto to_line = [&](double al, double be, double ga, int faces, int begin, int end) -> bool {
+    const double len2 = al * al + be * be;
+    // Nearly constant on the plane, or a line that misses the square (which lies within
+    // 2·R2 of q): every point of the square violates it.
+    if (len2 < kTiny * kTiny || ga * ga > 4.0 * R2 * R2 * len2) return false;
+    const double dx = -be, dy = al;  // direction, unnormalised
+    const double f = ga / len2;
+    const double px = al * f, py = be * f;  // the line's point nearest q
+    double lo = -kInf, hi = kInf;
+    if (std::fabs(dx) > 0.5 * kTiny) {
+      const double r = 1.0 / dx;
+      const double t0 = (-R2 - px) * r, t1 = (R2 - px) * r;
+      lo = std::max(lo, std::min(t0, t1));
+      hi = std::min(hi, std::max(t0, t1));
+    } else if (std::fabs(px) > R2) {
+      return false;
+    }
+    if (std::fabs(dy) > 0.5 * kTiny) {
+      const double r = 1.0 / dy;
+      const double t0 = (-R2 - py) * r, t1 = (R2 - py) * r;
+      lo = std::max(lo, std::min(t0, t1));
+      hi = std::min(hi, std::max(t0, t1));
+    } else if (std::fabs(py) > R2) {
+      return false;
+    }
+    // lo, hi are finite: one of |dx|, |dy| is at least |d| / sqrt(2) >= kTiny / sqrt(2).
     double P0[3], D[3];
-    for (int k = 0; k < 3; ++k) P0[k] = la * a[k] + mu * n[k];
-    D[0] = a[1] * n[2] - a[2] * n[1];
-    D[1] = a[2] * n[0] - a[0] * n[2];
-    D[2] = a[0] * n[1] - a[1] * n[0];
+    for (int k = 0; k < 3; ++k) {
+      P0[k] = q[k] + px * u[k] + py * v[k];
+      D[k] = dx * u[k] + dy * v[k];
+    }
     double t;
-    if (!solve_line<kNearest>(w, P0, D, faces, begin, end, R, kNearest ? 0.0 : dot3(c, D), t))
+    if (!solve_line<kNearest>(w, P0, D, lo, hi, faces, begin, end, R, kNearest ? 0.0 : dot3(c, D),
+                              t))
       return false;
     for (int k = 0; k < 3; ++k) x[k] = P0[k] + t * D[k];
     return true;
   };
-  if (kNearest) {
+  auto add_faces = [&](int begin, int end) -> bool {  // the box faces, after slots [begin, end)
     for (int f = 0; f < 6; ++f) {
       const int k = f >> 1;
       const double sign = face_sign(f);
-      if (sign * x[k] < -R - eps) {
-        double n[3] = {0, 0, 0};
-        n[k] = sign;
-        if (!to_line(n, -R, f, first, first)) return false;
-      }
+      if (sign * x[k] < -R - eps &&
+          !to_line(sign * u[k], sign * v[k], -R - sign * q[k], f, begin, end))
+        return false;
     }
-  }
-  for (int j = first; j < i; ++j) {
-    const Plane& Q = w.plane[j];
-    if (dot3(Q.a, x) < Q.b - eps && !to_line(Q.a, Q.b, 6, first, j)) return false;
-  }
-  return true;
+    return true;
+  };
+  auto add_slots = [&](int faces) -> bool {  // slots first..i-1, after `faces` box faces
+    for (int j = first; j < i; ++j) {
+      const Plane& Q = w.plane[j];
+      if (dot3(Q.a, x) < Q.b - eps &&
+          !to_line(dot3(Q.a, u), dot3(Q.a, v), Q.b - dot3(Q.a, q), faces, first, j))
+        return false;
+    }
+    return true;
+  };
+  if (kNearest) return add_faces(first, first) && add_slots(6);
+  return add_slots(0) && add_faces(first, i);
 }
 
 // Level 3 over the box [-R, R]^3 and the slots (from 0 for the nearest point, from 1 for the

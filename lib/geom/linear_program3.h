@@ -22,7 +22,11 @@
 // So v is always the point nearest m among the near-optimal points of the box; among a whole
 // optimal facet (a flat neighbourhood, all planes alike) that is the projection of m onto it,
 // and where the planes are nearly parallel and the exact optimum flies far away, the box (and so
-// the status) says so.
+// the status) says so. Near-optimal, not optimal: c . v may exceed the optimum by up to
+// tol·|c|·h. At a well-defined vertex that moves v about tol·h towards m (off the vertex, on the
+// feasible side); where the planes differ by angles near tol, the whole near-flat region counts
+// and v is its point nearest m, not the far vertex rounding would pick. (c is used only through
+// its direction; the magnitude matters only for telling c == 0 apart.)
 //
 // Statuses, exactly (tol = objective_tolerance, eps = feasibility_tolerance, in units of h, for
 // the unit objective ĉ; "feasible" means every constraint satisfied within eps·h):
@@ -45,7 +49,8 @@
 //    with unit normals and unit objective, so every tolerance is relative to h, |c| and |n_f|,
 //    none is absolute. Inputs scaled by s (points, m, h by s; normals and c by any positive
 //    factor) or translated (points and m) give the same (v - m) / h up to the rounding of the
-//    inputs themselves (about 1e-13 at a translation of 1e3·h).
+//    inputs themselves (measured: within 3e-12 for scales 1e-4 and 1e4 and translations by
+//    1e3·h). Best accuracy: pass points (and m = 0) relative to the edge midpoint.
 //  - Deterministic: the constraints are shuffled by a fixed generator seeded from `count`
 //    only, so one input always gives bit-identical output; no global state, thread-safe.
 //    Reordering the constraints changes v by rounding only where v is unique (always in exact
@@ -58,7 +63,8 @@
 //  - v satisfies every constraint within eps·h + rounding, not exactly: the caller verifies
 //    with exact predicates (orient3d) and, if rounding lands v inside a plane, solves again
 //    with a small outward_margin, moves v, or refuses.
-//  - No allocation: about 15 KB of stack. Expected time linear in count (Seidel).
+//  - No allocation: about 10 KB of stack. Expected time linear in count (Seidel's bound), about
+//    1 µs for a typical edge neighbourhood of 10 to 12 faces.
 #pragma once
 
 namespace silclip {
@@ -99,7 +105,8 @@ struct LinearProgram3Options {
 //   m, h     the box centre (the edge midpoint) and half-width (> 0)
 //   v        out: the placed vertex (always finite; m when there is no solution)
 //   tight    out, optional (nullptr or count bytes): 1 where v lies within tight_tolerance·h of
-//            the constraint's plane, else 0 (all 0 unless Optimal or BoxLimited)
+//            the constraint's plane (as moved by outward_margin) or inside it, else 0; all 0
+//            unless Optimal or BoxLimited; not written when count is out of range
 //   options  optional; nullptr means the defaults
 LinearProgram3Status linear_program3(int count, const double* normals, const double* points,
                                      const double c[3], const double m[3], double h, double v[3],

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -246,15 +247,14 @@ void winding_numbers(const double* positions, const std::uint32_t* triangles,
                      double* winding, std::uint8_t* near_surface,
                      const WindingNumberOptions& options) {
   if (query_count == 0) return;
-  std::vector<Hierarchy> tree;  // empty: brute force
-  if (options.hierarchical && face_count > kLeafFaces)
-    tree.emplace_back(positions, triangles, face_count);
+  std::optional<Hierarchy> tree;  // none: brute force
+  if (options.hierarchical && face_count > kLeafFaces) tree.emplace(positions, triangles, face_count);
 
   auto one = [&](std::size_t i) {
     bool near = false;
     const double* q = queries + 3 * i;
-    winding[i] = tree.empty() ? winding_number(positions, triangles, face_count, q, &near)
-                              : tree.front().evaluate(q, near) / kFourPi;
+    winding[i] = tree ? tree->evaluate(q, near) / kFourPi
+                      : winding_number(positions, triangles, face_count, q, &near);
     if (near_surface) near_surface[i] = near ? 1 : 0;
   };
 

@@ -11,8 +11,10 @@ void FaceBoxTree::build(const std::vector<double>& boxes, const std::vector<std:
   faces_.clear();
   for (std::uint32_t f = 0; f < nf; ++f)
     if (live[f]) faces_.push_back(f);
-  stale.assign(nf, 0);
+  dead_.assign(nf, 0);
+  leaf_of_.assign(nf, UINT32_MAX);
   nodes_.clear();
+  parent_.clear();
   if (faces_.empty()) return;
   nodes_.reserve(2 * faces_.size() / 4 + 8);
   // Iterative median split on the longest axis of the centroids; leaves of at most 8 faces, so
@@ -20,6 +22,7 @@ void FaceBoxTree::build(const std::vector<double>& boxes, const std::vector<std:
   struct Task { std::uint32_t node, first, count; };
   std::vector<Task> tasks;
   nodes_.push_back({});
+  parent_.assign(1, UINT32_MAX);
   tasks.push_back({0, 0, static_cast<std::uint32_t>(faces_.size())});
   while (!tasks.empty()) {
     const Task t = tasks.back();
@@ -41,6 +44,7 @@ void FaceBoxTree::build(const std::vector<double>& boxes, const std::vector<std:
       n.first = t.first;
       n.count = t.count;
       nodes_[t.node] = n;
+      for (std::uint32_t i = t.first; i < t.first + t.count; ++i) leaf_of_[faces_[i]] = t.node;
       continue;
     }
     int axis = 0;
@@ -57,8 +61,34 @@ void FaceBoxTree::build(const std::vector<double>& boxes, const std::vector<std:
     nodes_[t.node] = n;
     nodes_.push_back({});
     nodes_.push_back({});
+    parent_.resize(nodes_.size(), UINT32_MAX);
+    parent_[n.first] = parent_[n.first + 1] = t.node;
     tasks.push_back({n.first, t.first, half});
     tasks.push_back({n.first + 1, t.first + half, t.count - half});
+  }
+}
+
+void FaceBoxTree::refit_leaf(std::uint32_t node) {
+  Node& n = nodes_[node];
+  for (int k = 0; k < 3; ++k) n.lo[k] = HUGE_VAL, n.hi[k] = -HUGE_VAL;
+  for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+    const std::uint32_t f = faces_[i];
+    if (dead_[f]) continue;
+    const double* b = &(*boxes_)[6 * static_cast<std::size_t>(f)];
+    for (int k = 0; k < 3; ++k) n.lo[k] = std::min(n.lo[k], b[k]), n.hi[k] = std::max(n.hi[k], b[3 + k]);
+  }
+}
+
+void FaceBoxTree::refit(std::uint32_t f, bool dead) {
+  if (f >= leaf_of_.size() || leaf_of_[f] == UINT32_MAX) return;
+  if (dead) dead_[f] = 1;
+  std::uint32_t node = leaf_of_[f];
+  refit_leaf(node);
+  for (node = parent_[node]; node != UINT32_MAX; node = parent_[node]) {
+    Node& n = nodes_[node];
+    const Node& a = nodes_[n.first];
+    const Node& b = nodes_[n.first + 1];
+    for (int k = 0; k < 3; ++k) n.lo[k] = std::min(a.lo[k], b.lo[k]), n.hi[k] = std::max(a.hi[k], b.hi[k]);
   }
 }
 

@@ -171,8 +171,8 @@ struct HullBuilder {
         if (mesh_triangles_intersect(v, &new_faces[6 * f], &new_faces[6 * f + 3], &new_ids[3 * f], v,
                                      &new_faces[6 * g], &new_faces[6 * g + 3], &new_ids[3 * g]))
           return ++stats.refused.intersection, false;
-    // Against every other face of the current mesh (the tree, then the faces changed since it
-    // was built), except those of F^{i+1}, which the collapse replaces.
+    // Against every other face of the current mesh (face_box_tree.h), except those of F^{i+1},
+    // which the collapse replaces.
     ++patch_mark;
     for (auto fh : old_handles) in_patch[fh.idx()] = patch_mark;
     for (std::size_t f = 0; f < nnew; ++f) {
@@ -198,11 +198,6 @@ struct HullBuilder {
         return mesh_triangles_intersect(v, q, r, &new_ids[3 * f], p, p + 3, p + 6, ids);
       };
       if (tree.query(lo, hi, hits)) return ++stats.refused.intersection, false;
-      for (std::uint32_t g : recent) {
-        const double* bx = &boxes[6 * static_cast<std::size_t>(g)];
-        if (bx[0] > hi[0] || bx[3] < lo[0] || bx[1] > hi[1] || bx[4] < lo[1] || bx[2] > hi[2] || bx[5] < lo[2]) continue;
-        if (hits(g)) return ++stats.refused.intersection, false;
-      }
     }
     return true;
   }
@@ -210,7 +205,6 @@ struct HullBuilder {
   // Global intersection index (see face_box_tree.h).
   FaceBoxTree tree;
   std::vector<double> boxes;            // 6 per face id, current
-  std::vector<std::uint32_t> recent;    // faces changed since the tree was built
   std::vector<std::uint32_t> in_patch;  // per face id: patch_mark when in the current F^{i+1}
   std::uint32_t patch_mark = 0;
   std::size_t live_faces = 0;
@@ -229,7 +223,6 @@ struct HullBuilder {
     for (auto fh : m.faces())
       if (!m.status(fh).deleted()) live[fh.idx()] = 1;
     tree.build(boxes, live);
-    recent.clear();
   }
 
   std::vector<TriMesh::FaceHandle> ring_faces;
@@ -255,19 +248,19 @@ struct HullBuilder {
     }
     r.changed_end = static_cast<std::uint32_t>(changed.size());
     records.push_back(r);
-    for (std::uint32_t f : r.removed)
-      if (f != UINT32_MAX && !tree.stale.empty()) tree.stale[f] = 1;
     m.collapse(h);
     m.set_point(to, TriMesh::Point(v[0], v[1], v[2]));
     ++stats.collapses;
     live_faces -= (r.removed[0] != UINT32_MAX) + (r.removed[1] != UINT32_MAX);
     if (opt.check_intersections) {
+      for (std::uint32_t f : r.removed)
+        if (f != UINT32_MAX) tree.refit(f, true);
       for (auto fh : m.vf_range(to)) {
         update_box(fh);
-        tree.stale[fh.idx()] = 1;
-        recent.push_back(static_cast<std::uint32_t>(fh.idx()));
+        tree.refit(static_cast<std::uint32_t>(fh.idx()));
       }
-      if (recent.size() > std::max<std::size_t>(1024, live_faces / 8)) rebuild_tree();
+      // Refitted boxes only grow around the coarsening mesh; rebuild when it has halved.
+      if (2 * live_faces < tree.indexed_faces() && live_faces > 64) rebuild_tree();
     }
     // Every edge whose neighbourhood changed: those with an endpoint in the closed 1-ring of `to`.
     for (auto w : m.vv_range(to))

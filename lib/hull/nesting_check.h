@@ -22,7 +22,9 @@
 //      an exact orient3d, a new direction when the segment grazes an edge or corner. A face
 //      sample is itself rounded (it is computed, not given), so a sample found outside by less
 //      than the rounding of its own construction (16 ulps of its coordinates) is counted as on
-//      the surface, and only then.
+//      the surface, and only then; when its face lies exactly in the plane of a face of
+//      `outer` (orient3d == 0 at its three corners) that distance is measured in the plane,
+//      which stays well conditioned for the long slivers a hull is made of.
 //  (b) edges of `inner` against faces of `outer` (bounding-volume hierarchy, closed boxes): an
 //      edge counts as crossing when it has points strictly outside `outer` although it may have
 //      both endpoints inside — it passes out and back in. Decided exactly:

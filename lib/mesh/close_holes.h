@@ -1,6 +1,7 @@
 // silclip — closing the boundary loops of an open mesh.
 //
-// Each loop is closed by a fan of triangles around one new vertex at the loop's centroid,
+// Each loop is closed by a fan of triangles around one new vertex at the loop's centroid (moved
+// along the loop's normal when the fan about the centroid would cut through the mesh or itself),
 // oriented with the mesh: boundary half-edge a→b of a face gets the new face (b, a, c), so the
 // edge is then used once in each direction. This is how the paper's bunny (69,674 faces) is
 // made from the scanned one (69,451 faces, 5 loops, 223 boundary edges). New vertices take the
