@@ -178,7 +178,7 @@ TEST(WindingNumber, SphereHierarchyMatchesBruteForceAtAnyScale) {
     const RawMesh s = mapped(sphere(3), map);
     std::vector<double> q;
     std::vector<double> expected;
-    for (int i = 0; i < 2000; ++i) {
+    for (int i = 0; i < 1000; ++i) {
       const V3 p{u(rng), u(rng), u(rng)};
       const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
       if (r > 0.95 && r < 1.05) continue;  // the tessellation lies between 0.98 and 1

@@ -730,7 +730,11 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
       const std::size_t i = vertex_points + f * static_cast<std::size_t>(per_face) + static_cast<std::size_t>(s);
       for (int k = 0; k < 3; ++k)
         points[3 * i + k] = A[k] + (beta * (B[k] - A[k]) + gamma * (C[k] - A[k]));
-      tolerance[i] = 16 * DBL_EPSILON * (magnitude + size);
+      // Rounding of the sample's construction, and of the distance to a long sliver of outer
+      // (whose projection loses ~eps x its length / width): a sample that far from outer's surface
+      // counts as on it. 1e-9 of the inner face's size is far below any violation that matters
+      // (the vertices and every edge crossing are decided exactly), far above rounding.
+      tolerance[i] = std::max(16 * DBL_EPSILON * (magnitude + size), 1e-9 * size);
     }
   }
   std::vector<double> winding(n_points);
