@@ -257,14 +257,14 @@ struct Mesh {
     std::sort(edge_faces.begin(), edge_faces.end(), edge_less);
     closed = true;
     for (std::size_t k = 0; k < edge_faces.size() && closed;) {
-      std::size_t m = k;
+      std::size_t end = k;
       long balance = 0;
-      for (; m < edge_faces.size() && edge_faces[m].lo == edge_faces[k].lo &&
-             edge_faces[m].hi == edge_faces[k].hi;
-           ++m)
-        balance += has_directed(edge_faces[m].face, edge_faces[m].lo, edge_faces[m].hi) ? 1 : -1;
+      for (; end < edge_faces.size() && edge_faces[end].lo == edge_faces[k].lo &&
+             edge_faces[end].hi == edge_faces[k].hi;
+           ++end)
+        balance += has_directed(edge_faces[end].face, edge_faces[end].lo, edge_faces[end].hi) ? 1 : -1;
       closed = balance == 0;
-      k = m;
+      k = end;
     }
   }
 
