@@ -175,36 +175,54 @@ struct HullBuilder {
     // which the collapse replaces.
     ++patch_mark;
     for (auto fh : old_handles) in_patch[fh.idx()] = patch_mark;
+    // One traversal with the union of the new faces' boxes; each face found is then tested
+    // against the new faces whose own boxes it overlaps.
+    new_boxes.resize(6 * nnew);
+    double lo[3] = {v[0], v[1], v[2]}, hi[3] = {v[0], v[1], v[2]};
     for (std::size_t f = 0; f < nnew; ++f) {
       const double* q = &new_faces[6 * f];
       const double* r = &new_faces[6 * f + 3];
-      double lo[3], hi[3];
+      double* bx = &new_boxes[6 * f];
       for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min({v[k], q[k], r[k]});
-        hi[k] = std::max({v[k], q[k], r[k]});
+        bx[k] = std::min({v[k], q[k], r[k]});
+        bx[3 + k] = std::max({v[k], q[k], r[k]});
+        lo[k] = std::min(lo[k], bx[k]);
+        hi[k] = std::max(hi[k], bx[3 + k]);
       }
-      auto hits = [&](std::uint32_t g) {
-        const TriMesh::FaceHandle gh(static_cast<int>(g));
-        if (in_patch[g] == patch_mark || m.status(gh).deleted()) return false;
-        std::uint32_t ids[3];
-        double p[9];
-        int k = 0;
-        for (auto w : m.fv_range(gh)) {
-          const auto& pt = m.point(w);
-          ids[k] = static_cast<std::uint32_t>(w.idx());
-          p[3 * k] = pt[0], p[3 * k + 1] = pt[1], p[3 * k + 2] = pt[2];
-          ++k;
-        }
-        return mesh_triangles_intersect(v, q, r, &new_ids[3 * f], p, p + 3, p + 6, ids);
-      };
-      if (tree.query(lo, hi, hits)) return ++stats.refused.intersection, false;
     }
+    auto hits = [&](std::uint32_t g) {
+      const TriMesh::FaceHandle gh(static_cast<int>(g));
+      if (in_patch[g] == patch_mark || m.status(gh).deleted()) return false;
+      const double* gb = &boxes[6 * static_cast<std::size_t>(g)];
+      std::uint32_t ids[3];
+      double p[9];
+      bool loaded = false;
+      for (std::size_t f = 0; f < nnew; ++f) {
+        const double* bx = &new_boxes[6 * f];
+        if (bx[0] > gb[3] || bx[3] < gb[0] || bx[1] > gb[4] || bx[4] < gb[1] || bx[2] > gb[5] || bx[5] < gb[2]) continue;
+        if (!loaded) {
+          int k = 0;
+          for (auto w : m.fv_range(gh)) {
+            const auto& pt = m.point(w);
+            ids[k] = static_cast<std::uint32_t>(w.idx());
+            p[3 * k] = pt[0], p[3 * k + 1] = pt[1], p[3 * k + 2] = pt[2];
+            ++k;
+          }
+          loaded = true;
+        }
+        if (mesh_triangles_intersect(v, &new_faces[6 * f], &new_faces[6 * f + 3], &new_ids[3 * f], p, p + 3, p + 6, ids))
+          return true;
+      }
+      return false;
+    };
+    if (tree.query(lo, hi, hits)) return ++stats.refused.intersection, false;
     return true;
   }
 
   // Global intersection index (see face_box_tree.h).
   FaceBoxTree tree;
   std::vector<double> boxes;            // 6 per face id, current
+  std::vector<double> new_boxes;        // scratch: 6 per new face of the collapse being checked
   std::vector<std::uint32_t> in_patch;  // per face id: patch_mark when in the current F^{i+1}
   std::uint32_t patch_mark = 0;
   std::size_t live_faces = 0;

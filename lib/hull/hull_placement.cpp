@@ -62,9 +62,12 @@ Placement place_hull_vertex(const double* old_faces, std::size_t old_count, cons
   // Solve, then verify exactly in absolute coordinates (m + x rounds too). When rounding left v
   // inside a plane, solve again with the planes moved outward by a small margin relative to the
   // box, growing, before giving up.
+  auto same = [](const double* p, const double* q) { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2]; };
   auto exactly_feasible = [&](const double* v) {
     for (std::size_t f = 0; f < old_count; ++f) {
       const double* t = old_faces + 9 * f;
+      // A corner of the face is on its plane: no need to ask (and the exact path is costly).
+      if (same(v, t) || same(v, t + 3) || same(v, t + 6)) continue;
       if (orient3d(t, t + 3, t + 6, v) < 0) return false;
     }
     return true;
@@ -77,28 +80,45 @@ Placement place_hull_vertex(const double* old_faces, std::size_t old_count, cons
     out.status = PlacementStatus::kOk;
     return out;
   };
+  // The planes are moved outward by 1e-12 of the box before solving: the optimum then sits
+  // clearly outside its tight planes, so the exact check is decided by the floating-point
+  // filter instead of exact arithmetic (on the closed bunny: ~1.2 million exact evaluations
+  // avoided), at the price of a growth of 1e-12 h per collapse. If rounding still lands inside a
+  // plane, the margin grows tenfold per attempt.
+  constexpr double kFirstMargin = 1e-12;
   LinearProgram3Options lp_options;
   for (int attempt = 0; attempt < 6; ++attempt) {
-    lp_options.outward_margin = attempt == 0 ? 0.0 : 1e-11 * std::pow(10.0, attempt);
+    lp_options.outward_margin = kFirstMargin * std::pow(10.0, attempt);
     double x[3];
     const LinearProgram3Status st = linear_program3(static_cast<int>(old_count), normals, points, c, zero,
                                                     box_half_width, x, nullptr, &lp_options);
     if (st == LinearProgram3Status::BoxLimited) return out.status = PlacementStatus::kBoxLimited, out;
     if (st == LinearProgram3Status::TooManyConstraints) return out.status = PlacementStatus::kTooLarge, out;
     if (st != LinearProgram3Status::Optimal) return out.status = PlacementStatus::kInfeasible, out;
-    const double v[3] = {m[0] + x[0], m[1] + x[1], m[2] + x[2]};
-    if (exactly_feasible(v)) return accept(v);
     if (attempt == 0) {
-      // Rounding left the optimum a hair inside a plane. Where an endpoint of the edge is itself
-      // optimal (a flat or ridge neighbourhood: the whole optimal set contains it), take it: it
-      // is exactly on its planes, so the surface does not drift by the margins below.
+      // Where an endpoint of the edge is itself optimal (a flat or ridge neighbourhood: the
+      // optimal set contains it), take it: it lies exactly on its planes, so flat regions stay
+      // exactly flat instead of drifting by the margin. A float test first, so curved
+      // neighbourhoods (where no endpoint is optimal) pay nothing exact for it.
       const double cn = std::sqrt(dot(c, c));
       const double z = dot(c, x) + 1e-9 * cn * box_half_width;
       for (const double* e : {b, a}) {
         const double xe[3] = {e[0] - m[0], e[1] - m[1], e[2] - m[2]};
-        if (dot(c, xe) <= z && exactly_feasible(e)) return accept(e);
+        if (dot(c, xe) > z) continue;
+        // An endpoint is usually inside the planes of the other endpoint's faces: reject it in
+        // floating point when it clearly is, before any exact test.
+        bool clearly_inside = false;
+        for (std::size_t f = 0; f < old_count && !clearly_inside; ++f) {
+          const double* n = &normals[3 * f];
+          const double nn = std::sqrt(dot(n, n));
+          const double d[3] = {xe[0] - points[3 * f], xe[1] - points[3 * f + 1], xe[2] - points[3 * f + 2]};
+          clearly_inside = dot(n, d) < -1e-9 * nn * box_half_width;
+        }
+        if (!clearly_inside && exactly_feasible(e)) return accept(e);
       }
     }
+    const double v[3] = {m[0] + x[0], m[1] + x[1], m[2] + x[2]};
+    if (exactly_feasible(v)) return accept(v);
   }
   out.status = PlacementStatus::kRounding;
   return out;
