@@ -186,8 +186,9 @@ TEST(ProgressiveHull, ThinSlabNeedlesAndHighValence) {
     expect_nested_sequence(h, false, 4);
     expect_nested_sequence(h, true, 4);
   }
-  ProgressiveHull v = build_both(bipyramid(200, 0.5), 8);
+  ProgressiveHull v = build_both(bipyramid(200, 0.5), 8);  // two vertices of valence 200
   expect_nested_sequence(v, false, 2);
+  expect_nested_sequence(v, true, 2);
 }
 
 TEST(ProgressiveHull, ScaleAndOffsetDoNotChangeTheHull) {
@@ -235,5 +236,31 @@ TEST(ProgressiveHull, SharedModelsAt500AreNested) {
       const NestingReport r = inner ? check_enclosure(lm.mesh, coarse) : check_enclosure(coarse, lm.mesh);
       EXPECT_TRUE(r.nested()) << rel << (inner ? " inner: " : " outer: ") << r.message();
     }
+  }
+}
+
+TEST(ProgressiveHull, BunnyAtExtremeScalesAndOffsetIsNestedWithTheSameTightness) {
+  SILCLIP_REQUIRE_SHARED(path, "stanford-bunny.obj");
+  LoadOptions lo;
+  lo.close_holes = lo.require_closed = true;
+  const RawMesh base = load_mesh(path, lo).mesh;
+  HullOptions o;
+  o.target_faces = 500;
+  ProgressiveHull ref = ProgressiveHull::build(base, o);
+  ref.set_level(ref.max_level());
+  const double ratio = signed_volume(ref.mesh()) / signed_volume(base);
+  const double diagonal = bounding_box(base).diagonal();
+  struct Case { double scale, offset; } cases[] = {{1e-4, 0}, {1e4, 0}, {1, 1000 * diagonal}};
+  for (const auto& c : cases) {
+    RawMesh m = base;
+    for (double& x : m.positions) x = x * c.scale + c.offset;
+    ProgressiveHull h = ProgressiveHull::build(m, o);
+    h.set_level(h.max_level());
+    const RawMesh coarse = h.mesh();
+    ASSERT_TRUE(finite(coarse));
+    EXPECT_NEAR(signed_volume(coarse) / signed_volume(m), ratio, 0.01 * ratio) << c.scale << " " << c.offset;
+    EXPECT_EQ(self_intersections(coarse), 0u) << c.scale << " " << c.offset;
+    const NestingReport r = check_enclosure(coarse, m);
+    EXPECT_TRUE(r.nested()) << c.scale << " " << c.offset << ": " << r.message();
   }
 }
