@@ -62,6 +62,31 @@ void expect_nested_sequence(ProgressiveHull& h, bool inner, int levels) {
   }
 }
 
+// The same mesh scaled by 1e-4 and 1e4 and moved by 1000 bounding-box diagonals: nested, no
+// intersection, and the volume ratio at `target` faces within 1% of the unmoved one.
+void expect_scale_and_offset_invariant(const RawMesh& base, std::size_t target) {
+  HullOptions o;
+  o.target_faces = target;
+  ProgressiveHull ref = ProgressiveHull::build(base, o);
+  ref.set_level(ref.max_level());
+  const double ratio = signed_volume(ref.mesh()) / signed_volume(base);
+  const double diagonal = bounding_box(base).diagonal();
+  struct Case { double scale, offset; } cases[] = {{1e-4, 0}, {1e4, 0}, {1, 1000 * diagonal}};
+  for (const auto& c : cases) {
+    RawMesh m = base;
+    for (double& x : m.positions) x = x * c.scale + c.offset;
+    ProgressiveHull h = ProgressiveHull::build(m, o);
+    h.set_level(h.max_level());
+    const RawMesh coarse = h.mesh();
+    ASSERT_TRUE(finite(coarse));
+    EXPECT_LE(coarse.face_count(), target);
+    EXPECT_NEAR(signed_volume(coarse) / signed_volume(m), ratio, 0.01 * ratio) << c.scale << " " << c.offset;
+    EXPECT_EQ(self_intersections(coarse), 0u) << c.scale << " " << c.offset;
+    const NestingReport r = check_enclosure(coarse, m);
+    EXPECT_TRUE(r.nested()) << c.scale << " " << c.offset << ": " << r.message();
+  }
+}
+
 ProgressiveHull build_both(const RawMesh& m, std::size_t target) {
   HullOptions o;
   o.target_faces = target;
@@ -192,25 +217,7 @@ TEST(ProgressiveHull, ThinSlabNeedlesAndHighValence) {
 }
 
 TEST(ProgressiveHull, ScaleAndOffsetDoNotChangeTheHull) {
-  const RawMesh base = make_icosphere(4);  // 5,120 faces
-  HullOptions o;
-  o.target_faces = 500;
-  ProgressiveHull ref = ProgressiveHull::build(base, o);
-  ref.set_level(ref.max_level());
-  const double ratio = signed_volume(ref.mesh()) / signed_volume(base);
-  const double diagonal = bounding_box(base).diagonal();
-  struct Case { double scale, offset; } cases[] = {{1e-4, 0}, {1e4, 0}, {1, 1000 * diagonal}};
-  for (const auto& c : cases) {
-    RawMesh m = base;
-    for (double& x : m.positions) x = x * c.scale + c.offset;
-    ProgressiveHull h = ProgressiveHull::build(m, o);
-    h.set_level(h.max_level());
-    const RawMesh coarse = h.mesh();
-    ASSERT_TRUE(finite(coarse));
-    EXPECT_LE(coarse.face_count(), 500u);
-    EXPECT_NEAR(signed_volume(coarse) / signed_volume(m), ratio, 0.01 * ratio) << c.scale << " " << c.offset;
-    EXPECT_TRUE(check_enclosure(coarse, m).nested()) << c.scale << " " << c.offset;
-  }
+  expect_scale_and_offset_invariant(make_icosphere(4), 500);  // 5,120 faces
 }
 
 TEST(ProgressiveHull, SharedModelsAt500AreNested) {
@@ -243,24 +250,5 @@ TEST(ProgressiveHull, BunnyAtExtremeScalesAndOffsetIsNestedWithTheSameTightness)
   SILCLIP_REQUIRE_SHARED(path, "stanford-bunny.obj");
   LoadOptions lo;
   lo.close_holes = lo.require_closed = true;
-  const RawMesh base = load_mesh(path, lo).mesh;
-  HullOptions o;
-  o.target_faces = 500;
-  ProgressiveHull ref = ProgressiveHull::build(base, o);
-  ref.set_level(ref.max_level());
-  const double ratio = signed_volume(ref.mesh()) / signed_volume(base);
-  const double diagonal = bounding_box(base).diagonal();
-  struct Case { double scale, offset; } cases[] = {{1e-4, 0}, {1e4, 0}, {1, 1000 * diagonal}};
-  for (const auto& c : cases) {
-    RawMesh m = base;
-    for (double& x : m.positions) x = x * c.scale + c.offset;
-    ProgressiveHull h = ProgressiveHull::build(m, o);
-    h.set_level(h.max_level());
-    const RawMesh coarse = h.mesh();
-    ASSERT_TRUE(finite(coarse));
-    EXPECT_NEAR(signed_volume(coarse) / signed_volume(m), ratio, 0.01 * ratio) << c.scale << " " << c.offset;
-    EXPECT_EQ(self_intersections(coarse), 0u) << c.scale << " " << c.offset;
-    const NestingReport r = check_enclosure(coarse, m);
-    EXPECT_TRUE(r.nested()) << c.scale << " " << c.offset << ": " << r.message();
-  }
+  expect_scale_and_offset_invariant(load_mesh(path, lo).mesh, 500);
 }
