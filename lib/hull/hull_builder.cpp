@@ -37,6 +37,16 @@ struct HullBuilder {
   // whose cost usually moves little) only when they reach the top of the queue: a stale entry
   // is re-evaluated and pushed again instead of being collapsed.
   std::vector<std::uint8_t> dirty;
+  std::vector<std::uint8_t> queued;  // per edge: it has a current entry in the heap
+
+  // The neighbourhood of e changed. An edge waiting in the queue is re-evaluated when it
+  // reaches the top; one that is not in the queue (its last evaluation refused it) is evaluated
+  // now, since the change may have made it valid.
+  void touch(TriMesh::EdgeHandle e) {
+    if (m.status(e).deleted()) return;
+    if (queued[e.idx()]) dirty[e.idx()] = 1;
+    else evaluate(e);
+  }
   std::vector<double> placed;        // per edge: 3 doubles (the position of the last evaluation)
 
   // Scratch (no allocation in the loop once grown).
@@ -90,6 +100,7 @@ struct HullBuilder {
   void evaluate(TriMesh::EdgeHandle e) {
     const std::uint32_t s = ++stamp[e.idx()];
     dirty[e.idx()] = 0;
+    queued[e.idx()] = 0;
     int dir = 0;
     if (!m.is_collapse_ok(m.halfedge_handle(e, 0))) {
       dir = 1;
@@ -115,6 +126,7 @@ struct HullBuilder {
     }
     std::copy(p.v, p.v + 3, &placed[3 * e.idx()]);
     heap.push({std::max(0.0, p.volume_increase), static_cast<std::uint32_t>(h.idx()), s});
+    queued[e.idx()] = 1;
   }
 
   // The checks that are only worth making for the collapse about to happen.
@@ -280,16 +292,15 @@ struct HullBuilder {
       // Refitted boxes only grow around the coarsening mesh; rebuild when it has halved.
       if (2 * live_faces < tree.indexed_faces() && live_faces > 64) rebuild_tree();
     }
-    // Every edge whose neighbourhood changed: those with an endpoint in the closed 1-ring of `to`.
+    // Every edge with an endpoint in the closed 1-ring of `to` has a new neighbourhood.
     for (auto w : m.vv_range(to))
-      for (auto e : m.ve_range(w)) dirty[e.idx()] = 1;
-    for (auto e : m.ve_range(to))
-      if (!m.status(e).deleted()) evaluate(e);
+      for (auto e : m.ve_range(w)) touch(e);
   }
 
   void run(std::size_t target_faces) {
     stamp.assign(m.n_edges(), 0);
     dirty.assign(m.n_edges(), 0);
+    queued.assign(m.n_edges(), 0);
     placed.assign(3 * m.n_edges(), 0.0);
     live_faces = m.n_faces();
     if (opt.check_intersections) {
@@ -306,6 +317,7 @@ struct HullBuilder {
       const auto h = TriMesh::HalfedgeHandle(static_cast<int>(top.halfedge));
       const auto e = m.edge_handle(h);
       if (m.status(e).deleted() || stamp[e.idx()] != top.stamp) continue;  // superseded
+      queued[e.idx()] = 0;
       if (dirty[e.idx()]) {
         evaluate(e);
         continue;
