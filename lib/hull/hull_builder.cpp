@@ -52,6 +52,7 @@ struct HullBuilder {
   // Scratch (no allocation in the loop once grown).
   std::vector<double> old_faces, new_faces;
   std::vector<TriMesh::FaceHandle> old_handles;
+  std::vector<std::uint32_t> new_ids;  // 3 vertex ids per new face (the merged vertex is `to`)
 
   HullBuilder(const RawMesh& raw, const HullOptions& o, HullBuildStats& s, std::vector<CollapseRecord>& r,
               std::vector<std::uint32_t>& c)
@@ -70,20 +71,27 @@ struct HullBuilder {
     old_faces.clear();
     new_faces.clear();
     old_handles.clear();
+    new_ids.clear();
+    // Each face around vh is (vh, q, r) for an outgoing half-edge vh→q and its successor q→r,
+    // counter-clockwise. Faces around both endpoints are taken once, from `to`.
     for (auto vh : {to, from}) {
-      for (auto fh : m.vf_range(vh)) {
-        // Faces around both endpoints appear twice; keep the first.
-        bool has_from = false, has_to = false;
-        for (auto w : m.fv_range(fh)) has_from |= w == from, has_to |= w == to;
-        if (vh == from && has_to) continue;
+      const auto other = vh == to ? from : to;
+      for (auto hv : m.voh_range(vh)) {
+        const auto fh = m.face_handle(hv);
+        if (!fh.is_valid()) continue;
+        const auto q = m.to_vertex_handle(hv);
+        const auto r = m.to_vertex_handle(m.next_halfedge_handle(hv));
+        const bool on_edge = q == other || r == other;
+        if (vh == from && on_edge) continue;
         old_handles.push_back(fh);
-        for (auto w : m.fv_range(fh)) put(old_faces, m.point(w));
-        if (has_from && has_to) continue;  // vanishes
-        // Rotate so the merged vertex comes first: (v, q, r).
-        auto hf = m.halfedge_handle(fh);
-        while (m.from_vertex_handle(hf) != vh) hf = m.next_halfedge_handle(hf);
-        put(new_faces, m.point(m.to_vertex_handle(hf)));
-        put(new_faces, m.point(m.to_vertex_handle(m.next_halfedge_handle(hf))));
+        put(old_faces, m.point(vh));
+        put(old_faces, m.point(q));
+        put(old_faces, m.point(r));
+        if (on_edge) continue;  // vanishes with the edge
+        put(new_faces, m.point(q));
+        put(new_faces, m.point(r));
+        new_ids.insert(new_ids.end(), {static_cast<std::uint32_t>(to.idx()), static_cast<std::uint32_t>(q.idx()),
+                                       static_cast<std::uint32_t>(r.idx())});
       }
     }
   }
@@ -95,20 +103,14 @@ struct HullBuilder {
     return std::sqrt(l2);
   }
 
-  // The placement depends only on the neighbourhood, not on which endpoint survives; the link
-  // condition can differ, so the first direction that passes it is taken.
+  // The placement depends only on the neighbourhood, not on which endpoint survives.
   void evaluate(TriMesh::EdgeHandle e) {
     const std::uint32_t s = ++stamp[e.idx()];
     dirty[e.idx()] = 0;
     queued[e.idx()] = 0;
-    int dir = 0;
-    if (!m.is_collapse_ok(m.halfedge_handle(e, 0))) {
-      dir = 1;
-      if (!m.is_collapse_ok(m.halfedge_handle(e, 1))) {
-        ++stats.refused.link_condition;
-        return;
-      }
-    }
+    // The link condition is checked when the collapse comes up (it can change meanwhile), and
+    // there either direction may be taken: the placement does not depend on it.
+    const int dir = 0;
     const auto h = m.halfedge_handle(e, dir);
     gather(h);
     const auto a = m.point(m.from_vertex_handle(h)), b = m.point(m.to_vertex_handle(h));
@@ -165,19 +167,6 @@ struct HullBuilder {
     if (!opt.check_intersections) return true;
     // New faces against each other (mesh-aware: shared corners are not contacts) and against
     // every other face touching the 1-ring of the edge (the faces they could now cut through).
-    std::vector<std::uint32_t> new_ids;  // 3 vertex ids per new face; the merged vertex is `to`
-    new_ids.reserve(3 * nnew);
-    for (auto vh : {to, from})
-      for (auto fh : m.vf_range(vh)) {
-        bool has_from = false, has_to = false;
-        for (auto w : m.fv_range(fh)) has_from |= w == from, has_to |= w == to;
-        if ((vh == from && has_to) || (has_from && has_to)) continue;
-        auto hf = m.halfedge_handle(fh);
-        while (m.from_vertex_handle(hf) != vh) hf = m.next_halfedge_handle(hf);
-        new_ids.push_back(static_cast<std::uint32_t>(to.idx()));
-        new_ids.push_back(static_cast<std::uint32_t>(m.to_vertex_handle(hf).idx()));
-        new_ids.push_back(static_cast<std::uint32_t>(m.to_vertex_handle(m.next_halfedge_handle(hf)).idx()));
-      }
     for (std::size_t f = 0; f < nnew; ++f)
       for (std::size_t g = f + 1; g < nnew; ++g)
         if (mesh_triangles_intersect(v, &new_faces[6 * f], &new_faces[6 * f + 3], &new_ids[3 * f], v,
@@ -322,14 +311,18 @@ struct HullBuilder {
         evaluate(e);
         continue;
       }
-      if (!m.is_collapse_ok(h)) {
-        ++stats.refused.link_condition;
-        continue;
+      auto hc = h;
+      if (!m.is_collapse_ok(hc)) {
+        hc = m.opposite_halfedge_handle(h);
+        if (!m.is_collapse_ok(hc)) {
+          ++stats.refused.link_condition;
+          continue;
+        }
       }
       const double* v = &placed[3 * e.idx()];
-      if (!acceptable(h, v)) continue;  // re-evaluated when its neighbourhood changes
+      if (!acceptable(hc, v)) continue;  // re-evaluated when its neighbourhood changes
       const std::size_t removed = m.is_boundary(e) ? 1 : 2;
-      collapse(h, v, top.cost);
+      collapse(hc, v, top.cost);
       faces -= removed;
     }
   }

@@ -341,8 +341,8 @@ struct Classification {
 
 // The side of X = v + ε(r − v) (or of v itself, r null) against closed mesh m, exactly: on the
 // surface, or its winding number as the signed count of crossings of the segment from X to a
-// random far point F (every sign exact; a new F when the segment grazes an edge or lies in a
-// face's plane).
+// point F just outside the box of all faces in a random direction (every sign exact; a new
+// direction when the segment grazes an edge or lies in a face's plane).
 Classification classify(const Mesh& m, const double* v, const double* r, std::uint64_t seed) {
   Classification out;
   bool on = false;
@@ -358,12 +358,8 @@ Classification classify(const Mesh& m, const double* v, const double* r, std::ui
   }
   if (m.hierarchy.empty() || m.hierarchy.diagonal() == 0) return out;  // winding 0
   const FaceHierarchy::Node& root = m.hierarchy.root();
-  double centre_distance = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double c = 0.5 * (root.lo[k] + root.hi[k]);
-    centre_distance = std::max(centre_distance, std::fabs(v[k] - c));
-  }
-  const double reach = 2 * m.hierarchy.diagonal() + 4 * centre_distance;
+  for (int k = 0; k < 3; ++k)  // outside the box of every face: winding 0, and so is X
+    if (v[k] < root.lo[k] || v[k] > root.hi[k]) return out;
   std::uint64_t state = seed * 0x2545F4914F6CDD1Dull + 0x1234567ull;
   for (int attempt = 0; attempt < 32; ++attempt) {
     double dir[3], len2;
@@ -372,8 +368,21 @@ Classification classify(const Mesh& m, const double* v, const double* r, std::ui
       len2 = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
     } while (len2 < 0.01 || len2 > 1);
     const double len = std::sqrt(len2);
-    const double F[3] = {v[0] + reach * dir[0] / len, v[1] + reach * dir[1] / len,
-                         v[2] + reach * dir[2] / len};
+    for (double& x : dir) x /= len;
+    // F: just beyond where the ray leaves the box (a short segment visits few nodes), and
+    // strictly outside it, so that no face contains F and F's winding number is 0.
+    double exit = INFINITY;
+    for (int k = 0; k < 3; ++k)
+      if (dir[k] != 0) exit = std::min(exit, ((dir[k] > 0 ? root.hi[k] : root.lo[k]) - v[k]) / dir[k]);
+    double F[3];
+    for (double pad = 1e-3 * m.hierarchy.diagonal();; pad *= 2) {
+      bool beyond = false;
+      for (int k = 0; k < 3; ++k) {
+        F[k] = v[k] + (exit + pad) * dir[k];
+        beyond = beyond || F[k] < root.lo[k] || F[k] > root.hi[k];
+      }
+      if (beyond) break;
+    }
     bool graze = false;
     int winding = 0;
     m.hierarchy.query_segment(v, F, [&](std::uint32_t f) {
