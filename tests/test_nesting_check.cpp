@@ -134,9 +134,14 @@ double winding(const RawMesh& m, const V3& q, bool* near = nullptr) {
                                  near);
 }
 
-NestingOptions points_only_vertices() {
+using Winding = NestingOptions::Winding;
+const Winding kModes[] = {Winding::kGeneralized, Winding::kExact};
+std::string mode_name(Winding w) { return w == Winding::kExact ? "exact winding" : "generalised winding"; }
+
+NestingOptions points_only_vertices(Winding w = Winding::kAuto) {
   NestingOptions o;
   o.test_face_centroids = false;
+  o.winding = w;
   return o;
 }
 
@@ -243,28 +248,34 @@ TEST(NestingCheck, CubeEnclosesASmallerCube) {
 
 TEST(NestingCheck, ScaledSpheres) {
   const RawMesh unit = sphere(3);
+  for (const Winding mode : kModes)
   for (const Map& map : maps()) {
-    SCOPED_TRACE(map.name());
+    SCOPED_TRACE(map.name() + ", " + mode_name(mode));
+    NestingOptions o;
+    o.winding = mode;
     const RawMesh s = mapped(unit, map);
     const RawMesh larger = mapped(scaled(unit, 1.01), map), smaller = mapped(scaled(unit, 0.99), map);
-    const NestingReport in = check_enclosure(larger, s);
+    const NestingReport in = check_enclosure(larger, s, o);
+    EXPECT_EQ(in.exact_winding, mode == Winding::kExact);
     EXPECT_TRUE(in.nested()) << in.message();
     EXPECT_EQ(in.points_on_surface, 0u);
     EXPECT_EQ(in.edges_tested, 3 * unit.face_count() / 2);
-    const NestingReport out = check_enclosure(smaller, s);
+    const NestingReport out = check_enclosure(smaller, s, o);
     EXPECT_FALSE(out.nested());
     EXPECT_EQ(out.points_outside, out.points_tested);  // every vertex and centroid
     EXPECT_EQ(out.first_outside.vertex, 0);
     // The inner-hull form: the original encloses a smaller copy.
-    EXPECT_TRUE(check_enclosure(s, smaller).nested());
+    EXPECT_TRUE(check_enclosure(s, smaller, o).nested());
   }
 }
 
 TEST(NestingCheck, SphereEnclosesItself) {
   NestingOptions o;
   o.samples_per_face = 3;
+  for (const Winding mode : kModes)
   for (const Map& map : maps()) {
-    SCOPED_TRACE(map.name());
+    SCOPED_TRACE(map.name() + ", " + mode_name(mode));
+    o.winding = mode;
     const RawMesh s = mapped(sphere(2), map);
     const NestingReport r = check_enclosure(s, s, o);
     EXPECT_TRUE(r.nested()) << r.message();
@@ -303,13 +314,16 @@ void poke_out(RawMesh& inner, const RawMesh& outer, std::uint32_t v, const V3& c
 }
 
 TEST(NestingCheck, OneProtrudingVertexIsCaughtDownToTheLastBit) {
+  for (const Winding mode : kModes)
   for (const Map& map : maps()) {
     for (const double rel : {0.1, 1e-6, 1e-12}) {
-      SCOPED_TRACE(map.name() + " poke " + std::to_string(rel));
+      SCOPED_TRACE(map.name() + " poke " + std::to_string(rel) + ", " + mode_name(mode));
       const RawMesh outer = mapped(sphere(2), map);
       RawMesh inner = outer;
       poke_out(inner, outer, 5, map({0, 0, 0}), rel);
-      const NestingReport r = check_enclosure(outer, inner);
+      NestingOptions o;
+      o.winding = mode;
+      const NestingReport r = check_enclosure(outer, inner, o);
       EXPECT_FALSE(r.nested());
       EXPECT_GE(r.points_outside, 1u);
       EXPECT_EQ(r.first_outside.vertex, 5) << r.message();
@@ -336,6 +350,11 @@ TEST(NestingCheck, EdgeThatLeavesAndComesBackIsCaught) {
     const RawMesh spike = mapped(make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45},
                                                   {0.8, 0, 0.4}),
                                  map);
+    for (const Winding mode : kModes) {
+      const NestingReport c = check_enclosure(outer, spike, points_only_vertices(mode));
+      EXPECT_EQ(c.points_outside, 0u) << mode_name(mode);
+      EXPECT_EQ(c.edges_crossing, 3u) << mode_name(mode);
+    }
     const NestingReport r = check_enclosure(outer, spike, points_only_vertices());
     EXPECT_EQ(r.points_outside, 0u);
     EXPECT_EQ(r.edges_crossing, 3u) << r.message();
@@ -451,8 +470,10 @@ TEST(NestingCheck, CoplanarFacesOverLongSliversAreOnTheSurface) {
   fine.back() = 1;
   NestingOptions o;
   o.samples_per_face = 20;
+  for (const Winding mode : kModes)
   for (const Map& map : maps()) {
-    SCOPED_TRACE(map.name());
+    SCOPED_TRACE(map.name() + ", " + mode_name(mode));
+    o.winding = mode;
     const RawMesh outer = mapped(make_prism({fine, ends, ends}), map);
     const RawMesh inner = mapped(make_prism({fine, fine, ends}), map);
     const NestingReport r = check_enclosure(outer, inner, o);

@@ -228,6 +228,27 @@ bool edge_less(const EdgeFace& x, const EdgeFace& y) {
   return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
 }
 
+// Every directed edge (i, j) matched by as many (j, i): the mesh bounds a solid, and the winding
+// number is an integer off its surface (0 outside its box).
+bool is_closed(const RawMesh& m) {
+  std::vector<std::pair<std::uint64_t, int>> keyed;
+  keyed.reserve(m.triangles.size());
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const std::uint64_t i = m.triangles[3 * f + c], j = m.triangles[3 * f + (c + 1) % 3];
+      if (i != j) keyed.emplace_back(std::min(i, j) << 32 | std::max(i, j), i < j ? 1 : -1);
+    }
+  std::sort(keyed.begin(), keyed.end());
+  for (std::size_t k = 0; k < keyed.size();) {
+    long balance = 0;
+    std::size_t end = k;
+    for (; end < keyed.size() && keyed[end].first == keyed[k].first; ++end) balance += keyed[end].second;
+    if (balance != 0) return false;
+    k = end;
+  }
+  return true;
+}
+
 struct Mesh {
   const double* positions = nullptr;
   const std::uint32_t* triangles = nullptr;
@@ -255,17 +276,7 @@ struct Mesh {
       }
     }
     std::sort(edge_faces.begin(), edge_faces.end(), edge_less);
-    closed = true;
-    for (std::size_t k = 0; k < edge_faces.size() && closed;) {
-      std::size_t end = k;
-      long balance = 0;
-      for (; end < edge_faces.size() && edge_faces[end].lo == edge_faces[k].lo &&
-             edge_faces[end].hi == edge_faces[k].hi;
-           ++end)
-        balance += has_directed(edge_faces[end].face, edge_faces[end].lo, edge_faces[end].hi) ? 1 : -1;
-      closed = balance == 0;
-      k = end;
-    }
+    closed = is_closed(m);
   }
 
   const double* p(std::uint32_t v) const { return positions + 3 * static_cast<std::size_t>(v); }
@@ -746,12 +757,19 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
       tolerance[i] = std::max(16 * DBL_EPSILON * (magnitude + size), 1e-9 * size);
     }
   }
-  std::vector<double> winding(n_points);
-  std::vector<std::uint8_t> near(n_points);
-  WindingNumberOptions wopt;
-  wopt.threads = options.threads;
-  winding_numbers(outer_mesh.positions.data(), outer_mesh.triangles.data(), outer.face_count,
-                  points.data(), n_points, winding.data(), near.data(), wopt);
+  std::vector<double> winding(n_points, 0.0);
+  std::vector<std::uint8_t> near(n_points, 1);  // exact winding numbers: every point "near"
+  const bool exact_winding =
+      outer.closed && (options.winding == NestingOptions::Winding::kExact ||
+                       (options.winding == NestingOptions::Winding::kAuto &&
+                        outer.face_count > NestingOptions::kAutoExactFaces));
+  report.exact_winding = exact_winding;
+  if (!exact_winding) {
+    WindingNumberOptions wopt;
+    wopt.threads = options.threads;
+    winding_numbers(outer_mesh.positions.data(), outer_mesh.triangles.data(), outer.face_count,
+                    points.data(), n_points, winding.data(), near.data(), wopt);
+  }
   // Per point: 0 inside, 1 outside, 2 on the surface; 3 bit: decided exactly; unresolved bit.
   enum : std::uint8_t { kInside = 0, kOutside = 1, kOn = 2, kExact = 4, kUnresolved = 8 };
   std::vector<std::uint8_t> verdict(n_points);
@@ -819,15 +837,15 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
                report.edges_crossing, report.first_crossing, report.unresolved);
 
   // ---- (c) edges of outer against inner ----
-  {
+  if (options.test_outer_edges) {
     const Mesh inner(inner_mesh);
     report.inner_closed = inner.closed;
-    if (options.test_outer_edges) {
-      const auto outer_contacts = contacts_with(outer_mesh, inner, options.threads);
-      test_edges(outer_mesh, outer_contacts, inner, Want::kInside, options,
-                 report.outer_edges_tested, report.outer_edges_crossing,
-                 report.first_outer_crossing, report.unresolved);
-    }
+    const auto outer_contacts = contacts_with(outer_mesh, inner, options.threads);
+    test_edges(outer_mesh, outer_contacts, inner, Want::kInside, options,
+               report.outer_edges_tested, report.outer_edges_crossing,
+               report.first_outer_crossing, report.unresolved);
+  } else {
+    report.inner_closed = is_closed(inner_mesh);
   }
   return report;
 }

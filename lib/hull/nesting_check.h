@@ -15,8 +15,9 @@
 //  (a) points: every vertex of `inner`, and sample points on each face of `inner` (the centroid,
 //      plus samples_per_face random barycentric points, deterministic in `seed`), must have
 //      winding number of `outer` >= 1/2 or lie on `outer`. The generalised winding number
-//      (geom/winding_number.h) decides every point it does not flag as near the surface. A
-//      flagged vertex is decided exactly: on a face of `outer` by exact predicates
+//      (geom/winding_number.h) decides every point it does not flag as near the surface (or,
+//      with Winding::kExact, no point: all are decided as the flagged ones). A flagged point is
+//      decided exactly: on a face of `outer` by exact predicates
 //      (orient3d == 0 and inside the closed triangle), else by the exact winding number — the
 //      signed count of crossings of a segment from the point to a random far point, every sign
 //      an exact orient3d, a new direction when the segment grazes an edge or corner. A face
@@ -77,6 +78,16 @@ struct NestingOptions {
   bool test_inner_edges = true;     // (b)
   bool test_outer_edges = true;     // (c)
   unsigned threads = 0;             // 0: hardware_concurrency, capped at 64
+  // How (a) computes the winding number of `outer` at the points.
+  //  kGeneralized: geom/winding_number.h (hierarchical), exact tests for the points it flags.
+  //  kExact: for a closed `outer`, the exact winding number of every point, by the signed
+  //    crossing count of (a) — the same number with no floating-point sum, and faster on large
+  //    meshes (282,620 points of the 188,416-face holes3 against its 2,000-face outer hull:
+  //    1.4 s instead of 3.2 s on 2 cores; against a 20,000-face level 2.6 s instead of 10.6 s).
+  //    An open `outer` falls back to kGeneralized.
+  //  kAuto: kExact for a closed `outer` of more than kAutoExactFaces faces, else kGeneralized.
+  enum class Winding { kAuto, kGeneralized, kExact } winding = Winding::kAuto;
+  static constexpr std::size_t kAutoExactFaces = 4096;
 };
 
 struct NestingReport {
@@ -99,6 +110,7 @@ struct NestingReport {
   // whose exact ray grazed in every direction tried).
   std::size_t unresolved = 0;
   bool outer_closed = false, inner_closed = false;
+  bool exact_winding = false;  // (a) used exact winding numbers for every point (kExact)
 
   // First offenders, the lowest index of each kind (vertices before face samples; edges by
   // their sorted vertex pair); index -1 when there is none.
