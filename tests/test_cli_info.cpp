@@ -74,7 +74,7 @@ TEST(CliInfo, TextReportGoesToStdout) {
 }
 
 TEST(CliHelp, EverySubcommandHasHelp) {
-  for (const char* c : {"", "info ", "view "}) {
+  for (const char* c : {"", "info ", "view ", "hull "}) {
     const auto r = run_silclip(std::string(c) + "--help");
     EXPECT_EQ(r.exit_code, 0) << c;
     EXPECT_NE(r.out.find("usage:"), std::string::npos) << c << r.out;

@@ -244,7 +244,6 @@ struct HullBuilder {
     tree.build(boxes, live);
   }
 
-  std::vector<TriMesh::FaceHandle> ring_faces;
 
   void collapse(TriMesh::HalfedgeHandle h, const double v[3], double cost) {
     const auto from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);

@@ -38,10 +38,10 @@ struct HullOptions {
 // Why collapses were refused (candidate evaluations, not distinct edges).
 struct HullRefusals {
   std::size_t link_condition = 0, infeasible = 0, box_limited = 0, rounding = 0, degenerate = 0,
-              intersection = 0, valence = 0, normal_change = 0, boundary = 0;
+              intersection = 0, valence = 0, normal_change = 0;
   std::size_t total() const {
     return link_condition + infeasible + box_limited + rounding + degenerate + intersection + valence +
-           normal_change + boundary;
+           normal_change;
   }
 };
 
