@@ -234,6 +234,7 @@ TEST(NestingCheck, CubeEnclosesASmallerCube) {
     EXPECT_TRUE(r.nested()) << r.message();
     EXPECT_TRUE(r.outer_closed);
     EXPECT_TRUE(r.inner_closed);
+    EXPECT_TRUE(r.exact_winding);  // the default for a closed outer mesh
     EXPECT_EQ(r.points_tested, 8u + 12u);
     EXPECT_EQ(r.edges_tested, 18u);
     EXPECT_EQ(r.outer_edges_tested, 18u);
@@ -507,6 +508,7 @@ TEST(NestingCheck, OpenOuterMeshIsReported) {
   const NestingReport r = check_enclosure(open, make_box(-0.5, 0.5));
   EXPECT_FALSE(r.outer_closed);
   EXPECT_TRUE(r.inner_closed);
+  EXPECT_FALSE(r.exact_winding);
   // Five faces of a cube: winding number 5/6 at its centre, inside by the positive rule.
   EXPECT_EQ(r.points_outside, 0u);
 }

@@ -64,8 +64,11 @@ struct WindingNumberOptions {
 
 // Winding numbers at query_count points (queries: x y z each) into winding[query_count]; when
 // near_surface is not null, near_surface[i] is 1 for the flagged queries and 0 otherwise. The
-// result does not depend on the thread count. Cost: hierarchy O(F log F); each query O(F)
-// brute force, typically O(√F log F) hierarchical for a point near a compact mesh.
+// result does not depend on the thread count. Cost: hierarchy O(F log F) (0.3 s for 188k
+// faces); each query O(F) brute force (about 20 ns per face), less hierarchical — the more of
+// the mesh lies in compact patches away from q, the less: 282,620 points on the holes3 model
+// against its tight 2,000-face hull 4.1 s instead of 7.8 s on 2 cores, the bunny's 105,398
+// points in a 1,280-face sphere 0.32 s instead of 1.54 s.
 void winding_numbers(const double* positions, const std::uint32_t* triangles,
                      std::size_t face_count, const double* queries, std::size_t query_count,
                      double* winding, std::uint8_t* near_surface = nullptr,

@@ -15,12 +15,13 @@
 //  (a) points: every vertex of `inner`, and sample points on each face of `inner` (the centroid,
 //      plus samples_per_face random barycentric points, deterministic in `seed`), must have
 //      winding number of `outer` >= 1/2 or lie on `outer`. The generalised winding number
-//      (geom/winding_number.h) decides every point it does not flag as near the surface (or,
-//      with Winding::kExact, no point: all are decided as the flagged ones). A flagged point is
-//      decided exactly: on a face of `outer` by exact predicates
+//      (geom/winding_number.h) decides every point it does not flag as near the surface (with
+//      Winding::kExact, the default for a closed `outer`, no point: all are decided as the
+//      flagged ones). A flagged point is decided exactly: on a face of `outer` by exact predicates
 //      (orient3d == 0 and inside the closed triangle), else by the exact winding number — the
-//      signed count of crossings of a segment from the point to a random far point, every sign
-//      an exact orient3d, a new direction when the segment grazes an edge or corner. A face
+//      signed count of crossings of a segment from the point, in a random direction, to just
+//      outside the box of `outer`, every sign an exact orient3d, a new direction when the
+//      segment grazes an edge or corner. A face
 //      sample is itself rounded (it is computed, not given), so a sample found outside by less
 //      than the rounding of its own construction (16 ulps of its coordinates) is counted as on
 //      the surface, and only then; when its face lies exactly in the plane of a face of
@@ -79,15 +80,14 @@ struct NestingOptions {
   bool test_outer_edges = true;     // (c)
   unsigned threads = 0;             // 0: hardware_concurrency, capped at 64
   // How (a) computes the winding number of `outer` at the points.
-  //  kGeneralized: geom/winding_number.h (hierarchical), exact tests for the points it flags.
-  //  kExact: for a closed `outer`, the exact winding number of every point, by the signed
-  //    crossing count of (a) — the same number with no floating-point sum, and faster on large
-  //    meshes (282,620 points of the 188,416-face holes3 against its 2,000-face outer hull:
-  //    1.4 s instead of 3.2 s on 2 cores; against a 20,000-face level 2.6 s instead of 10.6 s).
-  //    An open `outer` falls back to kGeneralized.
-  //  kAuto: kExact for a closed `outer` of more than kAutoExactFaces faces, else kGeneralized.
+  //  kGeneralized: geom/winding_number.h (hierarchical); the points it flags near the surface
+  //    are then decided exactly. Works for open meshes too.
+  //  kExact: for a closed `outer`, every point as a flagged one: the exact winding number by the
+  //    signed crossing count described in (a) — the same integer, with no floating-point sum,
+  //    and faster at every size measured (see the numbers in nesting_check.cpp). An open
+  //    `outer` falls back to kGeneralized.
+  //  kAuto: kExact for a closed `outer`, else kGeneralized.
   enum class Winding { kAuto, kGeneralized, kExact } winding = Winding::kAuto;
-  static constexpr std::size_t kAutoExactFaces = 4096;
 };
 
 struct NestingReport {
@@ -110,7 +110,7 @@ struct NestingReport {
   // whose exact ray grazed in every direction tried).
   std::size_t unresolved = 0;
   bool outer_closed = false, inner_closed = false;
-  bool exact_winding = false;  // (a) used exact winding numbers for every point (kExact)
+  bool exact_winding = false;  // (a) decided every point by its exact winding number
 
   // First offenders, the lowest index of each kind (vertices before face samples; edges by
   // their sorted vertex pair); index -1 when there is none.
