@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <queue>
+#include <thread>
 
 #include "geom/robust_predicates.h"
 #include "geom/triangle_triangle.h"
@@ -49,10 +50,14 @@ struct HullBuilder {
   }
   std::vector<double> placed;        // per edge: 3 doubles (the position of the last evaluation)
 
-  // Scratch (no allocation in the loop once grown).
-  std::vector<double> old_faces, new_faces;
-  std::vector<TriMesh::FaceHandle> old_handles;
-  std::vector<std::uint32_t> new_ids;  // 3 vertex ids per new face (the merged vertex is `to`)
+  // One collapse's neighbourhood (no allocation in the loop once grown); one per thread when
+  // the initial placements are computed in parallel.
+  struct Scratch {
+    std::vector<double> old_faces, new_faces;
+    std::vector<TriMesh::FaceHandle> old_handles;
+    std::vector<std::uint32_t> new_ids;  // 3 vertex ids per new face (the merged vertex is `to`)
+  };
+  Scratch scratch;
 
   HullBuilder(const RawMesh& raw, const HullOptions& o, HullBuildStats& s, std::vector<CollapseRecord>& r,
               std::vector<std::uint32_t>& c)
@@ -66,12 +71,12 @@ struct HullBuilder {
 
   // Gathers F^{i+1} (faces around from and to) and F^i (those not on the edge, with `from`
   // replaced by the merged vertex) for halfedge h: from → to.
-  void gather(TriMesh::HalfedgeHandle h) {
+  void gather(TriMesh::HalfedgeHandle h, Scratch& sc) const {
     const auto from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
-    old_faces.clear();
-    new_faces.clear();
-    old_handles.clear();
-    new_ids.clear();
+    sc.old_faces.clear();
+    sc.new_faces.clear();
+    sc.old_handles.clear();
+    sc.new_ids.clear();
     // Each face around vh is (vh, q, r) for an outgoing half-edge vh→q and its successor q→r,
     // counter-clockwise. Faces around both endpoints are taken once, from `to`.
     for (auto vh : {to, from}) {
@@ -83,20 +88,20 @@ struct HullBuilder {
         const auto r = m.to_vertex_handle(m.next_halfedge_handle(hv));
         const bool on_edge = q == other || r == other;
         if (vh == from && on_edge) continue;
-        old_handles.push_back(fh);
-        put(old_faces, m.point(vh));
-        put(old_faces, m.point(q));
-        put(old_faces, m.point(r));
+        sc.old_handles.push_back(fh);
+        put(sc.old_faces, m.point(vh));
+        put(sc.old_faces, m.point(q));
+        put(sc.old_faces, m.point(r));
         if (on_edge) continue;  // vanishes with the edge
-        put(new_faces, m.point(q));
-        put(new_faces, m.point(r));
-        new_ids.insert(new_ids.end(), {static_cast<std::uint32_t>(to.idx()), static_cast<std::uint32_t>(q.idx()),
+        put(sc.new_faces, m.point(q));
+        put(sc.new_faces, m.point(r));
+        sc.new_ids.insert(sc.new_ids.end(), {static_cast<std::uint32_t>(to.idx()), static_cast<std::uint32_t>(q.idx()),
                                        static_cast<std::uint32_t>(r.idx())});
       }
     }
   }
 
-  double longest_local_edge(TriMesh::HalfedgeHandle h) {
+  double longest_local_edge(TriMesh::HalfedgeHandle h) const {
     double l2 = 0;
     for (auto vh : {m.from_vertex_handle(h), m.to_vertex_handle(h)})
       for (auto w : m.vv_range(vh)) l2 = std::max(l2, (m.point(w) - m.point(vh)).sqrnorm());
@@ -104,21 +109,24 @@ struct HullBuilder {
   }
 
   // The placement depends only on the neighbourhood, not on which endpoint survives.
-  void evaluate(TriMesh::EdgeHandle e) {
+  // The placement of edge e's collapse (read-only: safe on several threads, one Scratch each).
+  // The link condition is checked when the collapse comes up (it can change meanwhile), and
+  // there either direction may be taken: the placement does not depend on it.
+  Placement place(TriMesh::EdgeHandle e, Scratch& sc) const {
+    const auto h = m.halfedge_handle(e, 0);
+    gather(h, sc);
+    const auto a = m.point(m.from_vertex_handle(h)), b = m.point(m.to_vertex_handle(h));
+    const double pa[3] = {a[0], a[1], a[2]}, pb[3] = {b[0], b[1], b[2]};
+    return place_hull_vertex(sc.old_faces.data(), sc.old_faces.size() / 9, sc.new_faces.data(),
+                             sc.new_faces.size() / 6, pa, pb, opt.box_edge_lengths * longest_local_edge(h));
+  }
+
+  // Records a placement: queued when valid, counted by reason when not.
+  void enqueue(TriMesh::EdgeHandle e, const Placement& p) {
     const std::uint32_t s = ++stamp[e.idx()];
     dirty[e.idx()] = 0;
     queued[e.idx()] = 0;
-    // The link condition is checked when the collapse comes up (it can change meanwhile), and
-    // there either direction may be taken: the placement does not depend on it.
-    const int dir = 0;
-    const auto h = m.halfedge_handle(e, dir);
-    gather(h);
-    const auto a = m.point(m.from_vertex_handle(h)), b = m.point(m.to_vertex_handle(h));
-    const double pa[3] = {a[0], a[1], a[2]}, pb[3] = {b[0], b[1], b[2]};
     ++stats.evaluations;
-    const Placement p = place_hull_vertex(old_faces.data(), old_faces.size() / 9, new_faces.data(),
-                                          new_faces.size() / 6, pa, pb,
-                                          opt.box_edge_lengths * longest_local_edge(h));
     switch (p.status) {
       case PlacementStatus::kOk: break;
       case PlacementStatus::kInfeasible: ++stats.refused.infeasible; return;
@@ -127,34 +135,57 @@ struct HullBuilder {
       case PlacementStatus::kTooLarge: ++stats.refused.valence; return;
     }
     std::copy(p.v, p.v + 3, &placed[3 * e.idx()]);
-    heap.push({std::max(0.0, p.volume_increase), static_cast<std::uint32_t>(h.idx()), s});
+    heap.push({std::max(0.0, p.volume_increase), static_cast<std::uint32_t>(m.halfedge_handle(e, 0).idx()), s});
     queued[e.idx()] = 1;
+  }
+
+  void evaluate(TriMesh::EdgeHandle e) { enqueue(e, place(e, scratch)); }
+
+  // The first placement of every edge, on all cores: half of all placements of a build happen
+  // here, and they only read the mesh.
+  void evaluate_all() {
+    const std::size_t ne = m.n_edges();
+    std::vector<Placement> initial(ne);
+    const unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+    if (threads == 1 || ne < 4096) {
+      for (std::size_t i = 0; i < ne; ++i) initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), scratch);
+    } else {
+      std::vector<std::thread> pool;
+      for (unsigned t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+          Scratch sc;
+          for (std::size_t i = t; i < ne; i += threads) initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), sc);
+        });
+      for (auto& th : pool) th.join();
+    }
+    for (std::size_t i = 0; i < ne; ++i) enqueue(TriMesh::EdgeHandle(static_cast<int>(i)), initial[i]);
   }
 
   // The checks that are only worth making for the collapse about to happen.
   bool acceptable(TriMesh::HalfedgeHandle h, const double v[3]) {
     const auto from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
-    gather(h);
-    const std::size_t nnew = new_faces.size() / 6;
+    Scratch& sc = scratch;
+    gather(h, sc);
+    const std::size_t nnew = sc.new_faces.size() / 6;
     if (opt.max_valence) {
       const std::size_t valence = m.valence(from) + m.valence(to) - 2;
       if (valence > opt.max_valence) return ++stats.refused.valence, false;
     }
     // New faces must not be degenerate (collinear corners, exactly).
     for (std::size_t f = 0; f < nnew; ++f)
-      if (collinear3d(v, &new_faces[6 * f], &new_faces[6 * f + 3])) return ++stats.refused.degenerate, false;
+      if (collinear3d(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3])) return ++stats.refused.degenerate, false;
     if (opt.max_normal_change_deg > 0) {
       const double cos_limit = std::cos(opt.max_normal_change_deg * M_PI / 180.0);
       // F^i lists the survivors in the order gather met them; pair each with its old face.
       std::size_t k = 0;
-      for (std::size_t f = 0; f < old_handles.size(); ++f) {
-        const double* t = &old_faces[9 * f];
+      for (std::size_t f = 0; f < sc.old_handles.size(); ++f) {
+        const double* t = &sc.old_faces[9 * f];
         bool vanishes = false;
         bool has_from = false, has_to = false;
-        for (auto w : m.fv_range(old_handles[f])) has_from |= w == from, has_to |= w == to;
+        for (auto w : m.fv_range(sc.old_handles[f])) has_from |= w == from, has_to |= w == to;
         vanishes = has_from && has_to;
         if (vanishes) continue;
-        const double* q = &new_faces[6 * k], *r = &new_faces[6 * k + 3];
+        const double* q = &sc.new_faces[6 * k], *r = &sc.new_faces[6 * k + 3];
         ++k;
         const TriMesh::Point n0 = (TriMesh::Point(t[3], t[4], t[5]) - TriMesh::Point(t[0], t[1], t[2])) %
                                   (TriMesh::Point(t[6], t[7], t[8]) - TriMesh::Point(t[0], t[1], t[2]));
@@ -169,20 +200,20 @@ struct HullBuilder {
     // every other face touching the 1-ring of the edge (the faces they could now cut through).
     for (std::size_t f = 0; f < nnew; ++f)
       for (std::size_t g = f + 1; g < nnew; ++g)
-        if (mesh_triangles_intersect(v, &new_faces[6 * f], &new_faces[6 * f + 3], &new_ids[3 * f], v,
-                                     &new_faces[6 * g], &new_faces[6 * g + 3], &new_ids[3 * g]))
+        if (mesh_triangles_intersect(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3], &sc.new_ids[3 * f], v,
+                                     &sc.new_faces[6 * g], &sc.new_faces[6 * g + 3], &sc.new_ids[3 * g]))
           return ++stats.refused.intersection, false;
     // Against every other face of the current mesh (face_box_tree.h), except those of F^{i+1},
     // which the collapse replaces.
     ++patch_mark;
-    for (auto fh : old_handles) in_patch[fh.idx()] = patch_mark;
+    for (auto fh : sc.old_handles) in_patch[fh.idx()] = patch_mark;
     // One traversal with the union of the new faces' boxes; each face found is then tested
     // against the new faces whose own boxes it overlaps.
     new_boxes.resize(6 * nnew);
     double lo[3] = {v[0], v[1], v[2]}, hi[3] = {v[0], v[1], v[2]};
     for (std::size_t f = 0; f < nnew; ++f) {
-      const double* q = &new_faces[6 * f];
-      const double* r = &new_faces[6 * f + 3];
+      const double* q = &sc.new_faces[6 * f];
+      const double* r = &sc.new_faces[6 * f + 3];
       double* bx = &new_boxes[6 * f];
       for (int k = 0; k < 3; ++k) {
         bx[k] = std::min({v[k], q[k], r[k]});
@@ -193,7 +224,7 @@ struct HullBuilder {
     }
     auto hits = [&](std::uint32_t g) {
       const TriMesh::FaceHandle gh(static_cast<int>(g));
-      if (in_patch[g] == patch_mark || m.status(gh).deleted()) return false;
+      if (in_patch[g] == patch_mark) return false;  // the tree skips dead faces itself
       const double* gb = &boxes[6 * static_cast<std::size_t>(g)];
       std::uint32_t ids[3];
       double p[9];
@@ -211,7 +242,7 @@ struct HullBuilder {
           }
           loaded = true;
         }
-        if (mesh_triangles_intersect(v, &new_faces[6 * f], &new_faces[6 * f + 3], &new_ids[3 * f], p, p + 3, p + 6, ids))
+        if (mesh_triangles_intersect(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3], &sc.new_ids[3 * f], p, p + 3, p + 6, ids))
           return true;
       }
       return false;
@@ -297,7 +328,7 @@ struct HullBuilder {
       for (auto fh : m.faces()) update_box(fh);
       rebuild_tree();
     }
-    for (auto e : m.edges()) evaluate(e);
+    evaluate_all();
     std::size_t faces = m.n_faces();
     while (faces > target_faces && !heap.empty()) {
       const Entry top = heap.top();
