@@ -243,13 +243,38 @@ struct HullBuilder {
           }
           loaded = true;
         }
-        if (mesh_triangles_intersect(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3], &sc.new_ids[3 * f], p, p + 3, p + 6, ids))
-          return true;
+        const double* fq = &sc.new_faces[6 * f];
+        const double* fr = &sc.new_faces[6 * f + 3];
+        if (separated_by_plane(v, fq, fr, &sc.new_ids[3 * f], p, ids)) continue;
+        if (mesh_triangles_intersect(v, fq, fr, &sc.new_ids[3 * f], p, p + 3, p + 6, ids)) return true;
       }
       return false;
     };
     if (tree.query(lo, hi, hits)) return ++stats.refused.intersection, false;
     return true;
+  }
+
+  // A quick exact proof that new face (v, q, r) and face g (corners p[0..8], vertex ids) meet
+  // at most in what they share, by one plane: g's corners that f does not share all strictly on
+  // one side of f's plane (then g meets that plane only in the shared corners), or the same with
+  // the roles swapped. Most candidate pairs are neighbours across the patch boundary, and this
+  // settles them with two or three filtered orient3d instead of the full mesh-aware test.
+  static bool separated_by_plane(const double* v, const double* q, const double* r, const std::uint32_t f_ids[3],
+                                 const double* p, const std::uint32_t g_ids[3]) {
+    const double* fc[3] = {v, q, r};
+    const double* gc[3] = {p, p + 3, p + 6};
+    auto one_side = [](const double* const t[3], const std::uint32_t t_ids[3], const double* const o[3],
+                       const std::uint32_t o_ids[3]) {
+      int side = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (o_ids[k] == t_ids[0] || o_ids[k] == t_ids[1] || o_ids[k] == t_ids[2]) continue;  // shared
+        const int s = orient3d(t[0], t[1], t[2], o[k]);
+        if (s == 0 || (side != 0 && s != side)) return false;
+        side = s;
+      }
+      return side != 0;
+    };
+    return one_side(fc, f_ids, gc, g_ids) || one_side(gc, g_ids, fc, f_ids);
   }
 
   // Global intersection index (see face_box_tree.h).
