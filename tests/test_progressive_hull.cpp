@@ -252,3 +252,29 @@ TEST(ProgressiveHull, BunnyAtExtremeScalesAndOffsetIsNestedWithTheSameTightness)
   lo.close_holes = lo.require_closed = true;
   expect_scale_and_offset_invariant(load_mesh(path, lo).mesh, 500);
 }
+
+TEST(ProgressiveHull, QualityGuardsRefuseAndCountButKeepNesting) {
+  const RawMesh m = make_icosphere(3);
+  HullOptions free_options;
+  free_options.target_faces = 60;
+  ProgressiveHull free_hull = ProgressiveHull::build(m, free_options);
+  EXPECT_EQ(free_hull.outer_stats().refused.valence, 0u);
+  EXPECT_EQ(free_hull.outer_stats().refused.normal_change, 0u);
+
+  HullOptions turned = free_options;
+  turned.max_normal_change_deg = 5;
+  ProgressiveHull t = ProgressiveHull::build(m, turned);
+  EXPECT_GT(t.outer_stats().refused.normal_change, 0u);
+
+  HullOptions guarded = free_options;
+  guarded.max_valence = 7;
+  ProgressiveHull h = ProgressiveHull::build(m, guarded);
+  EXPECT_GT(h.outer_stats().refused.valence, 0u);
+  h.set_level(h.max_level());
+  const RawMesh coarse = h.mesh();
+  EXPECT_TRUE(check_enclosure(coarse, m).nested());
+  // No merged vertex above the valence limit.
+  std::vector<int> valence(coarse.vertex_count(), 0);
+  for (std::uint32_t v : coarse.triangles) ++valence[v];
+  for (int d : valence) EXPECT_LE(d, 7);
+}

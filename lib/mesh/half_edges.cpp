@@ -37,9 +37,8 @@ HalfEdgeIndex index_half_edges(const std::uint32_t* t, std::size_t nf) {
   return ix;
 }
 
-std::vector<std::uint32_t> corner_fans(const std::uint32_t* t, std::size_t nf, const HalfEdgeIndex& ix) {
-  (void)t;
-  const std::size_t nh = 3 * nf;
+std::vector<std::uint32_t> corner_fans(const HalfEdgeIndex& ix) {
+  const std::size_t nh = ix.opposite.size();
   std::vector<std::uint32_t> parent(nh);
   std::iota(parent.begin(), parent.end(), 0u);
   auto find = [&](std::uint32_t x) {

@@ -29,7 +29,6 @@ HalfEdgeIndex index_half_edges(const std::uint32_t* triangles, std::size_t face_
 
 // Per corner, the id of its fan: corners of one vertex in faces that are linked around that
 // vertex through opposite half-edges share an id. A manifold vertex has one fan.
-std::vector<std::uint32_t> corner_fans(const std::uint32_t* triangles, std::size_t face_count,
-                                       const HalfEdgeIndex& index);
+std::vector<std::uint32_t> corner_fans(const HalfEdgeIndex& index);
 
 }  // namespace silclip

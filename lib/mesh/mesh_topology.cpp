@@ -60,8 +60,8 @@ TopologyReport analyze_topology(const RawMesh& m) {
 
   // One fan per vertex. (Meaningful across consistently oriented manifold edges only: the
   // callers refuse the other two defects first.)
-  const std::vector<std::uint32_t> fan = corner_fans(t, nf, ix);
-  std::vector<std::uint32_t> first_fan(nv, UINT32_MAX), fans(nv, 0);
+  const std::vector<std::uint32_t> fan = corner_fans(ix);
+  std::vector<std::uint32_t> fans(nv, 0);
   {
     // Count distinct fan ids per vertex: sort corners by (vertex, fan).
     std::vector<std::uint64_t> vf(nh);

@@ -9,7 +9,7 @@ namespace silclip {
 std::size_t split_nonmanifold_vertices(RawMesh& m) {
   const std::size_t nf = m.face_count(), nh = 3 * nf;
   const HalfEdgeIndex ix = index_half_edges(m.triangles.data(), nf);
-  const std::vector<std::uint32_t> fan = corner_fans(m.triangles.data(), nf, ix);
+  const std::vector<std::uint32_t> fan = corner_fans(ix);
   // The first fan met at a vertex keeps it; every other fan gets a new copy.
   std::vector<std::uint32_t> kept_fan(m.vertex_count(), UINT32_MAX);
   std::unordered_map<std::uint32_t, std::uint32_t> copy_of_fan;
