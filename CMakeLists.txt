@@ -25,7 +25,9 @@ file(GLOB SILCLIP_CORE_SOURCES CONFIGURE_DEPENDS
   lib/silhouette/*.cpp lib/stencil/*.cpp lib/io/*.cpp)
 add_library(silclip_core STATIC ${SILCLIP_CORE_SOURCES})
 target_include_directories(silclip_core PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_compile_options(silclip_core PRIVATE ${SILCLIP_WARNINGS})
+# No fused multiply-add: the silhouette's float face test must round the same way in the forest
+# and in the brute force, and the predicates' static filters assume separately rounded products.
+target_compile_options(silclip_core PRIVATE ${SILCLIP_WARNINGS} -ffp-contract=off)
 target_compile_definitions(silclip_core PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(silclip_core
   PUBLIC OpenMeshCore glm::glm
@@ -75,4 +77,14 @@ target_link_libraries(silclip PRIVATE silclip_render silclip_ui silclip_core glf
 if(SILCLIP_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# --- benchmarks (Google Benchmark): performance goals are measured here, never in tests ----
+if(SILCLIP_BENCHMARKS)
+  file(GLOB SILCLIP_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  if(SILCLIP_BENCH_SOURCES)
+    add_executable(silclip_bench ${SILCLIP_BENCH_SOURCES})
+    target_compile_options(silclip_bench PRIVATE ${SILCLIP_WARNINGS})
+    target_link_libraries(silclip_bench PRIVATE silclip_core benchmark::benchmark)
+  endif()
 endif()

@@ -12,6 +12,7 @@ using Args = std::vector<std::string>;
 int cmd_info(const Args& args);
 int cmd_view(const Args& args);
 int cmd_hull(const Args& args);
+int cmd_silhouette(const Args& args);
 
 struct CommandInfo {
   const char* name;

@@ -65,6 +65,35 @@ const char* kHullUsage =
     "                            original_volume, collapses, refused, self_intersections,\n"
     "                            verified, peak_rss_mb\n";
 
+const char* kSilhouetteUsage =
+    "usage: silclip silhouette MODEL [--views K] [--seed S] [--adversarial A] [--faces N]\n"
+    "                          [--close-holes] [--split-vertices] [--cluster-faces C] [--json]\n"
+    "       silclip silhouette MODEL --eye x,y,z -o EDGES.obj [--faces N] [--close-holes] [--json]\n"
+    "\n"
+    "Builds the search forest of anchored cones over MODEL's edges (paper section 5) and\n"
+    "extracts the silhouette for K random views (eye uniform on the sphere of 3 bounding\n"
+    "radii, seeded), against brute force and against flat clusters of C faces. Reports the\n"
+    "forest build, silhouette edges, tested edges and nodes, time per view and speed-up, and\n"
+    "the views on which the forest's set differs from brute force (exit status 1 if any).\n"
+    "With --eye, writes the silhouette of one view as OBJ polylines instead.\n"
+    "\n"
+    "  --views K          random views (default 1000)\n"
+    "  --seed S           the views' seed (default 1)\n"
+    "  --adversarial A    about A extra views built to be hard (on face planes, a hair off\n"
+    "                     the surface, very far, on cone boundaries); checked, not timed\n"
+    "                     (default 1000)\n"
+    "  --faces N          use the outer progressive hull with N faces instead of MODEL\n"
+    "  --cluster-faces C  faces per flat cluster in the comparison (default 128)\n"
+    "  --cone-estimate E  how the build bounds a join's normal cone: support (default; a\n"
+    "                     few extreme normals per node) or merged (the cone of two cones)\n"
+    "  --eye x,y,z        one view: the eye point, in the model's coordinates\n"
+    "  -o EDGES.obj       with --eye: 'v' records, one 'l source target' per directed edge\n"
+    "                     (left face front-facing), written atomically\n"
+    "  --json             print one JSON object: build_s, forest{nodes, memory_mb, ...},\n"
+    "                     silhouette_edges_avg, tested_edges_avg, tested_nodes_avg,\n"
+    "                     tree_ns_per_view, brute_ns_per_view (medians), speedup,\n"
+    "                     mismatched_views, adversarial_mismatched, flat{...}, peak_rss_mb\n";
+
 }  // namespace
 
 const std::vector<CommandInfo>& commands() {
@@ -72,6 +101,8 @@ const std::vector<CommandInfo>& commands() {
       {"view", "the desktop application (the default command)", kViewUsage, cmd_view},
       {"info", "counts and validation of a mesh", kInfoUsage, cmd_info},
       {"hull", "the progressive hull with N faces (outer or inner)", kHullUsage, cmd_hull},
+      {"silhouette", "the anchored-cone forest: extraction statistics against brute force", kSilhouetteUsage,
+       cmd_silhouette},
   };
   return list;
 }
@@ -97,7 +128,7 @@ void print_help() {
   std::printf(
       "\nMODEL is a mesh file (.obj .ply .off .stl .gltf .glb) or builtin:knot, builtin:holes3,\n"
       "builtin:sphere[?level=N]. 'silclip COMMAND --help' describes one command.\n"
-      "Not yet available (see the open issues): silhouette, bake, render, export, bench.\n");
+      "Not yet available (see the open issues): bake, render, export, bench.\n");
 }
 
 bool wants_help(const silclip::Args& a) {
@@ -121,7 +152,7 @@ int run(int argc, char** argv) {
     args.erase(args.begin());
   } else if (!args.empty() && args[0][0] != '-' && args[0].rfind("builtin:", 0) != 0 &&
              !std::filesystem::exists(args[0])) {
-    static const char* later[] = {"silhouette", "bake", "render", "export", "bench"};
+    static const char* later[] = {"bake", "render", "export", "bench"};
     for (const char* l : later)
       if (args[0] == l)
         throw silclip::InputError("'" + args[0] + "' is not available yet in this build; see silclip --help");

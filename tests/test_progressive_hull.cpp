@@ -18,6 +18,7 @@
 #include "test_support.h"
 
 using namespace silclip;
+using silclip_test::gridded_cube;
 
 namespace {
 
@@ -92,38 +93,6 @@ ProgressiveHull build_both(const RawMesh& m, std::size_t target) {
   o.target_faces = target;
   o.outer = o.inner = true;
   return ProgressiveHull::build(m, o);
-}
-
-// A cube whose faces are n x n grids of coplanar triangles.
-RawMesh gridded_cube(int n) {
-  RawMesh m;
-  auto vid = [&](double x, double y, double z) {
-    m.positions.insert(m.positions.end(), {x, y, z});
-    return static_cast<std::uint32_t>(m.vertex_count() - 1);
-  };
-  // Six faces; vertices are duplicated along the cube's edges and welded by clean_mesh.
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) {
-      std::vector<std::uint32_t> ids((n + 1) * (n + 1));
-      for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) {
-          double p[3];
-          p[axis] = side;
-          p[(axis + 1) % 3] = static_cast<double>(i) / n;
-          p[(axis + 2) % 3] = static_cast<double>(j) / n;
-          ids[i * (n + 1) + j] = vid(p[0], p[1], p[2]);
-        }
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-          std::uint32_t a = ids[i * (n + 1) + j], b = ids[(i + 1) * (n + 1) + j], c = ids[(i + 1) * (n + 1) + j + 1],
-                        d = ids[i * (n + 1) + j + 1];
-          if (side == 1) m.triangles.insert(m.triangles.end(), {a, b, c, a, c, d});
-          else m.triangles.insert(m.triangles.end(), {a, c, b, a, d, c});
-        }
-    }
-  clean_mesh(m);
-  if (signed_volume(m) < 0) flip_orientation(m);
-  return m;
 }
 
 // A bipyramid whose two apexes have the given valence.

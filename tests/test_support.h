@@ -3,7 +3,12 @@
 #pragma once
 #include <string>
 
+#include "mesh/raw_mesh.h"
+
 namespace silclip_test {
+
+// A unit cube whose faces are n x n grids of coplanar triangles (12·n² faces), closed, outward.
+silclip::RawMesh gridded_cube(int n);
 
 // A fresh, empty directory for one test, under the build's tests/tmp.
 std::string temp_dir(const std::string& name);

@@ -1,0 +1,284 @@
+// silclip silhouette: forest build and extraction statistics against brute force, or the
+// silhouette of one view as OBJ polylines (issue 4).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "hull/progressive_hull.h"
+#include "io/atomic_file.h"
+#include "mesh/input_error.h"
+#include "mesh/load_mesh.h"
+#include "silhouette/adversarial_views.h"
+#include "silhouette/brute_force.h"
+#include "silhouette/flat_clusters.h"
+#include "silhouette/flat_forest.h"
+#include "silhouette/forest_builder.h"
+#include "silhouette/random_views.h"
+
+namespace silclip {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+void parse_point(const std::string& option, const std::string& text, double p[3]) {
+  std::stringstream ss(text);
+  std::string part;
+  int k = 0;
+  while (std::getline(ss, part, ',')) {
+    if (k == 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
+    char* end = nullptr;
+    p[k] = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(p[k]))
+      throw InputError(option + " wants three finite numbers x,y,z, got '" + text + "'");
+    ++k;
+  }
+  if (k != 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
+}
+
+// Per-view timings and counters of one extractor over a list of eyes.
+struct Run {
+  std::vector<double> ns;
+  double silhouette = 0, tested_edges = 0, tested_nodes = 0;
+};
+
+template <typename F>
+Run time_views(const SilhouetteMesh& sm, const std::vector<double>& eyes, std::uint64_t* buffer, F&& extract) {
+  Run r;
+  const std::size_t k = eyes.size() / 3;
+  r.ns.reserve(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    float e[3];
+    eye_to_local(sm, &eyes[3 * i], e);
+    ExtractionStats st;
+    const auto t = Clock::now();
+    extract(e, buffer, &st);
+    r.ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
+    r.silhouette += static_cast<double>(st.silhouette_edges);
+    r.tested_edges += static_cast<double>(st.tested_edges);
+    r.tested_nodes += static_cast<double>(st.tested_nodes);
+  }
+  if (k) r.silhouette /= k, r.tested_edges /= k, r.tested_nodes /= k;
+  return r;
+}
+
+// Views on which the forest (and the flat clusters) return a different set than brute force.
+std::size_t count_mismatches(const SilhouetteMesh& sm, const std::vector<double>& eyes, const FlatForest& forest,
+                             BruteForceSilhouette& brute) {
+  const std::size_t ne = sm.edge_count();
+  std::vector<std::uint64_t> a(ne + 1), b(ne + 1);
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < eyes.size() / 3; ++i) {
+    float e[3];
+    eye_to_local(sm, &eyes[3 * i], e);
+    const std::size_t na = extract_silhouette(forest, e, a.data());
+    const std::size_t nb = brute.extract(e, b.data());
+    std::sort(a.begin(), a.begin() + na);
+    std::sort(b.begin(), b.begin() + nb);
+    bad += na != nb || !std::equal(a.begin(), a.begin() + na, b.begin());
+  }
+  return bad;
+}
+
+}  // namespace
+
+int cmd_silhouette(const Args& argv) {
+  const CliArgs a = parse_cli_args("silhouette", argv,
+                                   {{"--views", true}, {"--seed", true}, {"--close-holes", false},
+                                    {"--split-vertices", false}, {"--json", false}, {"--faces", true},
+                                    {"--eye", true}, {"--output", true}, {"--adversarial", true},
+                                    {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}});
+  if (a.positional.size() != 1) throw InputError("silhouette needs exactly one MODEL; see silclip silhouette --help");
+  const bool one_view = a.has("--eye");
+  if (one_view && !a.has("--output")) throw InputError("silhouette --eye needs -o EDGES.obj; see silclip silhouette --help");
+  if (!one_view && a.has("--output")) throw InputError("silhouette -o needs --eye x,y,z (one view); see silclip silhouette --help");
+  if (one_view && a.has("--views")) throw InputError("silhouette takes either --eye or --views, not both");
+  double eye[3] = {0, 0, 0};
+  if (one_view) parse_point("--eye", a.value("--eye"), eye);
+  std::string out;
+  if (one_view) {
+    out = a.value("--output");
+    std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".obj") throw InputError(out + ": silhouette edges are written as .obj polylines");
+  }
+  const long long views = a.integer("--views", 1000, 1, 100000000);
+  const long long seed = a.integer("--seed", 1, 0, (1LL << 62));
+  const long long adversarial = a.integer("--adversarial", 1000, 0, 100000000);
+  const long long cluster_faces = a.integer("--cluster-faces", 128, 1, 1 << 24);
+  const long long threads = a.integer("--threads", 0, 0, 1024);
+
+  LoadOptions lo;
+  lo.close_holes = a.flag("--close-holes");
+  lo.split_vertices = a.flag("--split-vertices");
+  lo.require_closed = true;
+  LoadedMesh lm = load_mesh(a.positional[0], lo);
+  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  RawMesh mesh = std::move(lm.mesh);
+  if (a.has("--faces")) {
+    const long long target = a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count()));
+    if (static_cast<std::size_t>(target) < mesh.face_count()) {
+      HullOptions ho;
+      ho.target_faces = static_cast<std::size_t>(target);
+      ProgressiveHull hull = ProgressiveHull::build(mesh, ho);
+      hull.set_level(hull.level_for_faces(ho.target_faces, false));
+      mesh = hull.mesh();
+    }
+  }
+
+  nlohmann::ordered_json j;
+  j["model"] = lm.report.source;
+  const SilhouetteMesh sm = make_silhouette_mesh(mesh);
+  j["faces"] = sm.face_count();
+  j["edges"] = sm.edge_count();
+
+  const auto t_build = Clock::now();
+  ForestBuildStats bs;
+  ForestBuildOptions fo;
+  const std::string estimate = a.value("--cone-estimate", "support");
+  if (estimate == "merged")
+    fo.estimate = ConeEstimate::MergedCones;
+  else if (estimate != "support")
+    throw InputError("--cone-estimate is support or merged, got '" + estimate + "'");
+  const SilhouetteForest forest = build_silhouette_forest(sm, fo, &bs);
+  const FlatForest flat = flatten_forest(sm, forest, static_cast<unsigned>(threads));
+  const double build_s = seconds_since(t_build);
+  BruteForceSilhouette brute(sm);
+  std::vector<std::uint64_t> buffer(sm.edge_count() + 1);
+
+  j["build_s"] = build_s;
+  j["forest"] = {{"heap_s", bs.build_s},
+                 {"cones_s", flat.cones_s},
+                 {"nodes", flat.nodes},
+                 {"roots", flat.roots},
+                 {"max_depth", flat.max_depth},
+                 {"nodes_without_cones", flat.nodes_without_cones},
+                 {"parents", bs.parents},
+                 {"adoptions", bs.adoptions},
+                 {"merges", bs.merges},
+                 {"predicted_cost", bs.predicted_cost},
+                 {"predicted_cost_brute", bs.predicted_cost_leaves},
+                 {"memory_mb", static_cast<double>(flat.bytes()) / (1024.0 * 1024.0)}};
+
+  if (one_view) {
+    float e[3];
+    eye_to_local(sm, eye, e);
+    ExtractionStats st;
+    const std::size_t n = extract_silhouette(flat, e, buffer.data(), &st);
+    std::vector<std::uint64_t> got(buffer.begin(), buffer.begin() + n), ref(sm.edge_count() + 1);
+    const std::size_t nb = brute.extract(e, ref.data());
+    std::vector<std::uint64_t> s1 = got;
+    std::sort(s1.begin(), s1.end());
+    std::sort(ref.begin(), ref.begin() + nb);
+    const bool same = nb == n && std::equal(s1.begin(), s1.end(), ref.begin());
+    // OBJ polylines: the vertices used, one `l source target` per directed edge (1-based).
+    std::vector<std::int64_t> index(mesh.vertex_count(), -1);
+    std::string text = "# silclip silhouette of " + lm.report.source + ": " + std::to_string(n) +
+                       " directed edges (left face front-facing, source first)\n";
+    std::vector<std::uint32_t> order;
+    for (std::uint64_t d : got)
+      for (std::uint32_t v : {directed_source(d), directed_target(d)})
+        if (index[v] < 0) index[v] = static_cast<std::int64_t>(order.size()) + 1, order.push_back(v);
+    char line[128];
+    for (std::uint32_t v : order) {
+      std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", mesh.positions[3 * v], mesh.positions[3 * v + 1],
+                    mesh.positions[3 * v + 2]);
+      text += line;
+    }
+    for (std::uint64_t d : got) {
+      std::snprintf(line, sizeof line, "l %lld %lld\n", static_cast<long long>(index[directed_source(d)]),
+                    static_cast<long long>(index[directed_target(d)]));
+      text += line;
+    }
+    write_text_atomically(out, text);
+    j["eye"] = {eye[0], eye[1], eye[2]};
+    j["silhouette_edges"] = n;
+    j["tested_edges"] = st.tested_edges;
+    j["tested_nodes"] = st.tested_nodes;
+    j["matches_brute_force"] = same;
+    j["output"] = out;
+    j["peak_rss_mb"] = peak_rss_mb();
+    if (a.flag("--json"))
+      std::printf("%s\n", j.dump(2).c_str());
+    else
+      std::printf("%zu silhouette edges (%zu edges and %zu nodes tested, %s brute force) -> %s\n", n, st.tested_edges,
+                  st.tested_nodes, same ? "same as" : "DIFFERENT FROM", out.c_str());
+    return same ? 0 : 1;
+  }
+
+  const std::vector<double> eyes = random_view_eyes(sm.centre, sm.radius, static_cast<std::size_t>(views),
+                                                    static_cast<std::uint64_t>(seed));
+  const Run tree = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats* s) {
+    return extract_silhouette(flat, e, o, s);
+  });
+  const Run bf = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats* s) {
+    return brute.extract(e, o, s);
+  });
+  const auto t_flat = Clock::now();
+  const FlatForest clusters = flatten_forest(sm, build_flat_clusters(sm, static_cast<std::size_t>(cluster_faces)),
+                                             static_cast<unsigned>(threads));
+  const double flat_build_s = seconds_since(t_flat);
+  const Run fl = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats* s) {
+    return extract_silhouette(clusters, e, o, s);
+  });
+  const std::vector<double> hard =
+      adversarial_view_eyes(sm, flat, static_cast<std::size_t>(adversarial), static_cast<std::uint64_t>(seed));
+  const std::size_t mismatched = count_mismatches(sm, eyes, flat, brute);
+  const std::size_t hard_mismatched = count_mismatches(sm, hard, flat, brute);
+  const std::size_t flat_mismatched = count_mismatches(sm, eyes, clusters, brute) + count_mismatches(sm, hard, clusters, brute);
+
+  const double tree_ns = median(tree.ns), brute_ns = median(bf.ns), flat_ns = median(fl.ns);
+  j["views"] = views;
+  j["seed"] = seed;
+  j["silhouette_edges_avg"] = tree.silhouette;
+  j["tested_edges_avg"] = tree.tested_edges;
+  j["tested_nodes_avg"] = tree.tested_nodes;
+  j["tested_per_silhouette_edge"] = tree.silhouette > 0 ? tree.tested_edges / tree.silhouette : 0.0;
+  j["tree_ns_per_view"] = tree_ns;
+  j["brute_ns_per_view"] = brute_ns;
+  j["speedup"] = tree_ns > 0 ? brute_ns / tree_ns : 0.0;
+  j["mismatched_views"] = mismatched;
+  j["adversarial_views"] = hard.size() / 3;
+  j["adversarial_mismatched"] = hard_mismatched;
+  j["flat"] = {{"cluster_faces", cluster_faces},
+               {"build_s", flat_build_s},
+               {"nodes", clusters.nodes},
+               {"nodes_without_cones", clusters.nodes_without_cones},
+               {"tested_edges_avg", fl.tested_edges},
+               {"tested_nodes_avg", fl.tested_nodes},
+               {"ns_per_view", flat_ns},
+               {"speedup", flat_ns > 0 ? brute_ns / flat_ns : 0.0},
+               {"mismatched_views", flat_mismatched}};
+  j["peak_rss_mb"] = peak_rss_mb();
+  if (a.flag("--json")) {
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s: %zu faces, %zu edges; forest of %zu nodes (%zu roots) built in %.2f s, %.1f MB\n",
+                lm.report.source.c_str(), sm.face_count(), sm.edge_count(), flat.nodes, flat.roots, build_s,
+                static_cast<double>(flat.bytes()) / (1024.0 * 1024.0));
+    std::printf("%lld views: %.0f silhouette edges, %.0f edges and %.0f nodes tested (%.2f per silhouette edge)\n",
+                views, tree.silhouette, tree.tested_edges, tree.tested_nodes,
+                tree.silhouette > 0 ? tree.tested_edges / tree.silhouette : 0.0);
+    std::printf("  forest %.1f us, brute force %.1f us per view (median): %.2fx; flat clusters %.1f us (%.2fx)\n",
+                tree_ns / 1e3, brute_ns / 1e3, tree_ns > 0 ? brute_ns / tree_ns : 0.0, flat_ns / 1e3,
+                flat_ns > 0 ? brute_ns / flat_ns : 0.0);
+    std::printf("  views where the forest differs from brute force: %zu of %lld random, %zu of %zu adversarial\n",
+                mismatched, views, hard_mismatched, hard.size() / 3);
+  }
+  return mismatched + hard_mismatched + flat_mismatched == 0 ? 0 : 1;
+}
+
+}  // namespace silclip

@@ -1,0 +1,42 @@
+// silclip — brute-force silhouette extraction (see brute_force.h).
+#include "silhouette/brute_force.h"
+
+namespace silclip {
+
+BruteForceSilhouette::BruteForceSilhouette(const SilhouetteMesh& mesh) {
+  const std::size_t nf = mesh.face_count(), ne = mesh.edge_count();
+  a_.resize(nf), b_.resize(nf), c_.resize(nf), d_.resize(nf), front_.resize(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    a_[f] = mesh.planes[4 * f], b_[f] = mesh.planes[4 * f + 1];
+    c_[f] = mesh.planes[4 * f + 2], d_[f] = mesh.planes[4 * f + 3];
+  }
+  face_left_.resize(ne), face_right_.resize(ne), forward_.resize(ne), backward_.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    face_left_[e] = mesh.edge_faces[2 * e];
+    face_right_[e] = mesh.edge_faces[2 * e + 1];
+    forward_[e] = pack_directed_edge(mesh.edge_vertices[2 * e], mesh.edge_vertices[2 * e + 1]);
+    backward_[e] = pack_directed_edge(mesh.edge_vertices[2 * e + 1], mesh.edge_vertices[2 * e]);
+  }
+}
+
+std::size_t BruteForceSilhouette::extract(const float eye[3], std::uint64_t* out, ExtractionStats* stats) {
+  const std::size_t nf = a_.size(), ne = face_left_.size();
+  const float x = eye[0], y = eye[1], z = eye[2];
+  const float *a = a_.data(), *b = b_.data(), *c = c_.data(), *d = d_.data();
+  std::uint8_t* front = front_.data();
+  for (std::size_t f = 0; f < nf; ++f) front[f] = a[f] * x + b[f] * y + c[f] * z + d[f] > 0.0f;
+  std::size_t count = 0;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const unsigned l = front[face_left_[e]], r = front[face_right_[e]];
+    out[count] = l ? forward_[e] : backward_[e];
+    count += l ^ r;
+  }
+  if (stats) {
+    stats->silhouette_edges = count;
+    stats->tested_edges = ne;
+    stats->tested_nodes = 0;
+  }
+  return count;
+}
+
+}  // namespace silclip

@@ -1,0 +1,27 @@
+// silclip — the honest baseline: every face classified once per view, then every edge from
+// two bits. Planes as four float arrays (the loop vectorises), the same expression as
+// face_front() (silhouette_mesh.h), so the result is the forest's bit for bit.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "silhouette/silhouette_mesh.h"
+
+namespace silclip {
+
+class BruteForceSilhouette {
+ public:
+  explicit BruteForceSilhouette(const SilhouetteMesh& mesh);
+  // As extract_silhouette (flat_forest.h); out has room for every edge.
+  std::size_t extract(const float eye[3], std::uint64_t* out, ExtractionStats* stats = nullptr);
+  std::size_t edge_count() const { return face_left_.size(); }
+
+ private:
+  std::vector<float> a_, b_, c_, d_;
+  std::vector<std::uint8_t> front_;
+  std::vector<std::uint32_t> face_left_, face_right_;
+  std::vector<std::uint64_t> forward_, backward_;  // the packed edge each way
+};
+
+}  // namespace silclip

@@ -1,0 +1,147 @@
+// silclip — flattening the forest and computing its nodes' anchored cones (see flat_forest.h).
+#include "silhouette/flat_forest.h"
+
+#include <algorithm>
+#include <atomic>
+#include <new>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "silhouette/anchored_cones.h"
+
+namespace silclip {
+
+const StreamNode& FlatForest::node_at(std::size_t unit) const {
+  return *std::launder(reinterpret_cast<const StreamNode*>(&stream[unit]));
+}
+
+namespace {
+
+// The build-time view of one node: its place in depth-first order and its own edges.
+struct OrderedNode {
+  std::uint32_t skip;        // index (in nodes) after the subtree
+  std::uint32_t edge_begin;  // own edges: [edge_begin, edge_end) of edge_order
+  std::uint32_t edge_end;
+  float front_apex[3], back_apex[3], scaled_axis[3];
+};
+
+}  // namespace
+
+FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& forest, unsigned threads) {
+  FlatForest out;
+  std::vector<OrderedNode> nodes;
+  // Depth-first order, iteratively (adoption chains can be deep). source[i]: the forest node of
+  // flat node i.
+  std::vector<std::uint32_t> source;
+  std::vector<std::uint32_t> edge_order;
+  struct Frame {
+    std::uint32_t node, flat, next_child, depth;
+  };
+  std::vector<Frame> stack;
+  out.roots = forest.roots.size();
+  for (std::uint32_t root : forest.roots) {
+    auto open = [&](std::uint32_t n, std::uint32_t depth) {
+      const std::uint32_t flat = static_cast<std::uint32_t>(source.size());
+      source.push_back(n);
+      OrderedNode fn{};
+      fn.edge_begin = static_cast<std::uint32_t>(edge_order.size());
+      for (std::uint32_t e : forest.node_edges[n]) edge_order.push_back(e);
+      fn.edge_end = static_cast<std::uint32_t>(edge_order.size());
+      nodes.push_back(fn);
+      out.max_depth = std::max<std::size_t>(out.max_depth, depth + 1);
+      stack.push_back({n, flat, 0, depth});
+    };
+    open(root, 0);
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      const auto& ch = forest.node_children[f.node];
+      if (f.next_child < ch.size()) {
+        const std::uint32_t c = ch[f.next_child++];
+        open(c, f.depth + 1);
+      } else {
+        nodes[f.flat].skip = static_cast<std::uint32_t>(nodes.size());
+        stack.pop_back();
+      }
+    }
+  }
+  const std::size_t nn = nodes.size(), ne = edge_order.size();
+
+  // The cones: node i's cluster is every face of the edges in [edge_begin[i], end of subtree).
+  const auto t0 = std::chrono::steady_clock::now();
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<std::size_t> next{0}, without{0};
+  auto work = [&]() {
+    std::vector<std::uint32_t> stamp(mesh.face_count(), 0xffffffffu), faces;
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= nn) break;
+      OrderedNode& fn = nodes[i];
+      const std::uint32_t end = fn.skip < nn ? nodes[fn.skip].edge_begin : static_cast<std::uint32_t>(ne);
+      faces.clear();
+      for (std::uint32_t j = fn.edge_begin; j < end; ++j)
+        for (int s = 0; s < 2; ++s) {
+          const std::uint32_t f = mesh.edge_faces[2 * edge_order[j] + s];
+          if (stamp[f] != i) stamp[f] = static_cast<std::uint32_t>(i), faces.push_back(f);
+        }
+      const double* hint = forest.node_axis.empty() ? nullptr : &forest.node_axis[3 * source[i]];
+      const AnchoredCones c =
+          compute_anchored_cones(mesh.planes.data(), mesh.centroids.data(), faces.data(), faces.size(), hint);
+      if (!c.valid) {
+        for (int k = 0; k < 3; ++k) fn.front_apex[k] = fn.back_apex[k] = fn.scaled_axis[k] = 0.0f;
+        ++without;
+        continue;
+      }
+      const double inv = 1.0 / std::cos(c.theta_stored);
+      for (int k = 0; k < 3; ++k) {
+        fn.front_apex[k] = static_cast<float>(c.front_apex[k]);
+        fn.back_apex[k] = static_cast<float>(c.back_apex[k]);
+        fn.scaled_axis[k] = static_cast<float>(c.axis[k] * inv);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  out.nodes_without_cones = without.load();
+  out.cones_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // The stream: node record, its edges, its children's subtrees (skips converted to units).
+  std::vector<std::uint32_t> unit_of(nn + 1);
+  std::size_t units = 0;
+  for (std::size_t i = 0; i < nn; ++i) {
+    unit_of[i] = static_cast<std::uint32_t>(units);
+    units += 3 + 2 * (nodes[i].edge_end - nodes[i].edge_begin);
+  }
+  unit_of[nn] = static_cast<std::uint32_t>(units);
+  out.stream.resize(units);
+  out.edge_vertices.resize(2 * ne);
+  for (std::size_t i = 0; i < nn; ++i) {
+    const OrderedNode& n = nodes[i];
+    StreamNode* sn = new (&out.stream[unit_of[i]]) StreamNode;
+    for (int k = 0; k < 3; ++k) {
+      sn->front_apex[k] = n.front_apex[k];
+      sn->back_apex[k] = n.back_apex[k];
+      sn->scaled_axis[k] = n.scaled_axis[k];
+    }
+    sn->skip = unit_of[n.skip];
+    sn->edge_count = n.edge_end - n.edge_begin;
+    sn->first_edge = n.edge_begin;
+    for (std::uint32_t j = n.edge_begin; j < n.edge_end; ++j) {
+      StreamEdge* se = new (&out.stream[unit_of[i] + 3 + 2 * (j - n.edge_begin)]) StreamEdge;
+      const std::uint32_t e = edge_order[j];
+      for (int k = 0; k < 4; ++k) {
+        se->left[k] = mesh.planes[4 * mesh.edge_faces[2 * e] + k];
+        se->right[k] = mesh.planes[4 * mesh.edge_faces[2 * e + 1] + k];
+      }
+      out.edge_vertices[2 * j] = mesh.edge_vertices[2 * e];
+      out.edge_vertices[2 * j + 1] = mesh.edge_vertices[2 * e + 1];
+    }
+  }
+  out.nodes = nn;
+  out.edges = ne;
+  return out;
+}
+
+}  // namespace silclip

@@ -1,0 +1,64 @@
+// silclip — the forest as the run time reads it (Sander et al. 2000, §5): one array in
+// depth-first order with skip offsets, no pointer chasing. Each node's record is followed
+// directly by its own edges' records (two face planes as float4 each), then by its children's
+// subtrees; `skip` is the offset of the record after the subtree. The traversal
+//     u = 0; while (u < size) { node at u: in a cone? u = skip : (test its edges, u = next) }
+// therefore reads memory forward only, sequentially except where a culled subtree is jumped
+// over, so the hardware prefetcher (and one software prefetch of the skip target) hides most of
+// the latency: measured on the bunny, this layout ran 2.4x faster than nodes and edges in two
+// separate arrays (docs/benchmarks.md).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "silhouette/forest_builder.h"
+#include "silhouette/silhouette_mesh.h"
+
+namespace silclip {
+
+// One 16-byte unit of the stream; records are whole numbers of units.
+struct alignas(16) StreamUnit {
+  float f[4];
+};
+
+struct StreamNode {             // 3 units
+  float front_apex[3];
+  std::uint32_t skip;           // unit offset of the record after this subtree
+  float back_apex[3];
+  std::uint32_t edge_count;     // own edges, whose records follow this one
+  float scaled_axis[3];         // n / cos θ' ; zero when the node has no cones (never culled)
+  std::uint32_t first_edge;     // ordinal of its first edge (index into edge_vertices / 2)
+};
+
+struct StreamEdge {             // 2 units
+  float left[4];                // plane of the face holding src -> dst
+  float right[4];               // plane of the face holding dst -> src
+};
+
+static_assert(sizeof(StreamNode) == 3 * sizeof(StreamUnit), "node record: 3 units");
+static_assert(sizeof(StreamEdge) == 2 * sizeof(StreamUnit), "edge record: 2 units");
+
+struct FlatForest {
+  std::vector<StreamUnit> stream;
+  std::vector<std::uint32_t> edge_vertices;  // src, dst per edge ordinal (read only for hits)
+  std::size_t nodes = 0, edges = 0, roots = 0;
+  std::size_t nodes_without_cones = 0;
+  std::size_t max_depth = 0;
+  double cones_s = 0;  // time to compute the exact cones (all threads)
+
+  std::size_t bytes() const { return stream.size() * sizeof(StreamUnit) + edge_vertices.size() * 4; }
+  const StreamNode& node_at(std::size_t unit) const;
+  std::size_t next_record(std::size_t unit) const { return unit + 3 + 2 * node_at(unit).edge_count; }
+};
+
+// Flattens and computes every node's anchored cones over the faces of its subtree's edges, with
+// the build's axis as second candidate. threads = 0: all cores.
+FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& forest, unsigned threads = 0);
+
+// The directed silhouette edges for a local float eye (eye_to_local), packed as in
+// silhouette_mesh.h, written to out (room for every edge); returns how many. stats optional.
+std::size_t extract_silhouette(const FlatForest& forest, const float eye[3], std::uint64_t* out,
+                               ExtractionStats* stats = nullptr);
+
+}  // namespace silclip

@@ -1,0 +1,328 @@
+// silclip — bottom-up forest construction by a heap of joins (see forest_builder.h).
+#include "silhouette/forest_builder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+
+#include "geom/gilbert_closest_point.h"
+
+namespace silclip {
+
+namespace {
+
+// A bounding cone of unit normals: axis u, half-angle alpha. alpha >= 90° means "no cone"
+// (absorbing: every merge with it has none either).
+struct NormalCone {
+  double u[3] = {0, 0, 1};
+  double alpha = M_PI;
+};
+
+inline double dot3(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+double angle_between(const double* a, const double* b) {
+  const double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  return std::atan2(std::sqrt(dot3(c, c)), dot3(a, b));
+}
+
+// The smallest cone containing both (on the sphere, like merging two bounding circles).
+NormalCone merge_cones(const NormalCone& a, const NormalCone& b) {
+  if (a.alpha >= M_PI / 2 || b.alpha >= M_PI / 2) return NormalCone{};
+  const double g = angle_between(a.u, b.u);
+  if (g + b.alpha <= a.alpha) return a;
+  if (g + a.alpha <= b.alpha) return b;
+  NormalCone m;
+  m.alpha = 0.5 * (a.alpha + b.alpha + g);
+  if (m.alpha >= M_PI / 2) return NormalCone{};
+  // Rotate a.u toward b.u by t = m.alpha − a.alpha (0 < t < g, so sin g > 0).
+  const double t = m.alpha - a.alpha, sg = std::sin(g);
+  const double wa = std::sin(g - t) / sg, wb = std::sin(t) / sg;
+  double len = 0;
+  for (int k = 0; k < 3; ++k) {
+    m.u[k] = wa * a.u[k] + wb * b.u[k];
+    len += m.u[k] * m.u[k];
+  }
+  len = std::sqrt(len);
+  for (double& x : m.u) x /= len;
+  return m;
+}
+
+constexpr int kMaxSupport = 12;
+
+// A node's support set: up to kMaxSupport unit normals, the ones farthest from its axis.
+struct Support {
+  std::uint8_t n = 0;
+  float v[kMaxSupport][3];
+};
+
+// The cone of the union of two support sets (Gilbert's axis, largest angle to the union), and
+// the union reduced to the kMaxSupport normals farthest from that axis.
+NormalCone join_supports(const Support& a, const Support& b, Support* out) {
+  double pts[2 * kMaxSupport * 3];
+  int n = 0;
+  for (const Support* s : {&a, &b})
+    for (int i = 0; i < s->n; ++i, ++n)
+      for (int k = 0; k < 3; ++k) pts[3 * n + k] = s->v[i][k];
+  NormalCone c;
+  const GilbertResult g = gilbert_closest_point(pts, static_cast<std::size_t>(n), 0, 32, 1e-9);
+  double d[2 * kMaxSupport];
+  if (!g.origin_inside) {
+    const double len = std::sqrt(dot3(g.x, g.x));
+    for (int k = 0; k < 3; ++k) c.u[k] = g.x[k] / len;
+    double lo = 1;
+    for (int i = 0; i < n; ++i) lo = std::min(lo, d[i] = dot3(&pts[3 * i], c.u));
+    c.alpha = lo > 0 ? std::acos(std::min(1.0, lo)) : M_PI;
+  }
+  if (out) {
+    int order[2 * kMaxSupport];
+    for (int i = 0; i < n; ++i) order[i] = i;
+    if (!g.origin_inside && n > kMaxSupport)
+      std::partial_sort(order, order + kMaxSupport, order + n, [&](int x, int y) { return d[x] < d[y]; });
+    out->n = static_cast<std::uint8_t>(std::min(n, kMaxSupport));
+    for (int i = 0; i < out->n; ++i)
+      for (int k = 0; k < 3; ++k) out->v[i][k] = static_cast<float>(pts[3 * order[i] + k]);
+  }
+  return c;
+}
+
+// Far-field probability that an eye is in neither cone (forest_builder.h).
+inline double not_culled(const NormalCone& c) { return c.alpha >= M_PI / 2 ? 1.0 : std::sin(c.alpha); }
+
+enum class Join : std::uint8_t { Parent, AdoptAintoB, AdoptBintoA, Merge };
+
+struct Candidate {
+  double delta;
+  std::uint32_t a, b, va, vb;
+  Join op;
+  bool operator<(const Candidate& o) const { return delta > o.delta; }  // min-heap on delta
+};
+
+struct Builder {
+  const SilhouetteMesh& mesh;
+  ForestBuildOptions opt;
+  SilhouetteForest& forest;
+  std::vector<NormalCone> cone;
+  std::vector<Support> support;
+  std::vector<double> prob;
+  std::vector<std::uint32_t> version, fwd;
+  std::vector<std::uint8_t> is_root;
+  std::vector<std::vector<std::uint32_t>> nbrs;
+  std::priority_queue<Candidate> heap;
+  ForestBuildStats st;
+
+  Builder(const SilhouetteMesh& m, const ForestBuildOptions& o, SilhouetteForest& f) : mesh(m), opt(o), forest(f) {}
+
+  std::uint32_t find(std::uint32_t x) {
+    while (fwd[x] != x) {
+      fwd[x] = fwd[fwd[x]];
+      x = fwd[x];
+    }
+    return x;
+  }
+
+  std::uint32_t add_node() {
+    const std::uint32_t id = static_cast<std::uint32_t>(cone.size());
+    forest.node_edges.emplace_back();
+    forest.node_children.emplace_back();
+    cone.emplace_back();
+    support.emplace_back();
+    prob.push_back(1);
+    version.push_back(0);
+    fwd.push_back(id);
+    is_root.push_back(1);
+    nbrs.emplace_back();
+    return id;
+  }
+
+  double load(std::uint32_t n) const {  // k_e·|edges| + k_a·|children|: what P multiplies
+    return opt.k_e * static_cast<double>(forest.node_edges[n].size()) +
+           opt.k_a * static_cast<double>(forest.node_children[n].size());
+  }
+
+  // The best join of roots a, b and its change of the expected cost (forest_builder.h's sum).
+  NormalCone joined(std::uint32_t a, std::uint32_t b, Support* out) const {
+    if (cone[a].alpha >= M_PI / 2 || cone[b].alpha >= M_PI / 2) return NormalCone{};
+    if (opt.estimate == ConeEstimate::MergedCones) return merge_cones(cone[a], cone[b]);
+    return join_supports(support[a], support[b], out);
+  }
+
+  Candidate evaluate(std::uint32_t a, std::uint32_t b) const {
+    const NormalCone m = joined(a, b, nullptr);
+    const double pm = not_culled(m), pa = prob[a], pb = prob[b];
+    const double ka = opt.k_a;
+    Candidate c{2 * ka * pm - ka, a, b, version[a], version[b], Join::Parent};
+    const double adopt_ab = (pm - pb) * load(b) + ka * (pm - 1);  // a becomes b's child
+    const double adopt_ba = (pm - pa) * load(a) + ka * (pm - 1);
+    const double merge = -ka + (pm - pa) * load(a) + (pm - pb) * load(b);
+    if (adopt_ab < c.delta) c.delta = adopt_ab, c.op = Join::AdoptAintoB;
+    if (adopt_ba < c.delta) c.delta = adopt_ba, c.op = Join::AdoptBintoA;
+    if (merge < c.delta) c.delta = merge, c.op = Join::Merge;
+    return c;
+  }
+
+  void push(std::uint32_t a, std::uint32_t b) {
+    const Candidate c = evaluate(a, b);
+    if (c.delta < -1e-12 * opt.k_a) {
+      heap.push(c);
+      ++st.heap_pushes;
+    }
+  }
+
+  // Resolves r's neighbour list to current roots (sorted, unique, without r) and queues every pair.
+  void refresh(std::uint32_t r) {
+    std::vector<std::uint32_t>& l = nbrs[r];
+    for (std::uint32_t& x : l) x = find(x);
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+    l.erase(std::remove(l.begin(), l.end(), r), l.end());
+    for (std::uint32_t x : l) push(r, x);
+  }
+
+  void absorb_neighbours(std::uint32_t into, std::uint32_t from) {
+    nbrs[into].insert(nbrs[into].end(), nbrs[from].begin(), nbrs[from].end());
+    std::vector<std::uint32_t>().swap(nbrs[from]);
+  }
+
+  void run() {
+    const std::size_t ne = mesh.edge_count();
+    forest.node_edges.reserve(2 * ne);
+    forest.node_children.reserve(2 * ne);
+    // Leaves: the normal cone of an edge's two faces.
+    for (std::size_t e = 0; e < ne; ++e) {
+      const std::uint32_t id = add_node();
+      forest.node_edges[id].push_back(static_cast<std::uint32_t>(e));
+      double n[2][3];
+      bool zero = false;
+      for (int s = 0; s < 2; ++s) {
+        const float* pl = &mesh.planes[4 * mesh.edge_faces[2 * e + s]];
+        double len = 0;
+        for (int k = 0; k < 3; ++k) n[s][k] = pl[k], len += n[s][k] * n[s][k];
+        len = std::sqrt(len);
+        zero |= !(len > 0);
+        for (int k = 0; k < 3; ++k) n[s][k] = len > 0 ? n[s][k] / len : 0;
+      }
+      NormalCone c;
+      if (!zero) {
+        NormalCone a, b;
+        for (int k = 0; k < 3; ++k) a.u[k] = n[0][k], b.u[k] = n[1][k];
+        a.alpha = b.alpha = 0;
+        c = merge_cones(a, b);
+        if (c.alpha == 0) c = a;
+      }
+      cone[id] = c;
+      prob[id] = not_culled(c);
+      support[id].n = zero ? 0 : 2;
+      for (int t = 0; t < support[id].n; ++t)
+        for (int k = 0; k < 3; ++k) support[id].v[t][k] = static_cast<float>(n[t][k]);
+      st.predicted_cost_leaves += opt.k_a + prob[id] * opt.k_e;
+    }
+    st.leaves = ne;
+    // The candidate graph: edges that share a vertex.
+    {
+      std::vector<std::uint32_t> start(mesh.vertex_count + 1, 0), list(2 * ne);
+      for (std::size_t i = 0; i < 2 * ne; ++i) ++start[mesh.edge_vertices[i] + 1];
+      for (std::size_t v = 0; v < mesh.vertex_count; ++v) start[v + 1] += start[v];
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < 2 * ne; ++i) list[fill[mesh.edge_vertices[i]]++] = static_cast<std::uint32_t>(i / 2);
+      for (std::size_t e = 0; e < ne; ++e) {
+        for (int s = 0; s < 2; ++s) {
+          const std::uint32_t v = mesh.edge_vertices[2 * e + s];
+          for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
+            if (list[i] != e) nbrs[e].push_back(list[i]);
+        }
+        std::sort(nbrs[e].begin(), nbrs[e].end());
+        nbrs[e].erase(std::unique(nbrs[e].begin(), nbrs[e].end()), nbrs[e].end());
+        for (std::uint32_t x : nbrs[e])
+          if (x > e) push(static_cast<std::uint32_t>(e), x);
+      }
+    }
+    while (!heap.empty()) {
+      const Candidate c = heap.top();
+      heap.pop();
+      if (!is_root[c.a] || !is_root[c.b] || version[c.a] != c.va || version[c.b] != c.vb) {
+        ++st.stale_pops;
+        continue;
+      }
+      Support ms;
+      const NormalCone m = joined(c.a, c.b, &ms);
+      std::uint32_t r = 0;
+      switch (c.op) {
+        case Join::Parent: {
+          r = add_node();
+          forest.node_children[r] = {c.a, c.b};
+          is_root[c.a] = is_root[c.b] = 0;
+          fwd[c.a] = fwd[c.b] = r;
+          absorb_neighbours(r, c.a);
+          absorb_neighbours(r, c.b);
+          ++st.parents;
+          break;
+        }
+        case Join::AdoptAintoB:
+        case Join::AdoptBintoA: {
+          const std::uint32_t child = c.op == Join::AdoptAintoB ? c.a : c.b;
+          r = c.op == Join::AdoptAintoB ? c.b : c.a;
+          forest.node_children[r].push_back(child);
+          is_root[child] = 0;
+          fwd[child] = r;
+          absorb_neighbours(r, child);
+          ++st.adoptions;
+          break;
+        }
+        case Join::Merge: {
+          r = c.a;
+          auto& e = forest.node_edges[r];
+          auto& eb = forest.node_edges[c.b];
+          e.insert(e.end(), eb.begin(), eb.end());
+          std::vector<std::uint32_t>().swap(eb);
+          auto& ch = forest.node_children[r];
+          auto& chb = forest.node_children[c.b];
+          ch.insert(ch.end(), chb.begin(), chb.end());
+          std::vector<std::uint32_t>().swap(chb);
+          is_root[c.b] = 0;  // dead: its edges and children now belong to r
+          fwd[c.b] = r;
+          absorb_neighbours(r, c.b);
+          ++st.merges;
+          break;
+        }
+      }
+      cone[r] = m;
+      support[r] = ms;
+      prob[r] = not_culled(m);
+      ++version[r];
+      refresh(r);
+    }
+    // Roots, and the expected cost of the result by the same model.
+    std::vector<double> parent_prob(cone.size(), 1.0);
+    for (std::uint32_t n = 0; n < cone.size(); ++n)
+      if (is_root[n]) forest.roots.push_back(n);
+    std::vector<std::uint32_t> stack(forest.roots.begin(), forest.roots.end());
+    while (!stack.empty()) {
+      const std::uint32_t n = stack.back();
+      stack.pop_back();
+      st.predicted_cost += parent_prob[n] * opt.k_a + prob[n] * opt.k_e * static_cast<double>(forest.node_edges[n].size());
+      for (std::uint32_t ch : forest.node_children[n]) {
+        parent_prob[ch] = prob[n];
+        stack.push_back(ch);
+      }
+    }
+    forest.node_axis.resize(3 * cone.size());
+    for (std::size_t n = 0; n < cone.size(); ++n)
+      for (int k = 0; k < 3; ++k) forest.node_axis[3 * n + k] = cone[n].u[k];
+  }
+};
+
+}  // namespace
+
+SilhouetteForest build_silhouette_forest(const SilhouetteMesh& mesh, const ForestBuildOptions& options,
+                                         ForestBuildStats* stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SilhouetteForest forest;
+  Builder b(mesh, options, forest);
+  b.run();
+  b.st.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (stats) *stats = b.st;
+  return forest;
+}
+
+}  // namespace silclip

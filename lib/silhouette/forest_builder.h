@@ -1,0 +1,65 @@
+// silclip — building the search forest of anchored cones bottom-up (Sander et al. 2000, §5.2).
+//
+// Every edge starts as its own node (a leaf with one edge). Two roots a, b that are linked in
+// the candidate graph (some edge of a shares a vertex with some edge of b) can be joined:
+//   parent(a, b)  a new root with no edges and children a, b;
+//   adopt(a, b)   a becomes a child of b (and adopt(b, a) the other way);
+//   merge(a, b)   one node with the edges of both and the children of both.
+// A heap orders the possible joins by the predicted decrease in the expected extraction cost;
+// joins are made while one decreases it. Cost of a node visited by the traversal:
+//   cost(node) = k_a + P(node | parent not culled) · (k_e·|edges| + Σ cost(children)),
+// k_a the cost of the cone test, k_e of an edge test (k_a / k_e = 4/3, the paper's ratio).
+//
+// P: the probability that a random eye is in neither cone. Far-field solid-angle limit (for eyes
+// uniform in a sphere much larger than the model, the apex positions stop mattering): a cone of
+// half-angle θ covers (1 − cos θ)/2 of the directions, the two cones together 1 − cos θ, so
+// P = cos θ = sin α with α = 90° − θ the half-angle of the cluster's normal cone. During the
+// build α is the half-angle of a bounding cone of the normals kept per node in O(1) (the smallest
+// cone containing the two children's cones), an upper bound of the exact one; the exact cones
+// (Gilbert's axis, anchors from the LP) are computed once per node afterwards
+// (flat_forest.h). Since a parent's normal cone contains its children's, P(child) <= P(parent)
+// and P(child | parent not culled) = P(child) / P(parent); the tree's expected cost is then the
+// plain sum Σ_nodes [P(parent)·k_a + P(node)·k_e·|edges|] with P(parent of a root) = 1, and every
+// join's change of it is closed-form (forest_builder.cpp).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "silhouette/silhouette_mesh.h"
+
+namespace silclip {
+
+struct SilhouetteForest {
+  std::vector<std::vector<std::uint32_t>> node_edges;     // per node: its own edges
+  std::vector<std::vector<std::uint32_t>> node_children;  // per node: its children
+  std::vector<double> node_axis;                          // 3 per node: the build's normal-cone axis (hint)
+  std::vector<std::uint32_t> roots;
+};
+
+// How the build bounds a candidate join's normal cone (its α, hence P):
+//   SupportSet   per node the kMaxSupport normals farthest from its axis; a join's cone is
+//                Gilbert's axis over the union of both sets and the largest angle to them (what
+//                the exact cones do, over a subset: close to exact, slightly optimistic);
+//   MergedCones  the smallest cone containing both children's cones (O(1), an upper bound
+//                that loosens with depth).
+enum class ConeEstimate { SupportSet, MergedCones };
+
+struct ForestBuildOptions {
+  double k_a = 4.0;  // cost of testing a node's cones
+  double k_e = 3.0;  // cost of testing one edge
+  ConeEstimate estimate = ConeEstimate::SupportSet;
+};
+
+struct ForestBuildStats {
+  std::size_t leaves = 0, parents = 0, adoptions = 0, merges = 0;
+  std::size_t heap_pushes = 0, stale_pops = 0;
+  double predicted_cost_leaves = 0;  // expected cost per view of the flat list of edges
+  double predicted_cost = 0;         // of the final forest (by the build's cone bounds)
+  double build_s = 0;
+};
+
+SilhouetteForest build_silhouette_forest(const SilhouetteMesh& mesh, const ForestBuildOptions& options = {},
+                                         ForestBuildStats* stats = nullptr);
+
+}  // namespace silclip

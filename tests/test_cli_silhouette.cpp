@@ -1,0 +1,103 @@
+// `silclip silhouette` as a user meets it (issue 4): the JSON contract over random views, the
+// OBJ polylines of one view, and exit status 2 with one line for bad usage (nothing written).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.h"
+
+using silclip_test::run_silclip;
+using silclip_test::temp_dir;
+using silclip_test::write_file;
+
+TEST(CliSilhouette, StatisticsOverRandomViews) {
+  const auto r = run_silclip("silhouette builtin:sphere --views 300 --adversarial 300 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"build_s", "forest", "silhouette_edges_avg", "tested_edges_avg", "tested_nodes_avg",
+                        "tree_ns_per_view", "brute_ns_per_view", "speedup", "mismatched_views", "adversarial_views",
+                        "adversarial_mismatched", "flat", "peak_rss_mb"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["mismatched_views"], 0);
+  EXPECT_EQ(j["adversarial_mismatched"], 0);
+  EXPECT_EQ(j["flat"]["mismatched_views"], 0);
+  EXPECT_GT(j["adversarial_views"].get<int>(), 200);
+  EXPECT_GT(j["silhouette_edges_avg"].get<double>(), 0);
+  EXPECT_GE(j["tested_edges_avg"].get<double>(), j["silhouette_edges_avg"].get<double>());
+  EXPECT_LT(j["tested_edges_avg"].get<double>(), j["edges"].get<double>());
+  EXPECT_GT(j["forest"]["nodes"].get<int>(), 0);
+  EXPECT_GT(j["forest"]["memory_mb"].get<double>(), 0);
+  // Seeded: the same seed repeats the statistics, another one does not.
+  const auto again = nlohmann::json::parse(run_silclip("silhouette builtin:sphere --views 300 --adversarial 0 --json").out);
+  EXPECT_EQ(again["silhouette_edges_avg"], j["silhouette_edges_avg"]);
+  const auto other =
+      nlohmann::json::parse(run_silclip("silhouette builtin:sphere --views 300 --seed 2 --adversarial 0 --json").out);
+  EXPECT_NE(other["silhouette_edges_avg"], j["silhouette_edges_avg"]);
+}
+
+TEST(CliSilhouette, OneViewAsObjPolylines) {
+  const std::string dir = temp_dir("cli_silhouette");
+  const auto r = run_silclip("silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/s.obj --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["matches_brute_force"], true);
+  std::ifstream f(dir + "/s.obj");
+  std::string line;
+  std::size_t v = 0, l = 0;
+  std::vector<std::pair<long, long>> edges;
+  while (std::getline(f, line)) {
+    std::istringstream ss(line);
+    std::string tag;
+    ss >> tag;
+    if (tag == "v") {
+      double x, y, z;
+      ASSERT_TRUE(static_cast<bool>(ss >> x >> y >> z)) << line;
+      // Seen from +z far away, the unit sphere's silhouette is near its equator.
+      EXPECT_LT(std::fabs(z), 0.35) << line;
+      ++v;
+    } else if (tag == "l") {
+      long a, b;
+      ASSERT_TRUE(static_cast<bool>(ss >> a >> b)) << line;
+      edges.push_back({a, b});
+      ++l;
+    }
+  }
+  EXPECT_EQ(l, j["silhouette_edges"].get<std::size_t>());
+  EXPECT_EQ(v, l);  // one closed loop: as many vertices as edges
+  for (const auto& e : edges) {
+    EXPECT_GE(e.first, 1);
+    EXPECT_LE(e.second, static_cast<long>(v));
+  }
+}
+
+TEST(CliSilhouette, BadUsageWritesNothing) {
+  const std::string dir = temp_dir("cli_silhouette_bad");
+  const std::string open = write_file(dir, "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n");
+  struct Case {
+    std::string args, fragment;
+  } cases[] = {
+      {"silhouette " + open + " --views 10", "pass --close-holes"},
+      {"silhouette", "exactly one MODEL"},
+      {"silhouette builtin:sphere --views 0", "--views"},
+      {"silhouette builtin:sphere --views many", "--views"},
+      {"silhouette builtin:sphere --eye 1,2 -o " + dir + "/a.obj", "three numbers"},
+      {"silhouette builtin:sphere --eye 1,2,nan -o " + dir + "/a.obj", "finite"},
+      {"silhouette builtin:sphere --eye 1,2,3", "-o EDGES.obj"},
+      {"silhouette builtin:sphere -o " + dir + "/a.obj", "needs --eye"},
+      {"silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/a.ply", ".obj polylines"},
+      {"silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/missing/a.obj", "does not exist"},
+      {"silhouette builtin:sphere --cone-estimate exact", "support or merged"},
+      {"silhouette builtin:sphere --frobnicate", "--frobnicate"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_silclip(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.obj"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.ply"));
+}
