@@ -100,7 +100,7 @@ int cmd_silhouette(const Args& argv) {
                                    {{"--views", true}, {"--seed", true}, {"--close-holes", false},
                                     {"--split-vertices", false}, {"--json", false}, {"--faces", true},
                                     {"--eye", true}, {"--output", true}, {"--adversarial", true},
-                                    {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}});
+                                    {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true}});
   if (a.positional.size() != 1) throw InputError("silhouette needs exactly one MODEL; see silclip silhouette --help");
   const bool one_view = a.has("--eye");
   if (one_view && !a.has("--output")) throw InputError("silhouette --eye needs -o EDGES.obj; see silclip silhouette --help");
@@ -133,6 +133,8 @@ int cmd_silhouette(const Args& argv) {
     if (static_cast<std::size_t>(target) < mesh.face_count()) {
       HullOptions ho;
       ho.target_faces = static_cast<std::size_t>(target);
+      ho.outer = true;
+      ho.inner = false;
       ProgressiveHull hull = ProgressiveHull::build(mesh, ho);
       hull.set_level(hull.level_for_faces(ho.target_faces, false));
       mesh = hull.mesh();
@@ -153,6 +155,11 @@ int cmd_silhouette(const Args& argv) {
     fo.estimate = ConeEstimate::MergedCones;
   else if (estimate != "support")
     throw InputError("--cone-estimate is support or merged, got '" + estimate + "'");
+  const std::string probability = a.value("--probability", "farfield");
+  if (probability == "sampled")
+    fo.probability = ProbabilityModel::SampledViews;
+  else if (probability != "farfield")
+    throw InputError("--probability is farfield or sampled, got '" + probability + "'");
   const SilhouetteForest forest = build_silhouette_forest(sm, fo, &bs);
   const FlatForest flat = flatten_forest(sm, forest, static_cast<unsigned>(threads));
   const double build_s = seconds_since(t_build);
@@ -169,6 +176,9 @@ int cmd_silhouette(const Args& argv) {
                  {"parents", bs.parents},
                  {"adoptions", bs.adoptions},
                  {"merges", bs.merges},
+                 {"probability", probability},
+                 {"cone_estimate", estimate},
+                 {"exact_evaluations", bs.exact_evaluations},
                  {"predicted_cost", bs.predicted_cost},
                  {"predicted_cost_brute", bs.predicted_cost_leaves},
                  {"memory_mb", static_cast<double>(flat.bytes()) / (1024.0 * 1024.0)}};
@@ -227,6 +237,9 @@ int cmd_silhouette(const Args& argv) {
   const Run bf = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats* s) {
     return brute.extract(e, o, s);
   });
+  const Run bf_edge = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats*) {
+    return brute.extract_per_edge(e, o);
+  });
   const auto t_flat = Clock::now();
   const FlatForest clusters = flatten_forest(sm, build_flat_clusters(sm, static_cast<std::size_t>(cluster_faces)),
                                              static_cast<unsigned>(threads));
@@ -250,6 +263,9 @@ int cmd_silhouette(const Args& argv) {
   j["tree_ns_per_view"] = tree_ns;
   j["brute_ns_per_view"] = brute_ns;
   j["speedup"] = tree_ns > 0 ? brute_ns / tree_ns : 0.0;
+  // The paper's brute force (each edge tests both its planes), for comparison with its Table 2.
+  j["brute_per_edge_ns_per_view"] = median(bf_edge.ns);
+  j["speedup_over_per_edge"] = tree_ns > 0 ? median(bf_edge.ns) / tree_ns : 0.0;
   j["mismatched_views"] = mismatched;
   j["adversarial_views"] = hard.size() / 3;
   j["adversarial_mismatched"] = hard_mismatched;

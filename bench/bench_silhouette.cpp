@@ -65,12 +65,16 @@ void BM_SilhouetteForest(benchmark::State& state) {
 void BM_SilhouetteBruteForce(benchmark::State& state) {
   run_views(state, [](Scene& s, const float* e) { return s.brute->extract(e, s.out.data()); });
 }
+void BM_SilhouetteBruteForcePerEdge(benchmark::State& state) {
+  run_views(state, [](Scene& s, const float* e) { return s.brute->extract_per_edge(e, s.out.data()); });
+}
 void BM_SilhouetteFlatClusters(benchmark::State& state) {
   run_views(state, [](Scene& s, const float* e) { return extract_silhouette(s.clusters, e, s.out.data()); });
 }
 
 BENCHMARK(BM_SilhouetteForest)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SilhouetteBruteForce)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SilhouetteBruteForcePerEdge)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SilhouetteFlatClusters)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

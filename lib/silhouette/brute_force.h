@@ -15,12 +15,16 @@ class BruteForceSilhouette {
   explicit BruteForceSilhouette(const SilhouetteMesh& mesh);
   // As extract_silhouette (flat_forest.h); out has room for every edge.
   std::size_t extract(const float eye[3], std::uint64_t* out, ExtractionStats* stats = nullptr);
-  std::size_t edge_count() const { return face_left_.size(); }
+  // The paper's baseline, for comparison only: each edge tests its two faces' planes itself
+  // (every face three times per view), no face pass. Same result.
+  std::size_t extract_per_edge(const float eye[3], std::uint64_t* out) const;
+  std::size_t edge_count() const { return forward_.size(); }
 
  private:
   std::vector<float> a_, b_, c_, d_;
   std::vector<std::uint8_t> front_;
-  std::vector<std::uint32_t> face_left_, face_right_;
+  std::vector<std::uint32_t> edge_faces_;  // face_left, face_right per edge, interleaved
+  std::vector<float> edge_planes_;         // per edge: left plane, right plane (extract_per_edge)
   std::vector<std::uint64_t> forward_, backward_;  // the packed edge each way
 };
 

@@ -7,6 +7,7 @@
 #include <queue>
 
 #include "geom/gilbert_closest_point.h"
+#include "silhouette/anchored_cones.h"
 
 namespace silclip {
 
@@ -95,6 +96,8 @@ struct Candidate {
   double delta;
   std::uint32_t a, b, va, vb;
   Join op;
+  bool exact = false;     // delta from the sampled model (SampledViews)
+  double p_joined = 1;    // with exact: the joined cluster's sampled P
   bool operator<(const Candidate& o) const { return delta > o.delta; }  // min-heap on delta
 };
 
@@ -110,6 +113,45 @@ struct Builder {
   std::vector<std::vector<std::uint32_t>> nbrs;
   std::priority_queue<Candidate> heap;
   ForestBuildStats st;
+  // SampledViews: per root its sorted faces and sampled P; the sample eyes (local frame).
+  std::vector<std::vector<std::uint32_t>> faces;
+  std::vector<double> prob_sampled;
+  std::vector<float> sample_eyes;
+
+  void make_samples() {
+    const std::size_t S = std::max<std::size_t>(1, opt.sample_views);
+    const double golden = M_PI * (3.0 - std::sqrt(5.0));
+    for (std::size_t i = 0; i < S; ++i) {
+      const double z = 1.0 - (2.0 * static_cast<double>(i) + 1.0) / static_cast<double>(S);
+      const double r = std::sqrt(std::fmax(0.0, 1.0 - z * z)), phi = golden * static_cast<double>(i);
+      for (double c : {r * std::cos(phi), r * std::sin(phi), z}) sample_eyes.push_back(static_cast<float>(3.0 * mesh.radius * c));
+    }
+  }
+
+  // The fraction of sample eyes in neither of the cluster's exact cones (1 without cones).
+  double sampled_probability(const std::vector<std::uint32_t>& f) const {
+    const AnchoredCones c = compute_anchored_cones(mesh.planes.data(), mesh.centroids.data(), f.data(), f.size());
+    if (!c.valid) return 1.0;
+    float fa[3], ba[3], ax[3];
+    const double inv = 1.0 / std::cos(c.theta_stored);
+    for (int k = 0; k < 3; ++k)
+      fa[k] = static_cast<float>(c.front_apex[k]), ba[k] = static_cast<float>(c.back_apex[k]),
+      ax[k] = static_cast<float>(c.axis[k] * inv);
+    const std::size_t S = sample_eyes.size() / 3;
+    std::size_t open = 0;
+    for (std::size_t i = 0; i < S; ++i) {
+      const float* e = &sample_eyes[3 * i];
+      open += !in_anchored_cone(fa, ax, e, 1.0f) && !in_anchored_cone(ba, ax, e, -1.0f);
+    }
+    return static_cast<double>(open) / static_cast<double>(S);
+  }
+
+  static std::vector<std::uint32_t> united(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+    std::vector<std::uint32_t> u;
+    u.reserve(a.size() + b.size());
+    std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(u));
+    return u;
+  }
 
   Builder(const SilhouetteMesh& m, const ForestBuildOptions& o, SilhouetteForest& f) : mesh(m), opt(o), forest(f) {}
 
@@ -147,9 +189,9 @@ struct Builder {
     return join_supports(support[a], support[b], out);
   }
 
-  Candidate evaluate(std::uint32_t a, std::uint32_t b) const {
-    const NormalCone m = joined(a, b, nullptr);
-    const double pm = not_culled(m), pa = prob[a], pb = prob[b];
+  // The best join of roots with not-culled probabilities pa, pb and pm once joined, and its
+  // change of the expected cost (forest_builder.h's sum).
+  Candidate best_join(std::uint32_t a, std::uint32_t b, double pa, double pb, double pm) const {
     const double ka = opt.k_a;
     Candidate c{2 * ka * pm - ka, a, b, version[a], version[b], Join::Parent};
     const double adopt_ab = (pm - pb) * load(b) + ka * (pm - 1);  // a becomes b's child
@@ -159,6 +201,10 @@ struct Builder {
     if (adopt_ba < c.delta) c.delta = adopt_ba, c.op = Join::AdoptBintoA;
     if (merge < c.delta) c.delta = merge, c.op = Join::Merge;
     return c;
+  }
+
+  Candidate evaluate(std::uint32_t a, std::uint32_t b) const {
+    return best_join(a, b, prob[a], prob[b], not_culled(joined(a, b, nullptr)));
   }
 
   void push(std::uint32_t a, std::uint32_t b) {
@@ -186,6 +232,12 @@ struct Builder {
 
   void run() {
     const std::size_t ne = mesh.edge_count();
+    const bool sampled = opt.probability == ProbabilityModel::SampledViews;
+    if (sampled) {
+      make_samples();
+      faces.resize(ne);
+      prob_sampled.assign(ne, 1.0);
+    }
     forest.node_edges.reserve(2 * ne);
     forest.node_children.reserve(2 * ne);
     // Leaves: the normal cone of an edge's two faces.
@@ -216,6 +268,11 @@ struct Builder {
       for (int t = 0; t < support[id].n; ++t)
         for (int k = 0; k < 3; ++k) support[id].v[t][k] = static_cast<float>(n[t][k]);
       st.predicted_cost_leaves += opt.k_a + prob[id] * opt.k_e;
+      if (sampled) {
+        const std::uint32_t f0 = mesh.edge_faces[2 * e], f1 = mesh.edge_faces[2 * e + 1];
+        faces[id] = {std::min(f0, f1), std::max(f0, f1)};
+        prob_sampled[id] = sampled_probability(faces[id]);
+      }
     }
     st.leaves = ne;
     // The candidate graph: edges that share a vertex.
@@ -246,8 +303,31 @@ struct Builder {
       }
       Support ms;
       const NormalCone m = joined(c.a, c.b, &ms);
+      std::vector<std::uint32_t> joined_faces;
+      double p_sampled = 1;
+      Join op = c.op;
+      if (sampled) {
+        // Lazy evaluation with the exact cones of the joined cluster.
+        joined_faces = united(faces[c.a], faces[c.b]);
+        if (!c.exact) {
+          const double pm = sampled_probability(joined_faces);
+          Candidate x = best_join(c.a, c.b, prob_sampled[c.a], prob_sampled[c.b], pm);
+          ++st.exact_evaluations;
+          if (!(x.delta < -1e-12 * opt.k_a)) continue;
+          x.exact = true;
+          x.p_joined = pm;
+          if (!heap.empty() && x.delta > heap.top().delta) {
+            heap.push(x);
+            continue;
+          }
+          op = x.op;
+          p_sampled = x.p_joined;
+        } else {
+          p_sampled = c.p_joined;
+        }
+      }
       std::uint32_t r = 0;
-      switch (c.op) {
+      switch (op) {
         case Join::Parent: {
           r = add_node();
           forest.node_children[r] = {c.a, c.b};
@@ -260,8 +340,8 @@ struct Builder {
         }
         case Join::AdoptAintoB:
         case Join::AdoptBintoA: {
-          const std::uint32_t child = c.op == Join::AdoptAintoB ? c.a : c.b;
-          r = c.op == Join::AdoptAintoB ? c.b : c.a;
+          const std::uint32_t child = op == Join::AdoptAintoB ? c.a : c.b;
+          r = op == Join::AdoptAintoB ? c.b : c.a;
           forest.node_children[r].push_back(child);
           is_root[child] = 0;
           fwd[child] = r;
@@ -289,6 +369,13 @@ struct Builder {
       cone[r] = m;
       support[r] = ms;
       prob[r] = not_culled(m);
+      if (sampled) {
+        if (r >= faces.size()) faces.resize(r + 1), prob_sampled.resize(r + 1, 1.0);
+        faces[r] = std::move(joined_faces);
+        prob_sampled[r] = p_sampled;
+        for (std::uint32_t x : {c.a, c.b})
+          if (x != r) std::vector<std::uint32_t>().swap(faces[x]);
+      }
       ++version[r];
       refresh(r);
     }

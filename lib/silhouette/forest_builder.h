@@ -45,15 +45,28 @@ struct SilhouetteForest {
 //                that loosens with depth).
 enum class ConeEstimate { SupportSet, MergedCones };
 
+// How P is computed:
+//   FarField      P = sin α of the estimated normal cone, for every candidate (above);
+//   SampledViews  quadrature over the views the statistics use: for the join at the top of the
+//                 heap, the exact anchored cones of the joined cluster (anchored_cones.h) are
+//                 computed and P = the fraction of `sample_views` eyes on the 3R sphere
+//                 (a Fibonacci lattice) that fall in neither cone; the join is re-queued with the
+//                 exact change when that is no longer the best (lazy evaluation). The heap is
+//                 still ordered by far-field estimates for candidates not yet popped.
+enum class ProbabilityModel { FarField, SampledViews };
+
 struct ForestBuildOptions {
   double k_a = 4.0;  // cost of testing a node's cones
   double k_e = 3.0;  // cost of testing one edge
   ConeEstimate estimate = ConeEstimate::SupportSet;
+  ProbabilityModel probability = ProbabilityModel::FarField;
+  std::size_t sample_views = 128;
 };
 
 struct ForestBuildStats {
   std::size_t leaves = 0, parents = 0, adoptions = 0, merges = 0;
   std::size_t heap_pushes = 0, stale_pops = 0;
+  std::size_t exact_evaluations = 0;  // SampledViews: joins evaluated with exact cones
   double predicted_cost_leaves = 0;  // expected cost per view of the flat list of edges
   double predicted_cost = 0;         // of the final forest (by the build's cone bounds)
   double build_s = 0;

@@ -18,6 +18,7 @@ std::size_t extract_silhouette(const FlatForest& forest, const float eye[3], std
     // The two places the traversal can go next: the skip target is the one the prefetcher
     // cannot guess.
     __builtin_prefetch(s + n.skip);
+    __builtin_prefetch(s + u + 3 + 2 * static_cast<std::size_t>(n.edge_count));
     ++tested_nodes;
     // Inside either cone: every face of the subtree faces the same way, no silhouette edge.
     const bool in_front = in_anchored_cone(n.front_apex, n.scaled_axis, eye, 1.0f);
