@@ -23,27 +23,7 @@ inline Point3 point3(const double p[3]) { return Point3(p[0], p[1], p[2]); }
 
 }  // namespace
 
-int orient3d(const double a[3], const double b[3], const double c[3], const double d[3]) {
-  // A static filter first (Shewchuk 1997, "Adaptive precision floating-point arithmetic and fast
-  // robust geometric predicates", stage A of orient3d): the determinant of the rounded
-  // differences is off by less than (7 + 56 eps) eps times its permanent, so a larger |det|
-  // has the right sign. About 3 ns against ~30 ns for CGAL's interval filter; the hull's
-  // placement verification calls this millions of times. Where the bound is not met (and where
-  // tiny or huge values could underflow or overflow the bound), CGAL decides exactly.
-  const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
-  const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
-  const double wx = d[0] - a[0], wy = d[1] - a[1], wz = d[2] - a[2];
-  const double m1 = vy * wz, m2 = vz * wy, m3 = vz * wx, m4 = vx * wz, m5 = vx * wy, m6 = vy * wx;
-  const double det = ux * (m1 - m2) + uy * (m3 - m4) + uz * (m5 - m6);
-  const double permanent = std::fabs(ux) * (std::fabs(m1) + std::fabs(m2)) +
-                           std::fabs(uy) * (std::fabs(m3) + std::fabs(m4)) +
-                           std::fabs(uz) * (std::fabs(m5) + std::fabs(m6));
-  constexpr double kErrBoundA = (7.0 + 56.0 * 0x1p-53) * 0x1p-53;
-  if (permanent > 1e-280 && permanent < 1e280) {
-    const double bound = kErrBoundA * permanent;
-    if (det > bound) return 1;
-    if (-det > bound) return -1;
-  }
+int orient3d_exact(const double a[3], const double b[3], const double c[3], const double d[3]) {
   return static_cast<int>(CGAL::orientation(point3(a), point3(b), point3(c), point3(d)));
 }
 

@@ -223,12 +223,17 @@ struct HullBuilder {
         hi[k] = std::max(hi[k], bx[3 + k]);
       }
     }
+    // Each new face's plane once for all the pairs it is in (see separated_by_plane).
+    new_planes.resize(nnew);
+    for (std::size_t f = 0; f < nnew; ++f)
+      new_planes[f] = Orient3dPlane(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3]);
     auto hits = [&](std::uint32_t g) {
       const TriMesh::FaceHandle gh(static_cast<int>(g));
       if (in_patch[g] == patch_mark) return false;  // the tree skips dead faces itself
       const double* gb = &boxes[6 * static_cast<std::size_t>(g)];
       std::uint32_t ids[3];
       double p[9];
+      Orient3dPlane g_plane;
       bool loaded = false;
       for (std::size_t f = 0; f < nnew; ++f) {
         const double* bx = &new_boxes[6 * f];
@@ -241,11 +246,12 @@ struct HullBuilder {
             p[3 * k] = pt[0], p[3 * k + 1] = pt[1], p[3 * k + 2] = pt[2];
             ++k;
           }
+          g_plane = Orient3dPlane(p, p + 3, p + 6);
           loaded = true;
         }
         const double* fq = &sc.new_faces[6 * f];
         const double* fr = &sc.new_faces[6 * f + 3];
-        if (separated_by_plane(v, fq, fr, &sc.new_ids[3 * f], p, ids)) continue;
+        if (separated_by_plane(new_planes[f], &sc.new_ids[3 * f], g_plane, ids)) continue;
         if (mesh_triangles_intersect(v, fq, fr, &sc.new_ids[3 * f], p, p + 3, p + 6, ids)) return true;
       }
       return false;
@@ -259,28 +265,31 @@ struct HullBuilder {
   // one side of f's plane (then g meets that plane only in the shared corners), or the same with
   // the roles swapped. Most candidate pairs are neighbours across the patch boundary, and this
   // settles them with two or three filtered orient3d instead of the full mesh-aware test.
-  static bool separated_by_plane(const double* v, const double* q, const double* r, const std::uint32_t f_ids[3],
-                                 const double* p, const std::uint32_t g_ids[3]) {
-    const double* fc[3] = {v, q, r};
-    const double* gc[3] = {p, p + 3, p + 6};
-    auto one_side = [](const double* const t[3], const std::uint32_t t_ids[3], const double* const o[3],
+  // The planes are given as Orient3dPlane (corners in order: f = (v, q, r), g = (p0, p1, p2)):
+  // each side test is the exact orient3d, its floating-point filter with the plane's half
+  // computed once per face instead of once per pair.
+  static bool separated_by_plane(const Orient3dPlane& f, const std::uint32_t f_ids[3], const Orient3dPlane& g,
+                                 const std::uint32_t g_ids[3]) {
+    auto one_side = [](const Orient3dPlane& t, const std::uint32_t t_ids[3], const Orient3dPlane& o,
                        const std::uint32_t o_ids[3]) {
+      const double* oc[3] = {o.a, o.b, o.c};
       int side = 0;
       for (int k = 0; k < 3; ++k) {
         if (o_ids[k] == t_ids[0] || o_ids[k] == t_ids[1] || o_ids[k] == t_ids[2]) continue;  // shared
-        const int s = orient3d(t[0], t[1], t[2], o[k]);
+        const int s = t.side(oc[k]);
         if (s == 0 || (side != 0 && s != side)) return false;
         side = s;
       }
       return side != 0;
     };
-    return one_side(fc, f_ids, gc, g_ids) || one_side(gc, g_ids, fc, f_ids);
+    return one_side(f, f_ids, g, g_ids) || one_side(g, g_ids, f, f_ids);
   }
 
   // Global intersection index (see face_box_tree.h).
   FaceBoxTree tree;
   std::vector<double> boxes;            // 6 per face id, current
   std::vector<double> new_boxes;        // scratch: 6 per new face of the collapse being checked
+  std::vector<Orient3dPlane> new_planes;  // scratch: the plane of each new face
   std::vector<std::uint32_t> in_patch;  // per face id: patch_mark when in the current F^{i+1}
   std::uint32_t patch_mark = 0;
   std::size_t live_faces = 0;
