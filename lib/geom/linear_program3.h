@@ -52,7 +52,8 @@
 //    inputs themselves (measured: within 3e-12 for scales 1e-4 and 1e4 and translations by
 //    1e3·h). Best accuracy: pass points (and m = 0) relative to the edge midpoint.
 //  - Deterministic: the constraints are shuffled by a fixed generator seeded from `count`
-//    only, so one input always gives bit-identical output; no global state, thread-safe.
+//    only (then the four that m violates most are moved to the front, a speed heuristic), so
+//    one input always gives bit-identical output; no global state, thread-safe.
 //    Reordering the constraints changes v by rounding only where v is unique (always in exact
 //    arithmetic, by the nearest-m rule).
 //  - Never NaN or infinity in v, whatever the (finite) input: degenerate constraints (duplicate

@@ -53,10 +53,20 @@ struct HullBuilder {
 
   // One collapse's neighbourhood (no allocation in the loop once grown); one per thread when
   // the initial placements are computed in parallel.
+  // Flat arrays, grown and never shrunk; the first n_old / n_new faces are the current ones.
   struct Scratch {
-    std::vector<double> old_faces, new_faces;
-    std::vector<TriMesh::FaceHandle> old_handles;
-    std::vector<std::uint32_t> new_ids;  // 3 vertex ids per new face (the merged vertex is `to`)
+    std::vector<double> old_faces;                // 9 per face of F^{i+1}
+    std::vector<TriMesh::FaceHandle> old_handles;  // 1 per face of F^{i+1}
+    std::vector<double> new_faces;                // 6 per face of F^i: (q, r), the face is (v, q, r)
+    std::vector<std::uint32_t> new_ids;           // 3 vertex ids per new face (the merged vertex is `to`)
+    std::size_t n_old = 0, n_new = 0;
+    double longest_edge = 0;                      // the longest edge at from or to
+    void grow(std::size_t faces) {
+      old_faces.resize(9 * faces);
+      old_handles.resize(faces);
+      new_faces.resize(6 * faces);
+      new_ids.resize(3 * faces);
+    }
   };
   Scratch scratch;
 
@@ -68,45 +78,51 @@ struct HullBuilder {
     m.request_face_status();
   }
 
-  static void put(std::vector<double>& dst, const TriMesh::Point& p) { dst.insert(dst.end(), {p[0], p[1], p[2]}); }
-
   // Gathers F^{i+1} (faces around from and to) and F^i (those not on the edge, with `from`
-  // replaced by the merged vertex) for halfedge h: from → to.
+  // replaced by the merged vertex) for halfedge h: from → to, and the longest edge at either
+  // endpoint (the box's scale). Walks the half-edges directly, in the order of OpenMesh's
+  // voh_range (h0 = halfedge_handle(vh), then next(opposite(·))), without the circulators'
+  // per-step checks: with the LP, this runs ~250,000 times on the bunny.
   void gather(TriMesh::HalfedgeHandle h, Scratch& sc) const {
     const auto from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
-    sc.old_faces.clear();
-    sc.new_faces.clear();
-    sc.old_handles.clear();
-    sc.new_ids.clear();
+    std::size_t n_old = 0, n_new = 0;
+    double l2 = 0;
     // Each face around vh is (vh, q, r) for an outgoing half-edge vh→q and its successor q→r,
     // counter-clockwise. Faces around both endpoints are taken once, from `to`.
     for (auto vh : {to, from}) {
       const auto other = vh == to ? from : to;
-      for (auto hv : m.voh_range(vh)) {
-        const auto fh = m.face_handle(hv);
-        if (!fh.is_valid()) continue;
+      const auto h0 = m.halfedge_handle(vh);
+      if (!h0.is_valid()) continue;
+      const auto& pv = m.point(vh);
+      auto hv = h0;
+      do {
         const auto q = m.to_vertex_handle(hv);
-        const auto r = m.to_vertex_handle(m.next_halfedge_handle(hv));
+        const auto next = m.next_halfedge_handle(hv);
+        const auto fh = m.face_handle(hv);
+        const auto& pq = m.point(q);
+        l2 = std::max(l2, (pq - pv).sqrnorm());
+        hv = m.next_halfedge_handle(m.opposite_halfedge_handle(hv));
+        if (!fh.is_valid()) continue;
+        const auto r = m.to_vertex_handle(next);
         const bool on_edge = q == other || r == other;
         if (vh == from && on_edge) continue;
-        sc.old_handles.push_back(fh);
-        put(sc.old_faces, m.point(vh));
-        put(sc.old_faces, m.point(q));
-        put(sc.old_faces, m.point(r));
+        const auto& pr = m.point(r);
+        if (n_old == sc.old_handles.size()) sc.grow(std::max<std::size_t>(32, 2 * n_old));
+        sc.old_handles[n_old] = fh;
+        double* o = &sc.old_faces[9 * n_old++];
+        for (int k = 0; k < 3; ++k) o[k] = pv[k], o[3 + k] = pq[k], o[6 + k] = pr[k];
         if (on_edge) continue;  // vanishes with the edge
-        put(sc.new_faces, m.point(q));
-        put(sc.new_faces, m.point(r));
-        sc.new_ids.insert(sc.new_ids.end(), {static_cast<std::uint32_t>(to.idx()), static_cast<std::uint32_t>(q.idx()),
-                                       static_cast<std::uint32_t>(r.idx())});
-      }
+        double* n = &sc.new_faces[6 * n_new];
+        for (int k = 0; k < 3; ++k) n[k] = pq[k], n[3 + k] = pr[k];
+        std::uint32_t* ids = &sc.new_ids[3 * n_new++];
+        ids[0] = static_cast<std::uint32_t>(to.idx());
+        ids[1] = static_cast<std::uint32_t>(q.idx());
+        ids[2] = static_cast<std::uint32_t>(r.idx());
+      } while (hv != h0);
     }
-  }
-
-  double longest_local_edge(TriMesh::HalfedgeHandle h) const {
-    double l2 = 0;
-    for (auto vh : {m.from_vertex_handle(h), m.to_vertex_handle(h)})
-      for (auto w : m.vv_range(vh)) l2 = std::max(l2, (m.point(w) - m.point(vh)).sqrnorm());
-    return std::sqrt(l2);
+    sc.n_old = n_old;
+    sc.n_new = n_new;
+    sc.longest_edge = std::sqrt(l2);
   }
 
   // The placement depends only on the neighbourhood, not on which endpoint survives.
@@ -118,8 +134,8 @@ struct HullBuilder {
     gather(h, sc);
     const auto a = m.point(m.from_vertex_handle(h)), b = m.point(m.to_vertex_handle(h));
     const double pa[3] = {a[0], a[1], a[2]}, pb[3] = {b[0], b[1], b[2]};
-    return place_hull_vertex(sc.old_faces.data(), sc.old_faces.size() / 9, sc.new_faces.data(),
-                             sc.new_faces.size() / 6, pa, pb, opt.box_edge_lengths * longest_local_edge(h));
+    return place_hull_vertex(sc.old_faces.data(), sc.n_old, sc.new_faces.data(), sc.n_new, pa, pb,
+                             opt.box_edge_lengths * sc.longest_edge);
   }
 
   // Records a placement: queued when valid, counted by reason when not.
@@ -167,7 +183,7 @@ struct HullBuilder {
     const auto from = m.from_vertex_handle(h), to = m.to_vertex_handle(h);
     Scratch& sc = scratch;
     gather(h, sc);
-    const std::size_t nnew = sc.new_faces.size() / 6;
+    const std::size_t nnew = sc.n_new;
     if (opt.max_valence) {
       const std::size_t valence = m.valence(from) + m.valence(to) - 2;
       if (valence > opt.max_valence) return ++stats.refused.valence, false;
@@ -179,7 +195,7 @@ struct HullBuilder {
       const double cos_limit = std::cos(opt.max_normal_change_deg * M_PI / 180.0);
       // F^i lists the survivors in the order gather met them; pair each with its old face.
       std::size_t k = 0;
-      for (std::size_t f = 0; f < sc.old_handles.size(); ++f) {
+      for (std::size_t f = 0; f < sc.n_old; ++f) {
         const double* t = &sc.old_faces[9 * f];
         bool vanishes = false;
         bool has_from = false, has_to = false;
@@ -207,7 +223,7 @@ struct HullBuilder {
     // Against every other face of the current mesh (face_box_tree.h), except those of F^{i+1},
     // which the collapse replaces.
     ++patch_mark;
-    for (auto fh : sc.old_handles) in_patch[fh.idx()] = patch_mark;
+    for (std::size_t f = 0; f < sc.n_old; ++f) in_patch[sc.old_handles[f].idx()] = patch_mark;
     // One traversal with the union of the new faces' boxes; each face found is then tested
     // against the new faces whose own boxes it overlaps.
     new_boxes.resize(6 * nnew);
@@ -239,12 +255,12 @@ struct HullBuilder {
         const double* bx = &new_boxes[6 * f];
         if (bx[0] > gb[3] || bx[3] < gb[0] || bx[1] > gb[4] || bx[4] < gb[1] || bx[2] > gb[5] || bx[5] < gb[2]) continue;
         if (!loaded) {
-          int k = 0;
-          for (auto w : m.fv_range(gh)) {
+          auto hg = m.halfedge_handle(gh);
+          for (int k = 0; k < 3; ++k, hg = m.next_halfedge_handle(hg)) {
+            const auto w = m.to_vertex_handle(hg);
             const auto& pt = m.point(w);
             ids[k] = static_cast<std::uint32_t>(w.idx());
             p[3 * k] = pt[0], p[3 * k + 1] = pt[1], p[3 * k + 2] = pt[2];
-            ++k;
           }
           g_plane = Orient3dPlane(p, p + 3, p + 6);
           loaded = true;
