@@ -245,6 +245,46 @@ bool solve_space(const Workspace& w, const double c[3], double R, double x[3]) {
   return true;
 }
 
+// A shortcut for the linear stage over the box [-R, R]^3: the vertex x of three of the first
+// `candidates` real slots, when it is the optimum. That holds when x lies inside the box,
+// satisfies every slot (within eps, the criterion of the incremental search) and is dual
+// feasible: ĉ = Σ λ a over its three planes with every λ >= 0, so ĉ . y >= ĉ . x for every y
+// on the right side of those three (Farkas), let alone of all. False when no triple of them
+// qualifies (or their planes are too close to dependent, |det| < kGuessMinDet for unit
+// normals, for Cramer's rule to be trusted): the incremental search decides then. On the bunny
+// hull, three of the four planes that m violates most are the optimum's in 40 % of the solves.
+constexpr double kGuessMinDet = 1e-3;
+bool guess_vertex(const Workspace& w, const double c[3], double R, int candidates, double x[3]) {
+  const int end = std::min(w.count, kFirstReal + candidates);
+  for (int i = kFirstReal; i < end; ++i)
+    for (int j = i + 1; j < end; ++j)
+      for (int k = j + 1; k < end; ++k) {
+        const Plane &A = w.plane[i], &B = w.plane[j], &C = w.plane[k];
+        double bc[3], ca[3], ab[3];
+        bc[0] = B.a[1] * C.a[2] - B.a[2] * C.a[1], bc[1] = B.a[2] * C.a[0] - B.a[0] * C.a[2],
+        bc[2] = B.a[0] * C.a[1] - B.a[1] * C.a[0];
+        const double det = dot3(A.a, bc);
+        if (!(std::fabs(det) >= kGuessMinDet)) continue;
+        ca[0] = C.a[1] * A.a[2] - C.a[2] * A.a[1], ca[1] = C.a[2] * A.a[0] - C.a[0] * A.a[2],
+        ca[2] = C.a[0] * A.a[1] - C.a[1] * A.a[0];
+        ab[0] = A.a[1] * B.a[2] - A.a[2] * B.a[1], ab[1] = A.a[2] * B.a[0] - A.a[0] * B.a[2],
+        ab[2] = A.a[0] * B.a[1] - A.a[1] * B.a[0];
+        // λ = (ĉ . bc, ĉ . ca, ĉ . ab) / det: the coefficients of ĉ in the basis A.a, B.a, C.a.
+        const double id = 1.0 / det;
+        if (dot3(c, bc) * id < 0 || dot3(c, ca) * id < 0 || dot3(c, ab) * id < 0) continue;
+        double y[3];
+        for (int d = 0; d < 3; ++d) y[d] = (A.b * bc[d] + B.b * ca[d] + C.b * ab[d]) * id;
+        if (!(std::fabs(y[0]) <= R && std::fabs(y[1]) <= R && std::fabs(y[2]) <= R)) continue;
+        bool feasible = true;
+        for (int s = kFirstReal; s < w.count && feasible; ++s)
+          feasible = dot3(w.plane[s].a, y) >= w.plane[s].b - w.eps;
+        if (!feasible) continue;
+        x[0] = y[0], x[1] = y[1], x[2] = y[2];
+        return true;
+      }
+  return false;
+}
+
 // Moves the caller's constraints that x lies on (or inside) to the front of the real slots.
 void move_to_front_tight(Workspace& w, const double x[3]) {
   int front = kFirstReal;
@@ -362,7 +402,8 @@ LinearProgram3Status linear_program3(int count, const double* normals, const dou
       std::swap(w.plane[best], w.plane[kFirstReal + k]);
       std::swap(w.origin[best], w.origin[kFirstReal + k]);
     }
-    if (!solve_space<false>(w, cn, 2.0, x)) return LinearProgram3Status::Infeasible;
+    if (!guess_vertex(w, cn, 2.0, kViolatedFirst, x) && !solve_space<false>(w, cn, 2.0, x))
+      return LinearProgram3Status::Infeasible;
     const double z2 = dot3(cn, x);
     // Stage 2: the near-optimal point of B nearest m. The constraints tight at stage 1's
     // optimum go first: they are the likely support of the answer, so the rest are mostly

@@ -11,7 +11,9 @@
 //
 // Method: Seidel's randomised incremental algorithm (R. Seidel, "Small-dimensional linear
 // programming and convex hulls made easy", 1991), recursing from the 3D problem to the plane of
-// a violated constraint (2D) and to a line (1D), each level bounded by its own box. The same
+// a violated constraint (2D) and to a line (1D), each level bounded by its own box. Stage 1
+// (below) first tries the vertex of three of the planes that m violates most, accepted only when
+// it is feasible, inside the box and dual feasible (so optimal); else the incremental search. The same
 // recursion, with "nearest to a target point" in place of the linear objective, solves the
 // second, tie-breaking stage (the point of a polytope nearest a point is an LP-type problem of
 // the same combinatorial dimension). Per solve, with P = the constraint polytope, ĉ = c / |c|:

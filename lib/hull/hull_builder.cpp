@@ -215,9 +215,14 @@ struct HullBuilder {
     if (!opt.check_intersections) return true;
     // New faces against each other (mesh-aware: shared corners are not contacts) and against
     // every other face touching the 1-ring of the edge (the faces they could now cut through).
+    // Each new face's plane once for all the pairs it is in (see separated_by_plane).
+    new_planes.resize(nnew);
+    for (std::size_t f = 0; f < nnew; ++f)
+      new_planes[f] = Orient3dPlane(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3]);
     for (std::size_t f = 0; f < nnew; ++f)
       for (std::size_t g = f + 1; g < nnew; ++g)
-        if (mesh_triangles_intersect(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3], &sc.new_ids[3 * f], v,
+        if (!separated_by_plane(new_planes[f], &sc.new_ids[3 * f], new_planes[g], &sc.new_ids[3 * g]) &&
+            mesh_triangles_intersect(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3], &sc.new_ids[3 * f], v,
                                      &sc.new_faces[6 * g], &sc.new_faces[6 * g + 3], &sc.new_ids[3 * g]))
           return ++stats.refused.intersection, false;
     // Against every other face of the current mesh (face_box_tree.h), except those of F^{i+1},
@@ -239,10 +244,6 @@ struct HullBuilder {
         hi[k] = std::max(hi[k], bx[3 + k]);
       }
     }
-    // Each new face's plane once for all the pairs it is in (see separated_by_plane).
-    new_planes.resize(nnew);
-    for (std::size_t f = 0; f < nnew; ++f)
-      new_planes[f] = Orient3dPlane(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3]);
     auto hits = [&](std::uint32_t g) {
       const TriMesh::FaceHandle gh(static_cast<int>(g));
       if (in_patch[g] == patch_mark) return false;  // the tree skips dead faces itself
