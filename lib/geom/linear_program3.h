@@ -11,7 +11,9 @@
 //
 // Method: Seidel's randomised incremental algorithm (R. Seidel, "Small-dimensional linear
 // programming and convex hulls made easy", 1991), recursing from the 3D problem to the plane of
-// a violated constraint (2D) and to a line (1D), each level bounded by its own box. The same
+// a violated constraint (2D) and to a line (1D), each level bounded by its own box. Stage 1
+// (below) first tries the vertex of three of the planes that m violates most, accepted only when
+// it is feasible, inside the box and dual feasible (so optimal); else the incremental search. The same
 // recursion, with "nearest to a target point" in place of the linear objective, solves the
 // second, tie-breaking stage (the point of a polytope nearest a point is an LP-type problem of
 // the same combinatorial dimension). Per solve, with P = the constraint polytope, ĉ = c / |c|:
@@ -52,7 +54,8 @@
 //    inputs themselves (measured: within 3e-12 for scales 1e-4 and 1e4 and translations by
 //    1e3·h). Best accuracy: pass points (and m = 0) relative to the edge midpoint.
 //  - Deterministic: the constraints are shuffled by a fixed generator seeded from `count`
-//    only, so one input always gives bit-identical output; no global state, thread-safe.
+//    only (then the four that m violates most are moved to the front, a speed heuristic), so
+//    one input always gives bit-identical output; no global state, thread-safe.
 //    Reordering the constraints changes v by rounding only where v is unique (always in exact
 //    arithmetic, by the nearest-m rule).
 //  - Never NaN or infinity in v, whatever the (finite) input: degenerate constraints (duplicate
