@@ -48,10 +48,10 @@ for key, colour, name in (("tree_ns_per_view", "#1f77b4", "forest"), ("brute_ns_
         svg.append('<circle cx="%.1f" cy="%.1f" r="4" fill="%s"/>' % (x, y, colour))
         if key == "brute_ns_per_view":
             svg.append('<text x="%.1f" y="%.1f" font-size="10">%d faces</text>' % (x + 6, y - 6, r["faces"]))
-    ly = T + 20 + (0 if key == "tree_ns_per_view" else 20)
+    ly = H - B - 60 + (0 if key == "tree_ns_per_view" else 20)
     svg.append('<line x1="%d" y1="%d" x2="%d" y2="%d" stroke="%s" stroke-width="2"/>' % (W - R + 15, ly, W - R + 40, ly, colour))
     svg.append('<text x="%d" y="%d">%s</text>' % (W - R + 45, ly + 4, name))
-svg.append('<text x="%d" y="18" text-anchor="middle">Silhouette extraction on bunny approximations (software timings, this machine)</text>' % (W // 2))
+svg.append('<text x="%d" y="18" text-anchor="middle">Silhouette extraction on bunny approximations (CPU, this machine)</text>' % (W // 2))
 svg.append("</svg>")
 os.makedirs(os.path.dirname(out), exist_ok=True)
 tmp = out + ".tmp"

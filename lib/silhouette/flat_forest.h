@@ -4,9 +4,8 @@
 // subtrees; `skip` is the offset of the record after the subtree. The traversal
 //     u = 0; while (u < size) { node at u: in a cone? u = skip : (test its edges, u = next) }
 // therefore reads memory forward only, sequentially except where a culled subtree is jumped
-// over, so the hardware prefetcher (and one software prefetch of the skip target) hides most of
-// the latency: measured on the bunny, this layout ran 2.4x faster than nodes and edges in two
-// separate arrays (docs/benchmarks.md).
+// over, so the hardware prefetcher (and one software prefetch of the skip target) hides part of
+// the latency, which is what a view costs on a large model (docs/benchmarks.md, Table 2).
 #pragma once
 #include <cstddef>
 #include <cstdint>
