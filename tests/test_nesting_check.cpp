@@ -513,4 +513,191 @@ TEST(NestingCheck, OpenOuterMeshIsReported) {
   EXPECT_EQ(r.points_outside, 0u);
 }
 
+
+// ---- self-intersecting meshes ---------------------------------------------------------------
+
+// The box [lo, hi] (per axis) in 12 triangles, numbered and split like make_box.
+RawMesh make_cuboid(const V3& lo, const V3& hi) {
+  RawMesh m;
+  for (int i = 0; i < 8; ++i)
+    add_vertex(m, {i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
+  auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, V3 out) {
+    add_triangle(m, a, b, c, out);
+    add_triangle(m, a, c, d, out);
+  };
+  quad(0, 2, 3, 1, {0, 0, -1});
+  quad(0, 1, 5, 4, {0, -1, 0});
+  quad(2, 6, 7, 3, {0, 1, 0});
+  quad(0, 4, 6, 2, {-1, 0, 0});
+  quad(1, 3, 7, 5, {1, 0, 0});
+  quad(4, 5, 7, 6, {0, 0, 1});
+  return m;
+}
+
+// Both meshes in one (the second's vertices renumbered): two closed shells that may overlap.
+RawMesh joined(const RawMesh& a, const RawMesh& b) {
+  RawMesh m = a;
+  const auto base = static_cast<std::uint32_t>(a.vertex_count());
+  m.positions.insert(m.positions.end(), b.positions.begin(), b.positions.end());
+  for (std::uint32_t i : b.triangles) m.triangles.push_back(base + i);
+  return m;
+}
+
+// Two overlapping boxes in one mesh: A = [-2, 1] x [-1, 1] x [-1, 1] and
+// B = [-1, 2] x [-1.5, 1.5] x [-0.75, 0.75]. Winding number 2 in their overlap
+// [-1, 1] x [-1, 1] x [-0.75, 0.75], 1 in the rest of the union; every face of one box that
+// lies inside the other is crossed from winding 2 to winding 1, still inside.
+RawMesh two_boxes() {
+  return joined(make_cuboid({-2, -1, -1}, {1, 1, 1}), make_cuboid({-1, -1.5, -0.75}, {2, 1.5, 0.75}));
+}
+
+using SelfIntersection = NestingOptions::SelfIntersection;
+
+TEST(NestingCheck, SelfIntersectingOuterEnclosesABoxAcrossItsOverlap) {
+  // A box through the overlap: its x = -1.5 end in A only, its x = 1.5 end in B only, so its
+  // long edges cross B's face x = -1 (winding 1 to 2) and A's face x = 1 (2 to 1). The
+  // dyadic box meets A's diagonal y = z on x = 1 exactly (a passage through an edge of outer);
+  // the other is in general position and sees every map.
+  const RawMesh dyadic = make_cuboid({-1.5, -0.5, -0.5}, {1.5, 0.5, 0.5});
+  const RawMesh general = make_cuboid({-1.37, -0.43, -0.31}, {1.41, 0.29, 0.53});
+  NestingOptions o;
+  o.samples_per_face = 8;
+  for (const bool exact_case : {true, false})
+  for (const Map& map : exact_case ? exact_maps() : maps()) {
+    SCOPED_TRACE(map.name() + (exact_case ? ", dyadic" : ", general"));
+    const RawMesh outer = mapped(two_boxes(), map), inner = mapped(exact_case ? dyadic : general, map);
+    const NestingReport r = check_enclosure(outer, inner, o);
+    EXPECT_TRUE(r.nested()) << r.message();
+    EXPECT_TRUE(r.outer_self_intersecting);
+    EXPECT_GT(r.edges_rejudged, 0u);
+    EXPECT_GT(r.outer_edges_rejudged, 0u);  // A's face diagonal on x = 1 runs through the box
+    EXPECT_EQ(r.unresolved, 0u);
+    // Declared self-intersecting: the same verdict without asking.
+    NestingOptions declared = o;
+    declared.self_intersection = SelfIntersection::kSelfIntersecting;
+    EXPECT_TRUE(check_enclosure(outer, inner, declared).nested());
+    // The local tests alone, exact for embedded meshes only, see the crossings of the buried faces.
+    NestingOptions local = o;
+    local.self_intersection = SelfIntersection::kEmbedded;
+    const NestingReport l = check_enclosure(outer, inner, local);
+    EXPECT_FALSE(l.nested());
+    EXPECT_EQ(l.points_outside, 0u);
+    EXPECT_GT(l.edges_crossing, 0u);
+    EXPECT_FALSE(l.outer_self_intersecting);
+    EXPECT_EQ(l.edges_rejudged, 0u);
+  }
+}
+
+TEST(NestingCheck, SelfIntersectingOuterStillCatchesWhatLeavesTheUnion) {
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh outer = mapped(two_boxes(), map);
+    // The box of the previous test raised to z = 0.9: its corners at x = 1.5 are in neither box.
+    const RawMesh high = mapped(make_cuboid({-1.5, -0.5, -0.5}, {1.5, 0.5, 0.9}), map);
+    const NestingReport r = check_enclosure(outer, high);
+    EXPECT_FALSE(r.nested());
+    EXPECT_GE(r.points_outside, 2u) << r.message();
+    NestingOptions edges_only;
+    edges_only.test_vertices = false;
+    edges_only.test_face_centroids = false;
+    const NestingReport e = check_enclosure(outer, high, edges_only);
+    EXPECT_FALSE(e.nested());
+    EXPECT_GE(e.edges_crossing, 1u) << e.message();
+    EXPECT_TRUE(e.outer_self_intersecting);
+    // Every vertex inside, one edge outside: from (0.9, 0, 0.95) in A only to (1.9, 0, 0.7) in B
+    // only, over the notch x > 1, z > 0.75 of the union. The other edges cross faces of A or B
+    // from winding 1 to 2 or 2 to 1 (flagged by the local tests, cleared by the winding numbers).
+    const RawMesh over = mapped(
+        make_tetrahedron({0.9, 0, 0.95}, {1.9, 0, 0.7}, {0.9, 0.2, 0.7}, {0.9, -0.2, 0.7}), map);
+    const NestingReport t = check_enclosure(outer, over, points_only_vertices());
+    EXPECT_FALSE(t.nested());
+    EXPECT_EQ(t.points_outside, 0u);
+    EXPECT_EQ(t.edges_crossing, 1u) << t.message();
+    EXPECT_EQ(t.first_crossing.a, 0);
+    EXPECT_EQ(t.first_crossing.b, 1);
+    EXPECT_EQ(t.edges_rejudged, 5u);
+    EXPECT_EQ(t.unresolved, 0u);
+  }
+}
+
+TEST(NestingCheck, SelfIntersectingInnerInsideAnEmbeddedOuter) {
+  // Inner: A' = [-2, 0.5] x [-1, 1]^2, touching the outer box [-2, 2] x [-1, 1]^2 along five of
+  // its faces (coplanar contacts everywhere), and B' = [-0.5, 2] x [-0.5, 0.5]^2 through A''s
+  // face x = 0.5, touching the outer box's face x = 2.
+  const RawMesh outer = make_cuboid({-2, -1, -1}, {2, 1, 1});
+  const RawMesh inner =
+      joined(make_cuboid({-2, -1, -1}, {0.5, 1, 1}), make_cuboid({-0.5, -0.5, -0.5}, {2, 0.5, 0.5}));
+  for (const Map& map : exact_maps())
+  for (const SelfIntersection mode : {SelfIntersection::kDetect, SelfIntersection::kSelfIntersecting}) {
+    SCOPED_TRACE(map.name() + (mode == SelfIntersection::kDetect ? ", detect" : ", declared"));
+    NestingOptions o;
+    o.samples_per_face = 4;
+    o.self_intersection = mode;
+    const NestingReport r = check_enclosure(mapped(outer, map), mapped(inner, map), o);
+    EXPECT_TRUE(r.nested()) << r.message();
+    EXPECT_EQ(r.unresolved, 0u);
+  }
+  // Not weakened: the dip of OuterSurfaceDippingIntoAFaceIsCaught into a self-intersecting
+  // inner (the cube of that test with a box through its bottom) is still caught by the outer
+  // edges into the dip alone.
+  const V3 dip{0.4, -0.3, 0.99};
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name() + ", dip");
+    const RawMesh dipped = mapped(make_box(-1.1, 1.1, &dip), map);
+    const RawMesh crossed =
+        mapped(joined(make_box(-1, 1), make_cuboid({-0.5, -0.5, -1.05}, {0.5, 0.5, 0.5})), map);
+    const NestingReport r = check_enclosure(dipped, crossed, points_only_vertices());
+    EXPECT_EQ(r.points_outside, 0u);
+    EXPECT_EQ(r.edges_crossing, 0u);
+    EXPECT_EQ(r.outer_edges_crossing, 4u) << r.message();
+    EXPECT_TRUE(r.inner_self_intersecting);
+    EXPECT_EQ(r.outer_edges_rejudged, 4u);
+    EXPECT_FALSE(r.nested());
+  }
+}
+
+TEST(NestingCheck, WindingNumbersAlongEdgesAgreeWithTheLocalTestsOnEmbeddedMeshes) {
+  // Declaring embedded meshes self-intersecting judges every flagged edge again by winding
+  // numbers: the verdicts of the local tests must stand.
+  NestingOptions declared = points_only_vertices();
+  declared.self_intersection = SelfIntersection::kSelfIntersecting;
+  for (const Map& map : maps()) {
+    SCOPED_TRACE(map.name());
+    const RawMesh dented = mapped(make_box(-1, 1, &kDent), map);
+    const RawMesh spike = mapped(make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45},
+                                                  {0.8, 0, 0.4}),
+                                 map);
+    const NestingReport s = check_enclosure(dented, spike, declared);
+    EXPECT_EQ(s.edges_crossing, 3u) << s.message();
+    EXPECT_EQ(s.edges_rejudged, 3u);
+    EXPECT_EQ(s.first_crossing.a, 0);
+    const V3 dip{0.4, -0.3, 0.99};
+    const NestingReport d = check_enclosure(mapped(make_box(-1.1, 1.1, &dip), map),
+                                            mapped(make_box(-1, 1), map), declared);
+    EXPECT_EQ(d.outer_edges_crossing, 4u) << d.message();
+    EXPECT_EQ(d.outer_edges_rejudged, 4u);
+    // Detected: embedded, so nothing is judged again, and a nested pair never asks.
+    const NestingReport n = check_enclosure(dented, spike, points_only_vertices());
+    EXPECT_FALSE(n.outer_self_intersecting);
+    EXPECT_EQ(n.edges_rejudged, 0u);
+    EXPECT_EQ(n.edges_crossing, 3u);
+  }
+  for (const Map& map : exact_maps()) {
+    SCOPED_TRACE(map.name() + ", notch");
+    const RawMesh outer = mapped(make_box(-1, 1, &kDent), map);
+    const RawMesh bridge = mapped(
+        make_tetrahedron({0.5, 0, 0.25}, {-0.5, 0, 0.25}, {0, 0.5, -0.75}, {0, -0.5, -0.75}), map);
+    const NestingReport r = check_enclosure(outer, bridge, declared);
+    EXPECT_EQ(r.edges_crossing, 1u) << r.message();
+    EXPECT_EQ(r.first_crossing.a, 0);
+    EXPECT_EQ(r.first_crossing.b, 1);
+    NestingOptions all = declared;
+    all.test_face_centroids = true;
+    const RawMesh through_edge = mapped(make_tetrahedron({0.25, 0.75, 0.25}, {0.75, 0.25, 0.25},
+                                                         {0.5, 0.5, -0.25}, {0.375, 0.375, -0.25}),
+                                        map);
+    EXPECT_TRUE(check_enclosure(outer, through_edge, all).nested());
+  }
+}
+
 }  // namespace

@@ -196,11 +196,11 @@ TEST(ProgressiveHull, SharedModelsAt500AreNested) {
     LoadOptions lo;
     lo.close_holes = lo.split_vertices = lo.require_closed = true;
     const LoadedMesh lm = load_mesh(p, lo);
-    // Enclosure is only defined for an embedded surface: the shared cow intersects itself (its
-    // scan has 101 intersecting face pairs), so it is reported, not held to nesting.
+    // The shared cow intersects itself (its scan has 101 intersecting face pairs: the horn
+    // passes into the head); enclosure is then judged by winding numbers along the crossing
+    // edges (nesting_check.h), and it holds like everywhere else.
     if (self_intersections(lm.mesh) > 0) {
       EXPECT_STREQ(rel, "cow.obj") << "a shared model intersects itself";
-      continue;
     }
     HullOptions o;
     o.target_faces = 500;

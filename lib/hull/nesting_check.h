@@ -52,6 +52,47 @@
 // transversally somewhere or a vertex of `inner` is outside, which covers every non-nested pair
 // of closed meshes in general position; contacts that are degenerate in several ways at once
 // (coplanar faces overlapping across a reflex edge, say) are left to the face samples.
+// (b) and (c) as above are exact for embedded surfaces only: they read "the edge crosses a face
+// of `outer`" as "it leaves the solid", true where each face separates winding 0 from 1.
+// Self-intersecting meshes (the shared cow's horn runs into its head, and its hulls inherit
+// that): a face can separate winding 2 from 1, both inside, and the surface of `outer` can run
+// through the inside of its own solid. Then (options.self_intersection; by default asked of
+// find_self_intersections, and only once (b) or (c) has flagged an edge) every edge that the
+// local tests flag is judged again by the winding numbers along it. Edges they do not flag
+// stay as they are: the local tests flag every passage that can change the winding number
+// along an edge into the wanted side, so an unflagged edge has, off the surface, the winding
+// number of its endpoints' neighbourhoods throughout (regions of negative winding number, from
+// inside-out parts, are not considered):
+//  - the edge is cut at every point where it passes through a face of the mesh judged
+//    (`outer` in (b), `inner` in (c)) — endpoints strictly on opposite sides of the face's
+//    plane and the line through the closed triangle, exact; the parameters t along the edge are
+//    computed in double with a bound on their error, and passages through the same feature
+//    (a face, an edge, a corner, named by its corner positions, so also where two faces of the
+//    two meshes coincide) count once;
+//  - the two end pieces are decided exactly: the winding number of p + ε(r − p), ε → 0+, by
+//    the perturbed exact ray of (a); every other piece by the exact winding number of its
+//    rounded midpoint, which stands for the piece when no face comes within 128 ulps of the
+//    largest coordinate of it (far above the rounding of the midpoint and of that distance);
+//    a piece lying in a face of the judged mesh (the edge in the face's plane and the midpoint
+//    in the face, or on one of its edges) is on the surface;
+//  - (b): the edge leaves the solid iff some piece has winding number of `outer` < 1/2.
+//    (c): a piece with winding number of `inner` >= 1 (strictly inside it) is a dip, except
+//    where `outer` self-intersects and its own surface there does not bound its solid: the edge
+//    is then also cut where it passes through faces of `outer`, and the piece is excused when
+//    the winding number of `outer` just outside its wedge at that piece (exactly, at a probe
+//    point checked exactly to lie in the outer sector of the wedge, a quarter of the distance
+//    from the midpoint to every other face of `outer`) is >= 1: buried inside `outer`'s own
+//    solid, everything around it is enclosed.
+//  Undecidable, counted as crossing and in `unresolved`: two consecutive passages through
+//  different features whose parameters are not separated by their error bounds (a piece at the
+//  rounding scale of the coordinates, such as an edge through a curve where faces intersect);
+//  a midpoint within 128 ulps of a face it does not lie in; in (c), an outer edge that is not
+//  manifold and consistently oriented, or is folded, or another face of `outer` (or another
+//  edge of its two faces) within 4096 ulps of the midpoint. Both meshes must be closed for
+//  this; where the judged mesh (or, in (c), a self-intersecting `outer`) is open, the local
+//  verdict stands.
+//  An embedded pair is judged by the local tests alone, exactly as before (detection runs only
+//  when an edge is flagged, which for a nested embedded pair is never).
 // The exact parts need closed meshes (every directed edge matched by its reverse); for an open
 // `outer` the flagged points fall back to the on-face test and winding number >= 1/2, a passage
 // through a corner counts as crossing and an endpoint on an edge or corner of `outer` is not
@@ -88,6 +129,14 @@ struct NestingOptions {
   //    `outer` falls back to kGeneralized.
   //  kAuto: kExact for a closed `outer`, else kGeneralized.
   enum class Winding { kAuto, kGeneralized, kExact } winding = Winding::kAuto;
+  // Whether the meshes may intersect themselves (see "Self-intersecting meshes" above).
+  //  kDetect: asks find_self_intersections (mesh/self_intersections.h), and only when (b) or
+  //    (c) flags an edge by the local tests — a nested embedded pair costs nothing more.
+  //  kEmbedded: trusts the caller that neither mesh intersects itself: the local tests only.
+  //  kSelfIntersecting: treats both as self-intersecting without asking (flagged edges are
+  //    always judged again by winding numbers).
+  enum class SelfIntersection { kDetect, kEmbedded, kSelfIntersecting } self_intersection =
+      SelfIntersection::kDetect;
 };
 
 struct NestingReport {
@@ -111,6 +160,11 @@ struct NestingReport {
   std::size_t unresolved = 0;
   bool outer_closed = false, inner_closed = false;
   bool exact_winding = false;  // (a) decided every point by its exact winding number
+  // Found (or declared) self-intersecting; asked only when (b) or (c) flagged an edge by the
+  // local tests (outer: for (b) or (c); inner: for (c)), false when not asked.
+  bool outer_self_intersecting = false, inner_self_intersecting = false;
+  // Edges the local tests flagged and that were judged again by winding numbers along them.
+  std::size_t edges_rejudged = 0, outer_edges_rejudged = 0;
 
   // First offenders, the lowest index of each kind (vertices before face samples; edges by
   // their sorted vertex pair); index -1 when there is none.
