@@ -94,6 +94,31 @@ const char* kSilhouetteUsage =
     "                     tree_ns_per_view, brute_ns_per_view (medians), speedup,\n"
     "                     mismatched_views, adversarial_mismatched, flat{...}, peak_rss_mb\n";
 
+const char* kRenderUsage =
+    "usage: silclip render MODEL --mode M --eye x,y,z [--faces N] [--target x,y,z] [--fov DEG]\n"
+    "                      [--size WxH] [--max-loop L] [--close-holes] [--split-vertices]\n"
+    "                      -o OUT.png [--json]\n"
+    "\n"
+    "Renders one headless image (paper sections 5 and 6) with a transparent background (alpha =\n"
+    "coverage). M is one of\n"
+    "  original     the dense mesh, Phong-shaded\n"
+    "  coarse       the outer progressive hull with N faces, plain\n"
+    "  clipped      the hull drawn where the stencil winding number of the original's\n"
+    "               silhouette is non-zero\n"
+    "  clipped-aa   the same, antialiased through the alpha buffer\n"
+    "  stencil      the winding numbers, false-coloured, with a legend\n"
+    "  contours     each contour loop of the silhouette in its own colour\n"
+    "When the eye is inside the convex hull of the original the technique does not hold: the\n"
+    "original is drawn and the JSON says fallback.\n"
+    "\n"
+    "  --faces N      the coarse hull's face count (needed by every mode but original)\n"
+    "  --eye x,y,z    the eye point; --target x,y,z where it looks (default the box centre)\n"
+    "  --fov DEG      vertical field of view (default 40); --size WxH (default 1024x1024)\n"
+    "  --max-loop L   split contour loops longer than L edges (default 64; 0: never)\n"
+    "  -o OUT.png     written atomically\n"
+    "  --json         times per stage (cpu_ms, gpu_ms from GL_TIME_ELAPSED), silhouette_edges,\n"
+    "                 contours, loops, fan_triangles, fallback\n";
+
 }  // namespace
 
 const std::vector<CommandInfo>& commands() {
@@ -103,6 +128,8 @@ const std::vector<CommandInfo>& commands() {
       {"hull", "the progressive hull with N faces (outer or inner)", kHullUsage, cmd_hull},
       {"silhouette", "the anchored-cone forest: extraction statistics against brute force", kSilhouetteUsage,
        cmd_silhouette},
+      {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderUsage,
+       cmd_render},
   };
   return list;
 }
@@ -128,7 +155,7 @@ void print_help() {
   std::printf(
       "\nMODEL is a mesh file (.obj .ply .off .stl .gltf .glb) or builtin:knot, builtin:holes3,\n"
       "builtin:sphere[?level=N]. 'silclip COMMAND --help' describes one command.\n"
-      "Not yet available (see the open issues): bake, render, export, bench.\n");
+      "Not yet available (see the open issues): bake, export, bench.\n");
 }
 
 bool wants_help(const silclip::Args& a) {
@@ -152,7 +179,7 @@ int run(int argc, char** argv) {
     args.erase(args.begin());
   } else if (!args.empty() && args[0][0] != '-' && args[0].rfind("builtin:", 0) != 0 &&
              !std::filesystem::exists(args[0])) {
-    static const char* later[] = {"bake", "render", "export", "bench"};
+    static const char* later[] = {"bake", "export", "bench"};
     for (const char* l : later)
       if (args[0] == l)
         throw silclip::InputError("'" + args[0] + "' is not available yet in this build; see silclip --help");

@@ -18,6 +18,7 @@
 #include "render/mesh_buffers.h"
 #include "render/orbit_camera.h"
 #include "render/original_pass.h"
+#include "gl_context.h"
 
 namespace silclip {
 namespace {
@@ -26,17 +27,6 @@ namespace {
 constexpr float kClear[4] = {0.135f, 0.145f, 0.160f, 1.0f};
 constexpr double kDoubleClickSeconds = 0.35;
 constexpr double kDoubleClickPixels = 4.0;
-
-std::string g_glfw_error;  // the last GLFW error description (GLFW reports through a callback)
-
-void on_glfw_error(int /*code*/, const char* description) {
-  g_glfw_error = description ? description : "unknown GLFW error";
-}
-
-bool env_set(const char* name) {
-  const char* v = std::getenv(name);
-  return v && *v;
-}
 
 // 185856 -> "185,856".
 std::string with_thousands(std::size_t n) {
@@ -336,33 +326,10 @@ struct OffscreenTarget {
   }
 };
 
-// Creates the 3.3 core window; with MSAA first, then without if the visual is refused.
-GLFWwindow* create_window(int w, int h, const std::string& title, bool visible, int samples) {
-  glfwDefaultWindowHints();
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
-  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-  glfwWindowHint(GLFW_DEPTH_BITS, 24);
-  glfwWindowHint(GLFW_SAMPLES, samples);
-  GLFWwindow* win = glfwCreateWindow(w, h, title.c_str(), nullptr, nullptr);
-  if (!win && samples > 0) {
-    glfwWindowHint(GLFW_SAMPLES, 0);
-    win = glfwCreateWindow(w, h, title.c_str(), nullptr, nullptr);
-  }
-  return win;
-}
-
 int fail(const std::string& line) {
   std::fprintf(stderr, "%s\n", line.c_str());
   return 2;
 }
-
-struct GlfwSession {
-  ~GlfwSession() { glfwTerminate(); }
-};
 
 }  // namespace
 
@@ -372,31 +339,13 @@ int run_viewer(const RawMesh& mesh, const std::string& title, const ViewerOption
     return fail("bad window size " + std::to_string(opts.width) + "x" +
                 std::to_string(opts.height) + ": give positive WxH");
 
-  g_glfw_error.clear();
-  glfwSetErrorCallback(on_glfw_error);
-  if (!glfwInit()) {
-    if (!env_set("DISPLAY") && !env_set("WAYLAND_DISPLAY"))
-      return fail("cannot open a window: no display (run under xvfb-run -a)");
-    return fail("cannot open a window: " + g_glfw_error + " (check DISPLAY, or run under xvfb-run -a)");
-  }
-  GlfwSession session;
-
   // A screenshot renders offscreen, so its hidden window needs no multisampled visual.
   const int win_w = shot ? std::min(opts.width, 256) : opts.width;
   const int win_h = shot ? std::min(opts.height, 256) : opts.height;
-  GLFWwindow* win = create_window(win_w, win_h, title, !shot, shot ? 0 : 4);
-  if (!win)
-    return fail("cannot create an OpenGL 3.3 core context: " +
-                (g_glfw_error.empty() ? std::string("unknown error") : g_glfw_error) +
-                " (update the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1)");
-  glfwMakeContextCurrent(win);
-  if (!epoxy_is_desktop_gl() || epoxy_gl_version() < 33) {
-    const int ver = epoxy_gl_version();
-    glfwDestroyWindow(win);
-    return fail("cannot create an OpenGL 3.3 core context: the driver gave " +
-                std::to_string(ver / 10) + "." + std::to_string(ver % 10) +
-                " (update the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1)");
-  }
+  std::string error;
+  GlfwSession session;
+  GLFWwindow* win = open_gl_window(win_w, win_h, title, !shot, shot ? 0 : 4, &error);
+  if (!win) return fail(error);
   glfwSwapInterval(1);
 
   Viewer v;

@@ -43,7 +43,13 @@ void draw_original(const OriginalPass& pass, const MeshBuffers& mesh, const glm:
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);  // open meshes show their back faces, tinted
-  glDisable(GL_BLEND);
+  if (style.blend_by_destination_alpha) {
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_ZERO, GL_ONE);
+  } else {
+    glDisable(GL_BLEND);
+  }
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   if (style.wireframe) {
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -52,6 +58,7 @@ void draw_original(const OriginalPass& pass, const MeshBuffers& mesh, const glm:
   glUniform1i(pass.u_mode, 0);
   glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
   glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_BLEND);
 
   if (style.wireframe) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);

@@ -20,6 +20,10 @@ struct OriginalStyle {
   glm::vec3 base_color{0.54f, 0.53f, 0.50f};  // linear; a neutral, slightly warm grey
   glm::vec3 back_color{0.55f, 0.20f, 0.16f};  // linear; back faces seen through holes
   glm::vec4 wire_color{0.06f, 0.07f, 0.09f, 0.55f};  // gamma-encoded, alpha = coverage
+  // Blend the surface over the target by its destination alpha (colour = src·dst_a +
+  // dst·(1 − dst_a), alpha kept): the silhouette-antialiasing composite (paper §6). Draw a
+  // depth-only pass of the same mesh first so only the front-most fragment blends.
+  bool blend_by_destination_alpha = false;
 };
 
 struct OriginalPass {

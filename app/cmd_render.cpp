@@ -1,0 +1,247 @@
+// silclip render: one headless image of a mode of silhouette clipping (issue 5).
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "gl_context.h"
+#include "hull/progressive_hull.h"
+#include "io/image_io.h"
+#include "mesh/input_error.h"
+#include "mesh/load_mesh.h"
+#include "render/gl_program.h"
+#include "render/offscreen_target.h"
+#include "render/silhouette_clipping.h"
+
+namespace silclip {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+glm::dvec3 parse_vec3(const std::string& option, const std::string& text) {
+  std::stringstream ss(text);
+  std::string part;
+  double p[3];
+  int k = 0;
+  while (std::getline(ss, part, ',')) {
+    char* end = nullptr;
+    if (k == 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
+    p[k] = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(p[k]))
+      throw InputError(option + " wants three finite numbers x,y,z, got '" + text + "'");
+    ++k;
+  }
+  if (k != 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
+  return {p[0], p[1], p[2]};
+}
+
+// 3x5 pixel digits and the minus sign, for the stencil view's legend (no font needed there).
+const char* kGlyphs[11] = {"111101101101111", "010110010010111", "111001111100111", "111001111001111",
+                           "101101111001001", "111100111001111", "111100111101111", "111001001001001",
+                           "111101111101111", "111101111001111", "000000111000000"};
+
+void put_text(std::vector<std::uint8_t>& img, int w, int h, int x, int y, const std::string& s, int scale) {
+  for (char ch : s) {
+    const int g = ch == '-' ? 10 : (ch >= '0' && ch <= '9' ? ch - '0' : -1);
+    if (g >= 0)
+      for (int r = 0; r < 5; ++r)
+        for (int c = 0; c < 3; ++c)
+          if (kGlyphs[g][r * 3 + c] == '1')
+            for (int dy = 0; dy < scale; ++dy)
+              for (int dx = 0; dx < scale; ++dx) {
+                const int px = x + c * scale + dx, py = y + r * scale + dy;
+                if (px < 0 || py < 0 || px >= w || py >= h) continue;
+                std::uint8_t* p = &img[4 * (static_cast<std::size_t>(py) * w + px)];
+                p[0] = p[1] = p[2] = 255;
+                p[3] = 255;
+              }
+    x += 4 * scale;
+  }
+}
+
+// Winding number -> colour: +1 blue, +2 teal, +3 green, +4.. yellow; -1 red, -2 orange,
+// -3 magenta, -4.. pink; 0 transparent.
+void winding_colour(int wnum, std::uint8_t* p) {
+  static const std::uint8_t pos[4][3] = {{40, 90, 230}, {20, 180, 190}, {60, 190, 60}, {230, 210, 40}};
+  static const std::uint8_t neg[4][3] = {{220, 50, 40}, {240, 140, 30}, {200, 40, 180}, {250, 150, 190}};
+  if (wnum == 0) {
+    p[0] = p[1] = p[2] = p[3] = 0;
+    return;
+  }
+  const std::uint8_t* c = wnum > 0 ? pos[std::min(wnum, 4) - 1] : neg[std::min(-wnum, 4) - 1];
+  p[0] = c[0], p[1] = c[1], p[2] = c[2], p[3] = 255;
+}
+
+}  // namespace
+
+int cmd_render(const Args& argv) {
+  const CliArgs a = parse_cli_args("render", argv,
+                                   {{"--mode", true}, {"--faces", true}, {"--eye", true}, {"--target", true},
+                                    {"--fov", true}, {"--size", true}, {"--output", true}, {"--json", false},
+                                    {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true}});
+  if (a.positional.size() != 1) throw InputError("render needs exactly one MODEL; see silclip render --help");
+  RenderMode mode;
+  if (!a.has("--mode")) throw InputError("render needs --mode original|coarse|clipped|clipped-aa|stencil|contours");
+  if (!parse_render_mode(a.value("--mode"), &mode))
+    throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours; got '" +
+                     a.value("--mode") + "'");
+  if (!a.has("--eye")) throw InputError("render needs --eye x,y,z (the eye point, model coordinates)");
+  if (!a.has("--output")) throw InputError("render needs -o OUT.png");
+  const std::string out = a.value("--output");
+  {
+    std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".png") throw InputError(out + ": render writes .png");
+  }
+  RenderCamera cam;
+  cam.eye = parse_vec3("--eye", a.value("--eye"));
+  cam.fov_y_deg = a.number("--fov", 40.0, 1.0, 170.0);
+  if (a.has("--size")) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(a.value("--size").c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+        w < 16 || h < 16 || w > 16384 || h > 16384)
+      throw InputError("--size expects WxH between 16x16 and 16384x16384, got '" + a.value("--size") + "'");
+    cam.width = w;
+    cam.height = h;
+  }
+  const long long max_loop = a.integer("--max-loop", 64, 0, 1 << 30);
+  if (max_loop > 0 && max_loop < 3) throw InputError("--max-loop is 0 (no decomposition) or at least 3");
+
+  const auto t_load = Clock::now();
+  LoadOptions lo;
+  lo.close_holes = a.flag("--close-holes");
+  lo.split_vertices = a.flag("--split-vertices");
+  lo.require_closed = true;
+  const LoadedMesh lm = load_mesh(a.positional[0], lo);
+  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  const double load_s = seconds_since(t_load);
+  const glm::dvec3 centre(lm.report.bbox.centre()[0], lm.report.bbox.centre()[1], lm.report.bbox.centre()[2]);
+  cam.target = a.has("--target") ? parse_vec3("--target", a.value("--target")) : centre;
+  if (glm::length(cam.target - cam.eye) <= 0) throw InputError("--eye and --target must differ");
+
+  const bool needs_hull = mode != RenderMode::Original;
+  const long long faces = a.integer("--faces", 500, 4, static_cast<long long>(lm.mesh.face_count()));
+  if (needs_hull && !a.has("--faces")) throw InputError("render --mode " + a.value("--mode") + " needs --faces N (the coarse hull)");
+  const auto t_hull = Clock::now();
+  RawMesh coarse = lm.mesh;
+  if (needs_hull && static_cast<std::size_t>(faces) < lm.mesh.face_count()) {
+    HullOptions ho;
+    ho.target_faces = static_cast<std::size_t>(faces);
+    ho.outer = true;
+    ho.inner = false;
+    ProgressiveHull hull = ProgressiveHull::build(lm.mesh, ho);
+    hull.set_level(hull.level_for_faces(ho.target_faces, false));
+    coarse = hull.mesh();
+  }
+  const double hull_s = seconds_since(t_hull);
+
+  std::string error;
+  GlfwSession session;
+  GLFWwindow* win = open_gl_window(64, 64, "silclip render", false, 0, &error);
+  if (!win) throw InputError(error);
+  nlohmann::ordered_json j;
+  std::vector<std::uint8_t> image;
+  FrameStats fs;
+  double scene_s = 0;
+  try {
+    OffscreenTarget target = create_offscreen_target(cam.width, cam.height);
+    SilhouetteClippingScene scene;
+    const auto t_scene = Clock::now();
+    create_scene(scene, lm.mesh, coarse);
+    scene_s = seconds_since(t_scene);
+    scene.max_loop_length = static_cast<std::size_t>(max_loop);
+    bind_offscreen_target(target);
+    fs = render_frame(scene, mode, cam);
+    glFinish();
+    std::vector<std::uint8_t> rgba = read_rgba(target);
+    if (mode == RenderMode::Stencil && !fs.fallback) {
+      const std::vector<std::uint8_t> stencil = read_stencil(target);
+      int lo_w = 0, hi_w = 0;
+      for (std::size_t i = 0; i < stencil.size(); ++i) {
+        const int wnum = static_cast<std::int8_t>(stencil[i]);
+        lo_w = std::min(lo_w, wnum), hi_w = std::max(hi_w, wnum);
+        winding_colour(wnum, &rgba[4 * i]);
+      }
+      j["winding_min"] = lo_w;
+      j["winding_max"] = hi_w;
+    } else if (mode == RenderMode::ClippedAA) {
+      // Premultiplied (the blend by destination alpha) to straight alpha for the PNG.
+      for (std::size_t i = 0; i < rgba.size(); i += 4)
+        if (rgba[i + 3] > 0 && rgba[i + 3] < 255)
+          for (int k = 0; k < 3; ++k)
+            rgba[i + k] = static_cast<std::uint8_t>(std::min(255, (rgba[i + k] * 255 + rgba[i + 3] / 2) / rgba[i + 3]));
+    }
+    image = flip_rows(rgba, cam.width, cam.height, 4);
+    if (mode == RenderMode::Stencil && !fs.fallback) {
+      // Legend, top left: a swatch and its winding number for -2 .. 2.
+      const int scale = std::max(2, cam.height / 160);
+      for (int wnum = -2; wnum <= 2; ++wnum) {
+        const int y0 = 4 * scale + (wnum + 2) * 8 * scale;
+        std::uint8_t c[4];
+        winding_colour(wnum, c);
+        if (wnum == 0) c[0] = c[1] = c[2] = 40, c[3] = 255;
+        for (int y = y0; y < y0 + 6 * scale && y < cam.height; ++y)
+          for (int x = 4 * scale; x < 10 * scale && x < cam.width; ++x) std::copy_n(c, 4, &image[4 * (static_cast<std::size_t>(y) * cam.width + x)]);
+        put_text(image, cam.width, cam.height, 12 * scale, y0, std::to_string(wnum), scale);
+      }
+    }
+    const GLenum err = glGetError();
+    destroy_scene(scene);
+    destroy_offscreen_target(target);
+    if (err != GL_NO_ERROR) {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "0x%04X", err);
+      throw GlError(std::string("rendering failed with GL error ") + buf);
+    }
+  } catch (const GlError& e) {
+    throw InputError(e.what());
+  }
+  write_image_rgba8(out, cam.width, cam.height, image.data());
+
+  j["model"] = lm.report.source;
+  j["mode"] = render_mode_name(mode);
+  j["faces"] = lm.mesh.face_count();
+  j["coarse_faces"] = needs_hull ? coarse.face_count() : 0;
+  j["width"] = cam.width;
+  j["height"] = cam.height;
+  j["eye"] = {cam.eye.x, cam.eye.y, cam.eye.z};
+  j["fallback"] = fs.fallback;
+  j["silhouette_edges"] = fs.silhouette_edges;
+  j["contours"] = fs.contours;
+  j["loops"] = fs.loops;
+  j["fan_triangles"] = fs.fan_triangles;
+  j["cpu_ms"] = {{"extract", fs.cpu_extract_ms},
+                 {"contours", fs.cpu_contours_ms},
+                 {"fans", fs.cpu_fans_ms},
+                 {"convex_hull_test", fs.cpu_hull_test_ms}};
+  j["gpu_ms"] = {{"original", fs.gpu_original_ms},
+                 {"stencil", fs.gpu_stencil_ms},
+                 {"coarse", fs.gpu_coarse_ms},
+                 {"antialias", fs.gpu_antialias_ms}};
+  j["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  j["load_s"] = load_s;
+  j["hull_s"] = hull_s;
+  j["scene_s"] = scene_s;
+  j["output"] = out;
+  j["peak_rss_mb"] = peak_rss_mb();
+  if (a.flag("--json"))
+    std::printf("%s\n", j.dump(2).c_str());
+  else
+    std::printf("%s of %s (%s): %zu silhouette edges, %zu contours, %zu loops, %zu fan triangles%s -> %s\n",
+                render_mode_name(mode), lm.report.source.c_str(), needs_hull ? (std::to_string(coarse.face_count()) + "-face hull").c_str() : "original",
+                fs.silhouette_edges, fs.contours, fs.loops, fs.fan_triangles,
+                fs.fallback ? " (eye inside the convex hull: the original is drawn)" : "", out.c_str());
+  return 0;
+}
+
+}  // namespace silclip

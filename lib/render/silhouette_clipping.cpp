@@ -1,0 +1,260 @@
+// silclip — one frame of silhouette clipping (see silhouette_clipping.h).
+#include "render/silhouette_clipping.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "geom/gilbert_closest_point.h"
+#include "silhouette/forest_builder.h"
+#include "stencil/contours.h"
+#include "stencil/fans.h"
+#include "stencil/loop_decomposition.h"
+
+namespace silclip {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// GL_TIME_ELAPSED around one pass; read after the frame.
+struct GpuTimer {
+  GLuint q = 0;
+  void begin() {
+    if (!q) glGenQueries(1, &q);
+    glBeginQuery(GL_TIME_ELAPSED, q);
+  }
+  // glFinish inside the query: a pass is timed to completion, not to submission (llvmpipe, like
+  // many drivers, runs the work lazily at the next flush).
+  void end() {
+    glFinish();
+    glEndQuery(GL_TIME_ELAPSED);
+  }
+  double ms() {
+    if (!q) return 0;
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
+    glDeleteQueries(1, &q);
+    q = 0;
+    return static_cast<double>(ns) * 1e-6;
+  }
+};
+
+bool eye_inside_convex_hull(const RawMesh& m, const glm::dvec3& eye) {
+  std::vector<double> rel(m.positions.size());
+  for (std::size_t i = 0; i < m.vertex_count(); ++i)
+    for (int k = 0; k < 3; ++k) rel[3 * i + k] = m.positions[3 * i + k] - eye[k];
+  return gilbert_closest_point(rel.data(), m.vertex_count(), 0, 256, 1e-12).origin_inside;
+}
+
+// A distinct, readable colour per loop (golden-ratio hues).
+void loop_colour(std::size_t k, float rgba[4]) {
+  const double h = std::fmod(0.61803398875 * static_cast<double>(k) + 0.1, 1.0) * 6.0;
+  const double x = 1.0 - std::fabs(std::fmod(h, 2.0) - 1.0);
+  double r = 0, g = 0, b = 0;
+  switch (static_cast<int>(h)) {
+    case 0: r = 1, g = x; break;
+    case 1: r = x, g = 1; break;
+    case 2: g = 1, b = x; break;
+    case 3: g = x, b = 1; break;
+    case 4: r = x, b = 1; break;
+    default: r = 1, b = x; break;
+  }
+  rgba[0] = static_cast<float>(0.15 + 0.85 * r);
+  rgba[1] = static_cast<float>(0.15 + 0.85 * g);
+  rgba[2] = static_cast<float>(0.15 + 0.85 * b);
+  rgba[3] = 1.0f;
+}
+
+}  // namespace
+
+const char* render_mode_name(RenderMode m) {
+  switch (m) {
+    case RenderMode::Original: return "original";
+    case RenderMode::Coarse: return "coarse";
+    case RenderMode::Clipped: return "clipped";
+    case RenderMode::ClippedAA: return "clipped-aa";
+    case RenderMode::Stencil: return "stencil";
+    case RenderMode::Contours: return "contours";
+  }
+  return "?";
+}
+
+bool parse_render_mode(const std::string& name, RenderMode* m) {
+  for (RenderMode r : {RenderMode::Original, RenderMode::Coarse, RenderMode::Clipped, RenderMode::ClippedAA,
+                       RenderMode::Stencil, RenderMode::Contours})
+    if (name == render_mode_name(r)) {
+      *m = r;
+      return true;
+    }
+  return false;
+}
+
+glm::mat4 camera_model_view(const RenderCamera& c, const glm::dvec3& origin) {
+  const glm::dvec3 dir = c.target - c.eye;
+  glm::dvec3 up(0, 1, 0);
+  if (glm::length(glm::cross(dir, up)) < 1e-6 * glm::length(dir)) up = glm::dvec3(0, 0, 1);
+  return glm::mat4(glm::lookAt(c.eye - origin, c.target - origin, up));
+}
+
+glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& centre, double radius) {
+  const double to_centre = glm::length(c.eye - centre);
+  const double far_plane = std::max(to_centre + 1.02 * radius, 1e-6);
+  const double near_plane = std::max(to_centre - 1.02 * radius, far_plane * 1e-4);
+  return glm::mat4(glm::perspective(glm::radians(c.fov_y_deg),
+                                    static_cast<double>(c.width) / static_cast<double>(std::max(c.height, 1)),
+                                    near_plane, far_plane));
+}
+
+void create_scene(SilhouetteClippingScene& s, const RawMesh& original, const RawMesh& coarse) {
+  s.original = &original;
+  s.coarse = &coarse;
+  s.silhouette_mesh = make_silhouette_mesh(original);
+  s.forest = flatten_forest(s.silhouette_mesh, build_silhouette_forest(s.silhouette_mesh));
+  s.edge_buffer.assign(s.silhouette_mesh.edge_count() + 1, 0);
+  s.original_buffers = upload_mesh(original.positions.data(), original.vertex_count(), original.triangles.data(),
+                                   original.face_count());
+  s.coarse_buffers =
+      upload_mesh(coarse.positions.data(), coarse.vertex_count(), coarse.triangles.data(), coarse.face_count());
+  s.shading = create_original_pass();
+  s.stencil = create_stencil_pass();
+  s.lines = create_silhouette_lines_pass();
+}
+
+void destroy_scene(SilhouetteClippingScene& s) {
+  destroy_mesh(s.original_buffers);
+  destroy_mesh(s.coarse_buffers);
+  destroy_original_pass(s.shading);
+  destroy_stencil_pass(s.stencil);
+  destroy_silhouette_lines_pass(s.lines);
+}
+
+FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const RenderCamera& cam) {
+  FrameStats st;
+  const glm::dvec3 centre(s.silhouette_mesh.centre[0], s.silhouette_mesh.centre[1], s.silhouette_mesh.centre[2]);
+  const glm::mat4 proj = camera_projection(cam, centre, s.silhouette_mesh.radius);
+  const glm::mat4 mv_original = camera_model_view(cam, s.original_buffers.origin);
+  const glm::mat4 mv_coarse = camera_model_view(cam, s.coarse_buffers.origin);
+  OriginalStyle style;
+
+  glClearColor(0, 0, 0, 0);
+  glClearDepth(1.0);
+  glClearStencil(0);
+  glStencilMask(0xFF);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+  if (mode != RenderMode::Original && mode != RenderMode::Coarse) {
+    const auto t = Clock::now();
+    st.fallback = eye_inside_convex_hull(*s.original, cam.eye);
+    st.cpu_hull_test_ms = ms_since(t);
+  }
+  if (mode == RenderMode::Original || st.fallback) {
+    GpuTimer g;
+    g.begin();
+    draw_original(s.shading, s.original_buffers, mv_original, proj, style);
+    g.end();
+    st.gpu_original_ms = g.ms();
+    return st;
+  }
+  if (mode == RenderMode::Coarse) {
+    GpuTimer g;
+    g.begin();
+    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, style);
+    g.end();
+    st.gpu_coarse_ms = g.ms();
+    return st;
+  }
+
+  // Per view on the CPU (paper §5, §6): silhouette, contours, loops, fans.
+  auto t = Clock::now();
+  const double eye_d[3] = {cam.eye.x, cam.eye.y, cam.eye.z};
+  float eye[3];
+  eye_to_local(s.silhouette_mesh, eye_d, eye);
+  const std::size_t n = extract_silhouette(s.forest, eye, s.edge_buffer.data());
+  st.silhouette_edges = n;
+  st.cpu_extract_ms = ms_since(t);
+  t = Clock::now();
+  const Contours contours = build_contours(s.edge_buffer.data(), n);
+  const Contours loops = s.max_loop_length >= 3 ? decompose_loops(contours, s.max_loop_length) : contours;
+  st.contours = contours.loops();
+  st.loops = loops.loops();
+  st.cpu_contours_ms = ms_since(t);
+  t = Clock::now();
+  const double origin[3] = {s.original_buffers.origin.x, s.original_buffers.origin.y, s.original_buffers.origin.z};
+  const Fans fans = build_fans(loops, s.original->positions.data(), origin);
+  st.fan_triangles = fans.triangle_count();
+  st.cpu_fans_ms = ms_since(t);
+
+  const double* P = s.original->positions.data();
+  auto segment = [&](std::uint32_t a, std::uint32_t b, std::vector<float>& out) {
+    for (std::uint32_t v : {a, b})
+      for (int k = 0; k < 3; ++k) out.push_back(static_cast<float>(P[3 * v + k] - origin[k]));
+  };
+
+  if (mode == RenderMode::Contours) {
+    std::vector<float> seg, col;
+    for (std::size_t k = 0; k < contours.loops(); ++k) {
+      float c[4];
+      loop_colour(k, c);
+      const std::uint32_t b = contours.loop_start[k], e = contours.loop_start[k + 1];
+      for (std::uint32_t i = b; i < e; ++i) {
+        segment(contours.vertices[i], contours.vertices[i + 1 < e ? i + 1 : b], seg);
+        col.insert(col.end(), c, c + 4);
+      }
+    }
+    upload_segments(s.lines, seg.data(), seg.size() / 6, col.data());
+    GpuTimer g;
+    g.begin();
+    draw_segments(s.lines, proj * mv_original, cam.width, cam.height, 1.0f, LineBlend::Over);
+    g.end();
+    st.gpu_antialias_ms = g.ms();
+    return st;
+  }
+
+  upload_fans(s.stencil, fans.triangles.data(), fans.triangle_count());
+  GpuTimer g_stencil;
+  g_stencil.begin();
+  draw_fans(s.stencil, proj * mv_original);
+  g_stencil.end();
+  st.gpu_stencil_ms = g_stencil.ms();
+  if (mode == RenderMode::Stencil) return st;
+
+  GpuTimer g_aa, g_coarse;
+  if (mode == RenderMode::ClippedAA) {
+    // Alpha: the antialiased silhouette lines (max), then 1 wherever the stencil is non-zero.
+    std::vector<float> seg;
+    seg.reserve(6 * n);
+    for (std::size_t i = 0; i < n; ++i) segment(directed_source(s.edge_buffer[i]), directed_target(s.edge_buffer[i]), seg);
+    upload_segments(s.lines, seg.data(), n, nullptr);
+    g_aa.begin();
+    draw_segments(s.lines, proj * mv_original, cam.width, cam.height, 0.5f, LineBlend::AlphaMax);
+    const GLboolean alpha_only[4] = {GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE};
+    fill_where_stencil(s.stencil, glm::vec4(0, 0, 0, 1), alpha_only);
+    g_aa.end();
+    st.gpu_antialias_ms = g_aa.ms();
+    // The coarse hull blended by destination alpha; a depth-only pass first so that only the
+    // front-most fragment of each pixel blends.
+    g_coarse.begin();
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, style);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+    style.blend_by_destination_alpha = true;
+    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, style);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    g_coarse.end();
+    st.gpu_coarse_ms = g_coarse.ms();
+    return st;
+  }
+  // Clipped: the coarse hull where the stencil is non-zero.
+  g_coarse.begin();
+  clip_to_stencil();
+  draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, style);
+  stop_clipping();
+  g_coarse.end();
+  st.gpu_coarse_ms = g_coarse.ms();
+  return st;
+}
+
+}  // namespace silclip

@@ -1,0 +1,75 @@
+// silclip — one frame of silhouette clipping (paper §5–6), end to end: extract the silhouette
+// with the forest, join it into contours, split long loops, build the fans, accumulate the
+// winding numbers in the stencil, draw the coarse hull where they are non-zero, and
+// optionally antialias the silhouette through the alpha buffer. Also the reference modes
+// (original, coarse) and the teaching views (stencil, contours) on the same camera.
+//
+// Where the technique does not hold — the eye inside the convex hull of the original, where a
+// contour can wrap the eye and the fans lose their meaning — the frame draws the original and
+// says so (fallback). The test is Gilbert's algorithm on the original's vertices relative to
+// the eye (the eye is outside iff the nearest point of their hull to it is not the eye itself).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/raw_mesh.h"
+#include "render/mesh_buffers.h"
+#include "render/original_pass.h"
+#include "render/silhouette_lines_pass.h"
+#include "render/stencil_pass.h"
+#include "silhouette/flat_forest.h"
+#include "silhouette/silhouette_mesh.h"
+
+namespace silclip {
+
+enum class RenderMode { Original, Coarse, Clipped, ClippedAA, Stencil, Contours };
+// "original", "coarse", "clipped", "clipped-aa", "stencil", "contours"; parse returns false on
+// an unknown name.
+const char* render_mode_name(RenderMode m);
+bool parse_render_mode(const std::string& name, RenderMode* m);
+
+struct RenderCamera {
+  glm::dvec3 eye{0, 0, 3}, target{0.0};
+  double fov_y_deg = 40.0;
+  int width = 1024, height = 1024;
+};
+
+struct FrameStats {
+  bool fallback = false;             // eye inside the original's convex hull: original drawn
+  std::size_t silhouette_edges = 0, contours = 0, loops = 0, fan_triangles = 0;
+  double cpu_extract_ms = 0, cpu_contours_ms = 0, cpu_fans_ms = 0, cpu_hull_test_ms = 0;
+  // GPU time per pass (GL_TIME_ELAPSED), ms; 0 for passes the mode does not draw.
+  double gpu_original_ms = 0, gpu_stencil_ms = 0, gpu_coarse_ms = 0, gpu_antialias_ms = 0;
+};
+
+// Everything built once per model; the GL objects need the context current.
+struct SilhouetteClippingScene {
+  const RawMesh* original = nullptr;
+  const RawMesh* coarse = nullptr;
+  SilhouetteMesh silhouette_mesh;
+  FlatForest forest;
+  MeshBuffers original_buffers, coarse_buffers;
+  OriginalPass shading;
+  StencilPass stencil;
+  SilhouetteLinesPass lines;
+  std::size_t max_loop_length = 64;  // loop decomposition (0: none)
+  std::vector<std::uint64_t> edge_buffer;
+};
+
+// Builds the forest (CPU) and the GL objects. original and coarse must outlive the scene.
+void create_scene(SilhouetteClippingScene& scene, const RawMesh& original, const RawMesh& coarse);
+void destroy_scene(SilhouetteClippingScene& scene);
+
+// Draws one frame into the bound framebuffer of camera.width x camera.height (cleared to
+// transparent: alpha is coverage). Stencil mode leaves the winding numbers in the stencil for
+// the caller to read (and colours nothing); Contours draws each contour loop in its own colour.
+FrameStats render_frame(SilhouetteClippingScene& scene, RenderMode mode, const RenderCamera& camera);
+
+// The camera's matrices for positions relative to `origin`.
+glm::mat4 camera_model_view(const RenderCamera& c, const glm::dvec3& origin);
+glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& scene_centre, double scene_radius);
+
+}  // namespace silclip
