@@ -87,7 +87,8 @@ int cmd_render(const Args& argv) {
   const CliArgs a = parse_cli_args("render", argv,
                                    {{"--mode", true}, {"--faces", true}, {"--eye", true}, {"--target", true},
                                     {"--fov", true}, {"--size", true}, {"--output", true}, {"--json", false},
-                                    {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true}});
+                                    {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true},
+                                    {"--frames", true}});
   if (a.positional.size() != 1) throw InputError("render needs exactly one MODEL; see silclip render --help");
   RenderMode mode;
   if (!a.has("--mode")) throw InputError("render needs --mode original|coarse|clipped|clipped-aa|stencil|contours");
@@ -115,6 +116,7 @@ int cmd_render(const Args& argv) {
     cam.height = h;
   }
   const long long max_loop = a.integer("--max-loop", 64, 0, 1 << 30);
+  const long long frames = a.integer("--frames", 1, 1, 10000);
   if (max_loop > 0 && max_loop < 3) throw InputError("--max-loop is 0 (no decomposition) or at least 3");
 
   const auto t_load = Clock::now();
@@ -161,8 +163,24 @@ int cmd_render(const Args& argv) {
     scene_s = seconds_since(t_scene);
     scene.max_loop_length = static_cast<std::size_t>(max_loop);
     bind_offscreen_target(target);
-    fs = render_frame(scene, mode, cam);
-    glFinish();
+    // With --frames K the same frame is drawn K times and every time is the median (the first
+    // frame pays for lazy uploads and shader compilation in many drivers).
+    std::vector<FrameStats> runs;
+    for (long long f = 0; f < frames; ++f) {
+      runs.push_back(render_frame(scene, mode, cam));
+      glFinish();
+    }
+    fs = runs.back();
+    auto median_of = [&](double FrameStats::*field) {
+      std::vector<double> v;
+      for (const FrameStats& r : runs) v.push_back(r.*field);
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
+    for (double FrameStats::*field : {&FrameStats::cpu_extract_ms, &FrameStats::cpu_contours_ms, &FrameStats::cpu_fans_ms,
+                                      &FrameStats::cpu_hull_test_ms, &FrameStats::gpu_original_ms, &FrameStats::gpu_stencil_ms,
+                                      &FrameStats::gpu_coarse_ms, &FrameStats::gpu_antialias_ms})
+      fs.*field = median_of(field);
     std::vector<std::uint8_t> rgba = read_rgba(target);
     if (mode == RenderMode::Stencil && !fs.fallback) {
       const std::vector<std::uint8_t> stencil = read_stencil(target);
@@ -215,6 +233,7 @@ int cmd_render(const Args& argv) {
   j["width"] = cam.width;
   j["height"] = cam.height;
   j["eye"] = {cam.eye.x, cam.eye.y, cam.eye.z};
+  j["frames"] = frames;
   j["fallback"] = fs.fallback;
   j["silhouette_edges"] = fs.silhouette_edges;
   j["contours"] = fs.contours;

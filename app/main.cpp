@@ -115,6 +115,7 @@ const char* kRenderUsage =
     "  --eye x,y,z    the eye point; --target x,y,z where it looks (default the box centre)\n"
     "  --fov DEG      vertical field of view (default 40); --size WxH (default 1024x1024)\n"
     "  --max-loop L   split contour loops longer than L edges (default 64; 0: never)\n"
+    "  --frames K     draw the frame K times and report the median times (default 1)\n"
     "  -o OUT.png     written atomically\n"
     "  --json         times per stage (cpu_ms, gpu_ms from GL_TIME_ELAPSED), silhouette_edges,\n"
     "                 contours, loops, fan_triangles, fallback\n";

@@ -9,7 +9,8 @@ layout(location = 3) in vec4 a_color;
 uniform mat4 u_mvp;
 uniform vec2 u_viewport;     // pixels
 uniform float u_half_width;  // pixels
-out float v_distance;        // signed distance across the edge, pixels
+noperspective out float v_distance;  // signed distance across the edge, pixels (window-linear)
+flat out vec2 v_normal;              // the edge's unit normal in window space
 out vec4 v_color;
 void main() {
   vec4 c0 = u_mvp * vec4(a_p0, 1.0);
@@ -25,6 +26,7 @@ void main() {
   vec4 c = at_p1 ? c1 : c0;
   vec2 s = (at_p1 ? s1 + d * reach : s0 - d * reach) + n * (a_corner.y * reach);
   v_distance = a_corner.y * reach;
+  v_normal = n;
   v_color = a_color;
   gl_Position = vec4((s / u_viewport * 2.0 - 1.0) * c.w, c.z, c.w);
 }

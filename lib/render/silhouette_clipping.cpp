@@ -123,7 +123,49 @@ void create_scene(SilhouetteClippingScene& s, const RawMesh& original, const Raw
   s.lines = create_silhouette_lines_pass();
 }
 
+namespace {
+
+// Copies "stencil non-zero" of the bound framebuffer into scene.mask_texture; false when the
+// bound framebuffer's stencil is not a renderbuffer that can be shared (the default one).
+bool make_stencil_mask(SilhouetteClippingScene& s, int width, int height) {
+  GLint target_fbo = 0, type = 0, rb = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
+  if (target_fbo == 0) return false;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT,
+                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+  if (type != GL_RENDERBUFFER) return false;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT,
+                                        GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &rb);
+  if (s.mask_width != width || s.mask_height != height || s.mask_depth_stencil != rb) {
+    if (!s.mask_texture) glGenTextures(1, &s.mask_texture);
+    glBindTexture(GL_TEXTURE_2D, s.mask_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, width, height, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    if (!s.mask_fbo) glGenFramebuffers(1, &s.mask_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.mask_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.mask_texture, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, static_cast<GLuint>(rb));
+    const bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fbo));
+    if (!ok) return false;
+    s.mask_width = width, s.mask_height = height, s.mask_depth_stencil = rb;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, s.mask_fbo);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const GLboolean all[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+  fill_where_stencil(s.stencil, glm::vec4(1, 1, 1, 1), all);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fbo));
+  return true;
+}
+
+}  // namespace
+
 void destroy_scene(SilhouetteClippingScene& s) {
+  if (s.mask_fbo) glDeleteFramebuffers(1, &s.mask_fbo);
+  if (s.mask_texture) glDeleteTextures(1, &s.mask_texture);
   destroy_mesh(s.original_buffers);
   destroy_mesh(s.coarse_buffers);
   destroy_original_pass(s.shading);
@@ -229,9 +271,22 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
     for (std::size_t i = 0; i < n; ++i) segment(directed_source(s.edge_buffer[i]), directed_target(s.edge_buffer[i]), seg);
     upload_segments(s.lines, seg.data(), n, nullptr);
     g_aa.begin();
-    draw_segments(s.lines, proj * mv_original, cam.width, cam.height, 0.5f, LineBlend::AlphaMax);
+    // Alpha = the coverage of each pixel by the silhouette's interior (box filter): the ramp
+    // outside the outline by MAX over alpha 0, then 1 wherever the stencil is non-zero, then
+    // the ramp inside the outline by MIN (silhouette_lines_pass.h, aa_line.frag).
     const GLboolean alpha_only[4] = {GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE};
-    fill_where_stencil(s.stencil, glm::vec4(0, 0, 0, 1), alpha_only);
+    if (make_stencil_mask(s, cam.width, cam.height)) {
+      draw_segments(s.lines, proj * mv_original, cam.width, cam.height, 0.0f, LineBlend::SilhouetteOutside,
+                    s.mask_texture);
+      fill_where_stencil(s.stencil, glm::vec4(0, 0, 0, 1), alpha_only);
+      draw_segments(s.lines, proj * mv_original, cam.width, cam.height, 0.0f, LineBlend::SilhouetteInside,
+                    s.mask_texture);
+    } else {
+      // The default framebuffer: no mask to read, so the paper's one-sided version (lines of
+      // half-width 0 by MAX, then the interior at 1).
+      draw_segments(s.lines, proj * mv_original, cam.width, cam.height, 0.0f, LineBlend::AlphaMax);
+      fill_where_stencil(s.stencil, glm::vec4(0, 0, 0, 1), alpha_only);
+    }
     g_aa.end();
     st.gpu_antialias_ms = g_aa.ms();
     // The coarse hull blended by destination alpha; a depth-only pass first so that only the

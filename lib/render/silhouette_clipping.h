@@ -56,6 +56,11 @@ struct SilhouetteClippingScene {
   StencilPass stencil;
   SilhouetteLinesPass lines;
   std::size_t max_loop_length = 64;  // loop decomposition (0: none)
+  // The antialiasing pass's copy of "stencil non-zero" (R8 texture, an FBO sharing the target's
+  // depth-stencil renderbuffer), made on first use for the target's size.
+  GLuint mask_fbo = 0, mask_texture = 0;
+  GLint mask_depth_stencil = 0;
+  int mask_width = 0, mask_height = 0;
   std::vector<std::uint64_t> edge_buffer;
 };
 

@@ -19,6 +19,8 @@ SilhouetteLinesPass create_silhouette_lines_pass() {
   p.u_mvp = uniform_location(p.program, "u_mvp", "aa_line");
   p.u_viewport = uniform_location(p.program, "u_viewport", "aa_line");
   p.u_half_width = uniform_location(p.program, "u_half_width", "aa_line");
+  p.u_side = uniform_location(p.program, "u_side", "aa_line");
+  p.u_mask = uniform_location(p.program, "u_mask", "aa_line");
   glGenVertexArrays(1, &p.vao);
   glGenBuffers(1, &p.vbo);
   glGenBuffers(1, &p.ebo);
@@ -76,26 +78,42 @@ void upload_segments(SilhouetteLinesPass& p, const float* segments, std::size_t 
 }
 
 void draw_segments(const SilhouetteLinesPass& p, const glm::mat4& mvp, int width, int height, float half_width_px,
-                   LineBlend blend) {
+                   LineBlend blend, GLuint mask_texture) {
   glUseProgram(p.program);
   glUniformMatrix4fv(p.u_mvp, 1, GL_FALSE, glm::value_ptr(mvp));
   glUniform2f(p.u_viewport, static_cast<float>(width), static_cast<float>(height));
   glUniform1f(p.u_half_width, half_width_px);
+  glUniform1i(p.u_mask, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, mask_texture);
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
-  if (blend == LineBlend::AlphaMax) {
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    glBlendEquation(GL_MAX);
-    glBlendFunc(GL_ONE, GL_ONE);
-  } else {
-    glBlendEquationSeparate(GL_FUNC_ADD, GL_MAX);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
+  switch (blend) {
+    case LineBlend::Over:
+      glUniform1i(p.u_side, 0);
+      glBlendEquationSeparate(GL_FUNC_ADD, GL_MAX);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
+      break;
+    case LineBlend::AlphaMax:
+      glUniform1i(p.u_side, 0);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+      glBlendEquation(GL_MAX);
+      glBlendFunc(GL_ONE, GL_ONE);
+      break;
+    case LineBlend::SilhouetteOutside:
+    case LineBlend::SilhouetteInside:
+      glUniform1i(p.u_side, blend == LineBlend::SilhouetteOutside ? 1 : 2);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+      glBlendEquation(blend == LineBlend::SilhouetteOutside ? GL_MAX : GL_MIN);
+      glBlendFunc(GL_ONE, GL_ONE);
+      break;
   }
   glBindVertexArray(p.vao);
   glDrawElements(GL_TRIANGLES, p.index_count, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glBlendEquation(GL_FUNC_ADD);
   glDisable(GL_BLEND);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -12,7 +12,7 @@ namespace silclip {
 
 struct SilhouetteLinesPass {
   GLuint program = 0, vao = 0, vbo = 0, ebo = 0;
-  GLint u_mvp = -1, u_viewport = -1, u_half_width = -1;
+  GLint u_mvp = -1, u_viewport = -1, u_half_width = -1, u_side = -1, u_mask = -1;
   GLsizei index_count = 0;
 };
 
@@ -22,11 +22,15 @@ void destroy_silhouette_lines_pass(SilhouetteLinesPass& p);
 // or null for opaque white.
 void upload_segments(SilhouetteLinesPass& p, const float* segments, std::size_t count, const float* colors);
 enum class LineBlend {
-  AlphaMax,     // coverage into the alpha channel only, max with what is there (the AA pass)
-  Over,         // colour over the target, alpha max (the contour view)
+  Over,             // colour over the target, alpha max (the contour view)
+  AlphaMax,         // coverage into alpha only, max with what is there (one-sided AA)
+  SilhouetteOutside,  // the AA pass, pixels outside the silhouette: alpha = max(alpha, coverage)
+  SilhouetteInside,   // the AA pass, pixels inside: alpha = min(alpha, coverage)
 };
-// Depth test off. Leaves blending off and the colour mask all on.
+// Depth test off. The Silhouette* modes read `mask_texture` (R8, 1 where the stencil is
+// non-zero, same size as the target) to tell the interior side of each edge. Leaves blending
+// off and the colour mask all on.
 void draw_segments(const SilhouetteLinesPass& p, const glm::mat4& mvp, int width, int height, float half_width_px,
-                   LineBlend blend);
+                   LineBlend blend, GLuint mask_texture = 0);
 
 }  // namespace silclip

@@ -1,0 +1,38 @@
+// `silclip render` bad usage (issue 5): exit status 2 with one line, before any GL work, and
+// nothing written. The images themselves are tested under Xvfb (gltest_render.cpp).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_support.h"
+
+using silclip_test::run_silclip;
+using silclip_test::temp_dir;
+
+TEST(CliRender, BadUsageWritesNothing) {
+  const std::string dir = temp_dir("cli_render_bad");
+  const std::string o = " -o " + dir + "/a.png";
+  struct Case {
+    std::string args, fragment;
+  } cases[] = {
+      {"render builtin:sphere --eye 0,0,4 --faces 100" + o, "--mode"},
+      {"render builtin:sphere --mode shiny --eye 0,0,4 --faces 100" + o, "one of original"},
+      {"render builtin:sphere --mode clipped --faces 100" + o, "--eye"},
+      {"render builtin:sphere --mode clipped --eye 0,0 --faces 100" + o, "three numbers"},
+      {"render builtin:sphere --mode clipped --eye 0,0,4", "-o OUT.png"},
+      {"render builtin:sphere --mode clipped --eye 0,0,4 --faces 100 -o " + dir + "/a.jpg", "writes .png"},
+      {"render builtin:sphere --mode clipped --eye 0,0,4" + o, "needs --faces"},
+      {"render builtin:sphere --mode clipped --eye 0,0,4 --faces 2" + o, "--faces"},
+      {"render builtin:sphere --mode clipped --eye 0,0,4 --faces 100 --size 8x8" + o, "--size"},
+      {"render builtin:sphere --mode clipped --eye 0,0,4 --faces 100 --max-loop 2" + o, "--max-loop"},
+      {"render builtin:sphere --mode clipped --eye 0,0,0 --target 0,0,0 --faces 100" + o, "must differ"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_silclip(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.jpg"));
+}
