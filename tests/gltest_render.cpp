@@ -247,6 +247,23 @@ TEST(RenderGl, EyeInsideTheConvexHullFallsBackToTheOriginal) {
   EXPECT_TRUE(f.stats.fallback);
   const Frame outside = render(scene, RenderMode::Clipped, cameras(m, 128)[0]);
   EXPECT_FALSE(outside.stats.fallback);
+  // Depth read-back: the original drawn from outside leaves depths below 1 exactly where it
+  // covers the target.
+  const RenderCamera view = cameras(m, 128)[0];
+  OffscreenTarget t = create_offscreen_target(view.width, view.height);
+  bind_offscreen_target(t);
+  render_frame(scene, RenderMode::Original, view);
+  glFinish();
+  const std::vector<float> depth = read_depth(t);
+  const std::vector<std::uint8_t> rgba = read_rgba(t);
+  destroy_offscreen_target(t);
+  std::size_t agree = 0, covered = 0;
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    covered += rgba[4 * i + 3] > 0;
+    agree += (depth[i] < 1.0f) == (rgba[4 * i + 3] > 0);
+  }
+  EXPECT_GT(covered, 500u);
+  EXPECT_EQ(agree, depth.size());
   destroy_scene(scene);
 }
 
