@@ -14,6 +14,7 @@ int cmd_view(const Args& args);
 int cmd_hull(const Args& args);
 int cmd_silhouette(const Args& args);
 int cmd_render(const Args& args);
+int cmd_bake(const Args& args);
 
 struct CommandInfo {
   const char* name;

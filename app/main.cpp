@@ -120,6 +120,22 @@ const char* kRenderUsage =
     "  --json         times per stage (cpu_ms, gpu_ms from GL_TIME_ELAPSED), silhouette_edges,\n"
     "                 contours, loops, fan_triangles, fallback\n";
 
+const char* kBakeUsage =
+    "usage: silclip bake MODEL --faces N [--texels T] [--sampler normal|closest] [--texture FILE]\n"
+    "                    [--max-distance F] [--close-holes] [--split-vertices] -o DIR [--json]\n"
+    "\n"
+    "Bakes the original's look onto its outer progressive hull with N faces (paper section 4):\n"
+    "one right-triangle tile per coarse face in one atlas, each texel sampled by shooting along\n"
+    "the coarse surface's interpolated normal (or, with --sampler closest, by the closest point,\n"
+    "for comparison). Writes DIR/normal.png (object-space normals), DIR/color.png (when the model\n"
+    "has vertex colours or a texture), DIR/debug.png (grey inside, blue gutter, red fallback),\n"
+    "DIR/layout.json and DIR/coarse.obj (the hull with the atlas UVs), each atomically.\n"
+    "\n"
+    "  --texels T         texels per face (default 512: tiles with legs of 32 texels)\n"
+    "  --texture FILE     the original's texture (read from the model when it names one)\n"
+    "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05)\n"
+    "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height\n";
+
 }  // namespace
 
 const std::vector<CommandInfo>& commands() {
@@ -129,6 +145,7 @@ const std::vector<CommandInfo>& commands() {
       {"hull", "the progressive hull with N faces (outer or inner)", kHullUsage, cmd_hull},
       {"silhouette", "the anchored-cone forest: extraction statistics against brute force", kSilhouetteUsage,
        cmd_silhouette},
+      {"bake", "normal and colour maps over the coarse hull's atlas", kBakeUsage, cmd_bake},
       {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderUsage,
        cmd_render},
   };
@@ -156,7 +173,7 @@ void print_help() {
   std::printf(
       "\nMODEL is a mesh file (.obj .ply .off .stl .gltf .glb) or builtin:knot, builtin:holes3,\n"
       "builtin:sphere[?level=N]. 'silclip COMMAND --help' describes one command.\n"
-      "Not yet available (see the open issues): bake, export, bench.\n");
+      "Not yet available (see the open issues): export, bench.\n");
 }
 
 bool wants_help(const silclip::Args& a) {
@@ -180,7 +197,7 @@ int run(int argc, char** argv) {
     args.erase(args.begin());
   } else if (!args.empty() && args[0][0] != '-' && args[0].rfind("builtin:", 0) != 0 &&
              !std::filesystem::exists(args[0])) {
-    static const char* later[] = {"bake", "export", "bench"};
+    static const char* later[] = {"export", "bench"};
     for (const char* l : later)
       if (args[0] == l)
         throw silclip::InputError("'" + args[0] + "' is not available yet in this build; see silclip --help");

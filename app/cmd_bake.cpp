@@ -1,0 +1,136 @@
+// silclip bake: normal and colour maps of the original over the coarse hull's atlas (issue 6).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "bake/bake_maps.h"
+#include "cli_args.h"
+#include "commands.h"
+#include "hull/progressive_hull.h"
+#include "io/atomic_file.h"
+#include "io/image_io.h"
+#include "mesh/input_error.h"
+#include "mesh/load_mesh.h"
+
+namespace silclip {
+
+int cmd_bake(const Args& argv) {
+  const CliArgs a = parse_cli_args("bake", argv,
+                                   {{"--faces", true}, {"--texels", true}, {"--sampler", true}, {"--close-holes", false},
+                                    {"--split-vertices", false}, {"--texture", true}, {"--max-distance", true},
+                                    {"--output", true}, {"--json", false}});
+  if (a.positional.size() != 1) throw InputError("bake needs exactly one MODEL; see silclip bake --help");
+  if (!a.has("--faces")) throw InputError("bake needs --faces N (the coarse hull's face count)");
+  if (!a.has("--output")) throw InputError("bake needs -o DIR (the folder for the maps)");
+  const std::string sampler = a.value("--sampler", "normal");
+  BakeOptions bo;
+  if (sampler == "closest")
+    bo.sampler = BakeSampler::ClosestPoint;
+  else if (sampler != "normal")
+    throw InputError("--sampler is normal or closest, got '" + sampler + "'");
+  bo.texels_per_face = static_cast<int>(a.integer("--texels", 512, 8, 1 << 20));
+  bo.max_distance = a.number("--max-distance", 0.05, 1e-9, 10.0);
+  namespace fs = std::filesystem;
+  const fs::path dir(a.value("--output"));
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent)) throw InputError(parent.string() + " does not exist: cannot write the maps there");
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(dir.string() + " is a file, not a folder");
+  ImageRGBA8 texture;
+  if (a.has("--texture")) texture = read_image_rgba8(a.value("--texture"));
+
+  LoadOptions lo;
+  lo.close_holes = a.flag("--close-holes");
+  lo.split_vertices = a.flag("--split-vertices");
+  lo.require_closed = true;
+  const LoadedMesh lm = load_mesh(a.positional[0], lo);
+  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  if (!a.has("--texture") && !lm.mesh.texture_path.empty()) texture = read_image_rgba8(lm.mesh.texture_path);
+  if (!a.has("--texture") && lm.mesh.texture_path.empty() && !lm.mesh.texture.empty()) {
+    texture.width = lm.mesh.texture.width, texture.height = lm.mesh.texture.height;
+    const auto& t = lm.mesh.texture;
+    texture.pixels.resize(4 * static_cast<std::size_t>(t.width) * t.height);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(t.width) * t.height; ++i)
+      for (int k = 0; k < 4; ++k)
+        texture.pixels[4 * i + k] = k < t.channels ? t.pixels[t.channels * i + k] : (k == 3 ? 255 : t.pixels[t.channels * i]);
+  }
+  if (lm.mesh.has_texcoords() && texture.pixels.empty())
+    std::fprintf(stderr, "silclip: note: %s has texture coordinates but no texture; pass --texture FILE for the colour map\n",
+                 lm.report.source.c_str());
+  if (!texture.pixels.empty()) {
+    bo.texture = &texture.pixels;
+    bo.texture_width = texture.width;
+    bo.texture_height = texture.height;
+  }
+  const long long faces = a.integer("--faces", 0, 4, static_cast<long long>(lm.mesh.face_count()));
+  HullOptions ho;
+  ho.target_faces = static_cast<std::size_t>(faces);
+  ho.outer = true;
+  ho.inner = false;
+  const auto t_hull = std::chrono::steady_clock::now();
+  ProgressiveHull hull = ProgressiveHull::build(lm.mesh, ho);
+  hull.set_level(hull.level_for_faces(ho.target_faces, false));
+  const RawMesh coarse = hull.mesh();
+  const double hull_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_hull).count();
+
+  const BakeResult r = bake_maps(lm.mesh, coarse, bo);
+  if (!fs::exists(dir)) fs::create_directory(dir);
+  const int W = r.layout.width, H = r.layout.height;
+  write_image_rgba8((dir / "normal.png").string(), W, H, r.normal_map.data());
+  write_image_rgba8((dir / "debug.png").string(), W, H, r.debug_map.data());
+  if (!r.color_map.empty()) write_image_rgba8((dir / "color.png").string(), W, H, r.color_map.data());
+  write_text_atomically((dir / "layout.json").string(), atlas_layout_json(r.layout));
+
+  {
+    // The coarse hull the maps belong to, with the atlas UVs per corner, as OBJ.
+    std::string obj = "# silclip bake: the coarse hull of " + lm.report.source + ", uv from layout.json\n";
+    char line[160];
+    for (std::size_t v = 0; v < coarse.vertex_count(); ++v) {
+      std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", coarse.positions[3 * v], coarse.positions[3 * v + 1],
+                    coarse.positions[3 * v + 2]);
+      obj += line;
+    }
+    for (std::size_t f = 0; f < coarse.face_count(); ++f)
+      for (int c = 0; c < 3; ++c) {
+        // OBJ's v grows upwards, the atlas's rows downwards.
+        std::snprintf(line, sizeof line, "vt %.9g %.9g\n", r.layout.corners_uv[6 * f + 2 * c],
+                      1.0 - r.layout.corners_uv[6 * f + 2 * c + 1]);
+        obj += line;
+      }
+    for (std::size_t f = 0; f < coarse.face_count(); ++f) {
+      std::snprintf(line, sizeof line, "f %u/%zu %u/%zu %u/%zu\n", coarse.triangles[3 * f] + 1, 3 * f + 1,
+                    coarse.triangles[3 * f + 1] + 1, 3 * f + 2, coarse.triangles[3 * f + 2] + 1, 3 * f + 3);
+      obj += line;
+    }
+    write_text_atomically((dir / "coarse.obj").string(), obj);
+  }
+
+  nlohmann::ordered_json j;
+  j["model"] = lm.report.source;
+  j["faces"] = coarse.face_count();
+  j["sampler"] = sampler;
+  j["texels_per_face"] = bo.texels_per_face;
+  j["width"] = W;
+  j["height"] = H;
+  j["texels"] = r.texels;
+  j["time_s"] = r.time_s;
+  j["sample_s"] = r.sample_s;
+  j["rays"] = r.rays;
+  j["rays_per_s"] = r.sample_s > 0 ? static_cast<double>(r.rays) / r.sample_s : 0.0;
+  j["fallback_fraction"] = r.fallback_fraction;
+  j["discontinuities"] = r.discontinuities;
+  j["color_map"] = !r.color_map.empty();
+  j["hull_s"] = hull_s;
+  j["output"] = dir.string();
+  j["peak_rss_mb"] = peak_rss_mb();
+  if (a.flag("--json"))
+    std::printf("%s\n", j.dump(2).c_str());
+  else
+    std::printf("baked %s onto its %zu-face hull (%s sampler): %dx%d atlas, %zu texels in %.3f s, %.1f%% fallback, "
+                "%zu discontinuities -> %s\n",
+                lm.report.source.c_str(), coarse.face_count(), sampler.c_str(), W, H, r.texels, r.time_s,
+                100.0 * r.fallback_fraction, r.discontinuities, dir.string().c_str());
+  return 0;
+}
+
+}  // namespace silclip

@@ -1,0 +1,98 @@
+// silclip — the texture atlas of the coarse hull (paper §4): one right-isosceles tile per face.
+//
+// Sander et al. §4 give every face of the coarse mesh a right-triangle tile of one size, pack
+// the tiles two to a square in a single rectangular texture, and pad them so that bilinear
+// filtering never mixes two tiles (512 texels per face for the bunny, 128 for denser hulls).
+// This file is only the layout, without GL: where each face's tile lies and which texels it owns,
+// with their barycentric coordinates. Filling those texels is the sampler's job.
+//
+// Coordinates. Texel (x, y) is the unit square [x, x+1] × [y, y+1]; its centre is (x+0.5, y+0.5).
+// Row y = 0 is the image's top row, the first row written to a file. u = x / width and
+// v = y / height, so v grows with rows: uv (0, 0) is the top-left corner of the image as it is
+// viewed, as in glTF, and as in OpenGL when the rows are uploaded in the order they are written.
+// A bilinear lookup at (u, v) reads texels floor(u·width − 0.5) + {0, 1} × floor(v·height − 0.5) + {0, 1}.
+//
+// Layout rule (T = texels_per_face, g = gutter, all lengths in texels):
+//   leg       L = round(sqrt(2T)): a tile covers about L²/2 texels (T = 512 → L = 32, 128 → 16).
+//   diagonal  d = floor(g·√2) + 1 (g = 2 → 3): the two tiles of a cell are pushed d texels apart
+//             along both axes, so their hypotenuses are d·√2 > 2g apart (the gap along the diagonal).
+//   cell      a square of L + d texels with a gutter of g on each side: cells are P = L + d + 2g apart.
+//   grid      cell k = f / 2 holds face f in half f % 2, at column k % columns, row k / columns;
+//             columns = ceil(sqrt(cells)), rows = ceil(cells / columns), cells = ceil(faces / 2), so
+//             the image of columns·P × rows·P texels is square or at most one row of cells short.
+//   tiles     in cell (c, r), with o = (c·P + g, r·P + g) the top-left corner of its square:
+//               half 0 (lower-left in u, v):  corner 0 = o,               1 = o + (L, 0),   2 = o + (0, L)
+//               half 1 (upper-right):         corner 0 = o + (L+d, L+d),  1 = o + (d, L+d), 2 = o + (L+d, d)
+//             Corner 0 is the right angle; corner k of the tile stands for corner k of the face.
+//             Both halves are counter-clockwise in the (u, v) plane drawn with v pointing up
+//             (clockwise in the image as viewed, row 0 on top). Corners are whole numbers: they lie
+//             on texel edges, so no texel centre lies on a leg, and half-integer centres make every
+//             inside / gutter test below exact (no ties).
+//
+// Texels owned (texel_samples). A face owns every texel whose centre lies in its closed tile
+// (inside = 1), or within Euclidean distance g of the tile, along the legs, around the corners and
+// along the diagonal side alike (inside = 0, a gutter texel). No texel is owned twice, so "the
+// nearest tile" never has to be chosen: the two tiles of one cell are d·√2 > 2g apart, so no centre
+// is within g of both; the squares of two different cells are separated by a strip at least 2g
+// wide along x or y whose edges are whole numbers, so a half-integer centre is nearer than g to at
+// most one of them. In particular no texel is inside one tile and in another tile's gutter.
+//
+// Bilinear safety. A lookup at a point p reads four texels whose centres lie in p + (−1, 1]², all
+// within √2 of p. For p anywhere in the closed tile they are therefore owned by that face when
+// g ≥ 2 (the default; 0.59 texel to spare for the GPU's subtexel rounding). g = 0 or 1 is
+// accepted, but lookups near a tile's edges then read texels nobody owns. Mipmaps are not padded for.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace silclip {
+
+struct AtlasLayout {
+  int width = 0, height = 0;         // image size, texels (columns·pitch × rows·pitch)
+  int leg = 0, gutter = 2, columns = 0, rows = 0;
+  int diagonal_offset = 0;           // d above: the shift between the two tiles of a cell
+  std::vector<float> corners_texel;  // 6 per face: (x, y) of corners 0, 1, 2 in texel units
+  std::vector<float> corners_uv;     // 6 per face: (u, v) = (x / width, y / height), in [0, 1]
+  std::vector<std::uint32_t> cell;   // 2 per face: column, row (row 0 at the image's top)
+  std::vector<std::uint8_t> half;    // per face: 0 = lower-left tile of its cell, 1 = upper-right
+
+  std::size_t face_count() const { return half.size(); }
+  int pitch() const { return leg + diagonal_offset + 2 * gutter; }  // cells are this far apart
+};
+
+// The layout above for `face_count` faces of `texels_per_face` texels each (T in the rule above).
+// Throws std::invalid_argument, with one line saying what to change, when face_count is 0,
+// texels_per_face < 8 (legs shorter than 4 texels), gutter < 0, or the image would be wider or
+// taller than 16384 texels.
+AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int gutter = 2);
+
+// One texel owned by one face. b: barycentric coordinates of the texel centre with respect to the
+// tile's corners 0, 1, 2 (so of the face's corners): Σ b = 1, Σ b_k · corner_k = (x+0.5, y+0.5);
+// negative for gutter texels (extrapolated). b1 = s/L and b2 = t/L, s and t the centre's
+// coordinates along the legs from corner 0, rounded to a power-of-two grid fine enough for float
+// (2^-23 when |b| < 2), so that b0 = 1 − b1 − b2 is exact: Σ b = 1 exactly in float, and
+// Σ b_k · corner_k is within ~1e-7·L texels of the centre whatever the image size. Exact when L is
+// a power of two.
+struct TexelSample {
+  std::uint32_t face;
+  std::uint32_t x, y;
+  float b[3];
+  std::uint8_t inside;  // 1: centre in the closed tile; 0: gutter texel (within `gutter` outside)
+};
+
+// Every texel owned by some face (rule above), face by face, each face's texels row by row (y, then
+// x). About (L²/2 + (2 + √2)·L·g + π·g²) texels per face (732 for 512 texels, gutter 2). Throws
+// std::invalid_argument when the layout's arrays do not agree in size, or leg < 1 or gutter < 0.
+std::vector<TexelSample> texel_samples(const AtlasLayout& layout);
+
+// The layout as one JSON object:
+//   {"width", "height", "leg", "gutter", "diagonal_offset", "columns", "rows", "face_count",
+//    "uv_origin": "top_left",
+//    "faces": [{"cell": [column, row], "half": 0|1,
+//               "corners_texel": [[x, y] × 3], "corners_uv": [[u, v] × 3]}, ...]}
+// uv written as x / width in double: read as float, it is exactly corners_uv.
+std::string atlas_layout_json(const AtlasLayout& layout);
+
+}  // namespace silclip

@@ -1,0 +1,50 @@
+// silclip — baking the original's look onto the coarse hull (paper §4): for every texel of the
+// atlas (bake/atlas_layout.h), the point and interpolated normal of the coarse surface, a
+// sample of the original there (bake/original_sampler.h: normal shooting, or the closest-point
+// parametrisation of Cignoni et al. for comparison), and the original's attributes at that
+// sample: its object-space normal (interpolated vertex normals), its vertex colour, its texture.
+//
+// Metrics, for comparing the samplers:
+//  - fallback_fraction: texels where normal shooting hit nothing within the distance limit and
+//    the closest point was used (always 0 for the closest-point sampler);
+//  - discontinuities: pairs of horizontally or vertically neighbouring texels, both inside one
+//    tile, whose samples on the original are farther apart than 4 × the expected spacing, that
+//    is 4 × the distance between the two texels' points on the coarse surface (the tile step
+//    mapped to the original). A parametric discontinuity of the paper's Figures 4 and 5.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bake/atlas_layout.h"
+#include "mesh/raw_mesh.h"
+
+namespace silclip {
+
+enum class BakeSampler { NormalShooting, ClosestPoint };
+
+struct BakeOptions {
+  int texels_per_face = 512;
+  int gutter = 2;
+  BakeSampler sampler = BakeSampler::NormalShooting;
+  double max_distance = 0.05;  // normal shooting's reach, × the original's bounding-box diagonal
+  const std::vector<std::uint8_t>* texture = nullptr;  // RGBA8 rows top first, for the colour map
+  int texture_width = 0, texture_height = 0;
+};
+
+struct BakeResult {
+  AtlasLayout layout;
+  std::vector<std::uint8_t> normal_map;  // RGBA8, rows top first: n·0.5 + 0.5, alpha 255 where written
+  std::vector<std::uint8_t> color_map;   // RGBA8 (empty when the original has no colours nor texture)
+  std::vector<std::uint8_t> debug_map;   // RGBA8: inside grey, gutter blue, fallback red, discontinuity yellow
+  std::vector<float> normals;            // 3 per texel (x + y·width), 0 where unwritten: the exact values
+  std::vector<float> positions;          // 3 per texel: the sample on the original (0 where unwritten)
+  std::size_t texels = 0, rays = 0, fallback_texels = 0, inside_texels = 0, discontinuities = 0;
+  double fallback_fraction = 0, time_s = 0, sample_s = 0;
+};
+
+// original: the dense mesh (positions, triangles; optional per-vertex colours and per-corner
+// texture coordinates); coarse: the hull to bake onto. Throws InputError on bad options.
+BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeOptions& options);
+
+}  // namespace silclip

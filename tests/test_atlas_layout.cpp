@@ -1,0 +1,332 @@
+// Tests of lib/bake/atlas_layout (paper §4): the tile atlas of the coarse hull and the texels each
+// tile owns. Every check is made against an independent computation from corners_texel (point to
+// triangle distance, barycentrics by solving the 2×2 system), never against texel_samples itself.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bake/atlas_layout.h"
+
+using namespace silclip;
+
+namespace {
+
+struct Config {
+  std::size_t faces;
+  int texels;
+  int gutter;
+};
+
+// 500 × 512 is the paper's bunny; the others cover an odd face count, one face, legs that are not a
+// power of two (T = 200 → 20, T = 8 → 4), and wider gutters.
+const Config kConfigs[] = {{500, 512, 2}, {499, 512, 2}, {1, 512, 2}, {37, 200, 2},
+                           {64, 128, 2},  {9, 8, 2},     {25, 300, 3}, {12, 512, 5}};
+
+struct Tri {
+  double x[3], y[3];
+};
+
+Tri tile(const AtlasLayout& a, std::size_t f) {
+  Tri t;
+  for (int k = 0; k < 3; ++k) {
+    t.x[k] = a.corners_texel[6 * f + 2 * k];
+    t.y[k] = a.corners_texel[6 * f + 2 * k + 1];
+  }
+  return t;
+}
+
+// Barycentrics of (px, py) in t, by Cramer's rule on the 2×2 system.
+void barycentric(const Tri& t, double px, double py, double b[3]) {
+  const double ax = t.x[1] - t.x[0], ay = t.y[1] - t.y[0], bx = t.x[2] - t.x[0], by = t.y[2] - t.y[0];
+  const double det = ax * by - ay * bx;
+  const double qx = px - t.x[0], qy = py - t.y[0];
+  b[1] = (qx * by - qy * bx) / det;
+  b[2] = (ax * qy - ay * qx) / det;
+  b[0] = 1.0 - b[1] - b[2];
+}
+
+double point_segment(double px, double py, double ax, double ay, double bx, double by) {
+  const double ex = bx - ax, ey = by - ay;
+  const double s = std::clamp(((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+  return std::hypot(px - ax - s * ex, py - ay - s * ey);
+}
+
+double point_triangle(const Tri& t, double px, double py) {
+  double b[3];
+  barycentric(t, px, py, b);
+  if (b[0] >= 0 && b[1] >= 0 && b[2] >= 0) return 0.0;
+  double d = 1e300;
+  for (int k = 0; k < 3; ++k)
+    d = std::min(d, point_segment(px, py, t.x[k], t.y[k], t.x[(k + 1) % 3], t.y[(k + 1) % 3]));
+  return d;
+}
+
+// Owner of every texel (−1: none); counts every claim so that a double claim is seen.
+struct OwnerMap {
+  int width, height;
+  std::vector<std::int32_t> owner;
+  std::vector<std::uint8_t> claims;
+  std::vector<std::int32_t> sample;  // index into the samples
+};
+
+OwnerMap owner_map(const AtlasLayout& a, const std::vector<TexelSample>& samples) {
+  OwnerMap m{a.width, a.height, std::vector<std::int32_t>(std::size_t(a.width) * a.height, -1),
+             std::vector<std::uint8_t>(std::size_t(a.width) * a.height, 0),
+             std::vector<std::int32_t>(std::size_t(a.width) * a.height, -1)};
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const TexelSample& s = samples[i];
+    EXPECT_LT(s.x, std::uint32_t(a.width));
+    EXPECT_LT(s.y, std::uint32_t(a.height));
+    if (s.x >= std::uint32_t(a.width) || s.y >= std::uint32_t(a.height)) continue;
+    const std::size_t p = std::size_t(s.y) * a.width + s.x;
+    m.owner[p] = std::int32_t(s.face);
+    m.sample[p] = std::int32_t(i);
+    if (m.claims[p] < 255) ++m.claims[p];
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(AtlasLayout, LegIsRoundSqrtTwoT) {
+  EXPECT_EQ(build_atlas_layout(500, 512).leg, 32);  // the paper's bunny
+  EXPECT_EQ(build_atlas_layout(500, 128).leg, 16);
+  EXPECT_EQ(build_atlas_layout(10, 8).leg, 4);
+  EXPECT_EQ(build_atlas_layout(10, 200).leg, 20);
+  EXPECT_EQ(build_atlas_layout(10, 300).leg, 24);  // sqrt(600) = 24.49
+}
+
+TEST(AtlasLayout, CellsHalvesAndCorners) {
+  for (const Config& cfg : kConfigs) {
+    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+    ASSERT_EQ(a.face_count(), cfg.faces);
+    const int L = a.leg, g = a.gutter, d = a.diagonal_offset, P = L + d + 2 * g;
+    EXPECT_GT(d * std::sqrt(2.0), 2.0 * g) << "the diagonal gap must exceed two gutters";
+    EXPECT_EQ(a.width, a.columns * P);
+    EXPECT_EQ(a.height, a.rows * P);
+    EXPECT_GE(a.columns * a.rows * 2, int(cfg.faces));
+    EXPECT_LT((a.columns * a.rows - a.columns) * 2, int(cfg.faces)) << "a whole row of cells is empty";
+    for (std::size_t f = 0; f < cfg.faces; ++f) {
+      const std::uint32_t c = a.cell[2 * f], r = a.cell[2 * f + 1];
+      EXPECT_EQ(a.half[f], f % 2);
+      EXPECT_EQ(c + r * std::uint32_t(a.columns), f / 2);
+      const Tri t = tile(a, f);
+      // Right angle at corner 0, legs of L along the axes, counter-clockwise in (x, y).
+      const double e1x = t.x[1] - t.x[0], e1y = t.y[1] - t.y[0], e2x = t.x[2] - t.x[0], e2y = t.y[2] - t.y[0];
+      EXPECT_EQ(e1x * e2x + e1y * e2y, 0.0);
+      EXPECT_EQ(std::hypot(e1x, e1y), L);
+      EXPECT_EQ(std::hypot(e2x, e2y), L);
+      EXPECT_GT(e1x * e2y - e1y * e2x, 0.0);
+      // Inside its cell's square, with the gutter around it; half 0 holds the cell's (min x, min y) corner.
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_GE(t.x[k], double(c) * P + g);
+        EXPECT_LE(t.x[k], double(c) * P + g + L + d);
+        EXPECT_GE(t.y[k], double(r) * P + g);
+        EXPECT_LE(t.y[k], double(r) * P + g + L + d);
+        EXPECT_FLOAT_EQ(a.corners_uv[6 * f + 2 * k], float(t.x[k] / a.width));
+        EXPECT_FLOAT_EQ(a.corners_uv[6 * f + 2 * k + 1], float(t.y[k] / a.height));
+        EXPECT_GE(a.corners_uv[6 * f + 2 * k], 0.0f);
+        EXPECT_LE(a.corners_uv[6 * f + 2 * k + 1], 1.0f);
+      }
+      if (a.half[f] == 0) {
+        EXPECT_EQ(t.x[0], double(c) * P + g);
+        EXPECT_EQ(t.y[0], double(r) * P + g);
+      } else {
+        EXPECT_EQ(t.x[0], double(c) * P + g + L + d);
+        EXPECT_EQ(t.y[0], double(r) * P + g + L + d);
+      }
+    }
+  }
+}
+
+TEST(AtlasLayout, InsideTexelsNumberAboutHalfLegSquared) {
+  for (const Config& cfg : kConfigs) {
+    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+    const std::vector<TexelSample> samples = texel_samples(a);
+    std::vector<int> inside(cfg.faces, 0);
+    for (const TexelSample& s : samples) inside[s.face] += s.inside;
+    const double L = a.leg;
+    const double boundary = (2.0 + std::sqrt(2.0)) * L / 2.0;  // half a texel along the perimeter
+    for (std::size_t f = 0; f < cfg.faces; ++f)
+      EXPECT_LE(std::abs(inside[f] - L * L / 2.0), boundary) << "face " << f << " leg " << L;
+  }
+  // The bunny's tile: 32 × 32 / 2 = 512 texels, 528 with the 16 centres on the hypotenuse.
+  const AtlasLayout a = build_atlas_layout(2, 512);
+  int inside = 0;
+  for (const TexelSample& s : texel_samples(a)) inside += (s.face == 0) * s.inside;
+  EXPECT_EQ(inside, 32 * 33 / 2);
+}
+
+TEST(AtlasLayout, NoTexelClaimedTwice) {
+  for (const Config& cfg : kConfigs) {
+    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+    const std::vector<TexelSample> samples = texel_samples(a);
+    const OwnerMap m = owner_map(a, samples);
+    std::size_t twice = 0;
+    for (std::uint8_t c : m.claims) twice += c > 1;
+    EXPECT_EQ(twice, 0u) << cfg.faces << " faces, T " << cfg.texels << ", gutter " << cfg.gutter;
+  }
+}
+
+// Every texel whose centre is in the tile, or within `gutter` of it, is present for that face with
+// the right inside flag; no other texel is; and its barycentrics give back its centre.
+TEST(AtlasLayout, EveryTexelOfEveryTilePresentWithBarycentrics) {
+  for (const Config& cfg : kConfigs) {
+    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+    const std::vector<TexelSample> samples = texel_samples(a);
+    const OwnerMap m = owner_map(a, samples);
+    double worst = 0.0;
+    std::size_t expected = 0;
+    for (std::size_t f = 0; f < cfg.faces; ++f) {
+      const Tri t = tile(a, f);
+      const int x0 = int(std::floor(*std::min_element(t.x, t.x + 3))) - a.gutter - 2;
+      const int x1 = int(std::ceil(*std::max_element(t.x, t.x + 3))) + a.gutter + 2;
+      const int y0 = int(std::floor(*std::min_element(t.y, t.y + 3))) - a.gutter - 2;
+      const int y1 = int(std::ceil(*std::max_element(t.y, t.y + 3))) + a.gutter + 2;
+      for (int y = std::max(0, y0); y <= std::min(a.height - 1, y1); ++y)
+        for (int x = std::max(0, x0); x <= std::min(a.width - 1, x1); ++x) {
+          const double dist = point_triangle(t, x + 0.5, y + 0.5);
+          const std::size_t p = std::size_t(y) * a.width + x;
+          if (dist > a.gutter) {
+            EXPECT_NE(m.owner[p], std::int32_t(f)) << "face " << f << " claims far texel " << x << "," << y;
+            continue;
+          }
+          ++expected;
+          ASSERT_EQ(m.owner[p], std::int32_t(f)) << "face " << f << " lacks texel " << x << "," << y
+                                                 << " at distance " << dist;
+          const TexelSample& s = samples[std::size_t(m.sample[p])];
+          EXPECT_EQ(s.inside, dist == 0.0 ? 1 : 0) << "texel " << x << "," << y;
+          double b[3];
+          barycentric(t, x + 0.5, y + 0.5, b);
+          double cx = 0, cy = 0;
+          for (int k = 0; k < 3; ++k) {
+            EXPECT_NEAR(s.b[k], b[k], 1e-6);
+            cx += double(s.b[k]) * t.x[k];
+            cy += double(s.b[k]) * t.y[k];
+          }
+          EXPECT_NEAR(double(s.b[0]) + s.b[1] + s.b[2], 1.0, 1e-6);
+          worst = std::max({worst, std::abs(cx - (x + 0.5)), std::abs(cy - (y + 0.5))});
+          if (!s.inside) {
+            EXPECT_LT(std::min({s.b[0], s.b[1], s.b[2]}), 0.0f) << "gutter texel not extrapolated";
+          }
+        }
+    }
+    EXPECT_LE(worst, 1e-4) << "barycentrics do not reproduce the texel centres";
+    EXPECT_EQ(samples.size(), expected) << "texels outside every tile's reach";
+  }
+}
+
+// The key property: a bilinear lookup anywhere in a tile, corners included, reads only texels of
+// that face (inside or gutter).
+TEST(AtlasLayout, BilinearLookupReadsOnlyItsOwnTile) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  for (const Config& cfg : kConfigs) {
+    if (cfg.gutter < 2) continue;  // the guarantee needs gutter >= 2 (header)
+    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+    const std::vector<TexelSample> samples = texel_samples(a);
+    const OwnerMap m = owner_map(a, samples);
+    std::size_t bad = 0;
+    // Face f's lookup at texel position (X, Y) reads texels floor(X − 0.5) and +1, the same in Y.
+    auto check_texel = [&](std::size_t f, double X, double Y) {
+      const int i = int(std::floor(X - 0.5)), j = int(std::floor(Y - 0.5));
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          const int x = i + di, y = j + dj;
+          const bool ok = x >= 0 && y >= 0 && x < a.width && y < a.height &&
+                          m.owner[std::size_t(y) * a.width + x] == std::int32_t(f);
+          if (!ok && ++bad < 10)
+            ADD_FAILURE() << "face " << f << " at texel position " << X << "," << Y << " reads texel " << x
+                          << "," << y;
+        }
+    };
+    // At uv: floor(u·W − 0.5) and +1, the same in v, as GL_LINEAR does.
+    auto check_uv = [&](std::size_t f, double u, double v) { check_texel(f, u * a.width, v * a.height); };
+    for (std::size_t f = 0; f < cfg.faces; ++f) {
+      const float* uv = &a.corners_uv[6 * f];
+      for (int k = 0; k < 3; ++k) check_uv(f, uv[2 * k], uv[2 * k + 1]);
+      for (int n = 0; n < 200; ++n) {
+        double b1 = uni(rng), b2 = uni(rng);
+        if (b1 + b2 > 1.0) b1 = 1.0 - b1, b2 = 1.0 - b2;
+        if (n < 20) b2 = 1.0 - b1 - 1e-7;  // hug the hypotenuse, next to the other tile of the cell
+        const double b0 = 1.0 - b1 - b2;
+        check_uv(f, b0 * uv[0] + b1 * uv[2] + b2 * uv[4], b0 * uv[1] + b1 * uv[3] + b2 * uv[5]);
+      }
+    }
+    // The worst points: a lookup exactly at a texel centre (x+0.5, y+0.5) on the hypotenuse reads
+    // texel (x+1, y+1), whose centre is √2 from the tile. Every inside centre, in exact texel units.
+    for (const TexelSample& s : samples)
+      if (s.inside) check_texel(s.face, s.x + 0.5, s.y + 0.5);
+    EXPECT_EQ(bad, 0u);
+  }
+}
+
+TEST(AtlasLayout, ImageCloseToSquareAndNotWasteful) {
+  const AtlasLayout a = build_atlas_layout(500, 512);
+  const double tile_area = 500.0 * a.leg * a.leg / 2.0;
+  const double image_area = double(a.width) * a.height;
+  EXPECT_GT(tile_area / image_area, 0.5) << a.width << " x " << a.height;
+  EXPECT_LE(double(std::max(a.width, a.height)) / std::min(a.width, a.height), 1.1);
+  for (std::size_t faces : {1, 2, 3, 7, 50, 333, 1000, 5001}) {
+    const AtlasLayout b = build_atlas_layout(faces, 128);
+    const double aspect = double(std::max(b.width, b.height)) / std::min(b.width, b.height);
+    EXPECT_LE(aspect, faces < 8 ? 2.0 : 1.35) << faces << " faces: " << b.width << " x " << b.height;
+  }
+}
+
+TEST(AtlasLayout, JsonParsesAndHasEveryFace) {
+  const AtlasLayout a = build_atlas_layout(37, 200);
+  const nlohmann::json j = nlohmann::json::parse(atlas_layout_json(a));
+  EXPECT_EQ(j.at("width").get<int>(), a.width);
+  EXPECT_EQ(j.at("height").get<int>(), a.height);
+  EXPECT_EQ(j.at("leg").get<int>(), a.leg);
+  EXPECT_EQ(j.at("gutter").get<int>(), a.gutter);
+  ASSERT_EQ(j.at("faces").size(), 37u);
+  for (std::size_t f = 0; f < 37; ++f) {
+    const nlohmann::json& face = j["faces"][f];
+    EXPECT_EQ(face.at("cell")[0].get<std::uint32_t>(), a.cell[2 * f]);
+    EXPECT_EQ(face.at("cell")[1].get<std::uint32_t>(), a.cell[2 * f + 1]);
+    EXPECT_EQ(face.at("half").get<int>(), a.half[f]);
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 2; ++c) {
+        EXPECT_EQ(face.at("corners_texel")[k][c].get<float>(), a.corners_texel[6 * f + 2 * k + c]);
+        EXPECT_EQ(face.at("corners_uv")[k][c].get<float>(), a.corners_uv[6 * f + 2 * k + c]);
+      }
+  }
+}
+
+TEST(AtlasLayout, BadInputThrows) {
+  auto one_line = [](auto&& call) {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_FALSE(what.empty());
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+      return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(one_line([] { build_atlas_layout(0, 512); }));
+  EXPECT_TRUE(one_line([] { build_atlas_layout(10, 7); }));
+  EXPECT_TRUE(one_line([] { build_atlas_layout(10, -512); }));
+  EXPECT_TRUE(one_line([] { build_atlas_layout(10, 512, -1); }));
+  EXPECT_TRUE(one_line([] { build_atlas_layout(10, 1 << 30); }));             // one tile too wide
+  EXPECT_TRUE(one_line([] { build_atlas_layout(std::size_t(1) << 40, 8); }));  // far too many faces
+  EXPECT_TRUE(one_line([] { build_atlas_layout(400000, 512); }));           // 200000 cells of 39
+  EXPECT_TRUE(one_line([] { build_atlas_layout(10, 512, 1 << 29); }));        // gutter too wide
+  // The largest that fits: 16384 / 39 = 420 columns and rows.
+  EXPECT_NO_THROW(build_atlas_layout(2 * 420 * 420, 512));
+  EXPECT_FALSE(one_line([] { build_atlas_layout(10, 8, 0); }));
+  EXPECT_TRUE(one_line([] { texel_samples(AtlasLayout{0, 0, 4, 2, 1, 1, 1, {1.0f}, {}, {0, 0}, {0}}); }));
+  AtlasLayout no_leg = build_atlas_layout(2, 8);
+  no_leg.leg = 0;
+  EXPECT_TRUE(one_line([&] { texel_samples(no_leg); }));
+}
