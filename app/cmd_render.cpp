@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "gl_context.h"
 #include "hull/progressive_hull.h"
+#include "bake/bake_maps.h"
 #include "io/image_io.h"
 #include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
@@ -88,7 +89,7 @@ int cmd_render(const Args& argv) {
                                    {{"--mode", true}, {"--faces", true}, {"--eye", true}, {"--target", true},
                                     {"--fov", true}, {"--size", true}, {"--output", true}, {"--json", false},
                                     {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true},
-                                    {"--frames", true}});
+                                    {"--frames", true}, {"--vertex-normals", false}, {"--texels", true}});
   if (a.positional.size() != 1) throw InputError("render needs exactly one MODEL; see silclip render --help");
   RenderMode mode;
   if (!a.has("--mode")) throw InputError("render needs --mode original|coarse|clipped|clipped-aa|stencil|contours");
@@ -146,6 +147,18 @@ int cmd_render(const Args& argv) {
     coarse = hull.mesh();
   }
   const double hull_s = seconds_since(t_hull);
+  // The coarse hull's normal map (paper §4), unless plain vertex normals are asked for.
+  const bool draws_coarse = mode == RenderMode::Coarse || mode == RenderMode::Clipped || mode == RenderMode::ClippedAA;
+  const bool normal_mapped = draws_coarse && !a.flag("--vertex-normals");
+  BakeResult bake;
+  double bake_s = 0;
+  if (normal_mapped) {
+    BakeOptions bo;
+    bo.texels_per_face = static_cast<int>(a.integer("--texels", 512, 8, 1 << 20));
+    const auto t_bake = Clock::now();
+    bake = bake_maps(lm.mesh, coarse, bo);
+    bake_s = seconds_since(t_bake);
+  }
 
   std::string error;
   GlfwSession session;
@@ -159,7 +172,7 @@ int cmd_render(const Args& argv) {
     OffscreenTarget target = create_offscreen_target(cam.width, cam.height);
     SilhouetteClippingScene scene;
     const auto t_scene = Clock::now();
-    create_scene(scene, lm.mesh, coarse);
+    create_scene(scene, lm.mesh, coarse, normal_mapped ? &bake : nullptr);
     scene_s = seconds_since(t_scene);
     scene.max_loop_length = static_cast<std::size_t>(max_loop);
     bind_offscreen_target(target);
@@ -250,6 +263,8 @@ int cmd_render(const Args& argv) {
   j["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   j["load_s"] = load_s;
   j["hull_s"] = hull_s;
+  j["normal_map"] = normal_mapped;
+  j["bake_s"] = bake_s;
   j["scene_s"] = scene_s;
   j["output"] = out;
   j["peak_rss_mb"] = peak_rss_mb();

@@ -102,7 +102,7 @@ const char* kRenderUsage =
     "Renders one headless image (paper sections 5 and 6) with a transparent background (alpha =\n"
     "coverage). M is one of\n"
     "  original     the dense mesh, Phong-shaded\n"
-    "  coarse       the outer progressive hull with N faces, plain\n"
+    "  coarse       the outer progressive hull with N faces, with its normal map, unclipped\n"
     "  clipped      the hull drawn where the stencil winding number of the original's\n"
     "               silhouette is non-zero\n"
     "  clipped-aa   the same, antialiased through the alpha buffer\n"
@@ -116,6 +116,8 @@ const char* kRenderUsage =
     "  --fov DEG      vertical field of view (default 40); --size WxH (default 1024x1024)\n"
     "  --max-loop L   split contour loops longer than L edges (default 64; 0: never)\n"
     "  --frames K     draw the frame K times and report the median times (default 1)\n"
+    "  --vertex-normals  shade the coarse hull by its vertex normals, not the normal map\n"
+    "                 baked from the original (silclip bake); --texels T for that map (512)\n"
     "  -o OUT.png     written atomically\n"
     "  --json         times per stage (cpu_ms, gpu_ms from GL_TIME_ELAPSED), silhouette_edges,\n"
     "                 contours, loops, fan_triangles, fallback\n";

@@ -15,6 +15,7 @@
 #include "mesh/builtin_models.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
+#include "bake/bake_maps.h"
 #include "render/offscreen_target.h"
 #include "render/silhouette_clipping.h"
 #include "stencil/contours.h"
@@ -291,4 +292,38 @@ TEST(RenderCli, EveryModeWritesATransparentPng) {
       EXPECT_EQ(j["contours"], 1) << mode;  // a convex sphere: one loop
     }
   }
+}
+
+TEST(RenderGl, NormalMapBringsTheCoarseHullCloseToTheOriginal) {
+  if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
+  const RawMesh m = make_builtin_model("builtin:knot");
+  const RawMesh hull = outer_hull(m, 500);
+  BakeOptions bo;
+  bo.texels_per_face = 512;
+  const BakeResult bake = bake_maps(m, hull, bo);
+  SilhouetteClippingScene plain, mapped;
+  create_scene(plain, m, hull);
+  create_scene(mapped, m, hull, &bake);
+  for (const RenderCamera& cam : cameras(m, 256)) {
+    const Frame orig = render(plain, RenderMode::Original, cam);
+    const Frame a = render(plain, RenderMode::Clipped, cam);
+    const Frame b = render(mapped, RenderMode::Clipped, cam);
+    // Mean colour difference to the original over the pixels all three cover.
+    double da = 0, db = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < orig.rgba.size(); i += 4) {
+      if (!orig.rgba[i + 3] || !a.rgba[i + 3] || !b.rgba[i + 3]) continue;
+      for (int k = 0; k < 3; ++k) {
+        da += std::abs(orig.rgba[i + k] - a.rgba[i + k]);
+        db += std::abs(orig.rgba[i + k] - b.rgba[i + k]);
+      }
+      ++n;
+    }
+    ASSERT_GT(n, 1000u);
+    da /= 3.0 * n, db /= 3.0 * n;
+    EXPECT_LT(db, 0.75 * da) << "normal-mapped " << db << " vs vertex normals " << da << " (mean |ΔRGB|, 0..255)";
+    std::printf("[ figure ] knot clipped, mean |ΔRGB| to the original: vertex normals %.2f, normal map %.2f\n", da, db);
+  }
+  destroy_scene(plain);
+  destroy_scene(mapped);
 }

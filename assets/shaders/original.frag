@@ -9,12 +9,16 @@
 
 in vec3 v_position_eye;
 in vec3 v_normal_eye;
+in vec2 v_uv;
 
 uniform int u_mode;          // 0 surface, 1 wireframe lines
 uniform int u_flat;          // 1: face normals from screen-space derivatives
 uniform vec3 u_base_color;   // linear albedo of front faces
 uniform vec3 u_back_color;   // linear albedo of back faces
 uniform vec4 u_wire_color;   // gamma-encoded colour and coverage of the overlay
+uniform int u_normal_mapped; // 1: the normal is the object-space normal map's (paper §4)
+uniform sampler2D u_normal_map;
+uniform mat3 u_normal_matrix;
 
 out vec4 frag_color;
 
@@ -35,7 +39,11 @@ void main() {
   vec3 face_n = cross(dFdx(v_position_eye), dFdy(v_position_eye));
   face_n = dot(face_n, face_n) > 0.0 ? normalize(face_n) : vec3(0.0, 0.0, 1.0);
   vec3 n = face_n;
-  if (u_flat == 0 && dot(v_normal_eye, v_normal_eye) > 1e-20) {
+  if (u_flat == 0 && u_normal_mapped == 1) {
+    vec3 m = texture(u_normal_map, v_uv).xyz * 2.0 - 1.0;
+    n = normalize(u_normal_matrix * m);
+    if (!gl_FrontFacing) n = -n;
+  } else if (u_flat == 0 && dot(v_normal_eye, v_normal_eye) > 1e-20) {
     n = normalize(v_normal_eye);
     if (!gl_FrontFacing) n = -n;
   }

@@ -9,7 +9,7 @@ namespace silclip {
 
 MeshBuffers upload_mesh(const double* positions, std::size_t vertex_count,
                         const std::uint32_t* triangles, std::size_t face_count,
-                        const float* normals) {
+                        const float* normals, const float* uvs) {
   for (std::size_t i = 0; i < 3 * face_count; ++i)
     if (triangles[i] >= vertex_count)
       throw GlError("cannot upload the mesh: face " + std::to_string(i / 3) + " uses vertex " +
@@ -56,6 +56,13 @@ MeshBuffers upload_mesh(const double* positions, std::size_t vertex_count,
   glBufferData(GL_ARRAY_BUFFER, vbytes, normals, GL_STATIC_DRAW);
   glEnableVertexAttribArray(kAttribNormal);
   glVertexAttribPointer(kAttribNormal, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  if (uvs) {
+    glGenBuffers(1, &b.uv_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, b.uv_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(2 * vertex_count * sizeof(float)), uvs, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(kAttribUv);
+    glVertexAttribPointer(kAttribUv, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  }
   glGenBuffers(1, &b.index_ebo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.index_ebo);  // recorded in the VAO
   glBufferData(GL_ELEMENT_ARRAY_BUFFER,
@@ -70,6 +77,7 @@ MeshBuffers upload_mesh(const double* positions, std::size_t vertex_count,
 void destroy_mesh(MeshBuffers& b) {
   if (b.index_ebo) glDeleteBuffers(1, &b.index_ebo);
   if (b.normal_vbo) glDeleteBuffers(1, &b.normal_vbo);
+  if (b.uv_vbo) glDeleteBuffers(1, &b.uv_vbo);
   if (b.position_vbo) glDeleteBuffers(1, &b.position_vbo);
   if (b.vao) glDeleteVertexArrays(1, &b.vao);
   b = MeshBuffers();

@@ -23,9 +23,10 @@ namespace silclip {
 
 constexpr GLuint kAttribPosition = 0;
 constexpr GLuint kAttribNormal = 1;
+constexpr GLuint kAttribUv = 2;  // optional: texture coordinates (the coarse hull's atlas)
 
 struct MeshBuffers {
-  GLuint vao = 0, position_vbo = 0, normal_vbo = 0, index_ebo = 0;
+  GLuint vao = 0, position_vbo = 0, normal_vbo = 0, uv_vbo = 0, index_ebo = 0;
   GLsizei index_count = 0;           // 3 per face
   std::size_t vertex_count = 0;
   glm::dvec3 origin{0.0};            // subtracted from every position before the float cast
@@ -37,7 +38,7 @@ struct MeshBuffers {
 // Needs a current GL 3.3 context.
 MeshBuffers upload_mesh(const double* positions, std::size_t vertex_count,
                         const std::uint32_t* triangles, std::size_t face_count,
-                        const float* normals = nullptr);
+                        const float* normals = nullptr, const float* uvs = nullptr);
 
 // Deletes the GL objects and clears b.
 void destroy_mesh(MeshBuffers& b);

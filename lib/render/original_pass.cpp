@@ -19,6 +19,8 @@ OriginalPass create_original_pass() {
     p.u_base_color = uniform_location(p.program, "u_base_color", name);
     p.u_back_color = uniform_location(p.program, "u_back_color", name);
     p.u_wire_color = uniform_location(p.program, "u_wire_color", name);
+    p.u_normal_mapped = uniform_location(p.program, "u_normal_mapped", name);
+    p.u_normal_map = uniform_location(p.program, "u_normal_map", name);
   } catch (...) {
     destroy_original_pass(p);
     throw;
@@ -38,6 +40,10 @@ void draw_original(const OriginalPass& pass, const MeshBuffers& mesh, const glm:
   glUniform3fv(pass.u_base_color, 1, glm::value_ptr(style.base_color));
   glUniform3fv(pass.u_back_color, 1, glm::value_ptr(style.back_color));
   glUniform4fv(pass.u_wire_color, 1, glm::value_ptr(style.wire_color));
+  glUniform1i(pass.u_normal_mapped, style.normal_map ? 1 : 0);
+  glUniform1i(pass.u_normal_map, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, style.normal_map);
   glBindVertexArray(mesh.vao);
 
   glEnable(GL_DEPTH_TEST);
@@ -72,6 +78,7 @@ void draw_original(const OriginalPass& pass, const MeshBuffers& mesh, const glm:
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
   glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(0);
 }
 

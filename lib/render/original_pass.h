@@ -24,12 +24,16 @@ struct OriginalStyle {
   // dst·(1 − dst_a), alpha kept): the silhouette-antialiasing composite (paper §6). Draw a
   // depth-only pass of the same mesh first so only the front-most fragment blends.
   bool blend_by_destination_alpha = false;
+  // An object-space normal map (RGBA8 texture, n·0.5 + 0.5) read at the mesh's uv attribute
+  // instead of the interpolated vertex normals: the coarse hull with the original's detail.
+  GLuint normal_map = 0;
 };
 
 struct OriginalPass {
   GLuint program = 0;
   GLint u_model_view = -1, u_projection = -1, u_normal_matrix = -1;
   GLint u_mode = -1, u_flat = -1, u_base_color = -1, u_back_color = -1, u_wire_color = -1;
+  GLint u_normal_mapped = -1, u_normal_map = -1;
 };
 
 // Loads the shaders; throws GlError. Needs a current GL 3.3 core context.

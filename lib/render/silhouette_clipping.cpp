@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "geom/gilbert_closest_point.h"
+#include "mesh/vertex_normals.h"
 #include "silhouette/forest_builder.h"
 #include "stencil/contours.h"
 #include "stencil/fans.h"
@@ -108,7 +109,7 @@ glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& centre, dou
                                     near_plane, far_plane));
 }
 
-void create_scene(SilhouetteClippingScene& s, const RawMesh& original, const RawMesh& coarse) {
+void create_scene(SilhouetteClippingScene& s, const RawMesh& original, const RawMesh& coarse, const BakeResult* bake) {
   s.original = &original;
   s.coarse = &coarse;
   s.silhouette_mesh = make_silhouette_mesh(original);
@@ -116,8 +117,37 @@ void create_scene(SilhouetteClippingScene& s, const RawMesh& original, const Raw
   s.edge_buffer.assign(s.silhouette_mesh.edge_count() + 1, 0);
   s.original_buffers = upload_mesh(original.positions.data(), original.vertex_count(), original.triangles.data(),
                                    original.face_count());
-  s.coarse_buffers =
-      upload_mesh(coarse.positions.data(), coarse.vertex_count(), coarse.triangles.data(), coarse.face_count());
+  if (bake && bake->layout.face_count() == coarse.face_count()) {
+    // One vertex per corner (the atlas's uvs are per corner), smooth vertex normals kept.
+    const std::size_t nf = coarse.face_count();
+    std::vector<float> vn(3 * coarse.vertex_count());
+    area_weighted_vertex_normals(coarse.positions.data(), coarse.vertex_count(), coarse.triangles.data(), nf, vn.data());
+    std::vector<double> pos(9 * nf);
+    std::vector<float> nrm(9 * nf), uv(6 * nf);
+    std::vector<std::uint32_t> tri(3 * nf);
+    for (std::size_t c = 0; c < 3 * nf; ++c) {
+      const std::uint32_t v = coarse.triangles[c];
+      for (int k = 0; k < 3; ++k) pos[3 * c + k] = coarse.positions[3 * v + k], nrm[3 * c + k] = vn[3 * v + k];
+      uv[2 * c] = bake->layout.corners_uv[2 * c];
+      uv[2 * c + 1] = bake->layout.corners_uv[2 * c + 1];  // rows top first, uploaded as t = 0 first
+      tri[c] = static_cast<std::uint32_t>(c);
+    }
+    s.coarse_buffers = upload_mesh(pos.data(), 3 * nf, tri.data(), nf, nrm.data(), uv.data());
+    glGenTextures(1, &s.coarse_normal_map);
+    glBindTexture(GL_TEXTURE_2D, s.coarse_normal_map);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, bake->layout.width, bake->layout.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 bake->normal_map.data());
+    // Bilinear, no mipmaps: the gutters are two texels wide (atlas_layout.h), enough for one level.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  } else {
+    s.coarse_buffers =
+        upload_mesh(coarse.positions.data(), coarse.vertex_count(), coarse.triangles.data(), coarse.face_count());
+  }
   s.shading = create_original_pass();
   s.stencil = create_stencil_pass();
   s.lines = create_silhouette_lines_pass();
@@ -168,6 +198,7 @@ void destroy_scene(SilhouetteClippingScene& s) {
   if (s.mask_texture) glDeleteTextures(1, &s.mask_texture);
   destroy_mesh(s.original_buffers);
   destroy_mesh(s.coarse_buffers);
+  if (s.coarse_normal_map) glDeleteTextures(1, &s.coarse_normal_map);
   destroy_original_pass(s.shading);
   destroy_stencil_pass(s.stencil);
   destroy_silhouette_lines_pass(s.lines);
@@ -179,7 +210,9 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   const glm::mat4 proj = camera_projection(cam, centre, s.silhouette_mesh.radius);
   const glm::mat4 mv_original = camera_model_view(cam, s.original_buffers.origin);
   const glm::mat4 mv_coarse = camera_model_view(cam, s.coarse_buffers.origin);
-  OriginalStyle style;
+  OriginalStyle style;         // the original
+  OriginalStyle coarse_style;  // the coarse hull: its normal map when it has one
+  coarse_style.normal_map = s.coarse_normal_map;
 
   glClearColor(0, 0, 0, 0);
   glClearDepth(1.0);
@@ -203,7 +236,7 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   if (mode == RenderMode::Coarse) {
     GpuTimer g;
     g.begin();
-    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, style);
+    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, coarse_style);
     g.end();
     st.gpu_coarse_ms = g.ms();
     return st;
@@ -293,10 +326,10 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
     // front-most fragment of each pixel blends.
     g_coarse.begin();
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, style);
+    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, coarse_style);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-    style.blend_by_destination_alpha = true;
-    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, style);
+    coarse_style.blend_by_destination_alpha = true;
+    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, coarse_style);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     g_coarse.end();
     st.gpu_coarse_ms = g_coarse.ms();
@@ -305,7 +338,7 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   // Clipped: the coarse hull where the stencil is non-zero.
   g_coarse.begin();
   clip_to_stencil();
-  draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, style);
+  draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, coarse_style);
   stop_clipping();
   g_coarse.end();
   st.gpu_coarse_ms = g_coarse.ms();

@@ -15,6 +15,7 @@
 
 #include <glm/glm.hpp>
 
+#include "bake/bake_maps.h"
 #include "mesh/raw_mesh.h"
 #include "render/mesh_buffers.h"
 #include "render/original_pass.h"
@@ -52,6 +53,7 @@ struct SilhouetteClippingScene {
   SilhouetteMesh silhouette_mesh;
   FlatForest forest;
   MeshBuffers original_buffers, coarse_buffers;
+  GLuint coarse_normal_map = 0;  // the bake's normal map, when one was given (paper §4)
   OriginalPass shading;
   StencilPass stencil;
   SilhouetteLinesPass lines;
@@ -64,8 +66,11 @@ struct SilhouetteClippingScene {
   std::vector<std::uint64_t> edge_buffer;
 };
 
-// Builds the forest (CPU) and the GL objects. original and coarse must outlive the scene.
-void create_scene(SilhouetteClippingScene& scene, const RawMesh& original, const RawMesh& coarse);
+// Builds the forest (CPU) and the GL objects. original and coarse must outlive the scene. With
+// `bake` (bake_maps of the same original and coarse), the coarse hull is drawn with its normal
+// map: its corners carry the atlas's uvs and the shading reads the original's normals.
+void create_scene(SilhouetteClippingScene& scene, const RawMesh& original, const RawMesh& coarse,
+                  const BakeResult* bake = nullptr);
 void destroy_scene(SilhouetteClippingScene& scene);
 
 // Draws one frame into the bound framebuffer of camera.width x camera.height (cleared to
