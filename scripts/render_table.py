@@ -38,7 +38,7 @@ with tempfile.TemporaryDirectory() as tmp:
         for d in directions:
             n = math.sqrt(sum(x * x for x in d))
             eye = ",".join("%.9g" % (c[k] + 3 * r * d[k] / n) for k in range(3))
-            common = [path, "--eye", eye, "--size", "%dx%d" % (size, size), "--frames", "5", "--faces", str(faces),
+            common = [path, "--eye", eye, "--size", "%dx%d" % (size, size), "--frames", "15", "--faces", str(faces),
                       "-o", png, "--json"] + extra
             o = run(["render", "--mode", "original"] + common)
             cl = run(["render", "--mode", "clipped"] + common)
@@ -60,4 +60,4 @@ with tempfile.TemporaryDirectory() as tmp:
         print("| %s | %d | %d | %.2f ms | %.2f ms | %.2f ms | %.2f ms | %.2f ms | %.2f ms | %.2f ms | %.2f× |" % (
             name, m["faces"], m["coarse_faces"], m["original"], m["extract"], m["stencil"], m["coarse"], total, m["hull"],
             m["aa"], m["original"] / total if total > 0 else 0))
-    print("\nGL: %s, %dx%d, %d frames a view (median), %d views a model (mean)." % (m["renderer"], size, size, 5, len(directions)))
+    print("\nGL: %s, %dx%d, %d frames a view (median), %d views a model (mean)." % (m["renderer"], size, size, 15, len(directions)))
