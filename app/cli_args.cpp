@@ -1,5 +1,7 @@
 #include "cli_args.h"
 
+#include <sstream>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -76,6 +78,21 @@ CliArgs parse_cli_args(const std::string& command, const std::vector<std::string
     }
   }
   return out;
+}
+
+void parse_xyz(const std::string& option, const std::string& text, double out[3]) {
+  std::stringstream ss(text);
+  std::string part;
+  int k = 0;
+  while (std::getline(ss, part, ',')) {
+    if (k == 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
+    char* end = nullptr;
+    out[k] = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(out[k]))
+      throw InputError(option + " wants three finite numbers x,y,z, got '" + text + "'");
+    ++k;
+  }
+  if (k != 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
 }
 
 }  // namespace silclip

@@ -25,6 +25,9 @@ struct CliArgs {
   double number(const std::string& name, double fallback, double lo, double hi) const;
 };
 
+// "x,y,z" -> three finite doubles; an InputError naming the option otherwise.
+void parse_xyz(const std::string& option, const std::string& text, double out[3]);
+
 // args excludes the program and command names. Accepts "--opt value" and "--opt=value";
 // "-o" is an alias of "--output". Unknown options are an InputError.
 CliArgs parse_cli_args(const std::string& command, const std::vector<std::string>& args,

@@ -39,12 +39,7 @@ int cmd_bake(const Args& argv) {
   ImageRGBA8 texture;
   if (a.has("--texture")) texture = read_image_rgba8(a.value("--texture"));
 
-  LoadOptions lo;
-  lo.close_holes = a.flag("--close-holes");
-  lo.split_vertices = a.flag("--split-vertices");
-  lo.require_closed = true;
-  const LoadedMesh lm = load_mesh(a.positional[0], lo);
-  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  const LoadedMesh lm = load_closed_model(a);
   if (!a.has("--texture") && !lm.mesh.texture_path.empty()) texture = read_image_rgba8(lm.mesh.texture_path);
   if (!a.has("--texture") && lm.mesh.texture_path.empty() && !lm.mesh.texture.empty()) {
     texture.width = lm.mesh.texture.width, texture.height = lm.mesh.texture.height;
@@ -63,14 +58,8 @@ int cmd_bake(const Args& argv) {
     bo.texture_height = texture.height;
   }
   const long long faces = a.integer("--faces", 0, 4, static_cast<long long>(lm.mesh.face_count()));
-  HullOptions ho;
-  ho.target_faces = static_cast<std::size_t>(faces);
-  ho.outer = true;
-  ho.inner = false;
   const auto t_hull = std::chrono::steady_clock::now();
-  ProgressiveHull hull = ProgressiveHull::build(lm.mesh, ho);
-  hull.set_level(hull.level_for_faces(ho.target_faces, false));
-  const RawMesh coarse = hull.mesh();
+  const RawMesh coarse = outer_hull_mesh(lm.mesh, static_cast<std::size_t>(faces));
   const double hull_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_hull).count();
 
   const BakeResult r = bake_maps(lm.mesh, coarse, bo);

@@ -40,12 +40,7 @@ int cmd_hull(const Args& argv) {
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (ext != ".obj" && ext != ".ply") throw InputError(out + ": cannot write this format; use .obj or .ply");
   }
-  LoadOptions lo;
-  lo.close_holes = a.flag("--close-holes");
-  lo.split_vertices = a.flag("--split-vertices");
-  lo.require_closed = true;
-  const LoadedMesh lm = load_mesh(a.positional[0], lo);
-  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  const LoadedMesh lm = load_closed_model(a);
   const std::size_t n_faces = lm.mesh.face_count();
   const std::size_t input_pairs = count_self_intersections(lm.mesh.positions.data(), lm.mesh.vertex_count(),
                                                            lm.mesh.triangles.data(), n_faces);

@@ -29,19 +29,8 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 glm::dvec3 parse_vec3(const std::string& option, const std::string& text) {
-  std::stringstream ss(text);
-  std::string part;
   double p[3];
-  int k = 0;
-  while (std::getline(ss, part, ',')) {
-    char* end = nullptr;
-    if (k == 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
-    p[k] = std::strtod(part.c_str(), &end);
-    if (part.empty() || *end != '\0' || !std::isfinite(p[k]))
-      throw InputError(option + " wants three finite numbers x,y,z, got '" + text + "'");
-    ++k;
-  }
-  if (k != 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
+  parse_xyz(option, text, p);
   return {p[0], p[1], p[2]};
 }
 
@@ -121,12 +110,7 @@ int cmd_render(const Args& argv) {
   if (max_loop > 0 && max_loop < 3) throw InputError("--max-loop is 0 (no decomposition) or at least 3");
 
   const auto t_load = Clock::now();
-  LoadOptions lo;
-  lo.close_holes = a.flag("--close-holes");
-  lo.split_vertices = a.flag("--split-vertices");
-  lo.require_closed = true;
-  const LoadedMesh lm = load_mesh(a.positional[0], lo);
-  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  const LoadedMesh lm = load_closed_model(a);
   const double load_s = seconds_since(t_load);
   const glm::dvec3 centre(lm.report.bbox.centre()[0], lm.report.bbox.centre()[1], lm.report.bbox.centre()[2]);
   cam.target = a.has("--target") ? parse_vec3("--target", a.value("--target")) : centre;
@@ -137,15 +121,7 @@ int cmd_render(const Args& argv) {
   if (needs_hull && !a.has("--faces")) throw InputError("render --mode " + a.value("--mode") + " needs --faces N (the coarse hull)");
   const auto t_hull = Clock::now();
   RawMesh coarse = lm.mesh;
-  if (needs_hull && static_cast<std::size_t>(faces) < lm.mesh.face_count()) {
-    HullOptions ho;
-    ho.target_faces = static_cast<std::size_t>(faces);
-    ho.outer = true;
-    ho.inner = false;
-    ProgressiveHull hull = ProgressiveHull::build(lm.mesh, ho);
-    hull.set_level(hull.level_for_faces(ho.target_faces, false));
-    coarse = hull.mesh();
-  }
+  if (needs_hull) coarse = outer_hull_mesh(lm.mesh, static_cast<std::size_t>(faces));
   const double hull_s = seconds_since(t_hull);
   // The coarse hull's normal map (paper §4), unless plain vertex normals are asked for.
   const bool draws_coarse = mode == RenderMode::Coarse || mode == RenderMode::Clipped || mode == RenderMode::ClippedAA;

@@ -34,20 +34,6 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void parse_point(const std::string& option, const std::string& text, double p[3]) {
-  std::stringstream ss(text);
-  std::string part;
-  int k = 0;
-  while (std::getline(ss, part, ',')) {
-    if (k == 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
-    char* end = nullptr;
-    p[k] = std::strtod(part.c_str(), &end);
-    if (part.empty() || *end != '\0' || !std::isfinite(p[k]))
-      throw InputError(option + " wants three finite numbers x,y,z, got '" + text + "'");
-    ++k;
-  }
-  if (k != 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
-}
 
 // Per-view timings and counters of one extractor over a list of eyes.
 struct Run {
@@ -107,7 +93,7 @@ int cmd_silhouette(const Args& argv) {
   if (!one_view && a.has("--output")) throw InputError("silhouette -o needs --eye x,y,z (one view); see silclip silhouette --help");
   if (one_view && a.has("--views")) throw InputError("silhouette takes either --eye or --views, not both");
   double eye[3] = {0, 0, 0};
-  if (one_view) parse_point("--eye", a.value("--eye"), eye);
+  if (one_view) parse_xyz("--eye", a.value("--eye"), eye);
   std::string out;
   if (one_view) {
     out = a.value("--output");
@@ -121,24 +107,11 @@ int cmd_silhouette(const Args& argv) {
   const long long cluster_faces = a.integer("--cluster-faces", 128, 1, 1 << 24);
   const long long threads = a.integer("--threads", 0, 0, 1024);
 
-  LoadOptions lo;
-  lo.close_holes = a.flag("--close-holes");
-  lo.split_vertices = a.flag("--split-vertices");
-  lo.require_closed = true;
-  LoadedMesh lm = load_mesh(a.positional[0], lo);
-  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  LoadedMesh lm = load_closed_model(a);
   RawMesh mesh = std::move(lm.mesh);
   if (a.has("--faces")) {
     const long long target = a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count()));
-    if (static_cast<std::size_t>(target) < mesh.face_count()) {
-      HullOptions ho;
-      ho.target_faces = static_cast<std::size_t>(target);
-      ho.outer = true;
-      ho.inner = false;
-      ProgressiveHull hull = ProgressiveHull::build(mesh, ho);
-      hull.set_level(hull.level_for_faces(ho.target_faces, false));
-      mesh = hull.mesh();
-    }
+    mesh = outer_hull_mesh(mesh, static_cast<std::size_t>(target));
   }
 
   nlohmann::ordered_json j;

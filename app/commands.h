@@ -25,6 +25,12 @@ struct CommandInfo {
 
 const std::vector<CommandInfo>& commands();
 
+// MODEL (the one positional argument) loaded closed, as every technique command needs it:
+// --close-holes and --split-vertices from the arguments, notices printed on stderr.
+struct CliArgs;
+struct LoadedMesh;
+LoadedMesh load_closed_model(const CliArgs& args);
+
 // Peak resident set size of this process in MiB (Linux: VmHWM), 0 when unknown.
 double peak_rss_mb();
 

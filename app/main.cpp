@@ -6,7 +6,9 @@
 #include <fstream>
 #include <new>
 
+#include "cli_args.h"
 #include "commands.h"
+#include "mesh/load_mesh.h"
 #include "mesh/input_error.h"
 
 namespace silclip {
@@ -152,6 +154,16 @@ const std::vector<CommandInfo>& commands() {
        cmd_render},
   };
   return list;
+}
+
+LoadedMesh load_closed_model(const CliArgs& a) {
+  LoadOptions lo;
+  lo.close_holes = a.flag("--close-holes");
+  lo.split_vertices = a.flag("--split-vertices");
+  lo.require_closed = true;
+  LoadedMesh lm = load_mesh(a.positional.at(0), lo);
+  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  return lm;
 }
 
 double peak_rss_mb() {

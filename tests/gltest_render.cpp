@@ -46,13 +46,6 @@ bool gl_ready() {
   return win != nullptr;
 }
 
-RawMesh outer_hull(const RawMesh& m, std::size_t faces) {
-  HullOptions o;
-  o.target_faces = faces;
-  ProgressiveHull h = ProgressiveHull::build(m, o);
-  h.set_level(h.level_for_faces(faces, false));
-  return h.mesh();
-}
 
 // Eyes at 3 bounding radii (DESIGN.md's distance) in a few fixed directions.
 std::vector<RenderCamera> cameras(const RawMesh& m, int size) {
@@ -146,7 +139,7 @@ struct CoverageFigures {
 };
 
 CoverageFigures expect_clipped_coverage(const RawMesh& m, const std::string& name) {
-  const RawMesh hull = outer_hull(m, 500);
+  const RawMesh hull = outer_hull_mesh(m, 500);
   SilhouetteClippingScene scene;
   create_scene(scene, m, hull);
   CoverageFigures worst;
@@ -203,7 +196,7 @@ TEST(RenderGl, ClippedCoverageOnSharedModels) {
 TEST(RenderGl, AntialiasedAlphaFollowsSupersampledCoverage) {
   if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
   const RawMesh m = make_builtin_model("builtin:knot");
-  const RawMesh hull = outer_hull(m, 500);
+  const RawMesh hull = outer_hull_mesh(m, 500);
   SilhouetteClippingScene scene;
   create_scene(scene, m, hull);
   for (const RenderCamera& cam : cameras(m, 256)) {
@@ -297,7 +290,7 @@ TEST(RenderCli, EveryModeWritesATransparentPng) {
 TEST(RenderGl, NormalMapBringsTheCoarseHullCloseToTheOriginal) {
   if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
   const RawMesh m = make_builtin_model("builtin:knot");
-  const RawMesh hull = outer_hull(m, 500);
+  const RawMesh hull = outer_hull_mesh(m, 500);
   BakeOptions bo;
   bo.texels_per_face = 512;
   const BakeResult bake = bake_maps(m, hull, bo);

@@ -19,19 +19,12 @@ using namespace silclip;
 
 namespace {
 
-RawMesh outer_hull(const RawMesh& m, std::size_t faces) {
-  HullOptions o;
-  o.target_faces = faces;
-  ProgressiveHull h = ProgressiveHull::build(m, o);
-  h.set_level(h.level_for_faces(faces, false));
-  return h.mesh();
-}
 
 }  // namespace
 
 TEST(BakeMaps, SphereNormalsWithinTwoDegreesOfTheAnalyticOnes) {
   const RawMesh fine = make_icosphere(5);
-  const RawMesh coarse = outer_hull(fine, 200);
+  const RawMesh coarse = outer_hull_mesh(fine, 200);
   BakeOptions o;
   o.texels_per_face = 128;
   const BakeResult r = bake_maps(fine, coarse, o);
@@ -58,7 +51,7 @@ TEST(BakeMaps, SphereNormalsWithinTwoDegreesOfTheAnalyticOnes) {
 
 TEST(BakeMaps, BilinearLookupsInsideATileReadWrittenTexelsOnly) {
   const RawMesh fine = make_icosphere(4);
-  const RawMesh coarse = outer_hull(fine, 100);
+  const RawMesh coarse = outer_hull_mesh(fine, 100);
   BakeOptions o;
   o.texels_per_face = 64;
   const BakeResult r = bake_maps(fine, coarse, o);
@@ -92,7 +85,7 @@ TEST(BakeMaps, NormalShootingHasFewerDiscontinuitiesThanClosestPointOnTheBunny) 
   lo.close_holes = lo.require_closed = true;
   for (const std::string& path : {bunny, fandisk}) {
     const RawMesh m = load_mesh(path, lo).mesh;
-    const RawMesh coarse = outer_hull(m, 500);
+    const RawMesh coarse = outer_hull_mesh(m, 500);
     BakeOptions o;
     o.texels_per_face = 128;
     const BakeResult shot = bake_maps(m, coarse, o);
@@ -112,7 +105,7 @@ TEST(BakeMaps, SpotColourMapReproducesItsTexture) {
   LoadOptions lo;
   lo.require_closed = true;
   const RawMesh m = load_mesh(spot, lo).mesh;
-  const RawMesh coarse = outer_hull(m, 500);
+  const RawMesh coarse = outer_hull_mesh(m, 500);
   const ImageRGBA8 img = read_image_rgba8(tex);
   BakeOptions o;
   o.texels_per_face = 256;

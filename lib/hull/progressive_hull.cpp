@@ -182,4 +182,15 @@ ProgressiveHull ProgressiveHull::load(const std::string& path) {
   return h;
 }
 
+RawMesh outer_hull_mesh(const RawMesh& original, std::size_t faces) {
+  if (faces >= original.face_count()) return original;
+  HullOptions o;
+  o.target_faces = faces;
+  o.outer = true;
+  o.inner = false;
+  ProgressiveHull h = ProgressiveHull::build(original, o);
+  h.set_level(h.level_for_faces(faces, false));
+  return h.mesh();
+}
+
 }  // namespace silclip

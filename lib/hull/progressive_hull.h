@@ -95,4 +95,9 @@ class ProgressiveHull {
   friend struct HullBuilder;
 };
 
+// The outer hull of `original` with `faces` faces (or the fewest it reaches, when no collapse
+// is left): the one call the commands and tests make when they only need that one level.
+// `original` itself when faces >= its face count.
+RawMesh outer_hull_mesh(const RawMesh& original, std::size_t faces);
+
 }  // namespace silclip
