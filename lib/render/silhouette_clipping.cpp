@@ -222,7 +222,10 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
 
   if (mode != RenderMode::Original && mode != RenderMode::Coarse) {
     const auto t = Clock::now();
-    st.fallback = eye_inside_convex_hull(*s.original, cam.eye);
+    // Outside the bounding sphere (which holds every vertex, so the convex hull) needs no
+    // Gilbert iteration: the usual case, and exact.
+    const double to_centre = glm::length(cam.eye - centre);
+    st.fallback = !(to_centre > s.silhouette_mesh.radius) && eye_inside_convex_hull(*s.original, cam.eye);
     st.cpu_hull_test_ms = ms_since(t);
   }
   if (mode == RenderMode::Original || st.fallback) {

@@ -6,8 +6,9 @@
 //
 // Where the technique does not hold — the eye inside the convex hull of the original, where a
 // contour can wrap the eye and the fans lose their meaning — the frame draws the original and
-// says so (fallback). The test is Gilbert's algorithm on the original's vertices relative to
-// the eye (the eye is outside iff the nearest point of their hull to it is not the eye itself).
+// says so (fallback). An eye outside the bounding sphere is outside; otherwise the test is
+// Gilbert's algorithm on the original's vertices relative to the eye (the eye is outside iff the
+// nearest point of their hull to it is not the eye itself).
 #pragma once
 #include <cstdint>
 #include <string>
