@@ -5,7 +5,7 @@ file(GLOB SILCLIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 add_executable(silclip_tests ${SILCLIP_TEST_SOURCES} test_support.cpp)
 target_compile_options(silclip_tests PRIVATE ${SILCLIP_WARNINGS})
 target_include_directories(silclip_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(silclip_tests PRIVATE silclip_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(silclip_tests PRIVATE silclip_core silclip_ui GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(silclip_tests PRIVATE
   SILCLIP_BINARY="$<TARGET_FILE:silclip>"
   SILCLIP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -1,0 +1,172 @@
+#include "ui/context.h"
+
+#include <cassert>
+#include <cstdio>
+#include <utility>
+
+namespace ui {
+
+Context::Context(FontConfig font_config) : font_config_(std::move(font_config)) {
+  id_stack_.push_back(kIdRootSeed);
+  metrics_ = style;
+}
+
+void Context::begin_frame() {
+  ++frame_;
+  for (int b = 0; b < kMouseButtonCount; ++b) {
+    mouse_pressed_[b] = input.mouse_down[b] && !prev_mouse_down_[b];
+    mouse_released_[b] = !input.mouse_down[b] && prev_mouse_down_[b];
+    prev_mouse_down_[b] = input.mouse_down[b];
+  }
+  for (int k = 0; k < static_cast<int>(Key::Count); ++k) {
+    key_pressed_[k] = input.key_down[k] && !prev_key_down_[k];
+    prev_key_down_[k] = input.key_down[k];
+  }
+  mouse_delta_ = has_prev_mouse_ ? input.mouse_pos - prev_mouse_pos_ : Vec2{};
+  prev_mouse_pos_ = input.mouse_pos;
+  has_prev_mouse_ = true;
+  delta_time_ = frame_ == 1 ? 0.0f : static_cast<float>(std::max(0.0, input.time - prev_time_));
+  prev_time_ = input.time;
+
+  const float scale = input.content_scale > 0.0f ? input.content_scale : 1.0f;
+  if (scale != font_scale_) {
+    font_.build(font_config_, scale);
+    font_scale_ = scale;
+  }
+  metrics_ = style.scaled(scale);
+
+  id_stack_.assign(1, kIdRootSeed);
+  hot_id_ = 0;
+  active_alive_ = false;
+  text_edit_alive_ = false;
+  frame_ids_.clear();
+  duplicate_count_ = 0;
+  first_duplicate_label_.clear();
+  current_ = -1;
+
+  // The window under the mouse, from the rectangles of the windows shown last frame.
+  hovered_ = -1;
+  for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
+    const WindowState& w = windows_[static_cast<std::size_t>(*it)];
+    if (w.last_frame + 1 == frame_ && w.rect.contains(input.mouse_pos)) {
+      hovered_ = *it;
+      break;
+    }
+  }
+  if (mouse_pressed(kMouseLeft) && hovered_ >= 0) bring_to_front(hovered_);
+}
+
+void Context::end_frame() {
+  assert(current_ < 0 && "end_window missing");
+  if (current_ >= 0) end_window_state();
+
+  if (active_id_ != 0 && active_id_ != kVoidId && !active_alive_) active_id_ = 0;
+  if (mouse_pressed(kMouseLeft) && active_id_ == 0) active_id_ = kVoidId;
+  if (active_id_ == kVoidId && !mouse_down(kMouseLeft)) active_id_ = 0;
+  if (text_edit.id != 0 && !text_edit_alive_) text_edit.id = 0;
+
+  draw_data_.lists.clear();
+  draw_data_.display_size = input.display_size;
+  draw_data_.total_vertices = draw_data_.total_indices = 0;
+  for (int index : order_) {
+    const WindowState& w = windows_[static_cast<std::size_t>(index)];
+    if (w.last_frame != frame_) continue;
+    draw_data_.lists.push_back(&w.draw_list);
+    draw_data_.total_vertices += w.draw_list.vertices.size();
+    draw_data_.total_indices += w.draw_list.indices.size();
+  }
+
+  input.text.clear();
+  input.wheel = {};
+}
+
+void Context::pop_id() {
+  if (id_stack_.size() > 1) id_stack_.pop_back();
+}
+
+bool Context::register_item(Id id, std::string_view label) {
+  if (frame_ids_.insert(id)) return true;
+  if (duplicate_count_++ == 0) {
+    first_duplicate_label_.assign(label.data(), label.size());
+#ifndef NDEBUG
+    std::fprintf(stderr, "ui: duplicate id for label \"%s\" (use \"label##unique\" or push_id)\n",
+                 first_duplicate_label_.c_str());
+#endif
+  }
+  return false;
+}
+
+ItemInteraction Context::interact(Id id, const Rect& bb) {
+  ItemInteraction r;
+  const WindowState* w = current_window();
+  const Rect clip = w ? w->draw_list.clip_rect()
+                      : Rect{0.0f, 0.0f, input.display_size.x, input.display_size.y};
+  const bool over = (w == nullptr || current_ == hovered_) && bb.contains(input.mouse_pos) &&
+                    clip.contains(input.mouse_pos);
+  r.hovered = over && (active_id_ == 0 || active_id_ == id);
+  if (r.hovered) hot_id_ = id;
+  if (r.hovered && active_id_ == 0 && mouse_pressed(kMouseLeft)) {
+    active_id_ = id;
+    r.pressed = true;
+  }
+  if (active_id_ == id) {
+    active_alive_ = true;
+    if (mouse_released(kMouseLeft)) {
+      r.released = true;
+      r.clicked = over;
+      active_id_ = 0;
+    } else {
+      r.held = mouse_down(kMouseLeft);
+    }
+  }
+  return r;
+}
+
+Id Context::last_item_id() const {
+  const WindowState* w = current_window();
+  return w ? w->last_item_id : 0;
+}
+
+WindowState* Context::find_window(Id id) {
+  for (WindowState& w : windows_)
+    if (w.id == id) return &w;
+  return nullptr;
+}
+
+WindowState& Context::begin_window_state(Id id, Vec2 pos, Vec2 size) {
+  assert(current_ < 0 && "windows do not nest: end_window first");
+  int index = -1;
+  for (std::size_t i = 0; i < windows_.size(); ++i)
+    if (windows_[i].id == id) index = static_cast<int>(i);
+  if (index < 0) {
+    index = static_cast<int>(windows_.size());
+    windows_.emplace_back();
+    WindowState& w = windows_.back();
+    w.id = id;
+    w.pos = pos;
+    w.size = size;
+    order_.push_back(index);  // a new window opens in front
+  }
+  current_ = index;
+  WindowState& w = windows_[static_cast<std::size_t>(index)];
+  w.last_frame = frame_;
+  id_stack_.push_back(id);
+  return w;
+}
+
+void Context::end_window_state() {
+  if (current_ < 0) return;
+  current_ = -1;
+  id_stack_.assign(1, kIdRootSeed);
+}
+
+void Context::bring_to_front(int window) {
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    if (order_[i] != window) continue;
+    order_.erase(order_.begin() + static_cast<std::ptrdiff_t>(i));
+    order_.push_back(window);
+    return;
+  }
+}
+
+}  // namespace ui

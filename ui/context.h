@@ -1,0 +1,197 @@
+// The UI context: one per application window. It holds the frame's input, the ID stack, the
+// hot/active item, the windows' state and draw lists, and the font.
+//
+// A frame:
+//   ctx.input.mouse_pos = ...; ctx.input.mouse_down[0] = ...;   // the platform fills input
+//   ctx.begin_frame();
+//   ui::begin_window(ctx, "Stats", {20, 20}, {300, 200});
+//   if (ui::button(ctx, "Reset")) ...;
+//   ui::end_window(ctx);
+//   ctx.end_frame();
+//   backend_draw(ctx.draw_data());
+//
+// Hot/active rules (the heart of immediate-mode interaction):
+//   * hot: the item under the mouse, in the window under the mouse, while no other item is
+//     active. Recomputed every frame (hot_id() is 0 until an item claims it).
+//   * active: a left press on the hot item makes it active. It stays active while the button
+//     is held, wherever the mouse goes (a slider dragged past its end keeps dragging); the
+//     release clears it. An active item that is not submitted in a frame is cleared at
+//     end_frame. A press on no item makes a reserved "void" id active until release, so
+//     dragging from empty space over a button does not make the button hot.
+//   * duplicate ids among the items of one frame are counted (in every build type) and the
+//     first duplicate's label kept: duplicate_id_count(), first_duplicate_label().
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ui/draw_list.h"
+#include "ui/font.h"
+#include "ui/id.h"
+#include "ui/id_set.h"
+#include "ui/style.h"
+#include "ui/types.h"
+#include "ui/window_state.h"
+
+namespace ui {
+
+enum class Key : int {
+  Tab, Left, Right, Up, Down, Home, End, Backspace, Delete, Enter, Escape, A, C, V, X,
+  Count
+};
+enum MouseButton : int { kMouseLeft = 0, kMouseRight = 1, kMouseMiddle = 2, kMouseButtonCount = 3 };
+
+// What the platform layer tells the context each frame. State fields (positions, held
+// buttons and keys) persist until changed; per-frame fields (wheel, text) are emptied by
+// end_frame. Pressed/released are derived by begin_frame from the change in the held state.
+struct Input {
+  Vec2 mouse_pos{-1e30f, -1e30f};  // framebuffer pixels; far away when the mouse is outside
+  bool mouse_down[kMouseButtonCount] = {};
+  Vec2 wheel;                      // this frame's scroll, in lines (per-frame)
+  bool key_down[static_cast<int>(Key::Count)] = {};
+  bool ctrl = false, shift = false, alt = false;
+  std::string text;                // characters typed this frame, UTF-8 (per-frame)
+  double time = 0.0;               // seconds, monotonic
+  Vec2 display_size{1280.0f, 720.0f};  // framebuffer pixels
+  float content_scale = 1.0f;      // 2 on a HiDPI screen: sizes and the font scale by it
+
+  void set_key(Key k, bool down) { key_down[static_cast<int>(k)] = down; }
+};
+
+// The frame's output: the visible windows' draw lists, back to front.
+struct DrawData {
+  std::vector<const DrawList*> lists;
+  Vec2 display_size;
+  std::size_t total_vertices = 0;
+  std::size_t total_indices = 0;
+};
+
+// What one item's hit test gives its widget this frame.
+struct ItemInteraction {
+  bool hovered = false;   // hot: under the mouse and nothing else active
+  bool held = false;      // active and the left button still down
+  bool pressed = false;   // became active this frame
+  bool released = false;  // was active and the button went up this frame
+  bool clicked = false;   // released while over the item
+};
+
+// The one text field being edited (a ctrl-clicked slider, an input number field).
+struct TextEditState {
+  Id id = 0;                 // 0: nothing is being edited
+  std::string buffer;        // UTF-8
+  std::size_t cursor = 0;    // byte offset into buffer, on a code point boundary
+  bool select_all = false;   // the next edit replaces the whole buffer
+};
+
+class Context {
+ public:
+  explicit Context(FontConfig font_config = {});
+
+  Input input;
+  Style style;                 // logical sizes; metrics() is this × content scale
+  TextureId font_texture = 0;  // set by the backend once it has uploaded font().atlas_alpha()
+
+  void begin_frame();
+  void end_frame();
+  const DrawData& draw_data() const { return draw_data_; }
+  std::uint64_t frame() const { return frame_; }
+  float delta_time() const { return delta_time_; }
+
+  // --- input, as seen this frame ---
+  bool mouse_down(int button = kMouseLeft) const { return input.mouse_down[button]; }
+  bool mouse_pressed(int button = kMouseLeft) const { return mouse_pressed_[button]; }
+  bool mouse_released(int button = kMouseLeft) const { return mouse_released_[button]; }
+  Vec2 mouse_pos() const { return input.mouse_pos; }
+  Vec2 mouse_delta() const { return mouse_delta_; }
+  bool key_down(Key k) const { return input.key_down[static_cast<int>(k)]; }
+  bool key_pressed(Key k) const { return key_pressed_[static_cast<int>(k)]; }
+
+  // --- ID stack: ids are hashes of labels seeded by the top of the stack ---
+  Id get_id(std::string_view label) const { return hash_label(label, id_stack_.back()); }
+  Id get_id(int value) const { return hash_int(value, id_stack_.back()); }
+  void push_id(std::string_view label) { id_stack_.push_back(get_id(label)); }
+  void push_id(int value) { id_stack_.push_back(get_id(value)); }
+  void push_id_seed(Id seed) { id_stack_.push_back(seed); }
+  void pop_id();
+  std::size_t id_stack_depth() const { return id_stack_.size(); }
+
+  // --- items ---
+  // Records that item `id` (labelled `label`) exists this frame; counts it when another item
+  // already used the id this frame. Returns false for a duplicate.
+  bool register_item(Id id, std::string_view label);
+  // The hot/active rules above, for item `id` occupying `bb` in the current window.
+  ItemInteraction interact(Id id, const Rect& bb);
+  Id hot_id() const { return hot_id_; }
+  Id active_id() const { return active_id_; }
+  void set_active(Id id) { active_id_ = id, active_alive_ = id != 0; }
+  void clear_active() { active_id_ = 0; }
+  static constexpr Id kVoidId = 0x766f6964;  // active while a press on no item is held
+  int duplicate_id_count() const { return duplicate_count_; }
+  const std::string& first_duplicate_label() const { return first_duplicate_label_; }
+  Id last_item_id() const;
+
+  // --- text editing (one field at a time) ---
+  TextEditState text_edit;
+  void mark_text_edit_alive() { text_edit_alive_ = true; }
+
+  // --- windows: state found by id, z-order back to front ---
+  WindowState* find_window(Id id);
+  // The window `id`, created at `pos` with `size` if new; made current, its id pushed as the
+  // seed of the ID stack. Windows do not nest: call end_window_state first.
+  WindowState& begin_window_state(Id id, Vec2 pos, Vec2 size);
+  void end_window_state();
+  WindowState* current_window() { return current_ < 0 ? nullptr : &windows_[current_]; }
+  const WindowState* current_window() const { return current_ < 0 ? nullptr : &windows_[current_]; }
+  bool is_current_window_hovered() const { return current_ >= 0 && current_ == hovered_; }
+  bool is_current_window_focused() const {
+    return current_ >= 0 && !order_.empty() && order_.back() == current_;
+  }
+  std::size_t window_count() const { return windows_.size(); }
+
+  // --- look ---
+  const Font& font() const { return font_; }
+  const Style& metrics() const { return metrics_; }
+  // The height of a framed widget (button, slider): one text line plus vertical padding.
+  float frame_height() const { return font_.line_height() + 2.0f * metrics_.frame_padding_y; }
+
+ private:
+  void bring_to_front(int window);
+
+  FontConfig font_config_;
+  Font font_;
+  float font_scale_ = -1.0f;  // the content scale the font was built for (-1: not built)
+  Style metrics_;
+
+  std::uint64_t frame_ = 0;
+  double prev_time_ = 0.0;
+  float delta_time_ = 0.0f;
+  bool prev_mouse_down_[kMouseButtonCount] = {};
+  bool mouse_pressed_[kMouseButtonCount] = {};
+  bool mouse_released_[kMouseButtonCount] = {};
+  bool prev_key_down_[static_cast<int>(Key::Count)] = {};
+  bool key_pressed_[static_cast<int>(Key::Count)] = {};
+  Vec2 prev_mouse_pos_;
+  bool has_prev_mouse_ = false;
+  Vec2 mouse_delta_;
+
+  std::vector<Id> id_stack_;  // invariant: never empty; [0] is kIdRootSeed
+
+  Id hot_id_ = 0;
+  Id active_id_ = 0;
+  bool active_alive_ = false;  // the active item called interact() this frame
+  bool text_edit_alive_ = false;
+  IdSet frame_ids_;
+  int duplicate_count_ = 0;
+  std::string first_duplicate_label_;
+
+  std::vector<WindowState> windows_;  // flat, found by id; indices are stable (never erased)
+  std::vector<int> order_;            // indices into windows_, back to front, each once
+  int current_ = -1;                  // window between begin_window and end_window
+  int hovered_ = -1;                  // topmost visible window under the mouse (last frame's rects)
+
+  DrawData draw_data_;
+};
+
+}  // namespace ui
