@@ -3,6 +3,7 @@
 // shooting against closest point on the shared models, and `silclip bake` as a user meets it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -129,13 +130,15 @@ TEST(BakeMaps, SpotColourMapReproducesItsTexture) {
   const double mean = err / static_cast<double>(n);
   EXPECT_LT(mean, 0.05);
   std::printf("[ figure ] spot colour map: mean |normal shooting - closest point| = %.4f per channel\n", mean);
-  // And it is the texture's colours, not a constant: the map's mean colour is near the texture's.
-  double map_mean = 0, tex_mean = 0;
+  // And it is the texture's colours, not a constant: the written texels span the texture's
+  // range of greens (spot is cream with dark patches).
+  int map_lo = 255, map_hi = 0, tex_lo = 255, tex_hi = 0;
   for (std::size_t i = 0; i < shot.color_map.size(); i += 4)
-    if (shot.color_map[i + 3]) map_mean += shot.color_map[i + 1];
-  for (std::size_t i = 0; i < img.pixels.size(); i += 4) tex_mean += img.pixels[i + 1];
-  map_mean /= static_cast<double>(shot.inside_texels + 1), tex_mean /= static_cast<double>(img.pixels.size() / 4);
-  EXPECT_GT(map_mean, 10.0);
+    if (shot.color_map[i + 3]) map_lo = std::min<int>(map_lo, shot.color_map[i + 1]), map_hi = std::max<int>(map_hi, shot.color_map[i + 1]);
+  for (std::size_t i = 0; i < img.pixels.size(); i += 4)
+    tex_lo = std::min<int>(tex_lo, img.pixels[i + 1]), tex_hi = std::max<int>(tex_hi, img.pixels[i + 1]);
+  std::printf("[ figure ] spot colour map green range %d..%d, texture %d..%d\n", map_lo, map_hi, tex_lo, tex_hi);
+  EXPECT_GT(map_hi - map_lo, (tex_hi - tex_lo) / 2);
 }
 
 TEST(CliBake, WritesTheMapsAndLayout) {

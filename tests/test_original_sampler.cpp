@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/glm.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -22,16 +24,11 @@ using silclip::SampleHit;
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-struct V3 {
-  double x, y, z;
-};
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-double norm(V3 a) { return std::sqrt(dot(a, a)); }
-V3 unit(V3 a) { return (1 / norm(a)) * a; }
+using V3 = glm::dvec3;  // GLM's vector algebra (a project dependency)
+using glm::cross;
+using glm::dot;
+double norm(V3 a) { return glm::length(a); }
+V3 unit(V3 a) { return glm::normalize(a); }
 
 V3 vertex(const RawMesh& m, std::uint32_t v) {
   return {m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]};

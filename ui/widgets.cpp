@@ -43,6 +43,25 @@ Vec2 framed_size(Context& ctx, float frame_w, std::string_view shown) {
   return {frame_w + label_w, ctx.frame_height()};
 }
 
+// A framed widget's place: its id, the label text shown, the whole item (frame plus label on
+// the right) laid out and recorded as the last item, and the frame itself.
+struct FramedItem {
+  Id id;
+  std::string_view shown;
+  Rect bb, frame;
+};
+
+FramedItem place_framed_item(Context& ctx, std::string_view label) {
+  FramedItem f;
+  f.id = item_id(ctx, label);
+  f.shown = label_display_text(label);
+  const float frame_w = item_width(ctx);
+  f.bb = layout_item(ctx, framed_size(ctx, frame_w, f.shown));
+  f.frame = Rect{f.bb.x0, f.bb.y0, f.bb.x0 + frame_w, f.bb.y1};
+  set_last_item(ctx, f.id, f.bb);
+  return f;
+}
+
 bool parse_number(const std::string& s, double* out) {
   const char* begin = s.c_str();
   char* end = nullptr;
@@ -65,13 +84,12 @@ void format_number(char* buf, std::size_t size, const char* format, double v, bo
 bool slider_scalar(Context& ctx, std::string_view label, double* value, double min, double max,
                    const char* format, bool integer) {
   if (!ctx.current_window()) return false;
-  const Id id = item_id(ctx, label);
-  const std::string_view shown = label_display_text(label);
+  const FramedItem item = place_framed_item(ctx, label);
+  const Id id = item.id;
+  const std::string_view shown = item.shown;
   const Style& m = ctx.metrics();
-  const float frame_w = item_width(ctx);
-  const Rect bb = layout_item(ctx, framed_size(ctx, frame_w, shown));
-  const Rect frame{bb.x0, bb.y0, bb.x0 + frame_w, bb.y1};
-  set_last_item(ctx, id, bb);
+  const Rect bb = item.bb, frame = item.frame;
+  const float frame_w = frame.x1 - frame.x0;
   const double lo = std::min(min, max), hi = std::max(min, max);
   bool changed = false;
 
@@ -133,13 +151,12 @@ bool slider_scalar(Context& ctx, std::string_view label, double* value, double m
 bool input_scalar(Context& ctx, std::string_view label, double* value, const char* format,
                   bool integer) {
   if (!ctx.current_window()) return false;
-  const Id id = item_id(ctx, label);
-  const std::string_view shown = label_display_text(label);
+  const FramedItem item = place_framed_item(ctx, label);
+  const Id id = item.id;
+  const std::string_view shown = item.shown;
   const Style& m = ctx.metrics();
-  const float frame_w = item_width(ctx);
-  const Rect bb = layout_item(ctx, framed_size(ctx, frame_w, shown));
-  const Rect frame{bb.x0, bb.y0, bb.x0 + frame_w, bb.y1};
-  set_last_item(ctx, id, bb);
+  const Rect bb = item.bb, frame = item.frame;
+  const float frame_w = frame.x1 - frame.x0;
   bool changed = false;
 
   if (ctx.text_edit.id == id) {

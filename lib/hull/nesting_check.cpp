@@ -475,6 +475,39 @@ std::int32_t contact(const Mesh& m, const double* v) {
   return found;
 }
 
+// Every face of m that the closed segment (p, r) passes through, decided exactly: p and r
+// strictly on opposite sides of the face's plane (faces they touch are not passed through) and
+// the line through the closed triangle. visit(f, idx, zero, k) gets idx = the face's corners
+// with the first repeated, and where the line meets it: zero == 0 the interior, zero == 1 the
+// edge (idx[k], idx[k+1]), zero == 2 the corner idx[k+1]; it returns false to stop.
+template <typename Visit>
+void for_each_passage(const Mesh& m, const double* p, const double* r, Visit&& visit) {
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::min(p[k], r[k]);
+    hi[k] = std::max(p[k], r[k]);
+  }
+  m.hierarchy.query_box(lo, hi, [&](std::uint32_t f) {
+    if (m.degenerate[f]) return true;
+    const int sp = m.side(f, p), sr = m.side(f, r);
+    if (sp == 0 || sr == 0 || sp == sr) return true;  // touching, or not through the plane
+    const std::uint32_t* t = m.face(f);
+    const std::uint32_t idx[4] = {t[0], t[1], t[2], t[0]};
+    int g[3], pos = 0, neg = 0, zero = 0;
+    for (int k = 0; k < 3; ++k) {
+      g[k] = orient3d(p, r, m.p(idx[k]), m.p(idx[k + 1]));
+      (g[k] > 0 ? pos : g[k] < 0 ? neg : zero)++;
+    }
+    if (pos && neg) return true;  // the line misses the triangle
+    int k = 0;
+    if (zero == 1)
+      k = g[0] == 0 ? 0 : g[1] == 0 ? 1 : 2;
+    else if (zero == 2)
+      k = g[0] != 0 ? 1 : g[1] != 0 ? 2 : 0;  // g[k] == g[k+1] == 0: corner idx[k+1]
+    return visit(f, idx, zero, k);
+  });
+}
+
 struct EdgeResult {
   bool crossing = false;
   std::int64_t face = -1;
@@ -544,31 +577,13 @@ EdgeResult test_edge(const Mesh& m, const double* p, const double* r, std::int32
     return strictly(c, want);
   };
 
-  double lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) {
-    lo[k] = std::min(p[k], r[k]);
-    hi[k] = std::max(p[k], r[k]);
-  }
-  m.hierarchy.query_box(lo, hi, [&](std::uint32_t f) {
-    if (m.degenerate[f]) return true;
-    const int sp = m.side(f, p), sr = m.side(f, r);
-    if (sp == 0 || sr == 0 || sp == sr) return true;  // touching, or not through the plane
-    const std::uint32_t* t = m.face(f);
-    const std::uint32_t idx[4] = {t[0], t[1], t[2], t[0]};
-    int g[3], pos = 0, neg = 0, zero = 0;
-    for (int k = 0; k < 3; ++k) {
-      g[k] = orient3d(p, r, m.p(idx[k]), m.p(idx[k + 1]));
-      (g[k] > 0 ? pos : g[k] < 0 ? neg : zero)++;
-    }
-    if (pos && neg) return true;
+  for_each_passage(m, p, r, [&](std::uint32_t f, const std::uint32_t* idx, int zero, int k) {
     bool reached;
     if (zero == 0) {
       reached = true;  // through the interior of the face: transversal
     } else if (zero == 1) {
-      const int k = g[0] == 0 ? 0 : g[1] == 0 ? 1 : 2;
       reached = wedge_reached(f, idx[k], idx[k + 1]);
     } else {  // through the corner shared by the two edges with g == 0
-      const int k = g[0] != 0 ? 1 : g[1] != 0 ? 2 : 0;  // g[k] == g[k+1] == 0: corner idx[k+1]
       const double* corner = m.p(idx[k + 1]);
       reached = perturbed_reached(corner, r) || perturbed_reached(corner, p);
     }
@@ -796,23 +811,8 @@ bool feature_less(const Passage& x, const Passage& y) {
 // endpoint or containing the edge are not passed through (the edge touches them).
 void collect_passages(const Mesh& m, int which, const double* p, const double* r,
                       std::vector<Passage>& out) {
-  double lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) {
-    lo[k] = std::min(p[k], r[k]);
-    hi[k] = std::max(p[k], r[k]);
-  }
-  m.hierarchy.query_box(lo, hi, [&](std::uint32_t f) {
-    if (m.degenerate[f]) return true;
-    const int sp = m.side(f, p), sr = m.side(f, r);
-    if (sp == 0 || sr == 0 || sp == sr) return true;
-    const std::uint32_t* t = m.face(f);
-    const double* c[4] = {m.p(t[0]), m.p(t[1]), m.p(t[2]), m.p(t[0])};
-    int g[3], pos = 0, neg = 0, zero = 0;
-    for (int k = 0; k < 3; ++k) {
-      g[k] = orient3d(p, r, c[k], c[k + 1]);
-      (g[k] > 0 ? pos : g[k] < 0 ? neg : zero)++;
-    }
-    if (pos && neg) return true;
+  for_each_passage(m, p, r, [&](std::uint32_t f, const std::uint32_t* idx, int zero, int k) {
+    const double* c[4] = {m.p(idx[0]), m.p(idx[1]), m.p(idx[2]), m.p(idx[3])};
     Passage x;
     x.face = f;
     x.mesh = which;
@@ -821,17 +821,15 @@ void collect_passages(const Mesh& m, int which, const double* p, const double* r
     if (zero == 0) {
       corners = {c[0], c[1], c[2]};
     } else if (zero == 1) {
-      const int k = g[0] == 0 ? 0 : g[1] == 0 ? 1 : 2;
       corners = {c[k], c[k + 1]};
     } else {
-      const int k = g[0] != 0 ? 1 : g[1] != 0 ? 2 : 0;
       corners = {c[k + 1]};
     }
     std::sort(corners.begin(), corners.end(), [](const double* u, const double* v) {
       return std::lexicographical_compare(u, u + 3, v, v + 3);
     });
     for (std::size_t i = 0; i < corners.size(); ++i)
-      for (int k = 0; k < 3; ++k) x.key[3 * i + k] = corners[i][k];
+      for (int j = 0; j < 3; ++j) x.key[3 * i + j] = corners[i][j];
     // t = |V(p)| / (|V(p)| + |V(r)|), V the signed volumes against the face's plane: the two
     // have opposite signs, so the sum does not cancel; its error follows from theirs.
     double vp, ep, vr, er;

@@ -12,12 +12,7 @@ BruteForceSilhouette::BruteForceSilhouette(const SilhouetteMesh& mesh) {
   }
   edge_faces_ = mesh.edge_faces;
   forward_.resize(ne), backward_.resize(ne);
-  edge_planes_.resize(8 * ne);
   for (std::size_t e = 0; e < ne; ++e) {
-    for (int k = 0; k < 4; ++k) {
-      edge_planes_[8 * e + k] = mesh.planes[4 * mesh.edge_faces[2 * e] + k];
-      edge_planes_[8 * e + 4 + k] = mesh.planes[4 * mesh.edge_faces[2 * e + 1] + k];
-    }
     forward_[e] = pack_directed_edge(mesh.edge_vertices[2 * e], mesh.edge_vertices[2 * e + 1]);
     backward_[e] = pack_directed_edge(mesh.edge_vertices[2 * e + 1], mesh.edge_vertices[2 * e]);
   }
@@ -44,7 +39,16 @@ std::size_t BruteForceSilhouette::extract(const float eye[3], std::uint64_t* out
   return count;
 }
 
-std::size_t BruteForceSilhouette::extract_per_edge(const float eye[3], std::uint64_t* out) const {
+std::size_t BruteForceSilhouette::extract_per_edge(const float eye[3], std::uint64_t* out) {
+  if (edge_planes_.empty() && !forward_.empty()) {
+    edge_planes_.resize(8 * forward_.size());
+    for (std::size_t e = 0; e < forward_.size(); ++e)
+      for (std::size_t side = 0; side < 2; ++side) {
+        const std::size_t f = edge_faces_[2 * e + side];
+        const float plane[4] = {a_[f], b_[f], c_[f], d_[f]};
+        for (int k = 0; k < 4; ++k) edge_planes_[8 * e + 4 * side + k] = plane[k];
+      }
+  }
   std::size_t count = 0;
   const float* p = edge_planes_.data();
   for (std::size_t e = 0; e < forward_.size(); ++e) {

@@ -16,8 +16,9 @@ class BruteForceSilhouette {
   // As extract_silhouette (flat_forest.h); out has room for every edge.
   std::size_t extract(const float eye[3], std::uint64_t* out, ExtractionStats* stats = nullptr);
   // The paper's baseline, for comparison only: each edge tests its two faces' planes itself
-  // (every face three times per view), no face pass. Same result.
-  std::size_t extract_per_edge(const float eye[3], std::uint64_t* out) const;
+  // (every face three times per view), no face pass. Same result. Its per-edge planes are
+  // built on the first call, so a caller that never asks pays nothing.
+  std::size_t extract_per_edge(const float eye[3], std::uint64_t* out);
   std::size_t edge_count() const { return forward_.size(); }
 
  private:
