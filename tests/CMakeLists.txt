@@ -5,12 +5,24 @@ file(GLOB SILCLIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 add_executable(silclip_tests ${SILCLIP_TEST_SOURCES} test_support.cpp)
 target_compile_options(silclip_tests PRIVATE ${SILCLIP_WARNINGS})
 target_include_directories(silclip_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(silclip_tests PRIVATE silclip_core silclip_ui GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(silclip_tests PRIVATE silclip_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(silclip_tests PRIVATE
   SILCLIP_BINARY="$<TARGET_FILE:silclip>"
   SILCLIP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(silclip_tests silclip)
 gtest_discover_tests(silclip_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
+
+# UI toolkit tests: uitest_<part>.cpp, headless (scripted input, draw lists). They link only
+# silclip_ui, which depends on nothing in lib/, so they build in seconds.
+file(GLOB SILCLIP_UITEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/uitest_*.cpp)
+if(SILCLIP_UITEST_SOURCES)
+  add_executable(silclip_ui_tests ${SILCLIP_UITEST_SOURCES})
+  target_compile_options(silclip_ui_tests PRIVATE ${SILCLIP_WARNINGS})
+  target_include_directories(silclip_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(silclip_ui_tests PRIVATE silclip_ui GTest::gtest_main)
+  target_compile_definitions(silclip_ui_tests PRIVATE SILCLIP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  gtest_discover_tests(silclip_ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ui)
+endif()
 
 # GL tests: gltest_<part>.cpp, run under xvfb-run (Mesa llvmpipe) by ctest.
 file(GLOB SILCLIP_GLTEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltest_*.cpp)
