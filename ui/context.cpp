@@ -36,6 +36,7 @@ void Context::begin_frame() {
   metrics_ = style.scaled(scale);
 
   id_stack_.assign(1, kIdRootSeed);
+  cursor = Cursor::Arrow;
   hot_id_ = 0;
   active_alive_ = false;
   text_edit_alive_ = false;

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -60,6 +61,9 @@ struct Input {
   void set_key(Key k, bool down) { key_down[static_cast<int>(k)] = down; }
 };
 
+// The mouse cursor the UI wants this frame (the platform layer shows it).
+enum class Cursor : int { Arrow, TextInput, Hand, ResizeEW, ResizeNS, ResizeAll, Count };
+
 // The frame's output: the visible windows' draw lists, back to front.
 struct DrawData {
   std::vector<const DrawList*> lists;
@@ -92,6 +96,13 @@ class Context {
   Input input;
   Style style;                 // logical sizes; metrics() is this × content scale
   TextureId font_texture = 0;  // set by the backend once it has uploaded font().atlas_alpha()
+
+  // --- platform hooks ---
+  // Widgets set the cursor they want while hot or active; begin_frame resets it to Arrow.
+  Cursor cursor = Cursor::Arrow;
+  // The system clipboard, set by the platform layer (unset: copy and paste do nothing).
+  std::function<std::string()> get_clipboard_text;
+  std::function<void(const std::string&)> set_clipboard_text;
 
   void begin_frame();
   void end_frame();
