@@ -1,5 +1,6 @@
 #include "ui/context.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cstdio>
 #include <utility>
@@ -43,23 +44,58 @@ void Context::begin_frame() {
   frame_ids_.clear();
   duplicate_count_ = 0;
   first_duplicate_label_.clear();
-  current_ = -1;
+  window_stack_.clear();
+  wheel_consumed_ = false;
+  has_next_window_rect_ = false;
 
-  // The window under the mouse, from the rectangles of the windows shown last frame.
+  // The window under the mouse, from the rectangles of the windows drawn last frame: the top
+  // layer first (tooltips are never hovered), then front to back within a layer.
   hovered_ = -1;
-  for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
-    const WindowState& w = windows_[static_cast<std::size_t>(*it)];
-    if (w.last_frame + 1 == frame_ && w.rect.contains(input.mouse_pos)) {
-      hovered_ = *it;
-      break;
+  for (int layer = kLayerPopup; layer >= kLayerDocked && hovered_ < 0; --layer) {
+    for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
+      const WindowState& w = windows_[static_cast<std::size_t>(*it)];
+      if (w.layer == layer && w.last_frame + 1 == frame_ && !w.skip_drawing &&
+          w.rect.contains(input.mouse_pos)) {
+        hovered_ = *it;
+        break;
+      }
     }
   }
+
+  // A press outside the open popups closes them, down to the popup it landed in; Escape
+  // closes the top one.
+  if (!popup_stack_.empty()) {
+    std::size_t keep = popup_stack_.size();
+    if (mouse_pressed(kMouseLeft) || mouse_pressed(kMouseRight)) {
+      keep = 0;
+      const Id over = hovered_window_id();
+      for (std::size_t i = 0; i < popup_stack_.size(); ++i)
+        if (popup_stack_[i].window != 0 && popup_stack_[i].window == over) keep = i + 1;
+    } else if (key_pressed(Key::Escape)) {
+      keep = popup_stack_.size() - 1;
+    }
+    closed_popups_.clear();
+    for (std::size_t i = keep; i < popup_stack_.size(); ++i) closed_popups_.push_back(popup_stack_[i].id);
+    popup_stack_.resize(keep);
+  } else {
+    closed_popups_.clear();
+  }
+
   if (mouse_pressed(kMouseLeft) && hovered_ >= 0) bring_to_front(hovered_);
 }
 
 void Context::end_frame() {
-  assert(current_ < 0 && "end_window missing");
-  if (current_ >= 0) end_window_state();
+  assert(window_stack_.empty() && "end_window missing");
+  while (!window_stack_.empty()) end_window_state();
+
+  // A popup whose window was not begun this frame (its opener went away) closes.
+  popup_stack_.erase(std::remove_if(popup_stack_.begin(), popup_stack_.end(),
+                                    [&](const OpenPopup& p) {
+                                      if (p.opened_frame == frame_) return false;
+                                      const WindowState* w = find_window(p.window);
+                                      return w == nullptr || w->last_frame != frame_;
+                                    }),
+                     popup_stack_.end());
 
   if (active_id_ != 0 && active_id_ != kVoidId && !active_alive_) active_id_ = 0;
   if (mouse_pressed(kMouseLeft) && active_id_ == 0) active_id_ = kVoidId;
@@ -69,12 +105,14 @@ void Context::end_frame() {
   draw_data_.lists.clear();
   draw_data_.display_size = input.display_size;
   draw_data_.total_vertices = draw_data_.total_indices = 0;
-  for (int index : order_) {
-    const WindowState& w = windows_[static_cast<std::size_t>(index)];
-    if (w.last_frame != frame_) continue;
-    draw_data_.lists.push_back(&w.draw_list);
-    draw_data_.total_vertices += w.draw_list.vertices.size();
-    draw_data_.total_indices += w.draw_list.indices.size();
+  for (int layer = kLayerDocked; layer < kLayerCount; ++layer) {
+    for (int index : order_) {
+      const WindowState& w = windows_[static_cast<std::size_t>(index)];
+      if (w.layer != layer || w.last_frame != frame_ || w.skip_drawing) continue;
+      draw_data_.lists.push_back(&w.draw_list);
+      draw_data_.total_vertices += w.draw_list.vertices.size();
+      draw_data_.total_indices += w.draw_list.indices.size();
+    }
   }
 
   input.text.clear();
@@ -102,7 +140,7 @@ ItemInteraction Context::interact(Id id, const Rect& bb) {
   const WindowState* w = current_window();
   const Rect clip = w ? w->draw_list.clip_rect()
                       : Rect{0.0f, 0.0f, input.display_size.x, input.display_size.y};
-  const bool over = (w == nullptr || current_ == hovered_) && bb.contains(input.mouse_pos) &&
+  const bool over = (w == nullptr || current() == hovered_) && bb.contains(input.mouse_pos) &&
                     clip.contains(input.mouse_pos);
   r.hovered = over && (active_id_ == 0 || active_id_ == id);
   if (r.hovered) hot_id_ = id;
@@ -128,14 +166,44 @@ Id Context::last_item_id() const {
   return w ? w->last_item_id : 0;
 }
 
+bool Context::is_item_hovered() const {
+  const WindowState* w = current_window();
+  if (w == nullptr || current() != hovered_) return false;
+  if (active_id_ != 0 && active_id_ != w->last_item_id) return false;
+  return w->last_item.contains(input.mouse_pos) && w->draw_list.clip_rect().contains(input.mouse_pos);
+}
+
 WindowState* Context::find_window(Id id) {
   for (WindowState& w : windows_)
     if (w.id == id) return &w;
   return nullptr;
 }
 
-WindowState& Context::begin_window_state(Id id, Vec2 pos, Vec2 size) {
-  assert(current_ < 0 && "windows do not nest: end_window first");
+const WindowState* Context::find_window(Id id) const {
+  for (const WindowState& w : windows_)
+    if (w.id == id) return &w;
+  return nullptr;
+}
+
+bool Context::is_current_window_focused() const {
+  const int cur = current();
+  if (cur < 0) return false;
+  const int layer = windows_[static_cast<std::size_t>(cur)].layer;
+  for (auto it = order_.rbegin(); it != order_.rend(); ++it)
+    if (windows_[static_cast<std::size_t>(*it)].layer == layer) return *it == cur;
+  return false;
+}
+
+void Context::bring_window_to_front(Id id) {
+  for (std::size_t i = 0; i < windows_.size(); ++i)
+    if (windows_[i].id == id) bring_to_front(static_cast<int>(i));
+}
+
+bool Context::popup_closed_this_frame(Id id) const {
+  return std::find(closed_popups_.begin(), closed_popups_.end(), id) != closed_popups_.end();
+}
+
+WindowState& Context::begin_window_state(Id id, Vec2 pos, Vec2 size, int layer) {
   int index = -1;
   for (std::size_t i = 0; i < windows_.size(); ++i)
     if (windows_[i].id == id) index = static_cast<int>(i);
@@ -148,17 +216,19 @@ WindowState& Context::begin_window_state(Id id, Vec2 pos, Vec2 size) {
     w.size = size;
     order_.push_back(index);  // a new window opens in front
   }
-  current_ = index;
   WindowState& w = windows_[static_cast<std::size_t>(index)];
+  w.appearing = w.last_frame + 1 != frame_;
   w.last_frame = frame_;
-  id_stack_.push_back(id);
+  w.layer = layer;
+  window_stack_.push_back({index, id_stack_});
+  id_stack_.assign({kIdRootSeed, id});
   return w;
 }
 
 void Context::end_window_state() {
-  if (current_ < 0) return;
-  current_ = -1;
-  id_stack_.assign(1, kIdRootSeed);
+  if (window_stack_.empty()) return;
+  id_stack_ = std::move(window_stack_.back().saved_id_stack);
+  window_stack_.pop_back();
 }
 
 void Context::bring_to_front(int window) {

@@ -10,6 +10,14 @@
 //   ctx.end_frame();
 //   backend_draw(ctx.draw_data());
 //
+// Windows nest: a popup, a tooltip or a combo's list is begun inside the window that opens it
+// (a stack of current windows; each has its own draw list and ID seed). Windows live in
+// layers, drawn and hit-tested in this order, back to front:
+//   kLayerDocked   windows placed by a dock space (ui/dock.h), behind everything floating
+//   kLayerFloating ordinary windows; a press brings one to the front of this layer
+//   kLayerPopup    popups (menus, combo lists), in the order they were opened
+//   kLayerTooltip  tooltips, never hovered
+//
 // Hot/active rules (the heart of immediate-mode interaction):
 //   * hot: the item under the mouse, in the window under the mouse, while no other item is
 //     active. Recomputed every frame (hot_id() is 0 until an item claims it).
@@ -42,6 +50,7 @@ enum class Key : int {
   Tab, Left, Right, Up, Down, Home, End, Backspace, Delete, Enter, Escape, A, C, V, X,
   Count
 };
+enum Layer : int { kLayerDocked = 0, kLayerFloating = 1, kLayerPopup = 2, kLayerTooltip = 3, kLayerCount = 4 };
 enum MouseButton : int { kMouseLeft = 0, kMouseRight = 1, kMouseMiddle = 2, kMouseButtonCount = 3 };
 
 // What the platform layer tells the context each frame. State fields (positions, held
@@ -142,6 +151,14 @@ class Context {
   int duplicate_id_count() const { return duplicate_count_; }
   const std::string& first_duplicate_label() const { return first_duplicate_label_; }
   Id last_item_id() const;
+  // True when the mouse is over the last item of the current window (and its clip rectangle)
+  // and no other item is active: what a tooltip asks.
+  bool is_item_hovered() const;
+
+  // The wheel goes to one scroll target a frame: the innermost one under the mouse asks first
+  // (scroll regions end inside out; an image view or a plot zooms before its window scrolls).
+  bool wheel_available() const { return !wheel_consumed_ && (input.wheel.x != 0.0f || input.wheel.y != 0.0f); }
+  void consume_wheel() { wheel_consumed_ = true; }
 
   // --- text editing (one field at a time) ---
   TextEditState text_edit;
@@ -149,17 +166,48 @@ class Context {
 
   // --- windows: state found by id, z-order back to front ---
   WindowState* find_window(Id id);
-  // The window `id`, created at `pos` with `size` if new; made current, its id pushed as the
-  // seed of the ID stack. Windows do not nest: call end_window_state first.
-  WindowState& begin_window_state(Id id, Vec2 pos, Vec2 size);
+  const WindowState* find_window(Id id) const;
+  // The window `id`, created at `pos` with `size` if new, in `layer`; made current (pushed on
+  // the window stack), its id pushed as the seed of a fresh ID stack. Pair with
+  // end_window_state, which returns to the enclosing window and its ID stack.
+  WindowState& begin_window_state(Id id, Vec2 pos, Vec2 size, int layer = kLayerFloating);
   void end_window_state();
-  WindowState* current_window() { return current_ < 0 ? nullptr : &windows_[current_]; }
-  const WindowState* current_window() const { return current_ < 0 ? nullptr : &windows_[current_]; }
-  bool is_current_window_hovered() const { return current_ >= 0 && current_ == hovered_; }
-  bool is_current_window_focused() const {
-    return current_ >= 0 && !order_.empty() && order_.back() == current_;
+  WindowState* current_window() { return current() < 0 ? nullptr : &windows_[static_cast<std::size_t>(current())]; }
+  const WindowState* current_window() const {
+    return current() < 0 ? nullptr : &windows_[static_cast<std::size_t>(current())];
   }
+  bool is_current_window_hovered() const { return current() >= 0 && current() == hovered_; }
+  bool is_window_hovered(Id id) const { return hovered_ >= 0 && windows_[static_cast<std::size_t>(hovered_)].id == id; }
+  // The window under the mouse (from last frame's rectangles), or 0.
+  Id hovered_window_id() const { return hovered_ < 0 ? 0 : windows_[static_cast<std::size_t>(hovered_)].id; }
+  // Front-most window of its layer (the one that last took a press).
+  bool is_current_window_focused() const;
+  void bring_window_to_front(Id id);
   std::size_t window_count() const { return windows_.size(); }
+  std::size_t window_depth() const { return window_stack_.size(); }
+
+  // The next begin_window uses this rectangle (a dock space places its windows this way).
+  void set_next_window_rect(const Rect& r) { next_window_rect_ = r, has_next_window_rect_ = true; }
+  bool take_next_window_rect(Rect* r) {
+    if (!has_next_window_rect_) return false;
+    *r = next_window_rect_;
+    has_next_window_rect_ = false;
+    return true;
+  }
+
+  // --- popups (ui/popup.h): a stack of open popups, each remembered by id ---
+  struct OpenPopup {
+    Id id = 0;
+    Vec2 pos;              // where it opens (top-left), display pixels
+    float min_width = 0;   // a combo's list is at least as wide as the combo
+    std::uint64_t opened_frame = 0;
+    Id window = 0;         // its window's id once begun
+  };
+  std::vector<OpenPopup>& popup_stack() { return popup_stack_; }
+  // True for a popup that this frame's press (or Escape) closed: a press on the item that
+  // opened it must not open it again in the same frame.
+  bool popup_closed_this_frame(Id id) const;
+  const std::vector<OpenPopup>& popup_stack() const { return popup_stack_; }
 
   // --- look ---
   const Font& font() const { return font_; }
@@ -169,6 +217,7 @@ class Context {
 
  private:
   void bring_to_front(int window);
+  int current() const { return window_stack_.empty() ? -1 : window_stack_.back().window; }
 
   FontConfig font_config_;
   Font font_;
@@ -199,8 +248,17 @@ class Context {
 
   std::vector<WindowState> windows_;  // flat, found by id; indices are stable (never erased)
   std::vector<int> order_;            // indices into windows_, back to front, each once
-  int current_ = -1;                  // window between begin_window and end_window
+  struct StackEntry {
+    int window;                       // index into windows_
+    std::vector<Id> saved_id_stack;   // the enclosing window's ID stack
+  };
+  std::vector<StackEntry> window_stack_;  // current window on top; empty between windows
   int hovered_ = -1;                  // topmost visible window under the mouse (last frame's rects)
+  bool wheel_consumed_ = false;
+  Rect next_window_rect_;
+  bool has_next_window_rect_ = false;
+  std::vector<OpenPopup> popup_stack_;
+  std::vector<Id> closed_popups_;
 
   DrawData draw_data_;
 };

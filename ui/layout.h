@@ -19,16 +19,37 @@ namespace ui {
 enum WindowFlags : unsigned {
   kWindowNone = 0,
   kWindowNoTitleBar = 1u << 0,
-  kWindowNoMove = 1u << 1,  // the title bar does not drag the window
+  kWindowNoMove = 1u << 1,       // the title bar does not drag the window
+  kWindowNoResize = 1u << 2,     // no grip in the lower-right corner
+  kWindowNoScrollbar = 1u << 3,  // content taller than the window is clipped, not scrolled
+  kWindowAutoSize = 1u << 4,     // size follows last frame's content (popups, tooltips)
+  kWindowDocked = 1u << 5,       // placed by a dock space: square, no title bar, no move/resize
+  kWindowPopup = 1u << 6,        // in the popup layer (ui/popup.h)
+  kWindowTooltip = 1u << 7,      // in the tooltip layer, never hovered
+  kWindowNoBringToFront = 1u << 8,
 };
 
 // Begins window `title` (the "##"/"###" conventions apply: its id is the title's hash). On the
-// first frame it is created at `pos` with `size`; afterwards it keeps the position the user
-// dragged it to. Draws the background, title bar and border, and pushes the content clip
-// rectangle. Always pair with end_window. Returns true (the window is visible).
+// first frame it is created at `pos` with `size`; afterwards it keeps the position and size the
+// user dragged it to (title bar; grip in the lower-right corner), unless
+// Context::set_next_window_rect placed it. Draws the background, title bar and border, and
+// begins the body: a scroll region with a vertical scrollbar when last frame's content was
+// taller than the body. Windows nest (a popup inside the window that opened it). Always pair
+// with end_window. Returns true (the window is visible).
 bool begin_window(Context& ctx, std::string_view title, Vec2 pos, Vec2 size,
                   unsigned flags = kWindowNone);
 void end_window(Context& ctx);
+
+// --- scroll regions ---
+// A child region of `size` (x <= 0: the content width; y <= 0: down to the bottom of the
+// enclosing region) laid out as one item, with its own scroll offset and scrollbar. The wheel
+// scrolls the innermost region under the mouse that can scroll. Pair with end_child.
+void begin_child(Context& ctx, std::string_view label, Vec2 size, bool border = true);
+void end_child(Context& ctx);
+// The current region's scroll offset (pixels from the top) and its content height last frame.
+float scroll_y(const Context& ctx);
+float scroll_max_y(const Context& ctx);
+void set_scroll_y(Context& ctx, float y);
 
 // The rectangle of the next item of `size`, advancing the cursor. Needs a current window.
 Rect layout_item(Context& ctx, Vec2 size);

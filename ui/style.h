@@ -17,6 +17,10 @@ struct Style {
   float inner_spacing_x = 6.0f;  // between a widget's frame and its label
   float indent_spacing = 20.0f;
   float grab_width = 10.0f;      // slider grab
+  float scrollbar_size = 12.0f;
+  float grab_min_size = 16.0f;   // shortest scrollbar grab
+  float resize_grip_size = 14.0f;     // side of the lower-right resize triangle
+  float popup_rounding = 3.0f;
   float item_width_fraction = 0.65f;  // default widget width, a fraction of the content width
 
   Color text = rgba(230, 232, 235);
@@ -36,13 +40,22 @@ struct Style {
   Color slider_grab_active = rgba(130, 180, 255);
   Color separator = rgba(70, 74, 82);
   Color text_selection = rgba(66, 110, 180, 160);
+  Color popup_bg = rgba(36, 38, 44, 250);
+  Color scrollbar_bg = rgba(24, 26, 30, 160);
+  Color scrollbar_grab = rgba(80, 86, 96);
+  Color scrollbar_grab_hovered = rgba(100, 108, 120);
+  Color scrollbar_grab_active = rgba(120, 130, 145);
+  Color resize_grip = rgba(70, 100, 150, 120);
+  Color resize_grip_hovered = rgba(90, 130, 200, 200);
+  Color child_bg = rgba(0, 0, 0, 40);
 
   // This style with every size multiplied by `scale` (colours unchanged).
   Style scaled(float scale) const {
     Style s = *this;
     for (float* f : {&s.window_padding, &s.window_rounding, &s.window_border, &s.frame_padding_x,
                      &s.frame_padding_y, &s.frame_rounding, &s.item_spacing_x, &s.item_spacing_y,
-                     &s.inner_spacing_x, &s.indent_spacing, &s.grab_width})
+                     &s.inner_spacing_x, &s.indent_spacing, &s.grab_width, &s.scrollbar_size,
+                     &s.grab_min_size, &s.resize_grip_size, &s.popup_rounding})
       *f *= scale;
     return s;
   }
