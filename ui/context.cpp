@@ -81,7 +81,8 @@ void Context::begin_frame() {
     closed_popups_.clear();
   }
 
-  if (mouse_pressed(kMouseLeft) && hovered_ >= 0) bring_to_front(hovered_);
+  if (mouse_pressed(kMouseLeft) && hovered_ >= 0 && !windows_[static_cast<std::size_t>(hovered_)].no_bring_to_front)
+    bring_to_front(hovered_);
 }
 
 void Context::end_frame() {

@@ -123,10 +123,11 @@ bool begin_window(Context& ctx, std::string_view title, Vec2 pos, Vec2 size, uns
   const Id id = hash_label(title, kIdRootSeed);
   Rect placed;
   const bool has_placement = ctx.take_next_window_rect(&placed);
-  if (flags & kWindowDocked) flags |= kWindowNoTitleBar | kWindowNoMove | kWindowNoResize;
+  if (flags & kWindowDocked) flags |= kWindowNoMove | kWindowNoResize;
   if (flags & (kWindowPopup | kWindowTooltip)) flags |= kWindowNoTitleBar | kWindowNoMove | kWindowNoResize;
   WindowState& w = ctx.begin_window_state(id, pos, size, layer_of(flags));
   w.flags = flags;
+  w.no_bring_to_front = (flags & kWindowNoBringToFront) != 0;
   w.title.assign(label_display_text(title));
   const Style& m = ctx.metrics();
   const Font& font = ctx.font();
@@ -192,8 +193,9 @@ bool begin_window(Context& ctx, std::string_view title, Vec2 pos, Vec2 size, uns
   DrawList& dl = w.draw_list;
   dl.reset(ctx.font_texture, font.white_uv(), intersect(w.rect, display));
   const Color bg = (flags & (kWindowPopup | kWindowTooltip)) ? m.popup_bg : m.window_bg;
-  dl.add_rect_filled(w.rect, bg, rounding);
-  if (has_title) {
+  const bool background = !(flags & kWindowNoBackground);
+  if (background) dl.add_rect_filled(w.rect, bg, rounding);
+  if (has_title && !(flags & kWindowDocked)) {
     const Color tbg = ctx.is_current_window_focused() ? m.title_bg_active : m.title_bg;
     dl.add_rect_filled(w.title_rect, tbg, rounding);
     // Square the title bar's lower corners where it meets the body.
@@ -213,7 +215,7 @@ bool begin_window(Context& ctx, std::string_view title, Vec2 pos, Vec2 size, uns
     dl.add_triangle_filled(br, {br.x - grip, br.y}, {br.x, br.y - grip},
                            grip_hovered || grip_held ? m.resize_grip_hovered : m.resize_grip);
   }
-  if (m.window_border > 0.0f && !square) dl.add_rect(w.rect, m.border, rounding, m.window_border);
+  if (m.window_border > 0.0f && !square && background) dl.add_rect(w.rect, m.border, rounding, m.window_border);
 
   // The body: a scroll region below the title bar, its items a second command.
   w.regions.clear();

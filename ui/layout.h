@@ -26,8 +26,11 @@ enum WindowFlags : unsigned {
   kWindowDocked = 1u << 5,       // placed by a dock space: square, no title bar, no move/resize
   kWindowPopup = 1u << 6,        // in the popup layer (ui/popup.h)
   kWindowTooltip = 1u << 7,      // in the tooltip layer, never hovered
-  kWindowNoBringToFront = 1u << 8,
+  kWindowNoBringToFront = 1u << 8,  // a press does not raise it (a dock space's host)
+  kWindowNoBackground = 1u << 9,     // no fill, no border (overlays)
 };
+// A docked window keeps its title strip (unless kWindowNoTitleBar) but draws nothing there:
+// the dock space draws its tab bar into WindowState::title_rect.
 
 // Begins window `title` (the "##"/"###" conventions apply: its id is the title's hash). On the
 // first frame it is created at `pos` with `size`; afterwards it keeps the position and size the

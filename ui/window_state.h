@@ -32,6 +32,7 @@ struct WindowState {
   Id id = 0;
   int layer = 1;            // ui::Layer, set by each begin
   unsigned flags = 0;       // ui::WindowFlags of the last begin
+  bool no_bring_to_front = false;
   Vec2 content_extent;      // last frame: width and height of the body's items from its origin
   Vec2 content_extent_scratch;  // this frame's, copied to content_extent by end_window
   bool appearing = true;    // not shown last frame (auto-sized windows skip drawing this frame)
