@@ -8,6 +8,7 @@
 
 #include "ui/context.h"
 #include "ui/layout.h"
+#include "ui/menu.h"
 #include "ui/popup.h"
 #include "ui/widgets.h"
 
@@ -352,6 +353,58 @@ TEST(UiWindow, DockedLayerStaysBehindFloatingEvenWhenPressed) {
   f.move(100, 100);
   frame();
   EXPECT_EQ(f.ctx.hovered_window_id(), ui::hash_label("Float", ui::kIdRootSeed));
+}
+
+TEST(UiMenu, PressOpensHoverSwitchesItemTogglesAndCloses) {
+  Frames f;
+  bool grid = false, file_open = false, view_open = false;
+  ui::Rect file_title, view_title, item;
+  auto frame = [&] {
+    f.run([&] {
+      ui::begin_main_menu_bar(f.ctx);
+      file_open = ui::begin_menu(f.ctx, "File");
+      file_title = f.ctx.find_window(ui::hash_label("##mainmenubar", ui::kIdRootSeed))->last_item;
+      if (file_open) {
+        ui::menu_item(f.ctx, "Quit", "Ctrl+Q");
+        ui::end_menu(f.ctx);
+      }
+      view_open = ui::begin_menu(f.ctx, "View");
+      if (view_open) {
+        ui::menu_item(f.ctx, "Grid", "", &grid);
+        item = f.ctx.current_window()->last_item;
+        ui::end_menu(f.ctx);
+      }
+      ui::end_main_menu_bar(f.ctx);
+    });
+  };
+  frame();
+  // the "View" title sits right of "File" on the bar
+  f.move(file_title.x1 + 20.0f, file_title.y0 + 5.0f);
+  frame();
+  f.move(file_title.x0 + 5, file_title.y0 + 5);
+  frame();
+  f.mouse(true);
+  frame();
+  f.mouse(false);
+  frame();
+  EXPECT_TRUE(file_open);
+  EXPECT_FALSE(view_open);
+  f.move(file_title.x1 + 20.0f, file_title.y0 + 5.0f);  // over "View"
+  frame();
+  frame();
+  EXPECT_FALSE(file_open);
+  EXPECT_TRUE(view_open);
+  frame();  // the menu is drawn (and its rows hit-tested) from its second frame
+  f.move(item.x0 + 10, item.y0 + 4);
+  frame();
+  f.mouse(true);
+  frame();
+  f.mouse(false);
+  frame();
+  EXPECT_TRUE(grid);
+  frame();
+  EXPECT_FALSE(view_open) << "a chosen item closes the menu";
+  EXPECT_LE(file_title.y1, ui::main_menu_bar_height(f.ctx));
 }
 
 }  // namespace
