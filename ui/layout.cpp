@@ -112,7 +112,8 @@ void end_region(Context& ctx, WindowState& w) {
   }
   w.storage.set_float(scroll_key(f.id), std::clamp(scroll, 0.0f, max_scroll));
 
-  w.content_rect = f.content_rect;
+  // The body's rectangle outlives end_window (hit-testing and tests read it next frame).
+  if (!w.regions.empty()) w.content_rect = f.content_rect;
   w.cursor_y = f.cursor_y, w.indent = f.indent, w.line_y = f.line_y, w.line_height = f.line_height;
   w.same_line_x = f.same_line_x, w.cursor_max_x = f.cursor_max_x, w.cursor_max_y = f.cursor_max_y;
 }
