@@ -140,6 +140,20 @@ const char* kBakeUsage =
     "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05)\n"
     "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height\n";
 
+const char* kUiDemoUsage =
+    "usage: silclip ui-demo [--screenshot FILE.png] [--size WxH] [--frames N] [--scale S]\n"
+    "\n"
+    "Opens a window with the demo of the UI toolkit (ui/demo.h): floating windows with every\n"
+    "widget there is (text, buttons, checkboxes, sliders, number fields, separators, indent)\n"
+    "and the frame time. Drag a title bar to move a window; ctrl-click a slider to type a value.\n"
+    "\n"
+    "  --size WxH            window size (default 1280x800)\n"
+    "  --screenshot FILE     draw N frames offscreen at exactly WxH, save the last as PNG and exit\n"
+    "  --frames N            with --screenshot, the frames drawn before the capture so that the\n"
+    "                        layout settles (default 3); without, quit after N frames\n"
+    "  --scale S             the content scale, 0.5 to 4, instead of the monitor's: HiDPI sizes\n"
+    "                        and font on any screen\n";
+
 }  // namespace
 
 const std::vector<CommandInfo>& commands() {
@@ -152,6 +166,7 @@ const std::vector<CommandInfo>& commands() {
       {"bake", "normal and colour maps over the coarse hull's atlas", kBakeUsage, cmd_bake},
       {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderUsage,
        cmd_render},
+      {"ui-demo", "the UI toolkit's widgets in a window (or --screenshot FILE.png)", kUiDemoUsage, cmd_ui_demo},
   };
   return list;
 }

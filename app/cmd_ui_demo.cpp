@@ -1,0 +1,171 @@
+// silclip ui-demo: the UI toolkit's demo windows (ui/demo.h) in a GLFW window, drawn by the GL 3
+// backend (ui/backend_gl3.h) with input from ui/platform_glfw.h; or, with --screenshot, a few
+// frames drawn offscreen and saved.
+//
+// The screenshot is drawn into an offscreen target of exactly WxH and read back from there,
+// not from the window: the hidden window's default framebuffer need not exist (pixel
+// ownership) and need not be WxH (the window scales to the monitor's content scale). The
+// platform layer still runs every frame; only the display size is the target's.
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "gl_context.h"
+#include "io/image_io.h"
+#include "mesh/input_error.h"
+#include "render/gl_program.h"
+#include "render/offscreen_target.h"
+#include "ui/backend_gl3.h"
+#include "ui/demo.h"
+#include "ui/platform_glfw.h"
+
+namespace silclip {
+
+namespace {
+
+struct DemoOptions {
+  std::string screenshot;  // "" : interactive
+  int width = 1280, height = 800;
+  long long frames = 0;    // screenshot: frames before the capture; interactive: 0 = until closed
+  float scale = 0.0f;      // 0: the monitor's content scale
+};
+
+// The background behind the UI windows (opaque, so the PNG is too).
+constexpr float kClear[4] = {0.23f, 0.25f, 0.29f, 1.0f};
+
+// The UI's pieces, torn down while the window and its context still exist (the GlfwSession
+// outlives this): the platform puts the window's callbacks back, the renderer frees its GL
+// objects.
+struct DemoApp {
+  ui::Context ctx;
+  ui::Gl3Renderer renderer;
+  ui::GlfwPlatform platform;
+  ui::DemoState state;
+
+  ~DemoApp() {
+    platform.uninstall();
+    renderer.shutdown();
+  }
+
+  void build_frame() {
+    ctx.begin_frame();
+    renderer.update_font(ctx);  // after begin_frame (which rebuilds the font), before any window
+    ui::show_demo(ctx, state);
+    ctx.end_frame();
+  }
+};
+
+void run_screenshot(GLFWwindow* win, const DemoOptions& o) {
+  DemoApp app;
+  std::string error;
+  if (!app.renderer.init(&error)) throw InputError(error);
+  app.platform.install(win, &app.ctx);
+  app.platform.force_content_scale(o.scale);
+  std::vector<std::uint8_t> image;
+  try {
+    OffscreenTarget target = create_offscreen_target(o.width, o.height);
+    for (long long f = 0; f < o.frames; ++f) {
+      glfwPollEvents();
+      app.platform.new_frame();
+      app.ctx.input.display_size = {static_cast<float>(o.width), static_cast<float>(o.height)};
+      app.build_frame();
+      bind_offscreen_target(target);
+      glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
+      glClear(GL_COLOR_BUFFER_BIT);
+      app.renderer.render(app.ctx.draw_data(), o.width, o.height);
+    }
+    glFinish();
+    image = flip_rows(read_rgba(target), o.width, o.height, 4);
+    const GLenum err = glGetError();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    destroy_offscreen_target(target);
+    if (err != GL_NO_ERROR) {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "0x%04X", err);
+      throw GlError(std::string("drawing the UI failed with GL error ") + buf);
+    }
+  } catch (const GlError& e) {
+    throw InputError(e.what());
+  }
+  write_image_rgba8(o.screenshot, o.width, o.height, image.data());
+  std::printf("ui-demo: %lld frames at %dx%d, content scale %.2f, %zu vertices -> %s\n", o.frames, o.width,
+              o.height, app.ctx.input.content_scale, app.ctx.draw_data().total_vertices, o.screenshot.c_str());
+}
+
+void run_interactive(GLFWwindow* win, const DemoOptions& o) {
+  DemoApp app;
+  std::string error;
+  if (!app.renderer.init(&error)) throw InputError(error);
+  app.platform.install(win, &app.ctx);
+  app.platform.force_content_scale(o.scale);
+  glfwSwapInterval(1);
+  for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
+    glfwPollEvents();
+    app.platform.new_frame();
+    app.build_frame();
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(win, &fw, &fh);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fw, fh);
+    glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+    app.renderer.render(app.ctx.draw_data(), fw, fh);
+    glfwSwapBuffers(win);
+  }
+}
+
+}  // namespace
+
+int cmd_ui_demo(const Args& argv) {
+  const CliArgs a = parse_cli_args("ui-demo", argv,
+                                   {{"--screenshot", true}, {"--size", true}, {"--frames", true}, {"--scale", true}});
+  if (!a.positional.empty())
+    throw InputError("ui-demo takes no MODEL, got '" + a.positional[0] + "'; see silclip ui-demo --help");
+  DemoOptions o;
+  if (a.has("--screenshot")) {
+    o.screenshot = a.value("--screenshot");
+    std::string ext = o.screenshot.size() >= 4 ? o.screenshot.substr(o.screenshot.size() - 4) : "";
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".png") throw InputError("--screenshot " + o.screenshot + ": ui-demo writes .png");
+    // Checked before a window opens (the write itself is atomic and would fail later anyway).
+    const std::filesystem::path parent = std::filesystem::path(o.screenshot).parent_path();
+    std::error_code ec;
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+      throw InputError("--screenshot " + o.screenshot + ": no directory " + parent.string());
+  }
+  if (a.has("--size")) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(a.value("--size").c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+        w < 64 || h < 64 || w > 16384 || h > 16384)
+      throw InputError("--size expects WxH between 64x64 and 16384x16384, got '" + a.value("--size") + "'");
+    o.width = w;
+    o.height = h;
+  }
+  o.frames = a.integer("--frames", o.screenshot.empty() ? 0 : 3, 1, 1000000);
+  o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
+
+  const bool shot = !o.screenshot.empty();
+  std::string error;
+  GlfwSession session;
+  // Hidden and small for a screenshot (it draws offscreen); no multisampling: the UI's
+  // antialiasing is geometric.
+  GLFWwindow* win = open_gl_window(shot ? std::min(o.width, 256) : o.width, shot ? std::min(o.height, 256) : o.height,
+                                   "silclip ui-demo", !shot, 0, &error);
+  if (!win) throw InputError(error);
+  if (shot)
+    run_screenshot(win, o);
+  else
+    run_interactive(win, o);
+  glfwMakeContextCurrent(nullptr);
+  glfwDestroyWindow(win);
+  return 0;
+}
+
+}  // namespace silclip

@@ -1,0 +1,329 @@
+#include "ui/platform_glfw.h"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <utility>
+
+#include "ui/utf8.h"
+
+namespace ui {
+namespace {
+
+// Window → platform, for the callbacks (the window user pointer belongs to the application).
+std::vector<std::pair<GLFWwindow*, GlfwPlatform*>>& registry() {
+  static std::vector<std::pair<GLFWwindow*, GlfwPlatform*>> table;
+  return table;
+}
+
+GlfwPlatform* platform_of(GLFWwindow* w) {
+  for (const auto& entry : registry())
+    if (entry.first == w) return entry.second;
+  return nullptr;
+}
+
+// -1: a key the UI does not use.
+int key_slot(int glfw_key) {
+  Key k;
+  switch (glfw_key) {
+    case GLFW_KEY_TAB: k = Key::Tab; break;
+    case GLFW_KEY_LEFT: k = Key::Left; break;
+    case GLFW_KEY_RIGHT: k = Key::Right; break;
+    case GLFW_KEY_UP: k = Key::Up; break;
+    case GLFW_KEY_DOWN: k = Key::Down; break;
+    case GLFW_KEY_HOME: k = Key::Home; break;
+    case GLFW_KEY_END: k = Key::End; break;
+    case GLFW_KEY_BACKSPACE: k = Key::Backspace; break;
+    case GLFW_KEY_DELETE: k = Key::Delete; break;
+    case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: k = Key::Enter; break;
+    case GLFW_KEY_ESCAPE: k = Key::Escape; break;
+    // Letters by their position on a US keyboard (GLFW's key codes): the shortcuts Ctrl+A/C/V/X.
+    case GLFW_KEY_A: k = Key::A; break;
+    case GLFW_KEY_C: k = Key::C; break;
+    case GLFW_KEY_V: k = Key::V; break;
+    case GLFW_KEY_X: k = Key::X; break;
+    default: return -1;
+  }
+  return kMouseButtonCount + static_cast<int>(k);
+}
+
+// The static callbacks: ours first, then whatever the window had before install().
+void cb_cursor_pos(GLFWwindow* w, double x, double y) {
+  GlfwPlatform* p = platform_of(w);
+  if (!p) return;
+  p->on_cursor_pos(x, y);
+  if (p->previous().cursor_pos) p->previous().cursor_pos(w, x, y);
+}
+void cb_cursor_enter(GLFWwindow* w, int entered) {
+  GlfwPlatform* p = platform_of(w);
+  if (!p) return;
+  p->on_cursor_enter(entered);
+  if (p->previous().cursor_enter) p->previous().cursor_enter(w, entered);
+}
+void cb_mouse_button(GLFWwindow* w, int button, int action, int mods) {
+  GlfwPlatform* p = platform_of(w);
+  if (!p) return;
+  p->on_mouse_button(button, action, mods);
+  if (p->previous().mouse_button) p->previous().mouse_button(w, button, action, mods);
+}
+void cb_scroll(GLFWwindow* w, double dx, double dy) {
+  GlfwPlatform* p = platform_of(w);
+  if (!p) return;
+  p->on_scroll(dx, dy);
+  if (p->previous().scroll) p->previous().scroll(w, dx, dy);
+}
+void cb_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  GlfwPlatform* p = platform_of(w);
+  if (!p) return;
+  p->on_key(key, scancode, action, mods);
+  if (p->previous().key) p->previous().key(w, key, scancode, action, mods);
+}
+void cb_char(GLFWwindow* w, unsigned int codepoint) {
+  GlfwPlatform* p = platform_of(w);
+  if (!p) return;
+  p->on_char(codepoint);
+  if (p->previous().character) p->previous().character(w, codepoint);
+}
+void cb_content_scale(GLFWwindow* w, float xs, float ys) {
+  GlfwPlatform* p = platform_of(w);
+  if (!p) return;
+  p->on_content_scale(xs, ys);
+  if (p->previous().content_scale) p->previous().content_scale(w, xs, ys);
+}
+void cb_focus(GLFWwindow* w, int focused) {
+  GlfwPlatform* p = platform_of(w);
+  if (!p) return;
+  p->on_focus(focused);
+  if (p->previous().focus) p->previous().focus(w, focused);
+}
+
+// A previous callback that is one of ours would call us again, forever.
+template <typename F>
+F unless_ours(F previous, F ours) {
+  return previous == ours ? nullptr : previous;
+}
+
+}  // namespace
+
+GlfwPlatform::~GlfwPlatform() { uninstall(); }
+
+void GlfwPlatform::install(GLFWwindow* window, Context* ctx) {
+  uninstall();
+  if (!window || !ctx) return;
+  // One platform per window: another one installed there steps aside first (so the chain of
+  // previous callbacks never leads back into this file).
+  if (GlfwPlatform* other = platform_of(window)) other->uninstall();
+  window_ = window;
+  ctx_ = ctx;
+  registry().emplace_back(window, this);
+  previous_.cursor_pos = unless_ours(glfwSetCursorPosCallback(window, cb_cursor_pos), &cb_cursor_pos);
+  previous_.cursor_enter = unless_ours(glfwSetCursorEnterCallback(window, cb_cursor_enter), &cb_cursor_enter);
+  previous_.mouse_button = unless_ours(glfwSetMouseButtonCallback(window, cb_mouse_button), &cb_mouse_button);
+  previous_.scroll = unless_ours(glfwSetScrollCallback(window, cb_scroll), &cb_scroll);
+  previous_.key = unless_ours(glfwSetKeyCallback(window, cb_key), &cb_key);
+  previous_.character = unless_ours(glfwSetCharCallback(window, cb_char), &cb_char);
+  previous_.content_scale =
+      unless_ours(glfwSetWindowContentScaleCallback(window, cb_content_scale), &cb_content_scale);
+  previous_.focus = unless_ours(glfwSetWindowFocusCallback(window, cb_focus), &cb_focus);
+
+  ctx->get_clipboard_text = [window]() -> std::string {
+    const char* s = glfwGetClipboardString(window);
+    return s ? std::string(s) : std::string();
+  };
+  ctx->set_clipboard_text = [window](const std::string& s) { glfwSetClipboardString(window, s.c_str()); };
+
+  float xs = 1.0f, ys = 1.0f;
+  glfwGetWindowContentScale(window, &xs, &ys);
+  on_content_scale(xs, ys);
+  if (glfwGetWindowAttrib(window, GLFW_HOVERED)) {
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window, &x, &y);
+    on_cursor_pos(x, y);
+  }
+  queue_.clear();
+  shown_cursor_ = Cursor::Arrow;
+}
+
+void GlfwPlatform::uninstall() {
+  if (!window_) return;
+  glfwSetCursorPosCallback(window_, previous_.cursor_pos);
+  glfwSetCursorEnterCallback(window_, previous_.cursor_enter);
+  glfwSetMouseButtonCallback(window_, previous_.mouse_button);
+  glfwSetScrollCallback(window_, previous_.scroll);
+  glfwSetKeyCallback(window_, previous_.key);
+  glfwSetCharCallback(window_, previous_.character);
+  glfwSetWindowContentScaleCallback(window_, previous_.content_scale);
+  glfwSetWindowFocusCallback(window_, previous_.focus);
+  previous_ = PreviousCallbacks();
+  auto& table = registry();
+  table.erase(std::remove_if(table.begin(), table.end(),
+                             [this](const std::pair<GLFWwindow*, GlfwPlatform*>& e) { return e.second == this; }),
+              table.end());
+  glfwSetCursor(window_, nullptr);
+  for (GLFWcursor*& c : cursors_) {
+    if (c) glfwDestroyCursor(c);
+    c = nullptr;
+  }
+  cursors_created_ = false;
+  if (ctx_) {
+    ctx_->get_clipboard_text = nullptr;
+    ctx_->set_clipboard_text = nullptr;
+  }
+  window_ = nullptr;
+  ctx_ = nullptr;
+  queue_.clear();
+}
+
+bool* GlfwPlatform::slot_state(int slot) {
+  if (slot < kMouseButtonCount) return &ctx_->input.mouse_down[slot];
+  return &ctx_->input.key_down[slot - kMouseButtonCount];
+}
+
+void GlfwPlatform::new_frame() {
+  if (!window_ || !ctx_) return;
+  Input& in = ctx_->input;
+  in.time = glfwGetTime();
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  in.display_size = {static_cast<float>(fw), static_cast<float>(fh)};
+  in.content_scale = forced_scale_ > 0.0f ? forced_scale_ : window_scale_;
+
+  // The queued transitions, oldest first; a slot's second change waits for the next frame, so
+  // begin_frame sees every press and every release (see the header).
+  bool changed[kSlots] = {};
+  deferred_.clear();
+  for (const Event& e : queue_) {
+    if (changed[e.slot]) {
+      deferred_.push_back(e);
+      continue;
+    }
+    bool* state = slot_state(e.slot);
+    if (*state != e.down) {
+      *state = e.down;
+      changed[e.slot] = true;
+    }
+  }
+  queue_.swap(deferred_);
+
+  // The cursor the UI asked for while building the previous frame (begin_frame resets it).
+  if (ctx_->cursor != shown_cursor_) {
+    if (!cursors_created_) {
+      cursors_created_ = true;
+      // A shape GLFW or the system lacks stays nullptr: the default arrow.
+      cursors_[static_cast<int>(Cursor::Arrow)] = glfwCreateStandardCursor(GLFW_ARROW_CURSOR);
+      cursors_[static_cast<int>(Cursor::TextInput)] = glfwCreateStandardCursor(GLFW_IBEAM_CURSOR);
+      cursors_[static_cast<int>(Cursor::Hand)] = glfwCreateStandardCursor(GLFW_HAND_CURSOR);
+      cursors_[static_cast<int>(Cursor::ResizeEW)] = glfwCreateStandardCursor(GLFW_HRESIZE_CURSOR);
+      cursors_[static_cast<int>(Cursor::ResizeNS)] = glfwCreateStandardCursor(GLFW_VRESIZE_CURSOR);
+#ifdef GLFW_RESIZE_ALL_CURSOR
+      cursors_[static_cast<int>(Cursor::ResizeAll)] = glfwCreateStandardCursor(GLFW_RESIZE_ALL_CURSOR);
+#else
+      cursors_[static_cast<int>(Cursor::ResizeAll)] = glfwCreateStandardCursor(GLFW_CROSSHAIR_CURSOR);
+#endif
+    }
+    const int c = static_cast<int>(ctx_->cursor);
+    glfwSetCursor(window_, c >= 0 && c < static_cast<int>(Cursor::Count) ? cursors_[c] : nullptr);
+    shown_cursor_ = ctx_->cursor;
+  }
+}
+
+void GlfwPlatform::on_cursor_pos(double x, double y) {
+  if (!ctx_) return;
+  int ww = 0, wh = 0, fw = 0, fh = 0;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  const double sx = ww > 0 ? static_cast<double>(fw) / ww : 1.0;
+  const double sy = wh > 0 ? static_cast<double>(fh) / wh : 1.0;
+  ctx_->input.mouse_pos = {static_cast<float>(x * sx), static_cast<float>(y * sy)};
+}
+
+void GlfwPlatform::on_cursor_enter(int entered) {
+  if (!ctx_ || entered) return;
+  // Leaving: far away (Input's convention), so nothing stays hot; but not during a drag: the
+  // window keeps getting positions while a button is held, and one frame at "far away" would
+  // throw a dragged slider to its end.
+  for (bool down : ctx_->input.mouse_down)
+    if (down) return;
+  for (const Event& e : queue_)
+    if (e.slot < kMouseButtonCount && e.down) return;
+  ctx_->input.mouse_pos = {-1e30f, -1e30f};
+}
+
+void GlfwPlatform::on_mouse_button(int button, int action, int mods) {
+  if (!ctx_) return;
+  set_modifiers(mods);
+  // GLFW's left, right, middle are 0, 1, 2, as ui::MouseButton's.
+  if (button < 0 || button >= kMouseButtonCount) return;
+  if (action == GLFW_PRESS || action == GLFW_RELEASE) queue_.push_back({button, action == GLFW_PRESS});
+}
+
+void GlfwPlatform::on_scroll(double dx, double dy) {
+  if (!ctx_) return;
+  ctx_->input.wheel.x += static_cast<float>(dx);
+  ctx_->input.wheel.y += static_cast<float>(dy);
+}
+
+void GlfwPlatform::set_modifiers(int mods) {
+  Input& in = ctx_->input;
+  in.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+  in.shift = (mods & GLFW_MOD_SHIFT) != 0;
+  in.alt = (mods & GLFW_MOD_ALT) != 0;
+  if (!in.ctrl) left_ctrl_ = right_ctrl_ = false;
+  if (!in.shift) left_shift_ = right_shift_ = false;
+  if (!in.alt) left_alt_ = right_alt_ = false;
+}
+
+void GlfwPlatform::on_key(int key, int /*scancode*/, int action, int mods) {
+  if (!ctx_) return;
+  Input& in = ctx_->input;
+  // A modifier's own event carries the modifiers from before it on X11 (after it elsewhere),
+  // so the modifier keys are tracked by themselves; other events take `mods` as they are.
+  const bool down = action != GLFW_RELEASE;
+  switch (key) {
+    case GLFW_KEY_LEFT_CONTROL: left_ctrl_ = down; break;
+    case GLFW_KEY_RIGHT_CONTROL: right_ctrl_ = down; break;
+    case GLFW_KEY_LEFT_SHIFT: left_shift_ = down; break;
+    case GLFW_KEY_RIGHT_SHIFT: right_shift_ = down; break;
+    case GLFW_KEY_LEFT_ALT: left_alt_ = down; break;
+    case GLFW_KEY_RIGHT_ALT: right_alt_ = down; break;
+    default: {
+      set_modifiers(mods);
+      const int slot = key_slot(key);
+      if (slot < 0) return;
+      if (action == GLFW_PRESS) {
+        queue_.push_back({slot, true});
+      } else if (action == GLFW_RELEASE) {
+        queue_.push_back({slot, false});
+      } else if (action == GLFW_REPEAT) {
+        queue_.push_back({slot, false});
+        queue_.push_back({slot, true});
+      }
+      return;
+    }
+  }
+  in.ctrl = left_ctrl_ || right_ctrl_;
+  in.shift = left_shift_ || right_shift_;
+  in.alt = left_alt_ || right_alt_;
+}
+
+void GlfwPlatform::on_char(unsigned int codepoint) {
+  if (!ctx_ || codepoint < 0x20 || codepoint == 0x7f) return;
+  utf8_append(ctx_->input.text, codepoint);
+}
+
+void GlfwPlatform::on_content_scale(float xscale, float yscale) {
+  const float s = std::max(xscale, yscale);
+  window_scale_ = s > 0.0f ? s : 1.0f;
+}
+
+void GlfwPlatform::on_focus(int focused) {
+  if (!ctx_ || focused) return;
+  // The releases would go to another window: release everything held (queued, so a press
+  // still waiting in the queue is seen first).
+  for (int slot = 0; slot < kSlots; ++slot) queue_.push_back({slot, false});
+  Input& in = ctx_->input;
+  in.ctrl = in.shift = in.alt = false;
+  left_ctrl_ = right_ctrl_ = left_shift_ = right_shift_ = left_alt_ = right_alt_ = false;
+}
+
+}  // namespace ui
