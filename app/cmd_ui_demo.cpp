@@ -31,6 +31,8 @@ namespace {
 
 struct DemoOptions {
   std::string screenshot;  // "" : interactive
+  std::string layout;      // the layout file; "" : none (screenshots use the default layout)
+  bool reset_layout = false;
   int width = 1280, height = 800;
   long long frames = 0;    // screenshot: frames before the capture; interactive: 0 = until closed
   float scale = 0.0f;      // 0: the monitor's content scale
@@ -48,9 +50,36 @@ struct DemoApp {
   ui::GlfwPlatform platform;
   ui::DemoState state;
 
+  GLuint image_texture = 0;
+
   ~DemoApp() {
     platform.uninstall();
+    if (image_texture != 0) glDeleteTextures(1, &image_texture);
     renderer.shutdown();
+  }
+
+  // The image panel's texture and its CPU copy (for the read-out); nearest filtering, so a
+  // zoomed texel is a crisp square.
+  void make_image() {
+    state.image_w = 256;
+    state.image_h = 192;
+    state.image_rgba = ui::make_demo_image(state.image_w, state.image_h);
+    image_texture = ui::create_texture_rgba8(state.image_w, state.image_h, state.image_rgba.data(), false);
+    state.image = ui::Gl3Renderer::texture_id(image_texture);
+  }
+
+  // The saved layout when there is one (a bad file is reported and left alone: it is replaced
+  // only once the user changes the layout), else the default; changes are saved to `path`.
+  void use_layout(const std::string& path, bool reset) {
+    if (path.empty()) return;
+    std::error_code ec;
+    if (!reset && std::filesystem::exists(path, ec)) {
+      std::string error;
+      if (!state.dock.load_from(path, &error))
+        std::fprintf(stderr, "ui-demo: %s; using the default layout (the file is replaced once you change the layout)\n",
+                     error.c_str());
+    }
+    state.dock.autosave_path = path;
   }
 
   void build_frame() {
@@ -67,6 +96,10 @@ void run_screenshot(GLFWwindow* win, const DemoOptions& o) {
   if (!app.renderer.init(&error)) throw InputError(error);
   app.platform.install(win, &app.ctx);
   app.platform.force_content_scale(o.scale);
+  app.make_image();
+  app.state.showcase = true;
+  if (!o.layout.empty()) app.use_layout(o.layout, o.reset_layout);
+  app.state.dock.autosave_path.clear();  // a screenshot never writes the layout
   std::vector<std::uint8_t> image;
   try {
     OffscreenTarget target = create_offscreen_target(o.width, o.height);
@@ -104,6 +137,8 @@ void run_interactive(GLFWwindow* win, const DemoOptions& o) {
   if (!app.renderer.init(&error)) throw InputError(error);
   app.platform.install(win, &app.ctx);
   app.platform.force_content_scale(o.scale);
+  app.make_image();
+  app.use_layout(o.layout, o.reset_layout);
   glfwSwapInterval(1);
   for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
     glfwPollEvents();
@@ -118,13 +153,19 @@ void run_interactive(GLFWwindow* win, const DemoOptions& o) {
     app.renderer.render(app.ctx.draw_data(), fw, fh);
     glfwSwapBuffers(win);
   }
+  if (app.state.dock.changed() && !app.state.dock.autosave_path.empty()) {
+    std::string error;
+    if (!app.state.dock.save_to(app.state.dock.autosave_path, &error)) std::fprintf(stderr, "ui-demo: %s\n", error.c_str());
+  }
+  if (!app.state.dock.last_error.empty()) std::fprintf(stderr, "ui-demo: %s\n", app.state.dock.last_error.c_str());
 }
 
 }  // namespace
 
 int cmd_ui_demo(const Args& argv) {
   const CliArgs a = parse_cli_args("ui-demo", argv,
-                                   {{"--screenshot", true}, {"--size", true}, {"--frames", true}, {"--scale", true}});
+                                   {{"--screenshot", true}, {"--size", true}, {"--frames", true}, {"--scale", true},
+                                    {"--layout", true}, {"--reset-layout", false}});
   if (!a.positional.empty())
     throw InputError("ui-demo takes no MODEL, got '" + a.positional[0] + "'; see silclip ui-demo --help");
   DemoOptions o;
@@ -150,6 +191,16 @@ int cmd_ui_demo(const Args& argv) {
   }
   o.frames = a.integer("--frames", o.screenshot.empty() ? 0 : 3, 1, 1000000);
   o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
+
+  o.reset_layout = a.has("--reset-layout");
+  if (a.has("--layout")) {
+    o.layout = a.value("--layout");
+    if (o.layout.empty()) throw InputError("--layout expects a file path");
+    std::error_code ec;
+    if (std::filesystem::is_directory(o.layout, ec)) throw InputError("--layout " + o.layout + " is a directory");
+  } else if (o.screenshot.empty()) {
+    o.layout = ui::DockSpace::config_path("ui-demo-layout.txt");
+  }
 
   const bool shot = !o.screenshot.empty();
   std::string error;

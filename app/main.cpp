@@ -141,14 +141,22 @@ const char* kBakeUsage =
     "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height\n";
 
 const char* kUiDemoUsage =
-    "usage: silclip ui-demo [--screenshot FILE.png] [--size WxH] [--frames N] [--scale S]\n"
+    "usage: silclip ui-demo [--layout FILE] [--reset-layout] [--screenshot FILE.png] [--size WxH]\n"
+    "                       [--frames N] [--scale S]\n"
     "\n"
-    "Opens a window with the demo of the UI toolkit (ui/demo.h): floating windows with every\n"
-    "widget there is (text, buttons, checkboxes, sliders, number fields, separators, indent)\n"
-    "and the frame time. Drag a title bar to move a window; ctrl-click a slider to type a value.\n"
+    "Opens a window with the demo of the UI toolkit (ui/demo.h): every widget there is, in\n"
+    "panels docked under a menu bar. Drag a tab out of its bar to float a panel, onto one of the\n"
+    "five drop targets of a panel to dock it there (centre: as a tab), drag the gaps between\n"
+    "panels to resize; the x on a tab closes a panel, Panels reopens it or resets the layout.\n"
+    "Ctrl-click a slider or a drag field to type a value. The layout is saved when you change it.\n"
     "\n"
+    "  --layout FILE         the layout file (default $XDG_CONFIG_HOME/silclip/ui-demo-layout.txt,\n"
+    "                        else ~/.config/silclip/ui-demo-layout.txt); read at start, written\n"
+    "                        atomically after each change, never with the default layout\n"
+    "  --reset-layout        start from the default layout (the file is replaced on the first change)\n"
     "  --size WxH            window size (default 1280x800)\n"
-    "  --screenshot FILE     draw N frames offscreen at exactly WxH, save the last as PNG and exit\n"
+    "  --screenshot FILE     draw N frames offscreen at exactly WxH, save the last as PNG and exit;\n"
+    "                        the default layout unless --layout is given; the layout is not saved\n"
     "  --frames N            with --screenshot, the frames drawn before the capture so that the\n"
     "                        layout settles (default 3); without, quit after N frames\n"
     "  --scale S             the content scale, 0.5 to 4, instead of the monitor's: HiDPI sizes\n"
@@ -166,7 +174,7 @@ const std::vector<CommandInfo>& commands() {
       {"bake", "normal and colour maps over the coarse hull's atlas", kBakeUsage, cmd_bake},
       {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderUsage,
        cmd_render},
-      {"ui-demo", "the UI toolkit's widgets in a window (or --screenshot FILE.png)", kUiDemoUsage, cmd_ui_demo},
+      {"ui-demo", "the UI toolkit's widgets in docked panels (or --screenshot FILE.png)", kUiDemoUsage, cmd_ui_demo},
   };
   return list;
 }

@@ -3,78 +3,43 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <utility>
-#include <vector>
 
+#include "ui/color.h"
+#include "ui/combo.h"
+#include "ui/drag.h"
 #include "ui/layout.h"
+#include "ui/menu.h"
+#include "ui/plot.h"
+#include "ui/popup.h"
+#include "ui/table.h"
+#include "ui/tree.h"
 #include "ui/widgets.h"
 
 namespace ui {
 namespace {
 
-// First positions of the demo's windows, packed in shelves: each window goes into the first
-// row that has room left of the display's right edge (and is tall enough, unless it is the
-// last row), else into a new row below; so none overlaps another while the display has room.
-// A window for which there is no room left is cascaded from the top-left corner instead, so its
-// title bar stays on screen. Sizes are logical pixels, scaled by the content scale like
-// everything else. Only the first frame's placement matters (windows then stay where the user
-// drags them).
-class WindowFlow {
- public:
-  explicit WindowFlow(const Context& ctx)
-      : scale_(ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f),
-        margin_(std::round(12.0f * scale_)),
-        display_(ctx.input.display_size) {}
+const char* const kPanelBasics = "Basics";
+const char* const kPanelValues = "Values";
+const char* const kPanelTree = "Tree";
+const char* const kPanelTable = "Table";
+const char* const kPanelImage = "Image";
+const char* const kPanelPlots = "Plots";
+const char* const kPanelStats = "Stats";
+const char* const kPanelHelp = "Help";
 
-  // The first position and the size of the next window of `logical_w` × `logical_h`.
-  std::pair<Vec2, Vec2> next(float logical_w, float logical_h) {
-    const Vec2 size{std::round(logical_w * scale_), std::round(logical_h * scale_)};
-    for (std::size_t i = 0; i < rows_.size(); ++i) {
-      Row& r = rows_[i];
-      const bool last = i + 1 == rows_.size();
-      if (r.x + size.x <= display_.x && (last || size.y <= r.height)) return place(r, size);
-    }
-    const float y = rows_.empty() ? margin_ : rows_.back().y + rows_.back().height + margin_;
-    if (!rows_.empty() && y + size.y > display_.y) {
-      const float step = std::round(28.0f * scale_) * static_cast<float>(++cascaded_);
-      return {{margin_ + step, margin_ + step}, size};
-    }
-    rows_.push_back({y, 0.0f, margin_});
-    return place(rows_.back(), size);
-  }
-
- private:
-  struct Row {
-    float y, height, x;  // x: where the next window in the row starts
-  };
-  std::pair<Vec2, Vec2> place(Row& r, Vec2 size) {
-    const Vec2 pos{r.x, r.y};
-    r.x += size.x + margin_;
-    r.height = std::max(r.height, size.y);
-    return {pos, size};
-  }
-
-  float scale_, margin_;
-  Vec2 display_;
-  std::vector<Row> rows_;
-  int cascaded_ = 0;
-};
-
-// Text, buttons, checkboxes, same_line, indent and separators.
-void demo_window_basic(Context& ctx, DemoState& s, std::pair<Vec2, Vec2> place) {
-  begin_window(ctx, "Basic widgets", place.first, place.second);
+// Text, buttons, checkboxes, radio buttons, tooltips, progress bars and colour swatches.
+void panel_basics(Context& ctx, DemoState& s) {
   text(ctx, "Immediate-mode UI, drawn by ui::Gl3Renderer.");
   text_disabled(ctx, "text_disabled: greyed-out text");
   separator(ctx);
-
   if (button(ctx, "Click me")) ++s.clicks;
+  item_tooltip(ctx, "A tooltip: hover any item that has one");
   same_line(ctx);
   if (button(ctx, "Reset")) s.clicks = 0;
   same_line(ctx);
-  char buf[64];
+  char buf[96];
   std::snprintf(buf, sizeof buf, "clicked %d times", s.clicks);
   text(ctx, buf);
-
   checkbox(ctx, "Show details", &s.show_details);
   checkbox(ctx, "Wireframe", &s.wireframe);
   if (s.show_details) {
@@ -84,26 +49,146 @@ void demo_window_basic(Context& ctx, DemoState& s, std::pair<Vec2, Vec2> place) 
     unindent(ctx);
   }
   separator(ctx);
+  radio_button(ctx, "Original", &s.mode, 0);
+  same_line(ctx);
+  radio_button(ctx, "Coarse", &s.mode, 1);
+  same_line(ctx);
+  radio_button(ctx, "Clipped", &s.mode, 2);
+  progress_bar(ctx, s.progress);
+  progress_bar(ctx, 1.0f, {-1.0f, 0.0f}, "baked 512 x 512");
+  color_swatch(ctx, "front##sw", rgba(90, 160, 255));
+  same_line(ctx);
+  color_swatch(ctx, "back##sw", rgba(255, 120, 80));
+  same_line(ctx);
+  color_swatch(ctx, "silhouette##sw", rgba(255, 230, 90, 128));
   text(ctx, "Latin-1: caf\xc3\xa9, na\xc3\xafve, \xc2\xb1" "5 \xc2\xb0" "C");
-  end_window(ctx);
+
+  if (s.showcase) {
+    // Pinned beside the first button for the screenshot.
+    const Rect r = ctx.current_window()->rect;
+    begin_tooltip(ctx, {r.x0 + 150.0f * ctx.input.content_scale, r.y0 + 96.0f * ctx.input.content_scale});
+    text(ctx, "A tooltip: hover any item that has one");
+    end_tooltip(ctx);
+  }
 }
 
-// Sliders and number fields (ctrl-click a slider to type a value).
-void demo_window_values(Context& ctx, DemoState& s, std::pair<Vec2, Vec2> place) {
-  begin_window(ctx, "Sliders and inputs", place.first, place.second);
+// Sliders, drags, number fields, a combo and a colour editor.
+void panel_values(Context& ctx, DemoState& s) {
   slider_float(ctx, "opacity", &s.opacity, 0.0f, 1.0f, "%.2f");
   slider_float(ctx, "angle", &s.angle, -180.0f, 180.0f, "%.1f deg");
   slider_int(ctx, "faces", &s.faces, 4, 5000);
   slider_int(ctx, "level", &s.level, 0, 6);
-  separator(ctx);
+  drag_float(ctx, "scale", &s.scale, 0.01f, 0.01f, 100.0f, "%.2f");
+  drag_int(ctx, "offset", &s.offset, 0.25f);
   input_float(ctx, "epsilon", &s.epsilon, "%.4f");
   input_int(ctx, "seed", &s.seed);
-  text_disabled(ctx, "ctrl-click a slider to type; Enter commits");
-  end_window(ctx);
+  color_edit(ctx, "tint", s.tint);
+  if (button(ctx, "Open a popup")) open_popup(ctx, "demo popup");
+  if (begin_popup(ctx, "demo popup")) {
+    text(ctx, "A popup: a press outside closes it");
+    if (button(ctx, "Close")) close_current_popup(ctx);
+    end_popup(ctx);
+  }
+  text_disabled(ctx, "ctrl-click a slider or drag to type");
+  static const char* const kModes[] = {"original", "coarse", "clipped", "clipped-aa", "stencil", "silhouette"};
+  combo(ctx, "mode", &s.render_mode, kModes, 6);
+  if (s.showcase && ctx.frame() == 1) {
+    const Rect r = ctx.current_window()->last_item;
+    open_popup(ctx, "mode", {r.x0, r.y1}, item_width(ctx));
+  }
 }
 
-// Frame time (the last frame and the mean over the history), draw data and font.
-void demo_window_stats(Context& ctx, DemoState& s, std::pair<Vec2, Vec2> place) {
+// Collapsing headers and tree nodes (the forest panel's way of listing nodes).
+void panel_tree(Context& ctx, DemoState&) {
+  if (collapsing_header(ctx, "Anchored-cone forest", true)) {
+    if (tree_node(ctx, "root 0: 1,204 edges", true)) {
+      if (tree_node(ctx, "node 12: theta 41.2 deg", true)) {
+        tree_node_ex(ctx, "leaf 97: 3 edges", kTreeNodeLeaf);
+        tree_pop(ctx);
+        tree_node_ex(ctx, "leaf 98: 5 edges", kTreeNodeLeaf | kTreeNodeSelected);
+        tree_pop(ctx);
+        tree_pop(ctx);
+      }
+      if (tree_node(ctx, "node 13: theta 12.9 deg")) {
+        text(ctx, "(closed by default)");
+        tree_pop(ctx);
+      }
+      tree_pop(ctx);
+    }
+    if (tree_node(ctx, "root 1: 877 edges")) tree_pop(ctx);
+  }
+  if (collapsing_header(ctx, "Hull sequence")) text(ctx, "levels 500 ... 69,674 faces");
+}
+
+// A 10,000-row table: only the visible rows are submitted.
+void panel_table(Context& ctx, DemoState& s) {
+  constexpr int kRows = 10000;
+  if (!begin_table(ctx, "faces", 4, {0.0f, -1.0f}, kTableRowBg | kTableBorders)) return;
+  table_setup_column(ctx, "level", 60.0f, kColumnFixed);
+  table_setup_column(ctx, "faces");
+  table_setup_column(ctx, "volume ratio");
+  table_setup_column(ctx, "nested", 70.0f, kColumnFixed);
+  table_headers_row(ctx);
+  ListClipper clip(ctx, kRows, table_row_height(ctx));
+  char buf[48];
+  for (int i = clip.first(); i < clip.last(); ++i) {
+    table_next_row(ctx);
+    ctx.push_id(i);
+    table_next_column(ctx);
+    std::snprintf(buf, sizeof buf, "%d", i);
+    if (selectable(ctx, buf, s.selected_row == i)) s.selected_row = i;
+    table_next_column(ctx);
+    std::snprintf(buf, sizeof buf, "%d", 69674 - 6 * i);
+    text(ctx, buf);
+    table_next_column(ctx);
+    std::snprintf(buf, sizeof buf, "%.4f", 1.0 + 0.1 * std::exp(-i / 1500.0) * (1.0 + 0.2 * std::sin(i * 0.37)));
+    text(ctx, buf);
+    table_next_column(ctx);
+    text(ctx, i % 97 == 13 ? "no" : "yes");
+    ctx.pop_id();
+  }
+  clip.end();
+  end_table(ctx);
+}
+
+// The image view: wheel zooms about the mouse, drag pans, double-click fits; the texel under
+// the mouse is read out from the CPU copy.
+void panel_image(Context& ctx, DemoState& s) {
+  ImageReadout px;
+  const float h = std::max(ctx.frame_height() * 4.0f, ctx.current_window()->content_rect.height() - 2.0f * ctx.frame_height());
+  image_view(ctx, "demo image", s.image, s.image_w, s.image_h, {0.0f, std::round(h)}, &s.image_view, &px);
+  char buf[128];
+  if (px.valid && !s.image_rgba.empty()) {
+    const std::uint8_t* p = &s.image_rgba[(static_cast<std::size_t>(px.y) * static_cast<std::size_t>(s.image_w) +
+                                           static_cast<std::size_t>(px.x)) * 4];
+    std::snprintf(buf, sizeof buf, "texel (%d, %d) = %u %u %u %u   zoom %.2fx", px.x, px.y, p[0], p[1], p[2], p[3],
+                  static_cast<double>(s.image_view.zoom));
+  } else {
+    std::snprintf(buf, sizeof buf, "%d x %d, zoom %.2fx: wheel zooms, drag pans, double-click fits", s.image_w,
+                  s.image_h, static_cast<double>(s.image_view.zoom));
+  }
+  text(ctx, buf);
+}
+
+// Speed against size, the paper's Figure 9 as measured here (docs/benchmarks.md), log-log.
+void panel_plots(Context& ctx, DemoState&) {
+  static const double kSil[] = {126, 574, 1848, 3026, 3416};
+  static const double kTree[] = {1.5, 10.2, 35.5, 65.2, 106.9};
+  static const double kBrute[] = {2.0, 11.4, 46.0, 100.3, 223.6};
+  PlotAxes axes;
+  axes.x_label = "silhouette edges";
+  axes.y_label = "us per view";
+  axes.log_x = axes.log_y = true;
+  const float h = std::max(ctx.frame_height() * 6.0f, ctx.current_window()->content_rect.height() - 4.0f);
+  if (begin_plot(ctx, "Extraction time (bunny hull levels)", {0.0f, std::round(h)}, axes)) {
+    plot_line(ctx, "anchored-cone forest", kSil, kTree, 5);
+    plot_scatter(ctx, "forest (points)", kSil, kTree, 5);
+    plot_line(ctx, "brute force", kSil, kBrute, 5);
+    end_plot(ctx);
+  }
+}
+
+void panel_stats(Context& ctx, DemoState& s) {
   const float dt = ctx.delta_time();
   if (ctx.frame() > 1) {
     s.frame_times[s.frame_count % DemoState::kFrameHistory] = dt;
@@ -113,37 +198,107 @@ void demo_window_stats(Context& ctx, DemoState& s, std::pair<Vec2, Vec2> place) 
   double sum = 0.0;
   for (int i = 0; i < n; ++i) sum += s.frame_times[i];
   const double mean = n > 0 ? sum / n : 0.0;
-
-  begin_window(ctx, "Stats", place.first, place.second);
   char buf[160];
-  std::snprintf(buf, sizeof buf, "frame %.2f ms", dt * 1000.0);
+  std::snprintf(buf, sizeof buf, "frame %.2f ms, mean %.2f ms over %d", dt * 1000.0, mean * 1000.0, n);
   text(ctx, buf);
-  std::snprintf(buf, sizeof buf, "mean %.2f ms (%.0f fps) over %d frames", mean * 1000.0,
-                mean > 0.0 ? 1.0 / mean : 0.0, n);
-  text(ctx, buf);
-  separator(ctx);
   // draw_data() is still the previous frame's until end_frame.
   const DrawData& dd = ctx.draw_data();
-  std::snprintf(buf, sizeof buf, "%zu lists, %zu vertices, %zu indices", dd.lists.size(),
-                dd.total_vertices, dd.total_indices);
+  std::size_t cmds = 0;
+  for (const DrawList* l : dd.lists) cmds += l->commands.size();
+  std::snprintf(buf, sizeof buf, "%zu lists, %zu draw calls, %zu vertices", dd.lists.size(), cmds, dd.total_vertices);
   text(ctx, buf);
-  std::snprintf(buf, sizeof buf, "display %.0f x %.0f, scale %.2f", ctx.input.display_size.x,
-                ctx.input.display_size.y, ctx.input.content_scale);
+  std::snprintf(buf, sizeof buf, "display %.0f x %.0f, scale %.2f", ctx.input.display_size.x, ctx.input.display_size.y,
+                ctx.input.content_scale);
   text(ctx, buf);
   const Font& f = ctx.font();
-  std::snprintf(buf, sizeof buf, "font %.0f px, %s, atlas %d x %d", f.pixel_size(),
-                f.is_bitmap() ? "bitmap" : "TrueType", f.atlas_width(), f.atlas_height());
+  std::snprintf(buf, sizeof buf, "font %.0f px, %s", f.pixel_size(), f.is_bitmap() ? "bitmap" : "TrueType");
   text(ctx, buf);
-  end_window(ctx);
 }
+
+void panel_help(Context& ctx, DemoState&) {
+  text(ctx, "Drag a tab out of its bar to float it; drag it onto");
+  text(ctx, "a drop target to dock it; drag the gaps to resize.");
+  text(ctx, "Panels > (un)check a panel to close or reopen it.");
+  text(ctx, "The layout is saved when you change it.");
+}
+
+struct Panel {
+  const char* name;
+  void (*body)(Context&, DemoState&);
+};
+const Panel kPanels[] = {{kPanelBasics, panel_basics}, {kPanelValues, panel_values}, {kPanelTree, panel_tree},
+                         {kPanelTable, panel_table},   {kPanelImage, panel_image},   {kPanelPlots, panel_plots},
+                         {kPanelStats, panel_stats},   {kPanelHelp, panel_help}};
 
 }  // namespace
 
-void show_demo(Context& ctx, DemoState& state) {
-  WindowFlow flow(ctx);
-  demo_window_basic(ctx, state, flow.next(340.0f, 240.0f));
-  demo_window_values(ctx, state, flow.next(360.0f, 215.0f));
-  demo_window_stats(ctx, state, flow.next(330.0f, 155.0f));
+std::vector<std::uint8_t> make_demo_image(int width, int height) {
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(std::max(0, width)) * static_cast<std::size_t>(std::max(0, height)) * 4);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(width);
+      const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(height);
+      const float dx = u - 0.5f, dy = v - 0.5f;
+      const float r = std::sqrt(dx * dx + dy * dy);
+      const bool checker = ((x / 8) + (y / 8)) % 2 == 0;
+      const bool ring = std::fabs(r - 0.3f) < 0.02f;
+      std::uint8_t* p = &px[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4];
+      p[0] = static_cast<std::uint8_t>(ring ? 255 : 40 + 180 * u);
+      p[1] = static_cast<std::uint8_t>(ring ? 230 : 40 + 160 * v);
+      p[2] = static_cast<std::uint8_t>(ring ? 90 : (checker ? 200 : 120));
+      p[3] = 255;
+    }
+  }
+  return px;
+}
+
+DemoState::DemoState() {
+  dock.default_layout = demo_default_layout;
+  demo_default_layout(dock);
+}
+
+void demo_default_layout(DockSpace& d) {
+  // | Basics        | Plots              | Values       |
+  // |---------------|--------------------|--------------|
+  // | Tree          | Image   | Table    | Stats, Help  |
+  d.clear();
+  d.dock(kPanelBasics, 0);
+  const int rest = d.split(0, DropSide::Right, 0.74f);
+  d.dock(kPanelPlots, rest);
+  const int right = d.split(d.leaf_of(kPanelPlots), DropSide::Right, 0.33f);
+  d.dock(kPanelValues, right);
+  const int tree = d.split(d.leaf_of(kPanelBasics), DropSide::Bottom, 0.36f);
+  d.dock(kPanelTree, tree);
+  const int bottom = d.split(d.leaf_of(kPanelPlots), DropSide::Bottom, 0.5f);
+  d.dock(kPanelImage, bottom);
+  const int table = d.split(d.leaf_of(kPanelImage), DropSide::Right, 0.5f);
+  d.dock(kPanelTable, table);
+  const int stats = d.split(d.leaf_of(kPanelValues), DropSide::Bottom, 0.36f);
+  d.dock(kPanelHelp, stats);
+  d.dock(kPanelStats, d.leaf_of(kPanelHelp));
+}
+
+void show_demo(Context& ctx, DemoState& s) {
+  if (begin_main_menu_bar(ctx)) {
+    if (begin_menu(ctx, "Panels")) {
+      s.dock.panels_menu(ctx);
+      end_menu(ctx);
+    }
+    if (begin_menu(ctx, "Help")) {
+      text(ctx, "silclip ui-demo: every widget of ui/, docked.");
+      text_disabled(ctx, "The layout file:");
+      text_disabled(ctx, s.dock.autosave_path.empty() ? "(not saved)" : s.dock.autosave_path.c_str());
+      end_menu(ctx);
+    }
+    end_main_menu_bar(ctx);
+  }
+  const float top = main_menu_bar_height(ctx);
+  s.dock.begin(ctx, {0.0f, top, ctx.input.display_size.x, std::max(top, ctx.input.display_size.y)});
+  for (const Panel& p : kPanels) {
+    if (s.dock.begin_panel(ctx, p.name)) p.body(ctx, s);
+    s.dock.end_panel(ctx);
+  }
+  s.dock.end(ctx);
 }
 
 }  // namespace ui

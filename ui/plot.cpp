@@ -265,16 +265,25 @@ const PlotResult& end_plot(Context& ctx) {
   draw_grid(dl, area, r.x, r.x_ticks.major, true, rgba(255, 255, 255, 34));
   draw_grid(dl, area, r.y, r.y_ticks.major, false, rgba(255, 255, 255, 34));
   char buf[160];
+  // A label that would overlap the previous one is left out (the ticks of a log axis crowd
+  // towards the top of each decade); its grid line stays.
+  float last_y = 1e30f;
   for (double t : r.y_ticks.major) {
     format_tick(t, r.y_ticks.precision, buf, sizeof buf);
     const float tw = font.text_width(buf);
-    dl.add_text(font, {area.x0 - gap - tw, r.y.to_screen(t) - lh * 0.5f}, m.text_disabled, buf);
+    const float y = r.y.to_screen(t) - lh * 0.5f;
+    if (std::fabs(y - last_y) < lh) continue;
+    dl.add_text(font, {area.x0 - gap - tw, y}, m.text_disabled, buf);
+    last_y = y;
   }
+  float last_right = -1e30f;
   for (double t : r.x_ticks.major) {
     format_tick(t, r.x_ticks.precision, buf, sizeof buf);
     const float tw = font.text_width(buf);
     const float x = std::clamp(r.x.to_screen(t) - tw * 0.5f, frame.x0, std::max(frame.x0, frame.x1 - tw));
+    if (x < last_right + lh * 0.5f) continue;
     dl.add_text(font, {x, area.y1 + gap}, m.text_disabled, buf);
+    last_right = x + tw;
   }
   if (!b.title.empty()) {
     const float tw = font.text_width(b.title);

@@ -73,7 +73,10 @@ void close_current_popup(Context& ctx) {
 
 void begin_tooltip(Context& ctx) {
   const float offset = 16.0f * ctx.input.content_scale;
-  const Vec2 pos = ctx.mouse_pos() + Vec2{offset, offset};
+  begin_tooltip(ctx, ctx.mouse_pos() + Vec2{offset, offset});
+}
+
+void begin_tooltip(Context& ctx, Vec2 pos) {
   ctx.set_next_window_rect(rect_from_size(pos, {0.0f, 0.0f}));
   begin_window(ctx, "##tooltip", pos, {0.0f, 0.0f}, kWindowTooltip | kWindowAutoSize);
 }

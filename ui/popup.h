@@ -33,6 +33,8 @@ void end_popup(Context& ctx);
 void close_current_popup(Context& ctx);
 
 void begin_tooltip(Context& ctx);
+// A tooltip with its top-left at `pos` instead of beside the mouse.
+void begin_tooltip(Context& ctx, Vec2 pos);
 void end_tooltip(Context& ctx);
 void set_tooltip(Context& ctx, std::string_view text);
 

@@ -22,6 +22,8 @@ struct Style {
   float resize_grip_size = 14.0f;     // side of the lower-right resize triangle
   float popup_rounding = 3.0f;
   float item_width_fraction = 0.65f;  // default widget width, a fraction of the content width
+  float cell_padding_x = 4.0f;   // a table cell's content inset from its column's edges
+  float cell_padding_y = 2.0f;   // ... and from its row's top and bottom
 
   Color text = rgba(230, 232, 235);
   Color text_disabled = rgba(128, 132, 138);
@@ -48,6 +50,15 @@ struct Style {
   Color resize_grip = rgba(70, 100, 150, 120);
   Color resize_grip_hovered = rgba(90, 130, 200, 200);
   Color child_bg = rgba(0, 0, 0, 40);
+  Color header = rgba(58, 90, 140, 140);           // selected selectable, collapsing header
+  Color header_hovered = rgba(72, 110, 170, 190);
+  Color header_active = rgba(82, 124, 190, 230);
+  Color progress_fill = rgba(96, 150, 230);
+  Color table_header_bg = rgba(46, 52, 64);
+  Color table_row_bg_alt = rgba(255, 255, 255, 12);  // every other row, over the window
+  Color table_border = rgba(70, 74, 82);
+  Color checker_light = rgba(204, 204, 204);        // behind a translucent colour swatch
+  Color checker_dark = rgba(128, 128, 128);
 
   // This style with every size multiplied by `scale` (colours unchanged).
   Style scaled(float scale) const {
@@ -55,7 +66,8 @@ struct Style {
     for (float* f : {&s.window_padding, &s.window_rounding, &s.window_border, &s.frame_padding_x,
                      &s.frame_padding_y, &s.frame_rounding, &s.item_spacing_x, &s.item_spacing_y,
                      &s.inner_spacing_x, &s.indent_spacing, &s.grab_width, &s.scrollbar_size,
-                     &s.grab_min_size, &s.resize_grip_size, &s.popup_rounding})
+                     &s.grab_min_size, &s.resize_grip_size, &s.popup_rounding, &s.cell_padding_x,
+                     &s.cell_padding_y})
       *f *= scale;
     return s;
   }

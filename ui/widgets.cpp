@@ -6,79 +6,22 @@
 #include <cstdlib>
 
 #include "ui/layout.h"
+#include "ui/popup.h"
 #include "ui/text_edit.h"
+#include "ui/widget_util.h"
 
 namespace ui {
 namespace {
 
-// A widget's id from its label, registered for the duplicate check and recorded as the last
-// item's id.
-Id item_id(Context& ctx, std::string_view label) {
-  const Id id = ctx.get_id(label);
-  ctx.register_item(id, label);
-  return id;
-}
-
-void set_last_item(Context& ctx, Id id, const Rect& bb) {
-  WindowState& w = *ctx.current_window();
-  w.last_item = bb;
-  w.last_item_id = id;
-}
-
-// False when `r` lies entirely outside the clip rectangle (laid out, not drawn).
-bool visible(Context& ctx, const Rect& r) {
-  return r.overlaps(ctx.current_window()->draw_list.clip_rect());
-}
-
-void draw_label(Context& ctx, const Rect& frame, std::string_view shown) {
-  if (shown.empty()) return;
-  const Style& m = ctx.metrics();
-  ctx.current_window()->draw_list.add_text(
-      ctx.font(), {frame.x1 + m.inner_spacing_x, frame.y0 + m.frame_padding_y}, m.text, shown);
-}
-
-// Width of a framed widget plus its label on the right.
-Vec2 framed_size(Context& ctx, float frame_w, std::string_view shown) {
-  const float label_w = shown.empty() ? 0.0f : ctx.metrics().inner_spacing_x + ctx.font().text_width(shown);
-  return {frame_w + label_w, ctx.frame_height()};
-}
-
-// A framed widget's place: its id, the label text shown, the whole item (frame plus label on
-// the right) laid out and recorded as the last item, and the frame itself.
-struct FramedItem {
-  Id id;
-  std::string_view shown;
-  Rect bb, frame;
-};
-
-FramedItem place_framed_item(Context& ctx, std::string_view label) {
-  FramedItem f;
-  f.id = item_id(ctx, label);
-  f.shown = label_display_text(label);
-  const float frame_w = item_width(ctx);
-  f.bb = layout_item(ctx, framed_size(ctx, frame_w, f.shown));
-  f.frame = Rect{f.bb.x0, f.bb.y0, f.bb.x0 + frame_w, f.bb.y1};
-  set_last_item(ctx, f.id, f.bb);
-  return f;
-}
-
-bool parse_number(const std::string& s, double* out) {
-  const char* begin = s.c_str();
-  char* end = nullptr;
-  const double v = std::strtod(begin, &end);
-  if (end == begin || !std::isfinite(v)) return false;
-  while (*end == ' ') ++end;
-  if (*end != '\0') return false;
-  *out = v;
-  return true;
-}
-
-void format_number(char* buf, std::size_t size, const char* format, double v, bool integer) {
-  if (integer)
-    std::snprintf(buf, size, format, static_cast<int>(std::lround(v)));
-  else
-    std::snprintf(buf, size, format, v);
-}
+using detail::draw_label;
+using detail::format_number;
+using detail::FramedItem;
+using detail::item_id;
+using detail::parse_number;
+using detail::place_framed_item;
+using detail::set_last_item;
+using detail::visible;
+using detail::framed_size;
 
 // The slider behind slider_float and slider_int, on doubles.
 bool slider_scalar(Context& ctx, std::string_view label, double* value, double min, double max,
@@ -284,6 +227,103 @@ void separator(Context& ctx) {
   const float thickness = std::max(1.0f, std::round(ctx.input.content_scale));
   const Rect bb = layout_item(ctx, {content_width(ctx), thickness});
   if (visible(ctx, bb)) ctx.current_window()->draw_list.add_rect_filled(bb, ctx.metrics().separator);
+}
+
+bool radio_button(Context& ctx, std::string_view label, bool active) {
+  if (!ctx.current_window()) return false;
+  const Id id = item_id(ctx, label);
+  const std::string_view shown = label_display_text(label);
+  const Style& m = ctx.metrics();
+  const float box = ctx.frame_height();
+  const Rect bb = layout_item(ctx, framed_size(ctx, box, shown));
+  set_last_item(ctx, id, bb);
+  const ItemInteraction it = ctx.interact(id, bb);
+  if (visible(ctx, bb)) {
+    DrawList& dl = ctx.current_window()->draw_list;
+    const Vec2 center{bb.x0 + box * 0.5f, bb.y0 + box * 0.5f};
+    const float radius = (box - 1.0f) * 0.5f;  // the fringe adds half a pixel outside
+    dl.add_circle_filled(center, radius,
+                         it.held ? m.frame_bg_active : it.hovered ? m.frame_bg_hovered : m.frame_bg);
+    if (active) dl.add_circle_filled(center, std::max(2.0f, radius * 0.45f), m.check_mark);
+    draw_label(ctx, {bb.x0, bb.y0, bb.x0 + box, bb.y1}, shown);
+  }
+  return it.clicked;
+}
+
+bool radio_button(Context& ctx, std::string_view label, int* value, int v_button) {
+  const bool clicked = radio_button(ctx, label, *value == v_button);
+  if (clicked) *value = v_button;
+  return clicked;
+}
+
+bool selectable(Context& ctx, std::string_view label, bool selected, Vec2 size) {
+  WindowState* w = ctx.current_window();
+  if (!w) return false;
+  const Id id = item_id(ctx, label);
+  const std::string_view shown = label_display_text(label);
+  const Style& m = ctx.metrics();
+  const Vec2 ts = ctx.font().text_size(shown);
+  // At least as wide as the text, so an auto-sized popup grows to its widest row.
+  const Vec2 s{size.x > 0.0f ? size.x : std::max(content_width(ctx), ts.x),
+               size.y > 0.0f ? size.y : std::max(ts.y, ctx.font().line_height())};
+  const Rect bb = layout_item(ctx, {std::round(s.x), std::round(s.y)});
+  const float above = std::floor(m.item_spacing_y * 0.5f);
+  const Rect hit{bb.x0, bb.y0 - above, bb.x1, bb.y1 + (m.item_spacing_y - above)};
+  set_last_item(ctx, id, hit);
+  const ItemInteraction it = ctx.interact(id, hit);
+  if (visible(ctx, hit)) {
+    DrawList& dl = w->draw_list;
+    if (selected || it.hovered || it.held)
+      dl.add_rect_filled(hit, (it.held && it.hovered) ? m.header_active : it.hovered ? m.header_hovered : m.header);
+    const bool overflow = ts.x > bb.width();
+    if (overflow) dl.push_clip_rect(bb);
+    dl.add_text(ctx.font(), {bb.x0, bb.y0 + std::floor((bb.height() - ts.y) * 0.5f)}, m.text, shown);
+    if (overflow) dl.pop_clip_rect();
+  }
+  if (it.clicked && (w->flags & kWindowPopup)) close_current_popup(ctx);
+  return it.clicked;
+}
+
+void progress_bar(Context& ctx, float fraction, Vec2 size, std::string_view overlay) {
+  if (!ctx.current_window()) return;
+  const Style& m = ctx.metrics();
+  const float f = std::isnan(fraction) ? 0.0f : std::clamp(fraction, 0.0f, 1.0f);
+  const Vec2 s{size.x < 0.0f ? content_width(ctx) : size.x == 0.0f ? item_width(ctx) : size.x,
+               size.y > 0.0f ? size.y : ctx.frame_height()};
+  const Rect bb = layout_item(ctx, {std::round(s.x), std::round(s.y)});
+  if (!visible(ctx, bb)) return;
+  DrawList& dl = ctx.current_window()->draw_list;
+  dl.add_rect_filled(bb, m.frame_bg, m.frame_rounding);
+  const float fill_w = std::round(bb.width() * f);
+  if (fill_w > 0.0f) dl.add_rect_filled({bb.x0, bb.y0, bb.x0 + fill_w, bb.y1}, m.progress_fill, m.frame_rounding);
+  char buf[16];
+  if (overlay.empty()) {
+    std::snprintf(buf, sizeof buf, "%.0f%%", static_cast<double>(f) * 100.0);
+    overlay = buf;
+  }
+  detail::draw_centered_text(ctx, bb, overlay, m.text);
+}
+
+bool item_tooltip(Context& ctx, std::string_view text_utf8, float delay) {
+  WindowState* w = ctx.current_window();
+  if (!w) return false;
+  // Items without an id (text, a progress bar) are told apart by their rectangle.
+  const Id item = w->last_item_id != 0 ? w->last_item_id : hash_bytes(&w->last_item, sizeof(Rect), w->id);
+  const Id key_item = hash_label("#tooltip_item", w->id), key_time = hash_label("#tooltip_time", w->id);
+  const Id timed = static_cast<Id>(w->storage.get_int(key_item));
+  if (!ctx.is_item_hovered()) {
+    if (timed == item) w->storage.set_int(key_item, 0);
+    return false;
+  }
+  float rested = 0.0f;
+  if (timed == item)
+    rested = w->storage.get_float(key_time) + ctx.delta_time();
+  else
+    w->storage.set_int(key_item, static_cast<int>(item));
+  w->storage.set_float(key_time, rested);
+  if (rested < delay) return false;
+  set_tooltip(ctx, text_utf8);
+  return true;
 }
 
 }  // namespace ui

@@ -3,6 +3,9 @@
 // rules), draws into the window's draw list and returns what happened this frame.
 //
 // Labels follow the ID conventions of id.h: "Apply##left" shows "Apply".
+//
+// Larger widgets have headers of their own: drag.h (drag fields), combo.h, tree.h (collapsing
+// headers, tree nodes), color.h (swatches, colour editor), table.h (tables, list clipper).
 #pragma once
 
 #include <string_view>
@@ -37,5 +40,27 @@ bool input_int(Context& ctx, std::string_view label, int* value);
 
 // A horizontal line across the content width.
 void separator(Context& ctx);
+
+// A round button showing `active` with a dot; true on the frame it is clicked. The second
+// form sets *value = v_button on a click (a group of them sharing `value` is exclusive).
+bool radio_button(Context& ctx, std::string_view label, bool active);
+bool radio_button(Context& ctx, std::string_view label, int* value, int v_button);
+
+// A row of text that highlights when hovered or `selected`; true on the frame it is clicked.
+// size.x <= 0: the content width (at least the text's); size.y <= 0: one text line. Its hit
+// area extends half the vertical item spacing above and below, so stacked rows leave no gap.
+// Inside a popup (a combo's list, a menu) a click also closes the popup.
+bool selectable(Context& ctx, std::string_view label, bool selected, Vec2 size = {});
+
+// A bar filled to `fraction` (clamped to [0, 1]; NaN shows empty) with `overlay` centred on it,
+// or the percentage when `overlay` is empty. size.x < 0: the content width; 0: the default item
+// width. size.y <= 0: a frame's height. Not an item (no id), but the last item for tooltips.
+void progress_bar(Context& ctx, float fraction, Vec2 size = {-1.0f, 0.0f}, std::string_view overlay = "");
+
+// After any item: shows `text` as a tooltip once the mouse has rested on the item for `delay`
+// seconds (measured by Context::delta_time, i.e. ctx.input.time; 0: at once). True on the
+// frames it is shown. One hover timer per window: moving to another item restarts it.
+constexpr float kTooltipDelay = 0.4f;
+bool item_tooltip(Context& ctx, std::string_view text, float delay = kTooltipDelay);
 
 }  // namespace ui
