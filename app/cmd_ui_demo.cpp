@@ -17,6 +17,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "gl_context.h"
+#include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "mesh/input_error.h"
 #include "render/gl_program.h"
@@ -32,6 +33,7 @@ namespace {
 struct DemoOptions {
   std::string screenshot;  // "" : interactive
   std::string layout;      // the layout file; "" : none (screenshots use the default layout)
+  std::string geometry;    // where to write the dock's geometry when it changes ("" : nowhere)
   bool reset_layout = false;
   int width = 1280, height = 800;
   long long frames = 0;    // screenshot: frames before the capture; interactive: 0 = until closed
@@ -140,6 +142,7 @@ void run_interactive(GLFWwindow* win, const DemoOptions& o) {
   app.make_image();
   app.use_layout(o.layout, o.reset_layout);
   glfwSwapInterval(1);
+  std::string last_geometry;
   for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
     glfwPollEvents();
     app.platform.new_frame();
@@ -152,6 +155,14 @@ void run_interactive(GLFWwindow* win, const DemoOptions& o) {
     glClear(GL_COLOR_BUFFER_BIT);
     app.renderer.render(app.ctx.draw_data(), fw, fh);
     glfwSwapBuffers(win);
+    if (!o.geometry.empty()) {
+      // For scripted input (tests/ui_demo_mouse.py): rewritten, atomically, when it changes.
+      std::string g = app.state.dock.describe_geometry(app.ctx);
+      if (g != last_geometry) {
+        write_text_atomically(o.geometry, g);
+        last_geometry = std::move(g);
+      }
+    }
   }
   if (app.state.dock.changed() && !app.state.dock.autosave_path.empty()) {
     std::string error;
@@ -165,7 +176,7 @@ void run_interactive(GLFWwindow* win, const DemoOptions& o) {
 int cmd_ui_demo(const Args& argv) {
   const CliArgs a = parse_cli_args("ui-demo", argv,
                                    {{"--screenshot", true}, {"--size", true}, {"--frames", true}, {"--scale", true},
-                                    {"--layout", true}, {"--reset-layout", false}});
+                                    {"--layout", true}, {"--reset-layout", false}, {"--geometry", true}});
   if (!a.positional.empty())
     throw InputError("ui-demo takes no MODEL, got '" + a.positional[0] + "'; see silclip ui-demo --help");
   DemoOptions o;
@@ -193,6 +204,10 @@ int cmd_ui_demo(const Args& argv) {
   o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
 
   o.reset_layout = a.has("--reset-layout");
+  if (a.has("--geometry")) {
+    o.geometry = a.value("--geometry");
+    if (!o.screenshot.empty()) throw InputError("--geometry is for an interactive window, not with --screenshot");
+  }
   if (a.has("--layout")) {
     o.layout = a.value("--layout");
     if (o.layout.empty()) throw InputError("--layout expects a file path");

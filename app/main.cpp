@@ -154,6 +154,8 @@ const char* kUiDemoUsage =
     "                        else ~/.config/silclip/ui-demo-layout.txt); read at start, written\n"
     "                        atomically after each change, never with the default layout\n"
     "  --reset-layout        start from the default layout (the file is replaced on the first change)\n"
+    "  --geometry FILE       for scripted input: write where the tabs, drop targets and splitters are\n"
+    "                        (ui::DockSpace::describe_geometry) whenever that changes\n"
     "  --size WxH            window size (default 1280x800)\n"
     "  --screenshot FILE     draw N frames offscreen at exactly WxH, save the last as PNG and exit;\n"
     "                        the default layout unless --layout is given; the layout is not saved\n"

@@ -46,3 +46,16 @@ if(SILCLIP_GLTEST_SOURCES)
   endif()
   set_tests_properties(gl_tests PROPERTIES LABELS gl ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()
+
+# Docking by mouse in the real demo window: X events from xdotool under Xvfb
+# (tests/ui_demo_mouse.py; exit 77, skipped, without xdotool). Screenshots of each step are left
+# in the build folder, tests/ui-demo-mouse/.
+find_program(XDOTOOL xdotool)
+find_package(Python3 COMPONENTS Interpreter)
+if(XVFB_RUN AND XDOTOOL AND Python3_Interpreter_FOUND)
+  add_test(NAME ui_demo_mouse COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ui_demo_mouse.py $<TARGET_FILE:silclip>
+           ${CMAKE_CURRENT_BINARY_DIR}/ui-demo-mouse)
+  set_tests_properties(ui_demo_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 180
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+endif()

@@ -68,11 +68,7 @@ DockPanel& DockSpace::panel_entry(std::string_view name) {
   for (DockPanel& p : panels_)
     if (p.name == name) return p;
   DockPanel p;
-  p.name.assign(name);
-  // A new panel floats in the middle of the area until docked.
-  const float w = std::max(200.0f, area_.width() / 3.0f), h = std::max(150.0f, area_.height() / 3.0f);
-  const float x = std::round(center_x(area_) - w * 0.5f), y = std::round(center_y(area_) - h * 0.5f);
-  p.floating = {x, y, x + std::round(w), y + std::round(h)};
+  p.name.assign(name);  // p.floating stays empty until it first floats (then sized to the area)
   panels_.push_back(std::move(p));
   return panels_.back();
 }
@@ -423,7 +419,12 @@ bool DockSpace::begin_panel(Context& ctx, std::string_view name) {
   // reachable on the display.
   const Rect display{0.0f, 0.0f, ctx.input.display_size.x, ctx.input.display_size.y};
   Rect r = p.floating;
-  if (r.width() <= 0.0f || r.height() <= 0.0f) r = rect_from_size({area_.x0 + 40.0f, area_.y0 + 40.0f}, {320.0f, 240.0f});
+  if (r.width() <= 0.0f || r.height() <= 0.0f) {
+    // Never placed: a third of the area, in its middle.
+    const float w = std::round(std::max(12.0f * tab_height_, area_.width() / 3.0f));
+    const float h = std::round(std::max(8.0f * tab_height_, area_.height() / 3.0f));
+    r = rect_from_size({std::round(center_x(area_) - w * 0.5f), std::round(center_y(area_) - h * 0.5f)}, {w, h});
+  }
   if (drag_panel_ == p.name && ctx.mouse_down()) {
     const Vec2 pos = ctx.mouse_pos() - drag_offset_;
     r = rect_from_size(pos, {r.width(), r.height()});
@@ -512,8 +513,10 @@ void DockSpace::end(Context& ctx) {
       const Vec2 mp = ctx.mouse_pos();
       if (!inflate(bar, tab_height_, tab_height_).contains(mp)) {
         DockPanel& p = panel_entry(tab_press_panel_);
-        Vec2 size{n.rect.width(), n.rect.height()};
-        if (p.floating.width() > 0.0f) size = {p.floating.width(), p.floating.height()};
+        // Its last floating size, else the leaf's (at most half the area's width, 60 % of its height).
+        Vec2 size{std::min(n.rect.width(), std::round(area_.width() * 0.5f)),
+                  std::min(n.rect.height(), std::round(area_.height() * 0.6f))};
+        if (p.floating.width() > 0.0f && p.floating.height() > 0.0f) size = {p.floating.width(), p.floating.height()};
         // The grabbed point of the tab stays under the mouse: keep the offset inside the
         // floating window's title bar.
         const Vec2 offset{std::min(tab_press_offset_.x, size.x * 0.5f), std::min(tab_press_offset_.y, tab_height_ * 0.5f)};
@@ -625,6 +628,34 @@ std::string DockSpace::describe() const {
     out += ")";
   };
   rec(0);
+  return out;
+}
+
+std::string DockSpace::describe_geometry(const Context& ctx) const {
+  std::string out = "tree " + describe() + "\n";
+  char buf[256];
+  auto rect = [&](const Rect& r) {
+    std::snprintf(buf, sizeof buf, "%.0f %.0f %.0f %.0f", static_cast<double>(r.x0), static_cast<double>(r.y0),
+                  static_cast<double>(r.x1), static_cast<double>(r.y1));
+    return std::string(buf);
+  };
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const DockNode& n = nodes_[i];
+    if (n.is_leaf()) {
+      out += "leaf " + std::to_string(i) + " " + rect(n.rect) + "\n";
+      for (int s = 0; s < static_cast<int>(DropSide::Count); ++s)
+        out += "target " + std::to_string(i) + " " + std::to_string(s) + " " +
+               rect(drop_target_rect(static_cast<int>(i), static_cast<DropSide>(s))) + "\n";
+    } else {
+      out += "splitter " + std::to_string(i) + " " + rect(splitter_rect(static_cast<int>(i))) + "\n";
+    }
+  }
+  for (const TabPlace& t : tabs_) out += "tab " + rect(t.rect) + " " + rect(t.close) + " " + t.panel + "\n";
+  for (const DockPanel& p : panels_) {
+    if (!p.open || leaf_of(p.name) >= 0) continue;
+    const WindowState* w = ctx.find_window(hash_label(p.name, kIdRootSeed));
+    if (w != nullptr) out += "float " + rect(w->title_rect) + " " + p.name + "\n";
+  }
   return out;
 }
 

@@ -95,6 +95,12 @@ class DockSpace {
   // A stable, readable form of the tree for tests and the debugger: "X0.50(A,B|C*)" — split
   // axis and ratio, leaves as tab lists with the selected tab starred.
   std::string describe() const;
+  // Where everything is this frame, one record a line, for scripted input driving a real
+  // window (tests/ui_demo_mouse.py): "tree <describe()>", then "leaf <i> x0 y0 x1 y1",
+  // "target <leaf> <side 0-4> x0 y0 x1 y1", "splitter <node> x0 y0 x1 y1",
+  // "tab <x0> <y0> <x1> <y1> <close x0 y0 x1 y1> <panel>" and, for each open floating panel,
+  // "float <title x0 y0 x1 y1> <panel>". Coordinates are framebuffer pixels.
+  std::string describe_geometry(const Context& ctx) const;
 
   // --- per frame ---
   void begin(Context& ctx, const Rect& area);
