@@ -12,9 +12,13 @@
 #include <cstdio>
 #include <string>
 
+#include "ui/color.h"
+#include "ui/combo.h"
 #include "ui/context.h"
 #include "ui/dock.h"
+#include "ui/drag.h"
 #include "ui/layout.h"
+#include "ui/tree.h"
 #include "ui/widgets.h"
 
 namespace {
@@ -28,20 +32,29 @@ struct PanelValues {
   bool b[16] = {};
 };
 
-// One panel's share of the 500 widgets, cycling through the kinds a panel of the application
-// uses.
+// One panel's share of the 500 widgets, cycling through 14 kinds (text, button, checkbox,
+// sliders, number field, separator, drag, radio, progress bar, tree node, combo, swatch,
+// selectable).
 void panel_body(ui::Context& ctx, int panel, PanelValues& v, int count) {
+  static const char* const kModes[] = {"original", "coarse", "clipped", "clipped-aa"};
   char label[48];
   for (int k = 0; k < count; ++k) {
     const int slot = k % 16;
-    switch (k % 7) {
+    switch (k % 14) {
       case 0: std::snprintf(label, sizeof label, "Panel %d, row %d: 1234 faces", panel, k); ui::text(ctx, label); break;
       case 1: std::snprintf(label, sizeof label, "Apply##%d", k); ui::button(ctx, label); break;
       case 2: std::snprintf(label, sizeof label, "Show edges##%d", k); ui::checkbox(ctx, label, &v.b[slot]); break;
       case 3: std::snprintf(label, sizeof label, "Ratio##%d", k); ui::slider_float(ctx, label, &v.f[slot], 0.0f, 1.0f); break;
       case 4: std::snprintf(label, sizeof label, "Level##%d", k); ui::slider_int(ctx, label, &v.i[slot], 0, 100); break;
       case 5: std::snprintf(label, sizeof label, "Scale##%d", k); ui::input_float(ctx, label, &v.f[slot]); break;
-      default: ui::separator(ctx); break;
+      case 6: ui::separator(ctx); break;
+      case 7: std::snprintf(label, sizeof label, "Offset##%d", k); ui::drag_float(ctx, label, &v.f[slot], 0.01f); break;
+      case 8: std::snprintf(label, sizeof label, "Mode %d", k); ui::radio_button(ctx, label, &v.i[slot], k); break;
+      case 9: ui::progress_bar(ctx, v.f[slot]); break;
+      case 10: std::snprintf(label, sizeof label, "node %d", k); if (ui::tree_node(ctx, label)) ui::tree_pop(ctx); break;
+      case 11: std::snprintf(label, sizeof label, "Render##%d", k); ui::combo(ctx, label, &v.i[slot], kModes, 4); break;
+      case 12: std::snprintf(label, sizeof label, "colour##%d", k); ui::color_swatch(ctx, label, ui::rgba(90, 160, 255)); break;
+      default: std::snprintf(label, sizeof label, "row %d", k); ui::selectable(ctx, label, v.b[slot]); break;
     }
   }
 }
@@ -65,15 +78,14 @@ void BM_UiFrameDocked8Panels500Widgets(benchmark::State& state) {
   ctx.input.display_size = {1600.0f, 1000.0f};
   ctx.input.mouse_pos = {800.0f, 500.0f};
   ui::DockSpace dock;
-  // Two rows of four leaves.
-  const int bottom = dock.split(0, ui::DropSide::Bottom, 0.5f);
-  int row[2] = {0, bottom};
-  int name = 0;
+  // Two rows of four equal leaves (dock() renumbers nodes: leaves are found again by panel).
+  dock.dock("Panel 0", 0);
+  dock.dock("Panel 4", dock.split(dock.leaf_of("Panel 0"), ui::DropSide::Bottom, 0.5f));
   for (int r = 0; r < 2; ++r) {
-    int leaf = row[r];
-    for (int c = 0; c < 4; ++c) {
-      dock.dock("Panel " + std::to_string(name++), leaf);
-      if (c < 3) leaf = dock.split(dock.leaf_of("Panel " + std::to_string(name - 1)), ui::DropSide::Right, 1.0f - 1.0f / static_cast<float>(4 - c));
+    for (int c = 1; c < 4; ++c) {
+      const std::string left = "Panel " + std::to_string(4 * r + c - 1);
+      const float share = static_cast<float>(4 - c) / static_cast<float>(5 - c);  // 3/4, 2/3, 1/2
+      dock.dock("Panel " + std::to_string(4 * r + c), dock.split(dock.leaf_of(left), ui::DropSide::Right, share));
     }
   }
   PanelValues values[kPanels];

@@ -27,7 +27,7 @@ struct Style {
 
   Color text = rgba(230, 232, 235);
   Color text_disabled = rgba(128, 132, 138);
-  Color window_bg = rgba(30, 32, 36, 245);
+  Color window_bg = rgba(30, 32, 36);
   Color title_bg = rgba(42, 46, 54);
   Color title_bg_active = rgba(52, 78, 120);
   Color border = rgba(70, 74, 82);
