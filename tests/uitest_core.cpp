@@ -297,6 +297,42 @@ TEST(UiCore, InputFloatClickTypeEnter) {
   EXPECT_FLOAT_EQ(value, -2.75f);
 }
 
+TEST(UiCore, InputFieldCopiesAndPastesThroughTheClipboardHooks) {
+  Harness h;
+  std::string clipboard = "12.5e1zz";  // the letters are filtered out of a number field
+  h.ctx.get_clipboard_text = [&] { return clipboard; };
+  h.ctx.set_clipboard_text = [&](const std::string& t) { clipboard = t; };
+  float value = 3.0f;
+  auto run = [&] {
+    h.frame([&] {
+      ui::input_float(h.ctx, "scale", &value, "%.1f");
+      h.record();
+    });
+  };
+  run();
+  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
+  run();
+  h.mouse(true);
+  run();
+  h.mouse(false);
+  run();
+  h.ctx.input.ctrl = true;
+  h.key(ui::Key::C, true);  // copies "3.0"
+  run();
+  h.key(ui::Key::C, false);
+  EXPECT_EQ(clipboard, "3.0");
+  clipboard = "12.5e1zz";
+  h.key(ui::Key::V, true);  // replaces the selected text
+  run();
+  h.key(ui::Key::V, false);
+  h.ctx.input.ctrl = false;
+  EXPECT_EQ(h.ctx.text_edit.buffer, "12.5e1");
+  h.key(ui::Key::Enter, true);
+  run();
+  h.key(ui::Key::Enter, false);
+  EXPECT_FLOAT_EQ(value, 125.0f);
+}
+
 // ---------------------------------------------------------------------------------------------
 // IDs
 

@@ -54,8 +54,18 @@ TextEditResult text_edit_field(Context& ctx, Id id, const Rect& frame, bool nume
       te.select_all = false;
     }
   };
-  // Typed characters.
-  const std::string& typed = ctx.input.text;
+  // The clipboard (the only selection is all of the text): Ctrl+A selects all, Ctrl+C copies
+  // the text, Ctrl+X cuts it when all is selected, Ctrl+V pastes at the cursor (filtered like
+  // typing). Typed characters are ignored while Ctrl is down.
+  std::string pasted;
+  if (ctx.input.ctrl) {
+    if (ctx.key_pressed(Key::A)) te.select_all = true;
+    if ((ctx.key_pressed(Key::C) || ctx.key_pressed(Key::X)) && ctx.set_clipboard_text) ctx.set_clipboard_text(te.buffer);
+    if (ctx.key_pressed(Key::X) && te.select_all) clear_selection_for_edit();
+    if (ctx.key_pressed(Key::V) && ctx.get_clipboard_text) pasted = ctx.get_clipboard_text();
+  }
+  // Typed (or pasted) characters.
+  const std::string& typed = ctx.input.ctrl ? pasted : ctx.input.text;
   for (const char *p = typed.data(), *end = p + typed.size(); p < end;) {
     const std::uint32_t cp = utf8_decode(p, end);
     if (!accept(cp, numeric)) continue;

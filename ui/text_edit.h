@@ -4,7 +4,8 @@
 // Keys: typed characters insert at the cursor (with `numeric`, only 0-9 . + - e E);
 // Backspace, Delete, Left, Right, Home, End edit and move; Enter commits; Escape cancels;
 // a left press outside the field commits. Right after text_edit_begin the whole text is
-// selected: the first typed character or Backspace/Delete replaces it.
+// selected: the first typed character or Backspace/Delete replaces it. Ctrl+A selects all,
+// Ctrl+C / Ctrl+X copy / cut through Context::set_clipboard_text, Ctrl+V pastes.
 #pragma once
 
 #include <string_view>
