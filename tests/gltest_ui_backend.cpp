@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <algorithm>
 #include <vector>
 
 #include "gl_context.h"
@@ -451,10 +452,13 @@ TEST_F(UiBackend, PlatformChainsThePreviousCallbacks) {
   EXPECT_EQ(glfwSetMouseButtonCallback(win, nullptr), &previous_mouse_button);
 }
 
-// `silclip ui-demo --screenshot`: a PNG of the requested size with the demo's windows on the
-// background, also at content scale 2 (bigger windows and font, same image size).
+// `silclip ui-demo --screenshot`: a PNG of the requested size, opaque, covered by the docked
+// panels under the menu bar (no clear colour shows), with text and the image panel's colours;
+// also at content scale 2 (bigger font, same image size).
 TEST(UiDemo, ScreenshotIsAPngOfTheRequestedSize) {
   const std::string dir = silclip_test::temp_dir("ui_demo_shot");
+  std::size_t bright_at[2] = {0, 0};
+  int run = 0;
   for (const char* scale : {"1", "2"}) {
     const std::string path = dir + "/demo" + scale + ".png";
     const auto r = silclip_test::run_silclip("ui-demo --screenshot " + path + " --size 640x400 --scale " + scale);
@@ -462,20 +466,23 @@ TEST(UiDemo, ScreenshotIsAPngOfTheRequestedSize) {
     const silclip::ImageRGBA8 img = silclip::read_image_rgba8(path);
     ASSERT_EQ(img.width, 640);
     ASSERT_EQ(img.height, 400);
-    // Background at the bottom-right corner (opaque); most of the top-left corner, where the
-    // first window opens, differs from it; and bright text pixels.
-    const std::uint8_t* bg = &img.pixels[4 * (static_cast<std::size_t>(399) * 640 + 639)];
-    EXPECT_EQ(bg[3], 255);
-    std::size_t covered = 0;
-    for (int y = 0; y < 200; ++y)
-      for (int x = 0; x < 300; ++x) {
-        const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * 640 + x)];
-        covered += std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 12;
-      }
-    EXPECT_GT(covered, 300u * 200u / 2) << "scale " << scale;
-    std::size_t bright = 0;
-    for (std::size_t i = 0; i < img.pixels.size(); i += 4)
-      bright += img.pixels[i] > 200 && img.pixels[i + 1] > 200 && img.pixels[i + 2] > 200;
+    // The clear colour (59, 64, 74) shows nowhere: the dock covers the display below the bar.
+    std::size_t clear = 0, bright = 0, opaque = 0;
+    std::vector<std::uint32_t> colours;
+    for (std::size_t i = 0; i < img.pixels.size(); i += 4) {
+      const std::uint8_t* p = &img.pixels[i];
+      opaque += p[3] == 255;
+      clear += std::abs(p[0] - 59) + std::abs(p[1] - 64) + std::abs(p[2] - 74) <= 3;
+      bright += p[0] > 200 && p[1] > 200 && p[2] > 200;
+      colours.push_back(static_cast<std::uint32_t>(p[0]) | p[1] << 8 | p[2] << 16);
+    }
+    std::sort(colours.begin(), colours.end());
+    const std::size_t distinct = static_cast<std::size_t>(std::unique(colours.begin(), colours.end()) - colours.begin());
+    EXPECT_EQ(opaque, img.pixels.size() / 4) << "scale " << scale;
+    EXPECT_LT(clear, img.pixels.size() / 4 / 100) << "scale " << scale;
+    EXPECT_GT(distinct, 500u) << "text antialiasing and the image panel's ramps; scale " << scale;
+    bright_at[run++] = bright;
     EXPECT_GT(bright, 500u) << "scale " << scale;
   }
+  EXPECT_NE(bright_at[0], bright_at[1]) << "the content scale changes what is drawn";
 }
