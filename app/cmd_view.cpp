@@ -1,40 +1,61 @@
-// silclip [view] [MODEL]: the desktop application. Until the dockable panels exist (issue 7),
-// the model Phong-shaded with an orbit camera.
+// silclip [view] [MODEL]: the desktop application (app/workbench.h).
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "mesh/input_error.h"
-#include "mesh/load_mesh.h"
-#include "viewer.h"
+#include "ui/dock.h"
+#include "workbench.h"
 
 namespace silclip {
 
 int cmd_view(const Args& argv) {
   const CliArgs a = parse_cli_args("view", argv,
-                                   {{"--close-holes", false}, {"--split-vertices", false}, {"--screenshot", true}, {"--size", true}});
+                                   {{"--close-holes", false}, {"--faces", true}, {"--screenshot", true}, {"--size", true},
+                                    {"--frames", true}, {"--scale", true}, {"--layout", true}, {"--reset-layout", false},
+                                    {"--panel", true}, {"--mode", true}});
   if (a.positional.size() > 1) throw InputError("view takes at most one MODEL; see silclip view --help");
-  const std::string model = a.positional.empty() ? "builtin:knot" : a.positional[0];
-  ViewerOptions opt;
-  opt.screenshot_path = a.value("--screenshot");
+  WorkbenchOptions o;
+  o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
+  o.session.close_holes = a.flag("--close-holes");
+  o.session.faces = static_cast<std::size_t>(a.integer("--faces", 500, 4, 100000000));
+  o.screenshot = a.value("--screenshot");
+  if (!o.screenshot.empty()) {
+    std::string ext = o.screenshot.size() >= 4 ? o.screenshot.substr(o.screenshot.size() - 4) : "";
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".png") throw InputError("--screenshot " + o.screenshot + ": view writes .png");
+    const std::filesystem::path parent = std::filesystem::path(o.screenshot).parent_path();
+    std::error_code ec;
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+      throw InputError("--screenshot " + o.screenshot + ": no directory " + parent.string());
+  }
   if (a.has("--size")) {
     int w = 0, h = 0;
     char x = 0, extra = 0;
     if (std::sscanf(a.value("--size").c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
         w < 64 || h < 64 || w > 16384 || h > 16384)
       throw InputError("--size expects WxH between 64x64 and 16384x16384, got '" + a.value("--size") + "'");
-    opt.width = w;
-    opt.height = h;
+    o.width = w;
+    o.height = h;
   }
-  LoadOptions lo;
-  lo.close_holes = a.flag("--close-holes");
-  lo.split_vertices = a.flag("--split-vertices");
-  const LoadedMesh lm = load_mesh(model, lo);
-  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
-  if (!lm.report.topology.closed())
-    std::fprintf(stderr, "silclip: note: %s: %s (silhouette clipping will need --close-holes)\n", model.c_str(),
-                 describe_boundary_loops(lm.report.topology.boundary_loop_lengths()).c_str());
-  return run_viewer(lm.mesh, model, opt);
+  o.frames = a.integer("--frames", o.screenshot.empty() ? 0 : 3, 1, 1000000);
+  o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
+  o.panel = a.value("--panel");
+  if (a.has("--mode") && !parse_render_mode(a.value("--mode"), &o.mode))
+    throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours; got '" +
+                     a.value("--mode") + "'");
+  o.reset_layout = a.flag("--reset-layout");
+  if (a.has("--layout")) {
+    o.layout = a.value("--layout");
+    std::error_code ec;
+    if (o.layout.empty() || std::filesystem::is_directory(o.layout, ec))
+      throw InputError("--layout expects a file, got '" + o.layout + "'");
+  } else if (o.screenshot.empty()) {
+    o.layout = ui::DockSpace::config_path("view-layout.txt");
+  }
+  return run_workbench(o);
 }
 
 }  // namespace silclip

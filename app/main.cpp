@@ -33,15 +33,33 @@ const char* kInfoUsage =
     "non-manifold, inconsistently oriented, ...).\n";
 
 const char* kViewUsage =
-    "usage: silclip [view] [MODEL] [--close-holes] [--size WxH] [--screenshot FILE.png]\n"
+    "usage: silclip [view] [MODEL] [--close-holes] [--faces N] [--mode M] [--layout FILE]\n"
+    "                   [--reset-layout] [--panel NAME] [--size WxH] [--scale S]\n"
+    "                   [--screenshot FILE.png] [--frames N]\n"
     "\n"
-    "Opens the desktop application on MODEL (default builtin:knot): the model shaded, with an\n"
-    "orbit camera. Left drag orbits, right/middle or shift+left drag pans, the wheel zooms,\n"
-    "F frames the model, R resets the view, W toggles the wireframe, Esc quits.\n"
+    "Opens the desktop application on MODEL (default builtin:knot, which needs no file): every\n"
+    "step of silhouette clipping in docked panels. Viewport: the picture (left drag orbits,\n"
+    "right or middle drag pans, the wheel zooms), any render mode. Hull: the nested sequence of\n"
+    "progressive hulls on one slider. Atlas: the maps baked onto the current hull, texel read-out.\n"
+    "Stencil: the winding numbers of the view. Forest: the anchored cones, node by node, and what\n"
+    "the eye does with each. Contours: the silhouette's loops. Stats: where the time goes. The\n"
+    "hulls and the forest are built in the background (the panels say how far); drag tabs to\n"
+    "rearrange the panels; the layout is saved after a change and restored at start.\n"
     "\n"
-    "  --close-holes         close boundary loops first\n"
-    "  --size WxH            window size (default 1280x800)\n"
-    "  --screenshot FILE     draw a few frames, save the window as PNG and exit\n";
+    "  --close-holes         close boundary loops first (silhouette clipping needs a closed mesh)\n"
+    "  --faces N             the outer hull level shown first (default 500 faces)\n"
+    "  --mode M              the viewport's first mode: original, coarse, clipped, clipped-aa\n"
+    "                        (default), stencil, contours\n"
+    "  --layout FILE         the layout file (default $XDG_CONFIG_HOME/silclip/view-layout.txt, else\n"
+    "                        ~/.config/silclip/view-layout.txt), written only after you change it\n"
+    "  --reset-layout        start from the default layout\n"
+    "  --panel NAME          bring this docked panel's tab to the front (Viewport, Hull, Stencil,\n"
+    "                        Atlas, Forest, Contours, Stats)\n"
+    "  --size WxH            window size (default 1600x1000)\n"
+    "  --scale S             the content scale, 0.5 to 4, instead of the monitor's\n"
+    "  --screenshot FILE     wait until the model is ready, draw N frames offscreen at exactly\n"
+    "                        WxH, save the last as PNG and exit (default layout unless --layout)\n"
+    "  --frames N            with --screenshot, frames drawn once ready (default 3)\n";
 
 const char* kHullUsage =
     "usage: silclip hull MODEL --faces N [--inner] [--close-holes] [--split-vertices] [--verify]\n"

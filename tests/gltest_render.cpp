@@ -169,6 +169,30 @@ CoverageFigures expect_clipped_coverage(const RawMesh& m, const std::string& nam
 
 }  // namespace
 
+// The outer hull reaches beyond the original's bounding sphere; the depth range must hold it, or
+// the near plane cuts its nearest faces open (seen: a hole with back faces showing at the middle
+// of a 200-face sphere hull). Its picture covers every pixel the original's does.
+TEST(RenderGl, CoarseHullBeyondTheBoundingSphereIsNotCutByTheNearPlane) {
+  if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 core context";
+  const RawMesh m = make_builtin_model("builtin:sphere?level=4");
+  const RawMesh hull = outer_hull_mesh(m, 200);
+  SilhouetteClippingScene scene;
+  create_scene(scene, m, hull);
+  RenderCamera cam;
+  cam.eye = {1.5, 0.9, 2.6};
+  cam.width = cam.height = 300;
+  const Frame original = render(scene, RenderMode::Original, cam);
+  const Frame coarse = render(scene, RenderMode::Coarse, cam);
+  std::size_t uncovered = 0, inside = 0;
+  for (std::size_t i = 3; i < original.rgba.size(); i += 4) {
+    inside += original.rgba[i] > 0;
+    uncovered += original.rgba[i] > 0 && coarse.rgba[i] == 0;
+  }
+  EXPECT_GT(inside, 20000u);
+  EXPECT_EQ(uncovered, 0u);
+  destroy_scene(scene);
+}
+
 TEST(RenderGl, StencilEqualsTheCpuWindingReference) {
   if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
   expect_stencil_matches_cpu(make_icosphere(4));

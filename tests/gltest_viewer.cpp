@@ -1,6 +1,10 @@
-// The desktop window as a person first meets it (issue 2): `silclip --screenshot` under Xvfb
-// draws the shaded knot, framed, on the background. Run by ctest through xvfb-run.
+// The desktop application as a person first meets it: `silclip view MODEL --screenshot` under
+// Xvfb waits for the hulls and the forest, then draws the docked panels — the model through
+// silhouette clipping in the viewport, the hull slider, the stencil's winding numbers, the
+// forest — and saves the window. Run by ctest through xvfb-run.
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "io/image_io.h"
 #include "test_support.h"
@@ -9,9 +13,8 @@ using namespace silclip;
 
 namespace {
 
-// Fraction of pixels in a box that differ clearly from the top-left corner pixel (background).
-double foreground_fraction(const ImageRGBA8& img, int x0, int y0, int x1, int y1) {
-  const std::uint8_t* bg = img.pixels.data();
+// Pixels of a box that differ clearly from `bg`.
+double fraction_unlike(const ImageRGBA8& img, const std::uint8_t* bg, int x0, int y0, int x1, int y1) {
   std::size_t fg = 0, n = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x, ++n) {
@@ -23,30 +26,80 @@ double foreground_fraction(const ImageRGBA8& img, int x0, int y0, int x1, int y1
 
 }  // namespace
 
-TEST(Viewer, ScreenshotShowsTheFramedKnot) {
-  const std::string dir = silclip_test::temp_dir("viewer_shot");
-  const auto r = silclip_test::run_silclip("--screenshot " + dir + "/knot.png --size 640x400");
+TEST(Workbench, ScreenshotShowsTheModelInTheViewportAndThePanels) {
+  const std::string dir = silclip_test::temp_dir("workbench_shot");
+  const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --screenshot " + dir +
+                                           "/shot.png --size 1000x640 --scale 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const ImageRGBA8 img = read_image_rgba8(dir + "/knot.png");
-  ASSERT_EQ(img.width, 640);
-  ASSERT_EQ(img.height, 400);
-  // The model covers a good part of the frame and stays inside it (a margin all round).
-  const double all = foreground_fraction(img, 0, 0, 640, 400);
-  EXPECT_GT(all, 0.15);
-  EXPECT_LT(all, 0.8);
-  EXPECT_LT(foreground_fraction(img, 0, 0, 640, 8), 0.01);
-  EXPECT_LT(foreground_fraction(img, 0, 392, 640, 400), 0.01);
-  // Shaded, not flat: the model's pixels span a range of brightness.
+  const ImageRGBA8 img = read_image_rgba8(dir + "/shot.png");
+  ASSERT_EQ(img.width, 1000);
+  ASSERT_EQ(img.height, 640);
+  // The viewport (left part, below the tab bar and its controls) shows the shaded sphere on the
+  // panel background: a good part of it covered, and shaded, not flat.
+  const std::uint8_t* panel_bg = &img.pixels[4 * (static_cast<std::size_t>(300) * img.width + 20)];
+  const double covered = fraction_unlike(img, panel_bg, 40, 110, 580, 400);
+  EXPECT_GT(covered, 0.2);
+  EXPECT_LT(covered, 0.9);
   int lo = 255, hi = 0;
-  for (std::size_t i = 0; i < img.pixels.size(); i += 4) {
-    const int g = img.pixels[i + 1];
-    if (std::abs(g - img.pixels[1]) > 30) lo = std::min(lo, g), hi = std::max(hi, g);
-  }
-  EXPECT_GT(hi - lo, 60);
+  for (int y = 110; y < 400; ++y)
+    for (int x = 40; x < 580; ++x) {
+      const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
+      if (std::abs(p[1] - panel_bg[1]) > 40) lo = std::min<int>(lo, p[1]), hi = std::max<int>(hi, p[1]);
+    }
+  EXPECT_GT(hi - lo, 40) << "shaded";
+  // The right column (Hull, Stencil, Forest) has text: bright pixels.
+  std::size_t bright = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 660; x < img.width; ++x) {
+      const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
+      bright += p[0] > 200 && p[1] > 200 && p[2] > 200;
+    }
+  EXPECT_GT(bright, 400u);
 }
 
-TEST(Viewer, BadScreenshotPathIsOneLineExitTwo) {
+TEST(Workbench, AtlasPanelShowsTheBakeOnceItIsDone) {
+  const std::string dir = silclip_test::temp_dir("workbench_atlas");
+  const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --panel Atlas --screenshot " + dir +
+                                           "/atlas.png --size 1000x640 --scale 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 img = read_image_rgba8(dir + "/atlas.png");
+  // The normal map's colours (n * 0.5 + 0.5: bluish-purple tiles) appear in the right column.
+  std::size_t normal_like = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 660; x < img.width; ++x) {
+      const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
+      normal_like += p[2] > 150 && p[0] > 60 && p[1] > 60 && std::abs(p[0] - p[2]) > 30;
+    }
+  EXPECT_GT(normal_like, 2000u);
+}
+
+TEST(Workbench, BadScreenshotPathIsOneLineExitTwo) {
   const auto r = silclip_test::run_silclip("view builtin:sphere --screenshot /nonexistent/dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}
+
+TEST(Workbench, MissingOrOpenModelIsOneLineExitTwoBeforeAnyWindow) {
+  const std::string dir = silclip_test::temp_dir("workbench_bad");
+  auto r = silclip_test::run_silclip("view " + dir + "/no-such-model.obj --screenshot " + dir + "/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  {
+    std::ofstream f(dir + "/open.obj");
+    f << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n";  // a tetrahedron missing a face
+  }
+  r = silclip_test::run_silclip("view " + dir + "/open.obj --screenshot " + dir + "/y.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("close-holes"), std::string::npos) << r.err;
+  std::ifstream written(dir + "/y.png");
+  EXPECT_FALSE(written.good()) << "nothing written";
+}
+
+TEST(Workbench, UnknownPanelOrModeIsOneLineExitTwo) {
+  auto r = silclip_test::run_silclip("view builtin:sphere --panel Nope --screenshot /tmp/silclip-never.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("Nope"), std::string::npos) << r.err;
+  r = silclip_test::run_silclip("view builtin:sphere --mode shiny --screenshot /tmp/silclip-never.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("shiny"), std::string::npos) << r.err;
 }

@@ -109,14 +109,33 @@ glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& centre, dou
                                     near_plane, far_plane));
 }
 
+SceneForest build_scene_forest(const RawMesh& original) {
+  SceneForest f;
+  f.silhouette_mesh = make_silhouette_mesh(original);
+  f.forest = flatten_forest(f.silhouette_mesh, build_silhouette_forest(f.silhouette_mesh));
+  return f;
+}
+
 void create_scene(SilhouetteClippingScene& s, const RawMesh& original, const RawMesh& coarse, const BakeResult* bake) {
-  s.original = &original;
+  create_scene(s, original, build_scene_forest(original), coarse, bake);
+}
+
+void set_scene_coarse(SilhouetteClippingScene& s, const RawMesh& coarse, const BakeResult* bake) {
+  destroy_mesh(s.coarse_buffers);
+  s.coarse_buffers = MeshBuffers{};
+  if (s.coarse_normal_map) glDeleteTextures(1, &s.coarse_normal_map);
+  s.coarse_normal_map = 0;
   s.coarse = &coarse;
-  s.silhouette_mesh = make_silhouette_mesh(original);
-  s.forest = flatten_forest(s.silhouette_mesh, build_silhouette_forest(s.silhouette_mesh));
-  s.edge_buffer.assign(s.silhouette_mesh.edge_count() + 1, 0);
-  s.original_buffers = upload_mesh(original.positions.data(), original.vertex_count(), original.triangles.data(),
-                                   original.face_count());
+  // The depth range must hold the outer hull too, which reaches beyond the original's bounding
+  // sphere: a near plane at the original's sphere cut the hull's nearest faces open.
+  const double* c = s.silhouette_mesh.centre;
+  double r2 = s.silhouette_mesh.radius * s.silhouette_mesh.radius;
+  for (std::size_t v = 0; v < coarse.vertex_count(); ++v) {
+    const double dx = coarse.positions[3 * v] - c[0], dy = coarse.positions[3 * v + 1] - c[1],
+                 dz = coarse.positions[3 * v + 2] - c[2];
+    r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+  }
+  s.view_radius = std::sqrt(r2);
   if (bake && bake->layout.face_count() == coarse.face_count()) {
     // One vertex per corner (the atlas's uvs are per corner), smooth vertex normals kept.
     const std::size_t nf = coarse.face_count();
@@ -148,6 +167,17 @@ void create_scene(SilhouetteClippingScene& s, const RawMesh& original, const Raw
     s.coarse_buffers =
         upload_mesh(coarse.positions.data(), coarse.vertex_count(), coarse.triangles.data(), coarse.face_count());
   }
+}
+
+void create_scene(SilhouetteClippingScene& s, const RawMesh& original, SceneForest forest, const RawMesh& coarse,
+                  const BakeResult* bake) {
+  s.original = &original;
+  s.silhouette_mesh = std::move(forest.silhouette_mesh);
+  s.forest = std::move(forest.forest);
+  s.edge_buffer.assign(s.silhouette_mesh.edge_count() + 1, 0);
+  s.original_buffers = upload_mesh(original.positions.data(), original.vertex_count(), original.triangles.data(),
+                                   original.face_count());
+  set_scene_coarse(s, coarse, bake);
   s.shading = create_original_pass();
   s.stencil = create_stencil_pass();
   s.lines = create_silhouette_lines_pass();
@@ -207,7 +237,7 @@ void destroy_scene(SilhouetteClippingScene& s) {
 FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const RenderCamera& cam) {
   FrameStats st;
   const glm::dvec3 centre(s.silhouette_mesh.centre[0], s.silhouette_mesh.centre[1], s.silhouette_mesh.centre[2]);
-  const glm::mat4 proj = camera_projection(cam, centre, s.silhouette_mesh.radius);
+  const glm::mat4 proj = camera_projection(cam, centre, s.view_radius);
   const glm::mat4 mv_original = camera_model_view(cam, s.original_buffers.origin);
   const glm::mat4 mv_coarse = camera_model_view(cam, s.coarse_buffers.origin);
   OriginalStyle style;         // the original

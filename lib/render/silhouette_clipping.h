@@ -59,6 +59,7 @@ struct SilhouetteClippingScene {
   StencilPass stencil;
   SilhouetteLinesPass lines;
   std::size_t max_loop_length = 64;  // loop decomposition (0: none)
+  double view_radius = 1.0;          // about the original's centre, holding original and coarse: the depth range
   // The antialiasing pass's copy of "stencil non-zero" (R8 texture, an FBO sharing the target's
   // depth-stencil renderbuffer), made on first use for the target's size.
   GLuint mask_fbo = 0, mask_texture = 0;
@@ -67,11 +68,24 @@ struct SilhouetteClippingScene {
   std::vector<std::uint64_t> edge_buffer;
 };
 
+// The CPU half of a scene, built on any thread (the application builds it while the window
+// stays responsive): the original's face planes and its flattened anchored-cone forest.
+struct SceneForest {
+  SilhouetteMesh silhouette_mesh;
+  FlatForest forest;
+};
+SceneForest build_scene_forest(const RawMesh& original);
+
 // Builds the forest (CPU) and the GL objects. original and coarse must outlive the scene. With
 // `bake` (bake_maps of the same original and coarse), the coarse hull is drawn with its normal
 // map: its corners carry the atlas's uvs and the shading reads the original's normals.
 void create_scene(SilhouetteClippingScene& scene, const RawMesh& original, const RawMesh& coarse,
                   const BakeResult* bake = nullptr);
+// The same with the forest built beforehand (build_scene_forest of `original`).
+void create_scene(SilhouetteClippingScene& scene, const RawMesh& original, SceneForest forest, const RawMesh& coarse,
+                  const BakeResult* bake = nullptr);
+// Replaces the coarse hull (another level of the sequence, another bake); GL context current.
+void set_scene_coarse(SilhouetteClippingScene& scene, const RawMesh& coarse, const BakeResult* bake = nullptr);
 void destroy_scene(SilhouetteClippingScene& scene);
 
 // Draws one frame into the bound framebuffer of camera.width x camera.height (cleared to

@@ -1,0 +1,114 @@
+// silclip — the Contours panel: the viewport's silhouette joined into closed contours (paper 6:
+// directed silhouette edges chained on their source vertex) and split into loops no longer than
+// the loop length, with each contour drawn in the image plane.
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "silhouette/flat_forest.h"
+#include "stencil/contours.h"
+#include "stencil/loop_decomposition.h"
+#include "ui/layout.h"
+#include "ui/plot.h"
+#include "ui/table.h"
+#include "ui/widgets.h"
+#include "workbench_panels.h"
+
+namespace silclip {
+namespace {
+
+// How many loops decompose_loops makes of one contour of n edges: halves at m = n / 2 of
+// m + 1 and n - m + 1 edges (each closed by the chord), until none is longer than `limit`.
+std::size_t loops_of(std::size_t n, std::size_t limit) {
+  if (limit < 3 || n <= limit) return 1;
+  const std::size_t m = n / 2;
+  return loops_of(m + 1, limit) + loops_of(n - m + 1, limit);
+}
+
+}  // namespace
+
+void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
+  if (!s.ready()) {
+    ui::text_disabled(ctx, s.status());
+    return;
+  }
+  SilhouetteClippingScene& sc = s.scene();
+  int max_loop = static_cast<int>(sc.max_loop_length);
+  if (ui::slider_int(ctx, "loop length", &max_loop, 0, 512, max_loop < 3 ? "no decomposition" : "%d edges"))
+    sc.max_loop_length = static_cast<std::size_t>(max_loop < 3 ? 0 : max_loop);
+
+  // The viewport's eye, the same extraction as the frame (so the same edges).
+  const int w = std::max(v.viewport_w, 1), h = std::max(v.viewport_h, 1);
+  const RenderCamera cam = view_camera(v, w, h);
+  const double eye_d[3] = {cam.eye.x, cam.eye.y, cam.eye.z};
+  float eye[3];
+  eye_to_local(sc.silhouette_mesh, eye_d, eye);
+  std::vector<std::uint64_t> edges(sc.silhouette_mesh.edge_count() + 1);
+  const std::size_t n = extract_silhouette(sc.forest, eye, edges.data());
+  const Contours contours = build_contours(edges.data(), n);
+  const Contours loops = sc.max_loop_length >= 3 ? decompose_loops(contours, sc.max_loop_length) : contours;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%zu silhouette edges in %zu contours; %zu loops after decomposition", n,
+                contours.loops(), loops.loops());
+  ui::text(ctx, buf);
+
+  // The contours by length, longest first.
+  std::vector<std::size_t> order(contours.loops());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return contours.loop_size(a) > contours.loop_size(b); });
+
+  // Each contour in the image plane (x right, y up), the longest 12.
+  const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
+  const glm::mat4 mvp = camera_projection(cam, centre, sc.silhouette_mesh.radius) * camera_model_view(cam, glm::dvec3(0.0));
+  const std::vector<double>& P = s.original().positions;
+  ui::PlotAxes axes;
+  axes.x_label = "image x";
+  axes.y_label = "image y";
+  axes.legend = false;
+  const float ph = std::max(ctx.frame_height() * 6.0f, (ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y) * 0.6f);
+  if (ui::begin_plot(ctx, "contours in the image plane", {0.0f, std::round(ph)}, axes)) {
+    std::vector<float> xs, ys;
+    for (std::size_t k = 0; k < std::min<std::size_t>(order.size(), 12); ++k) {
+      const std::size_t c = order[k];
+      xs.clear(), ys.clear();
+      for (std::size_t i = 0; i <= contours.loop_size(c); ++i) {  // closed: back to the first vertex
+        const std::uint32_t vi = contours.vertices[contours.loop_start[c] + i % contours.loop_size(c)];
+        const glm::vec4 q = mvp * glm::vec4(static_cast<float>(P[3 * vi]), static_cast<float>(P[3 * vi + 1]),
+                                            static_cast<float>(P[3 * vi + 2]), 1.0f);
+        xs.push_back(q.x / q.w * static_cast<float>(w) * 0.5f);
+        ys.push_back(q.y / q.w * static_cast<float>(h) * 0.5f);
+      }
+      std::snprintf(buf, sizeof buf, "contour %zu", c);
+      ui::plot_line(ctx, buf, xs.data(), ys.data(), static_cast<int>(xs.size()));
+    }
+    ui::end_plot(ctx);
+  }
+
+  if (ui::begin_table(ctx, "contour list", 3, {0.0f, -1.0f}, ui::kTableRowBg | ui::kTableBorders)) {
+    ui::table_setup_column(ctx, "contour", 80.0f, ui::kColumnFixed);
+    ui::table_setup_column(ctx, "edges");
+    ui::table_setup_column(ctx, "loops after decomposition");
+    ui::table_headers_row(ctx);
+    ui::ListClipper clip(ctx, static_cast<int>(order.size()), ui::table_row_height(ctx));
+    for (int r = clip.first(); r < clip.last(); ++r) {
+      const std::size_t c = order[static_cast<std::size_t>(r)];
+      const std::size_t len = contours.loop_size(c);
+      ui::table_next_row(ctx);
+      ui::table_next_column(ctx);
+      std::snprintf(buf, sizeof buf, "%zu", c);
+      ui::text(ctx, buf);
+      ui::table_next_column(ctx);
+      std::snprintf(buf, sizeof buf, "%zu", len);
+      ui::text(ctx, buf);
+      ui::table_next_column(ctx);
+      std::snprintf(buf, sizeof buf, "%zu", loops_of(len, sc.max_loop_length));
+      ui::text(ctx, buf);
+    }
+    clip.end();
+    ui::end_table(ctx);
+  }
+}
+
+}  // namespace silclip

@@ -1,0 +1,78 @@
+// silclip — the Stats panel: where a frame's time goes (CPU per step of paper 5-6, GPU per pass)
+// and the preprocessing, with the frame times of the last seconds as a plot.
+#include <algorithm>
+#include <cstdio>
+
+#include "ui/layout.h"
+#include "ui/plot.h"
+#include "ui/table.h"
+#include "ui/widgets.h"
+#include "workbench_panels.h"
+
+namespace silclip {
+
+void panel_stats(ui::Context& ctx, Session& s, ViewState& v) {
+  const float dt_ms = ctx.delta_time() * 1000.0f;
+  if (ctx.frame() > 1) v.frame_ms[v.frames++ % ViewState::kHistory] = dt_ms;
+  char buf[200];
+  if (!s.ready()) {
+    ui::text_disabled(ctx, s.status());
+    return;
+  }
+  std::snprintf(buf, sizeof buf, "%s: %zu faces; load %.2f s, hulls %.2f s, forest %.2f s, upload %.2f s",
+                s.model_name.c_str(), s.original().face_count(), s.load_s, s.hull_s, s.forest_s, s.scene_s);
+  ui::text_disabled(ctx, buf);
+  const FrameStats& st = v.stats;
+  if (ui::begin_table(ctx, "passes", 3, {}, ui::kTableRowBg)) {
+    ui::table_setup_column(ctx, "step");
+    ui::table_setup_column(ctx, "CPU ms", 0.6f);
+    ui::table_setup_column(ctx, "GPU ms", 0.6f);
+    ui::table_headers_row(ctx);
+    struct Row {
+      const char* name;
+      double cpu, gpu;
+    };
+    const Row rows[] = {{"convex-hull test", st.cpu_hull_test_ms, 0},
+                        {"extract silhouette (5)", st.cpu_extract_ms, 0},
+                        {"contours (6)", st.cpu_contours_ms, 0},
+                        {"fans (6)", st.cpu_fans_ms, 0},
+                        {"original pass", 0, st.gpu_original_ms},
+                        {"stencil pass", 0, st.gpu_stencil_ms},
+                        {"coarse pass", 0, st.gpu_coarse_ms},
+                        {"antialias pass", 0, st.gpu_antialias_ms}};
+    for (const Row& r : rows) {
+      ui::table_next_row(ctx);
+      ui::table_next_column(ctx);
+      ui::text(ctx, r.name);
+      ui::table_next_column(ctx);
+      std::snprintf(buf, sizeof buf, "%.3f", r.cpu);
+      ui::text(ctx, r.cpu > 0 ? buf : "");
+      ui::table_next_column(ctx);
+      std::snprintf(buf, sizeof buf, "%.3f", r.gpu);
+      ui::text(ctx, r.gpu > 0 ? buf : "");
+    }
+    ui::end_table(ctx);
+  }
+  std::snprintf(buf, sizeof buf, "views rendered in %.2f ms CPU (GPU times: GL_TIME_ELAPSED; llvmpipe is software GL)",
+                v.render_ms);
+  ui::text_disabled(ctx, buf);
+
+  const int n = std::min(v.frames, ViewState::kHistory);
+  float xs[ViewState::kHistory], ys[ViewState::kHistory];
+  for (int i = 0; i < n; ++i) {
+    const int f = v.frames - n + i;
+    xs[i] = static_cast<float>(f);
+    ys[i] = v.frame_ms[f % ViewState::kHistory];
+  }
+  ui::PlotAxes axes;
+  axes.x_label = "frame";
+  axes.y_label = "ms";
+  axes.legend = false;
+  const float h = std::max(ctx.frame_height() * 5.0f, ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y - 4.0f);
+  if (n > 1 && ui::begin_plot(ctx, "frame time", {0.0f, h}, axes)) {
+    ui::plot_line(ctx, "frame", xs, ys, n);
+    ui::end_plot(ctx);
+  }
+}
+
+}  // namespace silclip

@@ -1,0 +1,204 @@
+#include "workbench.h"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "gl_context.h"
+#include "io/image_io.h"
+#include "mesh/input_error.h"
+#include "render/gl_program.h"
+#include "ui/backend_gl3.h"
+#include "ui/dock.h"
+#include "ui/layout.h"
+#include "ui/menu.h"
+#include "ui/platform_glfw.h"
+#include "ui/widgets.h"
+#include "workbench_panels.h"
+
+namespace silclip {
+namespace {
+
+constexpr float kClear[4] = {0.12f, 0.13f, 0.15f, 1.0f};
+
+struct PanelEntry {
+  const char* name;
+  void (*body)(ui::Context&, Session&, ViewState&);
+};
+const PanelEntry kPanels[] = {{"Viewport", panel_viewport}, {"Hull", panel_hull},         {"Stencil", panel_stencil},
+                              {"Atlas", panel_atlas},       {"Forest", panel_forest},     {"Contours", panel_contours},
+                              {"Stats", panel_stats}};
+
+// | Viewport            | Hull              |
+// |                     | Stencil, Atlas    |
+// |---------------------| Forest, Contours  |
+// | Stats               |                   |
+void default_layout(ui::DockSpace& d) {
+  d.clear();
+  d.dock("Viewport", 0);
+  d.dock("Hull", d.split(d.leaf_of("Viewport"), ui::DropSide::Right, 0.36f));
+  d.dock("Stats", d.split(d.leaf_of("Viewport"), ui::DropSide::Bottom, 0.3f));
+  d.dock("Atlas", d.split(d.leaf_of("Hull"), ui::DropSide::Bottom, 0.72f));
+  d.dock("Stencil", d.leaf_of("Atlas"));
+  d.dock("Contours", d.split(d.leaf_of("Stencil"), ui::DropSide::Bottom, 0.5f));
+  d.dock("Forest", d.leaf_of("Contours"));
+}
+
+struct App {
+  ui::Context ctx;
+  ui::Gl3Renderer renderer;
+  ui::GlfwPlatform platform;
+  ui::DockSpace dock;
+  ViewState views;
+  Session* session = nullptr;
+
+  ~App() {
+    platform.uninstall();
+    destroy_views(views);
+    renderer.shutdown();
+  }
+
+  void build_frame(GLFWwindow* win) {
+    ctx.begin_frame();
+    renderer.update_font(ctx);
+    session->poll();
+    views.viewport_visible = views.stencil_visible = false;
+    if (ui::begin_main_menu_bar(ctx)) {
+      if (ui::begin_menu(ctx, "File")) {
+        if (ui::menu_item(ctx, "Quit", "")) glfwSetWindowShouldClose(win, GLFW_TRUE);
+        ui::end_menu(ctx);
+      }
+      if (ui::begin_menu(ctx, "Panels")) {
+        dock.panels_menu(ctx);
+        ui::end_menu(ctx);
+      }
+      ui::text_disabled(ctx, session->ready() ? "" : session->status());
+      ui::end_main_menu_bar(ctx);
+    }
+    const float top = ui::main_menu_bar_height(ctx);
+    dock.begin(ctx, {0.0f, top, ctx.input.display_size.x, std::max(top, ctx.input.display_size.y)});
+    for (const PanelEntry& p : kPanels) {
+      if (dock.begin_panel(ctx, p.name)) p.body(ctx, *session, views);
+      dock.end_panel(ctx);
+    }
+    dock.end(ctx);
+    ctx.end_frame();
+    render_views(*session, views);
+  }
+};
+
+void use_layout(ui::DockSpace& dock, const std::string& path, bool reset) {
+  dock.default_layout = default_layout;
+  default_layout(dock);
+  if (path.empty()) return;
+  std::error_code ec;
+  if (!reset && std::filesystem::exists(path, ec)) {
+    std::string error;
+    if (!dock.load_from(path, &error))
+      std::fprintf(stderr, "silclip: %s; using the default layout (the file is replaced once you change the layout)\n",
+                   error.c_str());
+  }
+  dock.autosave_path = path;
+}
+
+void select_tab(ui::DockSpace& dock, const std::string& panel) {
+  if (panel.empty()) return;
+  const int leaf = dock.leaf_of(panel);
+  if (leaf < 0) throw InputError("--panel " + panel + ": no such docked panel (Viewport, Hull, Stencil, Atlas, Forest, Contours, Stats)");
+  dock.dock(panel, leaf);  // re-docking into its own leaf selects it
+}
+
+}  // namespace
+
+int run_workbench(const WorkbenchOptions& o) {
+  Session session(o.session);  // loads now: a bad model fails before any window opens
+  const bool shot = !o.screenshot.empty();
+  std::string error;
+  GlfwSession glfw;
+  GLFWwindow* win = open_gl_window(shot ? std::min(o.width, 256) : o.width, shot ? std::min(o.height, 256) : o.height,
+                                   "silclip - " + o.session.model, !shot, 0, &error);
+  if (!win) throw InputError(error);
+  {
+    App app;
+    app.session = &session;
+    app.views.mode = o.mode;
+    if (!app.renderer.init(&error)) throw InputError(error);
+    app.platform.install(win, &app.ctx);
+    app.platform.force_content_scale(o.scale);
+    if (shot) {
+      use_layout(app.dock, o.layout, o.reset_layout);
+      app.dock.autosave_path.clear();
+      select_tab(app.dock, o.panel);
+      std::vector<std::uint8_t> image;
+      try {
+        OffscreenTarget target = create_offscreen_target(o.width, o.height);
+        const auto t0 = std::chrono::steady_clock::now();
+        long long after_ready = 0;
+        while (after_ready < o.frames) {
+          glfwPollEvents();
+          app.platform.new_frame();
+          app.ctx.input.display_size = {static_cast<float>(o.width), static_cast<float>(o.height)};
+          app.build_frame(win);
+          if (session.stage() == Session::Stage::Failed) throw InputError(session.status());
+          // Counted once the model is ready and no bake a panel asked for is still running.
+          if (session.ready() && !session.bake_running()) ++after_ready;
+          else if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wait_s)
+            throw InputError("the model was not ready within " + std::to_string(static_cast<int>(o.wait_s)) + " s");
+          else
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+          bind_offscreen_target(target);
+          glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
+          glClear(GL_COLOR_BUFFER_BIT);
+          app.renderer.render(app.ctx.draw_data(), o.width, o.height);
+        }
+        glFinish();
+        image = flip_rows(read_rgba(target), o.width, o.height, 4);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        destroy_offscreen_target(target);
+      } catch (const GlError& e) {
+        throw InputError(e.what());
+      }
+      write_image_rgba8(o.screenshot, o.width, o.height, image.data());
+      std::printf("view: %s, %lld frames at %dx%d -> %s\n", o.session.model.c_str(), o.frames, o.width, o.height,
+                  o.screenshot.c_str());
+    } else {
+      use_layout(app.dock, o.layout, o.reset_layout);
+      select_tab(app.dock, o.panel);
+      glfwSwapInterval(1);
+      for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
+        // While the model is prepared, wake up a few times a second for the progress text.
+        if (session.ready()) glfwPollEvents();
+        else glfwWaitEventsTimeout(0.1);
+        app.platform.new_frame();
+        app.build_frame(win);
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(win, &fw, &fh);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, fw, fh);
+        glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
+        glClear(GL_COLOR_BUFFER_BIT);
+        app.renderer.render(app.ctx.draw_data(), fw, fh);
+        glfwSwapBuffers(win);
+      }
+      if (app.dock.changed() && !app.dock.autosave_path.empty()) {
+        std::string e;
+        if (!app.dock.save_to(app.dock.autosave_path, &e)) std::fprintf(stderr, "silclip: %s\n", e.c_str());
+      }
+      if (!session.ready() && session.stage() != Session::Stage::Failed) {
+        // Closed while the hulls or the forest are still being built: the worker cannot be
+        // interrupted, and nothing it makes would be kept; the layout is saved above.
+        std::fflush(nullptr);
+        std::_Exit(0);
+      }
+    }
+  }
+  glfwMakeContextCurrent(nullptr);
+  glfwDestroyWindow(win);
+  return 0;
+}
+
+}  // namespace silclip

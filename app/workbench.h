@@ -1,0 +1,30 @@
+// silclip — the desktop application: the model and every step of silhouette clipping in docked
+// panels (ui/dock.h) under a menu bar. Viewport (the picture, orbit camera, render mode), Hull
+// (the nested sequence slider), Atlas (the baked maps), Stencil (the winding numbers), Forest
+// (the anchored cones per node), Contours (the extracted loops) and Stats (where the time goes).
+// The layout is saved after a change and restored at start.
+#pragma once
+
+#include <string>
+
+#include "workbench_session.h"
+
+namespace silclip {
+
+struct WorkbenchOptions {
+  SessionOptions session;
+  std::string screenshot;          // "": interactive; else draw frames offscreen, save, exit
+  int width = 1600, height = 1000;  // window (screen units) or screenshot (pixels)
+  long long frames = 0;            // screenshot: frames after the model is ready; else 0 = until closed
+  float scale = 0.0f;              // content scale (0: the monitor's)
+  std::string layout;              // layout file ("": not saved)
+  bool reset_layout = false;
+  double wait_s = 600.0;           // screenshot: longest wait for the preprocessing
+  std::string panel;               // the tab to bring to front in its leaf ("": as the layout has it)
+  RenderMode mode = RenderMode::ClippedAA;  // the viewport's first mode
+};
+
+// Returns 0; throws InputError (one line) for a display, GL or screenshot failure.
+int run_workbench(const WorkbenchOptions& options);
+
+}  // namespace silclip

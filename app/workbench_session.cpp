@@ -1,0 +1,153 @@
+#include "workbench_session.h"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+
+#include "mesh/load_mesh.h"
+#include "mesh/mesh_measures.h"
+
+namespace silclip {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Session::Session(SessionOptions options) : options_(std::move(options)) {
+  model_name = options_.model;
+  // Loading is quick and its errors are the user's (a missing file, an open mesh): it runs
+  // here, so they surface as InputError before any window opens. The rest runs on the worker.
+  const auto t0 = std::chrono::steady_clock::now();
+  auto prep = std::make_unique<Prepared>();
+  LoadOptions lo;
+  lo.close_holes = options_.close_holes;
+  lo.require_closed = true;
+  prep->original = load_mesh(options_.model, lo).mesh;
+  load_s = seconds_since(t0);
+  loaded_ = std::move(prep);
+  stage_ = Stage::Hull;
+  status_ = "building the progressive hulls";
+  worker_ = std::thread([this] { prepare(); });
+}
+
+Session::~Session() {
+  if (worker_.joinable()) worker_.join();
+  if (bake_thread_.joinable()) bake_thread_.join();
+  if (scene_created_) destroy_scene(scene_);
+}
+
+std::string Session::status() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return status_;
+}
+
+void Session::prepare() {
+  auto set_status = [&](const std::string& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_ = s;
+  };
+  try {
+    std::unique_ptr<Prepared> prep = std::move(loaded_);
+    auto t0 = std::chrono::steady_clock::now();
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "building the progressive hulls of %zu faces down to %zu (paper 3)",
+                  prep->original.face_count(), options_.coarsest);
+    set_status(buf);
+    t0 = std::chrono::steady_clock::now();
+    HullOptions ho;
+    ho.target_faces = options_.coarsest;
+    ho.outer = ho.inner = true;
+    prep->hull = ProgressiveHull::build(prep->original, ho);
+    hull_s = seconds_since(t0);
+
+    stage_ = Stage::Forest;
+    set_status("building the anchored-cone forest (paper 5)");
+    t0 = std::chrono::steady_clock::now();
+    prep->forest = build_scene_forest(prep->original);
+    forest_s = seconds_since(t0);
+
+    prep_ = std::move(prep);
+    set_status("uploading");
+    stage_ = Stage::Scene;  // poll() takes it from here
+  } catch (const std::exception& e) {
+    set_status(e.what());
+    stage_ = Stage::Failed;
+  }
+}
+
+void Session::poll() {
+  if (stage() == Stage::Scene && !scene_created_) {
+    if (worker_.joinable()) worker_.join();
+    const auto t0 = std::chrono::steady_clock::now();
+    original_volume_ = signed_volume(prep_->original);
+    prep_->hull.set_level(prep_->hull.level_for_faces(options_.faces, false));
+    level_ = prep_->hull.level();
+    coarse_ = prep_->hull.mesh();
+    coarse_volume_ = signed_volume(coarse_);
+    create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
+    scene_created_ = true;
+    scene_s = seconds_since(t0);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      status_ = "ready";
+    }
+    stage_ = Stage::Ready;
+  }
+  if (bake_thread_.joinable() && bake_done_.load()) {
+    bake_thread_.join();
+    if (bake_result_ && bake_level_ == level_) {
+      bake_ = std::move(bake_result_);
+      upload_coarse();
+    }
+    bake_result_.reset();
+  }
+}
+
+void Session::set_level(int level) {
+  if (!ready()) return;
+  ProgressiveHull& h = prep_->hull;
+  level = std::max(h.min_level(), std::min(h.max_level(), level));
+  if (level == level_) return;
+  h.set_level(level);
+  level_ = h.level();
+  coarse_ = h.mesh();
+  coarse_volume_ = signed_volume(coarse_);
+  bake_.reset();
+  upload_coarse();
+}
+
+void Session::upload_coarse() {
+  const BakeResult* b = use_normal_map ? bake() : nullptr;
+  set_scene_coarse(scene_, coarse_, b);
+  normal_map_uploaded_ = b != nullptr;
+}
+
+void Session::request_bake() {
+  if (!ready() || bake() != nullptr || bake_running()) return;
+  if (bake_thread_.joinable()) bake_thread_.join();
+  bake_done_ = false;
+  bake_level_ = level_;
+  // The worker bakes a copy of the coarse mesh: the slider may move meanwhile (its result is
+  // then dropped by poll()).
+  auto coarse = std::make_shared<RawMesh>(coarse_);
+  const RawMesh* original = &prep_->original;
+  const int texels = options_.bake_texels;
+  bake_thread_ = std::thread([this, coarse, original, texels] {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      BakeOptions bo;
+      bo.texels_per_face = texels;
+      bake_result_ = std::make_unique<BakeResult>(bake_maps(*original, *coarse, bo));
+      bake_s = seconds_since(t0);
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      status_ = std::string("bake failed: ") + e.what();
+    }
+    bake_done_ = true;
+  });
+}
+
+}  // namespace silclip
