@@ -91,7 +91,8 @@ void panel_forest(ui::Context& ctx, Session& s, ViewState& v) {
   int& page = v.forest_page;
   const int pages = static_cast<int>((f.roots + kPage - 1) / kPage);
   if (pages > 1) {
-    std::snprintf(buf, sizeof buf, "roots %%d00 ... of %zu", f.roots);
+    std::snprintf(buf, sizeof buf, "roots %d-%d of %zu", page * kPage, std::min<int>((page + 1) * kPage, static_cast<int>(f.roots)) - 1,
+                  f.roots);
     ui::slider_int(ctx, "page", &page, 0, pages - 1, buf);
   }
   page = std::max(0, std::min(page, pages - 1));

@@ -20,10 +20,28 @@ void panel_hull(ui::Context& ctx, Session& s, ViewState&) {
   std::snprintf(buf, sizeof buf, "%d inner levels, original, %d outer levels", -h.min_level(), h.max_level());
   ui::text_disabled(ctx, buf);
   int level = s.level();
-  // The slider runs from the coarsest inner hull (left) through the original (0) to the
-  // coarsest outer hull (right); its text is the face count.
-  std::snprintf(buf, sizeof buf, "%zu faces", h.faces_at_level(level));
-  if (ui::slider_int(ctx, "level", &level, h.min_level(), h.max_level(), buf)) s.set_level(level);
+  // The slider runs from the coarsest inner hull (left) through the original (middle) to the
+  // coarsest outer hull (right), geometric in the face count: each step of the grab divides
+  // the faces by the same factor, so the coarse levels, where the hulls differ most, are not
+  // squeezed into the last pixels. Its text is the face count.
+  const double full = static_cast<double>(h.faces_at_level(0));
+  auto position_of = [&](int l) {
+    const int end = l < 0 ? h.min_level() : h.max_level();
+    if (l == 0 || end == 0) return 0.0f;
+    const double coarsest = static_cast<double>(h.faces_at_level(end));
+    const double t = std::log(full / static_cast<double>(h.faces_at_level(l))) / std::log(full / coarsest);
+    return static_cast<float>(l < 0 ? -t : t);
+  };
+  float pos = position_of(level);
+  std::snprintf(buf, sizeof buf, "%s%zu faces", level < 0 ? "inner, " : level > 0 ? "outer, " : "original, ",
+                h.faces_at_level(level));
+  if (ui::slider_float(ctx, "hull", &pos, -1.0f, 1.0f, buf)) {
+    const bool inner = pos < 0.0f;
+    const int end = inner ? h.min_level() : h.max_level();
+    const double coarsest = static_cast<double>(h.faces_at_level(end));
+    const double faces = full * std::pow(coarsest / full, static_cast<double>(std::fabs(pos)));
+    s.set_level(std::fabs(pos) < 1e-4f ? 0 : h.level_for_faces(static_cast<std::size_t>(std::llround(faces)), inner));
+  }
   static const int kSteps[] = {200, 500, 2000, 10000};
   for (int i = 0; i < 4; ++i) {
     if (i) ui::same_line(ctx);
