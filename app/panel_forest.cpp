@@ -23,7 +23,22 @@ struct NodeInfo {
   int verdict;       // 1: in the front cone, -1: in the back cone, 0: tested
 };
 
-NodeInfo node_info(const FlatForest& f, std::size_t u, const float eye[3]) {
+void count_records(const FlatForest& f, ViewState& v) {
+  if (v.forest_counted == &f && v.forest_nodes_before.size() == f.stream.size() + 1) return;
+  v.forest_nodes_before.assign(f.stream.size() + 1, 0);
+  v.forest_edges_before.assign(f.stream.size() + 1, 0);
+  std::uint32_t nodes = 0, edges = 0;
+  for (std::size_t u = 0; u < f.stream.size(); u = f.next_record(u)) {
+    v.forest_nodes_before[u] = nodes++;
+    v.forest_edges_before[u] = edges;
+    edges += f.node_at(u).edge_count;
+  }
+  v.forest_nodes_before[f.stream.size()] = nodes;
+  v.forest_edges_before[f.stream.size()] = edges;
+  v.forest_counted = &f;
+}
+
+NodeInfo node_info(const FlatForest& f, const ViewState& v, std::size_t u, const float eye[3]) {
   const StreamNode& n = f.node_at(u);
   NodeInfo info{u, n.edge_count, 0, 0, -1.0, 0};
   const double len = std::sqrt(double(n.scaled_axis[0]) * n.scaled_axis[0] + double(n.scaled_axis[1]) * n.scaled_axis[1] +
@@ -33,10 +48,8 @@ NodeInfo node_info(const FlatForest& f, std::size_t u, const float eye[3]) {
     if (in_anchored_cone(n.front_apex, n.scaled_axis, eye, 1.0f)) info.verdict = 1;
     else if (in_anchored_cone(n.back_apex, n.scaled_axis, eye, -1.0f)) info.verdict = -1;
   }
-  for (std::size_t c = u; c < n.skip; c = f.next_record(c)) {
-    ++info.subtree_nodes;
-    info.subtree_edges += f.node_at(c).edge_count;
-  }
+  info.subtree_nodes = v.forest_nodes_before[n.skip] - v.forest_nodes_before[u];
+  info.subtree_edges = v.forest_edges_before[n.skip] - v.forest_edges_before[u];
   return info;
 }
 
@@ -53,7 +66,7 @@ void label(char* buf, std::size_t size, const NodeInfo& i) {
 // A node and, while open, its children (children are the subtrees between its own edges' end
 // and its skip offset).
 void show_node(ui::Context& ctx, const FlatForest& f, std::size_t u, const float eye[3], ViewState& v, int depth) {
-  const NodeInfo info = node_info(f, u, eye);
+  const NodeInfo info = node_info(f, v, u, eye);
   char buf[200];
   label(buf, sizeof buf, info);
   const StreamNode& n = f.node_at(u);
@@ -76,6 +89,7 @@ void panel_forest(ui::Context& ctx, Session& s, ViewState& v) {
     return;
   }
   const FlatForest& f = s.scene().forest;
+  count_records(f, v);
   char buf[220];
   std::snprintf(buf, sizeof buf, "%zu nodes (%zu without cones), %zu roots, depth %zu, %zu edges, %.1f MB", f.nodes,
                 f.nodes_without_cones, f.roots, f.max_depth, f.edges, static_cast<double>(f.bytes()) / 1e6);
@@ -97,7 +111,7 @@ void panel_forest(ui::Context& ctx, Session& s, ViewState& v) {
   }
   page = std::max(0, std::min(page, pages - 1));
   if (v.selected_node >= 0 && static_cast<std::size_t>(v.selected_node) < f.stream.size()) {
-    const NodeInfo i = node_info(f, static_cast<std::size_t>(v.selected_node), eye);
+    const NodeInfo i = node_info(f, v, static_cast<std::size_t>(v.selected_node), eye);
     label(buf, sizeof buf, i);
     ui::text(ctx, std::string("selected ") + std::string(ui::label_display_text(buf)));
   }

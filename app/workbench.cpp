@@ -59,6 +59,7 @@ struct App {
   ~App() {
     platform.uninstall();
     destroy_views(views);
+    if (session) session->release_gl();
     renderer.shutdown();
   }
 
@@ -107,9 +108,16 @@ void use_layout(ui::DockSpace& dock, const std::string& path, bool reset) {
 
 void select_tab(ui::DockSpace& dock, const std::string& panel) {
   if (panel.empty()) return;
-  const int leaf = dock.leaf_of(panel);
-  if (leaf < 0) throw InputError("--panel " + panel + ": no such docked panel (Viewport, Hull, Stencil, Atlas, Forest, Contours, Stats)");
-  dock.dock(panel, leaf);  // re-docking into its own leaf selects it
+  if (!dock.select(panel))
+    throw InputError("--panel " + panel + ": not a docked panel (Viewport, Hull, Stencil, Atlas, Forest, Contours, Stats)");
+}
+
+// Leaves the process while the worker still builds (it cannot be interrupted and nothing it
+// makes would be kept): `message` (if any) as the one line of a failure.
+[[noreturn]] void leave_now(const char* message) {
+  if (message) std::fprintf(stderr, "silclip: %s\n", message);
+  std::fflush(nullptr);
+  std::_Exit(message ? 2 : 0);
 }
 
 }  // namespace
@@ -129,27 +137,33 @@ int run_workbench(const WorkbenchOptions& o) {
     if (!app.renderer.init(&error)) throw InputError(error);
     app.platform.install(win, &app.ctx);
     app.platform.force_content_scale(o.scale);
+    use_layout(app.dock, o.layout, o.reset_layout);
+    select_tab(app.dock, o.panel);
+    session.start();  // nothing above can fail from here on without waiting for it
     if (shot) {
-      use_layout(app.dock, o.layout, o.reset_layout);
       app.dock.autosave_path.clear();
-      select_tab(app.dock, o.panel);
       std::vector<std::uint8_t> image;
       try {
         OffscreenTarget target = create_offscreen_target(o.width, o.height);
         const auto t0 = std::chrono::steady_clock::now();
         long long after_ready = 0;
+        bool was_idle = false;
         while (after_ready < o.frames) {
           glfwPollEvents();
           app.platform.new_frame();
           app.ctx.input.display_size = {static_cast<float>(o.width), static_cast<float>(o.height)};
           app.build_frame(win);
           if (session.stage() == Session::Stage::Failed) throw InputError(session.status());
-          // Counted once the model is ready and no bake a panel asked for is still running.
-          if (session.ready() && !session.bake_running()) ++after_ready;
+          // Counted once the model is ready and no bake a panel asked for is pending, from the
+          // second such frame on (the first made the panels' textures).
+          const bool idle = session.ready() && !session.bake_pending();
+          if (idle && was_idle)
+            ++after_ready;
           else if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wait_s)
-            throw InputError("the model was not ready within " + std::to_string(static_cast<int>(o.wait_s)) + " s");
-          else
+            leave_now(("the model was not ready within " + std::to_string(static_cast<int>(o.wait_s)) + " s").c_str());
+          else if (!idle)
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
+          was_idle = idle;
           bind_offscreen_target(target);
           glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
           glClear(GL_COLOR_BUFFER_BIT);
@@ -160,14 +174,16 @@ int run_workbench(const WorkbenchOptions& o) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         destroy_offscreen_target(target);
       } catch (const GlError& e) {
+        if (session.busy()) leave_now(e.what());
         throw InputError(e.what());
+      } catch (const InputError& e) {
+        if (session.busy()) leave_now(e.what());
+        throw;
       }
       write_image_rgba8(o.screenshot, o.width, o.height, image.data());
       std::printf("view: %s, %lld frames at %dx%d -> %s\n", o.session.model.c_str(), o.frames, o.width, o.height,
                   o.screenshot.c_str());
     } else {
-      use_layout(app.dock, o.layout, o.reset_layout);
-      select_tab(app.dock, o.panel);
       glfwSwapInterval(1);
       for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
         // While the model is prepared, wake up a few times a second for the progress text.
@@ -188,12 +204,8 @@ int run_workbench(const WorkbenchOptions& o) {
         std::string e;
         if (!app.dock.save_to(app.dock.autosave_path, &e)) std::fprintf(stderr, "silclip: %s\n", e.c_str());
       }
-      if (!session.ready() && session.stage() != Session::Stage::Failed) {
-        // Closed while the hulls or the forest are still being built: the worker cannot be
-        // interrupted, and nothing it makes would be kept; the layout is saved above.
-        std::fflush(nullptr);
-        std::_Exit(0);
-      }
+      // Closed while the hulls or the forest are still being built (the layout is saved above).
+      if (session.busy()) leave_now(nullptr);
     }
   }
   glfwMakeContextCurrent(nullptr);

@@ -69,6 +69,10 @@ struct ViewState {
   // --- Forest panel ---
   int selected_node = -1;  // stream unit of the selected forest node (-1: none)
   int forest_page = 0;     // which hundred roots the list shows
+  // Per stream unit at each record start (and at the end): nodes and edges before it, so a
+  // subtree's counts are two look-ups (it spans [unit, skip)). Built once per forest.
+  std::vector<std::uint32_t> forest_nodes_before, forest_edges_before;
+  const void* forest_counted = nullptr;
 
   // --- Stats ---
   static constexpr int kHistory = 240;

@@ -30,13 +30,21 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   loaded_ = std::move(prep);
   stage_ = Stage::Hull;
   status_ = "building the progressive hulls";
-  worker_ = std::thread([this] { prepare(); });
+}
+
+void Session::start() {
+  if (!worker_.joinable() && loaded_) worker_ = std::thread([this] { prepare(); });
+}
+
+void Session::release_gl() {
+  if (bake_thread_.joinable()) bake_thread_.join();
+  if (scene_created_) destroy_scene(scene_);
+  scene_created_ = false;
 }
 
 Session::~Session() {
   if (worker_.joinable()) worker_.join();
   if (bake_thread_.joinable()) bake_thread_.join();
-  if (scene_created_) destroy_scene(scene_);
 }
 
 std::string Session::status() const {
@@ -101,6 +109,8 @@ void Session::poll() {
     if (bake_result_ && bake_level_ == level_) {
       bake_ = std::move(bake_result_);
       upload_coarse();
+    } else if (!bake_result_) {
+      bake_failed_level_ = bake_level_;
     }
     bake_result_.reset();
   }
@@ -126,8 +136,18 @@ void Session::upload_coarse() {
 }
 
 void Session::request_bake() {
-  if (!ready() || bake() != nullptr || bake_running()) return;
-  if (bake_thread_.joinable()) bake_thread_.join();
+  // A finished bake not yet collected by poll() still owns the thread: wait for poll().
+  if (!ready() || bake() != nullptr || bake_thread_.joinable() || bake_failed_level_ == level_) return;
+  // The atlas grows with the faces (512 texels each by default): the original's or a fine
+  // level's would take gigabytes. Such levels are not baked.
+  const double atlas_texels = static_cast<double>(coarse_.face_count()) * options_.bake_texels;
+  if (atlas_texels > 32.0 * 1024 * 1024) {
+    bake_failed_level_ = level_;
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_ = "not baked: " + std::to_string(coarse_.face_count()) + " faces would make a " +
+              std::to_string(static_cast<long long>(atlas_texels / 1e6)) + "-megatexel atlas; bake a coarser level";
+    return;
+  }
   bake_done_ = false;
   bake_level_ = level_;
   // The worker bakes a copy of the coarse mesh: the slider may move meanwhile (its result is
@@ -146,7 +166,7 @@ void Session::request_bake() {
       std::lock_guard<std::mutex> lock(mutex_);
       status_ = std::string("bake failed: ") + e.what();
     }
-    bake_done_ = true;
+    bake_done_ = true;  // poll() joins, and marks the level failed when there is no result
   });
 }
 

@@ -37,8 +37,14 @@ class Session {
   enum class Stage { Loading, Hull, Forest, Scene, Ready, Failed };
 
   // Loads the model (throws InputError: missing file, garbage, an open mesh without
-  // close_holes) and starts the background stages.
+  // close_holes). start() then begins the background stages: call it once nothing else can
+  // fail (the window is open), since they cannot be interrupted.
   explicit Session(SessionOptions options);
+  void start();
+  // Frees the GL objects (context current); the destructor touches no GL.
+  void release_gl();
+  // True while the worker builds hulls or forest: leaving now means waiting for it.
+  bool busy() const { return worker_.joinable() && stage() != Stage::Scene && stage() != Stage::Ready && stage() != Stage::Failed; }
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -71,6 +77,8 @@ class Session {
   const BakeResult* bake() const { return bake_level_ == level_ && bake_ ? bake_.get() : nullptr; }
   void request_bake();
   bool bake_running() const { return bake_thread_.joinable() && !bake_done_.load(); }
+  // Running, or done and not yet taken by poll().
+  bool bake_pending() const { return bake_thread_.joinable(); }
   // Draw the coarse hull with the bake's normal map once there is one (paper 4).
   bool use_normal_map = true;
   void set_use_normal_map(bool on) {
@@ -107,6 +115,7 @@ class Session {
 
   std::thread bake_thread_;
   std::atomic<bool> bake_done_{false};
+  int bake_failed_level_ = 1 << 30;  // a level whose bake threw: not retried
   int bake_level_ = 1 << 30;       // the level the finished (or running) bake is of
   std::unique_ptr<BakeResult> bake_, bake_result_;  // in use; the worker's, taken by poll()
   bool normal_map_uploaded_ = false;

@@ -33,6 +33,7 @@ struct DockHarness {
   ui::DockSpace dock;
   ui::Rect area{0, 0, 800, 600};
   std::vector<std::string> shown;  // panels whose widgets were built last frame
+  std::vector<std::string> names{"A", "B", "C"};  // the panels the program has
 
   DockHarness() {
     ctx.input.display_size = {800.0f, 600.0f};
@@ -44,10 +45,10 @@ struct DockHarness {
     shown.clear();
     ctx.begin_frame();
     dock.begin(ctx, area);
-    for (const char* name : {"A", "B", "C"}) {
+    for (const std::string& name : names) {
       if (dock.begin_panel(ctx, name)) {
         shown.push_back(name);
-        ui::text(ctx, std::string("panel ") + name);
+        ui::text(ctx, "panel " + name);
       }
       dock.end_panel(ctx);
     }
@@ -291,6 +292,69 @@ TEST(UiDock, ReorderingTabsAlongTheBar) {
   h.move(grab(tb));
   h.release();
   EXPECT_EQ(h.dock.describe(), "X0.30([A*]|[C*,B])");
+}
+
+TEST(UiDock, ReorderIsStableWhenANarrowTabIsHeldOverAWideOne) {
+  DockHarness h;
+  h.names.push_back("A much wider tab");
+  h.dock.dock("A much wider tab", h.dock.leaf_of("B"));  // [B, C, A much wider tab*]
+  h.frame();
+  const ui::Rect tc = h.dock.tab_rect("C"), wide = h.dock.tab_rect("A much wider tab");
+  ASSERT_GT(wide.width(), 2.0f * tc.width());
+  h.move(grab(tc));
+  h.press();
+  // Just inside the wide tab: the narrow one, moved there, would not be under the mouse.
+  h.move({wide.x0 + 3.0f, (wide.y0 + wide.y1) * 0.5f});
+  const std::string before = h.dock.describe();
+  for (int i = 0; i < 4; ++i) h.frame();
+  EXPECT_EQ(h.dock.describe(), before) << "no swapping back and forth";
+  h.move({wide.x1 - 3.0f, (wide.y0 + wide.y1) * 0.5f});  // its far end: now it swaps, once
+  h.frame();
+  h.frame();
+  h.release();
+  EXPECT_EQ(h.dock.describe(), "X0.30([A*]|[B,A much wider tab,C*])");
+}
+
+TEST(UiDock, AClickOnAFloatingTitleOverADropTargetDocksNothing) {
+  DockHarness h;
+  const int a = h.dock.leaf_of("A");
+  const ui::Rect target = h.dock.drop_target_rect(a, ui::DropSide::Center);
+  // C floats with its title bar right over A's centre target.
+  const ui::Vec2 at = center(target);
+  h.dock.undock("C", ui::rect_from_size({at.x - 40.0f, at.y - 8.0f}, {220.0f, 160.0f}));
+  h.frame();
+  h.move(at);
+  h.press();
+  h.release();
+  h.frame();
+  EXPECT_EQ(h.dock.leaf_of("C"), -1) << "still floating";
+}
+
+TEST(UiDock, ALayoutFileCannotHideALeaf) {
+  DockHarness h;
+  std::string error;
+  // A docked panel marked closed, and a leaf whose selected tab names a panel this program
+  // does not have.
+  ASSERT_TRUE(h.dock.deserialize("silclip-ui-layout\t1\n"
+                                 "node\t0\t-1\tsplit\tX\t0.5\t1\t2\n"
+                                 "node\t1\t0\tleaf\t0\n"
+                                 "node\t2\t0\tleaf\t0\n"
+                                 "tab\t1\tA\ntab\t2\tRenamed\ntab\t2\tB\n"
+                                 "panel\t0\t0\t0\t100\t100\t0\tA\t\n",
+                                 &error))
+      << error;
+  EXPECT_TRUE(h.dock.is_open("A"));
+  h.frame();
+  h.frame();
+  EXPECT_EQ(h.shown, (std::vector<std::string>{"A", "B", "C"})) << "C, not in the file, floats";
+  EXPECT_EQ(h.dock.describe(), "X0.50([A*]|[Renamed,B*])");
+}
+
+TEST(UiDock, SelectBringsATabToTheFrontWithoutReordering) {
+  DockHarness h;
+  EXPECT_TRUE(h.dock.select("B"));
+  EXPECT_EQ(h.dock.describe(), "X0.30([A*]|[B*,C])");
+  EXPECT_FALSE(h.dock.select("Z"));
 }
 
 }  // namespace

@@ -213,6 +213,14 @@ void DockSpace::set_open(std::string_view panel, bool open) {
   if (target >= 0) dock_at(p.name, target, DropSide::Center);
 }
 
+bool DockSpace::select(std::string_view panel) {
+  const int leaf = leaf_of(panel);
+  if (leaf < 0) return false;
+  DockNode& n = nodes_[static_cast<std::size_t>(leaf)];
+  n.selected = static_cast<int>(std::find(n.tabs.begin(), n.tabs.end(), panel) - n.tabs.begin());
+  return true;
+}
+
 bool DockSpace::is_open(std::string_view panel) const {
   const DockPanel* p = find_panel(panel);
   return p != nullptr && p->open;
@@ -430,7 +438,8 @@ bool DockSpace::begin_panel(Context& ctx, std::string_view name) {
     r = rect_from_size(pos, {r.width(), r.height()});
   }
   const float keep = tab_height_ * 2.0f;
-  const float dx = std::clamp(r.x0, display.x0 - r.width() + keep, std::max(display.x0, display.x1 - keep)) - r.x0;
+  const float lo_x = display.x0 - r.width() + keep, hi_x = std::max(lo_x, std::max(display.x0, display.x1 - keep));
+  const float dx = std::clamp(r.x0, lo_x, hi_x) - r.x0;
   const float dy = std::clamp(r.y0, display.y0, std::max(display.y0, display.y1 - tab_height_)) - r.y0;
   r = {r.x0 + dx, r.y0 + dy, r.x1 + dx, r.y1 + dy};
   ctx.set_next_window_rect(r);
@@ -451,6 +460,8 @@ bool DockSpace::begin_panel(Context& ctx, std::string_view name) {
   if (it.pressed) {
     drag_panel_ = p.name;
     drag_offset_ = ctx.mouse_pos() - Vec2{w.rect.x0, w.rect.y0};
+    drag_press_pos_ = ctx.mouse_pos();
+    drag_moved_ = false;
   }
   if (close_it.hovered) dl.add_rect_filled(cr, m.button_hovered, m.frame_rounding);
   draw_cross(dl, cr, m.text, std::max(1.0f, std::round(ctx.input.content_scale)));
@@ -523,15 +534,21 @@ void DockSpace::end(Context& ctx) {
         undock(tab_press_panel_, rect_from_size(mp - offset, size));
         drag_panel_ = tab_press_panel_;
         drag_offset_ = offset;
+        drag_moved_ = true;
         tab_press_panel_.clear();
         changed_ = true;
       } else {
+        const Rect dragged = tab_rect(tab_press_panel_);
         for (const TabPlace& t : tabs_) {
           if (t.panel == tab_press_panel_ || !t.rect.contains(mp)) continue;
           DockNode& node = nodes_[static_cast<std::size_t>(leaf)];
           auto from = std::find(node.tabs.begin(), node.tabs.end(), tab_press_panel_);
           auto to = std::find(node.tabs.begin(), node.tabs.end(), t.panel);
           if (from == node.tabs.end() || to == node.tabs.end()) break;
+          // Swap only once the mouse would still be over the dragged tab in its new place
+          // (a narrow tab over a wide one would otherwise swap back and forth every frame).
+          const float w = dragged.width();
+          if (to > from ? mp.x < t.rect.x1 - w : mp.x >= t.rect.x0 + w) break;
           std::iter_swap(from, to);
           node.selected = static_cast<int>(to - node.tabs.begin());
           changed_ = true;
@@ -554,8 +571,11 @@ void DockSpace::end(Context& ctx) {
         if (drop_target_rect(hover_leaf_, side).contains(mp)) hover_side_ = side;
       }
     }
+    const Vec2 moved = mp - drag_press_pos_;
+    if (std::fabs(moved.x) + std::fabs(moved.y) >= 4.0f) drag_moved_ = true;
+    if (!drag_moved_) hover_leaf_ = -1, hover_side_ = DropSide::Count;
     if (ctx.mouse_down()) {
-      draw_drop_overlay(ctx);
+      if (drag_moved_) draw_drop_overlay(ctx);
       if (ctx.mouse_delta().x != 0.0f || ctx.mouse_delta().y != 0.0f) changed_ = true;
     } else {
       if (hover_leaf_ >= 0 && hover_side_ != DropSide::Count) {
@@ -565,6 +585,21 @@ void DockSpace::end(Context& ctx) {
       drag_panel_.clear();
       hover_leaf_ = -1;
       hover_side_ = DropSide::Count;
+    }
+  }
+
+  // A leaf whose selected panel was not begun this frame (a layout naming a panel this program
+  // does not have) would show nothing, tab bar included: select one that was.
+  for (DockNode& n : nodes_) {
+    if (!n.is_leaf() || n.tabs.empty()) continue;
+    const DockPanel* sel = find_panel(n.tabs[static_cast<std::size_t>(n.selected)]);
+    if (sel != nullptr && sel->last_frame == ctx.frame()) continue;
+    for (std::size_t t = 0; t < n.tabs.size(); ++t) {
+      const DockPanel* p = find_panel(n.tabs[t]);
+      if (p != nullptr && p->last_frame == ctx.frame()) {
+        n.selected = static_cast<int>(t);
+        break;
+      }
     }
   }
 

@@ -87,6 +87,8 @@ class DockSpace {
   // Makes `panel` float at `rect`.
   void undock(std::string_view panel, const Rect& rect);
   void set_open(std::string_view panel, bool open);
+  // Brings a docked panel's tab to the front of its leaf; false when it is not docked.
+  bool select(std::string_view panel);
   bool is_open(std::string_view panel) const;
   // The leaf holding `panel`, or -1 when it floats (or is unknown).
   int leaf_of(std::string_view panel) const;
@@ -162,6 +164,8 @@ class DockSpace {
   // tab press started (to tell a reorder from a drag-out).
   std::string drag_panel_;
   Vec2 drag_offset_;
+  Vec2 drag_press_pos_;
+  bool drag_moved_ = false;  // a drop needs a drag: a click on a floating title docks nothing
   std::string tab_press_panel_;
   Vec2 tab_press_pos_;
   Vec2 tab_press_offset_;  // mouse − tab's top-left at the press

@@ -209,6 +209,9 @@ bool DockSpace::deserialize(std::string_view text, std::string* error) {
       panels.push_back(std::move(p));
     }
   }
+  // A docked panel is open (a file saying otherwise would leave a leaf showing nothing).
+  for (DockPanel& p : panels)
+    if (docked.count(p.name)) p.open = true, p.closed_floating = false;
   for (DockNode& n : nodes)
     if (n.is_leaf()) n.selected = n.tabs.empty() ? 0 : std::min(n.selected, static_cast<int>(n.tabs.size()) - 1);
   nodes_ = std::move(nodes);
@@ -260,14 +263,17 @@ bool DockSpace::load_from(const std::string& path, std::string* error) {
     if (error) *error = "cannot read " + path;
     return false;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().size() > (1u << 20)) {
+  // At most 1 MiB + 1 bytes are read (a device or a huge file is refused, not swallowed).
+  constexpr std::size_t kMax = 1u << 20;
+  std::string text(kMax + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMax) {
     if (error) *error = path + ": larger than 1 MiB, not a layout file";
     return false;
   }
   std::string why;
-  if (!deserialize(text.str(), &why)) {
+  if (!deserialize(text, &why)) {
     if (error) *error = path + ": " + why;
     return false;
   }
