@@ -15,7 +15,7 @@ int cmd_view(const Args& argv) {
   const CliArgs a = parse_cli_args("view", argv,
                                    {{"--close-holes", false}, {"--faces", true}, {"--screenshot", true}, {"--size", true},
                                     {"--frames", true}, {"--scale", true}, {"--layout", true}, {"--reset-layout", false},
-                                    {"--panel", true}, {"--mode", true}});
+                                    {"--panel", true}, {"--mode", true}, {"--node", true}});
   if (a.positional.size() > 1) throw InputError("view takes at most one MODEL; see silclip view --help");
   WorkbenchOptions o;
   o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
@@ -43,6 +43,7 @@ int cmd_view(const Args& argv) {
   o.frames = a.integer("--frames", o.screenshot.empty() ? 0 : 3, 1, 1000000);
   o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
   o.panel = a.value("--panel");
+  o.node = a.integer("--node", -1, -1, 1LL << 31);
   if (a.has("--mode") && !parse_render_mode(a.value("--mode"), &o.mode))
     throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours; got '" +
                      a.value("--mode") + "'");

@@ -55,6 +55,8 @@ const char* kViewUsage =
     "  --reset-layout        start from the default layout\n"
     "  --panel NAME          bring this docked panel's tab to the front (Viewport, Hull, Stencil,\n"
     "                        Atlas, Forest, Contours, Stats)\n"
+    "  --node U              select the forest node at stream unit U (as the Forest panel lists\n"
+    "                        them): its edges and anchored cones are drawn over the viewport\n"
     "  --size WxH            window size (default 1600x1000)\n"
     "  --scale S             the content scale, 0.5 to 4, instead of the monitor's\n"
     "  --screenshot FILE     wait until the model is ready, draw N frames offscreen at exactly\n"

@@ -110,10 +110,20 @@ void panel_forest(ui::Context& ctx, Session& s, ViewState& v) {
     ui::slider_int(ctx, "page", &page, 0, pages - 1, buf);
   }
   page = std::max(0, std::min(page, pages - 1));
-  if (v.selected_node >= 0 && static_cast<std::size_t>(v.selected_node) < f.stream.size()) {
+  // Only a record start is a node: every one but the first has nodes before it, and other
+  // units have no count at all (0).
+  const std::size_t sel = static_cast<std::size_t>(v.selected_node);
+  const bool valid = v.selected_node >= 0 && sel < f.stream.size() && (sel == 0 || v.forest_nodes_before[sel] != 0);
+  if (valid) {
     const NodeInfo i = node_info(f, v, static_cast<std::size_t>(v.selected_node), eye);
     label(buf, sizeof buf, i);
     ui::text(ctx, std::string("selected ") + std::string(ui::label_display_text(buf)));
+    ui::checkbox(ctx, "show it in the viewport (own edges yellow, subtree orange, front cone green, back red)",
+                 &v.show_selected_node);
+    ui::same_line(ctx);
+    if (ui::button(ctx, "clear")) v.selected_node = -1;
+  } else {
+    ui::text_disabled(ctx, "click a node to show its edges and anchored cones in the viewport");
   }
   ui::separator(ctx);
   ui::begin_child(ctx, "roots", {0.0f, 0.0f}, false);

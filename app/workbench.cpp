@@ -134,6 +134,7 @@ int run_workbench(const WorkbenchOptions& o) {
     App app;
     app.session = &session;
     app.views.mode = o.mode;
+    app.views.selected_node = static_cast<int>(o.node);
     if (!app.renderer.init(&error)) throw InputError(error);
     app.platform.install(win, &app.ctx);
     app.platform.force_content_scale(o.scale);

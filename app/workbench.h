@@ -22,6 +22,7 @@ struct WorkbenchOptions {
   double wait_s = 600.0;           // screenshot: longest wait for the preprocessing
   std::string panel;               // the tab to bring to front in its leaf ("": as the layout has it)
   RenderMode mode = RenderMode::ClippedAA;  // the viewport's first mode
+  long long node = -1;             // the forest node selected at start (its stream unit), -1: none
 };
 
 // Returns 0; throws InputError (one line) for a display, GL or screenshot failure.

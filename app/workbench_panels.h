@@ -68,6 +68,7 @@ struct ViewState {
 
   // --- Forest panel ---
   int selected_node = -1;  // stream unit of the selected forest node (-1: none)
+  bool show_selected_node = true;  // its edges and cones over the viewport
   int forest_page = 0;     // which hundred roots the list shows
   // Per stream unit at each record start (and at the end): nodes and edges before it, so a
   // subtree's counts are two look-ups (it spans [unit, skip)). Built once per forest.

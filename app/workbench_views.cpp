@@ -1,6 +1,7 @@
 // silclip — the GL side of the application's panels: view textures and render_views().
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "workbench_panels.h"
 
@@ -68,13 +69,90 @@ RenderCamera view_camera(const ViewState& v, int width, int height) {
   return c;
 }
 
+namespace {
+
+// A stream unit where a node record starts (a --node given by hand may not be).
+bool is_record_start(const FlatForest& f, std::size_t u) {
+  std::size_t c = 0;
+  while (c < u && c < f.stream.size()) c = f.next_record(c);
+  return c == u && u < f.stream.size();
+}
+
+// The selected forest node over the viewport (paper 5, for teaching): its own edges yellow, the
+// rest of its subtree's orange, and its two anchored cones — apexes af.o and ab.o, axis n and
+// -n, half-angle theta — as 16 generators each out to the model's radius, front green, back red.
+void draw_forest_selection(Session& s, const ViewState& v, const RenderCamera& cam) {
+  SilhouetteClippingScene& sc = s.scene();
+  const FlatForest& f = sc.forest;
+  if (v.selected_node < 0 || !is_record_start(f, static_cast<std::size_t>(v.selected_node))) return;
+  const std::size_t u = static_cast<std::size_t>(v.selected_node);
+  const StreamNode& n = f.node_at(u);
+  const glm::dvec3 origin = sc.original_buffers.origin;
+  const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
+  const std::vector<double>& P = s.original().positions;
+  std::vector<float> seg, col;
+  auto point = [&](const glm::dvec3& world) {
+    for (int k = 0; k < 3; ++k) seg.push_back(static_cast<float>(world[k] - origin[k]));
+  };
+  auto vertex = [&](std::uint32_t i) { point({P[3 * i], P[3 * i + 1], P[3 * i + 2]}); };
+  auto colour = [&](float r, float g, float b) { col.insert(col.end(), {r, g, b, 1.0f}); };
+  // Edges of the subtree: the records in [u, skip).
+  for (std::size_t c = u; c < n.skip; c = f.next_record(c)) {
+    const StreamNode& m = f.node_at(c);
+    for (std::uint32_t e = 0; e < m.edge_count; ++e) {
+      vertex(f.edge_vertices[2 * (m.first_edge + e)]);
+      vertex(f.edge_vertices[2 * (m.first_edge + e) + 1]);
+      if (c == u) colour(1.0f, 0.9f, 0.2f);
+      else colour(1.0f, 0.55f, 0.1f);
+    }
+  }
+  const glm::dvec3 sa(n.scaled_axis[0], n.scaled_axis[1], n.scaled_axis[2]);
+  const double len = glm::length(sa);
+  if (len > 0.0) {
+    const glm::dvec3 axis = sa / len;
+    const double cos_t = std::min(1.0, 1.0 / len), sin_t = std::sqrt(std::max(0.0, 1.0 - cos_t * cos_t));
+    const glm::dvec3 t1 = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0))
+                                                                 : glm::cross(axis, glm::dvec3(0, 1, 0)));
+    const glm::dvec3 t2 = glm::cross(axis, t1);
+    const double reach = sc.silhouette_mesh.radius;
+    for (int side = 0; side < 2; ++side) {
+      const float* a = side == 0 ? n.front_apex : n.back_apex;
+      const glm::dvec3 apex = centre + glm::dvec3(a[0], a[1], a[2]);
+      const glm::dvec3 dir = side == 0 ? axis : -axis;
+      glm::dvec3 prev{};
+      for (int k = 0; k <= 16; ++k) {
+        const double phi = 2.0 * 3.14159265358979323846 * k / 16.0;
+        const glm::dvec3 g = cos_t * dir + sin_t * (std::cos(phi) * t1 + std::sin(phi) * t2);
+        const glm::dvec3 tip = apex + reach * g;
+        if (k < 16) {
+          point(apex), point(tip);
+          side == 0 ? colour(0.3f, 0.9f, 0.4f) : colour(0.95f, 0.35f, 0.3f);
+        }
+        if (k > 0) {
+          point(prev), point(tip);
+          side == 0 ? colour(0.3f, 0.9f, 0.4f) : colour(0.95f, 0.35f, 0.3f);
+        }
+        prev = tip;
+      }
+    }
+  }
+  if (seg.empty()) return;
+  upload_segments(sc.lines, seg.data(), seg.size() / 6, col.data());
+  const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, origin);
+  draw_segments(sc.lines, mvp, cam.width, cam.height, 1.0f, LineBlend::Over);
+}
+
+}  // namespace
+
 void render_views(Session& s, ViewState& v) {
   if (!s.ready()) return;
   const auto t0 = std::chrono::steady_clock::now();
   if (v.viewport_visible && v.viewport_w > 0 && v.viewport_h > 0) {
     resize_view_texture(v.viewport, v.viewport_w, v.viewport_h);
     bind_offscreen_target(v.viewport.target);
-    v.stats = render_frame(s.scene(), v.mode, view_camera(v, v.viewport_w, v.viewport_h));
+    const RenderCamera cam = view_camera(v, v.viewport_w, v.viewport_h);
+    v.stats = render_frame(s.scene(), v.mode, cam);
+    if (v.show_selected_node) draw_forest_selection(s, v, cam);
     publish_view_texture(v.viewport);
   }
   if (v.stencil_visible && v.viewport_w > 0 && v.viewport_h > 0) {

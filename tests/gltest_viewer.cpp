@@ -73,6 +73,34 @@ TEST(Workbench, AtlasPanelShowsTheBakeOnceItIsDone) {
   EXPECT_GT(normal_like, 2000u);
 }
 
+// A forest node selected: its anchored cones over the viewport, front green and back red; a
+// unit that is not a node (inside a record) shows nothing and is harmless.
+TEST(Workbench, SelectedForestNodeDrawsItsConesOverTheViewport) {
+  const std::string dir = silclip_test::temp_dir("workbench_node");
+  auto count = [](const ImageRGBA8& img, bool green) {
+    std::size_t n = 0;
+    for (int y = 60; y < 400; ++y)
+      for (int x = 0; x < 600; ++x) {
+        const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
+        n += green ? (p[1] > 170 && p[0] < 140 && p[2] < 150) : (p[0] > 190 && p[1] < 130 && p[2] < 120);
+      }
+    return n;
+  };
+  for (const char* node : {"0", "1"}) {
+    const auto r = silclip_test::run_silclip(std::string("view builtin:sphere?level=3 --faces 120 --node ") + node +
+                                             " --screenshot " + dir + "/n" + node + ".png --size 1000x640 --scale 1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const ImageRGBA8 img = read_image_rgba8(dir + "/n" + node + ".png");
+    if (std::string(node) == "0") {
+      EXPECT_GT(count(img, true), 150u) << "front cone";
+      EXPECT_GT(count(img, false), 150u) << "back cone";
+    } else {
+      EXPECT_LT(count(img, true), 20u);
+      EXPECT_LT(count(img, false), 20u);
+    }
+  }
+}
+
 TEST(Workbench, BadScreenshotPathIsOneLineExitTwo) {
   const auto r = silclip_test::run_silclip("view builtin:sphere --screenshot /nonexistent/dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
