@@ -15,7 +15,8 @@ int cmd_view(const Args& argv) {
   const CliArgs a = parse_cli_args("view", argv,
                                    {{"--close-holes", false}, {"--faces", true}, {"--screenshot", true}, {"--size", true},
                                     {"--frames", true}, {"--scale", true}, {"--layout", true}, {"--reset-layout", false},
-                                    {"--panel", true}, {"--mode", true}, {"--node", true}});
+                                    {"--panel", true}, {"--mode", true}, {"--node", true},
+                                    {"--verify", false}});
   if (a.positional.size() > 1) throw InputError("view takes at most one MODEL; see silclip view --help");
   WorkbenchOptions o;
   o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
@@ -44,6 +45,7 @@ int cmd_view(const Args& argv) {
   o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
   o.panel = a.value("--panel");
   o.node = a.integer("--node", -1, -1, 1LL << 31);
+  o.verify = a.flag("--verify");
   if (a.has("--mode") && !parse_render_mode(a.value("--mode"), &o.mode))
     throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours; got '" +
                      a.value("--mode") + "'");

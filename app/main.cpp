@@ -33,8 +33,8 @@ const char* kInfoUsage =
     "non-manifold, inconsistently oriented, ...).\n";
 
 const char* kViewUsage =
-    "usage: silclip [view] [MODEL] [--close-holes] [--faces N] [--mode M] [--layout FILE]\n"
-    "                   [--reset-layout] [--panel NAME] [--size WxH] [--scale S]\n"
+    "usage: silclip [view] [MODEL] [--close-holes] [--faces N] [--mode M] [--verify] [--node U]\n"
+    "                   [--layout FILE] [--reset-layout] [--panel NAME] [--size WxH] [--scale S]\n"
     "                   [--screenshot FILE.png] [--frames N]\n"
     "\n"
     "Opens the desktop application on MODEL (default builtin:knot, which needs no file): every\n"
@@ -55,6 +55,7 @@ const char* kViewUsage =
     "  --reset-layout        start from the default layout\n"
     "  --panel NAME          bring this docked panel's tab to the front (Viewport, Hull, Stencil,\n"
     "                        Atlas, Forest, Contours, Stats)\n"
+    "  --verify              run the Hull panel's nesting check of the first level at start\n"
     "  --node U              select the forest node at stream unit U (as the Forest panel lists\n"
     "                        them): its edges and anchored cones are drawn over the viewport\n"
     "  --size WxH            window size (default 1600x1000)\n"

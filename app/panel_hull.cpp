@@ -10,7 +10,7 @@
 
 namespace silclip {
 
-void panel_hull(ui::Context& ctx, Session& s, ViewState&) {
+void panel_hull(ui::Context& ctx, Session& s, ViewState& v) {
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
     return;
@@ -64,6 +64,25 @@ void panel_hull(ui::Context& ctx, Session& s, ViewState&) {
   std::snprintf(buf, sizeof buf, "built in %.2f s (outer %zu collapses, inner %zu)", s.hull_s,
                 h.outer_stats().collapses, h.inner_stats().collapses);
   ui::text_disabled(ctx, buf);
+  ui::checkbox(ctx, "hull edges over the viewport", &v.show_hull_edges);
+  ui::separator(ctx);
+
+  // The independent check (winding numbers, edge crossings; hull/nesting_check.h).
+  if (level == 0) {
+    ui::text_disabled(ctx, "the original: nothing to check");
+  } else if (const NestingReport* r = s.nesting()) {
+    std::snprintf(buf, sizeof buf, "%s (%.2f s)", r->nested() ? "nested" : "NOT nested", s.nesting_s);
+    ui::text(ctx, buf);
+    const std::string msg = r->message();
+    ui::text_disabled(ctx, msg);
+    ui::item_tooltip(ctx, msg);
+    if (!r->nested()) ui::checkbox(ctx, "mark the first offender in the viewport", &v.show_offender);
+  } else if (s.nesting_pending()) {
+    ui::text_disabled(ctx, "checking the nesting...");
+  } else {
+    if (ui::button(ctx, level > 0 ? "Check that it encloses the original" : "Check that the original encloses it"))
+      s.request_nesting_check();
+  }
 }
 
 }  // namespace silclip

@@ -42,7 +42,7 @@ void default_layout(ui::DockSpace& d) {
   d.dock("Viewport", 0);
   d.dock("Hull", d.split(d.leaf_of("Viewport"), ui::DropSide::Right, 0.36f));
   d.dock("Stats", d.split(d.leaf_of("Viewport"), ui::DropSide::Bottom, 0.3f));
-  d.dock("Atlas", d.split(d.leaf_of("Hull"), ui::DropSide::Bottom, 0.72f));
+  d.dock("Atlas", d.split(d.leaf_of("Hull"), ui::DropSide::Bottom, 0.64f));
   d.dock("Stencil", d.leaf_of("Atlas"));
   d.dock("Contours", d.split(d.leaf_of("Stencil"), ui::DropSide::Bottom, 0.5f));
   d.dock("Forest", d.leaf_of("Contours"));
@@ -63,10 +63,16 @@ struct App {
     renderer.shutdown();
   }
 
+  bool verify_pending = false;  // --verify: ask for the nesting check once the model is ready
+
   void build_frame(GLFWwindow* win) {
     ctx.begin_frame();
     renderer.update_font(ctx);
     session->poll();
+    if (verify_pending && session->ready()) {
+      session->request_nesting_check();
+      verify_pending = false;
+    }
     views.viewport_visible = views.stencil_visible = false;
     if (ui::begin_main_menu_bar(ctx)) {
       if (ui::begin_menu(ctx, "File")) {
@@ -135,6 +141,7 @@ int run_workbench(const WorkbenchOptions& o) {
     app.session = &session;
     app.views.mode = o.mode;
     app.views.selected_node = static_cast<int>(o.node);
+    app.verify_pending = o.verify;
     if (!app.renderer.init(&error)) throw InputError(error);
     app.platform.install(win, &app.ctx);
     app.platform.force_content_scale(o.scale);
@@ -157,7 +164,8 @@ int run_workbench(const WorkbenchOptions& o) {
           if (session.stage() == Session::Stage::Failed) throw InputError(session.status());
           // Counted once the model is ready and no bake a panel asked for is pending, from the
           // second such frame on (the first made the panels' textures).
-          const bool idle = session.ready() && !session.bake_pending();
+          const bool idle = session.ready() && !session.bake_pending() && !session.nesting_pending() &&
+                            !app.verify_pending;
           if (idle && was_idle)
             ++after_ready;
           else if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wait_s)
@@ -184,6 +192,8 @@ int run_workbench(const WorkbenchOptions& o) {
       write_image_rgba8(o.screenshot, o.width, o.height, image.data());
       std::printf("view: %s, %lld frames at %dx%d -> %s\n", o.session.model.c_str(), o.frames, o.width, o.height,
                   o.screenshot.c_str());
+      if (const NestingReport* r = session.nesting())
+        std::printf("view: level %d (%zu faces): %s\n", session.level(), session.coarse().face_count(), r->message().c_str());
     } else {
       glfwSwapInterval(1);
       for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {

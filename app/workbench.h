@@ -22,6 +22,7 @@ struct WorkbenchOptions {
   double wait_s = 600.0;           // screenshot: longest wait for the preprocessing
   std::string panel;               // the tab to bring to front in its leaf ("": as the layout has it)
   RenderMode mode = RenderMode::ClippedAA;  // the viewport's first mode
+  bool verify = false;             // run the Hull panel's nesting check once ready
   long long node = -1;             // the forest node selected at start (its stream unit), -1: none
 };
 

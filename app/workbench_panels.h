@@ -51,6 +51,9 @@ struct ViewState {
   FrameStats stats;          // of the last viewport frame
   double render_ms = 0;      // CPU time of the last render_views()
 
+  bool show_hull_edges = false;   // the coarse hull's edges over the viewport (Hull panel)
+  bool show_offender = true;      // the nesting check's first offender, marked (Hull panel)
+
   // --- Stencil panel: the winding numbers of the viewport's view ---
   bool stencil_visible = false;
   ViewTexture stencil_view;               // rendered in Stencil mode at the viewport's size

@@ -38,6 +38,7 @@ void Session::start() {
 
 void Session::release_gl() {
   if (bake_thread_.joinable()) bake_thread_.join();
+  if (nesting_thread_.joinable()) nesting_thread_.join();
   if (scene_created_) destroy_scene(scene_);
   scene_created_ = false;
 }
@@ -45,6 +46,7 @@ void Session::release_gl() {
 Session::~Session() {
   if (worker_.joinable()) worker_.join();
   if (bake_thread_.joinable()) bake_thread_.join();
+  if (nesting_thread_.joinable()) nesting_thread_.join();
 }
 
 std::string Session::status() const {
@@ -104,6 +106,11 @@ void Session::poll() {
     }
     stage_ = Stage::Ready;
   }
+  if (nesting_thread_.joinable() && nesting_done_.load()) {
+    nesting_thread_.join();
+    if (nesting_result_ && nesting_level_ == level_) nesting_ = std::move(nesting_result_);
+    nesting_result_.reset();
+  }
   if (bake_thread_.joinable() && bake_done_.load()) {
     bake_thread_.join();
     if (bake_result_ && bake_level_ == level_) {
@@ -114,6 +121,27 @@ void Session::poll() {
     }
     bake_result_.reset();
   }
+}
+
+void Session::request_nesting_check() {
+  if (!ready() || nesting() != nullptr || nesting_thread_.joinable()) return;
+  nesting_done_ = false;
+  nesting_level_ = level_;
+  auto coarse = std::make_shared<RawMesh>(coarse_);
+  const RawMesh* original = &prep_->original;
+  const bool inner = level_ < 0;
+  nesting_thread_ = std::thread([this, coarse, original, inner] {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      nesting_result_ = std::make_unique<NestingReport>(inner ? check_enclosure(*original, *coarse)
+                                                              : check_enclosure(*coarse, *original));
+      nesting_s = seconds_since(t0);
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      status_ = std::string("nesting check failed: ") + e.what();
+    }
+    nesting_done_ = true;
+  });
 }
 
 void Session::set_level(int level) {

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "bake/bake_maps.h"
+#include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/raw_mesh.h"
 #include "render/silhouette_clipping.h"
@@ -86,6 +87,14 @@ class Session {
     if (ready()) upload_coarse();
   }
 
+  // The independent nesting check (hull/nesting_check.h) of the current level against the
+  // original — outer levels must enclose it, inner levels be enclosed — on a worker thread.
+  // null until it is done for the current level.
+  void request_nesting_check();
+  bool nesting_pending() const { return nesting_thread_.joinable(); }
+  const NestingReport* nesting() const { return nesting_level_ == level_ && nesting_ ? nesting_.get() : nullptr; }
+  double nesting_s = 0;
+
   // Seconds each stage took (0 until it ran).
   double load_s = 0, hull_s = 0, forest_s = 0, scene_s = 0, bake_s = 0;
   std::string model_name;  // the model as given
@@ -119,6 +128,11 @@ class Session {
   int bake_level_ = 1 << 30;       // the level the finished (or running) bake is of
   std::unique_ptr<BakeResult> bake_, bake_result_;  // in use; the worker's, taken by poll()
   bool normal_map_uploaded_ = false;
+
+  std::thread nesting_thread_;
+  std::atomic<bool> nesting_done_{false};
+  int nesting_level_ = 1 << 30;
+  std::unique_ptr<NestingReport> nesting_, nesting_result_;
 };
 
 }  // namespace silclip

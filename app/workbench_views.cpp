@@ -81,21 +81,69 @@ bool is_record_start(const FlatForest& f, std::size_t u) {
 // The selected forest node over the viewport (paper 5, for teaching): its own edges yellow, the
 // rest of its subtree's orange, and its two anchored cones — apexes af.o and ab.o, axis n and
 // -n, half-angle theta — as 16 generators each out to the model's radius, front green, back red.
-void draw_forest_selection(Session& s, const ViewState& v, const RenderCamera& cam) {
+struct Overlay {
+  glm::dvec3 origin;
+  std::vector<float> seg, col;  // 6 floats a segment (relative to origin), 4 a colour
+  void point(const glm::dvec3& world) {
+    for (int k = 0; k < 3; ++k) seg.push_back(static_cast<float>(world[k] - origin[k]));
+  }
+  void colour(float r, float g, float b) { col.insert(col.end(), {r, g, b, 1.0f}); }
+};
+
+// The coarse hull's edges, cyan: where they dip behind the original's surface is where the
+// nesting would fail (Hull panel).
+void append_hull_edges(Session& s, Overlay& o) {
+  const RawMesh& m = s.coarse();
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = m.triangles[3 * f + k], b = m.triangles[3 * f + (k + 1) % 3];
+      if (a > b) continue;  // each edge once (closed mesh: both half-edges exist)
+      o.point({m.positions[3 * a], m.positions[3 * a + 1], m.positions[3 * a + 2]});
+      o.point({m.positions[3 * b], m.positions[3 * b + 1], m.positions[3 * b + 2]});
+      o.colour(0.3f, 0.85f, 0.95f);
+    }
+}
+
+// The nesting check's first offender, magenta: a point of the inner surface outside the outer
+// one (a cross), or an edge crossing the other surface.
+void append_offender(Session& s, Overlay& o) {
+  const NestingReport* r = s.nesting();
+  if (r == nullptr || r->nested()) return;
+  const bool outer_level = s.level() > 0;
+  const RawMesh& outer = outer_level ? s.coarse() : s.original();
+  const RawMesh& inner = outer_level ? s.original() : s.coarse();
+  const double d = 0.03 * s.scene().silhouette_mesh.radius;
+  auto magenta = [&] { o.colour(1.0f, 0.25f, 0.9f); };
+  if (r->points_outside > 0) {
+    const glm::dvec3 p(r->first_outside.position[0], r->first_outside.position[1], r->first_outside.position[2]);
+    for (int k = 0; k < 3; ++k) {
+      glm::dvec3 e(0.0);
+      e[k] = d;
+      o.point(p - e), o.point(p + e), magenta();
+    }
+  }
+  auto edge = [&](const RawMesh& m, const NestingReport::Edge& e) {
+    if (e.a < 0 || e.b < 0) return;
+    const std::size_t a = static_cast<std::size_t>(e.a), b = static_cast<std::size_t>(e.b);
+    o.point({m.positions[3 * a], m.positions[3 * a + 1], m.positions[3 * a + 2]});
+    o.point({m.positions[3 * b], m.positions[3 * b + 1], m.positions[3 * b + 2]});
+    magenta();
+  };
+  if (r->edges_crossing > 0) edge(inner, r->first_crossing);
+  if (r->outer_edges_crossing > 0) edge(outer, r->first_outer_crossing);
+}
+
+void append_forest_selection(Session& s, const ViewState& v, Overlay& o) {
   SilhouetteClippingScene& sc = s.scene();
   const FlatForest& f = sc.forest;
   if (v.selected_node < 0 || !is_record_start(f, static_cast<std::size_t>(v.selected_node))) return;
   const std::size_t u = static_cast<std::size_t>(v.selected_node);
   const StreamNode& n = f.node_at(u);
-  const glm::dvec3 origin = sc.original_buffers.origin;
   const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
   const std::vector<double>& P = s.original().positions;
-  std::vector<float> seg, col;
-  auto point = [&](const glm::dvec3& world) {
-    for (int k = 0; k < 3; ++k) seg.push_back(static_cast<float>(world[k] - origin[k]));
-  };
+  auto point = [&](const glm::dvec3& world) { o.point(world); };
   auto vertex = [&](std::uint32_t i) { point({P[3 * i], P[3 * i + 1], P[3 * i + 2]}); };
-  auto colour = [&](float r, float g, float b) { col.insert(col.end(), {r, g, b, 1.0f}); };
+  auto colour = [&](float r, float g, float b) { o.colour(r, g, b); };
   // Edges of the subtree: the records in [u, skip).
   for (std::size_t c = u; c < n.skip; c = f.next_record(c)) {
     const StreamNode& m = f.node_at(c);
@@ -136,9 +184,21 @@ void draw_forest_selection(Session& s, const ViewState& v, const RenderCamera& c
       }
     }
   }
-  if (seg.empty()) return;
-  upload_segments(sc.lines, seg.data(), seg.size() / 6, col.data());
-  const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, origin);
+}
+
+// Everything the panels asked to see over the viewport, in one draw (depth test off: drawn on
+// top, for teaching).
+void draw_overlays(Session& s, const ViewState& v, const RenderCamera& cam) {
+  SilhouetteClippingScene& sc = s.scene();
+  Overlay o;
+  o.origin = sc.original_buffers.origin;
+  if (v.show_hull_edges && s.level() != 0) append_hull_edges(s, o);
+  if (v.show_offender) append_offender(s, o);
+  if (v.show_selected_node) append_forest_selection(s, v, o);
+  if (o.seg.empty()) return;
+  upload_segments(sc.lines, o.seg.data(), o.seg.size() / 6, o.col.data());
+  const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
+  const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, o.origin);
   draw_segments(sc.lines, mvp, cam.width, cam.height, 1.0f, LineBlend::Over);
 }
 
@@ -152,7 +212,7 @@ void render_views(Session& s, ViewState& v) {
     bind_offscreen_target(v.viewport.target);
     const RenderCamera cam = view_camera(v, v.viewport_w, v.viewport_h);
     v.stats = render_frame(s.scene(), v.mode, cam);
-    if (v.show_selected_node) draw_forest_selection(s, v, cam);
+    draw_overlays(s, v, cam);
     publish_view_texture(v.viewport);
   }
   if (v.stencil_visible && v.viewport_w > 0 && v.viewport_h > 0) {

@@ -101,6 +101,14 @@ TEST(Workbench, SelectedForestNodeDrawsItsConesOverTheViewport) {
   }
 }
 
+TEST(Workbench, VerifyRunsTheNestingCheckOfTheFirstLevel) {
+  const std::string dir = silclip_test::temp_dir("workbench_verify");
+  const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --verify --screenshot " + dir +
+                                           "/v.png --size 800x500");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("faces): nested"), std::string::npos) << r.out;
+}
+
 TEST(Workbench, BadScreenshotPathIsOneLineExitTwo) {
   const auto r = silclip_test::run_silclip("view builtin:sphere --screenshot /nonexistent/dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
