@@ -64,10 +64,15 @@ void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
   const glm::mat4 mvp = camera_projection(cam, centre, sc.silhouette_mesh.radius) * camera_model_view(cam, glm::dvec3(0.0));
   const std::vector<double>& P = s.original().positions;
   ui::PlotAxes axes;
-  axes.x_label = "image x";
+  axes.x_label = "image x (pixels)";
   axes.y_label = "image y";
   axes.legend = false;
-  const float ph = std::max(ctx.frame_height() * 6.0f, (ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y) * 0.6f);
+  // The viewport's whole image, so the contours keep their shape and place (the plot's area is
+  // about as wide as the panel: its height follows the viewport's aspect).
+  axes.x_min = -0.5 * w, axes.x_max = 0.5 * w;
+  axes.y_min = -0.5 * h, axes.y_max = 0.5 * h;
+  const float pw = std::max(1.0f, ctx.current_window()->content_rect.width() - 4.0f * ctx.frame_height());
+  const float ph = std::max(ctx.frame_height() * 6.0f, pw * static_cast<float>(h) / static_cast<float>(w) + 4.0f * ctx.frame_height());
   if (ui::begin_plot(ctx, "contours in the image plane", {0.0f, std::round(ph)}, axes)) {
     std::vector<float> xs, ys;
     for (std::size_t k = 0; k < std::min<std::size_t>(order.size(), 12); ++k) {
