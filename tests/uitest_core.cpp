@@ -663,6 +663,34 @@ TEST(UiFont, SystemFontMeasuresHello) {
   EXPECT_NEAR(big.text_width("Hello") / hello, 2.0f, 0.15f);
 }
 
+TEST(UiFont, KerningPullsKernedPairsTogetherInMeasureAndDrawing) {
+  if (ui::find_system_font().empty()) GTEST_SKIP() << "no DejaVu Sans (apt-get install fonts-dejavu-core)";
+  ui::Font font;
+  ASSERT_TRUE(font.build({}, 1.0f));
+  // DejaVu Sans kerns "AV" and "To"; "HH" not at all.
+  EXPECT_LT(font.kerning('A', 'V'), -0.3f);
+  EXPECT_LT(font.kerning('T', 'o'), -0.3f);
+  EXPECT_EQ(font.kerning('H', 'H'), 0.0f);
+  EXPECT_NEAR(font.text_width("AV"), font.text_width("A") + font.text_width("V") + font.kerning('A', 'V'), 1e-4f);
+  // The drawn pen follows the measure: V's quad starts where measuring says.
+  ui::DrawList dl;
+  dl.reset(1, font.white_uv(), {0, 0, 400, 100});
+  dl.add_text(font, {10, 10}, ui::rgba(255, 255, 255), "AV");
+  ui::DrawList plain;
+  plain.reset(1, font.white_uv(), {0, 0, 400, 100});
+  plain.add_text(font, {10, 10}, ui::rgba(255, 255, 255), "A");
+  plain.add_text(font, {10 + font.text_width("A"), 10}, ui::rgba(255, 255, 255), "V");
+  ASSERT_EQ(dl.vertices.size(), plain.vertices.size());
+  const float shift = dl.vertices.back().x - plain.vertices.back().x;
+  EXPECT_NEAR(shift, std::round(font.kerning('A', 'V')), 1.0f);
+  EXPECT_LT(shift, 0.0f);
+  // The bitmap font is monospaced: no kerning.
+  ui::Font bitmap;
+  bitmap.build({"/nonexistent/font.ttf", 15.0f}, 1.0f);
+  ASSERT_TRUE(bitmap.is_bitmap());
+  EXPECT_EQ(bitmap.kerning('A', 'V'), 0.0f);
+}
+
 TEST(UiFont, BitmapFallbackWhenTheFileDoesNotExist) {
   ui::Font font;
   ui::FontConfig config;

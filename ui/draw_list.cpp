@@ -299,13 +299,17 @@ void DrawList::add_text(const Font& font, Vec2 pos, Color color, std::string_vie
   float x = x_start, y = std::round(pos.y);
   const char* p = text.data();
   const char* end = p + text.size();
+  std::uint32_t prev = 0;
   while (p < end && y < clip.y1) {
     const std::uint32_t cp = utf8_decode(p, end);
     if (cp == '\n') {
       x = x_start;
       y += font.line_height();
+      prev = 0;
       continue;
     }
+    x += font.kerning(prev, cp);  // the same pen as Font::text_size, so measured text fits
+    prev = cp;
     const Glyph& g = font.glyph(cp);
     if (g.visible()) {
       const float gx = std::round(x) + g.x0, gy = y + g.y0;

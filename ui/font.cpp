@@ -153,10 +153,37 @@ bool Font::build_truetype(const std::string& path, float size_px) {
       add_glyph(static_cast<std::uint32_t>(ranges[r].first_unicode_codepoint_in_range + i), g);
     }
   }
+
+  // Kerning of every pair of baked code points (~190², a few milliseconds); adjustments under a
+  // twentieth of a pixel are dropped.
+  kern_.clear();
+  std::vector<int> cps;
+  for (int r = 0; r < nranges; ++r)
+    for (int i = 0; i < ranges[r].num_chars; ++i) cps.push_back(ranges[r].first_unicode_codepoint_in_range + i);
+  if (stbtt_GetKerningTableLength(&info) > 0 || info.gpos) {
+    for (int a : cps)
+      for (int b : cps) {
+        const int k = stbtt_GetCodepointKernAdvance(&info, a, b);
+        if (k == 0) continue;
+        const float px = static_cast<float>(k) * scale;
+        if (std::fabs(px) >= 0.05f)
+          kern_.emplace_back(static_cast<std::uint32_t>(a) << 16 | static_cast<std::uint32_t>(b), px);
+      }
+    std::sort(kern_.begin(), kern_.end());
+  }
   return true;
 }
 
+float Font::kerning(std::uint32_t left, std::uint32_t right) const {
+  if (kern_.empty() || left > 0xFFFF || right > 0xFFFF) return 0.0f;
+  const std::uint32_t key = left << 16 | right;
+  const auto it = std::lower_bound(kern_.begin(), kern_.end(), key,
+                                   [](const std::pair<std::uint32_t, float>& e, std::uint32_t k) { return e.first < k; });
+  return it != kern_.end() && it->first == key ? it->second : 0.0f;
+}
+
 void Font::build_bitmap(float size_px) {
+  kern_.clear();  // a monospaced bitmap font: no kerning
   // Whole magnification only, so the pixels stay square and sharp.
   const int k = std::max(1, static_cast<int>(std::lround(size_px / kBitmapFontCellHeight)));
   const int cw = kBitmapFontCellWidth * k, ch = kBitmapFontCellHeight * k;
@@ -243,15 +270,18 @@ Vec2 Font::text_size(std::string_view text) const {
   int lines = 1;
   const char* p = text.data();
   const char* end = p + text.size();
+  std::uint32_t prev = 0;
   while (p < end) {
     const std::uint32_t cp = utf8_decode(p, end);
     if (cp == '\n') {
       width = std::max(width, line);
       line = 0.0f;
       ++lines;
+      prev = 0;
       continue;
     }
-    line += glyph(cp).advance;
+    line += kerning(prev, cp) + glyph(cp).advance;
+    prev = cp;
   }
   return {std::max(width, line), static_cast<float>(lines) * line_height_};
 }

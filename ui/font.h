@@ -53,6 +53,10 @@ class Font {
 
   // The glyph of `codepoint`; U+FFFD's (or '?') when the font lacks it.
   const Glyph& glyph(std::uint32_t codepoint) const;
+  // The pen adjustment between `left` and `right` (pixels, usually negative: "AV", "To"), from
+  // the font's kerning ('kern' or GPOS pair adjustments, through stb_truetype), for the baked
+  // code points; 0 for the bitmap font and for pairs the font does not kern.
+  float kerning(std::uint32_t left, std::uint32_t right) const;
   bool has_glyph(std::uint32_t codepoint) const;
 
   // Width of the widest line of UTF-8 `text` ('\n' breaks lines), and its size including the
@@ -86,6 +90,8 @@ class Font {
   int latin1_[256];
   std::vector<std::pair<std::uint32_t, int>> wide_;
   int fallback_ = -1;  // index of U+FFFD, else of '?'
+  // Kerned pairs, key left << 16 | right (both below U+10000), sorted: a few hundred entries.
+  std::vector<std::pair<std::uint32_t, float>> kern_;
 };
 
 }  // namespace ui
