@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <cstdio>
@@ -65,6 +66,54 @@ struct App {
 
   bool verify_pending = false;  // --verify: ask for the nesting check once the model is ready
 
+  // File ▸ Save …: done after the frame is drawn (the window) or from the viewport's texture.
+  enum class SaveRequest { None, Viewport, Window } save_request = SaveRequest::None;
+  std::string saved_message;  // shown in the menu bar: where the last image went, or why not
+
+  // silclip-<model>-<n>.png in the working folder, the first n not taken.
+  std::string next_image_path() const {
+    std::string base = std::filesystem::path(session->model_name).stem().string();
+    for (char& c : base)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+    for (int n = 1;; ++n) {
+      const std::string p = "silclip-" + base + "-" + std::to_string(n) + ".png";
+      std::error_code ec;
+      if (!std::filesystem::exists(p, ec)) return p;
+    }
+  }
+
+  // Reads back and writes what was asked for; `fb_w` x `fb_h` is the window's framebuffer
+  // (bound, just drawn).
+  void save_if_asked(int fb_w, int fb_h) {
+    if (save_request == SaveRequest::None) return;
+    const SaveRequest what = save_request;
+    save_request = SaveRequest::None;
+    try {
+      std::vector<std::uint8_t> px;
+      int w = 0, h = 0;
+      if (what == SaveRequest::Window) {
+        w = fb_w, h = fb_h;
+        px.resize(static_cast<std::size_t>(w) * h * 4);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+      } else {
+        if (views.viewport.texture_fbo == 0) throw InputError("the viewport has no picture yet");
+        w = views.viewport.width, h = views.viewport.height;
+        px.resize(static_cast<std::size_t>(w) * h * 4);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, views.viewport.texture_fbo);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+      }
+      const std::string path = next_image_path();
+      write_image_rgba8(path, w, h, flip_rows(px, w, h, 4).data());
+      saved_message = "saved " + path;
+    } catch (const std::exception& e) {
+      saved_message = std::string("not saved: ") + e.what();
+    }
+  }
+
   void build_frame(GLFWwindow* win) {
     ctx.begin_frame();
     renderer.update_font(ctx);
@@ -76,6 +125,8 @@ struct App {
     views.viewport_visible = views.stencil_visible = false;
     if (ui::begin_main_menu_bar(ctx)) {
       if (ui::begin_menu(ctx, "File")) {
+        if (ui::menu_item(ctx, "Save the viewport as PNG", "")) save_request = SaveRequest::Viewport;
+        if (ui::menu_item(ctx, "Save the window as PNG", "")) save_request = SaveRequest::Window;
         if (ui::menu_item(ctx, "Quit", "")) glfwSetWindowShouldClose(win, GLFW_TRUE);
         ui::end_menu(ctx);
       }
@@ -83,7 +134,7 @@ struct App {
         dock.panels_menu(ctx);
         ui::end_menu(ctx);
       }
-      ui::text_disabled(ctx, session->ready() ? "" : session->status());
+      ui::menu_bar_text(ctx, session->ready() ? saved_message : session->status());
       ui::end_main_menu_bar(ctx);
     }
     const float top = ui::main_menu_bar_height(ctx);
@@ -209,6 +260,7 @@ int run_workbench(const WorkbenchOptions& o) {
         glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
         glClear(GL_COLOR_BUFFER_BIT);
         app.renderer.render(app.ctx.draw_data(), fw, fh);
+        app.save_if_asked(fw, fh);
         glfwSwapBuffers(win);
       }
       if (app.dock.changed() && !app.dock.autosave_path.empty()) {

@@ -56,6 +56,17 @@ bool begin_menu(Context& ctx, std::string_view label) {
 
 void end_menu(Context& ctx) { end_popup(ctx); }
 
+void menu_bar_text(Context& ctx, std::string_view text, bool disabled) {
+  WindowState* w = ctx.current_window();
+  if (!w || text.empty()) return;
+  const Style& m = ctx.metrics();
+  if (w->last_item_id != 0) same_line(ctx, 3.0f * m.item_spacing_x);
+  const Vec2 ts = ctx.font().text_size(text);
+  const Rect bb = layout_item(ctx, {ts.x + 2.0f * m.frame_padding_x, ctx.frame_height()});
+  w->draw_list.add_text(ctx.font(), {bb.x0 + m.frame_padding_x, bb.y0 + m.frame_padding_y},
+                        disabled ? m.text_disabled : m.text, text);
+}
+
 bool menu_item(Context& ctx, std::string_view label, std::string_view shortcut, bool* selected) {
   WindowState* w = ctx.current_window();
   if (!w) return false;

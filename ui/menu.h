@@ -20,6 +20,8 @@ void end_main_menu_bar(Context& ctx);
 // A title in the bar; true while its menu is open (pair with end_menu only then).
 bool begin_menu(Context& ctx, std::string_view label);
 void end_menu(Context& ctx);
+// Text on the bar after the menus (a status), on the titles' baseline.
+void menu_bar_text(Context& ctx, std::string_view text, bool disabled = true);
 // A row of the open menu: the label, a check mark when `selected` is given and true, the
 // shortcut text right-aligned. A click toggles *selected, closes the menu and returns true.
 bool menu_item(Context& ctx, std::string_view label, std::string_view shortcut = {}, bool* selected = nullptr);
