@@ -1,10 +1,12 @@
 #include "cli_args.h"
 
-#include <sstream>
-
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <sstream>
 
 #include "mesh/input_error.h"
 
@@ -93,6 +95,34 @@ void parse_xyz(const std::string& option, const std::string& text, double out[3]
     ++k;
   }
   if (k != 3) throw InputError(option + " wants three numbers x,y,z, got '" + text + "'");
+}
+
+}  // namespace silclip
+
+namespace silclip {
+
+void parse_size_option(const CliArgs& a, int min_side, int* w, int* h) {
+  if (!a.has("--size")) return;
+  int x = 0, y = 0;
+  char sep = 0, extra = 0;
+  if (std::sscanf(a.value("--size").c_str(), "%d%c%d%c", &x, &sep, &y, &extra) != 3 || (sep != 'x' && sep != 'X') ||
+      x < min_side || y < min_side || x > 16384 || y > 16384)
+    throw InputError("--size expects WxH between " + std::to_string(min_side) + "x" + std::to_string(min_side) +
+                     " and 16384x16384, got '" + a.value("--size") + "'");
+  *w = x;
+  *h = y;
+}
+
+std::string png_output_option(const CliArgs& a, const std::string& option, const std::string& command) {
+  const std::string path = a.value(option);
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext != ".png") throw InputError(option + " " + path + ": " + command + " writes .png");
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+    throw InputError(option + " " + path + ": no directory " + parent.string());
+  return path;
 }
 
 }  // namespace silclip

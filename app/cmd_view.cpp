@@ -1,6 +1,4 @@
 // silclip [view] [MODEL]: the desktop application (app/workbench.h).
-#include <cctype>
-#include <cstdio>
 #include <filesystem>
 
 #include "cli_args.h"
@@ -22,25 +20,8 @@ int cmd_view(const Args& argv) {
   o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
   o.session.close_holes = a.flag("--close-holes");
   o.session.faces = static_cast<std::size_t>(a.integer("--faces", 500, 4, 100000000));
-  o.screenshot = a.value("--screenshot");
-  if (!o.screenshot.empty()) {
-    std::string ext = o.screenshot.size() >= 4 ? o.screenshot.substr(o.screenshot.size() - 4) : "";
-    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (ext != ".png") throw InputError("--screenshot " + o.screenshot + ": view writes .png");
-    const std::filesystem::path parent = std::filesystem::path(o.screenshot).parent_path();
-    std::error_code ec;
-    if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
-      throw InputError("--screenshot " + o.screenshot + ": no directory " + parent.string());
-  }
-  if (a.has("--size")) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(a.value("--size").c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-        w < 64 || h < 64 || w > 16384 || h > 16384)
-      throw InputError("--size expects WxH between 64x64 and 16384x16384, got '" + a.value("--size") + "'");
-    o.width = w;
-    o.height = h;
-  }
+  if (a.has("--screenshot")) o.screenshot = png_output_option(a, "--screenshot", "view");
+  parse_size_option(a, 64, &o.width, &o.height);
   o.frames = a.integer("--frames", o.screenshot.empty() ? 0 : 3, 1, 1000000);
   o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
   o.panel = a.value("--panel");
