@@ -14,7 +14,7 @@ int cmd_view(const Args& argv) {
                                    {{"--close-holes", false}, {"--faces", true}, {"--screenshot", true}, {"--size", true},
                                     {"--frames", true}, {"--scale", true}, {"--layout", true}, {"--reset-layout", false},
                                     {"--panel", true}, {"--mode", true}, {"--node", true},
-                                    {"--verify", false}});
+                                    {"--verify", false}, {"--geometry", true}});
   if (a.positional.size() > 1) throw InputError("view takes at most one MODEL; see silclip view --help");
   WorkbenchOptions o;
   o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
@@ -27,6 +27,10 @@ int cmd_view(const Args& argv) {
   o.panel = a.value("--panel");
   o.node = a.integer("--node", -1, -1, 1LL << 31);
   o.verify = a.flag("--verify");
+  if (a.has("--geometry")) {
+    if (a.has("--screenshot")) throw InputError("--geometry is for an interactive window, not with --screenshot");
+    o.geometry = a.value("--geometry");
+  }
   if (a.has("--mode") && !parse_render_mode(a.value("--mode"), &o.mode))
     throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours; got '" +
                      a.value("--mode") + "'");

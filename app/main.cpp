@@ -64,7 +64,9 @@ const char* kViewUsage =
     "  --scale S             the content scale, 0.5 to 4, instead of the monitor's\n"
     "  --screenshot FILE     wait until the model is ready, draw N frames offscreen at exactly\n"
     "                        WxH, save the last as PNG and exit (default layout unless --layout)\n"
-    "  --frames N            with --screenshot, frames drawn once ready (default 3)\n";
+    "  --frames N            with --screenshot, frames drawn once ready (default 3)\n"
+    "  --geometry FILE       for scripted input: write where the tabs and items are and the model's\n"
+    "                        state whenever they change (tests/workbench_mouse.py)\n";
 
 const char* kHullUsage =
     "usage: silclip hull MODEL --faces N [--inner] [--close-holes] [--split-vertices] [--verify]\n"

@@ -52,6 +52,7 @@ void panel_viewport(ui::Context& ctx, Session& s, ViewState& v) {
 
   // Mouse: an item over the picture owns presses on it.
   const ui::Id id = ctx.get_id("##viewport");
+  ctx.log_item("viewport", r);
   const ui::ItemInteraction it = ctx.interact(id, r);
   const ui::Vec2 d = ctx.mouse_delta();
   if (it.held && !(d == ui::Vec2{})) orbit(v.orbit, -0.008 * d.x, 0.008 * d.y);

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "gl_context.h"
+#include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "mesh/input_error.h"
 #include "render/gl_program.h"
@@ -84,6 +85,32 @@ struct App {
 
   // Reads back and writes what was asked for; `fb_w` x `fb_h` is the window's framebuffer
   // (bound, just drawn).
+  // For scripted input: the dock's geometry, every logged item ("item x0 y0 x1 y1 label") and
+  // the state a test checks ("state key value").
+  std::string geometry_text() const {
+    std::string g = dock.describe_geometry(ctx);
+    char buf[320];
+    for (const ui::Context::LoggedItem& it : ctx.item_log()) {
+      std::snprintf(buf, sizeof buf, "item %.0f %.0f %.0f %.0f %s\n", static_cast<double>(it.rect.x0),
+                    static_cast<double>(it.rect.y0), static_cast<double>(it.rect.x1), static_cast<double>(it.rect.y1),
+                    it.label.c_str());
+      g += buf;
+    }
+    const Session& s = *session;
+    std::snprintf(buf, sizeof buf, "state ready %d\n", s.ready() ? 1 : 0);
+    g += buf;
+    if (s.ready()) {
+      std::snprintf(buf, sizeof buf, "state level %d\nstate faces %zu\nstate yaw %.4f\nstate pitch %.4f\n", s.level(),
+                    s.coarse().face_count(), views.orbit.yaw, views.orbit.pitch);
+      g += buf;
+      const NestingReport* r = s.nesting();
+      g += std::string("state nested ") + (r ? (r->nested() ? "yes" : "no") : "-") + "\n";
+      g += std::string("state baked ") + (s.bake() ? "yes" : "no") + "\n";
+    }
+    g += "state saved " + saved_message + "\n";
+    return g;
+  }
+
   void save_if_asked(int fb_w, int fb_h) {
     if (save_request == SaveRequest::None) return;
     const SaveRequest what = save_request;
@@ -247,6 +274,8 @@ int run_workbench(const WorkbenchOptions& o) {
         std::printf("view: level %d (%zu faces): %s\n", session.level(), session.coarse().face_count(), r->message().c_str());
     } else {
       glfwSwapInterval(1);
+      app.ctx.item_log_enabled = !o.geometry.empty();
+      std::string last_geometry;
       for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
         // While the model is prepared, wake up a few times a second for the progress text.
         if (session.ready()) glfwPollEvents();
@@ -262,6 +291,13 @@ int run_workbench(const WorkbenchOptions& o) {
         app.renderer.render(app.ctx.draw_data(), fw, fh);
         app.save_if_asked(fw, fh);
         glfwSwapBuffers(win);
+        if (!o.geometry.empty()) {
+          std::string g = app.geometry_text();
+          if (g != last_geometry) {
+            write_text_atomically(o.geometry, g);
+            last_geometry = std::move(g);
+          }
+        }
       }
       if (app.dock.changed() && !app.dock.autosave_path.empty()) {
         std::string e;

@@ -20,6 +20,8 @@ struct WorkbenchOptions {
   std::string layout;              // layout file ("": not saved)
   bool reset_layout = false;
   double wait_s = 600.0;           // screenshot: longest wait for the preprocessing
+  std::string geometry;            // interactive: where the items are and the model's state, for
+                                   // scripted input (tests/workbench_mouse.py); "": not written
   std::string panel;               // the tab to bring to front in its leaf ("": as the layout has it)
   RenderMode mode = RenderMode::ClippedAA;  // the viewport's first mode
   bool verify = false;             // run the Hull panel's nesting check once ready

@@ -48,7 +48,7 @@ if(SILCLIP_GLTEST_SOURCES)
 endif()
 
 # Docking by mouse in the real demo window: X events from xdotool under Xvfb
-# (tests/ui_demo_mouse.py; exit 77, skipped, without xdotool). Screenshots of each step are left
+# (tests/ui_demo_mouse.py, on tests/xdo_window.py; exit 77, skipped, without xdotool). Screenshots of each step are left
 # in the build folder, tests/ui-demo-mouse/.
 find_program(XDOTOOL xdotool)
 find_package(Python3 COMPONENTS Interpreter)
@@ -57,5 +57,12 @@ if(XVFB_RUN AND XDOTOOL AND Python3_Interpreter_FOUND)
            ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ui_demo_mouse.py $<TARGET_FILE:silclip>
            ${CMAKE_CURRENT_BINARY_DIR}/ui-demo-mouse)
   set_tests_properties(ui_demo_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 180
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # The application by mouse (tests/workbench_mouse.py): orbit, hull slider, nesting check,
+  # Atlas tab, File > Save, File > Quit. Screenshots in BUILD/tests/workbench-mouse/.
+  add_test(NAME workbench_mouse COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/workbench_mouse.py $<TARGET_FILE:silclip>
+           ${CMAKE_CURRENT_BINARY_DIR}/workbench-mouse)
+  set_tests_properties(workbench_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 240
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()

@@ -22,106 +22,13 @@ import sys
 import tempfile
 import time
 
-
-def fail(msg):
-    print("FAIL: " + msg)
-    sys.exit(1)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from xdo_window import Window, center, fail, grab  # noqa: E402
 
 
-def xdo(*args):
-    subprocess.run(["xdotool", *[str(a) for a in args]], check=True)
-
-
-class Demo:
-    def __init__(self, binary, layout, geometry):
-        self.geometry = geometry
-        if os.path.exists(geometry):
-            os.remove(geometry)
-        self.proc = subprocess.Popen([binary, "ui-demo", "--size", "1600x1000", "--scale", "1",
-                                      "--layout", layout, "--geometry", geometry],
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        self.wait_for(lambda g: g is not None, "the demo's first geometry")
-        # The window's top-left on the screen (Xvfb has no window manager: it stays put).
-        out = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", "silclip ui-demo"],
-                             capture_output=True, text=True, timeout=20).stdout.split()
-        if not out:
-            fail("no demo window found")
-        self.window = out[0]
-        geo = subprocess.run(["xdotool", "getwindowgeometry", self.window], capture_output=True, text=True).stdout
-        pos = geo.split("Position:")[1].split()[0]
-        self.ox, self.oy = (int(v) for v in pos.split(","))
-
-    def read(self):
-        try:
-            with open(self.geometry) as f:
-                text = f.read()
-        except FileNotFoundError:
-            return None
-        g = {"tree": "", "leaf": {}, "target": {}, "splitter": {}, "tab": {}, "close": {}, "float": {}}
-        for line in text.splitlines():
-            f = line.split(" ")
-            if f[0] == "tree":
-                g["tree"] = line[5:]
-            elif f[0] == "leaf":
-                g["leaf"][int(f[1])] = tuple(map(float, f[2:6]))
-            elif f[0] == "target":
-                g["target"][(int(f[1]), int(f[2]))] = tuple(map(float, f[3:7]))
-            elif f[0] == "splitter":
-                g["splitter"][int(f[1])] = tuple(map(float, f[2:6]))
-            elif f[0] == "tab":
-                name = " ".join(f[9:])
-                g["tab"][name] = tuple(map(float, f[1:5]))
-                g["close"][name] = tuple(map(float, f[5:9]))
-            elif f[0] == "float":
-                g["float"][" ".join(f[5:])] = tuple(map(float, f[1:5]))
-        return g
-
-    def wait_for(self, pred, what, timeout=20.0):
-        end = time.time() + timeout
-        while time.time() < end:
-            if self.proc.poll() is not None:
-                fail("the demo exited (%s) while waiting for %s: %s" % (self.proc.returncode, what,
-                                                                       self.proc.stderr.read()))
-            g = self.read()
-            if g is not None and pred(g):
-                return g
-            time.sleep(0.05)
-        fail("timed out waiting for " + what + "; tree is " + str((self.read() or {}).get("tree")))
-
-    def move(self, x, y):
-        xdo("mousemove", int(self.ox + x), int(self.oy + y))
-        time.sleep(0.06)  # a few frames, so the UI sees every position
-
-    def drag(self, a, b, steps=8):
-        self.move(*a)
-        xdo("mousedown", 1)
-        time.sleep(0.1)
-        for i in range(1, steps + 1):
-            t = i / steps
-            self.move(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
-        time.sleep(0.15)
-        xdo("mouseup", 1)
-        time.sleep(0.15)
-
-    def click(self, p):
-        self.move(*p)
-        xdo("click", 1)
-        time.sleep(0.15)
-
-    def quit(self):
-        self.proc.terminate()
-        try:
-            self.proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-
-
-def center(r):
-    return ((r[0] + r[2]) / 2, (r[1] + r[3]) / 2)
-
-
-def grab(tab):  # on the label, left of the close button
-    return (tab[0] + 6, (tab[1] + tab[3]) / 2)
+def Demo(binary, layout, geometry):
+    return Window([binary, "ui-demo", "--size", "1600x1000", "--scale", "1", "--layout", layout], geometry,
+                  "silclip ui-demo")
 
 
 def leaf_of(g, panel):

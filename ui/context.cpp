@@ -42,6 +42,7 @@ void Context::begin_frame() {
   active_alive_ = false;
   text_edit_alive_ = false;
   frame_ids_.clear();
+  item_log_.clear();
   duplicate_count_ = 0;
   first_duplicate_label_.clear();
   window_stack_.clear();
@@ -124,7 +125,13 @@ void Context::pop_id() {
   if (id_stack_.size() > 1) id_stack_.pop_back();
 }
 
+void Context::log_item(std::string_view label, const Rect& rect) {
+  if (!item_log_enabled) return;
+  item_log_.push_back({std::string(label_display_text(label)), rect});
+}
+
 bool Context::register_item(Id id, std::string_view label) {
+  if (item_log_enabled) last_label_.assign(label.data(), label.size());
   if (frame_ids_.insert(id)) return true;
   if (duplicate_count_++ == 0) {
     first_duplicate_label_.assign(label.data(), label.size());

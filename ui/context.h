@@ -155,6 +155,20 @@ class Context {
   // and no other item is active: what a tooltip asks.
   bool is_item_hovered() const;
 
+  // Scripted input against a real window (tests that drive the application with xdotool):
+  // with item_log_enabled, every labelled item's rectangle this frame, in submission order
+  // (widgets log themselves; custom items call log_item). Off by default: it costs a string a
+  // widget.
+  struct LoggedItem {
+    std::string label;  // the shown text of the label ("Apply" for "Apply##left")
+    Rect rect;
+  };
+  bool item_log_enabled = false;
+  const std::vector<LoggedItem>& item_log() const { return item_log_; }
+  void log_item(std::string_view label, const Rect& rect);
+  // The label of the item registered last (widgets log it with their rectangle).
+  std::string_view last_registered_label() const { return last_label_; }
+
   // The wheel goes to one scroll target a frame: the innermost one under the mouse asks first
   // (scroll regions end inside out; an image view or a plot zooms before its window scrolls).
   bool wheel_available() const { return !wheel_consumed_ && (input.wheel.x != 0.0f || input.wheel.y != 0.0f); }
@@ -259,6 +273,8 @@ class Context {
   bool has_next_window_rect_ = false;
   std::vector<OpenPopup> popup_stack_;
   std::vector<Id> closed_popups_;
+  std::vector<LoggedItem> item_log_;
+  std::string last_label_;
 
   DrawData draw_data_;
 };

@@ -41,6 +41,7 @@ bool begin_menu(Context& ctx, std::string_view label) {
   const Vec2 ts = ctx.font().text_size(shown);
   const Rect bb = layout_item(ctx, {std::round(ts.x + 2.0f * m.frame_padding_x), ctx.frame_height()});
   w->last_item_id = id;
+  ctx.log_item(label, bb);
   const ItemInteraction it = ctx.interact(id, bb);
   const bool open = is_popup_open(ctx, label);
   // While another menu is open, hovering this title switches to it (opening from the bar
@@ -80,6 +81,7 @@ bool menu_item(Context& ctx, std::string_view label, std::string_view shortcut, 
   const float width = std::max(content_width(ctx), std::round(check_w + text_w + short_w + m.frame_padding_x));
   const Rect bb = layout_item(ctx, {width, ctx.frame_height()});
   w->last_item_id = id;
+  ctx.log_item(label, bb);
   const ItemInteraction it = ctx.interact(id, bb);
   DrawList& dl = w->draw_list;
   if (it.hovered) dl.add_rect_filled(bb, m.button_hovered, m.frame_rounding);

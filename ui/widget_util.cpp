@@ -21,6 +21,7 @@ void set_last_item(Context& ctx, Id id, const Rect& bb) {
   WindowState& w = *ctx.current_window();
   w.last_item = bb;
   w.last_item_id = id;
+  if (ctx.item_log_enabled) ctx.log_item(ctx.last_registered_label(), bb);
 }
 
 bool visible(Context& ctx, const Rect& r) {

@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""The desktop application by mouse: X events from xdotool, under Xvfb.
+
+    xvfb-run -a -s "-screen 0 1600x1000x24" tests/workbench_mouse.py build/bin/silclip [OUT_DIR]
+
+Starts `silclip view builtin:sphere?level=4 --geometry G` (G: where the tabs and items are and
+the model's state, rewritten by the program when they change) and, like a person:
+  1. waits for the hulls and the forest (the panels say how far);
+  2. drags across the viewport                       -> the camera orbits;
+  3. clicks three quarters along the hull slider     -> an outer hull between the original and the coarsest;
+  4. clicks "Check that it encloses the original"    -> the nesting check says nested;
+  5. clicks the Atlas tab                            -> the level is baked;
+  6. File > Save the viewport as PNG                 -> silclip-*.png appears in the working folder;
+  7. File > Quit                                     -> the program ends with status 0.
+Screenshots of each step go to OUT_DIR for a person to look at. Exit 0 when every step held, 1
+otherwise, 77 (skipped) without xdotool.
+"""
+import glob
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from xdo_window import Window, center, fail, grab  # noqa: E402
+
+
+def main():
+    if shutil.which("xdotool") is None:
+        print("SKIP: xdotool not installed (apt-get install xdotool)")
+        return 77
+    binary = os.path.abspath(sys.argv[1])
+    out = os.path.abspath(sys.argv[2] if len(sys.argv) > 2 else tempfile.mkdtemp(prefix="workbench-mouse-"))
+    os.makedirs(out, exist_ok=True)
+    for f in glob.glob(os.path.join(out, "silclip-*.png")):
+        os.remove(f)
+
+    def shot(name):
+        subprocess.run(["import", "-window", "root", os.path.join(out, name)], check=False)
+
+    w = Window([binary, "view", "builtin:sphere?level=4", "--size", "1600x1000", "--scale", "1", "--layout",
+                os.path.join(out, "layout.txt"), "--reset-layout"], os.path.join(out, "geometry.txt"),
+               "silclip - builtin:sphere", cwd=out)
+    g = w.wait_for(lambda g: g["state"].get("ready") == "1" and "viewport" in g["item"], "the model ready", 90)
+    shot("0-ready.png")
+
+    # 2. Orbit.
+    yaw = float(g["state"]["yaw"])
+    vp = g["item"]["viewport"]
+    c = center(vp)
+    w.drag((c[0] - 80, c[1]), (c[0] + 80, c[1] + 20))
+    g = w.wait_for(lambda g: abs(float(g["state"]["yaw"]) - yaw) > 0.3, "the camera orbiting")
+    shot("1-orbited.png")
+
+    # 3. The hull slider, three quarters along its frame (its label "hull" sits right of it).
+    faces0 = int(g["state"]["faces"])
+    s = g["item"]["hull"]
+    frame_w = (s[2] - s[0]) - 40
+    w.click((s[0] + 0.75 * frame_w, (s[1] + s[3]) / 2))
+    g = w.wait_for(lambda g: int(g["state"]["level"]) > 0 and int(g["state"]["faces"]) != faces0,
+                   "another outer hull level")
+    faces = int(g["state"]["faces"])
+    if not 300 <= faces <= 4000:
+        fail("three quarters along the slider gave %d faces" % faces)
+    shot("2-level.png")
+
+    # 4. The nesting check.
+    button = g["item"].get("Check that it encloses the original")
+    if button is None:
+        fail("no nesting check button")
+    w.click(center(button))
+    g = w.wait_for(lambda g: g["state"].get("nested") == "yes", "the nesting check saying nested")
+    shot("3-nested.png")
+
+    # 5. The Atlas tab: the level is baked.
+    w.click(grab(g["tab"]["Atlas"]))
+    g = w.wait_for(lambda g: g["state"].get("baked") == "yes", "the bake")
+    shot("4-atlas.png")
+
+    # 6. File > Save the viewport as PNG.
+    w.click(center(g["item"]["File"]))
+    g = w.wait_for(lambda g: "Save the viewport as PNG" in g["item"], "the File menu")
+    time.sleep(0.2)  # the menu is drawn (and takes clicks) from its second frame
+    g = w.read()
+    w.click(center(g["item"]["Save the viewport as PNG"]))
+    g = w.wait_for(lambda g: g["state"].get("saved", "").startswith("saved "), "the viewport saved")
+    saved = os.path.join(out, g["state"]["saved"][len("saved "):])
+    if not os.path.isfile(saved) or os.path.getsize(saved) < 1000:
+        fail("no image at " + saved)
+    shot("5-saved.png")
+
+    # 7. File > Quit.
+    w.click(center(g["item"]["File"]))
+    g = w.wait_for(lambda g: "Quit" in g["item"], "the File menu")
+    time.sleep(0.2)
+    w.click(center(w.read()["item"]["Quit"]))
+    try:
+        code = w.proc.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        w.quit()
+        fail("File > Quit did not end the program")
+    if code != 0:
+        fail("the program ended with %d: %s" % (code, w.proc.stderr.read()))
+    print("ok: orbited, moved to %d faces, nested, baked, saved %s, quit" % (faces, os.path.basename(saved)))
+    print("screenshots in " + out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
