@@ -171,19 +171,29 @@ bool Font::build_truetype(const std::string& path, float size_px) {
       }
     std::sort(kern_.begin(), kern_.end());
   }
+  // Left code points are below 256 here (Latin-1; U+FFFD's pairs are dropped): an index per left.
+  kern_.erase(std::remove_if(kern_.begin(), kern_.end(), [](const std::pair<std::uint32_t, float>& e) { return (e.first >> 16) > 255; }),
+              kern_.end());
+  std::size_t k = 0;
+  for (std::uint32_t c = 0; c <= 256; ++c) {
+    while (k < kern_.size() && (kern_[k].first >> 16) < c) ++k;
+    kern_start_[c] = static_cast<std::uint32_t>(k);
+  }
   return true;
 }
 
 float Font::kerning(std::uint32_t left, std::uint32_t right) const {
-  if (kern_.empty() || left > 0xFFFF || right > 0xFFFF) return 0.0f;
+  if (left > 255 || right > 0xFFFF || kern_start_[left] == kern_start_[left + 1]) return 0.0f;
   const std::uint32_t key = left << 16 | right;
-  const auto it = std::lower_bound(kern_.begin(), kern_.end(), key,
+  const auto first = kern_.begin() + kern_start_[left], last = kern_.begin() + kern_start_[left + 1];
+  const auto it = std::lower_bound(first, last, key,
                                    [](const std::pair<std::uint32_t, float>& e, std::uint32_t k) { return e.first < k; });
-  return it != kern_.end() && it->first == key ? it->second : 0.0f;
+  return it != last && it->first == key ? it->second : 0.0f;
 }
 
 void Font::build_bitmap(float size_px) {
   kern_.clear();  // a monospaced bitmap font: no kerning
+  std::fill(std::begin(kern_start_), std::end(kern_start_), 0u);
   // Whole magnification only, so the pixels stay square and sharp.
   const int k = std::max(1, static_cast<int>(std::lround(size_px / kBitmapFontCellHeight)));
   const int cw = kBitmapFontCellWidth * k, ch = kBitmapFontCellHeight * k;

@@ -90,8 +90,10 @@ class Font {
   int latin1_[256];
   std::vector<std::pair<std::uint32_t, int>> wide_;
   int fallback_ = -1;  // index of U+FFFD, else of '?'
-  // Kerned pairs, key left << 16 | right (both below U+10000), sorted: a few hundred entries.
+  // Kerned pairs, key left << 16 | right (both below U+10000), sorted: a few hundred entries;
+  // the pairs of left code point c < 256 are kern_[kern_start_[c] .. kern_start_[c + 1]).
   std::vector<std::pair<std::uint32_t, float>> kern_;
+  std::uint32_t kern_start_[257] = {};
 };
 
 }  // namespace ui
