@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
 #include "gl_context.h"
@@ -62,10 +63,80 @@ struct App {
     platform.uninstall();
     destroy_views(views);
     if (session) session->release_gl();
+    for (auto& r : retired) r->release_gl();
     renderer.shutdown();
   }
 
   bool verify_pending = false;  // --verify: ask for the nesting check once the model is ready
+
+  // File ▸ Open: a small floating window with the path (files can also be dropped on the window).
+  bool open_dialog = false;
+  std::string open_path;
+  void show_open_dialog() {
+    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
+    ui::begin_window(ctx, "Open a model", {ctx.input.display_size.x * 0.5f - 300.0f * s, 120.0f * s},
+                     {600.0f * s, 150.0f * s}, ui::kWindowNoResize);
+    ui::text_disabled(ctx, "A mesh file (.obj .ply .off .stl .gltf .glb) or builtin:...; holes are closed.");
+    bool go = ui::input_text(ctx, "path", &open_path);
+    if (ui::button(ctx, "Open")) go = true;
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Cancel")) open_dialog = false;
+    ui::end_window(ctx);
+    if (go && !open_path.empty()) {
+      dropped.push_back(open_path);
+      open_dialog = false;
+    }
+  }
+
+  // Files dropped on the window (GLFW's drop callback): the last one is opened next frame.
+  std::vector<std::string> dropped;
+  // Sessions replaced while their worker still builds: kept until it ends (it cannot be
+  // interrupted), then freed.
+  std::vector<std::unique_ptr<Session>> retired;
+
+  // Opens `path` in place of the current model (holes closed, since a dropped scan often has
+  // some); on failure the current model stays and the menu bar says why.
+  void open_dropped(GLFWwindow* win, const SessionOptions& base, std::unique_ptr<Session>& current) {
+    if (dropped.empty()) return;
+    const std::string path = dropped.back();
+    dropped.clear();
+    SessionOptions so = base;
+    so.model = path;
+    so.close_holes = true;
+    std::unique_ptr<Session> next;
+    try {
+      next = std::make_unique<Session>(so);
+    } catch (const std::exception& e) {
+      saved_message = std::string("cannot open: ") + e.what();
+      return;
+    }
+    next->start();
+    if (current->busy()) {
+      retired.push_back(std::move(current));
+    } else {
+      current->release_gl();
+      current.reset();
+    }
+    current = std::move(next);
+    session = current.get();
+    views.framed = false;
+    views.selected_node = -1;
+    views.atlas_uploaded_level = 1 << 30;
+    views.forest_counted = nullptr;
+    saved_message.clear();
+    glfwSetWindowTitle(win, ("silclip - " + path).c_str());
+  }
+
+  void free_retired() {
+    for (std::size_t i = 0; i < retired.size();) {
+      if (retired[i]->busy()) {
+        ++i;
+        continue;
+      }
+      retired[i]->release_gl();
+      retired.erase(retired.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  }
 
   // File ▸ Save …: done after the frame is drawn (the window) or from the viewport's texture.
   enum class SaveRequest { None, Viewport, Window } save_request = SaveRequest::None;
@@ -99,6 +170,7 @@ struct App {
     const Session& s = *session;
     std::snprintf(buf, sizeof buf, "state ready %d\n", s.ready() ? 1 : 0);
     g += buf;
+    g += "state model " + s.model_name + "\n";
     if (s.ready()) {
       std::snprintf(buf, sizeof buf, "state level %d\nstate faces %zu\nstate yaw %.4f\nstate pitch %.4f\n", s.level(),
                     s.coarse().face_count(), views.orbit.yaw, views.orbit.pitch);
@@ -152,6 +224,7 @@ struct App {
     views.viewport_visible = views.stencil_visible = false;
     if (ui::begin_main_menu_bar(ctx)) {
       if (ui::begin_menu(ctx, "File")) {
+        if (ui::menu_item(ctx, "Open a model...", "")) open_dialog = true;
         if (ui::menu_item(ctx, "Save the viewport as PNG", "")) save_request = SaveRequest::Viewport;
         if (ui::menu_item(ctx, "Save the window as PNG", "")) save_request = SaveRequest::Window;
         if (ui::menu_item(ctx, "Quit", "")) glfwSetWindowShouldClose(win, GLFW_TRUE);
@@ -171,6 +244,7 @@ struct App {
       dock.end_panel(ctx);
     }
     dock.end(ctx);
+    if (open_dialog) show_open_dialog();
     ctx.end_frame();
     render_views(*session, views);
   }
@@ -207,7 +281,9 @@ void select_tab(ui::DockSpace& dock, const std::string& panel) {
 }  // namespace
 
 int run_workbench(const WorkbenchOptions& o) {
-  Session session(o.session);  // loads now: a bad model fails before any window opens
+  // Loads now: a bad model fails before any window opens.
+  std::unique_ptr<Session> current = std::make_unique<Session>(o.session);
+  Session& first = *current;
   const bool shot = !o.screenshot.empty();
   std::string error;
   GlfwSession glfw;
@@ -216,7 +292,7 @@ int run_workbench(const WorkbenchOptions& o) {
   if (!win) throw InputError(error);
   {
     App app;
-    app.session = &session;
+    app.session = current.get();
     app.views.mode = o.mode;
     app.views.selected_node = static_cast<int>(o.node);
     app.verify_pending = o.verify;
@@ -225,8 +301,9 @@ int run_workbench(const WorkbenchOptions& o) {
     app.platform.force_content_scale(o.scale);
     use_layout(app.dock, o.layout, o.reset_layout);
     select_tab(app.dock, o.panel);
-    session.start();  // nothing above can fail from here on without waiting for it
+    first.start();  // nothing above can fail from here on without waiting for it
     if (shot) {
+      Session& session = first;
       app.dock.autosave_path.clear();
       std::vector<std::uint8_t> image;
       try {
@@ -275,11 +352,18 @@ int run_workbench(const WorkbenchOptions& o) {
     } else {
       glfwSwapInterval(1);
       app.ctx.item_log_enabled = !o.geometry.empty();
+      glfwSetWindowUserPointer(win, &app);
+      glfwSetDropCallback(win, [](GLFWwindow* w, int count, const char** paths) {
+        App* a = static_cast<App*>(glfwGetWindowUserPointer(w));
+        for (int i = 0; i < count; ++i) a->dropped.emplace_back(paths[i]);
+      });
       std::string last_geometry;
       for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
         // While the model is prepared, wake up a few times a second for the progress text.
-        if (session.ready()) glfwPollEvents();
+        if (app.session->ready()) glfwPollEvents();
         else glfwWaitEventsTimeout(0.1);
+        app.open_dropped(win, o.session, current);
+        app.free_retired();
         app.platform.new_frame();
         app.build_frame(win);
         int fw = 0, fh = 0;
@@ -303,8 +387,11 @@ int run_workbench(const WorkbenchOptions& o) {
         std::string e;
         if (!app.dock.save_to(app.dock.autosave_path, &e)) std::fprintf(stderr, "silclip: %s\n", e.c_str());
       }
-      // Closed while the hulls or the forest are still being built (the layout is saved above).
-      if (session.busy()) leave_now(nullptr);
+      glfwSetDropCallback(win, nullptr);
+      // Closed while hulls or a forest are still being built (the layout is saved above).
+      bool busy = app.session->busy();
+      for (auto& r : app.retired) busy = busy || r->busy();
+      if (busy) leave_now(nullptr);
     }
   }
   glfwMakeContextCurrent(nullptr);

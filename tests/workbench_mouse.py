@@ -11,7 +11,8 @@ the model's state, rewritten by the program when they change) and, like a person
   4. clicks "Check that it encloses the original"    -> the nesting check says nested;
   5. clicks the Atlas tab                            -> the level is baked;
   6. File > Save the viewport as PNG                 -> silclip-*.png appears in the working folder;
-  7. File > Quit                                     -> the program ends with status 0.
+  7. File > Open a model..., types a name, Enter     -> that model is loaded and prepared;
+  8. File > Quit                                     -> the program ends with status 0.
 Screenshots of each step go to OUT_DIR for a person to look at. Exit 0 when every step held, 1
 otherwise, 77 (skipped) without xdotool.
 """
@@ -91,7 +92,22 @@ def main():
         fail("no image at " + saved)
     shot("5-saved.png")
 
-    # 7. File > Quit.
+    # 7. File > Open a model...: type another model's name, Enter.
+    w.click(center(g["item"]["File"]))
+    g = w.wait_for(lambda g: "Open a model..." in g["item"], "the File menu")
+    time.sleep(0.2)
+    w.click(center(w.read()["item"]["Open a model..."]))
+    g = w.wait_for(lambda g: "path" in g["item"], "the open dialog")
+    time.sleep(0.2)
+    w.click(center(w.read()["item"]["path"]))
+    time.sleep(0.2)
+    subprocess.run(["xdotool", "type", "--delay", "40", "builtin:sphere?level=3"], check=True)
+    subprocess.run(["xdotool", "key", "Return"], check=True)
+    g = w.wait_for(lambda g: g["state"].get("model") == "builtin:sphere?level=3" and g["state"].get("ready") == "1",
+                   "the other model open and ready", 90)
+    shot("6-opened.png")
+
+    # 8. File > Quit.
     w.click(center(g["item"]["File"]))
     g = w.wait_for(lambda g: "Quit" in g["item"], "the File menu")
     time.sleep(0.2)
@@ -103,7 +119,8 @@ def main():
         fail("File > Quit did not end the program")
     if code != 0:
         fail("the program ended with %d: %s" % (code, w.proc.stderr.read()))
-    print("ok: orbited, moved to %d faces, nested, baked, saved %s, quit" % (faces, os.path.basename(saved)))
+    print("ok: orbited, moved to %d faces, nested, baked, saved %s, opened another model, quit" %
+          (faces, os.path.basename(saved)))
     print("screenshots in " + out)
     return 0
 

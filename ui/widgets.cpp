@@ -133,6 +133,39 @@ bool input_scalar(Context& ctx, std::string_view label, double* value, const cha
   return changed;
 }
 
+bool input_text_field(Context& ctx, std::string_view label, std::string* value) {
+  if (!ctx.current_window()) return false;
+  const FramedItem item = place_framed_item(ctx, label);
+  const Style& m = ctx.metrics();
+  const Rect bb = item.bb, frame = item.frame;
+  if (ctx.text_edit.id == item.id) {
+    const TextEditResult r = text_edit_field(ctx, item.id, frame, false);
+    draw_label(ctx, frame, item.shown);
+    if (r != TextEditResult::Committed) return false;
+    *value = ctx.text_edit.buffer;
+    return true;
+  }
+  const ItemInteraction it = ctx.interact(item.id, frame);
+  if (it.pressed) {
+    text_edit_begin(ctx, item.id, *value);
+    ctx.clear_active();
+  }
+  if (visible(ctx, bb)) {
+    DrawList& dl = ctx.current_window()->draw_list;
+    dl.add_rect_filled(frame, it.hovered ? m.frame_bg_hovered : m.frame_bg, m.frame_rounding);
+    // A long text shows its end (a path's file name), clipped at the frame's left.
+    const float avail = frame.width() - 2.0f * m.frame_padding_x;
+    const float tw = ctx.font().text_width(*value);
+    const bool overflow = tw > avail;
+    if (overflow) dl.push_clip_rect(frame);
+    const float x = overflow ? frame.x1 - m.frame_padding_x - tw : frame.x0 + m.frame_padding_x;
+    dl.add_text(ctx.font(), {x, frame.y0 + m.frame_padding_y}, m.text, *value);
+    if (overflow) dl.pop_clip_rect();
+    draw_label(ctx, frame, item.shown);
+  }
+  return false;
+}
+
 void text_colored(Context& ctx, std::string_view utf8, Color color) {
   if (!ctx.current_window()) return;
   const Rect bb = layout_item(ctx, ctx.font().text_size(utf8));
@@ -220,6 +253,10 @@ bool input_int(Context& ctx, std::string_view label, int* value) {
   const bool changed = input_scalar(ctx, label, &v, "%d", true);
   *value = static_cast<int>(std::lround(v));
   return changed;
+}
+
+bool input_text(Context& ctx, std::string_view label, std::string* value) {
+  return input_text_field(ctx, label, value);
 }
 
 void separator(Context& ctx) {

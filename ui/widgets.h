@@ -38,6 +38,11 @@ bool slider_int(Context& ctx, std::string_view label, int* value, int min, int m
 bool input_float(Context& ctx, std::string_view label, float* value, const char* format = "%.3f");
 bool input_int(Context& ctx, std::string_view label, int* value);
 
+// A one-line text field (a path, a name): a click starts editing (all selected), Enter commits
+// into *value, Escape cancels, a press elsewhere commits. True on the frame Enter (or that
+// press) committed, changed or not: the caller acts on it ("open this path").
+bool input_text(Context& ctx, std::string_view label, std::string* value);
+
 // A horizontal line across the content width.
 void separator(Context& ctx);
 
