@@ -111,7 +111,7 @@ struct App {
       return;
     }
     next->start();
-    if (current->busy()) {
+    if (current->any_work_pending()) {
       retired.push_back(std::move(current));
     } else {
       current->release_gl();
@@ -129,7 +129,7 @@ struct App {
 
   void free_retired() {
     for (std::size_t i = 0; i < retired.size();) {
-      if (retired[i]->busy()) {
+      if (retired[i]->any_work_pending()) {
         ++i;
         continue;
       }
@@ -162,10 +162,11 @@ struct App {
     std::string g = dock.describe_geometry(ctx);
     char buf[320];
     for (const ui::Context::LoggedItem& it : ctx.item_log()) {
-      std::snprintf(buf, sizeof buf, "item %.0f %.0f %.0f %.0f %s\n", static_cast<double>(it.rect.x0),
-                    static_cast<double>(it.rect.y0), static_cast<double>(it.rect.x1), static_cast<double>(it.rect.y1),
-                    it.label.c_str());
+      std::snprintf(buf, sizeof buf, "item %.0f %.0f %.0f %.0f ", static_cast<double>(it.rect.x0),
+                    static_cast<double>(it.rect.y0), static_cast<double>(it.rect.x1), static_cast<double>(it.rect.y1));
       g += buf;
+      for (char c : it.label) g += c == '\n' ? ' ' : c;  // one line a record, whatever the label
+      g += '\n';
     }
     const Session& s = *session;
     std::snprintf(buf, sizeof buf, "state ready %d\n", s.ready() ? 1 : 0);
@@ -197,7 +198,8 @@ struct App {
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
       } else {
-        if (views.viewport.texture_fbo == 0) throw InputError("the viewport has no picture yet");
+        if (views.viewport.texture_fbo == 0 || !views.viewport_visible)
+          throw InputError("the Viewport panel is not showing (open it or bring its tab to the front)");
         w = views.viewport.width, h = views.viewport.height;
         px.resize(static_cast<std::size_t>(w) * h * 4);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, views.viewport.texture_fbo);
@@ -358,40 +360,50 @@ int run_workbench(const WorkbenchOptions& o) {
         for (int i = 0; i < count; ++i) a->dropped.emplace_back(paths[i]);
       });
       std::string last_geometry;
-      for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
-        // While the model is prepared, wake up a few times a second for the progress text.
-        if (app.session->ready()) glfwPollEvents();
-        else glfwWaitEventsTimeout(0.1);
-        app.open_dropped(win, o.session, current);
-        app.free_retired();
-        app.platform.new_frame();
-        app.build_frame(win);
-        int fw = 0, fh = 0;
-        glfwGetFramebufferSize(win, &fw, &fh);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glViewport(0, 0, fw, fh);
-        glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
-        glClear(GL_COLOR_BUFFER_BIT);
-        app.renderer.render(app.ctx.draw_data(), fw, fh);
-        app.save_if_asked(fw, fh);
-        glfwSwapBuffers(win);
-        if (!o.geometry.empty()) {
-          std::string g = app.geometry_text();
-          if (g != last_geometry) {
-            write_text_atomically(o.geometry, g);
-            last_geometry = std::move(g);
+      // An error here (GL, an unwritable --geometry) is reported at once, not after the
+      // background work it would otherwise wait for.
+      try {
+        for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
+          // While the model is prepared, wake up a few times a second for the progress text.
+          if (app.session->ready()) glfwPollEvents();
+          else glfwWaitEventsTimeout(0.1);
+          app.open_dropped(win, o.session, current);
+          app.free_retired();
+          app.platform.new_frame();
+          app.build_frame(win);
+          int fw = 0, fh = 0;
+          glfwGetFramebufferSize(win, &fw, &fh);
+          glBindFramebuffer(GL_FRAMEBUFFER, 0);
+          glViewport(0, 0, fw, fh);
+          glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
+          glClear(GL_COLOR_BUFFER_BIT);
+          app.renderer.render(app.ctx.draw_data(), fw, fh);
+          app.save_if_asked(fw, fh);
+          glfwSwapBuffers(win);
+          if (!o.geometry.empty()) {
+            std::string g = app.geometry_text();
+            if (g != last_geometry) {
+              write_text_atomically(o.geometry, g);
+              last_geometry = std::move(g);
+            }
           }
         }
+      } catch (const std::exception& e) {
+        bool pending = app.session->any_work_pending();
+        for (auto& r : app.retired) pending = pending || r->any_work_pending();
+        if (pending) leave_now(e.what());
+        throw;
       }
       if (app.dock.changed() && !app.dock.autosave_path.empty()) {
         std::string e;
         if (!app.dock.save_to(app.dock.autosave_path, &e)) std::fprintf(stderr, "silclip: %s\n", e.c_str());
       }
       glfwSetDropCallback(win, nullptr);
-      // Closed while hulls or a forest are still being built (the layout is saved above).
-      bool busy = app.session->busy();
-      for (auto& r : app.retired) busy = busy || r->busy();
-      if (busy) leave_now(nullptr);
+      // Closed while hulls, a forest, a bake or a nesting check are still running (the layout
+      // is saved above): waiting for them would freeze the closing window.
+      bool pending = app.session->any_work_pending();
+      for (auto& r : app.retired) pending = pending || r->any_work_pending();
+      if (pending) leave_now(nullptr);
     }
   }
   glfwMakeContextCurrent(nullptr);

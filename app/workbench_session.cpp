@@ -108,7 +108,12 @@ void Session::poll() {
   }
   if (nesting_thread_.joinable() && nesting_done_.load()) {
     nesting_thread_.join();
-    if (nesting_result_ && nesting_level_ == level_) nesting_ = std::move(nesting_result_);
+    if (nesting_result_ && nesting_level_ == level_) {
+      nesting_ = std::move(nesting_result_);
+      nesting_s = nesting_result_s_;
+    } else {
+      nesting_.reset();
+    }
     nesting_result_.reset();
   }
   if (bake_thread_.joinable() && bake_done_.load()) {
@@ -125,6 +130,7 @@ void Session::poll() {
 
 void Session::request_nesting_check() {
   if (!ready() || nesting() != nullptr || nesting_thread_.joinable()) return;
+  nesting_.reset();  // another level's report must never pass for this one's
   nesting_done_ = false;
   nesting_level_ = level_;
   auto coarse = std::make_shared<RawMesh>(coarse_);
@@ -135,7 +141,7 @@ void Session::request_nesting_check() {
     try {
       nesting_result_ = std::make_unique<NestingReport>(inner ? check_enclosure(*original, *coarse)
                                                               : check_enclosure(*coarse, *original));
-      nesting_s = seconds_since(t0);
+      nesting_result_s_ = seconds_since(t0);
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex_);
       status_ = std::string("nesting check failed: ") + e.what();
@@ -154,6 +160,7 @@ void Session::set_level(int level) {
   coarse_ = h.mesh();
   coarse_volume_ = signed_volume(coarse_);
   bake_.reset();
+  nesting_.reset();
   upload_coarse();
 }
 

@@ -46,6 +46,8 @@ class Session {
   void release_gl();
   // True while the worker builds hulls or forest: leaving now means waiting for it.
   bool busy() const { return worker_.joinable() && stage() != Stage::Scene && stage() != Stage::Ready && stage() != Stage::Failed; }
+  // busy(), or a bake or a nesting check running: freeing the session now would wait for it.
+  bool any_work_pending() const { return busy() || bake_pending() || nesting_pending(); }
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -132,7 +134,8 @@ class Session {
   std::thread nesting_thread_;
   std::atomic<bool> nesting_done_{false};
   int nesting_level_ = 1 << 30;
-  std::unique_ptr<NestingReport> nesting_, nesting_result_;
+  std::unique_ptr<NestingReport> nesting_, nesting_result_;  // in use (of nesting_level_); the worker's
+  double nesting_result_s_ = 0;                             // the worker's time, taken by poll()
 };
 
 }  // namespace silclip

@@ -52,8 +52,9 @@ def main():
     if os.path.exists(layout):
         os.remove(layout)
 
-    def shot(name):
-        subprocess.run(["import", "-window", "root", os.path.join(out_dir, name)], check=False)
+    def shot(name):  # for a person to look at; ImageMagick's import is optional
+        if shutil.which("import"):
+            subprocess.run(["import", "-window", "root", os.path.join(out_dir, name)], check=False)
 
     d = Demo(binary, layout, geometry)
     g = d.read()

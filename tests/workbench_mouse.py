@@ -7,8 +7,9 @@ Starts `silclip view builtin:sphere?level=4 --geometry G` (G: where the tabs and
 the model's state, rewritten by the program when they change) and, like a person:
   1. waits for the hulls and the forest (the panels say how far);
   2. drags across the viewport                       -> the camera orbits;
-  3. clicks three quarters along the hull slider     -> an outer hull between the original and the coarsest;
-  4. clicks "Check that it encloses the original"    -> the nesting check says nested;
+  3. clicks nine tenths along the hull slider        -> an outer hull between the original and the coarsest;
+  4. clicks "Check that it encloses the original"    -> the nesting check says nested; another
+                                                        level then shows no verdict until checked;
   5. clicks the Atlas tab                            -> the level is baked;
   6. File > Save the viewport as PNG                 -> silclip-*.png appears in the working folder;
   7. File > Open a model..., types a name, Enter     -> that model is loaded and prepared;
@@ -38,8 +39,9 @@ def main():
     for f in glob.glob(os.path.join(out, "silclip-*.png")):
         os.remove(f)
 
-    def shot(name):
-        subprocess.run(["import", "-window", "root", os.path.join(out, name)], check=False)
+    def shot(name):  # for a person to look at; ImageMagick's import is optional
+        if shutil.which("import"):
+            subprocess.run(["import", "-window", "root", os.path.join(out, name)], check=False)
 
     w = Window([binary, "view", "builtin:sphere?level=4", "--size", "1600x1000", "--scale", "1", "--layout",
                 os.path.join(out, "layout.txt"), "--reset-layout"], os.path.join(out, "geometry.txt"),
@@ -55,16 +57,16 @@ def main():
     g = w.wait_for(lambda g: abs(float(g["state"]["yaw"]) - yaw) > 0.3, "the camera orbiting")
     shot("1-orbited.png")
 
-    # 3. The hull slider, three quarters along its frame (its label "hull" sits right of it).
+    # 3. The hull slider, nine tenths along its frame (its label "hull" sits right of it).
     faces0 = int(g["state"]["faces"])
     s = g["item"]["hull"]
     frame_w = (s[2] - s[0]) - 40
-    w.click((s[0] + 0.75 * frame_w, (s[1] + s[3]) / 2))
+    w.click((s[0] + 0.9 * frame_w, (s[1] + s[3]) / 2))
     g = w.wait_for(lambda g: int(g["state"]["level"]) > 0 and int(g["state"]["faces"]) != faces0,
                    "another outer hull level")
     faces = int(g["state"]["faces"])
-    if not 300 <= faces <= 4000:
-        fail("three quarters along the slider gave %d faces" % faces)
+    if not 200 <= faces <= 5000:
+        fail("nine tenths along the slider gave %d faces" % faces)
     shot("2-level.png")
 
     # 4. The nesting check.
@@ -74,6 +76,12 @@ def main():
     w.click(center(button))
     g = w.wait_for(lambda g: g["state"].get("nested") == "yes", "the nesting check saying nested")
     shot("3-nested.png")
+    # Another level: the verdict was of the old one and must not be shown for this one.
+    level = g["state"]["level"]
+    w.click((s[0] + 0.97 * frame_w, (s[1] + s[3]) / 2))
+    g = w.wait_for(lambda g: g["state"]["level"] != level, "another level")
+    if g["state"].get("nested") != "-":
+        fail("the nesting verdict of the previous level is shown for this one: " + g["state"].get("nested", "?"))
 
     # 5. The Atlas tab: the level is baked.
     w.click(grab(g["tab"]["Atlas"]))
