@@ -91,7 +91,9 @@ void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
     ui::end_plot(ctx);
   }
 
-  if (ui::begin_table(ctx, "contour list", 3, {0.0f, -1.0f}, ui::kTableRowBg | ui::kTableBorders)) {
+  const ui::WindowState& win = *ctx.current_window();
+  const float th = std::max(6.0f * ctx.frame_height(), win.content_rect.y1 - win.cursor_y);
+  if (ui::begin_table(ctx, "contour list", 3, {0.0f, th}, ui::kTableRowBg | ui::kTableBorders)) {
     ui::table_setup_column(ctx, "contour", 80.0f, ui::kColumnFixed);
     ui::table_setup_column(ctx, "edges");
     ui::table_setup_column(ctx, "loops after decomposition");

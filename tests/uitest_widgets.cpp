@@ -674,6 +674,70 @@ TEST(UiWidgets, TableNestsInACellAndTallCellsMakeTallRows) {
   EXPECT_EQ(h.ctx.duplicate_id_count(), 0);
 }
 
+// A scrolling table's header stays at the top of the view: its background (drawn last, over
+// the rows) starts at the table's top whatever the scroll, and the rows still land at their
+// places below the header's reserved space.
+TEST(UiWidgets, ScrollingTableKeepsItsHeaderInView) {
+  Harness h;
+  ui::Rect table;
+  float scroll = 0.0f, row_h = 0.0f;
+  auto run = [&] {
+    h.frame([&] {
+      if (!ui::begin_table(h.ctx, "big", 2, {0.0f, 200.0f})) return;
+      ui::table_setup_column(h.ctx, "#");
+      ui::table_setup_column(h.ctx, "value");
+      ui::table_headers_row(h.ctx);
+      row_h = ui::table_row_height(h.ctx);
+      ui::ListClipper clip(h.ctx, 1000, row_h);
+      for (int i = clip.first(); i < clip.last(); ++i) {
+        ui::table_next_row(h.ctx);
+        h.ctx.push_id(i);
+        ui::table_next_column(h.ctx);
+        ui::text(h.ctx, std::to_string(i));
+        h.ctx.pop_id();
+      }
+      clip.end();
+      scroll = ui::scroll_y(h.ctx);
+      ui::end_table(h.ctx);
+      table = h.last();
+    });
+  };
+  auto header_top = [&] {
+    float top = 1e9f;
+    for (const ui::DrawVertex& v : h.window().draw_list.vertices)
+      if (v.color == h.ctx.metrics().table_header_bg) top = std::min(top, v.y);
+    return top;
+  };
+  auto header_bottom = [&] {
+    float bottom = -1e9f;
+    for (const ui::DrawVertex& v : h.window().draw_list.vertices)
+      if (v.color == h.ctx.metrics().table_header_bg) bottom = std::max(bottom, v.y);
+    return bottom;
+  };
+  run();
+  run();
+  EXPECT_NEAR(header_top(), table.y0, 0.5f);
+  EXPECT_NEAR(header_bottom() - header_top(), row_h, 1.0f);
+  h.move_to(table);
+  h.ctx.input.wheel.y = -30.0f;
+  run();
+  run();
+  ASSERT_GT(scroll, 5.0f * row_h);
+  EXPECT_NEAR(header_top(), table.y0, 0.5f) << "still at the top of the view";
+  EXPECT_NEAR(header_bottom() - header_top(), row_h, 1.0f) << "one row tall, not covering the rows";
+  // Its background is the last quad drawn in the list's item command: over the rows.
+  const ui::DrawList& dl = h.window().draw_list;
+  bool header_after_rows = false;
+  for (std::size_t i = dl.vertices.size(); i-- > 0;) {
+    if (dl.vertices[i].color == h.ctx.metrics().table_header_bg) {
+      header_after_rows = true;
+      break;
+    }
+    if (dl.vertices[i].color == h.ctx.metrics().table_row_bg_alt) break;
+  }
+  EXPECT_TRUE(header_after_rows);
+}
+
 TEST(UiWidgets, TenThousandRowTableWithClipperLaysOutOnlyVisibleRowsAndScrolls) {
   Harness h;
   constexpr int kRows = 10000;

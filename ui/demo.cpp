@@ -123,7 +123,10 @@ void panel_tree(Context& ctx, DemoState&) {
 // A 10,000-row table: only the visible rows are submitted.
 void panel_table(Context& ctx, DemoState& s) {
   constexpr int kRows = 10000;
-  if (!begin_table(ctx, "faces", 4, {0.0f, -1.0f}, kTableRowBg | kTableBorders)) return;
+  // The rest of the panel, scrolling inside the table (its header stays in view).
+  const WindowState& w = *ctx.current_window();
+  const float h = std::max(4.0f * ctx.frame_height(), w.content_rect.y1 - w.cursor_y);
+  if (!begin_table(ctx, "faces", 4, {0.0f, h}, kTableRowBg | kTableBorders)) return;
   table_setup_column(ctx, "level", 60.0f, kColumnFixed);
   table_setup_column(ctx, "faces");
   table_setup_column(ctx, "volume ratio");

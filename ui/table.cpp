@@ -48,6 +48,10 @@ struct Table {
   bool row_visible = true;
   std::size_t bg_vertex = kNoVertex;  // the current row's background quad, sized when it ends
   float clip_row_height = 0;   // a ListClipper's row height: rows are made that tall
+  // A scrolling table's header row is drawn last, at the top of the visible rows once they
+  // scroll under it (so its labels stay in view); table_headers_row only reserves its place.
+  bool sticky_header = false;
+  float header_y = 0, header_h = 0;
 };
 
 // The tables being built on this thread, innermost last. `depth` counts the live ones; entries
@@ -178,6 +182,7 @@ bool begin_table(Context& ctx, std::string_view label, int columns, Vec2 size, u
   t.bg_vertex = kNoVertex;
   t.clip_row_height = 0.0f;
   t.row_visible = true;
+  t.sticky_header = false;
 
   ctx.push_id_seed(id);
   w->same_line_x = -1.0f;  // a table starts on a new line
@@ -200,9 +205,27 @@ void table_setup_column(Context& ctx, std::string_view label, float width_or_wei
   c.width_or_weight = width_or_weight;
 }
 
+static void draw_header_row(Context& ctx, Table& t) {
+  begin_row(ctx, t, 0.0f, true);
+  for (int i = 0; i < t.column_count; ++i) {
+    enter_cell(ctx, t, i);
+    const std::string_view shown = label_display_text(t.columns[static_cast<std::size_t>(i)].label);
+    if (!shown.empty()) text(ctx, shown);
+  }
+  finish_row(ctx, t);
+}
+
 void table_headers_row(Context& ctx) {
   Table* t = current_table(ctx);
   if (!t) return;
+  if (t->child) {
+    finish_row(ctx, *t);
+    t->sticky_header = true;
+    t->header_y = t->next_row_y;
+    t->header_h = table_row_height(ctx);
+    t->next_row_y += t->header_h;
+    return;
+  }
   begin_row(ctx, *t, 0.0f, true);
   for (int i = 0; i < t->column_count; ++i) {
     enter_cell(ctx, *t, i);
@@ -246,9 +269,22 @@ void end_table(Context& ctx) {
   Table& t = *tp;
   WindowState& w = *ctx.current_window();
   finish_row(ctx, t);
-  pop_column_id(ctx, t);
   lay_out_columns(t);  // a table without rows still has its columns' borders
   const float bottom = std::max(t.next_row_y, t.top);
+  if (t.sticky_header) {
+    // Over the rows: at its place, or at the top of the view once that has scrolled past it
+    // (never below the table's last row).
+    const float clip_top = w.draw_list.clip_rect().y0;
+    t.next_row_y = std::min(std::max(t.header_y, clip_top), std::max(t.header_y, bottom - t.header_h));
+    // A row's bottom is the lowest item laid out since it began (finish_row): everything below
+    // it is already laid out here, so the lowest mark starts again at its top, and comes back.
+    const float saved_max_y = w.cursor_max_y;
+    w.cursor_max_y = t.next_row_y;
+    draw_header_row(ctx, t);
+    w.cursor_max_y = saved_max_y;
+    t.next_row_y = bottom;
+  }
+  pop_column_id(ctx, t);
 
   if ((t.flags & kTableBorders) && !w.skip_drawing) {
     const Rect r{t.x0, t.top, t.x1, bottom};
