@@ -333,6 +333,47 @@ TEST(UiCore, InputFieldCopiesAndPastesThroughTheClipboardHooks) {
   EXPECT_FLOAT_EQ(value, 125.0f);
 }
 
+TEST(UiCore, LongTextInAFieldScrollsToKeepTheCursorInView) {
+  Harness h;
+  std::string path = "short";
+  ui::Rect field;
+  float frame_w = 0.0f;
+  auto run = [&] {
+    h.frame([&] {
+      frame_w = ui::item_width(h.ctx);  // the field's frame; its label is right of it
+      ui::input_text(h.ctx, "path", &path);
+      h.record();
+      field = h.last_rect;
+    });
+  };
+  run();
+  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
+  run();
+  h.mouse(true);
+  run();
+  h.mouse(false);
+  run();
+  // Far more than the field holds.
+  h.ctx.input.text = "/a/very/long/path/to/some/folder/of/meshes/and/then/the/stanford-bunny-closed.obj";
+  run();
+  // Where the cursor (at the end) is drawn: the text's start, moved left by the scroll.
+  const float pad = h.ctx.metrics().frame_padding_x;
+  const float cursor_x =
+      field.x0 + pad - h.ctx.text_edit.scroll_x + h.ctx.font().text_width(h.ctx.text_edit.buffer);
+  EXPECT_GT(h.ctx.font().text_width(h.ctx.text_edit.buffer), frame_w) << "the text is longer than the field";
+  EXPECT_GT(h.ctx.text_edit.scroll_x, 0.0f);
+  EXPECT_GE(cursor_x, field.x0 + pad);
+  EXPECT_LE(cursor_x, field.x0 + frame_w - pad + 1.0f) << "the cursor is inside the frame";
+  h.key(ui::Key::Home, true);  // back to the start: the scroll follows
+  run();
+  h.key(ui::Key::Home, false);
+  EXPECT_EQ(h.ctx.text_edit.scroll_x, 0.0f);
+  h.key(ui::Key::Enter, true);
+  run();
+  h.key(ui::Key::Enter, false);
+  EXPECT_EQ(path, "/a/very/long/path/to/some/folder/of/meshes/and/then/the/stanford-bunny-closed.obj");
+}
+
 // ---------------------------------------------------------------------------------------------
 // IDs
 

@@ -96,6 +96,7 @@ struct TextEditState {
   std::string buffer;        // UTF-8
   std::size_t cursor = 0;    // byte offset into buffer, on a code point boundary
   bool select_all = false;   // the next edit replaces the whole buffer
+  float scroll_x = 0.0f;     // pixels of the text scrolled out on the left (long text)
 };
 
 class Context {

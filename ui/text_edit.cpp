@@ -28,6 +28,7 @@ void text_edit_begin(Context& ctx, Id id, std::string_view initial) {
   te.buffer.assign(initial.data(), initial.size());
   te.cursor = te.buffer.size();
   te.select_all = true;
+  te.scroll_x = 0.0f;
   ctx.mark_text_edit_alive();
 }
 
@@ -107,7 +108,19 @@ TextEditResult text_edit_field(Context& ctx, Id id, const Rect& frame, bool nume
   const Font& font = ctx.font();
   DrawList& dl = ctx.current_window()->draw_list;
   dl.add_rect_filled(frame, m.frame_bg_active, m.frame_rounding);
-  const Vec2 text_pos{frame.x0 + m.frame_padding_x, frame.y0 + m.frame_padding_y};
+  // A text longer than the field scrolls so that the cursor stays in view (all of it selected:
+  // its end), keeping the scroll while the cursor is visible.
+  const float avail = std::max(1.0f, frame.width() - 2.0f * m.frame_padding_x);
+  const float text_w = font.text_width(te.buffer);
+  const float cursor_x = font.text_width(std::string_view(te.buffer).substr(0, te.cursor));
+  if (te.select_all) {
+    te.scroll_x = text_w - avail;
+  } else {
+    if (cursor_x - te.scroll_x > avail - 1.0f) te.scroll_x = cursor_x - avail + 1.0f;
+    if (cursor_x < te.scroll_x) te.scroll_x = cursor_x;
+  }
+  te.scroll_x = std::round(std::clamp(te.scroll_x, 0.0f, std::max(0.0f, text_w - avail + 1.0f)));
+  const Vec2 text_pos{frame.x0 + m.frame_padding_x - te.scroll_x, frame.y0 + m.frame_padding_y};
   dl.push_clip_rect(frame);
   if (te.select_all && !te.buffer.empty()) {
     dl.add_rect_filled({text_pos.x, text_pos.y, text_pos.x + font.text_width(te.buffer),
