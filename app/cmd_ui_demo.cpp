@@ -17,6 +17,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "gl_context.h"
+#include "ui_frame.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "mesh/input_error.h"
@@ -110,21 +111,15 @@ void run_screenshot(GLFWwindow* win, const DemoOptions& o) {
       app.platform.new_frame();
       app.ctx.input.display_size = {static_cast<float>(o.width), static_cast<float>(o.height)};
       app.build_frame();
-      bind_offscreen_target(target);
-      glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
-      glClear(GL_COLOR_BUFFER_BIT);
-      app.renderer.render(app.ctx.draw_data(), o.width, o.height);
+      draw_ui_frame(app.renderer, app.ctx.draw_data(), target.fbo, o.width, o.height, kClear);
     }
-    glFinish();
-    image = flip_rows(read_rgba(target), o.width, o.height, 4);
-    const GLenum err = glGetError();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    try {
+      image = read_ui_frame(target);
+    } catch (const GlError&) {
+      destroy_offscreen_target(target);
+      throw;
+    }
     destroy_offscreen_target(target);
-    if (err != GL_NO_ERROR) {
-      char buf[16];
-      std::snprintf(buf, sizeof buf, "0x%04X", err);
-      throw GlError(std::string("drawing the UI failed with GL error ") + buf);
-    }
   } catch (const GlError& e) {
     throw InputError(e.what());
   }
@@ -149,11 +144,7 @@ void run_interactive(GLFWwindow* win, const DemoOptions& o) {
     app.build_frame();
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, fw, fh);
-    glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
-    glClear(GL_COLOR_BUFFER_BIT);
-    app.renderer.render(app.ctx.draw_data(), fw, fh);
+    draw_ui_frame(app.renderer, app.ctx.draw_data(), 0, fw, fh, kClear);
     glfwSwapBuffers(win);
     if (!o.geometry.empty()) {
       // For scripted input (tests/ui_demo_mouse.py): rewritten, atomically, when it changes.

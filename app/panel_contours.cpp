@@ -45,7 +45,8 @@ void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
   const double eye_d[3] = {cam.eye.x, cam.eye.y, cam.eye.z};
   float eye[3];
   eye_to_local(sc.silhouette_mesh, eye_d, eye);
-  std::vector<std::uint64_t> edges(sc.silhouette_mesh.edge_count() + 1);
+  std::vector<std::uint64_t>& edges = v.contour_edges;
+  if (edges.size() < sc.silhouette_mesh.edge_count() + 1) edges.resize(sc.silhouette_mesh.edge_count() + 1);
   const std::size_t n = extract_silhouette(sc.forest, eye, edges.data());
   const Contours contours = build_contours(edges.data(), n);
   const Contours loops = sc.max_loop_length >= 3 ? decompose_loops(contours, sc.max_loop_length) : contours;

@@ -23,20 +23,6 @@ struct NodeInfo {
   int verdict;       // 1: in the front cone, -1: in the back cone, 0: tested
 };
 
-void count_records(const FlatForest& f, ViewState& v) {
-  if (v.forest_counted == &f && v.forest_nodes_before.size() == f.stream.size() + 1) return;
-  v.forest_nodes_before.assign(f.stream.size() + 1, 0);
-  v.forest_edges_before.assign(f.stream.size() + 1, 0);
-  std::uint32_t nodes = 0, edges = 0;
-  for (std::size_t u = 0; u < f.stream.size(); u = f.next_record(u)) {
-    v.forest_nodes_before[u] = nodes++;
-    v.forest_edges_before[u] = edges;
-    edges += f.node_at(u).edge_count;
-  }
-  v.forest_nodes_before[f.stream.size()] = nodes;
-  v.forest_edges_before[f.stream.size()] = edges;
-  v.forest_counted = &f;
-}
 
 NodeInfo node_info(const FlatForest& f, const ViewState& v, std::size_t u, const float eye[3]) {
   const StreamNode& n = f.node_at(u);
@@ -89,7 +75,7 @@ void panel_forest(ui::Context& ctx, Session& s, ViewState& v) {
     return;
   }
   const FlatForest& f = s.scene().forest;
-  count_records(f, v);
+  count_forest_records(f, v);
   char buf[220];
   std::snprintf(buf, sizeof buf, "%zu nodes (%zu without cones), %zu roots, depth %zu, %zu edges, %.1f MB", f.nodes,
                 f.nodes_without_cones, f.roots, f.max_depth, f.edges, static_cast<double>(f.bytes()) / 1e6);
@@ -110,11 +96,7 @@ void panel_forest(ui::Context& ctx, Session& s, ViewState& v) {
     ui::slider_int(ctx, "page", &page, 0, pages - 1, buf);
   }
   page = std::max(0, std::min(page, pages - 1));
-  // Only a record start is a node: every one but the first has nodes before it, and other
-  // units have no count at all (0).
-  const std::size_t sel = static_cast<std::size_t>(v.selected_node);
-  const bool valid = v.selected_node >= 0 && sel < f.stream.size() && (sel == 0 || v.forest_nodes_before[sel] != 0);
-  if (valid) {
+  if (is_forest_node(f, v, v.selected_node)) {
     const NodeInfo i = node_info(f, v, static_cast<std::size_t>(v.selected_node), eye);
     label(buf, sizeof buf, i);
     ui::text(ctx, std::string("selected ") + std::string(ui::label_display_text(buf)));

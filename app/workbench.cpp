@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "gl_context.h"
+#include "ui_frame.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "mesh/input_error.h"
@@ -330,14 +331,9 @@ int run_workbench(const WorkbenchOptions& o) {
           else if (!idle)
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
           was_idle = idle;
-          bind_offscreen_target(target);
-          glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
-          glClear(GL_COLOR_BUFFER_BIT);
-          app.renderer.render(app.ctx.draw_data(), o.width, o.height);
+          draw_ui_frame(app.renderer, app.ctx.draw_data(), target.fbo, o.width, o.height, kClear);
         }
-        glFinish();
-        image = flip_rows(read_rgba(target), o.width, o.height, 4);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        image = read_ui_frame(target);
         destroy_offscreen_target(target);
       } catch (const GlError& e) {
         if (session.busy()) leave_now(e.what());
@@ -373,11 +369,7 @@ int run_workbench(const WorkbenchOptions& o) {
           app.build_frame(win);
           int fw = 0, fh = 0;
           glfwGetFramebufferSize(win, &fw, &fh);
-          glBindFramebuffer(GL_FRAMEBUFFER, 0);
-          glViewport(0, 0, fw, fh);
-          glClearColor(kClear[0], kClear[1], kClear[2], kClear[3]);
-          glClear(GL_COLOR_BUFFER_BIT);
-          app.renderer.render(app.ctx.draw_data(), fw, fh);
+          draw_ui_frame(app.renderer, app.ctx.draw_data(), 0, fw, fh, kClear);
           app.save_if_asked(fw, fh);
           glfwSwapBuffers(win);
           if (!o.geometry.empty()) {

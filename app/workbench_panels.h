@@ -69,6 +69,10 @@ struct ViewState {
   GLuint atlas_texture = 0;
   ui::ImageViewState atlas_image;
 
+  // --- Contours panel: the view's directed silhouette edges (room for every edge; kept, so a
+  // frame does not allocate and clear megabytes) ---
+  std::vector<std::uint64_t> contour_edges;
+
   // --- Forest panel ---
   int selected_node = -1;  // stream unit of the selected forest node (-1: none)
   bool show_selected_node = true;  // its edges and cones over the viewport
@@ -83,6 +87,11 @@ struct ViewState {
   float frame_ms[kHistory] = {};
   int frames = 0;
 };
+
+// Fills v.forest_nodes_before / forest_edges_before for `f` (once per forest).
+void count_forest_records(const FlatForest& f, ViewState& v);
+// True when `unit` starts a node record of `f` (a --node given by hand may not).
+bool is_forest_node(const FlatForest& f, ViewState& v, long long unit);
 
 // The camera of the viewport for `v` of width x height.
 RenderCamera view_camera(const ViewState& v, int width, int height);

@@ -167,7 +167,6 @@ void Session::set_level(int level) {
 void Session::upload_coarse() {
   const BakeResult* b = use_normal_map ? bake() : nullptr;
   set_scene_coarse(scene_, coarse_, b);
-  normal_map_uploaded_ = b != nullptr;
 }
 
 void Session::request_bake() {

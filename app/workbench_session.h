@@ -129,7 +129,6 @@ class Session {
   int bake_failed_level_ = 1 << 30;  // a level whose bake threw: not retried
   int bake_level_ = 1 << 30;       // the level the finished (or running) bake is of
   std::unique_ptr<BakeResult> bake_, bake_result_;  // in use; the worker's, taken by poll()
-  bool normal_map_uploaded_ = false;
 
   std::thread nesting_thread_;
   std::atomic<bool> nesting_done_{false};

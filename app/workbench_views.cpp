@@ -59,6 +59,28 @@ void upload_rgba_texture(GLuint* texture, int width, int height, const std::uint
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
+void count_forest_records(const FlatForest& f, ViewState& v) {
+  if (v.forest_counted == &f && v.forest_nodes_before.size() == f.stream.size() + 1) return;
+  v.forest_nodes_before.assign(f.stream.size() + 1, 0);
+  v.forest_edges_before.assign(f.stream.size() + 1, 0);
+  std::uint32_t nodes = 0, edges = 0;
+  for (std::size_t u = 0; u < f.stream.size(); u = f.next_record(u)) {
+    v.forest_nodes_before[u] = nodes++;
+    v.forest_edges_before[u] = edges;
+    edges += f.node_at(u).edge_count;
+  }
+  v.forest_nodes_before[f.stream.size()] = nodes;
+  v.forest_edges_before[f.stream.size()] = edges;
+  v.forest_counted = &f;
+}
+
+bool is_forest_node(const FlatForest& f, ViewState& v, long long unit) {
+  if (unit < 0 || static_cast<std::size_t>(unit) >= f.stream.size()) return false;
+  count_forest_records(f, v);
+  // Every record but the first has nodes before it; units inside records have no count (0).
+  return unit == 0 || v.forest_nodes_before[static_cast<std::size_t>(unit)] != 0;
+}
+
 RenderCamera view_camera(const ViewState& v, int width, int height) {
   RenderCamera c;
   c.eye = camera_eye(v.orbit);
@@ -71,12 +93,6 @@ RenderCamera view_camera(const ViewState& v, int width, int height) {
 
 namespace {
 
-// A stream unit where a node record starts (a --node given by hand may not be).
-bool is_record_start(const FlatForest& f, std::size_t u) {
-  std::size_t c = 0;
-  while (c < u && c < f.stream.size()) c = f.next_record(c);
-  return c == u && u < f.stream.size();
-}
 
 // The selected forest node over the viewport (paper 5, for teaching): its own edges yellow, the
 // rest of its subtree's orange, and its two anchored cones — apexes af.o and ab.o, axis n and
@@ -133,10 +149,10 @@ void append_offender(Session& s, Overlay& o) {
   if (r->outer_edges_crossing > 0) edge(outer, r->first_outer_crossing);
 }
 
-void append_forest_selection(Session& s, const ViewState& v, Overlay& o) {
+void append_forest_selection(Session& s, ViewState& v, Overlay& o) {
   SilhouetteClippingScene& sc = s.scene();
   const FlatForest& f = sc.forest;
-  if (v.selected_node < 0 || !is_record_start(f, static_cast<std::size_t>(v.selected_node))) return;
+  if (!is_forest_node(f, v, v.selected_node)) return;
   const std::size_t u = static_cast<std::size_t>(v.selected_node);
   const StreamNode& n = f.node_at(u);
   const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
@@ -188,7 +204,7 @@ void append_forest_selection(Session& s, const ViewState& v, Overlay& o) {
 
 // Everything the panels asked to see over the viewport, in one draw (depth test off: drawn on
 // top, for teaching).
-void draw_overlays(Session& s, const ViewState& v, const RenderCamera& cam) {
+void draw_overlays(Session& s, ViewState& v, const RenderCamera& cam) {
   SilhouetteClippingScene& sc = s.scene();
   Overlay o;
   o.origin = sc.original_buffers.origin;

@@ -416,10 +416,8 @@ bool DockSpace::begin_panel(Context& ctx, std::string_view name) {
     }
     ctx.pop_id();
     dl.pop_clip_rect();
-    if (n.tabs[static_cast<std::size_t>(n.selected)] != p.name) {
-      // A press selected another tab: its panel draws from the next frame; this one still
-      // shows this frame (its window is begun).
-    }
+    // A press may have selected another tab: its panel draws from the next frame, this one
+    // still shows this frame (its window is begun).
     return true;
   }
 

@@ -22,18 +22,7 @@ bool drag_scalar(Context& ctx, std::string_view label, double* value, double spe
   const bool bounded = min < max;
   bool changed = false;
 
-  if (ctx.text_edit.id == id) {
-    const TextEditResult r = text_edit_field(ctx, id, frame, true);
-    double typed;
-    if (r == TextEditResult::Committed && parse_number(ctx.text_edit.buffer, &typed)) {
-      if (integer) typed = std::round(typed);
-      if (bounded) typed = std::clamp(typed, min, max);
-      changed = typed != *value;
-      *value = typed;
-    }
-    draw_label(ctx, frame, item.shown);
-    return changed;
-  }
+  if (ctx.text_edit.id == id) return edit_number_in_place(ctx, item, value, integer, bounded, min, max);
 
   const ItemInteraction it = ctx.interact(id, frame);
   // The fraction of an integer step dragged but not yet applied.

@@ -1,5 +1,6 @@
 #include "ui/widget_util.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <cstring>
 
 #include "ui/layout.h"
+#include "ui/text_edit.h"
 
 namespace ui {
 namespace detail {
@@ -59,6 +61,21 @@ void draw_centered_text(Context& ctx, const Rect& frame, std::string_view text, 
   dl.add_text(ctx.font(), {frame.x0 + (frame.width() - tw) * 0.5f, frame.y0 + ctx.metrics().frame_padding_y},
               color, text);
   if (overflow) dl.pop_clip_rect();
+}
+
+bool edit_number_in_place(Context& ctx, const FramedItem& item, double* value, bool integer, bool clamp, double lo,
+                          double hi) {
+  const TextEditResult r = text_edit_field(ctx, item.id, item.frame, true);
+  bool changed = false;
+  double typed;
+  if (r == TextEditResult::Committed && parse_number(ctx.text_edit.buffer, &typed)) {
+    if (integer) typed = std::round(typed);
+    if (clamp) typed = std::clamp(typed, lo, hi);
+    changed = typed != *value;
+    *value = typed;
+  }
+  draw_label(ctx, item.frame, item.shown);
+  return changed;
 }
 
 bool parse_number(const std::string& s, double* out) {

@@ -40,6 +40,12 @@ FramedItem place_framed_item(Context& ctx, std::string_view label, float frame_w
 // (every clip change is a new draw command).
 void draw_centered_text(Context& ctx, const Rect& frame, std::string_view text, Color color);
 
+// One frame of `item`'s frame being typed into (a ctrl-clicked slider or drag, a number field;
+// ctx.text_edit.id is item.id), its label drawn. On Enter the typed number, rounded when
+// `integer` and clamped to [lo, hi] when `clamp`, is stored in *value; true when that changed it.
+bool edit_number_in_place(Context& ctx, const FramedItem& item, double* value, bool integer, bool clamp, double lo,
+                          double hi);
+
 // A number typed into a text field: the whole string (trailing spaces allowed), finite.
 bool parse_number(const std::string& s, double* out);
 // `v` formatted with printf's `format`, given an int when `integer`.

@@ -36,17 +36,7 @@ bool slider_scalar(Context& ctx, std::string_view label, double* value, double m
   const double lo = std::min(min, max), hi = std::max(min, max);
   bool changed = false;
 
-  if (ctx.text_edit.id == id) {
-    const TextEditResult r = text_edit_field(ctx, id, frame, true);
-    double typed;
-    if (r == TextEditResult::Committed && parse_number(ctx.text_edit.buffer, &typed)) {
-      typed = std::clamp(integer ? std::round(typed) : typed, lo, hi);
-      changed = typed != *value;
-      *value = typed;
-    }
-    draw_label(ctx, frame, shown);
-    return changed;
-  }
+  if (ctx.text_edit.id == id) return detail::edit_number_in_place(ctx, item, value, integer, true, lo, hi);
 
   const ItemInteraction it = ctx.interact(id, frame);
   if (it.pressed && ctx.input.ctrl) {
@@ -102,17 +92,7 @@ bool input_scalar(Context& ctx, std::string_view label, double* value, const cha
   const float frame_w = frame.x1 - frame.x0;
   bool changed = false;
 
-  if (ctx.text_edit.id == id) {
-    const TextEditResult r = text_edit_field(ctx, id, frame, true);
-    double typed;
-    if (r == TextEditResult::Committed && parse_number(ctx.text_edit.buffer, &typed)) {
-      if (integer) typed = std::round(typed);
-      changed = typed != *value;
-      *value = typed;
-    }
-    draw_label(ctx, frame, shown);
-    return changed;
-  }
+  if (ctx.text_edit.id == id) return detail::edit_number_in_place(ctx, item, value, integer, false, 0.0, 0.0);
 
   const ItemInteraction it = ctx.interact(id, frame);
   char buf[64];
