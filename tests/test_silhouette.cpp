@@ -173,7 +173,7 @@ Checked expect_exact(const RawMesh& raw, std::size_t views, std::size_t adversar
   std::vector<double> eyes = random_view_eyes(m.centre, m.radius, views, 11);
   const std::vector<double> hard = adversarial_view_eyes(m, forest, adversarial, 5);
   eyes.insert(eyes.end(), hard.begin(), hard.end());
-  std::vector<std::uint64_t> a(m.edge_count() + 1), b(m.edge_count() + 1), c(m.edge_count() + 1);
+  std::vector<std::uint64_t> a(m.edge_count() + 1), b(m.edge_count() + 1), c(m.edge_count() + 1), d(m.edge_count() + 1);
   Checked r;
   for (std::size_t i = 0; i < eyes.size() / 3; ++i) {
     float e[3];
@@ -182,7 +182,10 @@ Checked expect_exact(const RawMesh& raw, std::size_t views, std::size_t adversar
     const std::size_t na = extract_silhouette(forest, e, a.data(), &st);
     const std::size_t nb = brute.extract(e, b.data());
     const std::size_t nc = extract_silhouette(flat, e, c.data());
+    // The per-edge baseline evaluates face_front() itself, scalar: it checks the SIMD face pass.
+    const std::size_t nd = brute.extract_per_edge(e, d.data());
     const auto sb = sorted(b, nb);
+    EXPECT_EQ(sorted(d, nd), sb) << "brute force's face pass differs from face_front() on view " << i;
     EXPECT_EQ(sorted(a, na), sb) << "forest differs from brute force on view " << i;
     EXPECT_EQ(sorted(c, nc), sb) << "flat clusters differ from brute force on view " << i;
     r.views++, r.silhouette_edges += nb, r.tested_edges += st.tested_edges;

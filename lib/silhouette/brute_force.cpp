@@ -1,14 +1,22 @@
 // silclip — brute-force silhouette extraction (see brute_force.h).
 #include "silhouette/brute_force.h"
 
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace silclip {
 
 BruteForceSilhouette::BruteForceSilhouette(const SilhouetteMesh& mesh) {
   const std::size_t nf = mesh.face_count(), ne = mesh.edge_count();
-  a_.resize(nf), b_.resize(nf), c_.resize(nf), d_.resize(nf), front_.resize(nf);
+  blocks_.assign((nf + 3) / 4, PlaneBlock{});
+  front_.resize(4 * blocks_.size());
   for (std::size_t f = 0; f < nf; ++f) {
-    a_[f] = mesh.planes[4 * f], b_[f] = mesh.planes[4 * f + 1];
-    c_[f] = mesh.planes[4 * f + 2], d_[f] = mesh.planes[4 * f + 3];
+    PlaneBlock& b = blocks_[f / 4];
+    b.a[f % 4] = mesh.planes[4 * f], b.b[f % 4] = mesh.planes[4 * f + 1];
+    b.c[f % 4] = mesh.planes[4 * f + 2], b.d[f % 4] = mesh.planes[4 * f + 3];
   }
   edge_faces_ = mesh.edge_faces;
   forward_.resize(ne), backward_.resize(ne);
@@ -19,11 +27,30 @@ BruteForceSilhouette::BruteForceSilhouette(const SilhouetteMesh& mesh) {
 }
 
 std::size_t BruteForceSilhouette::extract(const float eye[3], std::uint64_t* out, ExtractionStats* stats) {
-  const std::size_t nf = a_.size(), ne = forward_.size();
-  const float x = eye[0], y = eye[1], z = eye[2];
-  const float *a = a_.data(), *b = b_.data(), *c = c_.data(), *d = d_.data();
+  const std::size_t nb = blocks_.size(), ne = forward_.size();
   std::uint8_t* front = front_.data();
-  for (std::size_t f = 0; f < nf; ++f) front[f] = a[f] * x + b[f] * y + c[f] * z + d[f] > 0.0f;
+#if defined(__SSE2__)
+  const __m128 x = _mm_set1_ps(eye[0]), y = _mm_set1_ps(eye[1]), z = _mm_set1_ps(eye[2]), zero = _mm_setzero_ps();
+  for (std::size_t i = 0; i < nb; ++i) {
+    const PlaneBlock& p = blocks_[i];
+    __m128 v = _mm_mul_ps(_mm_load_ps(p.a), x);
+    v = _mm_add_ps(v, _mm_mul_ps(_mm_load_ps(p.b), y));
+    v = _mm_add_ps(v, _mm_mul_ps(_mm_load_ps(p.c), z));
+    v = _mm_add_ps(v, _mm_load_ps(p.d));
+    // Lane masks (0 or −1) narrowed to four bytes of 0 or 1.
+    const __m128i m = _mm_castps_si128(_mm_cmpgt_ps(v, zero));
+    const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(m, m), _mm_setzero_si128());
+    const std::uint32_t w = static_cast<std::uint32_t>(_mm_cvtsi128_si32(bytes)) & 0x01010101u;
+    std::memcpy(front + 4 * i, &w, 4);
+  }
+#else
+  for (std::size_t i = 0; i < nb; ++i)
+    for (int q = 0; q < 4; ++q) {
+      const PlaneBlock& p = blocks_[i];
+      const float plane[4] = {p.a[q], p.b[q], p.c[q], p.d[q]};
+      front[4 * i + q] = face_front(plane, eye);
+    }
+#endif
   std::size_t count = 0;
   const std::uint32_t* faces = edge_faces_.data();
   for (std::size_t e = 0; e < ne; ++e) {
@@ -45,7 +72,8 @@ std::size_t BruteForceSilhouette::extract_per_edge(const float eye[3], std::uint
     for (std::size_t e = 0; e < forward_.size(); ++e)
       for (std::size_t side = 0; side < 2; ++side) {
         const std::size_t f = edge_faces_[2 * e + side];
-        const float plane[4] = {a_[f], b_[f], c_[f], d_[f]};
+        const PlaneBlock& b = blocks_[f / 4];
+        const float plane[4] = {b.a[f % 4], b.b[f % 4], b.c[f % 4], b.d[f % 4]};
         for (int k = 0; k < 4; ++k) edge_planes_[8 * e + 4 * side + k] = plane[k];
       }
   }

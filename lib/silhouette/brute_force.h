@@ -1,6 +1,8 @@
 // silclip — the honest baseline: every face classified once per view, then every edge from
-// two bits. Planes as four float arrays (the loop vectorises), the same expression as
-// face_front() (silhouette_mesh.h), so the result is the forest's bit for bit.
+// two bytes. Planes four faces to a 64-byte block (a[4], b[4], c[4], d[4]: one SIMD operation
+// per coefficient, one stream, so no two arrays can alias in the cache however the allocator
+// places them), the same expression as face_front() (silhouette_mesh.h) lane by lane, so the
+// result is the forest's bit for bit.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -22,7 +24,10 @@ class BruteForceSilhouette {
   std::size_t edge_count() const { return forward_.size(); }
 
  private:
-  std::vector<float> a_, b_, c_, d_;
+  struct alignas(64) PlaneBlock {
+    float a[4], b[4], c[4], d[4];
+  };
+  std::vector<PlaneBlock> blocks_;  // faces 4i … 4i+3; unused lanes (0, 0, 0, 0)
   std::vector<std::uint8_t> front_;
   std::vector<std::uint32_t> edge_faces_;  // face_left, face_right per edge, interleaved
   std::vector<float> edge_planes_;         // per edge: left plane, right plane (extract_per_edge)

@@ -107,16 +107,19 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
   out.nodes_without_cones = without.load();
   out.cones_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // The stream: node record, its edges, its children's subtrees (skips converted to units).
-  std::vector<std::uint32_t> unit_of(nn + 1);
-  std::size_t units = 0;
+  // The stream: node record, its edge groups, its children's subtrees (skips converted to units).
+  std::vector<std::uint32_t> unit_of(nn + 1), lane_of(nn + 1);
+  std::size_t units = 0, lanes = 0;
   for (std::size_t i = 0; i < nn; ++i) {
     unit_of[i] = static_cast<std::uint32_t>(units);
-    units += 3 + 2 * (nodes[i].edge_end - nodes[i].edge_begin);
+    lane_of[i] = static_cast<std::uint32_t>(lanes);
+    const std::uint32_t groups = edge_groups(nodes[i].edge_end - nodes[i].edge_begin);
+    units += 3 + 8 * std::size_t{groups};
+    lanes += kGroupLanes * std::size_t{groups};
   }
   unit_of[nn] = static_cast<std::uint32_t>(units);
   out.stream.resize(units);
-  out.edge_vertices.resize(2 * ne);
+  out.edge_vertices.assign(2 * lanes, 0);
   for (std::size_t i = 0; i < nn; ++i) {
     const OrderedNode& n = nodes[i];
     StreamNode* sn = new (&out.stream[unit_of[i]]) StreamNode;
@@ -127,16 +130,18 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
     }
     sn->skip = unit_of[n.skip];
     sn->edge_count = n.edge_end - n.edge_begin;
-    sn->first_edge = n.edge_begin;
-    for (std::uint32_t j = n.edge_begin; j < n.edge_end; ++j) {
-      StreamEdge* se = new (&out.stream[unit_of[i] + 3 + 2 * (j - n.edge_begin)]) StreamEdge;
-      const std::uint32_t e = edge_order[j];
+    sn->first_edge = lane_of[i];
+    StreamEdgeGroup* se = nullptr;
+    for (std::uint32_t j = 0; j < sn->edge_count; ++j) {
+      const std::uint32_t q = j % kGroupLanes;
+      if (q == 0) se = new (&out.stream[unit_of[i] + 3 + 8 * (j / kGroupLanes)]) StreamEdgeGroup{};  // zero lanes
+      const std::uint32_t e = edge_order[n.edge_begin + j];
       for (int k = 0; k < 4; ++k) {
-        se->left[k] = mesh.planes[4 * mesh.edge_faces[2 * e] + k];
-        se->right[k] = mesh.planes[4 * mesh.edge_faces[2 * e + 1] + k];
+        se->left[k][q] = mesh.planes[4 * mesh.edge_faces[2 * e] + k];
+        se->right[k][q] = mesh.planes[4 * mesh.edge_faces[2 * e + 1] + k];
       }
-      out.edge_vertices[2 * j] = mesh.edge_vertices[2 * e];
-      out.edge_vertices[2 * j + 1] = mesh.edge_vertices[2 * e + 1];
+      out.edge_vertices[2 * (lane_of[i] + j)] = mesh.edge_vertices[2 * e];
+      out.edge_vertices[2 * (lane_of[i] + j) + 1] = mesh.edge_vertices[2 * e + 1];
     }
   }
   out.nodes = nn;

@@ -1,11 +1,15 @@
 // silclip — the forest as the run time reads it (Sander et al. 2000, §5): one array in
 // depth-first order with skip offsets, no pointer chasing. Each node's record is followed
-// directly by its own edges' records (two face planes as float4 each), then by its children's
-// subtrees; `skip` is the offset of the record after the subtree. The traversal
-//     u = 0; while (u < size) { node at u: in a cone? u = skip : (test its edges, u = next) }
+// directly by its own edges, four to a group (the two face planes of each edge, transposed:
+// a structure of arrays, so four edges' planes are evaluated in four SIMD lanes with no
+// shuffle), then by its children's subtrees; `skip` is the offset of the record after the
+// subtree. The traversal
+//     u = 0; while (u < size) { node at u: in a cone? u = skip : (test its groups, u = next) }
 // therefore reads memory forward only, sequentially except where a culled subtree is jumped
 // over, so the hardware prefetcher (and one software prefetch of the skip target) hides part of
 // the latency, which is what a view costs on a large model (docs/benchmarks.md, Table 2).
+// A group's unused lanes hold the plane (0, 0, 0, 0): never front-facing on either side, so
+// never a silhouette edge, and not counted as tested.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -25,22 +29,28 @@ struct StreamNode {             // 3 units
   float front_apex[3];
   std::uint32_t skip;           // unit offset of the record after this subtree
   float back_apex[3];
-  std::uint32_t edge_count;     // own edges, whose records follow this one
+  std::uint32_t edge_count;     // own edges, whose groups follow this record
   float scaled_axis[3];         // n / cos θ' ; zero when the node has no cones (never culled)
-  std::uint32_t first_edge;     // ordinal of its first edge (index into edge_vertices / 2)
+  std::uint32_t first_edge;     // lane of its first edge (index into edge_vertices / 2); its
+                                // edges are lanes first_edge … first_edge + edge_count − 1
 };
 
-struct StreamEdge {             // 2 units
-  float left[4];                // plane of the face holding src -> dst
-  float right[4];               // plane of the face holding dst -> src
+// Four edges, lane q = edge q of the group: left[k][q] is coefficient k (a, b, c, d) of the
+// plane of the face holding src -> dst, right[k][q] of the face holding dst -> src.
+struct StreamEdgeGroup {        // 8 units
+  float left[4][4];
+  float right[4][4];
 };
+
+constexpr std::uint32_t kGroupLanes = 4;
+inline std::uint32_t edge_groups(std::uint32_t edges) { return (edges + kGroupLanes - 1) / kGroupLanes; }
 
 static_assert(sizeof(StreamNode) == 3 * sizeof(StreamUnit), "node record: 3 units");
-static_assert(sizeof(StreamEdge) == 2 * sizeof(StreamUnit), "edge record: 2 units");
+static_assert(sizeof(StreamEdgeGroup) == 8 * sizeof(StreamUnit), "edge group: 8 units");
 
 struct FlatForest {
   std::vector<StreamUnit> stream;
-  std::vector<std::uint32_t> edge_vertices;  // src, dst per edge ordinal (read only for hits)
+  std::vector<std::uint32_t> edge_vertices;  // src, dst per lane (padding lanes: 0, 0)
   std::size_t nodes = 0, edges = 0, roots = 0;
   std::size_t nodes_without_cones = 0;
   std::size_t max_depth = 0;
@@ -48,7 +58,7 @@ struct FlatForest {
 
   std::size_t bytes() const { return stream.size() * sizeof(StreamUnit) + edge_vertices.size() * 4; }
   const StreamNode& node_at(std::size_t unit) const;
-  std::size_t next_record(std::size_t unit) const { return unit + 3 + 2 * node_at(unit).edge_count; }
+  std::size_t next_record(std::size_t unit) const { return unit + 3 + 8 * std::size_t{edge_groups(node_at(unit).edge_count)}; }
 };
 
 // Flattens and computes every node's anchored cones over the faces of its subtree's edges, with

@@ -1,10 +1,48 @@
 // silclip — per-view extraction by the flattened forest (paper §5; see flat_forest.h).
 #include <new>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "silhouette/anchored_cones.h"
 #include "silhouette/flat_forest.h"
 
 namespace silclip {
+
+namespace {
+
+// Bit q set: lane q's face is front-facing, by face_front()'s operations in its order
+// (((a·x + b·y) + c·z) + d > 0, no FMA: the build has -ffp-contract=off), so each lane agrees
+// bit for bit with the brute force.
+struct GroupFacing {
+  unsigned left, right;
+};
+
+inline GroupFacing classify_group(const StreamEdgeGroup& g, const float eye[3]) {
+#if defined(__SSE2__)
+  const __m128 x = _mm_set1_ps(eye[0]), y = _mm_set1_ps(eye[1]), z = _mm_set1_ps(eye[2]), zero = _mm_setzero_ps();
+  auto facing = [&](const float (*p)[4]) {
+    __m128 v = _mm_mul_ps(_mm_load_ps(p[0]), x);
+    v = _mm_add_ps(v, _mm_mul_ps(_mm_load_ps(p[1]), y));
+    v = _mm_add_ps(v, _mm_mul_ps(_mm_load_ps(p[2]), z));
+    v = _mm_add_ps(v, _mm_load_ps(p[3]));
+    return static_cast<unsigned>(_mm_movemask_ps(_mm_cmpgt_ps(v, zero)));
+  };
+  return {facing(g.left), facing(g.right)};
+#else
+  GroupFacing f{0, 0};
+  for (unsigned q = 0; q < kGroupLanes; ++q) {
+    const float l[4] = {g.left[0][q], g.left[1][q], g.left[2][q], g.left[3][q]};
+    const float r[4] = {g.right[0][q], g.right[1][q], g.right[2][q], g.right[3][q]};
+    f.left |= static_cast<unsigned>(face_front(l, eye)) << q;
+    f.right |= static_cast<unsigned>(face_front(r, eye)) << q;
+  }
+  return f;
+#endif
+}
+
+}  // namespace
 
 std::size_t extract_silhouette(const FlatForest& forest, const float eye[3], std::uint64_t* out,
                                ExtractionStats* stats) {
@@ -15,10 +53,8 @@ std::size_t extract_silhouette(const FlatForest& forest, const float eye[3], std
   std::size_t u = 0;
   while (u < size) {
     const StreamNode& n = *std::launder(reinterpret_cast<const StreamNode*>(s + u));
-    // The two places the traversal can go next: the skip target is the one the prefetcher
-    // cannot guess.
+    // The skip target is the place the prefetcher cannot guess.
     __builtin_prefetch(s + n.skip);
-    __builtin_prefetch(s + u + 3 + 2 * static_cast<std::size_t>(n.edge_count));
     ++tested_nodes;
     // Inside either cone: every face of the subtree faces the same way, no silhouette edge.
     const bool in_front = in_anchored_cone(n.front_apex, n.scaled_axis, eye, 1.0f);
@@ -27,18 +63,23 @@ std::size_t extract_silhouette(const FlatForest& forest, const float eye[3], std
       u = n.skip;
       continue;
     }
-    const StreamEdge* e = std::launder(reinterpret_cast<const StreamEdge*>(s + u + 3));
-    const std::uint32_t k = n.edge_count;
+    const std::uint32_t groups = edge_groups(n.edge_count);
+    const StreamEdgeGroup* g = std::launder(reinterpret_cast<const StreamEdgeGroup*>(s + u + 3));
     const std::uint32_t* v = ev + 2 * static_cast<std::size_t>(n.first_edge);
-    tested_edges += k;
-    for (std::uint32_t j = 0; j < k; ++j) {
-      const unsigned l = face_front(e[j].left, eye), r = face_front(e[j].right, eye);
-      // Written always, kept when the faces differ; the source is v[2j] when the left face is
-      // the front one. No branch on the (unpredictable) classification.
-      out[count] = pack_directed_edge(v[2 * j + 1 - l], v[2 * j + l]);
-      count += l ^ r;
+    tested_edges += n.edge_count;
+    // Most nodes have at most four edges: one group, a loop the branch predictor gets right.
+    for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes) {
+      const GroupFacing f = classify_group(g[j], eye);
+      const unsigned silhouette = f.left ^ f.right;
+      for (unsigned q = 0; q < kGroupLanes; ++q) {
+        // Written always, kept when the faces differ; the source is v[2q] when the left face
+        // is the front one. No branch on the (unpredictable) classification.
+        const unsigned l = (f.left >> q) & 1u;
+        out[count] = pack_directed_edge(v[2 * q + 1 - l], v[2 * q + l]);
+        count += (silhouette >> q) & 1u;
+      }
     }
-    u += 3 + 2 * static_cast<std::size_t>(k);
+    u += 3 + 8 * static_cast<std::size_t>(groups);
   }
   if (stats) {
     stats->silhouette_edges = count;
