@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -41,24 +42,34 @@ struct Run {
   double silhouette = 0, tested_edges = 0, tested_nodes = 0;
 };
 
-template <typename F>
-Run time_views(const SilhouetteMesh& sm, const std::vector<double>& eyes, std::uint64_t* buffer, F&& extract) {
-  Run r;
+using Extractor = std::function<std::size_t(const float*, std::uint64_t*, ExtractionStats*)>;
+
+// Every extractor on view 1, then every extractor on view 2, and so on: on a shared machine
+// whose speed drifts, each view's timings are taken under the same conditions, so the ratios of
+// their medians do not depend on when each extractor happened to run. Each extractor also
+// starts where the others have just streamed their data through the caches, as a view does in
+// an application that draws between extractions.
+std::vector<Run> time_views(const SilhouetteMesh& sm, const std::vector<double>& eyes, std::uint64_t* buffer,
+                            const std::vector<Extractor>& extractors) {
+  std::vector<Run> runs(extractors.size());
   const std::size_t k = eyes.size() / 3;
-  r.ns.reserve(k);
+  for (Run& r : runs) r.ns.reserve(k);
   for (std::size_t i = 0; i < k; ++i) {
     float e[3];
     eye_to_local(sm, &eyes[3 * i], e);
-    ExtractionStats st;
-    const auto t = Clock::now();
-    extract(e, buffer, &st);
-    r.ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
-    r.silhouette += static_cast<double>(st.silhouette_edges);
-    r.tested_edges += static_cast<double>(st.tested_edges);
-    r.tested_nodes += static_cast<double>(st.tested_nodes);
+    for (std::size_t x = 0; x < extractors.size(); ++x) {
+      ExtractionStats st;
+      const auto t = Clock::now();
+      extractors[x](e, buffer, &st);
+      runs[x].ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
+      runs[x].silhouette += static_cast<double>(st.silhouette_edges);
+      runs[x].tested_edges += static_cast<double>(st.tested_edges);
+      runs[x].tested_nodes += static_cast<double>(st.tested_nodes);
+    }
   }
-  if (k) r.silhouette /= k, r.tested_edges /= k, r.tested_nodes /= k;
-  return r;
+  if (k)
+    for (Run& r : runs) r.silhouette /= k, r.tested_edges /= k, r.tested_nodes /= k;
+  return runs;
 }
 
 // Views on which the forest (and the flat clusters) return a different set than brute force.
@@ -204,22 +215,17 @@ int cmd_silhouette(const Args& argv) {
 
   const std::vector<double> eyes = random_view_eyes(sm.centre, sm.radius, static_cast<std::size_t>(views),
                                                     static_cast<std::uint64_t>(seed));
-  const Run tree = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats* s) {
-    return extract_silhouette(flat, e, o, s);
-  });
-  const Run bf = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats* s) {
-    return brute.extract(e, o, s);
-  });
-  const Run bf_edge = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats*) {
-    return brute.extract_per_edge(e, o);
-  });
   const auto t_flat = Clock::now();
   const FlatForest clusters = flatten_forest(sm, build_flat_clusters(sm, static_cast<std::size_t>(cluster_faces)),
                                              static_cast<unsigned>(threads));
   const double flat_build_s = seconds_since(t_flat);
-  const Run fl = time_views(sm, eyes, buffer.data(), [&](const float* e, std::uint64_t* o, ExtractionStats* s) {
-    return extract_silhouette(clusters, e, o, s);
-  });
+  const std::vector<Run> runs = time_views(
+      sm, eyes, buffer.data(),
+      {[&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(flat, e, o, s); },
+       [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return brute.extract(e, o, s); },
+       [&](const float* e, std::uint64_t* o, ExtractionStats*) { return brute.extract_per_edge(e, o); },
+       [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(clusters, e, o, s); }});
+  const Run &tree = runs[0], &bf = runs[1], &bf_edge = runs[2], &fl = runs[3];
   const std::vector<double> hard =
       adversarial_view_eyes(sm, flat, static_cast<std::size_t>(adversarial), static_cast<std::uint64_t>(seed));
   const std::size_t mismatched = count_mismatches(sm, eyes, flat, brute);
