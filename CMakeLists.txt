@@ -32,7 +32,7 @@ target_compile_definitions(silclip_core PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(silclip_core
   PUBLIC OpenMeshCore glm::glm
   PRIVATE OpenMeshTools tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-          embree CGAL::CGAL Threads::Threads ${CMAKE_DL_LIBS})
+          embree CGAL::CGAL Threads::Threads PkgConfig::STB ${CMAKE_DL_LIBS})
 set_target_properties(silclip_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # OpenImageIO is loaded on demand (lib/io/image_io.cpp): linked directly, its ~260 shared

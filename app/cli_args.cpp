@@ -113,11 +113,13 @@ void parse_size_option(const CliArgs& a, int min_side, int* w, int* h) {
   *h = y;
 }
 
-std::string png_output_option(const CliArgs& a, const std::string& option, const std::string& command) {
+std::string output_file_option(const CliArgs& a, const std::string& option, const std::string& command,
+                               const std::string& extension) {
   const std::string path = a.value(option);
-  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::string ext = path.size() >= extension.size() ? path.substr(path.size() - extension.size()) : "";
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (ext != ".png") throw InputError(option + " " + path + ": " + command + " writes .png");
+  if (ext != extension)
+    throw InputError(option + " " + path + ": " + command + " writes " + extension);
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
   if (!parent.empty() && !std::filesystem::is_directory(parent, ec))

@@ -31,9 +31,13 @@ void parse_xyz(const std::string& option, const std::string& text, double out[3]
 // --size WxH into *w, *h when given (each side in [min_side, 16384]); an InputError otherwise.
 void parse_size_option(const CliArgs& a, int min_side, int* w, int* h);
 
-// The value of `option` as a PNG to write: ends in .png (any case) and its folder exists,
-// checked before any work so a bad path fails at once. An InputError otherwise.
-std::string png_output_option(const CliArgs& a, const std::string& option, const std::string& command);
+// The value of `option` as a file to write: ends in `extension` (".png", ".glb"; any case) and
+// its folder exists, checked before any work so a bad path fails at once. An InputError otherwise.
+std::string output_file_option(const CliArgs& a, const std::string& option, const std::string& command,
+                               const std::string& extension);
+inline std::string png_output_option(const CliArgs& a, const std::string& option, const std::string& command) {
+  return output_file_option(a, option, command, ".png");
+}
 
 // args excludes the program and command names. Accepts "--opt value" and "--opt=value";
 // "-o" is an alias of "--output". Unknown options are an InputError.

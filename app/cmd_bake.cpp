@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bake/bake_maps.h"
+#include "bake_inputs.h"
 #include "cli_args.h"
 #include "commands.h"
 #include "hull/progressive_hull.h"
@@ -16,48 +17,21 @@
 namespace silclip {
 
 int cmd_bake(const Args& argv) {
-  const CliArgs a = parse_cli_args("bake", argv,
-                                   {{"--faces", true}, {"--texels", true}, {"--sampler", true}, {"--close-holes", false},
-                                    {"--split-vertices", false}, {"--texture", true}, {"--max-distance", true},
-                                    {"--output", true}, {"--json", false}});
-  if (a.positional.size() != 1) throw InputError("bake needs exactly one MODEL; see silclip bake --help");
-  if (!a.has("--faces")) throw InputError("bake needs --faces N (the coarse hull's face count)");
+  const CliArgs a = parse_cli_args("bake", argv, bake_option_specs({}));
+  check_bake_usage(a, "bake");
   if (!a.has("--output")) throw InputError("bake needs -o DIR (the folder for the maps)");
-  const std::string sampler = a.value("--sampler", "normal");
-  BakeOptions bo;
-  if (sampler == "closest")
-    bo.sampler = BakeSampler::ClosestPoint;
-  else if (sampler != "normal")
-    throw InputError("--sampler is normal or closest, got '" + sampler + "'");
-  bo.texels_per_face = static_cast<int>(a.integer("--texels", 512, 8, 1 << 20));
-  bo.max_distance = a.number("--max-distance", 0.05, 1e-9, 10.0);
   namespace fs = std::filesystem;
   const fs::path dir(a.value("--output"));
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent)) throw InputError(parent.string() + " does not exist: cannot write the maps there");
+  if (!fs::is_directory(parent))
+    throw InputError(parent.string() + " does not exist: cannot write the maps there");
   if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(dir.string() + " is a file, not a folder");
-  ImageRGBA8 texture;
-  if (a.has("--texture")) texture = read_image_rgba8(a.value("--texture"));
-
-  const LoadedMesh lm = load_closed_model(a);
-  if (!a.has("--texture") && !lm.mesh.texture_path.empty()) texture = read_image_rgba8(lm.mesh.texture_path);
-  if (!a.has("--texture") && lm.mesh.texture_path.empty() && !lm.mesh.texture.empty()) {
-    texture.width = lm.mesh.texture.width, texture.height = lm.mesh.texture.height;
-    const auto& t = lm.mesh.texture;
-    texture.pixels.resize(4 * static_cast<std::size_t>(t.width) * t.height);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(t.width) * t.height; ++i)
-      for (int k = 0; k < 4; ++k)
-        texture.pixels[4 * i + k] = k < t.channels ? t.pixels[t.channels * i + k] : (k == 3 ? 255 : t.pixels[t.channels * i]);
-  }
-  if (lm.mesh.has_texcoords() && texture.pixels.empty())
-    std::fprintf(stderr, "silclip: note: %s has texture coordinates but no texture; pass --texture FILE for the colour map\n",
-                 lm.report.source.c_str());
-  if (!texture.pixels.empty()) {
-    bo.texture = &texture.pixels;
-    bo.texture_width = texture.width;
-    bo.texture_height = texture.height;
-  }
-  const long long faces = a.integer("--faces", 0, 4, static_cast<long long>(lm.mesh.face_count()));
+  BakeInputs in;
+  read_bake_inputs(a, "bake", &in);
+  const LoadedMesh& lm = in.model;
+  const BakeOptions& bo = in.options;
+  const std::string& sampler = in.sampler;
+  const long long faces = static_cast<long long>(in.faces);
   const auto t_hull = std::chrono::steady_clock::now();
   const RawMesh coarse = outer_hull_mesh(lm.mesh, static_cast<std::size_t>(faces));
   const double hull_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_hull).count();

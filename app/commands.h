@@ -15,6 +15,7 @@ int cmd_hull(const Args& args);
 int cmd_silhouette(const Args& args);
 int cmd_render(const Args& args);
 int cmd_bake(const Args& args);
+int cmd_export(const Args& args);
 int cmd_ui_demo(const Args& args);
 
 struct CommandInfo {

@@ -166,6 +166,23 @@ const char* kBakeUsage =
     "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05)\n"
     "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height\n";
 
+const char* kExportUsage =
+    "usage: silclip export MODEL --faces N [--texels T] [--sampler normal|closest] [--texture FILE]\n"
+    "                      [--max-distance F] [--close-holes] [--split-vertices] -o OUT.glb [--json]\n"
+    "\n"
+    "The outer progressive hull with N faces and the maps baked from the original (as silclip\n"
+    "bake makes them) in one binary glTF 2.0 file, for any glTF viewer or engine: the normal map\n"
+    "in tangent space (each face has its own corners, NORMAL and TANGENT, so the conversion from\n"
+    "the bake's object space is exact) as the material's normalTexture, the colour map (when the\n"
+    "model has vertex colours or a texture) as its baseColorTexture, both PNG inside the file.\n"
+    "The silhouette is not clipped: that needs the original at draw time (silclip render).\n"
+    "Written atomically.\n"
+    "\n"
+    "  --texels T         texels per face (default 512)\n"
+    "  --texture FILE     the original's texture (read from the model when it names one)\n"
+    "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05)\n"
+    "  --json             faces, width, height, bytes, color_map, hull_s, bake_s, time_s\n";
+
 const char* kUiDemoUsage =
     "usage: silclip ui-demo [--layout FILE] [--reset-layout] [--screenshot FILE.png] [--size WxH]\n"
     "                       [--frames N] [--scale S]\n"
@@ -200,6 +217,7 @@ const std::vector<CommandInfo>& commands() {
       {"silhouette", "the anchored-cone forest: extraction statistics against brute force", kSilhouetteUsage,
        cmd_silhouette},
       {"bake", "normal and colour maps over the coarse hull's atlas", kBakeUsage, cmd_bake},
+      {"export", "the coarse hull with its baked maps as binary glTF (.glb)", kExportUsage, cmd_export},
       {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderUsage,
        cmd_render},
       {"ui-demo", "the UI toolkit's widgets in docked panels (or --screenshot FILE.png)", kUiDemoUsage, cmd_ui_demo},
@@ -238,7 +256,7 @@ void print_help() {
   std::printf(
       "\nMODEL is a mesh file (.obj .ply .off .stl .gltf .glb) or builtin:knot, builtin:holes3,\n"
       "builtin:sphere[?level=N]. 'silclip COMMAND --help' describes one command.\n"
-      "Not yet available (see the open issues): export, bench.\n");
+      "Not yet available: bench (the tables are in docs/benchmarks.md, with their scripts).\n");
 }
 
 bool wants_help(const silclip::Args& a) {
@@ -262,7 +280,7 @@ int run(int argc, char** argv) {
     args.erase(args.begin());
   } else if (!args.empty() && args[0][0] != '-' && args[0].rfind("builtin:", 0) != 0 &&
              !std::filesystem::exists(args[0])) {
-    static const char* later[] = {"export", "bench"};
+    static const char* later[] = {"bench"};
     for (const char* l : later)
       if (args[0] == l)
         throw silclip::InputError("'" + args[0] + "' is not available yet in this build; see silclip --help");

@@ -1,0 +1,59 @@
+// silclip — the arguments `bake` and `export` share (see bake_inputs.h).
+#include "bake_inputs.h"
+
+#include <cstdio>
+
+#include "commands.h"
+#include "mesh/input_error.h"
+
+namespace silclip {
+
+std::vector<OptionSpec> bake_option_specs(std::vector<OptionSpec> more) {
+  std::vector<OptionSpec> s = {{"--faces", true},       {"--texels", true},         {"--sampler", true},
+                               {"--close-holes", false}, {"--split-vertices", false}, {"--texture", true},
+                               {"--max-distance", true}, {"--output", true},          {"--json", false}};
+  s.insert(s.end(), more.begin(), more.end());
+  return s;
+}
+
+void check_bake_usage(const CliArgs& a, const std::string& command) {
+  if (a.positional.size() != 1) throw InputError(command + " needs exactly one MODEL; see silclip " + command + " --help");
+  if (!a.has("--faces")) throw InputError(command + " needs --faces N (the coarse hull's face count)");
+}
+
+void read_bake_inputs(const CliArgs& a, const std::string& command, BakeInputs* in) {
+  check_bake_usage(a, command);
+  in->sampler = a.value("--sampler", "normal");
+  BakeOptions& bo = in->options;
+  if (in->sampler == "closest")
+    bo.sampler = BakeSampler::ClosestPoint;
+  else if (in->sampler != "normal")
+    throw InputError("--sampler is normal or closest, got '" + in->sampler + "'");
+  bo.texels_per_face = static_cast<int>(a.integer("--texels", 512, 8, 1 << 20));
+  bo.max_distance = a.number("--max-distance", 0.05, 1e-9, 10.0);
+  ImageRGBA8& texture = in->texture;
+  if (a.has("--texture")) texture = read_image_rgba8(a.value("--texture"));
+
+  in->model = load_closed_model(a);
+  const RawMesh& mesh = in->model.mesh;
+  if (!a.has("--texture") && !mesh.texture_path.empty()) texture = read_image_rgba8(mesh.texture_path);
+  if (!a.has("--texture") && mesh.texture_path.empty() && !mesh.texture.empty()) {
+    texture.width = mesh.texture.width, texture.height = mesh.texture.height;
+    const auto& t = mesh.texture;
+    texture.pixels.resize(4 * static_cast<std::size_t>(t.width) * t.height);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(t.width) * t.height; ++i)
+      for (int k = 0; k < 4; ++k)
+        texture.pixels[4 * i + k] = k < t.channels ? t.pixels[t.channels * i + k] : (k == 3 ? 255 : t.pixels[t.channels * i]);
+  }
+  if (mesh.has_texcoords() && texture.pixels.empty())
+    std::fprintf(stderr, "silclip: note: %s has texture coordinates but no texture; pass --texture FILE for the colour map\n",
+                 in->model.report.source.c_str());
+  if (!texture.pixels.empty()) {
+    bo.texture = &texture.pixels;
+    bo.texture_width = texture.width;
+    bo.texture_height = texture.height;
+  }
+  in->faces = static_cast<std::size_t>(a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count())));
+}
+
+}  // namespace silclip
