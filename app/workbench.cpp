@@ -13,6 +13,7 @@
 #include "gl_context.h"
 #include "ui_frame.h"
 #include "io/atomic_file.h"
+#include "io/baked_hull_gltf.h"
 #include "io/image_io.h"
 #include "mesh/input_error.h"
 #include "render/gl_program.h"
@@ -144,12 +145,18 @@ struct App {
   std::string saved_message;  // shown in the menu bar: where the last image went, or why not
 
   // silclip-<model>-<n>.png in the working folder, the first n not taken.
-  std::string next_image_path() const {
+  std::string model_base_name() const {
     std::string base = std::filesystem::path(session->model_name).stem().string();
     for (char& c : base)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+    return base;
+  }
+
+  // silclip-<model>-<n><extension> in the working folder, the first n not taken.
+  std::string next_output_path(const char* extension) const {
+    const std::string base = model_base_name();
     for (int n = 1;; ++n) {
-      const std::string p = "silclip-" + base + "-" + std::to_string(n) + ".png";
+      const std::string p = "silclip-" + base + "-" + std::to_string(n) + extension;
       std::error_code ec;
       if (!std::filesystem::exists(p, ec)) return p;
     }
@@ -208,7 +215,7 @@ struct App {
         glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
       }
-      const std::string path = next_image_path();
+      const std::string path = next_output_path(".png");
       write_image_rgba8(path, w, h, flip_rows(px, w, h, 4).data());
       saved_message = "saved " + path;
     } catch (const std::exception& e) {
@@ -216,10 +223,37 @@ struct App {
     }
   }
 
+  // File ▸ Export: the current hull level with its bake as binary glTF, once the level is baked
+  // (the bake is started here when no panel asked for it yet).
+  bool export_pending = false;
+  void export_when_baked() {
+    if (!export_pending || !session->ready()) return;
+    const BakeResult* bake = session->bake();
+    if (!bake) {
+      if (session->bake_failed()) {
+        export_pending = false;
+        saved_message = "not exported: " + session->status();
+        return;
+      }
+      session->request_bake();
+      saved_message = "exporting: baking the hull's " + std::to_string(session->coarse().face_count()) + " faces";
+      return;
+    }
+    export_pending = false;
+    try {
+      const std::string path = next_output_path(".glb");
+      write_baked_hull_glb(path, session->coarse(), *bake, model_base_name());
+      saved_message = "saved " + path;
+    } catch (const std::exception& e) {
+      saved_message = std::string("not exported: ") + e.what();
+    }
+  }
+
   void build_frame(GLFWwindow* win) {
     ctx.begin_frame();
     renderer.update_font(ctx);
     session->poll();
+    export_when_baked();
     if (verify_pending && session->ready()) {
       session->request_nesting_check();
       verify_pending = false;
@@ -230,6 +264,7 @@ struct App {
         if (ui::menu_item(ctx, "Open a model...", "")) open_dialog = true;
         if (ui::menu_item(ctx, "Save the viewport as PNG", "")) save_request = SaveRequest::Viewport;
         if (ui::menu_item(ctx, "Save the window as PNG", "")) save_request = SaveRequest::Window;
+        if (ui::menu_item(ctx, "Export the hull as glTF (.glb)", "")) export_pending = true;
         if (ui::menu_item(ctx, "Quit", "")) glfwSetWindowShouldClose(win, GLFW_TRUE);
         ui::end_menu(ctx);
       }

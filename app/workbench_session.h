@@ -82,6 +82,8 @@ class Session {
   bool bake_running() const { return bake_thread_.joinable() && !bake_done_.load(); }
   // Running, or done and not yet taken by poll().
   bool bake_pending() const { return bake_thread_.joinable(); }
+  // The current level's bake threw, or would be too large: request_bake does nothing for it.
+  bool bake_failed() const { return bake_failed_level_ == level_; }
   // Draw the coarse hull with the bake's normal map once there is one (paper 4).
   bool use_normal_map = true;
   void set_use_normal_map(bool on) {

@@ -12,6 +12,7 @@ the model's state, rewritten by the program when they change) and, like a person
                                                         level then shows no verdict until checked;
   5. clicks the Atlas tab                            -> the level is baked;
   6. File > Save the viewport as PNG                 -> silclip-*.png appears in the working folder;
+     File > Export the hull as glTF (.glb)           -> silclip-*.glb appears there, a glTF file;
   7. File > Open a model..., types a name, Enter     -> that model is loaded and prepared;
   8. File > Quit                                     -> the program ends with status 0.
 Screenshots of each step go to OUT_DIR for a person to look at. Exit 0 when every step held, 1
@@ -100,6 +101,17 @@ def main():
         fail("no image at " + saved)
     shot("5-saved.png")
 
+    # 6b. File > Export the hull as glTF (.glb): the level is baked already, so it is written at once.
+    w.click(center(g["item"]["File"]))
+    g = w.wait_for(lambda g: "Export the hull as glTF (.glb)" in g["item"], "the File menu")
+    time.sleep(0.2)
+    w.click(center(w.read()["item"]["Export the hull as glTF (.glb)"]))
+    g = w.wait_for(lambda g: g["state"].get("saved", "").endswith(".glb"), "the glTF exported")
+    exported = os.path.join(out, g["state"]["saved"][len("saved "):])
+    with open(exported, "rb") as f:
+        if f.read(4) != b"glTF":
+            fail("no binary glTF at " + exported)
+
     # 7. File > Open a model...: type another model's name, Enter.
     w.click(center(g["item"]["File"]))
     g = w.wait_for(lambda g: "Open a model..." in g["item"], "the File menu")
@@ -127,8 +139,8 @@ def main():
         fail("File > Quit did not end the program")
     if code != 0:
         fail("the program ended with %d: %s" % (code, w.proc.stderr.read()))
-    print("ok: orbited, moved to %d faces, nested, baked, saved %s, opened another model, quit" %
-          (faces, os.path.basename(saved)))
+    print("ok: orbited, moved to %d faces, nested, baked, saved %s, exported %s, opened another model, quit" %
+          (faces, os.path.basename(saved), os.path.basename(exported)))
     print("screenshots in " + out)
     return 0
 
