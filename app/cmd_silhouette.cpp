@@ -44,29 +44,33 @@ struct Run {
 
 using Extractor = std::function<std::size_t(const float*, std::uint64_t*, ExtractionStats*)>;
 
-// Every extractor on view 1, then every extractor on view 2, and so on: on a shared machine
-// whose speed drifts, each view's timings are taken under the same conditions, so the ratios of
-// their medians do not depend on when each extractor happened to run. Each extractor also
-// starts where the others have just streamed their data through the caches, as a view does in
-// an application that draws between extractions.
+// The views in blocks of kBlock: every extractor on block 1's views, then every extractor on
+// block 2's, and so on. On a shared machine whose speed drifts (by 40 % within minutes here),
+// each extractor is timed under the same conditions, block by block, so the ratios of the
+// medians do not depend on when each happened to run; within a block an extractor runs view
+// after view, as a viewer does, so one extractor's data streaming through the caches does not
+// stand in the other's way at every view (that costs the forest 2 to 3x on the large models:
+// docs/benchmarks.md).
+constexpr std::size_t kBlock = 64;
+
 std::vector<Run> time_views(const SilhouetteMesh& sm, const std::vector<double>& eyes, std::uint64_t* buffer,
                             const std::vector<Extractor>& extractors) {
   std::vector<Run> runs(extractors.size());
   const std::size_t k = eyes.size() / 3;
+  std::vector<float> local(3 * k);
+  for (std::size_t i = 0; i < k; ++i) eye_to_local(sm, &eyes[3 * i], &local[3 * i]);
   for (Run& r : runs) r.ns.reserve(k);
-  for (std::size_t i = 0; i < k; ++i) {
-    float e[3];
-    eye_to_local(sm, &eyes[3 * i], e);
-    for (std::size_t x = 0; x < extractors.size(); ++x) {
-      ExtractionStats st;
-      const auto t = Clock::now();
-      extractors[x](e, buffer, &st);
-      runs[x].ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
-      runs[x].silhouette += static_cast<double>(st.silhouette_edges);
-      runs[x].tested_edges += static_cast<double>(st.tested_edges);
-      runs[x].tested_nodes += static_cast<double>(st.tested_nodes);
-    }
-  }
+  for (std::size_t begin = 0; begin < k; begin += kBlock)
+    for (std::size_t x = 0; x < extractors.size(); ++x)
+      for (std::size_t i = begin; i < std::min(k, begin + kBlock); ++i) {
+        ExtractionStats st;
+        const auto t = Clock::now();
+        extractors[x](&local[3 * i], buffer, &st);
+        runs[x].ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
+        runs[x].silhouette += static_cast<double>(st.silhouette_edges);
+        runs[x].tested_edges += static_cast<double>(st.tested_edges);
+        runs[x].tested_nodes += static_cast<double>(st.tested_nodes);
+      }
   if (k)
     for (Run& r : runs) r.silhouette /= k, r.tested_edges /= k, r.tested_nodes /= k;
   return runs;
