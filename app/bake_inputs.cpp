@@ -2,6 +2,8 @@
 #include "bake_inputs.h"
 
 #include <cstdio>
+#include <limits>
+#include <stdexcept>
 
 #include "commands.h"
 #include "mesh/input_error.h"
@@ -21,8 +23,7 @@ void check_bake_usage(const CliArgs& a, const std::string& command) {
   if (!a.has("--faces")) throw InputError(command + " needs --faces N (the coarse hull's face count)");
 }
 
-void read_bake_inputs(const CliArgs& a, const std::string& command, BakeInputs* in) {
-  check_bake_usage(a, command);
+void parse_bake_options(const CliArgs& a, BakeInputs* in) {
   in->sampler = a.value("--sampler", "normal");
   BakeOptions& bo = in->options;
   if (in->sampler == "closest")
@@ -31,6 +32,11 @@ void read_bake_inputs(const CliArgs& a, const std::string& command, BakeInputs* 
     throw InputError("--sampler is normal or closest, got '" + in->sampler + "'");
   bo.texels_per_face = static_cast<int>(a.integer("--texels", 512, 8, 1 << 20));
   bo.max_distance = a.number("--max-distance", 0.05, 1e-9, 10.0);
+  a.integer("--faces", 0, 4, std::numeric_limits<std::uint32_t>::max());  // its form; the model bounds it later
+}
+
+void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
+  BakeOptions& bo = in->options;
   ImageRGBA8& texture = in->texture;
   if (a.has("--texture")) texture = read_image_rgba8(a.value("--texture"));
 
@@ -54,6 +60,12 @@ void read_bake_inputs(const CliArgs& a, const std::string& command, BakeInputs* 
     bo.texture_height = texture.height;
   }
   in->faces = static_cast<std::size_t>(a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count())));
+  // The atlas's size is known from the face count: a too large one fails now, not after the hull.
+  try {
+    build_atlas_layout(in->faces, bo.texels_per_face, bo.gutter);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("bake: ") + e.what());
+  }
 }
 
 }  // namespace silclip

@@ -1,5 +1,5 @@
 // silclip — what `bake` and `export` both read from their arguments: the model (closed), its
-// texture, the bake's options and the hull's face count, checked before any work.
+// texture, the bake's options and the hull's face count, checked before any heavy work.
 #pragma once
 #include <string>
 #include <vector>
@@ -15,18 +15,26 @@ namespace silclip {
 std::vector<OptionSpec> bake_option_specs(std::vector<OptionSpec> more);
 
 struct BakeInputs {
+  BakeInputs() = default;
+  BakeInputs(const BakeInputs&) = delete;  // options.texture points into `texture`
+  BakeInputs& operator=(const BakeInputs&) = delete;
+
   LoadedMesh model;
   ImageRGBA8 texture;     // the original's texture (from --texture or the model), maybe empty
-  BakeOptions options;    // options.texture points into `texture`: keep the struct in place
+  BakeOptions options;    // options.texture points into `texture`
   std::string sampler;    // "normal" or "closest"
   std::size_t faces = 0;  // the coarse hull's face count
 };
 
-// MODEL and --faces given: the first errors a user meets, before any other check. Throws InputError.
+// MODEL and --faces given: the first errors a user meets. Throws InputError.
 void check_bake_usage(const CliArgs& a, const std::string& command);
 
-// Reads MODEL, --faces, --texels, --sampler, --max-distance, --texture; `command` names the
-// command in errors. Throws InputError.
-void read_bake_inputs(const CliArgs& a, const std::string& command, BakeInputs* in);
+// --sampler, --texels, --max-distance and the form of --faces, without reading anything.
+// Throws InputError.
+void parse_bake_options(const CliArgs& a, BakeInputs* in);
+
+// Then the texture and MODEL, --faces against the model's size, and the atlas's size, all
+// before the hull is built. Throws InputError.
+void load_bake_inputs(const CliArgs& a, BakeInputs* in);
 
 }  // namespace silclip

@@ -124,6 +124,7 @@ std::string output_file_option(const CliArgs& a, const std::string& option, cons
   std::error_code ec;
   if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
     throw InputError(option + " " + path + ": no directory " + parent.string());
+  if (std::filesystem::is_directory(path, ec)) throw InputError(option + " " + path + " is a folder: name a file in it");
   return path;
 }
 

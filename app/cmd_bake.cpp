@@ -20,14 +20,15 @@ int cmd_bake(const Args& argv) {
   const CliArgs a = parse_cli_args("bake", argv, bake_option_specs({}));
   check_bake_usage(a, "bake");
   if (!a.has("--output")) throw InputError("bake needs -o DIR (the folder for the maps)");
+  BakeInputs in;
+  parse_bake_options(a, &in);
   namespace fs = std::filesystem;
   const fs::path dir(a.value("--output"));
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
   if (!fs::is_directory(parent))
     throw InputError(parent.string() + " does not exist: cannot write the maps there");
   if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(dir.string() + " is a file, not a folder");
-  BakeInputs in;
-  read_bake_inputs(a, "bake", &in);
+  load_bake_inputs(a, &in);
   const LoadedMesh& lm = in.model;
   const BakeOptions& bo = in.options;
   const std::string& sampler = in.sampler;
@@ -87,7 +88,7 @@ int cmd_bake(const Args& argv) {
   j["output"] = dir.string();
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json"))
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   else
     std::printf("baked %s onto its %zu-face hull (%s sampler): %dx%d atlas, %zu texels in %.3f s, %.1f%% fallback, "
                 "%zu discontinuities -> %s\n",

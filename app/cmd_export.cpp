@@ -20,9 +20,10 @@ int cmd_export(const Args& argv) {
   const CliArgs a = parse_cli_args("export", argv, bake_option_specs({}));
   check_bake_usage(a, "export");
   if (!a.has("--output")) throw InputError("export needs -o OUT.glb (the binary glTF to write)");
-  const std::string out = output_file_option(a, "--output", "export", ".glb");
   BakeInputs in;
-  read_bake_inputs(a, "export", &in);
+  parse_bake_options(a, &in);
+  const std::string out = output_file_option(a, "--output", "export", ".glb");
+  load_bake_inputs(a, &in);
   const LoadedMesh& lm = in.model;
 
   const auto t_hull = std::chrono::steady_clock::now();
@@ -30,7 +31,11 @@ int cmd_export(const Args& argv) {
   const double hull_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_hull).count();
   const BakeResult r = bake_maps(lm.mesh, coarse, in.options);
   const auto t_write = std::chrono::steady_clock::now();
-  const std::string name = std::filesystem::path(lm.report.source).stem().string();
+  // The mesh's name in the file: the model's, in ASCII (glTF's JSON is UTF-8, a file name may
+  // not be).
+  std::string name = std::filesystem::path(lm.report.source).stem().string();
+  for (char& c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e || c == '"' || c == '\\') c = '_';
   const std::string glb = baked_hull_glb(coarse, r, name.empty() ? "silclip" : name);
   write_text_atomically(out, glb);
   const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_write).count();
@@ -53,7 +58,7 @@ int cmd_export(const Args& argv) {
   j["output"] = out;
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json"))
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   else
     std::printf("exported %s's %zu-face hull with its %dx%d %s -> %s (%zu bytes)\n", lm.report.source.c_str(),
                 coarse.face_count(), r.layout.width, r.layout.height,

@@ -63,7 +63,7 @@ int cmd_info(const Args& argv) {
   j["peak_rss_mb"] = peak_rss_mb();
 
   if (a.flag("--json")) {
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     return 0;
   }
   std::printf("%s\n", r.source.c_str());

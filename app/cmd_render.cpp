@@ -245,7 +245,7 @@ int cmd_render(const Args& argv) {
   j["output"] = out;
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json"))
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   else
     std::printf("%s of %s (%s): %zu silhouette edges, %zu contours, %zu loops, %zu fan triangles%s -> %s\n",
                 render_mode_name(mode), lm.report.source.c_str(), needs_hull ? (std::to_string(coarse.face_count()) + "-face hull").c_str() : "original",

@@ -210,7 +210,7 @@ int cmd_silhouette(const Args& argv) {
     j["output"] = out;
     j["peak_rss_mb"] = peak_rss_mb();
     if (a.flag("--json"))
-      std::printf("%s\n", j.dump(2).c_str());
+      std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     else
       std::printf("%zu silhouette edges (%zu edges and %zu nodes tested, %s brute force) -> %s\n", n, st.tested_edges,
                   st.tested_nodes, same ? "same as" : "DIFFERENT FROM", out.c_str());
@@ -263,7 +263,7 @@ int cmd_silhouette(const Args& argv) {
                {"mismatched_views", flat_mismatched}};
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json")) {
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     std::printf("%s: %zu faces, %zu edges; forest of %zu nodes (%zu roots) built in %.2f s, %.1f MB\n",
                 lm.report.source.c_str(), sm.face_count(), sm.edge_count(), flat.nodes, flat.roots, build_s,

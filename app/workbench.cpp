@@ -126,6 +126,7 @@ struct App {
     views.atlas_uploaded_level = 1 << 30;
     views.forest_counted = nullptr;
     saved_message.clear();
+    export_pending = false;  // it was for the model just replaced
     glfwSetWindowTitle(win, ("silclip - " + path).c_str());
   }
 

@@ -166,6 +166,8 @@ TEST(CliBake, BadUsage) {
       {"bake builtin:sphere --faces 100 --texels 2 -o " + dir + "/m", "--texels"},
       {"bake builtin:sphere --faces 100 -o " + dir + "/missing/m", "does not exist"},
       {"bake builtin:sphere --faces 100 --texture " + dir + "/none.png -o " + dir + "/m", "none.png"},
+      // Two bad inputs: the options are reported before the folder, as they always were.
+      {"bake builtin:sphere --faces 100 --sampler ray -o " + dir + "/missing/m", "normal or closest"},
   };
   for (const auto& c : cases) {
     const auto r = silclip_test::run_silclip(c.args);

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "bake/bake_maps.h"
@@ -260,6 +261,9 @@ TEST(CliExport, BadUsage) {
       {"export builtin:sphere --faces 100 --sampler ray -o " + dir + "/s.glb", "normal or closest"},
       {"export builtin:sphere --faces 2 -o " + dir + "/s.glb", "--faces"},
       {"export " + dir + "/none.obj --faces 100 -o " + dir + "/s.glb", "none.obj"},
+      {"export builtin:sphere --faces 100 -o " + dir, "writes .glb"},
+      // Too large an atlas is refused before the hull is built.
+      {"export builtin:knot --faces 100000 --texels 1048576 -o " + dir + "/k.glb", "16384"},
   };
   for (const auto& c : cases) {
     const auto r = silclip_test::run_silclip(c.args);
@@ -268,4 +272,27 @@ TEST(CliExport, BadUsage) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": one line, got " << r.err;
   }
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+  // A folder named like the output: refused before any work, and left alone.
+  std::filesystem::create_directory(dir + "/d.glb");
+  const auto r = silclip_test::run_silclip("export builtin:sphere --faces 100 -o " + dir + "/d.glb");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is a folder"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/d.glb"));
+}
+
+TEST(CliExport, AFileNameThatIsNotUtf8) {
+  // Linux file names are bytes: the mesh's name in the GLB and the JSON on stdout stay valid.
+  const std::string dir = silclip_test::temp_dir("cli_export_name");
+  const auto obj = silclip_test::run_silclip("hull builtin:sphere --faces 200 -o " + dir + "/s.obj");
+  ASSERT_EQ(obj.exit_code, 0) << obj.err;
+  const std::string odd = dir + "/caf\xe9 \xff.obj";
+  std::filesystem::rename(dir + "/s.obj", odd);
+  const auto r = silclip_test::run_silclip("export '" + odd + "' --faces 100 --texels 32 -o " + dir + "/s.glb --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NO_THROW(nlohmann::json::parse(r.out));
+  std::ifstream f(dir + "/s.glb", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const tinygltf::Model m = read_glb(bytes);
+  ASSERT_EQ(m.meshes.size(), 1u);
+  EXPECT_EQ(m.meshes[0].name, "caf_ _");
 }

@@ -45,7 +45,8 @@ FaceTangentFrames face_tangent_frames(const RawMesh& coarse, const AtlasLayout& 
     const double du2 = uv[2][0] - uv[0][0], dv2 = uv[2][1] - uv[0][1];
     const double det = du1 * dv2 - du2 * dv1;
     cross3(e1, e2, n);
-    bool ok = normalise(n) && det != 0;
+    const bool has_normal = normalise(n);
+    bool ok = has_normal && det != 0;
     if (ok) {
       // The affine map's derivatives: P(u, v) = P0 + dP/du·(u − u0) + dP/dv·(v − v0).
       for (int k = 0; k < 3; ++k) t[k] = (e1[k] * dv2 - e2[k] * dv1) / det, b[k] = (e2[k] * du1 - e1[k] * du2) / det;
@@ -60,7 +61,7 @@ FaceTangentFrames face_tangent_frames(const RawMesh& coarse, const AtlasLayout& 
       w = dot3(nt, b) > 0 ? -1.0 : 1.0;  // B = cross(N, T)·w along −dP/dv
     } else {
       // A degenerate face: any orthonormal frame (such a face owns texels nobody sees).
-      if (!(std::sqrt(dot3(n, n)) > 0.5)) n[0] = 0, n[1] = 0, n[2] = 1;
+      if (!has_normal) n[0] = 0, n[1] = 0, n[2] = 1;
       const double a[3] = {std::fabs(n[0]) < 0.9 ? 1.0 : 0.0, std::fabs(n[0]) < 0.9 ? 0.0 : 1.0, 0.0};
       cross3(a, n, t);
       normalise(t);

@@ -78,6 +78,9 @@ std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const 
   if (L.face_count() != nf || nf == 0)
     throw InputError("export: the bake is for " + std::to_string(L.face_count()) + " faces, the hull has " +
                      std::to_string(nf));
+  const std::size_t texels = static_cast<std::size_t>(L.width) * static_cast<std::size_t>(L.height);
+  if (bake.normals.size() != 3 * texels || (!bake.color_map.empty() && bake.color_map.size() != 4 * texels))
+    throw InputError("export: the bake's maps are not the size of its atlas");
   const FaceTangentFrames frames = face_tangent_frames(coarse, L);
   const std::vector<std::uint8_t> normal_map = tangent_space_normal_map(L, bake.normals, frames);
 

@@ -17,8 +17,9 @@
 
 namespace silclip {
 
-// The GLB file's bytes. name: the mesh's and node's name. Throws InputError when the bake does
-// not belong to this hull (another face count) or a PNG cannot be encoded.
+// The GLB file's bytes. name: the mesh's and node's name (UTF-8). Throws InputError when the
+// bake does not belong to this hull (another face count, maps of another size) or a PNG cannot
+// be encoded.
 std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const std::string& name);
 
 // The same, written atomically to path (io/atomic_file.h).

@@ -64,12 +64,12 @@ std::size_t extract_silhouette(const FlatForest& forest, const float eye[3], std
       continue;
     }
     const std::uint32_t groups = edge_groups(n.edge_count);
-    const StreamEdgeGroup* g = std::launder(reinterpret_cast<const StreamEdgeGroup*>(s + u + 3));
     const std::uint32_t* v = ev + 2 * static_cast<std::size_t>(n.first_edge);
     tested_edges += n.edge_count;
     // Most nodes have at most four edges: one group, a loop the branch predictor gets right.
     for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes) {
-      const GroupFacing f = classify_group(g[j], eye);
+      const GroupFacing f =
+          classify_group(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(s + u + 3 + 8 * std::size_t{j})), eye);
       const unsigned silhouette = f.left ^ f.right;
       for (unsigned q = 0; q < kGroupLanes; ++q) {
         // Written always, kept when the faces differ; the source is v[2q] when the left face
