@@ -14,6 +14,7 @@
 #include "io/atomic_file.h"
 #include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
+#include "silhouette_statistics.h"
 #include "silhouette/adversarial_views.h"
 #include "silhouette/brute_force.h"
 #include "silhouette/flat_clusters.h"
@@ -28,71 +29,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-
-// Per-view timings and counters of one extractor over a list of eyes.
-struct Run {
-  std::vector<double> ns;
-  double silhouette = 0, tested_edges = 0, tested_nodes = 0;
-};
-
-using Extractor = std::function<std::size_t(const float*, std::uint64_t*, ExtractionStats*)>;
-
-// The views in blocks of kBlock: every extractor on block 1's views, then every extractor on
-// block 2's, and so on. On a shared machine whose speed drifts (by 40 % within minutes here),
-// each extractor is timed under the same conditions, block by block, so the ratios of the
-// medians do not depend on when each happened to run; within a block an extractor runs view
-// after view, as a viewer does, so one extractor's data streaming through the caches does not
-// stand in the other's way at every view (that costs the forest 2 to 3x on the large models:
-// docs/benchmarks.md).
-constexpr std::size_t kBlock = 64;
-
-std::vector<Run> time_views(const SilhouetteMesh& sm, const std::vector<double>& eyes, std::uint64_t* buffer,
-                            const std::vector<Extractor>& extractors) {
-  std::vector<Run> runs(extractors.size());
-  const std::size_t k = eyes.size() / 3;
-  std::vector<float> local(3 * k);
-  for (std::size_t i = 0; i < k; ++i) eye_to_local(sm, &eyes[3 * i], &local[3 * i]);
-  for (Run& r : runs) r.ns.reserve(k);
-  for (std::size_t begin = 0; begin < k; begin += kBlock)
-    for (std::size_t x = 0; x < extractors.size(); ++x)
-      for (std::size_t i = begin; i < std::min(k, begin + kBlock); ++i) {
-        ExtractionStats st;
-        const auto t = Clock::now();
-        extractors[x](&local[3 * i], buffer, &st);
-        runs[x].ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
-        runs[x].silhouette += static_cast<double>(st.silhouette_edges);
-        runs[x].tested_edges += static_cast<double>(st.tested_edges);
-        runs[x].tested_nodes += static_cast<double>(st.tested_nodes);
-      }
-  if (k)
-    for (Run& r : runs) r.silhouette /= k, r.tested_edges /= k, r.tested_nodes /= k;
-  return runs;
-}
-
-// Views on which the forest (and the flat clusters) return a different set than brute force.
-std::size_t count_mismatches(const SilhouetteMesh& sm, const std::vector<double>& eyes, const FlatForest& forest,
-                             BruteForceSilhouette& brute) {
-  const std::size_t ne = sm.edge_count();
-  std::vector<std::uint64_t> a(ne + 1), b(ne + 1);
-  std::size_t bad = 0;
-  for (std::size_t i = 0; i < eyes.size() / 3; ++i) {
-    float e[3];
-    eye_to_local(sm, &eyes[3 * i], e);
-    const std::size_t na = extract_silhouette(forest, e, a.data());
-    const std::size_t nb = brute.extract(e, b.data());
-    std::sort(a.begin(), a.begin() + na);
-    std::sort(b.begin(), b.begin() + nb);
-    bad += na != nb || !std::equal(a.begin(), a.begin() + na, b.begin());
-  }
-  return bad;
-}
 
 }  // namespace
 

@@ -16,6 +16,7 @@ int cmd_silhouette(const Args& args);
 int cmd_render(const Args& args);
 int cmd_bake(const Args& args);
 int cmd_export(const Args& args);
+int cmd_bench(const Args& args);
 int cmd_ui_demo(const Args& args);
 
 struct CommandInfo {
@@ -32,6 +33,7 @@ const std::vector<CommandInfo>& commands();
 struct CliArgs;
 struct LoadedMesh;
 LoadedMesh load_closed_model(const CliArgs& args);
+LoadedMesh load_closed_model(const CliArgs& args, const std::string& path);  // another MODEL, same options
 
 // Peak resident set size of this process in MiB (Linux: VmHWM), 0 when unknown.
 double peak_rss_mb();

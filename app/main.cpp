@@ -183,6 +183,33 @@ const char* kExportUsage =
     "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05)\n"
     "  --json             faces, width, height, bytes, color_map, hull_s, bake_s, time_s\n";
 
+const char* kBenchUsage =
+    "usage: silclip bench [MODEL...] [--views K] [--seed S] [--adversarial A] [--faces N]\n"
+    "                     [--levels N1,N2,...] [--size WxH] [--frames F] [--no-render]\n"
+    "                     [--close-holes] [--split-vertices] [--json]\n"
+    "\n"
+    "The paper's tables for each MODEL (default builtin:knot builtin:holes3), as markdown on\n"
+    "stdout (or one JSON object with --json; progress on stderr):\n"
+    "  Table 2  the anchored-cone forest against brute force over K random views (as silclip\n"
+    "           silhouette): tested edges and nodes, times, speed-up, mismatched views (must be 0;\n"
+    "           the exit status is 1 otherwise);\n"
+    "  Table 1  per frame, drawing the original against silhouette clipping with the N-face outer\n"
+    "           hull and its baked normal map, from three eyes at 3 bounding radii;\n"
+    "  speed against error  for outer hulls of each --levels size (one progressive hull): the\n"
+    "           clipping's time per frame, the coverage error of the coarse hull alone and of\n"
+    "           the clipped one (pixels whose coverage differs from the original's, per pixel of\n"
+    "           the original's outline), and the hull's volume excess.\n"
+    "The rendering tables need a display (xvfb-run -a without one); GPU times are GL_TIME_ELAPSED.\n"
+    "\n"
+    "  --views K       random views for Table 2 (default 1000); --seed S (default 1)\n"
+    "  --adversarial A adversarial views also checked against brute force (default 200)\n"
+    "  --faces N       the coarse hull of Table 1 (default 500)\n"
+    "  --levels L      hull sizes for speed against error (default 100,200,500,1000,2000; sizes\n"
+    "                  not below the model's face count are left out)\n"
+    "  --size WxH      image size (default 512x512); --frames F frames per eye, median (default 10)\n"
+    "  --no-render     Table 2 alone, no GL\n"
+    "  --close-holes   for models with holes (the Stanford bunny), applied to every MODEL\n";
+
 const char* kUiDemoUsage =
     "usage: silclip ui-demo [--layout FILE] [--reset-layout] [--screenshot FILE.png] [--size WxH]\n"
     "                       [--frames N] [--scale S]\n"
@@ -218,6 +245,7 @@ const std::vector<CommandInfo>& commands() {
        cmd_silhouette},
       {"bake", "normal and colour maps over the coarse hull's atlas", kBakeUsage, cmd_bake},
       {"export", "the coarse hull with its baked maps as binary glTF (.glb)", kExportUsage, cmd_export},
+      {"bench", "the paper's Tables 1 and 2 and the speed-against-error report", kBenchUsage, cmd_bench},
       {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderUsage,
        cmd_render},
       {"ui-demo", "the UI toolkit's widgets in docked panels (or --screenshot FILE.png)", kUiDemoUsage, cmd_ui_demo},
@@ -225,12 +253,14 @@ const std::vector<CommandInfo>& commands() {
   return list;
 }
 
-LoadedMesh load_closed_model(const CliArgs& a) {
+LoadedMesh load_closed_model(const CliArgs& a) { return load_closed_model(a, a.positional.at(0)); }
+
+LoadedMesh load_closed_model(const CliArgs& a, const std::string& path) {
   LoadOptions lo;
   lo.close_holes = a.flag("--close-holes");
   lo.split_vertices = a.flag("--split-vertices");
   lo.require_closed = true;
-  LoadedMesh lm = load_mesh(a.positional.at(0), lo);
+  LoadedMesh lm = load_mesh(path, lo);
   for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
   return lm;
 }
@@ -255,8 +285,7 @@ void print_help() {
   for (const auto& c : silclip::commands()) std::printf("  %-12s %s\n", c.name, c.summary);
   std::printf(
       "\nMODEL is a mesh file (.obj .ply .off .stl .gltf .glb) or builtin:knot, builtin:holes3,\n"
-      "builtin:sphere[?level=N]. 'silclip COMMAND --help' describes one command.\n"
-      "Not yet available: bench (the tables are in docs/benchmarks.md, with their scripts).\n");
+      "builtin:sphere[?level=N]. 'silclip COMMAND --help' describes one command.\n");
 }
 
 bool wants_help(const silclip::Args& a) {
@@ -280,10 +309,6 @@ int run(int argc, char** argv) {
     args.erase(args.begin());
   } else if (!args.empty() && args[0][0] != '-' && args[0].rfind("builtin:", 0) != 0 &&
              !std::filesystem::exists(args[0])) {
-    static const char* later[] = {"bench"};
-    for (const char* l : later)
-      if (args[0] == l)
-        throw silclip::InputError("'" + args[0] + "' is not available yet in this build; see silclip --help");
     throw silclip::InputError("unknown command or missing file '" + args[0] + "'; see silclip --help");
   } else {
     cmd = &silclip::commands()[0];  // silclip [MODEL]: the application

@@ -17,6 +17,7 @@
 #include "mesh/mesh_measures.h"
 #include "bake/bake_maps.h"
 #include "render/offscreen_target.h"
+#include "render/coverage_error.h"
 #include "render/silhouette_clipping.h"
 #include "stencil/contours.h"
 #include "stencil/fans.h"
@@ -97,23 +98,6 @@ WindingImage cpu_winding(SilhouetteClippingScene& s, const RenderCamera& cam, st
   return rasterize_winding(fans.triangles.data(), fans.triangle_count(), &mvp[0][0], cam.width, cam.height);
 }
 
-// Pixels of the coverage mask (alpha > 0) with a 4-neighbour outside it: the silhouette's
-// length in pixels, near enough.
-std::size_t boundary_length(const std::vector<std::uint8_t>& rgba, int w, int h) {
-  auto in = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && rgba[4 * (static_cast<std::size_t>(y) * w + x) + 3] > 0; };
-  std::size_t n = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      n += in(x, y) && (!in(x - 1, y) || !in(x + 1, y) || !in(x, y - 1) || !in(x, y + 1));
-  return n;
-}
-
-std::size_t coverage_mismatch(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
-  std::size_t n = 0;
-  for (std::size_t i = 3; i < a.size(); i += 4) n += (a[i] > 0) != (b[i] > 0);
-  return n;
-}
-
 void expect_stencil_matches_cpu(const RawMesh& m) {
   SilhouetteClippingScene scene;
   create_scene(scene, m, m);
@@ -147,11 +131,11 @@ CoverageFigures expect_clipped_coverage(const RawMesh& m, const std::string& nam
     const Frame orig = render(scene, RenderMode::Original, cam);
     const Frame clipped = render(scene, RenderMode::Clipped, cam);
     const Frame coarse = render(scene, RenderMode::Coarse, cam);
-    const double len = static_cast<double>(boundary_length(orig.rgba, cam.width, cam.height));
+    const double len = static_cast<double>(silhouette_length_px(orig.rgba, cam.width, cam.height));
     EXPECT_GT(len, 100);
     if (len <= 100) continue;
-    const double c = static_cast<double>(coverage_mismatch(orig.rgba, clipped.rgba)) / len;
-    const double k = static_cast<double>(coverage_mismatch(orig.rgba, coarse.rgba)) / len;
+    const double c = static_cast<double>(coverage_mismatch_px(orig.rgba, clipped.rgba)) / len;
+    const double k = static_cast<double>(coverage_mismatch_px(orig.rgba, coarse.rgba)) / len;
     EXPECT_LE(c, 0.5) << name << ": clipped coverage differs on " << c << " x the silhouette length";
     worst.clipped = std::max(worst.clipped, c);
     worst.coarse = std::max(worst.coarse, k);
@@ -159,7 +143,7 @@ CoverageFigures expect_clipped_coverage(const RawMesh& m, const std::string& nam
     scene.max_loop_length = 0;
     const Frame whole = render(scene, RenderMode::Clipped, cam);
     scene.max_loop_length = 64;
-    EXPECT_LE(static_cast<double>(coverage_mismatch(whole.rgba, clipped.rgba)), 0.02 * len) << name;
+    EXPECT_LE(static_cast<double>(coverage_mismatch_px(whole.rgba, clipped.rgba)), 0.02 * len) << name;
   }
   std::printf("[ figure ] %s: mismatched coverage / silhouette length, worst of 3 views: clipped %.3f, coarse %.3f\n",
               name.c_str(), worst.clipped, worst.coarse);

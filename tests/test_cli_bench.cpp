@@ -1,0 +1,62 @@
+// `silclip bench` without a display (--no-render: Table 2 alone) and its bad usage: one line,
+// exit 2, before any measurement. The rendering tables are tested in gltest_bench.cpp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+using silclip_test::run_silclip;
+
+TEST(CliBench, Table2AloneWithoutADisplay) {
+  const auto r = run_silclip("bench builtin:sphere 'builtin:sphere?level=2' --views 200 --adversarial 100 --no-render --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["models"].size(), 2u);
+  for (const auto& m : j["models"]) {
+    EXPECT_FALSE(m.contains("table1"));
+    const auto& t = m["table2"];
+    for (const char* k : {"build_s", "nodes", "memory_mb", "silhouette_edges_avg", "tested_edges_avg", "tested_nodes_avg",
+                          "tree_ns_per_view", "brute_ns_per_view", "speedup", "mismatched_views", "adversarial_mismatched"})
+      EXPECT_TRUE(t.contains(k)) << k;
+    EXPECT_EQ(t["mismatched_views"], 0);
+    EXPECT_EQ(t["adversarial_mismatched"], 0);
+    EXPECT_GT(t["silhouette_edges_avg"].get<double>(), 0);
+    EXPECT_LT(t["tested_edges_avg"].get<double>(), m["edges"].get<double>());
+  }
+  // The finer sphere has more faces and more silhouette edges.
+  EXPECT_GT(j["models"][0]["faces"].get<int>(), j["models"][1]["faces"].get<int>());
+  EXPECT_GT(j["models"][0]["table2"]["silhouette_edges_avg"].get<double>(),
+            j["models"][1]["table2"]["silhouette_edges_avg"].get<double>());
+}
+
+TEST(CliBench, MarkdownTablesOnStdout) {
+  const auto r = run_silclip("bench builtin:sphere --views 50 --adversarial 0 --no-render");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("| builtin:sphere | 5120 | 7680 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("Table 2"), std::string::npos);  // progress goes to stderr
+}
+
+TEST(CliBench, BadUsage) {
+  const std::string dir = silclip_test::temp_dir("cli_bench_bad");
+  struct Case {
+    std::string args, fragment;
+  } cases[] = {
+      {"bench builtin:sphere --levels 100,abc", "--levels"},
+      {"bench builtin:sphere --levels 2", "--levels"},
+      {"bench builtin:sphere --levels ,", "--levels"},
+      {"bench builtin:sphere --no-render --frames 3", "--no-render"},
+      {"bench builtin:sphere --views 0 --no-render", "--views"},
+      {"bench builtin:sphere --size 4x4", "--size"},
+      {"bench builtin:sphere " + dir + "/none.obj --no-render", "none.obj"},
+      // Checked against the model before any window opens: no display needed to see it.
+      {"bench builtin:sphere --faces 100000", "has only 5120 faces"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_silclip(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": one line, got " << r.err;
+  }
+}
