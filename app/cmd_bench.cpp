@@ -299,7 +299,7 @@ void print_tables(const nlohmann::ordered_json& out, bool render) {
   std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   for (const auto& m : out["models"])
     for (const auto& r : m["speed_against_error"])
-      std::printf("| %s | %zu | %.2f %% | %.3f | %.3f | %.2f | %.2f |\n", name_of(m["model"].get<std::string>()).c_str(),
+      std::printf("| %s | %zu | %.2f %% | %.3f | %.4f | %.2f | %.2f |\n", name_of(m["model"].get<std::string>()).c_str(),
                   r["faces"].get<std::size_t>(), 100.0 * r["volume_excess"].get<double>(),
                   r["coarse_coverage_error"].get<double>(), r["clipped_coverage_error"].get<double>(),
                   r["clipped_ms"].get<double>(), r["original_ms"].get<double>());
