@@ -35,6 +35,19 @@ void parse_bake_options(const CliArgs& a, BakeInputs* in) {
   a.integer("--faces", 0, 4, std::numeric_limits<std::uint32_t>::max());  // its form; the model bounds it later
 }
 
+ImageRGBA8 texture_of_model(const RawMesh& mesh) {
+  if (!mesh.texture_path.empty()) return read_image_rgba8(mesh.texture_path);
+  ImageRGBA8 texture;
+  if (mesh.texture.empty()) return texture;
+  const auto& t = mesh.texture;
+  texture.width = t.width, texture.height = t.height;
+  texture.pixels.resize(4 * static_cast<std::size_t>(t.width) * t.height);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(t.width) * t.height; ++i)
+    for (int k = 0; k < 4; ++k)
+      texture.pixels[4 * i + k] = k < t.channels ? t.pixels[t.channels * i + k] : (k == 3 ? 255 : t.pixels[t.channels * i]);
+  return texture;
+}
+
 void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
   BakeOptions& bo = in->options;
   ImageRGBA8& texture = in->texture;
@@ -42,15 +55,7 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
 
   in->model = load_closed_model(a);
   const RawMesh& mesh = in->model.mesh;
-  if (!a.has("--texture") && !mesh.texture_path.empty()) texture = read_image_rgba8(mesh.texture_path);
-  if (!a.has("--texture") && mesh.texture_path.empty() && !mesh.texture.empty()) {
-    texture.width = mesh.texture.width, texture.height = mesh.texture.height;
-    const auto& t = mesh.texture;
-    texture.pixels.resize(4 * static_cast<std::size_t>(t.width) * t.height);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(t.width) * t.height; ++i)
-      for (int k = 0; k < 4; ++k)
-        texture.pixels[4 * i + k] = k < t.channels ? t.pixels[t.channels * i + k] : (k == 3 ? 255 : t.pixels[t.channels * i]);
-  }
+  if (!a.has("--texture")) texture = texture_of_model(mesh);
   if (mesh.has_texcoords() && texture.pixels.empty())
     std::fprintf(stderr, "silclip: note: %s has texture coordinates but no texture; pass --texture FILE for the colour map\n",
                  in->model.report.source.c_str());

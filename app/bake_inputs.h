@@ -33,6 +33,10 @@ void check_bake_usage(const CliArgs& a, const std::string& command);
 // Throws InputError.
 void parse_bake_options(const CliArgs& a, BakeInputs* in);
 
+// The base-colour texture a model names (texture_path) or holds (a glTF's embedded image), as
+// RGBA8; empty when it has none. Throws InputError when the named file cannot be read.
+ImageRGBA8 texture_of_model(const RawMesh& mesh);
+
 // Then the texture and MODEL, --faces against the model's size, and the atlas's size, all
 // before the hull is built. Throws InputError.
 void load_bake_inputs(const CliArgs& a, BakeInputs* in);

@@ -383,6 +383,9 @@ int run_workbench(const WorkbenchOptions& o) {
                   o.screenshot.c_str());
       if (const NestingReport* r = session.nesting())
         std::printf("view: level %d (%zu faces): %s\n", session.level(), session.coarse().face_count(), r->message().c_str());
+      if (const BakeResult* b = session.bake())
+        std::printf("view: level %d baked: %dx%d atlas, normal%s map\n", session.level(), b->layout.width, b->layout.height,
+                    b->color_map.empty() ? "" : " and colour");
     } else {
       glfwSwapInterval(1);
       app.ctx.item_log_enabled = !o.geometry.empty();

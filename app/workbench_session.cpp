@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "bake_inputs.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
 
@@ -26,6 +27,13 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   lo.close_holes = options_.close_holes;
   lo.require_closed = true;
   prep->original = load_mesh(options_.model, lo).mesh;
+  // The texture the model names, for the bake's colour map; a model whose texture is missing
+  // is still shown (shaded, without the colour map).
+  try {
+    prep->texture = texture_of_model(prep->original);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "silclip: note: %s; the Atlas has no colour map\n", e.what());
+  }
   load_s = seconds_since(t0);
   loaded_ = std::move(prep);
   stage_ = Stage::Hull;
@@ -188,12 +196,18 @@ void Session::request_bake() {
   // then dropped by poll()).
   auto coarse = std::make_shared<RawMesh>(coarse_);
   const RawMesh* original = &prep_->original;
+  const ImageRGBA8* texture = &prep_->texture;
   const int texels = options_.bake_texels;
-  bake_thread_ = std::thread([this, coarse, original, texels] {
+  bake_thread_ = std::thread([this, coarse, original, texture, texels] {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       BakeOptions bo;
       bo.texels_per_face = texels;
+      if (!texture->pixels.empty()) {
+        bo.texture = &texture->pixels;
+        bo.texture_width = texture->width;
+        bo.texture_height = texture->height;
+      }
       bake_result_ = std::make_unique<BakeResult>(bake_maps(*original, *coarse, bo));
       bake_s = seconds_since(t0);
     } catch (const std::exception& e) {

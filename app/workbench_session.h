@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "bake/bake_maps.h"
+#include "io/image_io.h"
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/raw_mesh.h"
@@ -106,6 +107,7 @@ class Session {
  private:
   struct Prepared {
     RawMesh original;
+    ImageRGBA8 texture;  // the model's base-colour texture (bake_inputs.h), maybe empty
     ProgressiveHull hull;
     SceneForest forest;
   };

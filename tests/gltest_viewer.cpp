@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "io/image_io.h"
 #include "test_support.h"
@@ -71,6 +72,35 @@ TEST(Workbench, AtlasPanelShowsTheBakeOnceItIsDone) {
       normal_like += p[2] > 150 && p[0] > 60 && p[1] > 60 && std::abs(p[0] - p[2]) > 30;
     }
   EXPECT_GT(normal_like, 2000u);
+}
+
+// A model whose material names a texture: the application's bake has the colour map too (as
+// `silclip bake` and `export` have), so its Atlas and File > Export carry the model's colours.
+TEST(Workbench, ATexturedModelIsBakedWithItsColourMap) {
+  const std::string dir = silclip_test::temp_dir("workbench_texture");
+  const auto hull = silclip_test::run_silclip("hull builtin:sphere --faces 300 -o " + dir + "/s.obj");
+  ASSERT_EQ(hull.exit_code, 0) << hull.err;
+  // The same mesh with one texture coordinate on every corner and a material naming a red image.
+  std::ifstream in(dir + "/s.obj");
+  std::string line, obj = "mtllib s.mtl\nvt 0.5 0.5\nusemtl red\n";
+  while (std::getline(in, line)) {
+    if (line.rfind("f ", 0) == 0) {
+      std::istringstream f(line.substr(2));
+      std::string a, b, c;
+      f >> a >> b >> c;
+      obj += "f " + a + "/1 " + b + "/1 " + c + "/1\n";
+    } else if (line.rfind("v ", 0) == 0) {
+      obj += line + "\n";
+    }
+  }
+  silclip_test::write_file(dir, "t.obj", obj);
+  silclip_test::write_file(dir, "s.mtl", "newmtl red\nmap_Kd red.png\n");
+  const std::vector<std::uint8_t> red = {230, 20, 20, 255, 230, 20, 20, 255, 230, 20, 20, 255, 230, 20, 20, 255};
+  write_image_rgba8(dir + "/red.png", 2, 2, red.data());
+  const auto r = silclip_test::run_silclip("view " + dir + "/t.obj --faces 100 --panel Atlas --screenshot " + dir +
+                                           "/atlas.png --size 800x600 --scale 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("normal and colour map"), std::string::npos) << r.out;
 }
 
 // A forest node selected: its anchored cones over the viewport, front green and back red; a
