@@ -16,7 +16,9 @@
 #include <numeric>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
+#include "bake/atlas_layout.h"
 #include "bake/bake_maps.h"
 #include "cli_args.h"
 #include "commands.h"
@@ -84,7 +86,12 @@ struct Drawn {
 Drawn draw(SilhouetteClippingScene& scene, RenderMode mode, const RenderCamera& cam, const OffscreenTarget& target,
            int frames) {
   std::vector<FrameStats> runs;
+  runs.reserve(static_cast<std::size_t>(frames));
   bind_offscreen_target(target);
+  // One frame first, untimed: the first after a new coarse mesh pays for its upload and, in
+  // many drivers, for compiling shaders.
+  render_frame(scene, mode, cam);
+  glFinish();
   for (int f = 0; f < frames; ++f) {
     runs.push_back(render_frame(scene, mode, cam));
     glFinish();
@@ -172,8 +179,8 @@ void render_tables(const RawMesh& original, SceneForest forest, const RenderSett
   std::unique_ptr<RawMesh> coarse;
   std::unique_ptr<BakeResult> bake;
   double bake_s = 0;
-  auto use_level = [&](std::size_t faces) {
-    hull.set_level(hull.level_for_faces(faces, false));
+  auto use_level = [&](int level) {
+    hull.set_level(level);
     auto next = std::make_unique<RawMesh>(hull.mesh());
     const auto t_bake = Clock::now();
     auto next_bake = std::make_unique<BakeResult>(bake_maps(original, *next, BakeOptions{}));
@@ -188,7 +195,15 @@ void render_tables(const RawMesh& original, SceneForest forest, const RenderSett
     bake = std::move(next_bake);
   };
 
-  use_level(rs.faces);
+  // A size the hull does not reach (its sequence ends above it) gives its last level: said once.
+  auto level_of = [&](std::size_t faces) {
+    const int level = hull.level_for_faces(faces, false);
+    const std::size_t got = hull.faces_at_level(level);
+    if (got != faces)
+      std::fprintf(stderr, "silclip bench: the hull's nearest level to %zu faces has %zu\n", faces, got);
+    return level;
+  };
+  use_level(level_of(rs.faces));
   // Table 1: means over the eyes of the medians over the frames.
   double orig = 0, extract = 0, stencil = 0, coarse_ms = 0, hull_test = 0, aa_extra = 0;
   for (const RenderCamera& cam : cams) {
@@ -221,8 +236,12 @@ void render_tables(const RawMesh& original, SceneForest forest, const RenderSett
 
   // Speed against error, one row per hull size.
   *speed_error = nlohmann::ordered_json::array();
+  int last_level = 1 << 30;
   for (std::size_t faces : sizes) {
-    use_level(faces);
+    const int level = level_of(faces);
+    if (level == last_level) continue;  // two sizes on one level: one row
+    last_level = level;
+    use_level(level);
     double clip_ms = 0, coarse_err = 0, clipped_err = 0, worst_clipped = 0;
     for (std::size_t v = 0; v < cams.size(); ++v) {
       const Drawn plain = draw(scene, RenderMode::Coarse, cams[v], target, 1);
@@ -332,9 +351,31 @@ int cmd_bench(const Args& argv) {
   std::vector<LoadedMesh> loaded;
   for (const std::string& m : models) {
     loaded.push_back(load_closed_model(a, m));
-    if (render && rs.faces >= loaded.back().mesh.face_count())
-      throw InputError("--faces " + std::to_string(rs.faces) + ": " + loaded.back().report.source + " has only " +
-                       std::to_string(loaded.back().mesh.face_count()) + " faces");
+    const LoadedMesh& lm = loaded.back();
+    if (!render) continue;
+    if (rs.faces >= lm.mesh.face_count())
+      throw InputError("--faces " + std::to_string(rs.faces) + (a.has("--faces") ? "" : " (the default)") + ": " +
+                       lm.report.source + " has only " + std::to_string(lm.mesh.face_count()) +
+                       " faces; give a smaller --faces, or --no-render");
+    // The atlases' sizes are known now: one too large fails before any measurement.
+    std::size_t kept = 0;
+    for (std::size_t n : rs.levels)
+      if (n < lm.mesh.face_count()) {
+        ++kept;
+        try {
+          build_atlas_layout(n, BakeOptions{}.texels_per_face, BakeOptions{}.gutter);
+        } catch (const std::invalid_argument& e) {
+          throw InputError("--levels " + std::to_string(n) + ": " + e.what());
+        }
+      }
+    try {
+      build_atlas_layout(rs.faces, BakeOptions{}.texels_per_face, BakeOptions{}.gutter);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--faces " + std::to_string(rs.faces) + ": " + e.what());
+    }
+    if (kept < rs.levels.size())
+      std::fprintf(stderr, "silclip bench: %s has %zu faces: %zu of the --levels sizes are not below that and are left out\n",
+                   lm.report.source.c_str(), lm.mesh.face_count(), rs.levels.size() - kept);
   }
   std::string error;
   std::unique_ptr<GlfwSession> session;

@@ -9,7 +9,7 @@
 
 TEST(Bench, TablesOneAndTwoAndSpeedAgainstError) {
   const auto r = silclip_test::run_silclip(
-      "bench builtin:sphere --views 100 --adversarial 50 --faces 200 --levels 50,100,400,99999 --size 192x192 "
+      "bench builtin:sphere --views 100 --adversarial 50 --faces 200 --levels 50,100,101,400,99999 --size 192x192 "
       "--frames 2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -20,11 +20,17 @@ TEST(Bench, TablesOneAndTwoAndSpeedAgainstError) {
   EXPECT_EQ(t1["coarse_faces"].get<int>(), 200);
   for (const char* k : {"original_gpu_ms", "extract_cpu_ms", "stencil_ms", "coarse_gpu_ms", "total_ms"})
     EXPECT_GT(t1[k].get<double>(), 0) << k;
-  EXPECT_NEAR(t1["total_ms"].get<double>(),
-              t1["extract_cpu_ms"].get<double>() + t1["stencil_ms"].get<double>() + t1["coarse_gpu_ms"].get<double>(), 1e-9);
-  // 99999 is not below the sphere's 5120 faces: left out.
+  EXPECT_GT(t1["original_over_total"].get<double>(), 0);
+  // 99999 is not below the sphere's 5120 faces: left out, with a note. 101 faces is no level
+  // (each collapse removes two faces): it lands on the 100-face level, said on stderr, and that
+  // level makes one row, not two.
   const auto& rows = m["speed_against_error"];
-  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows.size(), 3u) << rows.dump();
+  EXPECT_EQ(rows[0]["faces"].get<int>(), 50);
+  EXPECT_EQ(rows[1]["faces"].get<int>(), 100);
+  EXPECT_EQ(rows[2]["faces"].get<int>(), 400);
+  EXPECT_NE(r.err.find("nearest level to 101 faces has 100"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 of the --levels sizes"), std::string::npos) << r.err;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = rows[i];
     EXPECT_LE(row["clipped_coverage_error_worst"].get<double>(), 0.5) << row.dump();

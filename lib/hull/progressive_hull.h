@@ -61,7 +61,8 @@ class ProgressiveHull {
   int max_level() const { return static_cast<int>(outer_.size()); }
   int level() const { return level_; }
   std::size_t faces_at_level(int level) const;
-  // The level whose face count is closest to (and not below, when possible) `faces`.
+  // The first level, counting from the original, with at most `faces` faces; the coarsest level
+  // when the sequence ends above `faces`.
   int level_for_faces(std::size_t faces, bool inner) const;
 
   // Steps record by record; O(valence) per level crossed.
