@@ -60,23 +60,6 @@ std::vector<std::size_t> parse_levels(const std::string& text) {
   return out;
 }
 
-// Eyes at 3 bounding radii (DESIGN.md's distance) in three fixed directions, as
-// scripts/render_table.py and the GL tests use.
-std::vector<RenderCamera> bench_cameras(const RawMesh& m, int w, int h) {
-  const BoundingBox b = bounding_box(m);
-  const glm::dvec3 c(b.centre()[0], b.centre()[1], b.centre()[2]);
-  const double r = 0.5 * b.diagonal();
-  std::vector<RenderCamera> out;
-  for (const glm::dvec3 d : {glm::dvec3(0.3, 0.5, 1.0), glm::dvec3(-1.0, 0.2, -0.4), glm::dvec3(0.1, -1.0, 0.3)}) {
-    RenderCamera cam;
-    cam.eye = c + 3.0 * r * glm::normalize(d);
-    cam.target = c;
-    cam.width = w, cam.height = h;
-    out.push_back(cam);
-  }
-  return out;
-}
-
 // `frames` frames of one mode; the median of each time, and the last frame's pixels.
 struct Drawn {
   FrameStats median;
@@ -168,7 +151,7 @@ void render_tables(const RawMesh& original, SceneForest forest, const RenderSett
   ProgressiveHull hull = ProgressiveHull::build(original, ho);
   const double hull_s = seconds_since(t_hull);
   const double original_volume = signed_volume(original);
-  const std::vector<RenderCamera> cams = bench_cameras(original, rs.width, rs.height);
+  const std::vector<RenderCamera> cams = three_fixed_eyes(original, rs.width, rs.height);
   OffscreenTarget target = create_offscreen_target(rs.width, rs.height);
   SilhouetteClippingScene scene;
   bool created = false;

@@ -48,21 +48,7 @@ bool gl_ready() {
 }
 
 
-// Eyes at 3 bounding radii (DESIGN.md's distance) in a few fixed directions.
-std::vector<RenderCamera> cameras(const RawMesh& m, int size) {
-  const BoundingBox b = bounding_box(m);
-  const glm::dvec3 c(b.centre()[0], b.centre()[1], b.centre()[2]);
-  const double r = 0.5 * b.diagonal();
-  std::vector<RenderCamera> out;
-  for (const glm::dvec3 d : {glm::dvec3(0.3, 0.5, 1.0), glm::dvec3(-1.0, 0.2, -0.4), glm::dvec3(0.1, -1.0, 0.3)}) {
-    RenderCamera cam;
-    cam.eye = c + 3.0 * r * glm::normalize(d);
-    cam.target = c;
-    cam.width = cam.height = size;
-    out.push_back(cam);
-  }
-  return out;
-}
+std::vector<RenderCamera> cameras(const RawMesh& m, int size) { return three_fixed_eyes(m, size, size); }
 
 struct Frame {
   std::vector<std::uint8_t> rgba, stencil;

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "geom/gilbert_closest_point.h"
+#include "mesh/mesh_measures.h"
 #include "mesh/vertex_normals.h"
 #include "silhouette/forest_builder.h"
 #include "stencil/contours.h"
@@ -376,6 +377,21 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   g_coarse.end();
   st.gpu_coarse_ms = g_coarse.ms();
   return st;
+}
+
+std::vector<RenderCamera> three_fixed_eyes(const RawMesh& mesh, int width, int height) {
+  const BoundingBox b = bounding_box(mesh);
+  const glm::dvec3 c(b.centre()[0], b.centre()[1], b.centre()[2]);
+  const double r = 0.5 * b.diagonal();
+  std::vector<RenderCamera> out;
+  for (const glm::dvec3 d : {glm::dvec3(0.3, 0.5, 1.0), glm::dvec3(-1.0, 0.2, -0.4), glm::dvec3(0.1, -1.0, 0.3)}) {
+    RenderCamera cam;
+    cam.eye = c + 3.0 * r * glm::normalize(d);
+    cam.target = c;
+    cam.width = width, cam.height = height;
+    out.push_back(cam);
+  }
+  return out;
 }
 
 }  // namespace silclip

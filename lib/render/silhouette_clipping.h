@@ -93,6 +93,11 @@ void destroy_scene(SilhouetteClippingScene& scene);
 // the caller to read (and colours nothing); Contours draws each contour loop in its own colour.
 FrameStats render_frame(SilhouetteClippingScene& scene, RenderMode mode, const RenderCamera& camera);
 
+// The three eyes the benchmarks (silclip bench, scripts/render_table.py) and the GL tests draw
+// from: 3 bounding radii (DESIGN.md's distance) from the bounding-box centre, in the fixed
+// directions (0.3, 0.5, 1), (−1, 0.2, −0.4), (0.1, −1, 0.3), looking at the centre.
+std::vector<RenderCamera> three_fixed_eyes(const RawMesh& mesh, int width, int height);
+
 // The camera's matrices for positions relative to `origin`.
 glm::mat4 camera_model_view(const RenderCamera& c, const glm::dvec3& origin);
 glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& scene_centre, double scene_radius);
