@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
@@ -62,6 +63,7 @@ struct App {
   Session* session = nullptr;
 
   ~App() {
+    finish_export();
     platform.uninstall();
     destroy_views(views);
     if (session) session->release_gl();
@@ -225,10 +227,24 @@ struct App {
   }
 
   // File ▸ Export: the current hull level with its bake as binary glTF, once the level is baked
-  // (the bake is started here when no panel asked for it yet).
+  // (the bake is started here when no panel asked for it yet). The tangent-space map, the PNGs
+  // and the write (0.1–0.3 s at 500–1000 faces) run on a worker with copies of the hull and its
+  // bake, so the window stays responsive and the slider may move meanwhile.
   bool export_pending = false;
+  std::thread export_thread;
+  std::atomic<bool> export_done{false};
+  std::string export_message;  // the worker's result, read once export_done
+
+  void finish_export() {
+    if (export_thread.joinable()) export_thread.join();
+  }
+
   void export_when_baked() {
-    if (!export_pending || !session->ready()) return;
+    if (export_thread.joinable() && export_done.load()) {
+      export_thread.join();
+      saved_message = export_message;
+    }
+    if (!export_pending || !session->ready() || export_thread.joinable()) return;
     const BakeResult* bake = session->bake();
     if (!bake) {
       if (session->bake_failed()) {
@@ -241,13 +257,21 @@ struct App {
       return;
     }
     export_pending = false;
-    try {
-      const std::string path = next_output_path(".glb");
-      write_baked_hull_glb(path, session->coarse(), *bake, model_base_name());
-      saved_message = "saved " + path;
-    } catch (const std::exception& e) {
-      saved_message = std::string("not exported: ") + e.what();
-    }
+    const std::string path = next_output_path(".glb");
+    auto coarse = std::make_shared<const RawMesh>(session->coarse());
+    auto maps = std::make_shared<const BakeResult>(*bake);
+    const std::string name = model_base_name();
+    saved_message = "exporting " + path;
+    export_done = false;
+    export_thread = std::thread([this, path, coarse, maps, name] {
+      try {
+        write_baked_hull_glb(path, *coarse, *maps, name);
+        export_message = "saved " + path;
+      } catch (const std::exception& e) {
+        export_message = std::string("not exported: ") + e.what();
+      }
+      export_done = true;
+    });
   }
 
   void build_frame(GLFWwindow* win) {
@@ -420,6 +444,7 @@ int run_workbench(const WorkbenchOptions& o) {
           }
         }
       } catch (const std::exception& e) {
+        app.finish_export();
         bool pending = app.session->any_work_pending();
         for (auto& r : app.retired) pending = pending || r->any_work_pending();
         if (pending) leave_now(e.what());
@@ -432,6 +457,7 @@ int run_workbench(const WorkbenchOptions& o) {
       glfwSetDropCallback(win, nullptr);
       // Closed while hulls, a forest, a bake or a nesting check are still running (the layout
       // is saved above): waiting for them would freeze the closing window.
+      app.finish_export();  // a fraction of a second: its file is not left half-made
       bool pending = app.session->any_work_pending();
       for (auto& r : app.retired) pending = pending || r->any_work_pending();
       if (pending) leave_now(nullptr);

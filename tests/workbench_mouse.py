@@ -106,7 +106,9 @@ def main():
     g = w.wait_for(lambda g: "Export the hull as glTF (.glb)" in g["item"], "the File menu")
     time.sleep(0.2)
     w.click(center(w.read()["item"]["Export the hull as glTF (.glb)"]))
-    g = w.wait_for(lambda g: g["state"].get("saved", "").endswith(".glb"), "the glTF exported")
+    # "exporting PATH" while the worker writes it, then "saved PATH".
+    g = w.wait_for(lambda g: g["state"].get("saved", "").startswith("saved ") and g["state"]["saved"].endswith(".glb"),
+                   "the glTF exported")
     exported = os.path.join(out, g["state"]["saved"][len("saved "):])
     with open(exported, "rb") as f:
         if f.read(4) != b"glTF":
