@@ -176,8 +176,8 @@ void panel_image(Context& ctx, DemoState& s) {
 // Speed against size, the paper's Figure 9 as measured here (docs/benchmarks.md), log-log.
 void panel_plots(Context& ctx, DemoState&) {
   static const double kSil[] = {126, 574, 1848, 3026, 3416};
-  static const double kTree[] = {1.5, 10.2, 35.5, 65.2, 106.9};
-  static const double kBrute[] = {2.0, 11.4, 46.0, 100.3, 223.6};
+  static const double kTree[] = {1.7, 10.3, 38.1, 74.1, 104.8};
+  static const double kBrute[] = {2.3, 13.6, 57.1, 123.2, 174.6};
   PlotAxes axes;
   axes.x_label = "silhouette edges";
   axes.y_label = "us per view";
