@@ -37,12 +37,14 @@ int cmd_silhouette(const Args& argv) {
                                    {{"--views", true}, {"--seed", true}, {"--close-holes", false},
                                     {"--split-vertices", false}, {"--json", false}, {"--faces", true},
                                     {"--eye", true}, {"--output", true}, {"--adversarial", true},
-                                    {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true}});
+                                    {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true},
+                                    {"--orbit", false}});
   if (a.positional.size() != 1) throw InputError("silhouette needs exactly one MODEL; see silclip silhouette --help");
   const bool one_view = a.has("--eye");
   if (one_view && !a.has("--output")) throw InputError("silhouette --eye needs -o EDGES.obj; see silclip silhouette --help");
   if (!one_view && a.has("--output")) throw InputError("silhouette -o needs --eye x,y,z (one view); see silclip silhouette --help");
   if (one_view && a.has("--views")) throw InputError("silhouette takes either --eye or --views, not both");
+  if (one_view && a.flag("--orbit")) throw InputError("silhouette --orbit is for --views K (one turn in K steps), not --eye");
   double eye[3] = {0, 0, 0};
   if (one_view) parse_xyz("--eye", a.value("--eye"), eye);
   std::string out;
@@ -153,8 +155,10 @@ int cmd_silhouette(const Args& argv) {
     return same ? 0 : 1;
   }
 
-  const std::vector<double> eyes = random_view_eyes(sm.centre, sm.radius, static_cast<std::size_t>(views),
-                                                    static_cast<std::uint64_t>(seed));
+  const bool orbit = a.flag("--orbit");
+  const std::vector<double> eyes =
+      orbit ? orbit_view_eyes(sm.centre, sm.radius, static_cast<std::size_t>(views), static_cast<std::uint64_t>(seed))
+            : random_view_eyes(sm.centre, sm.radius, static_cast<std::size_t>(views), static_cast<std::uint64_t>(seed));
   const auto t_flat = Clock::now();
   const FlatForest clusters = flatten_forest(sm, build_flat_clusters(sm, static_cast<std::size_t>(cluster_faces)),
                                              static_cast<unsigned>(threads));
@@ -175,6 +179,7 @@ int cmd_silhouette(const Args& argv) {
   const double tree_ns = median(tree.ns), brute_ns = median(bf.ns), flat_ns = median(fl.ns);
   j["views"] = views;
   j["seed"] = seed;
+  j["view_path"] = orbit ? "orbit" : "random";
   j["silhouette_edges_avg"] = tree.silhouette;
   j["tested_edges_avg"] = tree.tested_edges;
   j["tested_nodes_avg"] = tree.tested_nodes;

@@ -107,6 +107,8 @@ const char* kSilhouetteUsage =
     "\n"
     "  --views K          random views (default 1000)\n"
     "  --seed S           the views' seed (default 1)\n"
+    "  --orbit            the K views one after the other on one great circle at 3R, a turn in\n"
+    "                     K steps (what an interactive session sees), instead of random\n"
     "  --adversarial A    about A extra views built to be hard (on face planes, a hair off\n"
     "                     the surface, very far, on cone boundaries); checked, not timed\n"
     "                     (default 1000)\n"

@@ -13,6 +13,18 @@ using silclip_test::run_silclip;
 using silclip_test::temp_dir;
 using silclip_test::write_file;
 
+TEST(CliSilhouette, AnOrbitOfViewsIsExactToo) {
+  const auto r = run_silclip("silhouette builtin:sphere --views 360 --orbit --adversarial 0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["view_path"], "orbit");
+  EXPECT_EQ(j["mismatched_views"], 0);
+  EXPECT_GT(j["silhouette_edges_avg"].get<double>(), 0);
+  const auto bad = run_silclip("silhouette builtin:sphere --eye 0,0,5 --orbit -o x.obj");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--orbit"), std::string::npos) << bad.err;
+}
+
 TEST(CliSilhouette, StatisticsOverRandomViews) {
   const auto r = run_silclip("silhouette builtin:sphere --views 300 --adversarial 300 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

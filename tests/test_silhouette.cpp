@@ -309,6 +309,28 @@ TEST(RandomViews, OnTheThreeRadiusSphereAndSeeded) {
   EXPECT_NE(a, random_view_eyes(c, 2.0, 100, 10));
 }
 
+TEST(RandomViews, AnOrbitIsOneTurnOfEqualStepsAt3R) {
+  const double c[3] = {1, -2, 3};
+  const std::size_t k = 360;
+  const std::vector<double> e = orbit_view_eyes(c, 2.0, k, 5);
+  ASSERT_EQ(e.size(), 3 * k);
+  double normal[3] = {0, 0, 0};  // of the circle's plane, from the first two eyes
+  const double* p0 = &e[0];
+  const double* p1 = &e[3];
+  const double a[3] = {p0[0] - c[0], p0[1] - c[1], p0[2] - c[2]}, b[3] = {p1[0] - c[0], p1[1] - c[1], p1[2] - c[2]};
+  normal[0] = a[1] * b[2] - a[2] * b[1], normal[1] = a[2] * b[0] - a[0] * b[2], normal[2] = a[0] * b[1] - a[1] * b[0];
+  for (std::size_t i = 0; i < k; ++i) {
+    const double d[3] = {e[3 * i] - c[0], e[3 * i + 1] - c[1], e[3 * i + 2] - c[2]};
+    EXPECT_NEAR(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), 6.0, 1e-12);
+    EXPECT_NEAR(d[0] * normal[0] + d[1] * normal[1] + d[2] * normal[2], 0.0, 1e-9) << "eye " << i << " off the circle";
+    const double* q = &e[3 * ((i + 1) % k)];
+    const double step = std::sqrt((q[0] - e[3 * i]) * (q[0] - e[3 * i]) + (q[1] - e[3 * i + 1]) * (q[1] - e[3 * i + 1]) +
+                                  (q[2] - e[3 * i + 2]) * (q[2] - e[3 * i + 2]));
+    EXPECT_NEAR(step, 2 * 6.0 * std::sin(M_PI / k), 1e-9);  // the chord of 1 degree, the last back to the first
+  }
+  EXPECT_NE(e, orbit_view_eyes(c, 2.0, k, 6));
+}
+
 TEST(SilhouetteForest, SharedModelsExact) {
   SILCLIP_REQUIRE_SHARED(bunny, "stanford-bunny.obj");
   SILCLIP_REQUIRE_SHARED(fandisk, "fandisk.obj");

@@ -15,4 +15,11 @@ namespace silclip {
 std::vector<double> random_view_eyes(const double centre[3], double radius, std::size_t count, std::uint64_t seed,
                                      double distance_in_radii = 3.0);
 
+// The coherent alternative, for measuring what an interactive session sees: `count` eyes one
+// after the other on one great circle of the same sphere, a whole turn in equal steps (360° /
+// count apart), about an axis drawn from `seed` as random_view_eyes draws an eye. Not the
+// statistics' distribution: `silclip silhouette --orbit` reports it beside the random one.
+std::vector<double> orbit_view_eyes(const double centre[3], double radius, std::size_t count, std::uint64_t seed,
+                                    double distance_in_radii = 3.0);
+
 }  // namespace silclip
