@@ -8,6 +8,7 @@
 #include "bake_inputs.h"
 #include "cli_args.h"
 #include "commands.h"
+#include "json_output.h"
 #include "hull/progressive_hull.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
@@ -88,7 +89,7 @@ int cmd_bake(const Args& argv) {
   j["output"] = dir.string();
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json"))
-    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    print_json(j);
   else
     std::printf("baked %s onto its %zu-face hull (%s sampler): %dx%d atlas, %zu texels in %.3f s, %.1f%% fallback, "
                 "%zu discontinuities -> %s\n",

@@ -22,6 +22,7 @@
 #include "bake/bake_maps.h"
 #include "cli_args.h"
 #include "commands.h"
+#include "json_output.h"
 #include "gl_context.h"
 #include "hull/progressive_hull.h"
 #include "mesh/input_error.h"
@@ -80,14 +81,7 @@ Drawn draw(SilhouetteClippingScene& scene, RenderMode mode, const RenderCamera& 
     glFinish();
   }
   Drawn d;
-  d.median = runs.back();
-  for (double FrameStats::*field : {&FrameStats::cpu_extract_ms, &FrameStats::cpu_contours_ms, &FrameStats::cpu_fans_ms,
-                                    &FrameStats::cpu_hull_test_ms, &FrameStats::gpu_original_ms, &FrameStats::gpu_stencil_ms,
-                                    &FrameStats::gpu_coarse_ms, &FrameStats::gpu_antialias_ms}) {
-    std::vector<double> v;
-    for (const FrameStats& r : runs) v.push_back(r.*field);
-    d.median.*field = median(v);
-  }
+  d.median = median_frame_stats(runs);
   d.rgba = read_rgba(target);
   return d;
 }
@@ -404,7 +398,7 @@ int cmd_bench(const Args& argv) {
   out["time_s"] = seconds_since(t0);
   out["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json"))
-    std::printf("%s\n", out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    print_json(out);
   else
     print_tables(out, render);
   bool exact = true;

@@ -8,6 +8,7 @@
 #include "bake_inputs.h"
 #include "cli_args.h"
 #include "commands.h"
+#include "json_output.h"
 #include "hull/progressive_hull.h"
 #include "io/atomic_file.h"
 #include "io/baked_hull_gltf.h"
@@ -31,12 +32,8 @@ int cmd_export(const Args& argv) {
   const double hull_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_hull).count();
   const BakeResult r = bake_maps(lm.mesh, coarse, in.options);
   const auto t_write = std::chrono::steady_clock::now();
-  // The mesh's name in the file: the model's, in ASCII (glTF's JSON is UTF-8, a file name may
-  // not be).
-  std::string name = std::filesystem::path(lm.report.source).stem().string();
-  for (char& c : name)
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e || c == '"' || c == '\\') c = '_';
-  const std::string glb = baked_hull_glb(coarse, r, name.empty() ? "silclip" : name);
+  const std::string name = std::filesystem::path(lm.report.source).stem().string();
+  const std::string glb = baked_hull_glb(coarse, r, name);
   write_text_atomically(out, glb);
   const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_write).count();
 
@@ -58,7 +55,7 @@ int cmd_export(const Args& argv) {
   j["output"] = out;
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json"))
-    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    print_json(j);
   else
     std::printf("exported %s's %zu-face hull with its %dx%d %s -> %s (%zu bytes)\n", lm.report.source.c_str(),
                 coarse.face_count(), r.layout.width, r.layout.height,

@@ -4,6 +4,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "json_output.h"
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/input_error.h"
@@ -96,7 +97,7 @@ int cmd_hull(const Args& argv) {
   j["output"] = out;
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json")) {
-    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    print_json(j);
   } else {
     std::printf("%s hull of %s: %zu faces, %zu vertices, volume %.6g (original %.6g, ratio %.4f), %zu collapses in %.3f s -> %s\n",
                 ho.inner ? "inner" : "outer", lm.report.source.c_str(), coarse.face_count(), coarse.vertex_count(),

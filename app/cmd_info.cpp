@@ -4,6 +4,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "json_output.h"
 #include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/self_intersections.h"
@@ -63,7 +64,7 @@ int cmd_info(const Args& argv) {
   j["peak_rss_mb"] = peak_rss_mb();
 
   if (a.flag("--json")) {
-    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    print_json(j);
     return 0;
   }
   std::printf("%s\n", r.source.c_str());

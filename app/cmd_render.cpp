@@ -11,6 +11,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "json_output.h"
 #include "gl_context.h"
 #include "hull/progressive_hull.h"
 #include "bake/bake_maps.h"
@@ -159,17 +160,7 @@ int cmd_render(const Args& argv) {
       runs.push_back(render_frame(scene, mode, cam));
       glFinish();
     }
-    fs = runs.back();
-    auto median_of = [&](double FrameStats::*field) {
-      std::vector<double> v;
-      for (const FrameStats& r : runs) v.push_back(r.*field);
-      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-      return v[v.size() / 2];
-    };
-    for (double FrameStats::*field : {&FrameStats::cpu_extract_ms, &FrameStats::cpu_contours_ms, &FrameStats::cpu_fans_ms,
-                                      &FrameStats::cpu_hull_test_ms, &FrameStats::gpu_original_ms, &FrameStats::gpu_stencil_ms,
-                                      &FrameStats::gpu_coarse_ms, &FrameStats::gpu_antialias_ms})
-      fs.*field = median_of(field);
+    fs = median_frame_stats(runs);
     std::vector<std::uint8_t> rgba = read_rgba(target);
     if (mode == RenderMode::Stencil && !fs.fallback) {
       const std::vector<std::uint8_t> stencil = read_stencil(target);
@@ -245,7 +236,7 @@ int cmd_render(const Args& argv) {
   j["output"] = out;
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json"))
-    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    print_json(j);
   else
     std::printf("%s of %s (%s): %zu silhouette edges, %zu contours, %zu loops, %zu fan triangles%s -> %s\n",
                 render_mode_name(mode), lm.report.source.c_str(), needs_hull ? (std::to_string(coarse.face_count()) + "-face hull").c_str() : "original",

@@ -10,6 +10,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "json_output.h"
 #include "hull/progressive_hull.h"
 #include "io/atomic_file.h"
 #include "mesh/input_error.h"
@@ -148,7 +149,7 @@ int cmd_silhouette(const Args& argv) {
     j["output"] = out;
     j["peak_rss_mb"] = peak_rss_mb();
     if (a.flag("--json"))
-      std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+      print_json(j);
     else
       std::printf("%zu silhouette edges (%zu edges and %zu nodes tested, %s brute force) -> %s\n", n, st.tested_edges,
                   st.tested_nodes, same ? "same as" : "DIFFERENT FROM", out.c_str());
@@ -204,7 +205,7 @@ int cmd_silhouette(const Args& argv) {
                {"mismatched_views", flat_mismatched}};
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json")) {
-    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    print_json(j);
   } else {
     std::printf("%s: %zu faces, %zu edges; forest of %zu nodes (%zu roots) built in %.2f s, %.1f MB\n",
                 lm.report.source.c_str(), sm.face_count(), sm.edge_count(), flat.nodes, flat.roots, build_s,

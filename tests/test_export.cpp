@@ -18,6 +18,7 @@
 #include "hull/progressive_hull.h"
 #include "io/baked_hull_gltf.h"
 #include "mesh/builtin_models.h"
+#include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
 #include "test_support.h"
 
@@ -227,7 +228,22 @@ TEST(BakedHullGltf, ABakeOfAnotherHullIsRefused) {
   const RawMesh coarse = outer_hull_mesh(sphere_model(), 100);
   BakeResult other;
   other.layout = build_atlas_layout(50, 16);
-  EXPECT_THROW(baked_hull_glb(coarse, other, "x"), std::exception);
+  EXPECT_THROW(baked_hull_glb(coarse, other, "x"), InputError);
+  BakeResult wrong_maps;  // the right layout, maps of another size
+  wrong_maps.layout = build_atlas_layout(coarse.face_count(), 16);
+  wrong_maps.normals.assign(3, 0.0f);
+  EXPECT_THROW(baked_hull_glb(coarse, wrong_maps, "x"), InputError);
+}
+
+TEST(BakedHullGltf, NamesAreWrittenAsPrintableAscii) {
+  // A name made of a file name's bytes, not UTF-8: nlohmann would throw on it.
+  const RawMesh coarse = outer_hull_mesh(sphere_model(), 100);
+  BakeResult fake;
+  fake.layout = build_atlas_layout(coarse.face_count(), 16);
+  fake.normals.assign(3 * static_cast<std::size_t>(fake.layout.width) * fake.layout.height, 0.0f);
+  const tinygltf::Model m = read_glb(baked_hull_glb(coarse, fake, "caf\xe9\n"));
+  EXPECT_EQ(m.meshes.at(0).name, "caf__");
+  EXPECT_EQ(read_glb(baked_hull_glb(coarse, fake, "")).meshes.at(0).name, "silclip");
 }
 
 TEST(CliExport, WritesAGlbThatSilclipReadsBack) {

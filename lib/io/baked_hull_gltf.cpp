@@ -70,9 +70,19 @@ struct BinaryChunk {
   }
 };
 
+// glTF's JSON is UTF-8 and a file name (where names come from) need not be: printable ASCII
+// only, the rest '_'.
+std::string ascii_name(const std::string& name) {
+  std::string out = name.empty() ? "silclip" : name;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '_';
+  return out;
+}
+
 }  // namespace
 
-std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const std::string& name) {
+std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const std::string& given_name) {
+  const std::string name = ascii_name(given_name);
   const AtlasLayout& L = bake.layout;
   const std::size_t nf = coarse.face_count();
   if (L.face_count() != nf || nf == 0)

@@ -17,7 +17,8 @@
 
 namespace silclip {
 
-// The GLB file's bytes. name: the mesh's and node's name (UTF-8). Throws InputError when the
+// The GLB file's bytes. name: the mesh's and node's name (bytes outside printable ASCII become
+// '_', so any file name will do). Throws InputError when the
 // bake does not belong to this hull (another face count, maps of another size) or a PNG cannot
 // be encoded.
 std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const std::string& name);

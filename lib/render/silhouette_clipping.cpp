@@ -1,6 +1,7 @@
 // silclip — one frame of silhouette clipping (see silhouette_clipping.h).
 #include "render/silhouette_clipping.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -392,6 +393,20 @@ std::vector<RenderCamera> three_fixed_eyes(const RawMesh& mesh, int width, int h
     out.push_back(cam);
   }
   return out;
+}
+
+FrameStats median_frame_stats(const std::vector<FrameStats>& runs) {
+  if (runs.empty()) return {};
+  FrameStats m = runs.back();
+  std::vector<double> v(runs.size());
+  for (double FrameStats::*field : {&FrameStats::cpu_extract_ms, &FrameStats::cpu_contours_ms, &FrameStats::cpu_fans_ms,
+                                    &FrameStats::cpu_hull_test_ms, &FrameStats::gpu_original_ms, &FrameStats::gpu_stencil_ms,
+                                    &FrameStats::gpu_coarse_ms, &FrameStats::gpu_antialias_ms}) {
+    for (std::size_t i = 0; i < runs.size(); ++i) v[i] = runs[i].*field;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    m.*field = v[v.size() / 2];
+  }
+  return m;
 }
 
 }  // namespace silclip

@@ -93,6 +93,10 @@ void destroy_scene(SilhouetteClippingScene& scene);
 // the caller to read (and colours nothing); Contours draws each contour loop in its own colour.
 FrameStats render_frame(SilhouetteClippingScene& scene, RenderMode mode, const RenderCamera& camera);
 
+// Several runs of one frame as one: the last run's counts and flags, the median of each time
+// (render --frames K and bench: the first runs pay for uploads and shader compiles).
+FrameStats median_frame_stats(const std::vector<FrameStats>& runs);
+
 // The three eyes the benchmarks (silclip bench, scripts/render_table.py) and the GL tests draw
 // from: 3 bounding radii (DESIGN.md's distance) from the bounding-box centre, in the fixed
 // directions (0.3, 0.5, 1), (−1, 0.2, −0.4), (0.1, −1, 0.3), looking at the centre.
