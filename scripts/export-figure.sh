@@ -2,7 +2,9 @@
 # docs/figures/export_threejs.png: `silclip export` of the closed bunny (500 faces) and of spot
 # with its texture (1000 faces), drawn by three.js in headless Chromium (software WebGL):
 # an independent viewer reading the GLB's tangent-space normal map.
-# Needs chromium (Debian package), npm (three is fetched into a temporary folder) and ImageMagick.
+# Then the Khronos glTF validator's verdict on both files (errors, warnings), which the docs quote.
+# Needs chromium (Debian package), npm (three and gltf-validator are fetched into a temporary
+# folder), node and ImageMagick.
 # Usage: SILCLIP_DATA_DIR=../shared/models scripts/export-figure.sh BUILD
 set -euo pipefail
 bin="$(cd "${1:-build}" && pwd)/bin/silclip"
@@ -11,7 +13,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 work="$(mktemp -d)"
 trap 'kill $server 2>/dev/null || true; rm -rf "$work"' EXIT
 cd "$work"
-npm install --silent --prefix "$work/npm" three@0.160.0 >/dev/null
+npm install --silent --prefix "$work/npm" three@0.160.0 gltf-validator@2.0.0-dev.3.10 >/dev/null
 ln -s "$work/npm/node_modules/three" three
 cp "$here/threejs/view.html" .
 "$bin" export "$data/stanford-bunny.obj" --close-holes --faces 500 -o bunny.glb 2>/dev/null
@@ -34,3 +36,14 @@ shoot spot.glb 1.6,0.5,-2.2 spot.png
 out="$here/../docs/figures/export_threejs.png"
 convert bunny.png spot.png -append -resize 900x "$out.tmp.png" && mv "$out.tmp.png" "$out"
 echo "wrote $out"
+cat > validate.js <<'JS'
+const v = require(process.argv[2]); const fs = require('fs');
+(async () => {
+  for (const f of process.argv.slice(3)) {
+    const r = await v.validateBytes(new Uint8Array(fs.readFileSync(f)));
+    console.log(`${f}: ${r.issues.numErrors} errors, ${r.issues.numWarnings} warnings, ${r.issues.numInfos} infos`);
+    if (r.issues.numErrors + r.issues.numWarnings) process.exitCode = 1;
+  }
+})();
+JS
+node validate.js "$work/npm/node_modules/gltf-validator" bunny.glb spot.glb
