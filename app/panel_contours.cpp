@@ -17,18 +17,6 @@
 #include "workbench_panels.h"
 
 namespace silclip {
-namespace {
-
-// How many loops decompose_loops makes of one contour of n edges: halves at m = n / 2 of
-// m + 1 and n - m + 1 edges (each closed by the chord), until none is longer than `limit`.
-std::size_t loops_of(std::size_t n, std::size_t limit) {
-  if (limit < 3 || n <= limit) return 1;
-  const std::size_t m = n / 2;
-  return loops_of(m + 1, limit) + loops_of(n - m + 1, limit);
-}
-
-}  // namespace
-
 void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
@@ -111,7 +99,7 @@ void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
       std::snprintf(buf, sizeof buf, "%zu", len);
       ui::text(ctx, buf);
       ui::table_next_column(ctx);
-      std::snprintf(buf, sizeof buf, "%zu", loops_of(len, sc.max_loop_length));
+      std::snprintf(buf, sizeof buf, "%zu", loops_after_split(len, sc.max_loop_length));
       ui::text(ctx, buf);
     }
     clip.end();

@@ -266,6 +266,10 @@ TEST(LoopDecomposition, EveryLoopShortAndTwoChordEdgesPerSplit) {
   for (std::size_t max_len : {3u, 4u, 7u, 16u, 64u, 5000u}) {
     const Contours out = decompose_loops(in, max_len);
     const std::size_t splits = out.loops() - in.loops();
+    // The count without the loops (the Contours panel's table) is what the split makes.
+    std::size_t predicted = 0;
+    for (std::size_t k = 0; k < in.loops(); ++k) predicted += loops_after_split(in.loop_size(k), max_len);
+    EXPECT_EQ(predicted, out.loops()) << "max " << max_len;
     EXPECT_EQ(out.edge_count(), in.edge_count() + 2 * splits) << "max " << max_len;
     for (std::size_t k = 0; k < out.loops(); ++k) {
       EXPECT_LE(out.loop_size(k), max_len);

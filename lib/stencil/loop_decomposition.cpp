@@ -52,4 +52,10 @@ Contours decompose_loops(const Contours& contours, std::size_t max_loop_length) 
   return out;
 }
 
+std::size_t loops_after_split(std::size_t n, std::size_t limit) {
+  if (limit < 3 || n <= limit) return 1;
+  const std::size_t m = n / 2;  // the halves split_into makes
+  return loops_after_split(m + 1, limit) + loops_after_split(n - m + 1, limit);
+}
+
 }  // namespace silclip

@@ -19,4 +19,8 @@ namespace silclip {
 // Throws std::invalid_argument when max_loop_length < 3 (a loop of 3 cannot be split further).
 Contours decompose_loops(const Contours& contours, std::size_t max_loop_length);
 
+// How many loops that split makes of one loop of `edges` edges (1 when max_loop_length < 3:
+// no decomposition), without making them.
+std::size_t loops_after_split(std::size_t edges, std::size_t max_loop_length);
+
 }  // namespace silclip
