@@ -374,6 +374,49 @@ TEST(UiCore, LongTextInAFieldScrollsToKeepTheCursorInView) {
   EXPECT_EQ(path, "/a/very/long/path/to/some/folder/of/meshes/and/then/the/stanford-bunny-closed.obj");
 }
 
+TEST(UiCore, CharactersTypedInTheFrameOfEnterArePartOfTheCommittedText) {
+  // A slow frame can collect the last characters and Enter together: they are committed with
+  // the rest (the workbench mouse test once opened "builtin:sphere?level=" for "...level=3").
+  Harness h;
+  std::string path = "old";
+  auto run = [&] {
+    h.frame([&] {
+      ui::input_text(h.ctx, "path", &path);
+      h.record();
+    });
+  };
+  run();
+  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
+  run();
+  h.mouse(true);
+  run();
+  h.mouse(false);
+  run();
+  h.ctx.input.text = "builtin:sphere?level=";
+  run();
+  h.ctx.input.text = "3";
+  h.key(ui::Key::Enter, true);
+  run();
+  h.key(ui::Key::Enter, false);
+  EXPECT_EQ(path, "builtin:sphere?level=3");
+  EXPECT_EQ(h.ctx.text_edit.id, 0u) << "committed";
+
+  // Likewise a click outside the field in the frame of the last character.
+  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
+  run();
+  h.mouse(true);
+  run();
+  h.mouse(false);
+  run();
+  h.ctx.input.text = "x";
+  h.move(h.last_rect.x1 + 300.0f, h.last_rect.y1 + 200.0f);
+  h.mouse(true);
+  run();
+  h.mouse(false);
+  run();
+  EXPECT_EQ(path, "x") << "the selected text was replaced by the typed character, then committed";
+}
+
 // ---------------------------------------------------------------------------------------------
 // IDs
 

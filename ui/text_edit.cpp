@@ -42,12 +42,6 @@ TextEditResult text_edit_field(Context& ctx, Id id, const Rect& frame, bool nume
     te.id = 0;
     return TextEditResult::Cancelled;
   }
-  if (ctx.key_pressed(Key::Enter) ||
-      (ctx.mouse_pressed(kMouseLeft) && !frame.contains(ctx.mouse_pos()))) {
-    te.id = 0;
-    return TextEditResult::Committed;
-  }
-
   auto clear_selection_for_edit = [&] {
     if (te.select_all) {
       te.buffer.clear();
@@ -102,6 +96,14 @@ TextEditResult text_edit_field(Context& ctx, Id id, const Rect& frame, bool nume
   }
   if (ctx.key_pressed(Key::Home)) te.cursor = 0, te.select_all = false;
   if (ctx.key_pressed(Key::End)) te.cursor = te.buffer.size(), te.select_all = false;
+
+  // Commit after this frame's typing: one slow frame can hold the last characters and Enter
+  // together (a fast typist, or xdotool under load), and those characters belong to the value.
+  if (ctx.key_pressed(Key::Enter) ||
+      (ctx.mouse_pressed(kMouseLeft) && !frame.contains(ctx.mouse_pos()))) {
+    te.id = 0;
+    return TextEditResult::Committed;
+  }
 
   // Draw: frame, selection, text, cursor bar.
   const Style& m = ctx.metrics();
