@@ -391,8 +391,11 @@ TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   EXPECT_FALSE(ctx.input.ctrl);
   platform.on_mouse_button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_PRESS, GLFW_MOD_SHIFT);
   EXPECT_TRUE(ctx.input.shift);
-  platform.on_char(0xE9);  // é
+  platform.on_char(0xE9);  // é: queued, it is the next frame's text
+  EXPECT_EQ(ctx.input.text, "");
+  platform.new_frame();
   EXPECT_EQ(ctx.input.text, "\xc3\xa9");
+  ctx.input.text.clear();
   platform.on_scroll(0.0, -2.0);
   EXPECT_EQ(ctx.input.wheel.y, -2.0f);
 
@@ -418,6 +421,45 @@ TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   EXPECT_EQ(ctx.input.display_size.y, static_cast<float>(fh));
   platform.uninstall();
   EXPECT_FALSE(static_cast<bool>(ctx.get_clipboard_text));
+}
+
+// Typing that one slow frame receives whole keeps its order: "ab", Backspace, "c", Enter edits
+// a field to "ac" and commits it (characters and key changes never share a frame).
+TEST_F(UiBackend, PlatformKeepsTheOrderOfCharactersAndKeys) {
+  ui::Context ctx;
+  ui::GlfwPlatform platform;
+  platform.install(ui_window(), &ctx);
+  std::string value = "old";
+  ui::Rect field;
+  auto frame = [&] {
+    platform.new_frame();
+    ctx.input.display_size = {400.0f, 300.0f};
+    ctx.begin_frame();
+    ui::begin_window(ctx, "Typing", {0.0f, 0.0f}, {300.0f, 200.0f});
+    ui::input_text(ctx, "name", &value);
+    field = ctx.current_window()->last_item;
+    ui::end_window(ctx);
+    ctx.end_frame();
+  };
+  ctx.input.mouse_pos = {5.0f, 5.0f};
+  frame();
+  ctx.input.mouse_pos = {field.x0 + 4.0f, (field.y0 + field.y1) * 0.5f};
+  platform.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+  platform.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
+  for (int i = 0; i < 3; ++i) frame();
+  ASSERT_NE(ctx.text_edit.id, 0u) << "the click opened the field for typing";
+
+  platform.on_char('a');
+  platform.on_char('b');
+  platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_PRESS, 0);
+  platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_RELEASE, 0);
+  platform.on_char('c');
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_PRESS, 0);
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_RELEASE, 0);
+  for (int i = 0; i < 8; ++i) frame();
+  EXPECT_EQ(value, "ac");
+  EXPECT_EQ(ctx.text_edit.id, 0u) << "Enter committed";
+  platform.uninstall();
 }
 
 namespace {

@@ -188,22 +188,30 @@ void GlfwPlatform::new_frame() {
   in.display_size = {static_cast<float>(fw), static_cast<float>(fh)};
   in.content_scale = forced_scale_ > 0.0f ? forced_scale_ : window_scale_;
 
-  // The queued transitions, oldest first; a slot's second change waits for the next frame, so
-  // begin_frame sees every press and every release (see the header).
+  // The queued events, oldest first, up to the first that must wait: a slot's second change (so
+  // begin_frame sees every press and every release), or a character after a key change or a key
+  // change after a character (their order would be lost). See the header.
   bool changed[kSlots] = {};
-  deferred_.clear();
-  for (const Event& e : queue_) {
-    if (changed[e.slot]) {
-      deferred_.push_back(e);
+  bool key_changed = false, typed = false;
+  std::size_t applied = 0;
+  for (; applied < queue_.size(); ++applied) {
+    const Event& e = queue_[applied];
+    if (e.slot == kCharSlot) {
+      if (key_changed) break;
+      utf8_append(in.text, e.codepoint);
+      typed = true;
       continue;
     }
+    const bool is_key = e.slot >= kMouseButtonCount;
+    if (changed[e.slot] || (is_key && typed)) break;
     bool* state = slot_state(e.slot);
     if (*state != e.down) {
       *state = e.down;
       changed[e.slot] = true;
+      key_changed |= is_key;
     }
   }
-  queue_.swap(deferred_);
+  queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(applied));
 
   // The cursor the UI asked for while building the previous frame (begin_frame resets it).
   if (ctx_->cursor != shown_cursor_) {
@@ -245,7 +253,7 @@ void GlfwPlatform::on_cursor_enter(int entered) {
   for (bool down : ctx_->input.mouse_down)
     if (down) return;
   for (const Event& e : queue_)
-    if (e.slot < kMouseButtonCount && e.down) return;
+    if (e.slot >= 0 && e.slot < kMouseButtonCount && e.down) return;
   ctx_->input.mouse_pos = {-1e30f, -1e30f};
 }
 
@@ -308,7 +316,7 @@ void GlfwPlatform::on_key(int key, int /*scancode*/, int action, int mods) {
 
 void GlfwPlatform::on_char(unsigned int codepoint) {
   if (!ctx_ || codepoint < 0x20 || codepoint == 0x7f) return;
-  utf8_append(ctx_->input.text, codepoint);
+  queue_.push_back({kCharSlot, false, codepoint});
 }
 
 void GlfwPlatform::on_content_scale(float xscale, float yscale) {

@@ -17,6 +17,10 @@
 // up the next; two clicks between frames become two clicks over four frames. Held buttons cost
 // no latency: the first change of each frame is applied at once. Key repeats (GLFW_REPEAT) are
 // queued as release + press, so a held Backspace repeats in the widgets (key_pressed).
+// Typed characters share the queue, because a frame's text and its keys carry no order: a key
+// change after characters in the same frame (or characters after a key change) waits for the
+// next frame, so "ab", Backspace, "c" still edits to "ac" when one slow frame receives it all.
+// Once an event waits, every later one waits too: what reaches a frame is a prefix of the queue.
 //
 // Callbacks are chained: install() remembers the callbacks the window had and calls them after
 // its own, so the application's handlers keep working. GLFW callbacks carry no user pointer
@@ -24,6 +28,7 @@
 // kept in a small table here; one platform per window.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "ui/context.h"
@@ -63,9 +68,11 @@ class GlfwPlatform {
 
   // --- called by the GLFW callbacks (public for them, not part of the API) ---
   struct Event {
-    int slot;   // 0..2 mouse buttons, 3.. ui::Key
+    int slot;   // 0..2 mouse buttons, 3.. ui::Key; kCharSlot: a typed character
     bool down;
+    std::uint32_t codepoint = 0;  // kCharSlot only
   };
+  static constexpr int kCharSlot = -1;
   void on_cursor_pos(double x, double y);
   void on_cursor_enter(int entered);
   void on_mouse_button(int button, int action, int mods);
@@ -95,8 +102,7 @@ class GlfwPlatform {
   GLFWwindow* window_ = nullptr;
   Context* ctx_ = nullptr;
   PreviousCallbacks previous_;
-  std::vector<Event> queue_;       // transitions not yet applied, oldest first
-  std::vector<Event> deferred_;    // scratch for new_frame
+  std::vector<Event> queue_;       // transitions and characters not yet applied, oldest first
   float forced_scale_ = 0.0f;
   float window_scale_ = 1.0f;      // from glfwGetWindowContentScale / its callback
   GLFWcursor* cursors_[static_cast<int>(Cursor::Count)] = {};
