@@ -94,8 +94,8 @@ struct App {
 
   // Files dropped on the window (GLFW's drop callback): the last one is opened next frame.
   std::vector<std::string> dropped;
-  // Sessions replaced while their worker still builds: kept until it ends (it cannot be
-  // interrupted), then freed.
+  // Sessions replaced while their worker still builds: cancelled, kept until the worker has
+  // stopped (within one step of its build) or a bake or nesting check has ended, then freed.
   std::vector<std::unique_ptr<Session>> retired;
 
   // Opens `path` in place of the current model (holes closed, since a dropped scan often has
@@ -115,6 +115,7 @@ struct App {
       return;
     }
     next->start();
+    current->cancel();  // its hulls or forest would only compete with the new model's
     if (current->any_work_pending()) {
       retired.push_back(std::move(current));
     } else {
@@ -192,6 +193,7 @@ struct App {
       g += std::string("state baked ") + (s.bake() ? "yes" : "no") + "\n";
     }
     g += "state saved " + saved_message + "\n";
+    g += "state retired " + std::to_string(retired.size()) + "\n";  // replaced models still working
     return g;
   }
 

@@ -78,18 +78,22 @@ void Session::prepare() {
     HullOptions ho;
     ho.target_faces = options_.coarsest;
     ho.outer = ho.inner = true;
+    ho.cancel = &cancel_;
     prep->hull = ProgressiveHull::build(prep->original, ho);
     hull_s = seconds_since(t0);
 
     stage_ = Stage::Forest;
     set_status("building the anchored-cone forest (paper 5)");
     t0 = std::chrono::steady_clock::now();
-    prep->forest = build_scene_forest(prep->original);
+    prep->forest = build_scene_forest(prep->original, &cancel_);
     forest_s = seconds_since(t0);
 
     prep_ = std::move(prep);
     set_status("uploading");
     stage_ = Stage::Scene;  // poll() takes it from here
+  } catch (const Cancelled&) {
+    set_status("cancelled");
+    stage_ = Stage::Failed;
   } catch (const std::exception& e) {
     set_status(e.what());
     stage_ = Stage::Failed;

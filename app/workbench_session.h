@@ -40,9 +40,13 @@ class Session {
 
   // Loads the model (throws InputError: missing file, garbage, an open mesh without
   // close_holes). start() then begins the background stages: call it once nothing else can
-  // fail (the window is open), since they cannot be interrupted.
+  // fail (the window is open).
   explicit Session(SessionOptions options);
   void start();
+  // Stops the hull and forest builds within a step (mesh/cancellation.h): the stage becomes
+  // Failed, the status "cancelled". For a session being replaced; a bake or a nesting check
+  // already running still ends on its own (seconds).
+  void cancel() { cancel_ = true; }
   // Frees the GL objects (context current); the destructor touches no GL.
   void release_gl();
   // True while the worker builds hulls or forest: leaving now means waiting for it.
@@ -116,6 +120,7 @@ class Session {
 
   SessionOptions options_;
   std::atomic<Stage> stage_{Stage::Loading};
+  CancelFlag cancel_{false};
   mutable std::mutex mutex_;
   std::string status_;  // under mutex_
   std::thread worker_;

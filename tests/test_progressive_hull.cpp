@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/builtin_models.h"
+#include "mesh/cancellation.h"
 #include "mesh/clean_mesh.h"
 #include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
@@ -246,4 +249,45 @@ TEST(ProgressiveHull, QualityGuardsRefuseAndCountButKeepNesting) {
   std::vector<int> valence(coarse.vertex_count(), 0);
   for (std::uint32_t v : coarse.triangles) ++valence[v];
   for (int d : valence) EXPECT_LE(d, 7);
+}
+
+// The application cancels the build of a model it no longer shows (mesh/cancellation.h): a flag
+// already set stops it at once, one set while it runs stops it within a step, and one never set
+// changes nothing.
+TEST(ProgressiveHull, ACancelledBuildThrowsAndAnUnsetFlagChangesNothing) {
+  const RawMesh small = make_icosphere(3);  // < 4096 edges: the first placements on one thread
+  const RawMesh large = make_icosphere(6);  // 122,880 edges: on several
+  for (const RawMesh* m : {&small, &large}) {
+    CancelFlag flag{true};
+    HullOptions o;
+    o.target_faces = 100;
+    o.outer = o.inner = true;
+    o.cancel = &flag;
+    EXPECT_THROW(ProgressiveHull::build(*m, o), Cancelled) << m->face_count() << " faces";
+  }
+  {
+    CancelFlag flag{false};
+    HullOptions o;
+    o.target_faces = 100;
+    o.outer = o.inner = true;
+    o.cancel = &flag;
+    std::thread stopper([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      flag = true;
+    });
+    // Uncancelled, this build takes seconds: the flag set after 50 ms must end it.
+    EXPECT_THROW(ProgressiveHull::build(large, o), Cancelled);
+    stopper.join();
+  }
+  CancelFlag never{false};
+  HullOptions o;
+  o.target_faces = 100;
+  o.outer = o.inner = true;
+  const ProgressiveHull a = ProgressiveHull::build(small, o);
+  o.cancel = &never;
+  const ProgressiveHull b = ProgressiveHull::build(small, o);
+  ASSERT_EQ(a.max_level(), b.max_level());
+  ASSERT_EQ(a.min_level(), b.min_level());
+  EXPECT_EQ(a.faces_at_level(a.max_level()), b.faces_at_level(b.max_level()));
+  EXPECT_EQ(a.faces_at_level(a.min_level()), b.faces_at_level(b.min_level()));
 }

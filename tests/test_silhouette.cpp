@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "geom/gilbert_closest_point.h"
@@ -342,3 +343,25 @@ TEST(SilhouetteForest, SharedModelsExact) {
 }
 
 }  // namespace
+
+// The application cancels the forest of a model it no longer shows (mesh/cancellation.h): the
+// greedy build and the cone computation both stop on the flag, and a flag never set changes
+// nothing.
+TEST(SilhouetteForest, ACancelledBuildThrowsAndAnUnsetFlagChangesNothing) {
+  const SilhouetteMesh m = make_silhouette_mesh(make_icosphere(4));
+  CancelFlag set{true}, never{false};
+  ForestBuildOptions o;
+  o.cancel = &set;
+  EXPECT_THROW(build_silhouette_forest(m, o), Cancelled);
+  const SilhouetteForest forest = build_silhouette_forest(m);
+  EXPECT_THROW(flatten_forest(m, forest, 1, &set), Cancelled);
+  EXPECT_THROW(flatten_forest(m, forest, 4, &set), Cancelled);
+  o.cancel = &never;
+  const SilhouetteForest same = build_silhouette_forest(m, o);
+  EXPECT_EQ(same.node_edges, forest.node_edges);
+  EXPECT_EQ(same.node_children, forest.node_children);
+  EXPECT_EQ(same.roots, forest.roots);
+  const FlatForest a = flatten_forest(m, forest), b = flatten_forest(m, forest, 0, &never);
+  ASSERT_EQ(a.stream.size(), b.stream.size());
+  EXPECT_EQ(0, std::memcmp(a.stream.data(), b.stream.data(), a.stream.size() * sizeof(StreamUnit)));
+}

@@ -14,6 +14,8 @@ the model's state, rewritten by the program when they change) and, like a person
   6. File > Save the viewport as PNG                 -> silclip-*.png appears in the working folder;
      File > Export the hull as glTF (.glb)           -> silclip-*.glb appears there, a glTF file;
   7. File > Open a model..., types a name, Enter     -> that model is loaded and prepared;
+     opens builtin:holes3, then another model while  -> holes3's build is cancelled: nothing of
+     holes3's hulls are still being built               it is left working ("state retired 0");
   8. File > Quit                                     -> the program ends with status 0.
 Screenshots of each step go to OUT_DIR for a person to look at. Exit 0 when every step held, 1
 otherwise, 77 (skipped) without xdotool.
@@ -129,6 +131,28 @@ def main():
                    "the other model open and ready", 90)
     shot("6-opened.png")
 
+    # 7b. A model replaced while its hulls are still being built: its build is cancelled, so it
+    # is freed at once (holes3's hulls and forest take half a minute and more here).
+    def open_model(name):
+        w.click(center(w.read()["item"]["File"]))
+        w.wait_for(lambda g: "Open a model..." in g["item"], "the File menu")
+        time.sleep(0.2)
+        w.click(center(w.read()["item"]["Open a model..."]))
+        w.wait_for(lambda g: "path" in g["item"], "the open dialog")
+        time.sleep(0.2)
+        w.click(center(w.read()["item"]["path"]))
+        time.sleep(0.2)
+        subprocess.run(["xdotool", "type", "--delay", "40", name], check=True)
+        subprocess.run(["xdotool", "key", "Return"], check=True)
+    open_model("builtin:holes3")
+    w.wait_for(lambda g: g["state"].get("model") == "builtin:holes3", "holes3 open", 60)
+    open_model("builtin:sphere?level=2")
+    g = w.wait_for(lambda g: g["state"].get("model") == "builtin:sphere?level=2" and g["state"].get("ready") == "1",
+                   "the sphere open and ready", 90)
+    t0 = time.time()
+    g = w.wait_for(lambda g: g["state"].get("retired") == "0", "holes3's cancelled build to stop", 20)
+    cancelled_after = time.time() - t0
+
     # 8. File > Quit.
     w.click(center(g["item"]["File"]))
     g = w.wait_for(lambda g: "Quit" in g["item"], "the File menu")
@@ -141,8 +165,9 @@ def main():
         fail("File > Quit did not end the program")
     if code != 0:
         fail("the program ended with %d: %s" % (code, w.proc.stderr.read()))
-    print("ok: orbited, moved to %d faces, nested, baked, saved %s, exported %s, opened another model, quit" %
-          (faces, os.path.basename(saved), os.path.basename(exported)))
+    print("ok: orbited, moved to %d faces, nested, baked, saved %s, exported %s, opened another model, "
+          "replaced holes3 while building (freed %.1f s after), quit" %
+          (faces, os.path.basename(saved), os.path.basename(exported), cancelled_after))
     print("screenshots in " + out)
     return 0
 

@@ -165,15 +165,22 @@ struct HullBuilder {
     std::vector<Placement> initial(ne);
     const unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
     if (threads == 1 || ne < 4096) {
-      for (std::size_t i = 0; i < ne; ++i) initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), scratch);
+      for (std::size_t i = 0; i < ne; ++i) {
+        if (i % 1024 == 0) throw_if_cancelled(opt.cancel);
+        initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), scratch);
+      }
     } else {
       std::vector<std::thread> pool;
       for (unsigned t = 0; t < threads; ++t)
         pool.emplace_back([&, t] {
           Scratch sc;
-          for (std::size_t i = t; i < ne; i += threads) initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), sc);
+          for (std::size_t i = t; i < ne; i += threads) {
+            if (i % 1024 < threads && cancel_requested(opt.cancel)) return;
+            initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), sc);
+          }
         });
       for (auto& th : pool) th.join();
+      throw_if_cancelled(opt.cancel);
     }
     for (std::size_t i = 0; i < ne; ++i) enqueue(TriMesh::EdgeHandle(static_cast<int>(i)), initial[i]);
   }
@@ -382,7 +389,8 @@ struct HullBuilder {
     }
     evaluate_all();
     std::size_t faces = m.n_faces();
-    while (faces > target_faces && !heap.empty()) {
+    for (std::size_t step = 0; faces > target_faces && !heap.empty(); ++step) {
+      if (step % 256 == 0) throw_if_cancelled(opt.cancel);
       const Entry top = heap.top();
       heap.pop();
       const auto h = TriMesh::HalfedgeHandle(static_cast<int>(top.halfedge));

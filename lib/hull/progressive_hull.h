@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "hull/collapse_record.h"
+#include "mesh/cancellation.h"
 #include "mesh/raw_mesh.h"
 
 namespace silclip {
@@ -33,6 +34,7 @@ struct HullOptions {
   std::size_t max_valence = 0;      // of the merged vertex
   double max_normal_change_deg = 0; // between a face before and after the collapse
   double box_edge_lengths = 4.0;    // LP box half-width, in multiples of the longest local edge
+  const CancelFlag* cancel = nullptr; // set from another thread: build() throws Cancelled
 };
 
 // Why collapses were refused (candidate evaluations, not distinct edges).

@@ -74,7 +74,8 @@ struct SceneForest {
   SilhouetteMesh silhouette_mesh;
   FlatForest forest;
 };
-SceneForest build_scene_forest(const RawMesh& original);
+// cancel: as in ForestBuildOptions (throws Cancelled).
+SceneForest build_scene_forest(const RawMesh& original, const CancelFlag* cancel = nullptr);
 
 // Builds the forest (CPU) and the GL objects. original and coarse must outlive the scene. With
 // `bake` (bake_maps of the same original and coarse), the coarse hull is drawn with its normal

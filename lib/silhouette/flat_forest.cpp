@@ -28,7 +28,8 @@ struct OrderedNode {
 
 }  // namespace
 
-FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& forest, unsigned threads) {
+FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& forest, unsigned threads,
+                          const CancelFlag* cancel) {
   FlatForest out;
   std::vector<OrderedNode> nodes;
   // Depth-first order, iteratively (adoption chains can be deep). source[i]: the forest node of
@@ -75,7 +76,7 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
     std::vector<std::uint32_t> stamp(mesh.face_count(), 0xffffffffu), faces;
     for (;;) {
       const std::size_t i = next.fetch_add(1);
-      if (i >= nn) break;
+      if (i >= nn || (i % 256 == 0 && cancel_requested(cancel))) break;
       OrderedNode& fn = nodes[i];
       const std::uint32_t end = fn.skip < nn ? nodes[fn.skip].edge_begin : static_cast<std::uint32_t>(ne);
       faces.clear();
@@ -104,6 +105,7 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+  throw_if_cancelled(cancel);  // the workers stopped early: the cones are incomplete
   out.nodes_without_cones = without.load();
   out.cones_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

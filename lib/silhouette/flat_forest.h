@@ -62,8 +62,10 @@ struct FlatForest {
 };
 
 // Flattens and computes every node's anchored cones over the faces of its subtree's edges, with
-// the build's axis as second candidate. threads = 0: all cores.
-FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& forest, unsigned threads = 0);
+// the build's axis as second candidate. threads = 0: all cores. cancel: as in
+// ForestBuildOptions (throws Cancelled).
+FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& forest, unsigned threads = 0,
+                          const CancelFlag* cancel = nullptr);
 
 // The directed silhouette edges for a local float eye (eye_to_local), packed as in
 // silhouette_mesh.h, written to out (room for every edge); returns how many. stats optional.

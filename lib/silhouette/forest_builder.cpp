@@ -294,7 +294,8 @@ struct Builder {
           if (x > e) push(static_cast<std::uint32_t>(e), x);
       }
     }
-    while (!heap.empty()) {
+    for (std::size_t step = 0; !heap.empty(); ++step) {
+      if (step % 256 == 0) throw_if_cancelled(opt.cancel);
       const Candidate c = heap.top();
       heap.pop();
       if (!is_root[c.a] || !is_root[c.b] || version[c.a] != c.va || version[c.b] != c.vb) {

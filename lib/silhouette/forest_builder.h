@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mesh/cancellation.h"
 #include "silhouette/silhouette_mesh.h"
 
 namespace silclip {
@@ -61,6 +62,7 @@ struct ForestBuildOptions {
   ConeEstimate estimate = ConeEstimate::SupportSet;
   ProbabilityModel probability = ProbabilityModel::FarField;
   std::size_t sample_views = 128;
+  const CancelFlag* cancel = nullptr;  // set from another thread: the build throws Cancelled
 };
 
 struct ForestBuildStats {
