@@ -1,5 +1,5 @@
 // silclip — the Stats panel: where a frame's time goes (CPU per step of paper 5-6, GPU per pass)
-// and the preprocessing, with the frame times of the last seconds as a plot.
+// and the preprocessing, with the time each of the last frames took to make as a plot.
 #include <algorithm>
 #include <cstdio>
 
@@ -12,8 +12,8 @@
 namespace silclip {
 
 void panel_stats(ui::Context& ctx, Session& s, ViewState& v) {
-  const float dt_ms = ctx.delta_time() * 1000.0f;
-  if (ctx.frame() > 1) v.frame_ms[v.frames++ % ViewState::kHistory] = dt_ms;
+  if (v.last_frame_ms >= 0.0f) v.frame_ms[v.frames++ % ViewState::kHistory] = v.last_frame_ms;
+  v.last_frame_ms = -1.0f;  // each frame once
   char buf[200];
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
@@ -69,7 +69,7 @@ void panel_stats(ui::Context& ctx, Session& s, ViewState& v) {
   axes.y_label = "ms";
   axes.legend = false;
   const float h = std::max(ctx.frame_height() * 5.0f, ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y - 4.0f);
-  if (n > 1 && ui::begin_plot(ctx, "frame time", {0.0f, h}, axes)) {
+  if (n > 1 && ui::begin_plot(ctx, "time to make and show a frame (idle waits excluded)", {0.0f, h}, axes)) {
     ui::plot_line(ctx, "frame", xs, ys, n);
     ui::end_plot(ctx);
   }

@@ -240,6 +240,7 @@ struct App {
   void finish_export() {
     if (export_thread.joinable()) export_thread.join();
   }
+  bool export_in_flight() const { return export_pending || export_thread.joinable(); }
 
   void export_when_baked() {
     if (export_thread.joinable() && export_done.load()) {
@@ -424,10 +425,27 @@ int run_workbench(const WorkbenchOptions& o) {
       // An error here (GL, an unwritable --geometry) is reported at once, not after the
       // background work it would otherwise wait for.
       try {
+        std::uint64_t seen_events = app.platform.input_events();
+        int frames_since_input = 0;
         for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
-          // While the model is prepared, wake up a few times a second for the progress text.
-          if (app.session->ready()) glfwPollEvents();
-          else glfwWaitEventsTimeout(0.1);
+          // A frame only when something may have changed: the user did something in the last
+          // few frames (an immediate-mode UI settles over two or three) or input still waits
+          // in the queue, then at once; background work to collect (hulls, forest, a bake, a
+          // nesting check, an export, a replaced model's build), a few times a second for the
+          // progress text; otherwise sleep until an event, waking four times a second for
+          // tooltips. An idle window then costs nothing instead of a core (llvmpipe) or the GPU.
+          const bool working = !app.session->ready() || app.session->any_work_pending() || !app.retired.empty() ||
+                               app.export_in_flight() || app.verify_pending ||
+                               app.save_request != App::SaveRequest::None;
+          if (frames_since_input < 3 || app.platform.input_queued() || n == 0) glfwPollEvents();
+          else glfwWaitEventsTimeout(working ? 0.1 : 0.25);
+          if (app.platform.input_events() != seen_events) {
+            seen_events = app.platform.input_events();
+            frames_since_input = 0;
+          } else {
+            ++frames_since_input;
+          }
+          const auto frame_start = std::chrono::steady_clock::now();
           app.open_dropped(win, o.session, current);
           app.free_retired();
           app.platform.new_frame();
@@ -437,6 +455,8 @@ int run_workbench(const WorkbenchOptions& o) {
           draw_ui_frame(app.renderer, app.ctx.draw_data(), 0, fw, fh, kClear);
           app.save_if_asked(fw, fh);
           glfwSwapBuffers(win);
+          app.views.last_frame_ms =
+              std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
           if (!o.geometry.empty()) {
             std::string g = app.geometry_text();
             if (g != last_geometry) {

@@ -83,9 +83,13 @@ struct ViewState {
   const void* forest_counted = nullptr;
 
   // --- Stats ---
+  // What each of the last frames took to make and show (UI, views, the UI drawn, the swap), the
+  // wait for events excluded: the application sleeps while idle (workbench.cpp), so the time
+  // between frames says nothing about their cost.
   static constexpr int kHistory = 240;
   float frame_ms[kHistory] = {};
   int frames = 0;
+  float last_frame_ms = -1.0f;  // set by the main loop after each frame; < 0 before the first
 };
 
 // Fills v.forest_nodes_before / forest_edges_before for `f` (once per forest).

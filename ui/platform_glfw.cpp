@@ -236,6 +236,7 @@ void GlfwPlatform::new_frame() {
 }
 
 void GlfwPlatform::on_cursor_pos(double x, double y) {
+  ++input_events_;
   if (!ctx_) return;
   int ww = 0, wh = 0, fw = 0, fh = 0;
   glfwGetWindowSize(window_, &ww, &wh);
@@ -246,6 +247,7 @@ void GlfwPlatform::on_cursor_pos(double x, double y) {
 }
 
 void GlfwPlatform::on_cursor_enter(int entered) {
+  ++input_events_;
   if (!ctx_ || entered) return;
   // Leaving: far away (Input's convention), so nothing stays hot; but not during a drag: the
   // window keeps getting positions while a button is held, and one frame at "far away" would
@@ -258,6 +260,7 @@ void GlfwPlatform::on_cursor_enter(int entered) {
 }
 
 void GlfwPlatform::on_mouse_button(int button, int action, int mods) {
+  ++input_events_;
   if (!ctx_) return;
   set_modifiers(mods);
   // GLFW's left, right, middle are 0, 1, 2, as ui::MouseButton's.
@@ -266,6 +269,7 @@ void GlfwPlatform::on_mouse_button(int button, int action, int mods) {
 }
 
 void GlfwPlatform::on_scroll(double dx, double dy) {
+  ++input_events_;
   if (!ctx_) return;
   ctx_->input.wheel.x += static_cast<float>(dx);
   ctx_->input.wheel.y += static_cast<float>(dy);
@@ -282,6 +286,7 @@ void GlfwPlatform::set_modifiers(int mods) {
 }
 
 void GlfwPlatform::on_key(int key, int /*scancode*/, int action, int mods) {
+  ++input_events_;
   if (!ctx_) return;
   Input& in = ctx_->input;
   // A modifier's own event carries the modifiers from before it on X11 (after it elsewhere),
@@ -315,16 +320,19 @@ void GlfwPlatform::on_key(int key, int /*scancode*/, int action, int mods) {
 }
 
 void GlfwPlatform::on_char(unsigned int codepoint) {
+  ++input_events_;
   if (!ctx_ || codepoint < 0x20 || codepoint == 0x7f) return;
   queue_.push_back({kCharSlot, false, codepoint});
 }
 
 void GlfwPlatform::on_content_scale(float xscale, float yscale) {
+  ++input_events_;
   const float s = std::max(xscale, yscale);
   window_scale_ = s > 0.0f ? s : 1.0f;
 }
 
 void GlfwPlatform::on_focus(int focused) {
+  ++input_events_;
   if (!ctx_ || focused) return;
   // The releases would go to another window: release everything held (queued, so a press
   // still waiting in the queue is seen first).

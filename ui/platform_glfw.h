@@ -64,6 +64,12 @@ class GlfwPlatform {
   // screen); 0: follow glfwGetWindowContentScale.
   void force_content_scale(float scale) { forced_scale_ = scale; }
 
+  // For an application that sleeps while idle: how many window events the callbacks have seen
+  // (any kind; a change means the user did something), and whether queued transitions or
+  // characters still wait for the coming frames (those frames must run without waiting).
+  std::uint64_t input_events() const { return input_events_; }
+  bool input_queued() const { return !queue_.empty(); }
+
   GLFWwindow* window() const { return window_; }
 
   // --- called by the GLFW callbacks (public for them, not part of the API) ---
@@ -104,6 +110,7 @@ class GlfwPlatform {
   PreviousCallbacks previous_;
   std::vector<Event> queue_;       // transitions and characters not yet applied, oldest first
   float forced_scale_ = 0.0f;
+  std::uint64_t input_events_ = 0;
   float window_scale_ = 1.0f;      // from glfwGetWindowContentScale / its callback
   GLFWcursor* cursors_[static_cast<int>(Cursor::Count)] = {};
   bool cursors_created_ = false;
