@@ -218,6 +218,19 @@ void draw_overlays(Session& s, ViewState& v, const RenderCamera& cam) {
   draw_segments(sc.lines, mvp, cam.width, cam.height, 1.0f, LineBlend::Over);
 }
 
+// False colour of a winding number: 0 dark, positive warm, negative cool, brighter with |n|.
+void winding_colour(int n, std::uint8_t* p) {
+  const int a = std::min(std::abs(n), 4);
+  if (n == 0) {
+    p[0] = 28, p[1] = 30, p[2] = 34;
+  } else if (n > 0) {
+    p[0] = static_cast<std::uint8_t>(150 + 26 * a), p[1] = static_cast<std::uint8_t>(70 + 40 * a), p[2] = 40;
+  } else {
+    p[0] = 40, p[1] = static_cast<std::uint8_t>(90 + 30 * a), p[2] = static_cast<std::uint8_t>(150 + 26 * a);
+  }
+  p[3] = 255;
+}
+
 }  // namespace
 
 void render_views(Session& s, ViewState& v) {
@@ -228,8 +241,21 @@ void render_views(Session& s, ViewState& v) {
     bind_offscreen_target(v.viewport.target);
     const RenderCamera cam = view_camera(v, v.viewport_w, v.viewport_h);
     v.stats = render_frame(s.scene(), v.mode, cam);
-    draw_overlays(s, v, cam);
-    publish_view_texture(v.viewport);
+    if (v.mode == RenderMode::Stencil && !v.stats.fallback) {
+      // Stencil mode colours nothing (render_frame leaves the winding numbers in the stencil):
+      // the viewport shows them in the Stencil panel's false colour, rows bottom first as a
+      // published texture has them. No overlays in this mode.
+      const std::vector<std::uint8_t> st = read_stencil(v.viewport.target);
+      std::vector<std::uint8_t> rgba(st.size() * 4);
+      for (std::size_t i = 0; i < st.size(); ++i) winding_colour(static_cast<std::int8_t>(st[i]), &rgba[4 * i]);
+      glBindTexture(GL_TEXTURE_2D, v.viewport.texture);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, v.viewport.width, v.viewport.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                      rgba.data());
+      glBindTexture(GL_TEXTURE_2D, 0);
+    } else {
+      draw_overlays(s, v, cam);
+      publish_view_texture(v.viewport);
+    }
   }
   if (v.stencil_visible && v.viewport_w > 0 && v.viewport_h > 0) {
     // The viewport's view in Stencil mode: the winding number of every pixel (paper 6).
@@ -247,21 +273,8 @@ void render_views(Session& s, ViewState& v) {
         lo = std::min<int>(lo, n), hi = std::max<int>(hi, n);
       }
     v.stencil_w = w, v.stencil_h = h, v.winding_min = lo, v.winding_max = hi;
-    // False colour: 0 dark, positive warm, negative cool, brighter with |n|.
     std::vector<std::uint8_t> rgba(v.winding.size() * 4);
-    for (std::size_t i = 0; i < v.winding.size(); ++i) {
-      const int n = v.winding[i];
-      const int a = std::min(std::abs(n), 4);
-      std::uint8_t* p = &rgba[4 * i];
-      if (n == 0) {
-        p[0] = 28, p[1] = 30, p[2] = 34;
-      } else if (n > 0) {
-        p[0] = static_cast<std::uint8_t>(150 + 26 * a), p[1] = static_cast<std::uint8_t>(70 + 40 * a), p[2] = 40;
-      } else {
-        p[0] = 40, p[1] = static_cast<std::uint8_t>(90 + 30 * a), p[2] = static_cast<std::uint8_t>(150 + 26 * a);
-      }
-      p[3] = 255;
-    }
+    for (std::size_t i = 0; i < v.winding.size(); ++i) winding_colour(v.winding[i], &rgba[4 * i]);
     upload_rgba_texture(&v.stencil_texture, w, h, rgba.data(), true);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -58,6 +58,24 @@ TEST(Workbench, ScreenshotShowsTheModelInTheViewportAndThePanels) {
   EXPECT_GT(bright, 400u);
 }
 
+// Stencil mode in the viewport: render_frame colours nothing in that mode, so the viewport
+// shows the winding numbers in false colour (inside the sphere 1: warm), as the Stencil panel.
+TEST(Workbench, ViewportInStencilModeShowsTheWindingNumbers) {
+  const std::string dir = silclip_test::temp_dir("workbench_stencil");
+  const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --mode stencil --screenshot " + dir +
+                                           "/shot.png --size 1000x640 --scale 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 img = read_image_rgba8(dir + "/shot.png");
+  std::size_t warm = 0, n = 0;
+  for (int y = 110; y < 400; ++y)
+    for (int x = 40; x < 580; ++x, ++n) {
+      const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
+      warm += p[0] > 150 && p[1] > 90 && p[2] < 60;
+    }
+  EXPECT_GT(warm, n / 5) << "the viewport shows winding number 1 over the sphere";
+  EXPECT_LT(warm, n * 9 / 10);
+}
+
 TEST(Workbench, AtlasPanelShowsTheBakeOnceItIsDone) {
   const std::string dir = silclip_test::temp_dir("workbench_atlas");
   const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --panel Atlas --screenshot " + dir +
