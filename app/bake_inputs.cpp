@@ -55,6 +55,9 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
 
   in->model = load_closed_model(a);
   const RawMesh& mesh = in->model.mesh;
+  if (a.has("--texture") && !mesh.has_texcoords())
+    throw InputError("--texture: " + in->model.report.source +
+                     " has no texture coordinates, so the texture has nowhere to be read from");
   if (!a.has("--texture")) texture = texture_of_model(mesh);
   if (mesh.has_texcoords() && texture.pixels.empty())
     std::fprintf(stderr, "silclip: note: %s has texture coordinates but no texture; pass --texture FILE for the colour map\n",
@@ -66,10 +69,24 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
   }
   in->faces = static_cast<std::size_t>(a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count())));
   // The atlas's size is known from the face count: a too large one fails now, not after the hull.
+  AtlasLayout layout;
   try {
-    build_atlas_layout(in->faces, bo.texels_per_face, bo.gutter);
+    layout = build_atlas_layout(in->faces, bo.texels_per_face, bo.gutter);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("bake: ") + e.what());
+  }
+  // What the bake holds per texel: three RGBA8 maps and the exact normal and position (float3).
+  constexpr double kBytesPerTexel = 3 * 4 + 2 * 12;
+  constexpr double kMaxTexels = 8192.0 * 8192.0;
+  const double texels = static_cast<double>(layout.width) * static_cast<double>(layout.height);
+  if (texels > kMaxTexels) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "bake: %zu faces of %d texels make a %d x %d atlas (%.0f megatexels, about %.1f GB while baking); "
+                  "at most 8192 x 8192: use fewer --texels or --faces",
+                  in->faces, bo.texels_per_face, layout.width, layout.height, texels / 1e6,
+                  texels * kBytesPerTexel / 1e9);
+    throw InputError(buf);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "bake/bake_maps.h"
 #include "bake_inputs.h"
@@ -26,9 +27,14 @@ int cmd_bake(const Args& argv) {
   namespace fs = std::filesystem;
   const fs::path dir(a.value("--output"));
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (fs::exists(parent) && !fs::is_directory(parent))
+    throw InputError(parent.string() + " is a file, not a folder: cannot write the maps there");
   if (!fs::is_directory(parent))
     throw InputError(parent.string() + " does not exist: cannot write the maps there");
   if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(dir.string() + " is a file, not a folder");
+  // Refused now, not after the hull and the bake: a folder that cannot be written to.
+  if (::access((fs::exists(dir) ? dir : parent).c_str(), W_OK | X_OK) != 0)
+    throw InputError((fs::exists(dir) ? dir : parent).string() + " is not writable: cannot write the maps there");
   load_bake_inputs(a, &in);
   const LoadedMesh& lm = in.model;
   const BakeOptions& bo = in.options;
@@ -39,7 +45,11 @@ int cmd_bake(const Args& argv) {
   const double hull_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_hull).count();
 
   const BakeResult r = bake_maps(lm.mesh, coarse, bo);
-  if (!fs::exists(dir)) fs::create_directory(dir);
+  {
+    std::error_code ec;
+    if (!fs::exists(dir) && !fs::create_directory(dir, ec) && ec)
+      throw InputError("cannot create " + dir.string() + ": " + ec.message());
+  }
   const int W = r.layout.width, H = r.layout.height;
   write_image_rgba8((dir / "normal.png").string(), W, H, r.normal_map.data());
   write_image_rgba8((dir / "debug.png").string(), W, H, r.debug_map.data());

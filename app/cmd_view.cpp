@@ -20,6 +20,7 @@ int cmd_view(const Args& argv) {
   o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
   o.session.close_holes = a.flag("--close-holes");
   o.session.faces = static_cast<std::size_t>(a.integer("--faces", 500, 4, 100000000));
+  o.faces_given = a.has("--faces");
   if (a.has("--screenshot")) o.screenshot = png_output_option(a, "--screenshot", "view");
   parse_size_option(a, 64, &o.width, &o.height);
   o.frames = a.integer("--frames", o.screenshot.empty() ? 0 : 3, 1, 1000000);

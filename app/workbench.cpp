@@ -72,6 +72,8 @@ struct App {
   }
 
   bool verify_pending = false;  // --verify: ask for the nesting check once the model is ready
+  bool node_check_pending = false;  // --node: is it a node of the forest? (known once ready)
+  std::string node_error;           // why --node was refused, when it was
 
   // File ▸ Open: a small floating window with the path (files can also be dropped on the window).
   bool open_dialog = false;
@@ -286,6 +288,25 @@ struct App {
       session->request_nesting_check();
       verify_pending = false;
     }
+    if (node_check_pending && session->ready()) {
+      node_check_pending = false;
+      const FlatForest& f = session->scene().forest;
+      const long long u = views.selected_node;
+      if (u >= 0 && !is_forest_node(f, views, u)) {
+        // The nearest records before and after: what the user probably meant.
+        long long before = std::min<long long>(u, static_cast<long long>(f.stream.size()) - 1), after = u + 1;
+        while (before > 0 && !is_forest_node(f, views, before)) --before;
+        while (after < static_cast<long long>(f.stream.size()) && !is_forest_node(f, views, after)) ++after;
+        const bool has_after = after < static_cast<long long>(f.stream.size());
+        node_error = "--node " + std::to_string(u) +
+                     " is not a node of this forest (nodes are the stream units the Forest panel lists; the nearest " +
+                     (has_after ? "are " + std::to_string(before) + " and " + std::to_string(after)
+                                : "is " + std::to_string(before) + ", the last") +
+                     ")";
+        saved_message = node_error;
+        views.selected_node = -1;
+      }
+    }
     views.viewport_visible = views.stencil_visible = false;
     if (ui::begin_main_menu_bar(ctx)) {
       if (ui::begin_menu(ctx, "File")) {
@@ -350,6 +371,11 @@ int run_workbench(const WorkbenchOptions& o) {
   // Loads now: a bad model fails before any window opens.
   std::unique_ptr<Session> current = std::make_unique<Session>(o.session);
   Session& first = *current;
+  // As hull, bake, render and export: an explicit --faces beyond the model is refused (a model
+  // opened later from the File menu starts at the nearest level instead).
+  if (o.faces_given && o.session.faces > first.original_faces())
+    throw InputError("--faces must be between 4 and " + std::to_string(first.original_faces()) + " (the faces of " +
+                     o.session.model + "), got " + std::to_string(o.session.faces));
   const bool shot = !o.screenshot.empty();
   std::string error;
   GlfwSession glfw;
@@ -362,6 +388,7 @@ int run_workbench(const WorkbenchOptions& o) {
     app.views.mode = o.mode;
     app.views.selected_node = static_cast<int>(o.node);
     app.verify_pending = o.verify;
+    app.node_check_pending = o.node >= 0;
     if (!app.renderer.init(&error)) throw InputError(error);
     app.platform.install(win, &app.ctx);
     app.platform.force_content_scale(o.scale);
@@ -383,6 +410,7 @@ int run_workbench(const WorkbenchOptions& o) {
           app.ctx.input.display_size = {static_cast<float>(o.width), static_cast<float>(o.height)};
           app.build_frame(win);
           if (session.stage() == Session::Stage::Failed) throw InputError(session.status());
+          if (!app.node_error.empty()) throw InputError(app.node_error);
           // Counted once the model is ready and no bake a panel asked for is pending, from the
           // second such frame on (the first made the panels' textures).
           const bool idle = session.ready() && !session.bake_pending() && !session.nesting_pending() &&

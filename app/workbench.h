@@ -25,6 +25,7 @@ struct WorkbenchOptions {
   std::string panel;               // the tab to bring to front in its leaf ("": as the layout has it)
   RenderMode mode = RenderMode::ClippedAA;  // the viewport's first mode
   bool verify = false;             // run the Hull panel's nesting check once ready
+  bool faces_given = false;        // --faces on the command line (checked against the model)
   long long node = -1;             // the forest node selected at start (its stream unit), -1: none
 };
 

@@ -27,6 +27,7 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   lo.close_holes = options_.close_holes;
   lo.require_closed = true;
   prep->original = load_mesh(options_.model, lo).mesh;
+  original_faces_ = prep->original.face_count();
   // The texture the model names, for the bake's colour map; a model whose texture is missing
   // is still shown (shaded, without the colour map).
   try {

@@ -68,6 +68,7 @@ class Session {
 
   // --- after ready() ---
   const RawMesh& original() const { return prep_->original; }
+  std::size_t original_faces() const { return original_faces_; }  // known from the constructor on
   ProgressiveHull& hull() { return prep_->hull; }
   const ProgressiveHull& hull() const { return prep_->hull; }
   int level() const { return level_; }
@@ -121,6 +122,7 @@ class Session {
   SessionOptions options_;
   std::atomic<Stage> stage_{Stage::Loading};
   CancelFlag cancel_{false};
+  std::size_t original_faces_ = 0;
   mutable std::mutex mutex_;
   std::string status_;  // under mutex_
   std::thread worker_;

@@ -4,6 +4,7 @@
 // forest — and saves the window. Run by ctest through xvfb-run.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -134,19 +135,34 @@ TEST(Workbench, SelectedForestNodeDrawsItsConesOverTheViewport) {
       }
     return n;
   };
-  for (const char* node : {"0", "1"}) {
-    const auto r = silclip_test::run_silclip(std::string("view builtin:sphere?level=3 --faces 120 --node ") + node +
-                                             " --screenshot " + dir + "/n" + node + ".png --size 1000x640 --scale 1");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    const ImageRGBA8 img = read_image_rgba8(dir + "/n" + node + ".png");
-    if (std::string(node) == "0") {
-      EXPECT_GT(count(img, true), 150u) << "front cone";
-      EXPECT_GT(count(img, false), 150u) << "back cone";
-    } else {
-      EXPECT_LT(count(img, true), 20u);
-      EXPECT_LT(count(img, false), 20u);
-    }
+  const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --node 0 --screenshot " + dir +
+                                           "/n0.png --size 1000x640 --scale 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageRGBA8 img = read_image_rgba8(dir + "/n0.png");
+  EXPECT_GT(count(img, true), 150u) << "front cone";
+  EXPECT_GT(count(img, false), 150u) << "back cone";
+  // A unit inside a record, or past the stream, is no node: said once the forest is known,
+  // with the nearest nodes, exit 2 and no image (it used to show nothing, silently).
+  for (const char* node : {"1", "99999999"}) {
+    const auto bad = silclip_test::run_silclip(std::string("view builtin:sphere?level=3 --faces 120 --node ") + node +
+                                               " --screenshot " + dir + "/n" + node + ".png --size 1000x640 --scale 1");
+    EXPECT_EQ(bad.exit_code, 2) << node << ": " << bad.err;
+    EXPECT_NE(bad.err.find("is not a node of this forest"), std::string::npos) << bad.err;
+    EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/n" + node + ".png"));
   }
+  EXPECT_NE(silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --node 1 --screenshot " + dir + "/n.png")
+                .err.find("the nearest are 0 and 3"),
+            std::string::npos);
+}
+
+// --faces beyond the model is refused, as by hull, bake, render and export.
+TEST(Workbench, FacesBeyondTheModelIsRefused) {
+  const std::string dir = silclip_test::temp_dir("workbench_faces");
+  const auto r = silclip_test::run_silclip("view builtin:sphere --faces 99999 --screenshot " + dir + "/x.png");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("between 4 and 5120"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
 
 TEST(Workbench, VerifyRunsTheNestingCheckOfTheFirstLevel) {

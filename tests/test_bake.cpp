@@ -157,6 +157,9 @@ TEST(CliBake, WritesTheMapsAndLayout) {
 
 TEST(CliBake, BadUsage) {
   const std::string dir = silclip_test::temp_dir("cli_bake_bad");
+  silclip_test::write_file(dir, "afile", "not a folder\n");
+  const std::vector<std::uint8_t> grey(16, 128);
+  write_image_rgba8(dir + "/grey.png", 2, 2, grey.data());
   struct Case {
     std::string args, fragment;
   } cases[] = {
@@ -166,6 +169,13 @@ TEST(CliBake, BadUsage) {
       {"bake builtin:sphere --faces 100 --texels 2 -o " + dir + "/m", "--texels"},
       {"bake builtin:sphere --faces 100 -o " + dir + "/missing/m", "does not exist"},
       {"bake builtin:sphere --faces 100 --texture " + dir + "/none.png -o " + dir + "/m", "none.png"},
+      {"bake builtin:sphere --faces 100 -o " + dir + "/afile/m", "is a file, not a folder"},
+      // A folder that cannot be made (/sys refuses, whoever runs the test).
+      {"bake builtin:sphere --faces 100 -o /sys/silclip-test-m", "/sys"},
+      // Refused before the hull: the bake would hold 4.3 GB.
+      {"bake builtin:sphere --faces 100 --texels 1048576 -o " + dir + "/m", "at most 8192 x 8192"},
+      // A texture for a model without texture coordinates cannot be used: said, not ignored.
+      {"bake builtin:sphere --faces 100 --texture " + dir + "/grey.png -o " + dir + "/m", "no texture coordinates"},
       // Two bad inputs: the options are reported before the folder, as they always were.
       {"bake builtin:sphere --faces 100 --sampler ray -o " + dir + "/missing/m", "normal or closest"},
   };
