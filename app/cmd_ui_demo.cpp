@@ -74,15 +74,7 @@ struct DemoApp {
   // The saved layout when there is one (a bad file is reported and left alone: it is replaced
   // only once the user changes the layout), else the default; changes are saved to `path`.
   void use_layout(const std::string& path, bool reset) {
-    if (path.empty()) return;
-    std::error_code ec;
-    if (!reset && std::filesystem::exists(path, ec)) {
-      std::string error;
-      if (!state.dock.load_from(path, &error))
-        std::fprintf(stderr, "ui-demo: %s; using the default layout (the file is replaced once you change the layout)\n",
-                     error.c_str());
-    }
-    state.dock.autosave_path = path;
+    state.dock.use_layout_file(path, reset, "ui-demo");
   }
 
   void build_frame() {

@@ -340,15 +340,7 @@ struct App {
 void use_layout(ui::DockSpace& dock, const std::string& path, bool reset) {
   dock.default_layout = default_layout;
   default_layout(dock);
-  if (path.empty()) return;
-  std::error_code ec;
-  if (!reset && std::filesystem::exists(path, ec)) {
-    std::string error;
-    if (!dock.load_from(path, &error))
-      std::fprintf(stderr, "silclip: %s; using the default layout (the file is replaced once you change the layout)\n",
-                   error.c_str());
-  }
-  dock.autosave_path = path;
+  dock.use_layout_file(path, reset, "silclip");
 }
 
 void select_tab(ui::DockSpace& dock, const std::string& panel) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <functional>
 #include <string>
 #include <vector>
@@ -358,3 +359,42 @@ TEST(UiDock, SelectBringsATabToTheFrontWithoutReordering) {
 }
 
 }  // namespace
+
+// --layout naming some other file by mistake: it is never overwritten. A damaged layout file
+// (ours) is replaced at the next change, and --reset-layout replaces whatever is there.
+TEST(UiDock, AFileThatIsNoLayoutIsNeverOverwritten) {
+  const std::string dir = std::string(SILCLIP_TEST_TMP) + "/dock-foreign";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name, std::ios::binary) << text;
+    return dir + "/" + name;
+  };
+  auto read = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string mesh = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::string foreign = write("model.obj", mesh);
+  const std::string damaged = write("damaged.txt", "# comment\nsilclip-ui-layout\t1\nnode\tbad\n");
+  const std::string reset = write("reset.obj", mesh);
+  EXPECT_FALSE(ui::DockSpace::is_layout_file(foreign));
+  EXPECT_TRUE(ui::DockSpace::is_layout_file(damaged));
+  EXPECT_FALSE(ui::DockSpace::is_layout_file(dir + "/missing.txt"));
+  for (const std::string* path : {&foreign, &damaged, &reset}) {
+    DockHarness h;
+    h.dock.use_layout_file(*path, path == &reset, "test");
+    for (int i = 0; i < 3; ++i) h.frame();
+    h.drag(center(h.dock.splitter_rect(0)), center(h.dock.splitter_rect(0)) + ui::Vec2{40, 0});
+    for (int i = 0; i < 3; ++i) h.frame();
+    if (path == &foreign) {
+      EXPECT_EQ(read(*path), mesh) << "left as it was";
+      EXPECT_TRUE(h.dock.autosave_path.empty());
+    } else {
+      EXPECT_TRUE(ui::DockSpace::is_layout_file(*path)) << *path << " replaced by the layout";
+      ui::DockSpace reloaded;
+      std::string error;
+      EXPECT_TRUE(reloaded.load_from(*path, &error)) << error;
+    }
+  }
+}

@@ -133,6 +133,15 @@ class DockSpace {
   bool load_from(const std::string& path, std::string* error);
   // $XDG_CONFIG_HOME/silclip/<file>, else $HOME/.config/silclip/<file>; "" when neither is set.
   static std::string config_path(std::string_view file = "ui-layout.txt");
+  // Whether `path`'s first record (after blank and '#' lines) is the layout header: a file that
+  // is not may be anything the user named by mistake and is never overwritten.
+  static bool is_layout_file(const std::string& path);
+  // The application's layout file: loaded unless `reset` (a damaged layout file: a note on
+  // stderr, the default layout, the file replaced at the next change), then autosaved there.
+  // A file that exists and is not a layout file is left alone: the default layout, a note, no
+  // autosave (unless `reset`, the user's explicit request to replace it). `program` prefixes
+  // the notes.
+  void use_layout_file(const std::string& path, bool reset, const char* program);
 
   // The layout built in code for a first run and for "Reset layout".
   std::function<void(DockSpace&)> default_layout;

@@ -257,6 +257,39 @@ bool DockSpace::save_to(const std::string& path, std::string* error) {
   return true;
 }
 
+bool DockSpace::is_layout_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::string line;
+  // The header is the first record; comments before it are few (4 KiB are plenty).
+  for (std::size_t read = 0; read < 4096 && std::getline(in, line); read += line.size() + 1) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    return line.rfind("silclip-ui-layout\t", 0) == 0;
+  }
+  return false;
+}
+
+void DockSpace::use_layout_file(const std::string& path, bool reset, const char* program) {
+  if (path.empty()) return;
+  std::error_code ec;
+  if (!reset && std::filesystem::exists(path, ec)) {
+    if (!is_layout_file(path)) {
+      std::fprintf(stderr,
+                   "%s: %s is not a silclip UI layout file; using the default layout and not saving it there "
+                   "(--reset-layout replaces the file)\n",
+                   program, path.c_str());
+      autosave_path.clear();
+      return;
+    }
+    std::string error;
+    if (!load_from(path, &error))
+      std::fprintf(stderr, "%s: %s; using the default layout (the file is replaced once you change the layout)\n",
+                   program, error.c_str());
+  }
+  autosave_path = path;
+}
+
 bool DockSpace::load_from(const std::string& path, std::string* error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
