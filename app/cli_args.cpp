@@ -40,9 +40,11 @@ double CliArgs::number(const std::string& name, double fallback, double lo, doub
   const double v = std::strtod(s, &end);
   if (it->second.empty() || *end != '\0' || !std::isfinite(v))
     throw InputError(name + " expects a number, got '" + it->second + "'");
-  if (v < lo || v > hi)
-    throw InputError(name + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
-                     ", got " + it->second);
+  if (v < lo || v > hi) {
+    char range[64];
+    std::snprintf(range, sizeof range, "%g and %g", lo, hi);  // 0.1, not 0.100000
+    throw InputError(name + " must be between " + range + ", got " + it->second);
+  }
   return v;
 }
 

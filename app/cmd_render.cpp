@@ -183,6 +183,11 @@ int cmd_render(const Args& argv) {
     if (mode == RenderMode::Stencil && !fs.fallback) {
       // Legend, top left: a swatch and its winding number for -2 .. 2.
       const int scale = std::max(2, cam.height / 160);
+      // On a dark opaque box: the labels are white, and the background is transparent.
+      const std::uint8_t box[4] = {30, 30, 34, 255};
+      for (int y = 2 * scale; y < 44 * scale && y < cam.height; ++y)
+        for (int x = 2 * scale; x < 24 * scale && x < cam.width; ++x)
+          std::copy_n(box, 4, &image[4 * (static_cast<std::size_t>(y) * cam.width + x)]);
       for (int wnum = -2; wnum <= 2; ++wnum) {
         const int y0 = 4 * scale + (wnum + 2) * 8 * scale;
         std::uint8_t c[4];
@@ -235,13 +240,20 @@ int cmd_render(const Args& argv) {
   j["scene_s"] = scene_s;
   j["output"] = out;
   j["peak_rss_mb"] = peak_rss_mb();
-  if (a.flag("--json"))
+  if (a.flag("--json")) {
     print_json(j);
-  else
-    std::printf("%s of %s (%s): %zu silhouette edges, %zu contours, %zu loops, %zu fan triangles%s -> %s\n",
-                render_mode_name(mode), lm.report.source.c_str(), needs_hull ? (std::to_string(coarse.face_count()) + "-face hull").c_str() : "original",
-                fs.silhouette_edges, fs.contours, fs.loops, fs.fan_triangles,
+    return 0;
+  }
+  // Original and coarse draw a mesh and extract no silhouette: no counts to give.
+  {
+    char counts[160] = "";
+    if (mode != RenderMode::Original && mode != RenderMode::Coarse)
+      std::snprintf(counts, sizeof counts, ": %zu silhouette edges, %zu contours, %zu loops, %zu fan triangles",
+                    fs.silhouette_edges, fs.contours, fs.loops, fs.fan_triangles);
+    std::printf("%s of %s (%s)%s%s -> %s\n", render_mode_name(mode), lm.report.source.c_str(),
+                needs_hull ? (std::to_string(coarse.face_count()) + "-face hull").c_str() : "original", counts,
                 fs.fallback ? " (eye inside the convex hull: the original is drawn)" : "", out.c_str());
+  }
   return 0;
 }
 

@@ -171,8 +171,9 @@ int cmd_silhouette(const Args& argv) {
        [&](const float* e, std::uint64_t* o, ExtractionStats*) { return brute.extract_per_edge(e, o); },
        [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(clusters, e, o, s); }});
   const Run &tree = runs[0], &bf = runs[1], &bf_edge = runs[2], &fl = runs[3];
-  const std::vector<double> hard =
-      adversarial_view_eyes(sm, flat, static_cast<std::size_t>(adversarial), static_cast<std::uint64_t>(seed));
+  const std::vector<double> hard =  // "about A": 0 is none
+      adversarial == 0 ? std::vector<double>{}
+                       : adversarial_view_eyes(sm, flat, static_cast<std::size_t>(adversarial), static_cast<std::uint64_t>(seed));
   const std::size_t mismatched = count_mismatches(sm, eyes, flat, brute);
   const std::size_t hard_mismatched = count_mismatches(sm, hard, flat, brute);
   const std::size_t flat_mismatched = count_mismatches(sm, eyes, clusters, brute) + count_mismatches(sm, hard, clusters, brute);
@@ -216,8 +217,8 @@ int cmd_silhouette(const Args& argv) {
     std::printf("  forest %.1f us, brute force %.1f us per view (median): %.2fx; flat clusters %.1f us (%.2fx)\n",
                 tree_ns / 1e3, brute_ns / 1e3, tree_ns > 0 ? brute_ns / tree_ns : 0.0, flat_ns / 1e3,
                 flat_ns > 0 ? brute_ns / flat_ns : 0.0);
-    std::printf("  views where the forest differs from brute force: %zu of %lld random, %zu of %zu adversarial\n",
-                mismatched, views, hard_mismatched, hard.size() / 3);
+    std::printf("  views where the forest differs from brute force: %zu of %lld %s, %zu of %zu adversarial\n",
+                mismatched, views, orbit ? "on the orbit" : "random", hard_mismatched, hard.size() / 3);
   }
   return mismatched + hard_mismatched + flat_mismatched == 0 ? 0 : 1;
 }

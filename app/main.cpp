@@ -94,8 +94,9 @@ const char* kHullUsage =
     "                            verified, peak_rss_mb\n";
 
 const char* kSilhouetteUsage =
-    "usage: silclip silhouette MODEL [--views K] [--seed S] [--adversarial A] [--faces N]\n"
-    "                          [--close-holes] [--split-vertices] [--cluster-faces C] [--json]\n"
+    "usage: silclip silhouette MODEL [--views K] [--seed S] [--orbit] [--adversarial A] [--faces N]\n"
+    "                          [--close-holes] [--split-vertices] [--cluster-faces C]\n"
+    "                          [--cone-estimate E] [--probability P] [--threads T] [--json]\n"
     "       silclip silhouette MODEL --eye x,y,z -o EDGES.obj [--faces N] [--close-holes] [--json]\n"
     "\n"
     "Builds the search forest of anchored cones over MODEL's edges (paper section 5) and\n"
@@ -116,6 +117,9 @@ const char* kSilhouetteUsage =
     "  --cluster-faces C  faces per flat cluster in the comparison (default 128)\n"
     "  --cone-estimate E  how the build bounds a join's normal cone: support (default; a\n"
     "                     few extreme normals per node) or merged (the cone of two cones)\n"
+    "  --probability P    the build's chance that a node is not culled: farfield (default;\n"
+    "                     from its normal cone's angle) or sampled (128 eyes, exact cones)\n"
+    "  --threads T        threads for the cones (default: all cores)\n"
     "  --eye x,y,z        one view: the eye point, in the model's coordinates\n"
     "  -o EDGES.obj       with --eye: 'v' records, one 'l source target' per directed edge\n"
     "                     (left face front-facing), written atomically\n"
@@ -126,8 +130,8 @@ const char* kSilhouetteUsage =
 
 const char* kRenderUsage =
     "usage: silclip render MODEL --mode M --eye x,y,z [--faces N] [--target x,y,z] [--fov DEG]\n"
-    "                      [--size WxH] [--max-loop L] [--close-holes] [--split-vertices]\n"
-    "                      -o OUT.png [--json]\n"
+    "                      [--size WxH] [--max-loop L] [--frames K] [--vertex-normals]\n"
+    "                      [--texels T] [--close-holes] [--split-vertices] -o OUT.png [--json]\n"
     "\n"
     "Renders one headless image (paper sections 5 and 6) with a transparent background (alpha =\n"
     "coverage). M is one of\n"
@@ -160,7 +164,8 @@ const char* kBakeUsage =
     "one right-triangle tile per coarse face in one atlas, each texel sampled by shooting along\n"
     "the coarse surface's interpolated normal (or, with --sampler closest, by the closest point,\n"
     "for comparison). Writes DIR/normal.png (object-space normals), DIR/color.png (when the model\n"
-    "has vertex colours or a texture), DIR/debug.png (grey inside, blue gutter, red fallback),\n"
+    "has vertex colours or a texture), DIR/debug.png (grey inside, blue gutter, red fallback,\n"
+    "yellow where neighbouring texels sample far-apart points of the original),\n"
     "DIR/layout.json and DIR/coarse.obj (the hull with the atlas UVs), each atomically.\n"
     "\n"
     "  --texels T         texels per face (default 512: tiles with legs of 32 texels)\n"

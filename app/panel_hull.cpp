@@ -42,16 +42,18 @@ void panel_hull(ui::Context& ctx, Session& s, ViewState& v) {
     const double faces = full * std::pow(coarsest / full, static_cast<double>(std::fabs(pos)));
     s.set_level(std::fabs(pos) < 1e-4f ? 0 : h.level_for_faces(static_cast<std::size_t>(std::llround(faces)), inner));
   }
+  // Shortcuts to the sizes a sequence holds: below the original, not below its coarsest level.
   static const int kSteps[] = {200, 500, 2000, 10000};
-  for (int i = 0; i < 4; ++i) {
-    if (i) ui::same_line(ctx);
-    std::snprintf(buf, sizeof buf, "outer %d", kSteps[i]);
-    if (ui::button(ctx, buf)) s.set_level(h.level_for_faces(static_cast<std::size_t>(kSteps[i]), false));
-  }
-  for (int i = 0; i < 4; ++i) {
-    if (i) ui::same_line(ctx);
-    std::snprintf(buf, sizeof buf, "inner %d", kSteps[i]);
-    if (ui::button(ctx, buf)) s.set_level(h.level_for_faces(static_cast<std::size_t>(kSteps[i]), true));
+  for (const bool inner : {false, true}) {
+    const double coarsest = static_cast<double>(h.faces_at_level(inner ? h.min_level() : h.max_level()));
+    bool first = true;
+    for (const int step : kSteps) {
+      if (step >= full || step < coarsest) continue;
+      if (!first) ui::same_line(ctx);
+      first = false;
+      std::snprintf(buf, sizeof buf, "%s %d", inner ? "inner" : "outer", step);
+      if (ui::button(ctx, buf)) s.set_level(h.level_for_faces(static_cast<std::size_t>(step), inner));
+    }
   }
   if (ui::button(ctx, "original")) s.set_level(0);
   ui::separator(ctx);
