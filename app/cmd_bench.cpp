@@ -110,14 +110,7 @@ nlohmann::ordered_json table2(const RawMesh& mesh, std::size_t views, std::uint6
       sm, eyes, buffer.data(),
       {[&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(sf.forest, e, o, s); },
        [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return brute.extract(e, o, s); }});
-  const double tree_ns = median(runs[0].ns), brute_ns = median(runs[1].ns);
-  j["silhouette_edges_avg"] = runs[0].silhouette;
-  j["tested_edges_avg"] = runs[0].tested_edges;
-  j["tested_nodes_avg"] = runs[0].tested_nodes;
-  j["tested_per_silhouette_edge"] = runs[0].silhouette > 0 ? runs[0].tested_edges / runs[0].silhouette : 0.0;
-  j["tree_ns_per_view"] = tree_ns;
-  j["brute_ns_per_view"] = brute_ns;
-  j["speedup"] = tree_ns > 0 ? brute_ns / tree_ns : 0.0;
+  put_table2_fields(j, runs[0], runs[1]);
   j["mismatched_views"] = count_mismatches(sm, eyes, sf.forest, brute);
   const std::vector<double> hard = adversarial_view_eyes(sm, sf.forest, adversarial, seed);
   j["adversarial_views"] = hard.size() / 3;

@@ -182,13 +182,7 @@ int cmd_silhouette(const Args& argv) {
   j["views"] = views;
   j["seed"] = seed;
   j["view_path"] = orbit ? "orbit" : "random";
-  j["silhouette_edges_avg"] = tree.silhouette;
-  j["tested_edges_avg"] = tree.tested_edges;
-  j["tested_nodes_avg"] = tree.tested_nodes;
-  j["tested_per_silhouette_edge"] = tree.silhouette > 0 ? tree.tested_edges / tree.silhouette : 0.0;
-  j["tree_ns_per_view"] = tree_ns;
-  j["brute_ns_per_view"] = brute_ns;
-  j["speedup"] = tree_ns > 0 ? brute_ns / tree_ns : 0.0;
+  put_table2_fields(j, tree, bf);
   // The paper's brute force (each edge tests both its planes), for comparison with its Table 2.
   j["brute_per_edge_ns_per_view"] = median(bf_edge.ns);
   j["speedup_over_per_edge"] = tree_ns > 0 ? median(bf_edge.ns) / tree_ns : 0.0;

@@ -57,4 +57,15 @@ std::size_t count_mismatches(const SilhouetteMesh& sm, const std::vector<double>
   return bad;
 }
 
+void put_table2_fields(nlohmann::ordered_json& j, const Run& tree, const Run& brute) {
+  const double tree_ns = median(tree.ns), brute_ns = median(brute.ns);
+  j["silhouette_edges_avg"] = tree.silhouette;
+  j["tested_edges_avg"] = tree.tested_edges;
+  j["tested_nodes_avg"] = tree.tested_nodes;
+  j["tested_per_silhouette_edge"] = tree.silhouette > 0 ? tree.tested_edges / tree.silhouette : 0.0;
+  j["tree_ns_per_view"] = tree_ns;
+  j["brute_ns_per_view"] = brute_ns;
+  j["speedup"] = tree_ns > 0 ? brute_ns / tree_ns : 0.0;
+}
+
 }  // namespace silclip

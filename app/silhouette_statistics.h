@@ -6,6 +6,8 @@
 #include <functional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "silhouette/brute_force.h"
 #include "silhouette/flat_forest.h"
 
@@ -31,6 +33,11 @@ using Extractor = std::function<std::size_t(const float*, std::uint64_t*, Extrac
 // buffer: room for every edge. Returns one Run per extractor, in their order.
 std::vector<Run> time_views(const SilhouetteMesh& sm, const std::vector<double>& eyes, std::uint64_t* buffer,
                             const std::vector<Extractor>& extractors);
+
+// Table 2's fields from the forest's run and brute force's (the same in `silhouette` and `bench`):
+// silhouette_edges_avg, tested_edges_avg, tested_nodes_avg, tested_per_silhouette_edge,
+// tree_ns_per_view, brute_ns_per_view (medians) and speedup.
+void put_table2_fields(nlohmann::ordered_json& j, const Run& tree, const Run& brute);
 
 // Views on which the forest (or the flat clusters) return a different set than brute force.
 std::size_t count_mismatches(const SilhouetteMesh& sm, const std::vector<double>& eyes, const FlatForest& forest,
