@@ -371,10 +371,11 @@ int cmd_bench(const Args& argv) {
     nlohmann::ordered_json m;
     m["model"] = lm.report.source;
     m["faces"] = lm.mesh.face_count();
-    m["edges"] = 0;  // below, once the forest's mesh is made
+    m["edges"] = 3 * lm.mesh.face_count() / 2;  // closed and manifold (loaded so): two faces an edge
     SceneForest forest;
     m["table2"] = table2(lm.mesh, views, seed, adversarial, &forest);
-    m["edges"] = forest.silhouette_mesh.edge_count();
+    if (forest.silhouette_mesh.edge_count() != m["edges"].get<std::size_t>())
+      throw std::logic_error("bench: the silhouette mesh's edge count is not 3F/2 on a closed mesh");
     if (render) {
       std::fprintf(stderr, "silclip bench: %s: Table 1 and speed against error...\n", lm.report.source.c_str());
       nlohmann::ordered_json t1, se;
