@@ -385,11 +385,15 @@ TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   EXPECT_TRUE(ctx.key_pressed(ui::Key::Enter));
 
   // Modifiers from the modifier keys themselves and from other events' mods; typed text.
+  // (Queued with the other events: a frame sees them in order.)
   platform.on_key(GLFW_KEY_LEFT_CONTROL, 0, GLFW_PRESS, 0);
+  platform.new_frame();
   EXPECT_TRUE(ctx.input.ctrl);
   platform.on_key(GLFW_KEY_LEFT_CONTROL, 0, GLFW_RELEASE, GLFW_MOD_CONTROL);
+  platform.new_frame();
   EXPECT_FALSE(ctx.input.ctrl);
   platform.on_mouse_button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_PRESS, GLFW_MOD_SHIFT);
+  platform.new_frame();
   EXPECT_TRUE(ctx.input.shift);
   platform.on_char(0xE9);  // é: queued, it is the next frame's text
   EXPECT_EQ(ctx.input.text, "");
@@ -459,6 +463,52 @@ TEST_F(UiBackend, PlatformKeepsTheOrderOfCharactersAndKeys) {
   for (int i = 0; i < 8; ++i) frame();
   EXPECT_EQ(value, "ac");
   EXPECT_EQ(ctx.text_edit.id, 0u) << "Enter committed";
+
+  // Typing, then Ctrl+V, all in one poll, Ctrl let go before the next frames: the typed text is
+  // not dropped as if Ctrl were held, and the paste happens with Ctrl down.
+  auto open_field = [&] {
+    ctx.input.mouse_pos = {field.x0 + 4.0f, (field.y0 + field.y1) * 0.5f};
+    platform.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+    platform.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
+    for (int i = 0; i < 3; ++i) frame();
+    ASSERT_NE(ctx.text_edit.id, 0u);
+  };
+  glfwSetClipboardString(ui_window(), "XY");
+  open_field();
+  platform.on_char('a');
+  platform.on_char('b');
+  platform.on_key(GLFW_KEY_LEFT_CONTROL, 0, GLFW_PRESS, 0);
+  platform.on_key(GLFW_KEY_V, 0, GLFW_PRESS, GLFW_MOD_CONTROL);
+  platform.on_key(GLFW_KEY_V, 0, GLFW_RELEASE, GLFW_MOD_CONTROL);
+  platform.on_key(GLFW_KEY_LEFT_CONTROL, 0, GLFW_RELEASE, GLFW_MOD_CONTROL);
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_PRESS, 0);
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_RELEASE, 0);
+  for (int i = 0; i < 10; ++i) frame();
+  EXPECT_EQ(value, "abXY");
+
+  // A held letter: its repeats bring only characters, all taken by the next frame.
+  open_field();
+  platform.on_key(GLFW_KEY_A, 0, GLFW_PRESS, 0);
+  platform.on_char('a');
+  for (int i = 0; i < 19; ++i) {
+    platform.on_key(GLFW_KEY_A, 0, GLFW_REPEAT, 0);
+    platform.on_char('a');
+  }
+  platform.on_key(GLFW_KEY_A, 0, GLFW_RELEASE, 0);
+  platform.new_frame();
+  EXPECT_EQ(ctx.input.text, std::string(20, 'a'));
+  EXPECT_FALSE(platform.input_queued()) << "nothing left for later frames";
+  ctx.input.text.clear();
+
+  // A click outside the field after typing: what was typed before it is committed, what comes
+  // after it is not part of the value.
+  platform.on_char('z');
+  ctx.input.mouse_pos = {field.x1 + 40.0f, field.y1 + 60.0f};
+  platform.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+  platform.on_char('q');
+  platform.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
+  for (int i = 0; i < 6; ++i) frame();
+  EXPECT_EQ(value, "z") << "the selected text replaced by the character typed before the click";
   platform.uninstall();
 }
 

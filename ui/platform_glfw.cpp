@@ -141,6 +141,7 @@ void GlfwPlatform::install(GLFWwindow* window, Context* ctx) {
     on_cursor_pos(x, y);
   }
   queue_.clear();
+  queued_mods_ = 0;
   shown_cursor_ = Cursor::Arrow;
 }
 
@@ -172,6 +173,7 @@ void GlfwPlatform::uninstall() {
   window_ = nullptr;
   ctx_ = nullptr;
   queue_.clear();
+  queued_mods_ = 0;
 }
 
 bool* GlfwPlatform::slot_state(int slot) {
@@ -189,26 +191,37 @@ void GlfwPlatform::new_frame() {
   in.content_scale = forced_scale_ > 0.0f ? forced_scale_ : window_scale_;
 
   // The queued events, oldest first, up to the first that must wait: a slot's second change (so
-  // begin_frame sees every press and every release), or a character after a key change or a key
-  // change after a character (their order would be lost). See the header.
+  // begin_frame sees every press and every release), or text and an event that acts on text in
+  // either order (their order would be lost). See the header.
   bool changed[kSlots] = {};
-  bool key_changed = false, typed = false;
+  bool acted = false, typed = false;  // this frame: an event that acts on text; characters
   std::size_t applied = 0;
   for (; applied < queue_.size(); ++applied) {
     const Event& e = queue_[applied];
     if (e.slot == kCharSlot) {
-      if (key_changed) break;
+      if (acted) break;
       utf8_append(in.text, e.codepoint);
       typed = true;
       continue;
     }
-    const bool is_key = e.slot >= kMouseButtonCount;
-    if (changed[e.slot] || (is_key && typed)) break;
+    if (e.slot == kModSlot) {
+      if (typed) break;
+      in.ctrl = (e.mods & kModCtrl) != 0;
+      in.shift = (e.mods & kModShift) != 0;
+      in.alt = (e.mods & kModAlt) != 0;
+      acted = true;
+      continue;
+    }
+    const int key = e.slot - kMouseButtonCount;
+    const bool letter = key == static_cast<int>(Key::A) || key == static_cast<int>(Key::C) ||
+                        key == static_cast<int>(Key::V) || key == static_cast<int>(Key::X);
+    const bool acts = e.down && !(letter && !in.ctrl);
+    if (changed[e.slot] || (acts && typed)) break;
     bool* state = slot_state(e.slot);
     if (*state != e.down) {
       *state = e.down;
       changed[e.slot] = true;
-      key_changed |= is_key;
+      acted |= acts;
     }
   }
   queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(applied));
@@ -265,6 +278,7 @@ void GlfwPlatform::on_mouse_button(int button, int action, int mods) {
   set_modifiers(mods);
   // GLFW's left, right, middle are 0, 1, 2, as ui::MouseButton's.
   if (button < 0 || button >= kMouseButtonCount) return;
+  queue_modifiers();
   if (action == GLFW_PRESS || action == GLFW_RELEASE) queue_.push_back({button, action == GLFW_PRESS});
 }
 
@@ -276,19 +290,30 @@ void GlfwPlatform::on_scroll(double dx, double dy) {
 }
 
 void GlfwPlatform::set_modifiers(int mods) {
-  Input& in = ctx_->input;
-  in.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-  in.shift = (mods & GLFW_MOD_SHIFT) != 0;
-  in.alt = (mods & GLFW_MOD_ALT) != 0;
-  if (!in.ctrl) left_ctrl_ = right_ctrl_ = false;
-  if (!in.shift) left_shift_ = right_shift_ = false;
-  if (!in.alt) left_alt_ = right_alt_ = false;
+  // Another event's `mods` is the truth about the modifiers held: it corrects the per-key
+  // tracking (a release that went to another window).
+  const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0, shift = (mods & GLFW_MOD_SHIFT) != 0,
+             alt = (mods & GLFW_MOD_ALT) != 0;
+  if (!ctrl) left_ctrl_ = right_ctrl_ = false;
+  if (!shift) left_shift_ = right_shift_ = false;
+  if (!alt) left_alt_ = right_alt_ = false;
+  if (ctrl && !left_ctrl_ && !right_ctrl_) left_ctrl_ = true;
+  if (shift && !left_shift_ && !right_shift_) left_shift_ = true;
+  if (alt && !left_alt_ && !right_alt_) left_alt_ = true;
+}
+
+void GlfwPlatform::queue_modifiers() {
+  const std::uint8_t m = static_cast<std::uint8_t>(((left_ctrl_ || right_ctrl_) ? kModCtrl : 0) |
+                                                   ((left_shift_ || right_shift_) ? kModShift : 0) |
+                                                   ((left_alt_ || right_alt_) ? kModAlt : 0));
+  if (m == queued_mods_) return;
+  queued_mods_ = m;
+  queue_.push_back({kModSlot, false, 0, m});
 }
 
 void GlfwPlatform::on_key(int key, int /*scancode*/, int action, int mods) {
   ++input_events_;
   if (!ctx_) return;
-  Input& in = ctx_->input;
   // A modifier's own event carries the modifiers from before it on X11 (after it elsewhere),
   // so the modifier keys are tracked by themselves; other events take `mods` as they are.
   const bool down = action != GLFW_RELEASE;
@@ -301,8 +326,13 @@ void GlfwPlatform::on_key(int key, int /*scancode*/, int action, int mods) {
     case GLFW_KEY_RIGHT_ALT: right_alt_ = down; break;
     default: {
       set_modifiers(mods);
+      queue_modifiers();
       const int slot = key_slot(key);
       if (slot < 0) return;
+      // The letters only matter with Ctrl (shortcuts): without it only a release is queued (a
+      // Ctrl+letter press may be held), so typing and held letters do not fill the queue.
+      const bool letter = key == GLFW_KEY_A || key == GLFW_KEY_C || key == GLFW_KEY_V || key == GLFW_KEY_X;
+      if (letter && !(left_ctrl_ || right_ctrl_) && action != GLFW_RELEASE) return;
       if (action == GLFW_PRESS) {
         queue_.push_back({slot, true});
       } else if (action == GLFW_RELEASE) {
@@ -314,15 +344,13 @@ void GlfwPlatform::on_key(int key, int /*scancode*/, int action, int mods) {
       return;
     }
   }
-  in.ctrl = left_ctrl_ || right_ctrl_;
-  in.shift = left_shift_ || right_shift_;
-  in.alt = left_alt_ || right_alt_;
+  queue_modifiers();
 }
 
 void GlfwPlatform::on_char(unsigned int codepoint) {
   ++input_events_;
   if (!ctx_ || codepoint < 0x20 || codepoint == 0x7f) return;
-  queue_.push_back({kCharSlot, false, codepoint});
+  queue_.push_back({kCharSlot, false, codepoint, 0});
 }
 
 void GlfwPlatform::on_content_scale(float xscale, float yscale) {
@@ -337,9 +365,8 @@ void GlfwPlatform::on_focus(int focused) {
   // The releases would go to another window: release everything held (queued, so a press
   // still waiting in the queue is seen first).
   for (int slot = 0; slot < kSlots; ++slot) queue_.push_back({slot, false});
-  Input& in = ctx_->input;
-  in.ctrl = in.shift = in.alt = false;
   left_ctrl_ = right_ctrl_ = left_shift_ = right_shift_ = left_alt_ = right_alt_ = false;
+  queue_modifiers();
 }
 
 }  // namespace ui

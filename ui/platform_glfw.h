@@ -17,9 +17,12 @@
 // up the next; two clicks between frames become two clicks over four frames. Held buttons cost
 // no latency: the first change of each frame is applied at once. Key repeats (GLFW_REPEAT) are
 // queued as release + press, so a held Backspace repeats in the widgets (key_pressed).
-// Typed characters share the queue, because a frame's text and its keys carry no order: a key
-// change after characters in the same frame (or characters after a key change) waits for the
-// next frame, so "ab", Backspace, "c" still edits to "ac" when one slow frame receives it all.
+// Typed characters and modifier changes share the queue, because a frame's text, its keys and
+// its Ctrl carry no order: a press that acts on text (a mouse button, an editing key, a
+// Ctrl+letter) or a modifier change after characters in the same frame, or characters after
+// one, waits for the next frame, so "ab", Backspace, "c" still edits to "ac" and "ab", Ctrl+V
+// still pastes after "ab" when one slow frame receives it all. Releases and plain letters
+// (they only matter with Ctrl) never wait for text, so a held letter repeats at full rate.
 // Once an event waits, every later one waits too: what reaches a frame is a prefix of the queue.
 //
 // Callbacks are chained: install() remembers the callbacks the window had and calls them after
@@ -74,11 +77,14 @@ class GlfwPlatform {
 
   // --- called by the GLFW callbacks (public for them, not part of the API) ---
   struct Event {
-    int slot;   // 0..2 mouse buttons, 3.. ui::Key; kCharSlot: a typed character
+    int slot;   // 0..2 mouse buttons, 3.. ui::Key; kCharSlot: a typed character; kModSlot: the
+                // modifiers changed to `mods`
     bool down;
     std::uint32_t codepoint = 0;  // kCharSlot only
+    std::uint8_t mods = 0;        // kModSlot only: kModCtrl | kModShift | kModAlt
   };
-  static constexpr int kCharSlot = -1;
+  static constexpr int kCharSlot = -1, kModSlot = -2;
+  static constexpr std::uint8_t kModCtrl = 1, kModShift = 2, kModAlt = 4;
   void on_cursor_pos(double x, double y);
   void on_cursor_enter(int entered);
   void on_mouse_button(int button, int action, int mods);
@@ -104,11 +110,13 @@ class GlfwPlatform {
   static constexpr int kSlots = kMouseButtonCount + static_cast<int>(Key::Count);
   bool* slot_state(int slot);
   void set_modifiers(int mods);
+  void queue_modifiers();  // a kModSlot event when the modifiers differ from the last queued
 
   GLFWwindow* window_ = nullptr;
   Context* ctx_ = nullptr;
   PreviousCallbacks previous_;
-  std::vector<Event> queue_;       // transitions and characters not yet applied, oldest first
+  std::vector<Event> queue_;       // transitions, characters, modifier changes not yet applied, oldest first
+  std::uint8_t queued_mods_ = 0;   // the modifiers as of the newest queued event
   float forced_scale_ = 0.0f;
   std::uint64_t input_events_ = 0;
   float window_scale_ = 1.0f;      // from glfwGetWindowContentScale / its callback
