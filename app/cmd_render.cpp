@@ -19,6 +19,7 @@
 #include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
 #include "render/gl_program.h"
+#include "stencil/winding_raster.h"
 #include "render/offscreen_target.h"
 #include "render/silhouette_clipping.h"
 
@@ -61,17 +62,6 @@ void put_text(std::vector<std::uint8_t>& img, int w, int h, int x, int y, const 
 
 // Winding number -> colour: +1 blue, +2 teal, +3 green, +4.. yellow; -1 red, -2 orange,
 // -3 magenta, -4.. pink; 0 transparent.
-void winding_colour(int wnum, std::uint8_t* p) {
-  static const std::uint8_t pos[4][3] = {{40, 90, 230}, {20, 180, 190}, {60, 190, 60}, {230, 210, 40}};
-  static const std::uint8_t neg[4][3] = {{220, 50, 40}, {240, 140, 30}, {200, 40, 180}, {250, 150, 190}};
-  if (wnum == 0) {
-    p[0] = p[1] = p[2] = p[3] = 0;
-    return;
-  }
-  const std::uint8_t* c = wnum > 0 ? pos[std::min(wnum, 4) - 1] : neg[std::min(-wnum, 4) - 1];
-  p[0] = c[0], p[1] = c[1], p[2] = c[2], p[3] = 255;
-}
-
 }  // namespace
 
 int cmd_render(const Args& argv) {
@@ -168,7 +158,7 @@ int cmd_render(const Args& argv) {
       for (std::size_t i = 0; i < stencil.size(); ++i) {
         const int wnum = static_cast<std::int8_t>(stencil[i]);
         lo_w = std::min(lo_w, wnum), hi_w = std::max(hi_w, wnum);
-        winding_colour(wnum, &rgba[4 * i]);
+        winding_number_colour(wnum, &rgba[4 * i]);
       }
       j["winding_min"] = lo_w;
       j["winding_max"] = hi_w;
@@ -191,7 +181,7 @@ int cmd_render(const Args& argv) {
       for (int wnum = -2; wnum <= 2; ++wnum) {
         const int y0 = 4 * scale + (wnum + 2) * 8 * scale;
         std::uint8_t c[4];
-        winding_colour(wnum, c);
+        winding_number_colour(wnum, c);
         if (wnum == 0) c[0] = c[1] = c[2] = 40, c[3] = 255;
         for (int y = y0; y < y0 + 6 * scale && y < cam.height; ++y)
           for (int x = 4 * scale; x < 10 * scale && x < cam.width; ++x) std::copy_n(c, 4, &image[4 * (static_cast<std::size_t>(y) * cam.width + x)]);

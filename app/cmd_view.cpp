@@ -1,5 +1,6 @@
 // silclip [view] [MODEL]: the desktop application (app/workbench.h).
 #include <filesystem>
+#include <limits>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -26,7 +27,7 @@ int cmd_view(const Args& argv) {
   o.frames = a.integer("--frames", o.screenshot.empty() ? 0 : 3, 1, 1000000);
   o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
   o.panel = a.value("--panel");
-  o.node = a.integer("--node", -1, -1, 1LL << 31);
+  o.node = a.integer("--node", -1, -1, std::numeric_limits<int>::max());  // ViewState keeps an int
   o.verify = a.flag("--verify");
   if (a.has("--geometry")) {
     if (a.has("--screenshot")) throw InputError("--geometry is for an interactive window, not with --screenshot");

@@ -1,6 +1,7 @@
 // silclip — the Stencil panel: the winding numbers that the silhouette's fans leave in the
-// stencil buffer (paper 6) for the viewport's view, in false colour (0 dark, positive warm,
-// negative cool), with the number under the mouse. The coarse hull is drawn where it is not 0.
+// stencil buffer (paper 6) for the viewport's view, in false colour (0 dark, each other value
+// its own hue: stencil/winding_raster.h), with the number under the mouse. The coarse hull is
+// drawn where it is not 0.
 #include <cstdio>
 
 #include "ui/backend_gl3.h"

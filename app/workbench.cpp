@@ -446,7 +446,7 @@ int run_workbench(const WorkbenchOptions& o) {
       // background work it would otherwise wait for.
       try {
         std::uint64_t seen_events = app.platform.input_events();
-        int frames_since_input = 0;
+        int frames_since_input = 0, seen_w = 0, seen_h = 0;
         for (long long n = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || n < o.frames); ++n) {
           // A frame only when something may have changed: the user did something in the last
           // few frames (an immediate-mode UI settles over two or three) or input still waits
@@ -454,13 +454,18 @@ int run_workbench(const WorkbenchOptions& o) {
           // nesting check, an export, a replaced model's build), a few times a second for the
           // progress text; otherwise sleep until an event, waking four times a second for
           // tooltips. An idle window then costs nothing instead of a core (llvmpipe) or the GPU.
-          const bool working = !app.session->ready() || app.session->any_work_pending() || !app.retired.empty() ||
+          const bool preparing = app.session->stage() != Session::Stage::Ready && app.session->stage() != Session::Stage::Failed;
+          const bool working = preparing || app.session->any_work_pending() || !app.retired.empty() ||
                                app.export_in_flight() || app.verify_pending ||
                                app.save_request != App::SaveRequest::None;
           if (frames_since_input < 3 || app.platform.input_queued() || n == 0) glfwPollEvents();
           else glfwWaitEventsTimeout(working ? 0.1 : 0.25);
-          if (app.platform.input_events() != seen_events) {
+          // A resized window settles over frames like input does (the dock lays out again).
+          int size_w = 0, size_h = 0;
+          glfwGetFramebufferSize(win, &size_w, &size_h);
+          if (app.platform.input_events() != seen_events || size_w != seen_w || size_h != seen_h) {
             seen_events = app.platform.input_events();
+            seen_w = size_w, seen_h = size_h;
             frames_since_input = 0;
           } else {
             ++frames_since_input;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "stencil/winding_raster.h"
 #include "workbench_panels.h"
 
 namespace silclip {
@@ -218,17 +219,10 @@ void draw_overlays(Session& s, ViewState& v, const RenderCamera& cam) {
   draw_segments(sc.lines, mvp, cam.width, cam.height, 1.0f, LineBlend::Over);
 }
 
-// False colour of a winding number: 0 dark, positive warm, negative cool, brighter with |n|.
+// The shared palette (stencil/winding_raster.h), 0 on the panels' dark grey.
 void winding_colour(int n, std::uint8_t* p) {
-  const int a = std::min(std::abs(n), 4);
-  if (n == 0) {
-    p[0] = 28, p[1] = 30, p[2] = 34;
-  } else if (n > 0) {
-    p[0] = static_cast<std::uint8_t>(150 + 26 * a), p[1] = static_cast<std::uint8_t>(70 + 40 * a), p[2] = 40;
-  } else {
-    p[0] = 40, p[1] = static_cast<std::uint8_t>(90 + 30 * a), p[2] = static_cast<std::uint8_t>(150 + 26 * a);
-  }
-  p[3] = 255;
+  winding_number_colour(n, p);
+  if (n == 0) p[0] = 28, p[1] = 30, p[2] = 34, p[3] = 255;
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ TEST(Workbench, ScreenshotShowsTheModelInTheViewportAndThePanels) {
 }
 
 // Stencil mode in the viewport: render_frame colours nothing in that mode, so the viewport
-// shows the winding numbers in false colour (inside the sphere 1: warm), as the Stencil panel.
+// shows the winding numbers in false colour (inside the sphere 1: blue), as the Stencil panel.
 TEST(Workbench, ViewportInStencilModeShowsTheWindingNumbers) {
   const std::string dir = silclip_test::temp_dir("workbench_stencil");
   const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --mode stencil --screenshot " + dir +
@@ -71,7 +71,7 @@ TEST(Workbench, ViewportInStencilModeShowsTheWindingNumbers) {
   for (int y = 110; y < 400; ++y)
     for (int x = 40; x < 580; ++x, ++n) {
       const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
-      warm += p[0] > 150 && p[1] > 90 && p[2] < 60;
+      warm += p[2] > 180 && p[0] < 80 && p[1] < 130;  // winding number 1
     }
   EXPECT_GT(warm, n / 5) << "the viewport shows winding number 1 over the sphere";
   EXPECT_LT(warm, n * 9 / 10);

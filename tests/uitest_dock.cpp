@@ -378,10 +378,11 @@ TEST(UiDock, AFileThatIsNoLayoutIsNeverOverwritten) {
   const std::string foreign = write("model.obj", mesh);
   const std::string damaged = write("damaged.txt", "# comment\nsilclip-ui-layout\t1\nnode\tbad\n");
   const std::string reset = write("reset.obj", mesh);
+  const std::string empty = write("empty.txt", "");  // nothing to lose: replaced
   EXPECT_FALSE(ui::DockSpace::is_layout_file(foreign));
   EXPECT_TRUE(ui::DockSpace::is_layout_file(damaged));
   EXPECT_FALSE(ui::DockSpace::is_layout_file(dir + "/missing.txt"));
-  for (const std::string* path : {&foreign, &damaged, &reset}) {
+  for (const std::string* path : {&foreign, &damaged, &reset, &empty}) {
     DockHarness h;
     h.dock.use_layout_file(*path, path == &reset, "test");
     for (int i = 0; i < 3; ++i) h.frame();

@@ -273,7 +273,8 @@ bool DockSpace::is_layout_file(const std::string& path) {
 void DockSpace::use_layout_file(const std::string& path, bool reset, const char* program) {
   if (path.empty()) return;
   std::error_code ec;
-  if (!reset && std::filesystem::exists(path, ec)) {
+  // An empty file holds nothing to lose (a layout whose write was cut short, a touched file).
+  if (!reset && std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0 && !ec) {
     if (!is_layout_file(path)) {
       std::fprintf(stderr,
                    "%s: %s is not a silclip UI layout file; using the default layout and not saving it there "

@@ -48,4 +48,19 @@ struct WindingImage {
 WindingImage rasterize_winding(const float* triangles, std::size_t triangle_count, const float mvp[16], int width,
                                int height, double edge_margin_px = 0.5);
 
+// How every picture of winding numbers colours them (render --mode stencil, the viewport's
+// stencil mode, the Stencil panel), one hue per value so neighbouring values stay apart:
+// 1..4 blue, teal, green, yellow; -1..-4 red, orange, magenta, pink (beyond ±4 as ±4);
+// 0 transparent (rgba 0, 0, 0, 0): the caller's background shows.
+inline void winding_number_colour(int n, std::uint8_t* rgba) {
+  static const std::uint8_t pos[4][3] = {{40, 90, 230}, {20, 180, 190}, {60, 190, 60}, {230, 210, 40}};
+  static const std::uint8_t neg[4][3] = {{220, 50, 40}, {240, 140, 30}, {200, 40, 180}, {250, 150, 190}};
+  if (n == 0) {
+    rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
+    return;
+  }
+  const std::uint8_t* c = n > 0 ? pos[(n < 4 ? n : 4) - 1] : neg[(-n < 4 ? -n : 4) - 1];
+  rgba[0] = c[0], rgba[1] = c[1], rgba[2] = c[2], rgba[3] = 255;
+}
+
 }  // namespace silclip
