@@ -73,7 +73,11 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
   try {
     layout = build_atlas_layout(in->faces, bo.texels_per_face, bo.gutter);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("bake: ") + e.what());
+    // The library names itself; the user needs only the reason (bake and export alike).
+    std::string why = e.what();
+    const std::string self = "build_atlas_layout: ";
+    if (why.rfind(self, 0) == 0) why.erase(0, self.size());
+    throw InputError("the atlas: " + why);
   }
   // What the bake holds per texel: three RGBA8 maps and the exact normal and position (float3).
   constexpr double kBytesPerTexel = 3 * 4 + 2 * 12;
@@ -82,7 +86,7 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
   if (texels > kMaxTexels) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
-                  "bake: %zu faces of %d texels make a %d x %d atlas (%.0f megatexels, about %.1f GB while baking); "
+                  "the atlas: %zu faces of %d texels make a %d x %d atlas (%.0f megatexels, about %.1f GB while baking); "
                   "at most 8192 x 8192: use fewer --texels or --faces",
                   in->faces, bo.texels_per_face, layout.width, layout.height, texels / 1e6,
                   texels * kBytesPerTexel / 1e9);
