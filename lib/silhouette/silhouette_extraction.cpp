@@ -42,6 +42,36 @@ inline GroupFacing classify_group(const StreamEdgeGroup& g, const float eye[3]) 
 #endif
 }
 
+// Writes the group's four directed edges at out[count…], advancing count past the silhouette
+// ones: lane q's pair (v[2q], v[2q+1]) is (source, target) when its left face is the front one
+// (bit q of `left`), swapped otherwise; every lane is written, only silhouette lanes are kept.
+// No branch on the (unpredictable) classification.
+inline void emit_group(const std::uint32_t* v, unsigned left, unsigned silhouette, std::uint64_t* out,
+                       std::size_t& count) {
+#if defined(__SSE2__)
+  // Two lanes at a time: the pairs as loaded are the packed edges (source in the low word, as
+  // pack_directed_edge puts it on little-endian x86), their word-swapped copy the reversed ones.
+  alignas(16) static const std::uint32_t keep[4][4] = {
+      {0, 0, 0, 0}, {~0u, ~0u, 0, 0}, {0, 0, ~0u, ~0u}, {~0u, ~0u, ~0u, ~0u}};
+  for (unsigned h = 0; h < 2; ++h) {
+    const __m128i pairs = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + 4 * h));
+    const __m128i swapped = _mm_shuffle_epi32(pairs, _MM_SHUFFLE(2, 3, 0, 1));
+    const __m128i m = _mm_load_si128(reinterpret_cast<const __m128i*>(keep[(left >> (2 * h)) & 3u]));
+    const __m128i e = _mm_or_si128(_mm_and_si128(m, pairs), _mm_andnot_si128(m, swapped));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + count), e);
+    count += (silhouette >> (2 * h)) & 1u;
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + count), _mm_unpackhi_epi64(e, e));
+    count += (silhouette >> (2 * h + 1)) & 1u;
+  }
+#else
+  for (unsigned q = 0; q < kGroupLanes; ++q) {
+    const unsigned l = (left >> q) & 1u;
+    out[count] = pack_directed_edge(v[2 * q + 1 - l], v[2 * q + l]);
+    count += (silhouette >> q) & 1u;
+  }
+#endif
+}
+
 }  // namespace
 
 std::size_t extract_silhouette(const FlatForest& forest, const float eye[3], std::uint64_t* out,
@@ -70,14 +100,7 @@ std::size_t extract_silhouette(const FlatForest& forest, const float eye[3], std
     for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes) {
       const GroupFacing f =
           classify_group(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(s + u + 3 + 8 * std::size_t{j})), eye);
-      const unsigned silhouette = f.left ^ f.right;
-      for (unsigned q = 0; q < kGroupLanes; ++q) {
-        // Written always, kept when the faces differ; the source is v[2q] when the left face
-        // is the front one. No branch on the (unpredictable) classification.
-        const unsigned l = (f.left >> q) & 1u;
-        out[count] = pack_directed_edge(v[2 * q + 1 - l], v[2 * q + l]);
-        count += (silhouette >> q) & 1u;
-      }
+      emit_group(v, f.left, f.left ^ f.right, out, count);
     }
     u += 3 + 8 * static_cast<std::size_t>(groups);
   }
