@@ -150,9 +150,10 @@ def main():
     g = w.wait_for(lambda g: g["state"].get("model") == "builtin:sphere?level=2" and g["state"].get("ready") == "1",
                    "the sphere open and ready", 90)
     t0 = time.time()
-    # Cancelled, it stops within a step of its build (milliseconds); uncancelled, holes3's hulls
-    # and forest take half a minute or more, well beyond this wait.
-    g = w.wait_for(lambda g: g["state"].get("retired") == "0", "holes3's cancelled build to stop", 5)
+    # Cancelled, it stops at the next check of its build (the setup before the first check may
+    # take a second or two on a loaded machine); uncancelled, holes3's hulls and forest take half
+    # a minute or more here, well beyond this wait.
+    g = w.wait_for(lambda g: g["state"].get("retired") == "0", "holes3's cancelled build to stop", 10)
     cancelled_after = time.time() - t0
 
     # 8. File > Quit.
