@@ -242,6 +242,7 @@ struct Builder {
     forest.node_children.reserve(2 * ne);
     // Leaves: the normal cone of an edge's two faces.
     for (std::size_t e = 0; e < ne; ++e) {
+      if (e % 4096 == 0) throw_if_cancelled(opt.cancel);
       const std::uint32_t id = add_node();
       forest.node_edges[id].push_back(static_cast<std::uint32_t>(e));
       double n[2][3];
@@ -283,6 +284,7 @@ struct Builder {
       std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
       for (std::size_t i = 0; i < 2 * ne; ++i) list[fill[mesh.edge_vertices[i]]++] = static_cast<std::uint32_t>(i / 2);
       for (std::size_t e = 0; e < ne; ++e) {
+        if (e % 4096 == 0) throw_if_cancelled(opt.cancel);
         for (int s = 0; s < 2; ++s) {
           const std::uint32_t v = mesh.edge_vertices[2 * e + s];
           for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
