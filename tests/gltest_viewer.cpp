@@ -15,15 +15,20 @@ using namespace silclip;
 
 namespace {
 
+// The fraction of a box's pixels (RGBA8) for which `pred` holds.
+template <typename Pred>
+double fraction_where(const ImageRGBA8& img, int x0, int y0, int x1, int y1, Pred pred) {
+  std::size_t hit = 0, n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x, ++n) hit += pred(&img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)]);
+  return n ? static_cast<double>(hit) / n : 0;
+}
+
 // Pixels of a box that differ clearly from `bg`.
 double fraction_unlike(const ImageRGBA8& img, const std::uint8_t* bg, int x0, int y0, int x1, int y1) {
-  std::size_t fg = 0, n = 0;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x, ++n) {
-      const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
-      fg += std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 30;
-    }
-  return n ? static_cast<double>(fg) / n : 0;
+  return fraction_where(img, x0, y0, x1, y1, [bg](const std::uint8_t* p) {
+    return std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 30;
+  });
 }
 
 }  // namespace
@@ -67,14 +72,11 @@ TEST(Workbench, ViewportInStencilModeShowsTheWindingNumbers) {
                                            "/shot.png --size 1000x640 --scale 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ImageRGBA8 img = read_image_rgba8(dir + "/shot.png");
-  std::size_t warm = 0, n = 0;
-  for (int y = 110; y < 400; ++y)
-    for (int x = 40; x < 580; ++x, ++n) {
-      const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
-      warm += p[2] > 180 && p[0] < 80 && p[1] < 130;  // winding number 1
-    }
-  EXPECT_GT(warm, n / 5) << "the viewport shows winding number 1 over the sphere";
-  EXPECT_LT(warm, n * 9 / 10);
+  const double one = fraction_where(img, 40, 110, 580, 400, [](const std::uint8_t* p) {
+    return p[2] > 180 && p[0] < 80 && p[1] < 130;  // winding number 1's blue
+  });
+  EXPECT_GT(one, 0.2) << "the viewport shows winding number 1 over the sphere";
+  EXPECT_LT(one, 0.9);
 }
 
 TEST(Workbench, AtlasPanelShowsTheBakeOnceItIsDone) {

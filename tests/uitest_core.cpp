@@ -44,6 +44,16 @@ struct Harness {
   void move_to_center(const ui::Rect& r) { move((r.x0 + r.x1) * 0.5f, (r.y0 + r.y1) * 0.5f); }
   void mouse(bool down) { ctx.input.mouse_down[ui::kMouseLeft] = down; }
   void key(ui::Key k, bool down) { ctx.input.set_key(k, down); }
+  // Hover, press, release just inside the left end of the recorded item (three frames of
+  // `run`): a text field opens for typing, all of its text selected.
+  void click_into_field(const std::function<void()>& run) {
+    move(last_rect.x0 + 4.0f, (last_rect.y0 + last_rect.y1) * 0.5f);
+    run();
+    mouse(true);
+    run();
+    mouse(false);
+    run();
+  }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -277,12 +287,7 @@ TEST(UiCore, InputFloatClickTypeEnter) {
     });
   };
   run();
-  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
-  run();
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
+  h.click_into_field(run);
   h.ctx.input.text = "-2.5x";  // 'x' is filtered out of a number field
   run();
   h.key(ui::Key::Backspace, true);  // deletes the '5'
@@ -310,12 +315,7 @@ TEST(UiCore, InputFieldCopiesAndPastesThroughTheClipboardHooks) {
     });
   };
   run();
-  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
-  run();
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
+  h.click_into_field(run);
   h.ctx.input.ctrl = true;
   h.key(ui::Key::C, true);  // copies "3.0"
   run();
@@ -347,12 +347,7 @@ TEST(UiCore, LongTextInAFieldScrollsToKeepTheCursorInView) {
     });
   };
   run();
-  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
-  run();
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
+  h.click_into_field(run);
   // Far more than the field holds.
   h.ctx.input.text = "/a/very/long/path/to/some/folder/of/meshes/and/then/the/stanford-bunny-closed.obj";
   run();
@@ -386,12 +381,7 @@ TEST(UiCore, CharactersTypedInTheFrameOfEnterArePartOfTheCommittedText) {
     });
   };
   run();
-  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
-  run();
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
+  h.click_into_field(run);
   h.ctx.input.text = "builtin:sphere?level=";
   run();
   h.ctx.input.text = "3";
@@ -402,12 +392,7 @@ TEST(UiCore, CharactersTypedInTheFrameOfEnterArePartOfTheCommittedText) {
   EXPECT_EQ(h.ctx.text_edit.id, 0u) << "committed";
 
   // Likewise a click outside the field in the frame of the last character.
-  h.move(h.last_rect.x0 + 4.0f, (h.last_rect.y0 + h.last_rect.y1) * 0.5f);
-  run();
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
+  h.click_into_field(run);
   h.ctx.input.text = "x";
   h.move(h.last_rect.x1 + 300.0f, h.last_rect.y1 + 200.0f);
   h.mouse(true);
