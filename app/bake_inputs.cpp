@@ -48,6 +48,13 @@ ImageRGBA8 texture_of_model(const RawMesh& mesh) {
   return texture;
 }
 
+void use_texture(const ImageRGBA8& texture, BakeOptions* bo) {
+  if (texture.pixels.empty()) return;
+  bo->texture = &texture.pixels;
+  bo->texture_width = texture.width;
+  bo->texture_height = texture.height;
+}
+
 void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
   BakeOptions& bo = in->options;
   ImageRGBA8& texture = in->texture;
@@ -62,11 +69,7 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
   if (mesh.has_texcoords() && texture.pixels.empty())
     std::fprintf(stderr, "silclip: note: %s has texture coordinates but no texture; pass --texture FILE for the colour map\n",
                  in->model.report.source.c_str());
-  if (!texture.pixels.empty()) {
-    bo.texture = &texture.pixels;
-    bo.texture_width = texture.width;
-    bo.texture_height = texture.height;
-  }
+  use_texture(texture, &bo);
   in->faces = static_cast<std::size_t>(a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count())));
   // The atlas's size is known from the face count: a too large one fails now, not after the hull.
   AtlasLayout layout;

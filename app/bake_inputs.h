@@ -37,6 +37,10 @@ void parse_bake_options(const CliArgs& a, BakeInputs* in);
 // RGBA8; empty when it has none. Throws InputError when the named file cannot be read.
 ImageRGBA8 texture_of_model(const RawMesh& mesh);
 
+// Points `bo` at `texture` for the colour map (nothing when it is empty); `texture` must outlive
+// the bake.
+void use_texture(const ImageRGBA8& texture, BakeOptions* bo);
+
 // Then the texture and MODEL, --faces against the model's size, and the atlas's size, all
 // before the hull is built. Throws InputError.
 void load_bake_inputs(const CliArgs& a, BakeInputs* in);

@@ -33,8 +33,9 @@ int cmd_bake(const Args& argv) {
     throw InputError(parent.string() + " does not exist: cannot write the maps there");
   if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(dir.string() + " is a file, not a folder");
   // Refused now, not after the hull and the bake: a folder that cannot be written to.
-  if (::access((fs::exists(dir) ? dir : parent).c_str(), W_OK | X_OK) != 0)
-    throw InputError((fs::exists(dir) ? dir : parent).string() + " is not writable: cannot write the maps there");
+  const fs::path written = fs::exists(dir) ? dir : parent;
+  if (::access(written.c_str(), W_OK | X_OK) != 0)
+    throw InputError(written.string() + " is not writable: cannot write the maps there");
   load_bake_inputs(a, &in);
   const LoadedMesh& lm = in.model;
   const BakeOptions& bo = in.options;

@@ -19,9 +19,9 @@
 #include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
 #include "render/gl_program.h"
-#include "stencil/winding_raster.h"
 #include "render/offscreen_target.h"
 #include "render/silhouette_clipping.h"
+#include "stencil/winding_raster.h"
 
 namespace silclip {
 
@@ -60,8 +60,6 @@ void put_text(std::vector<std::uint8_t>& img, int w, int h, int x, int y, const 
   }
 }
 
-// Winding number -> colour: +1 blue, +2 teal, +3 green, +4.. yellow; -1 red, -2 orange,
-// -3 magenta, -4.. pink; 0 transparent.
 }  // namespace
 
 int cmd_render(const Args& argv) {

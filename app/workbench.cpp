@@ -99,6 +99,12 @@ struct App {
   // Sessions replaced while their worker still builds: cancelled, kept until the worker has
   // stopped (within one step of its build) or a bake or nesting check has ended, then freed.
   std::vector<std::unique_ptr<Session>> retired;
+  // A worker of the current or a replaced session still runs: freeing them would wait for it.
+  bool sessions_working() const {
+    bool pending = session->any_work_pending();
+    for (const auto& r : retired) pending = pending || r->any_work_pending();
+    return pending;
+  }
 
   // Opens `path` in place of the current model (holes closed, since a dropped scan often has
   // some); on failure the current model stays and the menu bar says why.
@@ -349,8 +355,8 @@ void select_tab(ui::DockSpace& dock, const std::string& panel) {
     throw InputError("--panel " + panel + ": not a docked panel (Viewport, Hull, Stencil, Atlas, Forest, Contours, Stats)");
 }
 
-// Leaves the process while the worker still builds (it cannot be interrupted and nothing it
-// makes would be kept): `message` (if any) as the one line of a failure.
+// Leaves the process while a worker still runs (a bake or a nesting check cannot be cancelled,
+// and nothing a worker makes would be kept): `message` (if any) as the one line of a failure.
 [[noreturn]] void leave_now(const char* message) {
   if (message) std::fprintf(stderr, "silclip: %s\n", message);
   std::fflush(nullptr);
@@ -492,9 +498,7 @@ int run_workbench(const WorkbenchOptions& o) {
         }
       } catch (const std::exception& e) {
         app.finish_export();
-        bool pending = app.session->any_work_pending();
-        for (auto& r : app.retired) pending = pending || r->any_work_pending();
-        if (pending) leave_now(e.what());
+        if (app.sessions_working()) leave_now(e.what());
         throw;
       }
       if (app.dock.changed() && !app.dock.autosave_path.empty()) {
@@ -505,9 +509,7 @@ int run_workbench(const WorkbenchOptions& o) {
       // Closed while hulls, a forest, a bake or a nesting check are still running (the layout
       // is saved above): waiting for them would freeze the closing window.
       app.finish_export();  // a fraction of a second: its file is not left half-made
-      bool pending = app.session->any_work_pending();
-      for (auto& r : app.retired) pending = pending || r->any_work_pending();
-      if (pending) leave_now(nullptr);
+      if (app.sessions_working()) leave_now(nullptr);
     }
   }
   glfwMakeContextCurrent(nullptr);

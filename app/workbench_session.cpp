@@ -208,11 +208,7 @@ void Session::request_bake() {
     try {
       BakeOptions bo;
       bo.texels_per_face = texels;
-      if (!texture->pixels.empty()) {
-        bo.texture = &texture->pixels;
-        bo.texture_width = texture->width;
-        bo.texture_height = texture->height;
-      }
+      use_texture(*texture, &bo);
       bake_result_ = std::make_unique<BakeResult>(bake_maps(*original, *coarse, bo));
       bake_s = seconds_since(t0);
     } catch (const std::exception& e) {

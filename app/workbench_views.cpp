@@ -230,6 +230,7 @@ void winding_colour(int n, std::uint8_t* p) {
 void render_views(Session& s, ViewState& v) {
   if (!s.ready()) return;
   const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::uint8_t> viewport_stencil;  // the viewport's winding numbers, in stencil mode
   if (v.viewport_visible && v.viewport_w > 0 && v.viewport_h > 0) {
     resize_view_texture(v.viewport, v.viewport_w, v.viewport_h);
     bind_offscreen_target(v.viewport.target);
@@ -239,9 +240,10 @@ void render_views(Session& s, ViewState& v) {
       // Stencil mode colours nothing (render_frame leaves the winding numbers in the stencil):
       // the viewport shows them in the Stencil panel's false colour, rows bottom first as a
       // published texture has them. No overlays in this mode.
-      const std::vector<std::uint8_t> st = read_stencil(v.viewport.target);
-      std::vector<std::uint8_t> rgba(st.size() * 4);
-      for (std::size_t i = 0; i < st.size(); ++i) winding_colour(static_cast<std::int8_t>(st[i]), &rgba[4 * i]);
+      viewport_stencil = read_stencil(v.viewport.target);
+      std::vector<std::uint8_t> rgba(viewport_stencil.size() * 4);
+      for (std::size_t i = 0; i < viewport_stencil.size(); ++i)
+        winding_colour(static_cast<std::int8_t>(viewport_stencil[i]), &rgba[4 * i]);
       glBindTexture(GL_TEXTURE_2D, v.viewport.texture);
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, v.viewport.width, v.viewport.height, GL_RGBA, GL_UNSIGNED_BYTE,
                       rgba.data());
@@ -253,10 +255,14 @@ void render_views(Session& s, ViewState& v) {
   }
   if (v.stencil_visible && v.viewport_w > 0 && v.viewport_h > 0) {
     // The viewport's view in Stencil mode: the winding number of every pixel (paper 6).
+    // The viewport in stencil mode has just made the same picture (same camera and size).
     resize_view_texture(v.stencil_view, v.viewport_w, v.viewport_h);
-    bind_offscreen_target(v.stencil_view.target);
-    render_frame(s.scene(), RenderMode::Stencil, view_camera(v, v.viewport_w, v.viewport_h));
-    const std::vector<std::uint8_t> st = read_stencil(v.stencil_view.target);  // rows bottom first
+    std::vector<std::uint8_t> st = std::move(viewport_stencil);  // rows bottom first
+    if (st.empty()) {
+      bind_offscreen_target(v.stencil_view.target);
+      render_frame(s.scene(), RenderMode::Stencil, view_camera(v, v.viewport_w, v.viewport_h));
+      st = read_stencil(v.stencil_view.target);
+    }
     const int w = v.stencil_view.width, h = v.stencil_view.height;
     v.winding.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
     int lo = 0, hi = 0;

@@ -212,10 +212,8 @@ void GlfwPlatform::new_frame() {
       acted = true;
       continue;
     }
-    const int key = e.slot - kMouseButtonCount;
-    const bool letter = key == static_cast<int>(Key::A) || key == static_cast<int>(Key::C) ||
-                        key == static_cast<int>(Key::V) || key == static_cast<int>(Key::X);
-    const bool acts = e.down && !(letter && !in.ctrl);
+    // Every press acts on text: a letter's press is only queued with Ctrl held (on_key).
+    const bool acts = e.down;
     if (changed[e.slot] || (acts && typed)) break;
     bool* state = slot_state(e.slot);
     if (*state != e.down) {
