@@ -19,6 +19,7 @@ TEST(CliSilhouette, AnOrbitOfViewsIsExactToo) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["view_path"], "orbit");
   EXPECT_EQ(j["mismatched_views"], 0);
+  EXPECT_EQ(j["adversarial_views"], 0) << "--adversarial 0 asks for none";
   EXPECT_GT(j["silhouette_edges_avg"].get<double>(), 0);
   const auto bad = run_silclip("silhouette builtin:sphere --eye 0,0,5 --orbit -o x.obj");
   EXPECT_EQ(bad.exit_code, 2);
