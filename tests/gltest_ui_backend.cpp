@@ -368,7 +368,7 @@ TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   for (int i = 0; i < 4; ++i) frame();
   EXPECT_EQ(clicks, 3);
 
-  // Keys likewise, and a repeat is a new press.
+  // Keys likewise; a repeat is a press of the key still held.
   platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_PRESS, 0);
   platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_RELEASE, 0);
   frame();
@@ -378,11 +378,14 @@ TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   platform.on_key(GLFW_KEY_ENTER, 0, GLFW_PRESS, 0);
   frame();
   EXPECT_TRUE(ctx.key_pressed(ui::Key::Enter));
+  frame();
+  EXPECT_FALSE(ctx.key_pressed(ui::Key::Enter)) << "held";
   platform.on_key(GLFW_KEY_ENTER, 0, GLFW_REPEAT, 0);
   frame();
-  EXPECT_FALSE(ctx.key_down(ui::Key::Enter));
-  frame();
+  EXPECT_TRUE(ctx.key_down(ui::Key::Enter));
   EXPECT_TRUE(ctx.key_pressed(ui::Key::Enter));
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_RELEASE, 0);
+  frame();
 
   // Modifiers from the modifier keys themselves and from other events' mods; typed text.
   // (Queued with the other events: a frame sees them in order.)
@@ -499,6 +502,25 @@ TEST_F(UiBackend, PlatformKeepsTheOrderOfCharactersAndKeys) {
   EXPECT_EQ(ctx.input.text, std::string(20, 'a'));
   EXPECT_FALSE(platform.input_queued()) << "nothing left for later frames";
   ctx.input.text.clear();
+
+  // A held Backspace: every repeat one poll delivers deletes in the next frame, and none is left
+  // to go on deleting once the key is up (they used to be release + press, one per two frames).
+  for (char ch : std::string("abcdefgh")) platform.on_char(static_cast<unsigned char>(ch));
+  frame();  // replaces the selected text
+  platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_PRESS, 0);
+  frame();  // "abcdefg"
+  for (int i = 0; i < 4; ++i) platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_REPEAT, 0);
+  platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_RELEASE, 0);
+  frame();  // the four repeats: "abc"
+  EXPECT_EQ(ctx.key_presses(ui::Key::Backspace), 4);
+  frame();  // the release
+  EXPECT_FALSE(ctx.key_down(ui::Key::Backspace));
+  EXPECT_FALSE(platform.input_queued());
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_PRESS, 0);
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_RELEASE, 0);
+  for (int i = 0; i < 3; ++i) frame();
+  EXPECT_EQ(value, "abc");
+  open_field();
 
   // A click outside the field after typing: what was typed before it is committed, what comes
   // after it is not part of the value.

@@ -402,6 +402,41 @@ TEST(UiCore, CharactersTypedInTheFrameOfEnterArePartOfTheCommittedText) {
   EXPECT_EQ(path, "x") << "the selected text was replaced by the typed character, then committed";
 }
 
+TEST(UiCore, AHeldKeysRepeatsEachActOnTheText) {
+  // A held Backspace or arrow acts once per auto-repeat, however many one frame receives.
+  Harness h;
+  std::string path = "old";
+  auto run = [&] {
+    h.frame([&] {
+      ui::input_text(h.ctx, "path", &path);
+      h.record();
+    });
+  };
+  run();
+  h.click_into_field(run);
+  h.ctx.input.text = "abcdefgh";
+  run();
+  h.key(ui::Key::Backspace, true);
+  run();  // the press: "abcdefg"
+  h.ctx.input.key_repeats[static_cast<int>(ui::Key::Backspace)] = 3;
+  run();  // three repeats in one frame: "abcd"
+  EXPECT_EQ(h.ctx.key_presses(ui::Key::Backspace), 3);
+  EXPECT_EQ(h.ctx.input.key_repeats[static_cast<int>(ui::Key::Backspace)], 0) << "a per-frame field";
+  run();  // held, no repeat: nothing
+  EXPECT_FALSE(h.ctx.key_pressed(ui::Key::Backspace));
+  h.key(ui::Key::Backspace, false);
+  h.key(ui::Key::Left, true);
+  h.ctx.input.key_repeats[static_cast<int>(ui::Key::Left)] = 2;
+  run();  // the press and two repeats: the cursor three to the left, before "b"
+  h.key(ui::Key::Left, false);
+  h.ctx.input.text = "X";
+  run();
+  h.key(ui::Key::Enter, true);
+  run();
+  h.key(ui::Key::Enter, false);
+  EXPECT_EQ(path, "aXbcd");
+}
+
 // ---------------------------------------------------------------------------------------------
 // IDs
 

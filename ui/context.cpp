@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdio>
+#include <iterator>
 #include <utility>
 
 namespace ui {
@@ -20,7 +21,7 @@ void Context::begin_frame() {
     prev_mouse_down_[b] = input.mouse_down[b];
   }
   for (int k = 0; k < static_cast<int>(Key::Count); ++k) {
-    key_pressed_[k] = input.key_down[k] && !prev_key_down_[k];
+    key_presses_[k] = input.key_down[k] ? (prev_key_down_[k] ? 0 : 1) + input.key_repeats[k] : 0;
     prev_key_down_[k] = input.key_down[k];
   }
   mouse_delta_ = has_prev_mouse_ ? input.mouse_pos - prev_mouse_pos_ : Vec2{};
@@ -119,6 +120,7 @@ void Context::end_frame() {
 
   input.text.clear();
   input.wheel = {};
+  std::fill(std::begin(input.key_repeats), std::end(input.key_repeats), std::uint8_t{0});
 }
 
 void Context::pop_id() {

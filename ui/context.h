@@ -63,6 +63,7 @@ struct Input {
   bool key_down[static_cast<int>(Key::Count)] = {};
   bool ctrl = false, shift = false, alt = false;
   std::string text;                // characters typed this frame, UTF-8 (per-frame)
+  std::uint8_t key_repeats[static_cast<int>(Key::Count)] = {};  // auto-repeats of held keys (per-frame)
   double time = 0.0;               // seconds, monotonic
   Vec2 display_size{1280.0f, 720.0f};  // framebuffer pixels
   float content_scale = 1.0f;      // 2 on a HiDPI screen: sizes and the font scale by it
@@ -127,7 +128,9 @@ class Context {
   Vec2 mouse_pos() const { return input.mouse_pos; }
   Vec2 mouse_delta() const { return mouse_delta_; }
   bool key_down(Key k) const { return input.key_down[static_cast<int>(k)]; }
-  bool key_pressed(Key k) const { return key_pressed_[static_cast<int>(k)]; }
+  bool key_pressed(Key k) const { return key_presses_[static_cast<int>(k)] != 0; }
+  // Presses this frame, the held key's auto-repeats included: what an editing key acts on.
+  int key_presses(Key k) const { return key_presses_[static_cast<int>(k)]; }
 
   // --- ID stack: ids are hashes of labels seeded by the top of the stack ---
   Id get_id(std::string_view label) const { return hash_label(label, id_stack_.back()); }
@@ -246,7 +249,7 @@ class Context {
   bool mouse_pressed_[kMouseButtonCount] = {};
   bool mouse_released_[kMouseButtonCount] = {};
   bool prev_key_down_[static_cast<int>(Key::Count)] = {};
-  bool key_pressed_[static_cast<int>(Key::Count)] = {};
+  int key_presses_[static_cast<int>(Key::Count)] = {};
   Vec2 prev_mouse_pos_;
   bool has_prev_mouse_ = false;
   Vec2 mouse_delta_;

@@ -216,7 +216,12 @@ void GlfwPlatform::new_frame() {
     const bool acts = e.down;
     if (changed[e.slot] || (acts && typed)) break;
     bool* state = slot_state(e.slot);
-    if (*state != e.down) {
+    if (e.repeats > 0 && *state) {
+      std::uint8_t& r = in.key_repeats[e.slot - kMouseButtonCount];
+      r = static_cast<std::uint8_t>(std::min(255, r + e.repeats));
+      changed[e.slot] = true;
+      acted = true;
+    } else if (*state != e.down) {  // (a repeat of a key not held, its press lost: a press)
       *state = e.down;
       changed[e.slot] = true;
       acted |= acts;
@@ -336,8 +341,11 @@ void GlfwPlatform::on_key(int key, int /*scancode*/, int action, int mods) {
       } else if (action == GLFW_RELEASE) {
         queue_.push_back({slot, false});
       } else if (action == GLFW_REPEAT) {
-        queue_.push_back({slot, false});
-        queue_.push_back({slot, true});
+        Event* last = queue_.empty() ? nullptr : &queue_.back();
+        if (last && last->slot == slot && last->repeats > 0 && last->repeats < 255)
+          ++last->repeats;
+        else
+          queue_.push_back({slot, true, 0, 0, 1});
       }
       return;
     }

@@ -15,8 +15,10 @@
 // key transitions; new_frame applies them in order, at most one change per button or key per
 // frame, and leaves the rest for the next frames. A quick click is then down for one frame and
 // up the next; two clicks between frames become two clicks over four frames. Held buttons cost
-// no latency: the first change of each frame is applied at once. Key repeats (GLFW_REPEAT) are
-// queued as release + press, so a held Backspace repeats in the widgets (key_pressed).
+// no latency: the first change of each frame is applied at once. Key repeats (GLFW_REPEAT) of a
+// held key are counted, not queued as transitions: consecutive repeats are one queued event,
+// applied in one frame as Input::key_repeats, so a held Backspace deletes as fast as the system
+// repeats (Context::key_presses) however slow the frames, and stops when the key is let go.
 // Typed characters and modifier changes share the queue, because a frame's text, its keys and
 // its Ctrl carry no order: a press that acts on text (a mouse button, an editing key, a
 // Ctrl+letter) or a modifier change after characters in the same frame, or characters after
@@ -82,6 +84,7 @@ class GlfwPlatform {
     bool down;
     std::uint32_t codepoint = 0;  // kCharSlot only
     std::uint8_t mods = 0;        // kModSlot only: kModCtrl | kModShift | kModAlt
+    std::uint8_t repeats = 0;     // a key's slot, down: > 0 for that many auto-repeats (no transition)
   };
   static constexpr int kCharSlot = -1, kModSlot = -2;
   static constexpr std::uint8_t kModCtrl = 1, kModShift = 2, kModAlt = 4;

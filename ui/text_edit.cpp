@@ -70,7 +70,8 @@ TextEditResult text_edit_field(Context& ctx, Id id, const Rect& frame, bool nume
     te.buffer.insert(te.cursor, encoded);
     te.cursor += encoded.size();
   }
-  if (ctx.key_pressed(Key::Backspace)) {
+  // The editing keys act once per press, a held key's auto-repeats included.
+  for (int i = ctx.key_presses(Key::Backspace); i > 0; --i) {
     if (te.select_all) {
       clear_selection_for_edit();
     } else if (te.cursor > 0) {
@@ -79,18 +80,18 @@ TextEditResult text_edit_field(Context& ctx, Id id, const Rect& frame, bool nume
       te.cursor = prev;
     }
   }
-  if (ctx.key_pressed(Key::Delete)) {
+  for (int i = ctx.key_presses(Key::Delete); i > 0; --i) {
     if (te.select_all) {
       clear_selection_for_edit();
     } else if (te.cursor < te.buffer.size()) {
       te.buffer.erase(te.cursor, next_boundary(te.buffer, te.cursor) - te.cursor);
     }
   }
-  if (ctx.key_pressed(Key::Left)) {
+  for (int i = ctx.key_presses(Key::Left); i > 0; --i) {
     te.cursor = te.select_all ? 0 : utf8_previous(te.buffer, te.cursor);
     te.select_all = false;
   }
-  if (ctx.key_pressed(Key::Right)) {
+  for (int i = ctx.key_presses(Key::Right); i > 0; --i) {
     te.cursor = te.select_all ? te.buffer.size() : next_boundary(te.buffer, te.cursor);
     te.select_all = false;
   }
