@@ -39,6 +39,7 @@ int cmd_silhouette(const Args& argv) {
                                     {"--split-vertices", false}, {"--json", false}, {"--faces", true},
                                     {"--eye", true}, {"--output", true}, {"--adversarial", true},
                                     {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true},
+                                    {"--edge-cost", true},
                                     {"--orbit", false}});
   if (a.positional.size() != 1) throw InputError("silhouette needs exactly one MODEL; see silclip silhouette --help");
   const bool one_view = a.has("--eye");
@@ -77,6 +78,9 @@ int cmd_silhouette(const Args& argv) {
   const auto t_build = Clock::now();
   ForestBuildStats bs;
   ForestBuildOptions fo;
+  // k_e against the cone test's k_a = 4 (the paper's 4/3 is 3): the trade of tested nodes
+  // against tested edges that the build's greedy cost makes.
+  fo.k_e = a.number("--edge-cost", fo.k_e, 0.01, 64.0);
   const std::string estimate = a.value("--cone-estimate", "support");
   if (estimate == "merged")
     fo.estimate = ConeEstimate::MergedCones;
@@ -105,6 +109,8 @@ int cmd_silhouette(const Args& argv) {
                  {"merges", bs.merges},
                  {"probability", probability},
                  {"cone_estimate", estimate},
+                 {"edge_cost", fo.k_e},
+                 {"cone_cost", fo.k_a},
                  {"exact_evaluations", bs.exact_evaluations},
                  {"predicted_cost", bs.predicted_cost},
                  {"predicted_cost_brute", bs.predicted_cost_leaves},

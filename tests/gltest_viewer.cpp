@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "io/image_io.h"
+#include "mesh/builtin_models.h"
+#include "render/silhouette_clipping.h"
 #include "test_support.h"
 
 using namespace silclip;
@@ -153,9 +155,12 @@ TEST(Workbench, SelectedForestNodeDrawsItsConesOverTheViewport) {
     EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/n" + node + ".png"));
   }
-  EXPECT_NE(silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --node 1 --screenshot " + dir + "/n.png")
-                .err.find("the nearest are 0 and 3"),
-            std::string::npos);
+  // The nearest: node 0 and the record after it (units 1 and on belong to node 0's record).
+  const silclip::SceneForest f = silclip::build_scene_forest(silclip::make_builtin_model("builtin:sphere?level=3"));
+  const std::string nearest = "the nearest are 0 and " + std::to_string(f.forest.next_record(0));
+  const std::string said =
+      silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --node 1 --screenshot " + dir + "/n.png").err;
+  EXPECT_NE(said.find(nearest), std::string::npos) << said;
 }
 
 // --faces beyond the model is refused, as by hull, bake, render and export.

@@ -51,6 +51,27 @@ TEST(CliSilhouette, StatisticsOverRandomViews) {
   EXPECT_NE(other["silhouette_edges_avg"], j["silhouette_edges_avg"]);
 }
 
+TEST(CliSilhouette, ADearerEdgeTestTradesTestedEdgesForTestedNodes) {
+  // The build's greedy cost weighs a cone test (4) against an edge test (--edge-cost): dearer
+  // edges make smaller leaves, so fewer edges and more nodes are tested, and the set stays exact.
+  const auto run = [](const char* cost) {
+    const auto r = run_silclip(std::string("silhouette builtin:sphere?level=4 --views 200 --adversarial 100 --json --edge-cost ") + cost);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto cheap = run("1.5"), dear = run("12");
+  EXPECT_EQ(cheap["forest"]["edge_cost"], 1.5);
+  EXPECT_EQ(dear["forest"]["cone_cost"], 4.0);
+  for (const auto* j : {&cheap, &dear}) {
+    EXPECT_EQ((*j)["mismatched_views"], 0);
+    EXPECT_EQ((*j)["adversarial_mismatched"], 0);
+  }
+  EXPECT_EQ(cheap["silhouette_edges_avg"], dear["silhouette_edges_avg"]);
+  EXPECT_LT(dear["tested_edges_avg"].get<double>(), cheap["tested_edges_avg"].get<double>());
+  EXPECT_GT(dear["tested_nodes_avg"].get<double>(), cheap["tested_nodes_avg"].get<double>());
+  EXPECT_GT(dear["forest"]["nodes"].get<int>(), cheap["forest"]["nodes"].get<int>());
+}
+
 TEST(CliSilhouette, OneViewAsObjPolylines) {
   const std::string dir = temp_dir("cli_silhouette");
   const auto r = run_silclip("silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/s.obj --json");
@@ -103,6 +124,8 @@ TEST(CliSilhouette, BadUsageWritesNothing) {
       {"silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/a.ply", ".obj polylines"},
       {"silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/missing/a.obj", "does not exist"},
       {"silhouette builtin:sphere --cone-estimate exact", "support or merged"},
+      {"silhouette builtin:sphere --edge-cost 0", "--edge-cost"},
+      {"silhouette builtin:sphere --edge-cost nan", "--edge-cost"},
       {"silhouette builtin:sphere --frobnicate", "--frobnicate"},
   };
   for (const auto& c : cases) {

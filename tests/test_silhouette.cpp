@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <utility>
 
 #include "geom/gilbert_closest_point.h"
 #include "mesh/builtin_models.h"
@@ -165,10 +166,17 @@ struct Checked {
   std::size_t views = 0, silhouette_edges = 0, tested_edges = 0;
 };
 
-// Forest and flat clusters against brute force on `views` random views plus adversarial ones.
-Checked expect_exact(const RawMesh& raw, std::size_t views, std::size_t adversarial) {
+// The paper's cost ratio k_a / k_e = 4/3, against the default 16: many small nodes in deep trees
+// instead of fewer, larger clusters; both must be exact.
+constexpr double kPaperEdgeCost = 3.0;
+
+// Forest and flat clusters against brute force on `views` random views plus adversarial ones,
+// the forest built with edge cost k_e.
+Checked expect_exact_with(const RawMesh& raw, std::size_t views, std::size_t adversarial, double k_e) {
   const SilhouetteMesh m = make_silhouette_mesh(raw);
-  const FlatForest forest = flatten_forest(m, build_silhouette_forest(m));
+  ForestBuildOptions options;
+  options.k_e = k_e;
+  const FlatForest forest = flatten_forest(m, build_silhouette_forest(m, options));
   const FlatForest flat = flatten_forest(m, build_flat_clusters(m));
   BruteForceSilhouette brute(m);
   std::vector<double> eyes = random_view_eyes(m.centre, m.radius, views, 11);
@@ -194,11 +202,20 @@ Checked expect_exact(const RawMesh& raw, std::size_t views, std::size_t adversar
   return r;
 }
 
+// Both cost ratios; returns the paper ratio's counts (first) and the default's.
+std::pair<Checked, Checked> expect_exact(const RawMesh& raw, std::size_t views, std::size_t adversarial) {
+  const Checked paper = expect_exact_with(raw, views, adversarial, kPaperEdgeCost);
+  return {paper, expect_exact_with(raw, views, adversarial, ForestBuildOptions{}.k_e)};
+}
+
 TEST(SilhouetteForest, ExactOnSphere) {
-  const Checked r = expect_exact(make_icosphere(4), 2000, 2000);
-  EXPECT_GT(r.silhouette_edges, 0u);
-  // The forest must actually cull: far fewer edges tested than brute force's all.
-  EXPECT_LT(r.tested_edges, r.views * 7680 / 4);
+  const auto [paper, fast] = expect_exact(make_icosphere(4), 2000, 2000);
+  EXPECT_GT(paper.silhouette_edges, 0u);
+  // The forest must actually cull: far fewer edges tested than brute force's all; the default
+  // ratio tests more edges than the paper's, in fewer nodes.
+  EXPECT_LT(paper.tested_edges, paper.views * 7680 / 4);
+  EXPECT_LT(fast.tested_edges, fast.views * 7680 / 2);
+  EXPECT_GT(fast.tested_edges, paper.tested_edges);
 }
 
 TEST(SilhouetteForest, ExactOnCoplanarCube) { expect_exact(silclip_test::gridded_cube(24), 1000, 2000); }
@@ -215,8 +232,9 @@ TEST(SilhouetteForest, ExactOnScaledAndTranslatedSphere) {
 }
 
 TEST(SilhouetteForest, ExactOnKnot) {
-  const Checked r = expect_exact(make_builtin_model("builtin:knot"), 300, 600);
-  EXPECT_LT(r.tested_edges, r.silhouette_edges * 4);
+  const auto [paper, fast] = expect_exact(make_builtin_model("builtin:knot"), 300, 600);
+  EXPECT_LT(paper.tested_edges, paper.silhouette_edges * 4);
+  EXPECT_LT(fast.tested_edges, fast.views * 278784 / 5);
 }
 
 TEST(SilhouetteForest, DirectedEdgesFormClosedContours) {

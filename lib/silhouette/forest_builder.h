@@ -8,7 +8,13 @@
 // A heap orders the possible joins by the predicted decrease in the expected extraction cost;
 // joins are made while one decreases it. Cost of a node visited by the traversal:
 //   cost(node) = k_a + P(node | parent not culled) · (k_e·|edges| + Σ cost(children)),
-// k_a the cost of the cone test, k_e of an edge test (k_a / k_e = 4/3, the paper's ratio).
+// k_a the cost of the cone test, k_e of an edge test. The paper measured k_a / k_e = 4/3 on its
+// scalar code; here a node's test is a branch on a dependent load (mispredicted about half the
+// time) while a node's edges are tested four to an SSE2 group (flat_forest.h), so an edge costs
+// far less than a third of a node: fitting the time per view to the tested nodes and edges of
+// forests built with other ratios gives ~18 ns per node against ~0.8 ns per edge (bunny). The
+// default ratio, 16, is where the measured time per view is least on every model we have
+// (docs/benchmarks.md, "the cost ratio"); 4/3 remains an option (--edge-cost 3).
 //
 // P: the probability that a random eye is in neither cone. Far-field solid-angle limit (for eyes
 // uniform in a sphere much larger than the model, the apex positions stop mattering): a cone of
@@ -58,7 +64,7 @@ enum class ProbabilityModel { FarField, SampledViews };
 
 struct ForestBuildOptions {
   double k_a = 4.0;  // cost of testing a node's cones
-  double k_e = 3.0;  // cost of testing one edge
+  double k_e = 0.25; // cost of testing one edge (k_a / k_e = 16; the paper's 4/3 is 3)
   ConeEstimate estimate = ConeEstimate::SupportSet;
   ProbabilityModel probability = ProbabilityModel::FarField;
   std::size_t sample_views = 128;
