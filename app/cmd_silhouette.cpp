@@ -39,7 +39,7 @@ int cmd_silhouette(const Args& argv) {
                                     {"--split-vertices", false}, {"--json", false}, {"--faces", true},
                                     {"--eye", true}, {"--output", true}, {"--adversarial", true},
                                     {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true},
-                                    {"--edge-cost", true},
+                                    {"--edge-cost", true}, {"--compare-edge-cost", true},
                                     {"--orbit", false}});
   if (a.positional.size() != 1) throw InputError("silhouette needs exactly one MODEL; see silclip silhouette --help");
   const bool one_view = a.has("--eye");
@@ -81,6 +81,10 @@ int cmd_silhouette(const Args& argv) {
   // k_e against the cone test's k_a = 4 (the paper's 4/3 is 3): the trade of tested nodes
   // against tested edges that the build's greedy cost makes.
   fo.k_e = a.number("--edge-cost", fo.k_e, 0.01, 64.0);
+  // A second forest built with another edge cost, timed in the same turns (the paper's ratio is 3).
+  const bool compare = a.has("--compare-edge-cost");
+  if (compare && one_view) throw InputError("silhouette --compare-edge-cost is for --views K, not --eye");
+  const double compare_k_e = a.number("--compare-edge-cost", 3.0, 0.01, 64.0);
   const std::string estimate = a.value("--cone-estimate", "support");
   if (estimate == "merged")
     fo.estimate = ConeEstimate::MergedCones;
@@ -170,12 +174,23 @@ int cmd_silhouette(const Args& argv) {
   const FlatForest clusters = flatten_forest(sm, build_flat_clusters(sm, static_cast<std::size_t>(cluster_faces)),
                                              static_cast<unsigned>(threads));
   const double flat_build_s = seconds_since(t_flat);
-  const std::vector<Run> runs = time_views(
-      sm, eyes, buffer.data(),
-      {[&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(flat, e, o, s); },
-       [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return brute.extract(e, o, s); },
-       [&](const float* e, std::uint64_t* o, ExtractionStats*) { return brute.extract_per_edge(e, o); },
-       [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(clusters, e, o, s); }});
+  FlatForest other;
+  double other_build_s = 0;
+  if (compare) {
+    const auto t_other = Clock::now();
+    ForestBuildOptions oo = fo;
+    oo.k_e = compare_k_e;
+    other = flatten_forest(sm, build_silhouette_forest(sm, oo), static_cast<unsigned>(threads));
+    other_build_s = seconds_since(t_other);
+  }
+  std::vector<Extractor> extractors = {
+      [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(flat, e, o, s); },
+      [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return brute.extract(e, o, s); },
+      [&](const float* e, std::uint64_t* o, ExtractionStats*) { return brute.extract_per_edge(e, o); },
+      [&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(clusters, e, o, s); }};
+  if (compare)
+    extractors.push_back([&](const float* e, std::uint64_t* o, ExtractionStats* s) { return extract_silhouette(other, e, o, s); });
+  const std::vector<Run> runs = time_views(sm, eyes, buffer.data(), extractors);
   const Run &tree = runs[0], &bf = runs[1], &bf_edge = runs[2], &fl = runs[3];
   const std::vector<double> hard =  // "about A": 0 is none
       adversarial == 0 ? std::vector<double>{}
@@ -183,6 +198,14 @@ int cmd_silhouette(const Args& argv) {
   const std::size_t mismatched = count_mismatches(sm, eyes, flat, brute);
   const std::size_t hard_mismatched = count_mismatches(sm, hard, flat, brute);
   const std::size_t flat_mismatched = count_mismatches(sm, eyes, clusters, brute) + count_mismatches(sm, hard, clusters, brute);
+  std::size_t other_mismatched = 0;
+  if (compare) {
+    // Its own adversarial views: the cone boundaries and apexes are its nodes'.
+    const std::vector<double> other_hard =
+        adversarial == 0 ? std::vector<double>{}
+                         : adversarial_view_eyes(sm, other, static_cast<std::size_t>(adversarial), static_cast<std::uint64_t>(seed));
+    other_mismatched = count_mismatches(sm, eyes, other, brute) + count_mismatches(sm, other_hard, other, brute);
+  }
 
   const double tree_ns = median(tree.ns), brute_ns = median(bf.ns), flat_ns = median(fl.ns);
   j["views"] = views;
@@ -204,6 +227,21 @@ int cmd_silhouette(const Args& argv) {
                {"ns_per_view", flat_ns},
                {"speedup", flat_ns > 0 ? brute_ns / flat_ns : 0.0},
                {"mismatched_views", flat_mismatched}};
+  if (compare) {
+    const Run& ot = runs[4];
+    const double other_ns = median(ot.ns);
+    j["compared"] = {{"edge_cost", compare_k_e},
+                     {"build_s", other_build_s},
+                     {"nodes", other.nodes},
+                     {"memory_mb", static_cast<double>(other.bytes()) / (1024.0 * 1024.0)},
+                     {"silhouette_edges_avg", ot.silhouette},
+                     {"tested_edges_avg", ot.tested_edges},
+                     {"tested_nodes_avg", ot.tested_nodes},
+                     {"tested_per_silhouette_edge", ot.silhouette > 0 ? ot.tested_edges / ot.silhouette : 0.0},
+                     {"ns_per_view", other_ns},
+                     {"speedup", other_ns > 0 ? brute_ns / other_ns : 0.0},
+                     {"mismatched_views", other_mismatched}};
+  }
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json")) {
     print_json(j);
@@ -219,8 +257,14 @@ int cmd_silhouette(const Args& argv) {
                 flat_ns > 0 ? brute_ns / flat_ns : 0.0);
     std::printf("  views where the forest differs from brute force: %zu of %lld %s, %zu of %zu adversarial\n",
                 mismatched, views, orbit ? "on the orbit" : "random", hard_mismatched, hard.size() / 3);
+    if (compare) {
+      const Run& ot = runs[4];
+      std::printf("  with edge cost %g: %zu nodes, %.0f edges and %.0f nodes tested, %.1f us (%.2fx), %zu views differ\n",
+                  compare_k_e, other.nodes, ot.tested_edges, ot.tested_nodes, median(ot.ns) / 1e3,
+                  median(ot.ns) > 0 ? brute_ns / median(ot.ns) : 0.0, other_mismatched);
+    }
   }
-  return mismatched + hard_mismatched + flat_mismatched == 0 ? 0 : 1;
+  return mismatched + hard_mismatched + flat_mismatched + other_mismatched == 0 ? 0 : 1;
 }
 
 }  // namespace silclip

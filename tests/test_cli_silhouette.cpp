@@ -54,22 +54,25 @@ TEST(CliSilhouette, StatisticsOverRandomViews) {
 TEST(CliSilhouette, ADearerEdgeTestTradesTestedEdgesForTestedNodes) {
   // The build's greedy cost weighs a cone test (4) against an edge test (--edge-cost): dearer
   // edges make smaller leaves, so fewer edges and more nodes are tested, and the set stays exact.
-  const auto run = [](const char* cost) {
-    const auto r = run_silclip(std::string("silhouette builtin:sphere?level=4 --views 200 --adversarial 100 --json --edge-cost ") + cost);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    return nlohmann::json::parse(r.out);
-  };
-  const auto cheap = run("1.5"), dear = run("12");
-  EXPECT_EQ(cheap["forest"]["edge_cost"], 1.5);
-  EXPECT_EQ(dear["forest"]["cone_cost"], 4.0);
-  for (const auto* j : {&cheap, &dear}) {
-    EXPECT_EQ((*j)["mismatched_views"], 0);
-    EXPECT_EQ((*j)["adversarial_mismatched"], 0);
-  }
-  EXPECT_EQ(cheap["silhouette_edges_avg"], dear["silhouette_edges_avg"]);
-  EXPECT_LT(dear["tested_edges_avg"].get<double>(), cheap["tested_edges_avg"].get<double>());
-  EXPECT_GT(dear["tested_nodes_avg"].get<double>(), cheap["tested_nodes_avg"].get<double>());
-  EXPECT_GT(dear["forest"]["nodes"].get<int>(), cheap["forest"]["nodes"].get<int>());
+  // --compare-edge-cost builds the second forest in the same run, timed in the same turns.
+  const auto r = run_silclip("silhouette builtin:sphere?level=4 --views 200 --adversarial 100 --json --edge-cost 1.5 "
+                             "--compare-edge-cost 12");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& dear = j["compared"];
+  EXPECT_EQ(j["forest"]["edge_cost"], 1.5);
+  EXPECT_EQ(j["forest"]["cone_cost"], 4.0);
+  EXPECT_EQ(dear["edge_cost"], 12.0);
+  EXPECT_EQ(j["mismatched_views"], 0);
+  EXPECT_EQ(j["adversarial_mismatched"], 0);
+  EXPECT_EQ(dear["mismatched_views"], 0);
+  EXPECT_EQ(dear["silhouette_edges_avg"], j["silhouette_edges_avg"]);
+  EXPECT_LT(dear["tested_edges_avg"].get<double>(), j["tested_edges_avg"].get<double>());
+  EXPECT_GT(dear["tested_nodes_avg"].get<double>(), j["tested_nodes_avg"].get<double>());
+  EXPECT_GT(dear["nodes"].get<int>(), j["forest"]["nodes"].get<int>());
+  EXPECT_GT(dear["ns_per_view"].get<double>(), 0.0);
+  EXPECT_FALSE(nlohmann::json::parse(run_silclip("silhouette builtin:sphere --views 10 --adversarial 0 --json").out)
+                   .contains("compared"));
 }
 
 TEST(CliSilhouette, OneViewAsObjPolylines) {
@@ -126,6 +129,8 @@ TEST(CliSilhouette, BadUsageWritesNothing) {
       {"silhouette builtin:sphere --cone-estimate exact", "support or merged"},
       {"silhouette builtin:sphere --edge-cost 0", "--edge-cost"},
       {"silhouette builtin:sphere --edge-cost nan", "--edge-cost"},
+      {"silhouette builtin:sphere --compare-edge-cost -1", "--compare-edge-cost"},
+      {"silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/a.obj --compare-edge-cost 3", "not --eye"},
       {"silhouette builtin:sphere --frobnicate", "--frobnicate"},
   };
   for (const auto& c : cases) {
