@@ -17,44 +17,11 @@
 #include "ui/layout.h"
 #include "ui/utf8.h"
 #include "ui/widgets.h"
+#include "uitest_harness.h"
 
 namespace {
 
-// One window at (0, 0), 400 × 300, on an 800 × 600 display; each frame() runs `body` inside it.
-struct Harness {
-  ui::Context ctx;
-  ui::Rect last_rect;  // last_item rectangle recorded by record()
-  ui::Id last_id = 0;
-
-  Harness() { ctx.input.display_size = {800.0f, 600.0f}; }
-
-  void frame(const std::function<void()>& body) {
-    ctx.begin_frame();
-    ui::begin_window(ctx, "Test", {0.0f, 0.0f}, {400.0f, 300.0f});
-    body();
-    ui::end_window(ctx);
-    ctx.end_frame();
-    ctx.input.time += 1.0 / 60.0;
-  }
-  void record() {
-    last_rect = ctx.current_window()->last_item;
-    last_id = ctx.last_item_id();
-  }
-  void move(float x, float y) { ctx.input.mouse_pos = {x, y}; }
-  void move_to_center(const ui::Rect& r) { move((r.x0 + r.x1) * 0.5f, (r.y0 + r.y1) * 0.5f); }
-  void mouse(bool down) { ctx.input.mouse_down[ui::kMouseLeft] = down; }
-  void key(ui::Key k, bool down) { ctx.input.set_key(k, down); }
-  // Hover, press, release just inside the left end of the recorded item (three frames of
-  // `run`): a text field opens for typing, all of its text selected.
-  void click_into_field(const std::function<void()>& run) {
-    move(last_rect.x0 + 4.0f, (last_rect.y0 + last_rect.y1) * 0.5f);
-    run();
-    mouse(true);
-    run();
-    mouse(false);
-    run();
-  }
-};
+using uitest::Harness;
 
 // ---------------------------------------------------------------------------------------------
 // Button
@@ -72,7 +39,7 @@ TEST(UiCore, ButtonClickIsTrueExactlyOnTheReleaseFrame) {
   run();                         // 0: lay out, find the button
   const ui::Rect bb = h.last_rect;
   ASSERT_GT(bb.width(), 0.0f);
-  h.move_to_center(bb);
+  h.move_to(bb);
   run();                         // 1: hover
   EXPECT_EQ(h.ctx.hot_id(), h.last_id);
   h.mouse(true);
@@ -97,7 +64,7 @@ TEST(UiCore, ButtonPressedThenReleasedOutsideDoesNotClick) {
   };
   run();
   const ui::Rect bb = h.last_rect;
-  h.move_to_center(bb);
+  h.move_to(bb);
   run();
   h.mouse(true);
   run();
@@ -128,7 +95,7 @@ TEST(UiCore, PressOnEmptySpaceThenDragOntoButtonNeitherHotNorClick) {
   h.mouse(true);
   run();
   EXPECT_EQ(h.ctx.active_id(), ui::Context::kVoidId);
-  h.move_to_center(bb);
+  h.move_to(bb);
   run();
   EXPECT_EQ(h.ctx.hot_id(), 0u) << "no item becomes hot while a press elsewhere is held";
   h.mouse(false);
@@ -498,7 +465,7 @@ TEST(UiCore, HashSuffixGivesDistinctIdsButShowsTheSameText) {
   EXPECT_NE(id1, id2);
   EXPECT_FLOAT_EQ(r1.width(), r_plain.width()) << "only \"a\" is shown";
   EXPECT_FLOAT_EQ(r2.width(), r_plain.width());
-  h.move_to_center(r2);
+  h.move_to(r2);
   run();
   h.mouse(true);
   run();
@@ -518,7 +485,7 @@ TEST(UiCore, CheckboxTogglesOnClick) {
     });
   };
   run();
-  h.move_to_center(h.last_rect);
+  h.move_to(h.last_rect);
   run();
   h.mouse(true);
   run();

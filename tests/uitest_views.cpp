@@ -15,30 +15,15 @@
 #include "ui/layout.h"
 #include "ui/plot.h"
 #include "ui/plot_axis.h"
+#include "uitest_harness.h"
 
 namespace {
 
 constexpr ui::TextureId kTex = 77;  // not the font texture (0)
 
-// One window at (0, 0), 700 × 560, on an 800 × 600 display; each frame() runs `body` inside it.
-struct Harness {
-  ui::Context ctx;
-
-  Harness() {
-    ctx.input.display_size = {800.0f, 600.0f};
-    frame([] {});  // the window exists (and can be hovered) from the next frame on
-  }
-  void frame(const std::function<void()>& body) {
-    ctx.begin_frame();
-    ui::begin_window(ctx, "Views", {0.0f, 0.0f}, {700.0f, 560.0f});
-    body();
-    ui::end_window(ctx);
-    ctx.end_frame();
-    ctx.input.time += 1.0 / 60.0;
-  }
-  const ui::DrawList& draw_list() const { return *ctx.draw_data().lists.at(0); }
-  void move(ui::Vec2 p) { ctx.input.mouse_pos = p; }
-  void button(int b, bool down) { ctx.input.mouse_down[b] = down; }
+// One window "Views", 700 × 560, that exists (and can be hovered) from the second frame on.
+struct Harness : uitest::Harness {
+  Harness() : uitest::Harness("Views", {700.0f, 560.0f}) { frame([] {}); }
 };
 
 ui::Vec2 center_of(const ui::Rect& r) { return {(r.x0 + r.x1) * 0.5f, (r.y0 + r.y1) * 0.5f}; }

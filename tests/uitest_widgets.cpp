@@ -19,38 +19,11 @@
 #include "ui/table.h"
 #include "ui/tree.h"
 #include "ui/widgets.h"
+#include "uitest_harness.h"
 
 namespace {
 
-// One window "Test" at (0, 0), 400 × 300, on an 800 × 600 display; each frame() runs `body`
-// inside it and advances the clock by `step` seconds.
-struct Harness {
-  ui::Context ctx;
-  double step = 1.0 / 60.0;
-
-  Harness() { ctx.input.display_size = {800.0f, 600.0f}; }
-  void frame(const std::function<void()>& body) {
-    ctx.begin_frame();
-    ui::begin_window(ctx, "Test", {0.0f, 0.0f}, {400.0f, 300.0f});
-    body();
-    ui::end_window(ctx);
-    ctx.end_frame();
-    ctx.input.time += step;
-  }
-  ui::Rect last() const { return ctx.current_window()->last_item; }
-  ui::WindowState& window() { return *ctx.find_window(ui::hash_label("Test", ui::kIdRootSeed)); }
-  void move(float x, float y) { ctx.input.mouse_pos = {x, y}; }
-  void move_to(const ui::Rect& r) { move((r.x0 + r.x1) * 0.5f, (r.y0 + r.y1) * 0.5f); }
-  void mouse(bool down) { ctx.input.mouse_down[ui::kMouseLeft] = down; }
-  // Hover, press, release at the mouse position: three frames of `run`.
-  void click(const std::function<void()>& run) {
-    run();
-    mouse(true);
-    run();
-    mouse(false);
-    run();
-  }
-};
+using uitest::Harness;
 
 std::size_t count_color(const ui::DrawList& dl, ui::Color c) {
   return static_cast<std::size_t>(

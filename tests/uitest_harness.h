@@ -1,0 +1,68 @@
+// The headless harness of the UI tests (uitest_*.cpp): one window on an 800 × 600 display, input
+// scripted frame by frame into a ui::Context; each frame() runs `body` inside the window and
+// advances the clock by `step` seconds.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+
+#include "ui/context.h"
+#include "ui/draw_list.h"
+#include "ui/id.h"
+#include "ui/layout.h"
+
+namespace uitest {
+
+struct Harness {
+  ui::Context ctx;
+  std::string title;
+  ui::Vec2 size;
+  double step = 1.0 / 60.0;
+  ui::Rect last_rect;  // last_item rectangle recorded by record()
+  ui::Id last_id = 0;
+
+  explicit Harness(std::string window_title = "Test", ui::Vec2 window_size = {400.0f, 300.0f})
+      : title(std::move(window_title)), size(window_size) {
+    ctx.input.display_size = {800.0f, 600.0f};
+  }
+
+  void frame(const std::function<void()>& body) {
+    ctx.begin_frame();
+    ui::begin_window(ctx, title.c_str(), {0.0f, 0.0f}, size);
+    body();
+    ui::end_window(ctx);
+    ctx.end_frame();
+    ctx.input.time += step;
+  }
+  void record() {
+    last_rect = ctx.current_window()->last_item;
+    last_id = ctx.last_item_id();
+  }
+  ui::Rect last() const { return ctx.current_window()->last_item; }
+  ui::WindowState& window() { return *ctx.find_window(ui::hash_label(title, ui::kIdRootSeed)); }
+  const ui::DrawList& draw_list() const { return *ctx.draw_data().lists.at(0); }
+
+  void move(float x, float y) { ctx.input.mouse_pos = {x, y}; }
+  void move(ui::Vec2 p) { ctx.input.mouse_pos = p; }
+  void move_to(const ui::Rect& r) { move((r.x0 + r.x1) * 0.5f, (r.y0 + r.y1) * 0.5f); }
+  void mouse(bool down) { ctx.input.mouse_down[ui::kMouseLeft] = down; }
+  void button(int b, bool down) { ctx.input.mouse_down[b] = down; }
+  void key(ui::Key k, bool down) { ctx.input.set_key(k, down); }
+  // Hover, press, release at the mouse position: three frames of `run`.
+  void click(const std::function<void()>& run) {
+    run();
+    mouse(true);
+    run();
+    mouse(false);
+    run();
+  }
+  // The same just inside the left end of the recorded item: a text field opens for typing, all
+  // of its text selected.
+  void click_into_field(const std::function<void()>& run) {
+    move(last_rect.x0 + 4.0f, (last_rect.y0 + last_rect.y1) * 0.5f);
+    click(run);
+  }
+};
+
+}  // namespace uitest
