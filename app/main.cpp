@@ -35,7 +35,7 @@ const char* kInfoUsage =
 const char* kViewUsage =
     "usage: silclip [view] [MODEL] [--close-holes] [--faces N] [--mode M] [--verify] [--node U]\n"
     "                   [--layout FILE] [--reset-layout] [--panel NAME] [--size WxH] [--scale S]\n"
-    "                   [--screenshot FILE.png] [--frames N]\n"
+    "                   [--edge-cost K] [--screenshot FILE.png] [--frames N]\n"
     "\n"
     "Opens the desktop application on MODEL (default builtin:knot, which needs no file): every\n"
     "step of silhouette clipping in docked panels. Viewport: the picture (left drag orbits,\n"
@@ -61,6 +61,9 @@ const char* kViewUsage =
     "  --verify              run the Hull panel's nesting check of the first level at start\n"
     "  --node U              select the forest node at stream unit U (as the Forest panel lists\n"
     "                        them): its edges and anchored cones are drawn over the viewport\n"
+    "  --edge-cost K         the forest build's cost of an edge test, a node's costing 4\n"
+    "                        (default 0.25, the fastest here; 3, the paper's ratio, builds the\n"
+    "                        deeper forest of small nodes the paper draws)\n"
     "  --size WxH            window size (default 1600x1000)\n"
     "  --scale S             the content scale, 0.5 to 4, instead of the monitor's\n"
     "  --screenshot FILE     wait until the model is ready, draw N frames offscreen at exactly\n"

@@ -86,7 +86,10 @@ void Session::prepare() {
     stage_ = Stage::Forest;
     set_status("building the anchored-cone forest (paper 5)");
     t0 = std::chrono::steady_clock::now();
-    prep->forest = build_scene_forest(prep->original, &cancel_);
+    ForestBuildOptions fo;
+    fo.k_e = options_.edge_cost;
+    fo.cancel = &cancel_;
+    prep->forest = build_scene_forest(prep->original, fo);
     forest_s = seconds_since(t0);
 
     prep_ = std::move(prep);

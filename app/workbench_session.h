@@ -32,6 +32,7 @@ struct SessionOptions {
   std::size_t faces = 500;        // the hull level shown first (outer)
   std::size_t coarsest = 200;     // the hull sequences are built down to this many faces
   int bake_texels = 512;          // texels per face of the atlas
+  double edge_cost = ForestBuildOptions{}.k_e;  // the forest build's k_e, a node's test costing k_a = 4
 };
 
 class Session {

@@ -161,6 +161,16 @@ TEST(Workbench, SelectedForestNodeDrawsItsConesOverTheViewport) {
   const std::string said =
       silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --node 1 --screenshot " + dir + "/n.png").err;
   EXPECT_NE(said.find(nearest), std::string::npos) << said;
+  // --edge-cost reaches the application's forest: at the paper's ratio node 0 is a small leaf,
+  // so the record after it is another unit.
+  silclip::ForestBuildOptions paper;
+  paper.k_e = 3.0;
+  const silclip::SceneForest g = silclip::build_scene_forest(silclip::make_builtin_model("builtin:sphere?level=3"), paper);
+  ASSERT_NE(g.forest.next_record(0), f.forest.next_record(0));
+  const std::string said_paper = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --edge-cost 3 --node 1 "
+                                                           "--screenshot " + dir + "/n.png").err;
+  EXPECT_NE(said_paper.find("the nearest are 0 and " + std::to_string(g.forest.next_record(0))), std::string::npos)
+      << said_paper;
 }
 
 // --faces beyond the model is refused, as by hull, bake, render and export.

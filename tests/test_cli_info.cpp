@@ -111,4 +111,5 @@ TEST(CliErrors, BadUsageAndBadInputExitWithTwo) {
   expect_one_line_error("info builtin:sphere --weld-epsilon abc", "expects a number");
   expect_one_line_error("frobnicate", "unknown command");
   expect_one_line_error("view builtin:sphere --size 10x", "--size");
+  expect_one_line_error("view builtin:sphere --edge-cost 0", "--edge-cost");
 }

@@ -111,12 +111,10 @@ glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& centre, dou
                                     near_plane, far_plane));
 }
 
-SceneForest build_scene_forest(const RawMesh& original, const CancelFlag* cancel) {
+SceneForest build_scene_forest(const RawMesh& original, const ForestBuildOptions& options) {
   SceneForest f;
   f.silhouette_mesh = make_silhouette_mesh(original);
-  ForestBuildOptions o;
-  o.cancel = cancel;
-  f.forest = flatten_forest(f.silhouette_mesh, build_silhouette_forest(f.silhouette_mesh, o), 0, cancel);
+  f.forest = flatten_forest(f.silhouette_mesh, build_silhouette_forest(f.silhouette_mesh, options), 0, options.cancel);
   return f;
 }
 

@@ -23,6 +23,7 @@
 #include "render/silhouette_lines_pass.h"
 #include "render/stencil_pass.h"
 #include "silhouette/flat_forest.h"
+#include "silhouette/forest_builder.h"
 #include "silhouette/silhouette_mesh.h"
 
 namespace silclip {
@@ -74,8 +75,8 @@ struct SceneForest {
   SilhouetteMesh silhouette_mesh;
   FlatForest forest;
 };
-// cancel: as in ForestBuildOptions (throws Cancelled).
-SceneForest build_scene_forest(const RawMesh& original, const CancelFlag* cancel = nullptr);
+// options: the build's (its cost ratio; cancel throws Cancelled, from the cone computation too).
+SceneForest build_scene_forest(const RawMesh& original, const ForestBuildOptions& options = {});
 
 // Builds the forest (CPU) and the GL objects. original and coarse must outlive the scene. With
 // `bake` (bake_maps of the same original and coarse), the coarse hull is drawn with its normal
