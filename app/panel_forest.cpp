@@ -77,8 +77,10 @@ void panel_forest(ui::Context& ctx, Session& s, ViewState& v) {
   const FlatForest& f = s.scene().forest;
   count_forest_records(f, v);
   char buf[220];
-  std::snprintf(buf, sizeof buf, "%zu nodes (%zu without cones), %zu roots, depth %zu, %zu edges, %.1f MB, k_a/k_e %g",
-                f.nodes, f.nodes_without_cones, f.roots, f.max_depth, f.edges, static_cast<double>(f.bytes()) / 1e6,
+  std::snprintf(buf, sizeof buf, "%zu nodes (%zu without cones), %zu roots, depth %zu, %zu edges, %.1f MB", f.nodes,
+                f.nodes_without_cones, f.roots, f.max_depth, f.edges, static_cast<double>(f.bytes()) / 1e6);
+  ui::text_disabled(ctx, buf);
+  std::snprintf(buf, sizeof buf, "built with cost ratio k_a/k_e = %.3g (view --edge-cost; 1.33 is the paper's)",
                 ForestBuildOptions{}.k_a / s.options().edge_cost);
   ui::text_disabled(ctx, buf);
 
