@@ -62,21 +62,7 @@ int cmd_silhouette(const Args& argv) {
   const long long cluster_faces = a.integer("--cluster-faces", 128, 1, 1 << 24);
   const long long threads = a.integer("--threads", 0, 0, 1024);
 
-  LoadedMesh lm = load_closed_model(a);
-  RawMesh mesh = std::move(lm.mesh);
-  if (a.has("--faces")) {
-    const long long target = a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count()));
-    mesh = outer_hull_mesh(mesh, static_cast<std::size_t>(target));
-  }
-
-  nlohmann::ordered_json j;
-  j["model"] = lm.report.source;
-  const SilhouetteMesh sm = make_silhouette_mesh(mesh);
-  j["faces"] = sm.face_count();
-  j["edges"] = sm.edge_count();
-
-  const auto t_build = Clock::now();
-  ForestBuildStats bs;
+  // The build's options, checked before the model is loaded (a hull of --faces can take seconds).
   ForestBuildOptions fo;
   // k_e against the cone test's k_a = 4 (the paper's 4/3 is 3): the trade of tested nodes
   // against tested edges that the build's greedy cost makes.
@@ -95,6 +81,22 @@ int cmd_silhouette(const Args& argv) {
     fo.probability = ProbabilityModel::SampledViews;
   else if (probability != "farfield")
     throw InputError("--probability is farfield or sampled, got '" + probability + "'");
+
+  LoadedMesh lm = load_closed_model(a);
+  RawMesh mesh = std::move(lm.mesh);
+  if (a.has("--faces")) {
+    const long long target = a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count()));
+    mesh = outer_hull_mesh(mesh, static_cast<std::size_t>(target));
+  }
+
+  nlohmann::ordered_json j;
+  j["model"] = lm.report.source;
+  const SilhouetteMesh sm = make_silhouette_mesh(mesh);
+  j["faces"] = sm.face_count();
+  j["edges"] = sm.edge_count();
+
+  const auto t_build = Clock::now();
+  ForestBuildStats bs;
   const SilhouetteForest forest = build_silhouette_forest(sm, fo, &bs);
   const FlatForest flat = flatten_forest(sm, forest, static_cast<unsigned>(threads));
   const double build_s = seconds_since(t_build);

@@ -398,6 +398,9 @@ TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   platform.on_mouse_button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_PRESS, GLFW_MOD_SHIFT);
   platform.new_frame();
   EXPECT_TRUE(ctx.input.shift);
+  EXPECT_FALSE(ctx.input.mouse_down[ui::kMouseRight]) << "one event that acts a frame: the press follows";
+  platform.new_frame();
+  EXPECT_TRUE(ctx.input.mouse_down[ui::kMouseRight]);
   platform.on_char(0xE9);  // é: queued, it is the next frame's text
   EXPECT_EQ(ctx.input.text, "");
   platform.new_frame();
@@ -415,6 +418,8 @@ TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   EXPECT_EQ(ctx.input.mouse_pos.x, 10.0f);
   platform.on_mouse_button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
   frame();
+  frame();  // (Shift's release came first: the press waited a frame behind it)
+  ASSERT_FALSE(platform.input_queued());
   platform.on_cursor_enter(0);
   EXPECT_LT(ctx.input.mouse_pos.x, -1e29f);
 
@@ -520,6 +525,31 @@ TEST_F(UiBackend, PlatformKeepsTheOrderOfCharactersAndKeys) {
   platform.on_key(GLFW_KEY_ENTER, 0, GLFW_RELEASE, 0);
   for (int i = 0; i < 3; ++i) frame();
   EXPECT_EQ(value, "abc");
+
+  // A held Left, then Backspace, in one poll: Backspace deletes where the repeat put the cursor.
+  open_field();
+  for (char ch : std::string("abcd")) platform.on_char(static_cast<unsigned char>(ch));
+  frame();
+  platform.on_key(GLFW_KEY_LEFT, 0, GLFW_PRESS, 0);
+  frame();  // the cursor before "d"
+  platform.on_key(GLFW_KEY_LEFT, 0, GLFW_REPEAT, 0);
+  platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_PRESS, 0);
+  platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_RELEASE, 0);
+  platform.on_key(GLFW_KEY_LEFT, 0, GLFW_RELEASE, 0);
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_PRESS, 0);
+  platform.on_key(GLFW_KEY_ENTER, 0, GLFW_RELEASE, 0);
+  for (int i = 0; i < 8; ++i) frame();
+  EXPECT_EQ(value, "acd") << "the repeat moved the cursor before 'c', then Backspace took 'b'";
+
+  // A repeat of a key whose press was lost (it went down in another window) is a press.
+  platform.on_key(GLFW_KEY_HOME, 0, GLFW_REPEAT, 0);
+  platform.on_key(GLFW_KEY_HOME, 0, GLFW_REPEAT, 0);
+  frame();
+  EXPECT_TRUE(ctx.key_down(ui::Key::Home));
+  EXPECT_EQ(ctx.key_presses(ui::Key::Home), 1);
+  platform.on_key(GLFW_KEY_HOME, 0, GLFW_RELEASE, 0);
+  frame();
+  EXPECT_FALSE(ctx.key_down(ui::Key::Home));
   open_field();
 
   // A click outside the field after typing: what was typed before it is committed, what comes

@@ -54,8 +54,9 @@ enum Layer : int { kLayerDocked = 0, kLayerFloating = 1, kLayerPopup = 2, kLayer
 enum MouseButton : int { kMouseLeft = 0, kMouseRight = 1, kMouseMiddle = 2, kMouseButtonCount = 3 };
 
 // What the platform layer tells the context each frame. State fields (positions, held
-// buttons and keys) persist until changed; per-frame fields (wheel, text) are emptied by
-// end_frame. Pressed/released are derived by begin_frame from the change in the held state.
+// buttons and keys) persist until changed; per-frame fields (wheel, text, key_repeats) are
+// emptied by end_frame. Pressed/released are derived by begin_frame from the change in the held
+// state, plus the held keys' repeats.
 struct Input {
   Vec2 mouse_pos{-1e30f, -1e30f};  // framebuffer pixels; far away when the mouse is outside
   bool mouse_down[kMouseButtonCount] = {};

@@ -191,8 +191,9 @@ void GlfwPlatform::new_frame() {
   in.content_scale = forced_scale_ > 0.0f ? forced_scale_ : window_scale_;
 
   // The queued events, oldest first, up to the first that must wait: a slot's second change (so
-  // begin_frame sees every press and every release), or text and an event that acts on text in
-  // either order (their order would be lost). See the header.
+  // begin_frame sees every press and every release), text and an event that acts on text in
+  // either order, or a second event that acts (a press, a repeat, a modifier change): the
+  // widgets see one frame's input without its order. See the header.
   bool changed[kSlots] = {};
   bool acted = false, typed = false;  // this frame: an event that acts on text; characters
   std::size_t applied = 0;
@@ -205,7 +206,7 @@ void GlfwPlatform::new_frame() {
       continue;
     }
     if (e.slot == kModSlot) {
-      if (typed) break;
+      if (typed || acted) break;
       in.ctrl = (e.mods & kModCtrl) != 0;
       in.shift = (e.mods & kModShift) != 0;
       in.alt = (e.mods & kModAlt) != 0;
@@ -214,7 +215,7 @@ void GlfwPlatform::new_frame() {
     }
     // Every press acts on text: a letter's press is only queued with Ctrl held (on_key).
     const bool acts = e.down;
-    if (changed[e.slot] || (acts && typed)) break;
+    if (changed[e.slot] || (acts && (typed || acted))) break;
     bool* state = slot_state(e.slot);
     if (e.repeats > 0 && *state) {
       std::uint8_t& r = in.key_repeats[e.slot - kMouseButtonCount];

@@ -21,9 +21,10 @@
 // repeats (Context::key_presses) however slow the frames, and stops when the key is let go.
 // Typed characters and modifier changes share the queue, because a frame's text, its keys and
 // its Ctrl carry no order: a press that acts on text (a mouse button, an editing key, a
-// Ctrl+letter) or a modifier change after characters in the same frame, or characters after
-// one, waits for the next frame, so "ab", Backspace, "c" still edits to "ac" and "ab", Ctrl+V
-// still pastes after "ab" when one slow frame receives it all. Releases and plain letters
+// Ctrl+letter, a held key's repeats) or a modifier change after characters in the same frame,
+// or characters after one, or a second such event after one, waits for the next frame, so "ab",
+// Backspace, "c" still edits to "ac", "ab", Ctrl+V still pastes after "ab", and a held Left then
+// Backspace deletes where the cursor went, when one slow frame receives it all. Releases and plain letters
 // (they only matter with Ctrl) never wait for text, so a held letter repeats at full rate.
 // Once an event waits, every later one waits too: what reaches a frame is a prefix of the queue.
 //

@@ -13,8 +13,9 @@
 // time) while a node's edges are tested four to an SSE2 group (flat_forest.h), so an edge costs
 // far less than a third of a node: fitting the time per view to the tested nodes and edges of
 // forests built with other ratios gives ~18 ns per node against ~0.8 ns per edge (bunny). The
-// default ratio, 16, is where the measured time per view is least on every model we have
-// (docs/benchmarks.md, "the cost ratio"); 4/3 remains an option (--edge-cost 3).
+// default ratio, 16, is where the measured time per view is least, or within the noise of
+// least, on every model we have (docs/benchmarks.md, "the cost ratio"); 4/3 remains an option
+// (--edge-cost 3).
 //
 // P: the probability that a random eye is in neither cone. Far-field solid-angle limit (for eyes
 // uniform in a sphere much larger than the model, the apex positions stop mattering): a cone of
