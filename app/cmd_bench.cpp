@@ -344,8 +344,8 @@ int cmd_bench(const Args& argv) {
       throw InputError("--faces " + std::to_string(rs.faces) + ": " + e.what());
     }
     if (kept < rs.levels.size())
-      std::fprintf(stderr, "silclip bench: %s has %zu faces: %zu of the --levels sizes are not below that and are left out\n",
-                   lm.report.source.c_str(), lm.mesh.face_count(), rs.levels.size() - kept);
+      defer_notice(lm.report.source + " has " + std::to_string(lm.mesh.face_count()) + " faces: " +
+                   std::to_string(rs.levels.size() - kept) + " of the --levels sizes are not below that and are left out");
   }
   std::string error;
   std::unique_ptr<GlfwSession> session;
@@ -367,6 +367,7 @@ int cmd_bench(const Args& argv) {
   }
   out["models"] = nlohmann::ordered_json::array();
   for (const LoadedMesh& lm : loaded) {
+    print_deferred_notices();
     std::fprintf(stderr, "silclip bench: %s: Table 2 (%zu views)...\n", lm.report.source.c_str(), views);
     nlohmann::ordered_json m;
     m["model"] = lm.report.source;

@@ -29,11 +29,19 @@ struct CommandInfo {
 const std::vector<CommandInfo>& commands();
 
 // MODEL (the one positional argument) loaded closed, as every technique command needs it:
-// --close-holes and --split-vertices from the arguments, notices printed on stderr.
+// --close-holes and --split-vertices from the arguments, notices deferred (below).
 struct CliArgs;
 struct LoadedMesh;
 LoadedMesh load_closed_model(const CliArgs& args);
 LoadedMesh load_closed_model(const CliArgs& args, const std::string& path);  // another MODEL, same options
+
+// Notices about the input (a repair made while loading), held until the command is past its
+// checks, so that bad usage found after the load (--faces beyond the model) still ends with one
+// line: main prints them when the command returns, or fails other than by bad input, and drops
+// them on exit status 2; a command that reports progress prints them before its first line.
+void defer_notice(const std::string& text);
+void print_deferred_notices();
+void drop_deferred_notices();
 
 // Peak resident set size of this process in MiB (Linux: VmHWM), 0 when unknown.
 double peak_rss_mb();

@@ -278,9 +278,25 @@ LoadedMesh load_closed_model(const CliArgs& a, const std::string& path) {
   lo.split_vertices = a.flag("--split-vertices");
   lo.require_closed = true;
   LoadedMesh lm = load_mesh(path, lo);
-  for (const auto& n : lm.report.notices) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  for (const auto& n : lm.report.notices) defer_notice(n);
   return lm;
 }
+
+namespace {
+std::vector<std::string>& deferred_notices() {
+  static std::vector<std::string> list;
+  return list;
+}
+}  // namespace
+
+void defer_notice(const std::string& text) { deferred_notices().push_back(text); }
+
+void print_deferred_notices() {
+  for (const auto& n : deferred_notices()) std::fprintf(stderr, "silclip: %s\n", n.c_str());
+  deferred_notices().clear();
+}
+
+void drop_deferred_notices() { deferred_notices().clear(); }
 
 double peak_rss_mb() {
   std::ifstream f("/proc/self/status");
@@ -331,7 +347,9 @@ int run(int argc, char** argv) {
     cmd = &silclip::commands()[0];  // silclip [MODEL]: the application
   }
   if (wants_help(args)) return std::fputs(cmd->usage, stdout), 0;
-  return cmd->run(args);
+  const int status = cmd->run(args);
+  silclip::print_deferred_notices();
+  return status;
 }
 
 }  // namespace
@@ -340,12 +358,15 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const silclip::InputError& e) {
+    silclip::drop_deferred_notices();
     std::fprintf(stderr, "silclip: %s\n", e.what());
     return 2;
   } catch (const std::bad_alloc&) {
+    silclip::drop_deferred_notices();
     std::fprintf(stderr, "silclip: out of memory (the input is too large for this machine)\n");
     return 2;
   } catch (const std::exception& e) {
+    silclip::print_deferred_notices();
     std::fprintf(stderr, "silclip: internal error: %s (please report it)\n", e.what());
     return 1;
   }

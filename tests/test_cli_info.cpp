@@ -73,6 +73,24 @@ TEST(CliInfo, TextReportGoesToStdout) {
   EXPECT_NE(r.out.find("faces 80"), std::string::npos) << r.out;
 }
 
+TEST(CliErrors, ARepairNoticeDoesNotPrecedeTheErrorLine) {
+  // The notice of a repair made while loading waits until the command is past its checks: an
+  // error found after the load is still the one line on stderr; on success the notice is said.
+  const std::string dir = silclip_test::temp_dir("cli_notice");
+  const std::string open = write_file(dir, "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n");
+  for (const std::string& cmd : {"hull " + open + " --close-holes --faces 99 -o " + dir + "/h.obj",
+                                 "silhouette " + open + " --close-holes --faces 99 --views 5",
+                                 "export " + open + " --close-holes --faces 99 -o " + dir + "/h.glb"}) {
+    const auto r = run_silclip(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd;
+    EXPECT_NE(r.err.find("--faces"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << cmd << ": " << r.err;
+  }
+  const auto ok = run_silclip("silhouette " + open + " --close-holes --views 5 --adversarial 0");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.err.find("closed 1 boundary loop"), std::string::npos) << ok.err;
+}
+
 TEST(CliHelp, EverySubcommandHasHelp) {
   for (const char* c : {"", "info ", "view ", "hull "}) {
     const auto r = run_silclip(std::string(c) + "--help");
