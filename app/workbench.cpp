@@ -106,8 +106,9 @@ struct App {
     return pending;
   }
 
-  // Opens `path` in place of the current model (holes closed, since a dropped scan often has
-  // some); on failure the current model stays and the menu bar says why.
+  // Opens `path` in place of the current model (holes closed and non-manifold vertices split,
+  // since a dropped scan often has both); on failure the current model stays and the menu bar
+  // says why.
   void open_dropped(GLFWwindow* win, const SessionOptions& base, std::unique_ptr<Session>& current) {
     if (dropped.empty()) return;
     const std::string path = dropped.back();
@@ -115,6 +116,7 @@ struct App {
     SessionOptions so = base;
     so.model = path;
     so.close_holes = true;
+    so.split_vertices = true;
     std::unique_ptr<Session> next;
     try {
       next = std::make_unique<Session>(so);

@@ -25,6 +25,7 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   auto prep = std::make_unique<Prepared>();
   LoadOptions lo;
   lo.close_holes = options_.close_holes;
+  lo.split_vertices = options_.split_vertices;
   lo.require_closed = true;
   prep->original = load_mesh(options_.model, lo).mesh;
   original_faces_ = prep->original.face_count();

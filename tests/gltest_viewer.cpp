@@ -182,6 +182,24 @@ TEST(Workbench, FacesBeyondTheModelIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
 
+// A model with a non-manifold vertex opens with --split-vertices, the repair the refusal names
+// (view did not take the option, so cow.obj could not be opened at all).
+TEST(Workbench, SplitVerticesOpensAModelWithANonManifoldVertex) {
+  const std::string dir = silclip_test::temp_dir("workbench_split");
+  // Two closed tetrahedra that share vertex 1 only.
+  const std::string two = silclip_test::write_file(
+      dir, "two.obj",
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv -1 0 0\nv 0 -1 0\nv 0 0 -1\n"
+      "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 5 6\nf 1 6 7\nf 1 7 5\nf 5 7 6\n");
+  const auto refused = silclip_test::run_silclip("view " + two + " --faces 4 --screenshot " + dir + "/r.png");
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("--split-vertices"), std::string::npos) << refused.err;
+  const auto opened = silclip_test::run_silclip("view " + two + " --split-vertices --faces 8 --screenshot " + dir +
+                                                "/s.png --size 640x400");
+  EXPECT_EQ(opened.exit_code, 0) << opened.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/s.png"));
+}
+
 TEST(Workbench, VerifyRunsTheNestingCheckOfTheFirstLevel) {
   const std::string dir = silclip_test::temp_dir("workbench_verify");
   const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --verify --screenshot " + dir +
