@@ -36,6 +36,9 @@ int cmd_bake(const Args& argv) {
   const fs::path written = fs::exists(dir) ? dir : parent;
   if (::access(written.c_str(), W_OK | X_OK) != 0)
     throw InputError(written.string() + " is not writable: cannot write the maps there");
+  for (const char* name : {"normal.png", "debug.png", "color.png", "layout.json", "coarse.obj"})
+    if (fs::is_directory(dir / name))
+      throw InputError((dir / name).string() + " is a folder: the bake cannot write its " + name + " there");
   load_bake_inputs(a, &in);
   const LoadedMesh& lm = in.model;
   const BakeOptions& bo = in.options;
@@ -52,10 +55,12 @@ int cmd_bake(const Args& argv) {
       throw InputError("cannot create " + dir.string() + ": " + ec.message());
   }
   const int W = r.layout.width, H = r.layout.height;
-  write_image_rgba8((dir / "normal.png").string(), W, H, r.normal_map.data());
-  write_image_rgba8((dir / "debug.png").string(), W, H, r.debug_map.data());
-  if (!r.color_map.empty()) write_image_rgba8((dir / "color.png").string(), W, H, r.color_map.data());
-  write_text_atomically((dir / "layout.json").string(), atlas_layout_json(r.layout));
+  // One set: the maps, the layout and the hull they belong to land together or not at all.
+  AtomicFileSet files;
+  stage_image_rgba8(files, (dir / "normal.png").string(), W, H, r.normal_map.data());
+  stage_image_rgba8(files, (dir / "debug.png").string(), W, H, r.debug_map.data());
+  if (!r.color_map.empty()) stage_image_rgba8(files, (dir / "color.png").string(), W, H, r.color_map.data());
+  files.stage_text((dir / "layout.json").string(), atlas_layout_json(r.layout));
 
   {
     // The coarse hull the maps belong to, with the atlas UVs per corner, as OBJ.
@@ -78,8 +83,9 @@ int cmd_bake(const Args& argv) {
                     coarse.triangles[3 * f + 1] + 1, 3 * f + 2, coarse.triangles[3 * f + 2] + 1, 3 * f + 3);
       obj += line;
     }
-    write_text_atomically((dir / "coarse.obj").string(), obj);
+    files.stage_text((dir / "coarse.obj").string(), obj);
   }
+  files.commit();
 
   nlohmann::ordered_json j;
   j["model"] = lm.report.source;

@@ -185,4 +185,12 @@ TEST(CliBake, BadUsage) {
     EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
   }
   EXPECT_FALSE(std::filesystem::exists(dir + "/m"));
+  // A folder where one of the files should go: refused before the bake, and none of the files
+  // is written (they used to land one by one until the folder stopped them).
+  std::filesystem::create_directories(dir + "/old/layout.json");
+  const auto r = silclip_test::run_silclip("bake builtin:sphere --faces 100 -o " + dir + "/old");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("layout.json is a folder"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/old/normal.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/old/debug.png"));
 }

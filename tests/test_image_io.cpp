@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
+#include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "mesh/input_error.h"
 #include "test_support.h"
@@ -33,4 +36,60 @@ TEST(ImageIo, ErrorsAreInputErrorsAndLeaveNoFile) {
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.path().filename() != "junk.png";
   EXPECT_EQ(files, 0u);
+}
+
+// A set of files (a bake's) lands together or not at all: a failure while staging one leaves
+// none of the new files, the old ones untouched and no temporary file behind.
+TEST(AtomicFileSet, AllOrNothing) {
+  namespace fs = std::filesystem;
+  const std::string dir = silclip_test::temp_dir("atomic_set");
+  auto read = [](const std::string& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  };
+  auto entries = [&] {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file();
+    return n;
+  };
+  write_text_atomically(dir + "/a.txt", "old a");
+  const std::vector<std::uint8_t> px(4 * 4 * 4, 200);
+  {
+    AtomicFileSet set;
+    set.stage_text(dir + "/a.txt", "new a");
+    stage_image_rgba8(set, dir + "/b.png", 4, 4, px.data());
+    EXPECT_THROW(set.stage(dir + "/c.txt", [](const std::string&) { return false; }), InputError);
+    EXPECT_EQ(read(dir + "/a.txt"), "old a") << "nothing renamed before commit";
+    EXPECT_EQ(entries(), 1u) << "the staged temporaries are gone";
+  }
+  {
+    AtomicFileSet set;
+    set.stage_text(dir + "/a.txt", "new a");
+    stage_image_rgba8(set, dir + "/b.png", 4, 4, px.data());
+    EXPECT_EQ(read(dir + "/a.txt"), "old a");
+    set.commit();
+  }
+  EXPECT_EQ(read(dir + "/a.txt"), "new a");
+  EXPECT_EQ(read_image_rgba8(dir + "/b.png").width, 4);
+  EXPECT_EQ(entries(), 2u);
+  {
+    AtomicFileSet set;  // destroyed without commit: its staged file goes with it
+    set.stage_text(dir + "/c.txt", "c");
+    EXPECT_EQ(entries(), 3u);
+  }
+  EXPECT_EQ(entries(), 2u);
+  // A folder where one destination should be fails the whole set, whether it is there when the
+  // file is staged or appears before the commit.
+  fs::create_directory(dir + "/d.txt");
+  AtomicFileSet set;
+  set.stage_text(dir + "/a.txt", "newer a");
+  EXPECT_THROW(set.stage_text(dir + "/d.txt", "d"), InputError);
+  set.commit();
+  EXPECT_EQ(read(dir + "/a.txt"), "new a");
+  set.stage_text(dir + "/a.txt", "newer a");
+  set.stage_text(dir + "/e.txt", "e");
+  fs::create_directory(dir + "/e.txt");
+  EXPECT_THROW(set.commit(), InputError);
+  EXPECT_EQ(read(dir + "/a.txt"), "new a");
+  EXPECT_EQ(entries(), 2u);
 }

@@ -15,8 +15,11 @@ namespace fs = std::filesystem;
 
 namespace silclip {
 
-void write_file_atomically(const std::string& path,
-                           const std::function<bool(const std::string&)>& write) {
+namespace {
+
+// Writes `path`'s content to a temporary name beside it and returns that name (removed again,
+// and InputError thrown, on any failure).
+std::string write_temporary(const std::string& path, const std::function<bool(const std::string&)>& write) {
   if (path.empty()) throw InputError("output path is empty: pass -o FILE");
   fs::path dest(path);
   fs::path dir = dest.has_parent_path() ? dest.parent_path() : fs::path(".");
@@ -40,20 +43,78 @@ void write_file_atomically(const std::string& path,
     fs::remove(tmp, ec);
     throw InputError("cannot write " + path + (why.empty() ? std::string() : ": " + why));
   }
-  if (std::rename(tmp.c_str(), dest.c_str()) != 0) {
+  return tmp.string();
+}
+
+void rename_into_place(const std::string& tmp, const std::string& path) {
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     int err = errno;
+    std::error_code ec;
     fs::remove(tmp, ec);
     throw InputError("cannot write " + path + ": " + std::strerror(err));
   }
 }
 
-void write_text_atomically(const std::string& path, const std::string& content) {
-  write_file_atomically(path, [&](const std::string& tmp) {
+}  // namespace
+
+void write_file_atomically(const std::string& path,
+                           const std::function<bool(const std::string&)>& write) {
+  rename_into_place(write_temporary(path, write), path);
+}
+
+namespace {
+std::function<bool(const std::string&)> text_writer(const std::string& content) {
+  return [&content](const std::string& tmp) {
     std::ofstream f(tmp, std::ios::binary);
     f.write(content.data(), static_cast<std::streamsize>(content.size()));
     f.flush();
     return static_cast<bool>(f);
-  });
+  };
+}
+}  // namespace
+
+void write_text_atomically(const std::string& path, const std::string& content) {
+  write_file_atomically(path, text_writer(content));
+}
+
+AtomicFileSet::~AtomicFileSet() { discard(); }
+
+void AtomicFileSet::discard() {
+  std::error_code ec;
+  for (const auto& s : staged_) fs::remove(s.first, ec);
+  staged_.clear();
+}
+
+void AtomicFileSet::stage(const std::string& path, const std::function<bool(const std::string&)>& write) {
+  try {
+    staged_.emplace_back(write_temporary(path, write), path);
+  } catch (...) {
+    discard();
+    throw;
+  }
+}
+
+void AtomicFileSet::stage_text(const std::string& path, const std::string& content) { stage(path, text_writer(content)); }
+
+void AtomicFileSet::commit() {
+  // Every destination checked before the first rename: a folder in the way fails the whole set.
+  std::error_code ec;
+  for (const auto& s : staged_)
+    if (fs::is_directory(s.second, ec)) {
+      const std::string path = s.second;
+      discard();
+      throw InputError("cannot write " + path + ": it is a folder; give a file name");
+    }
+  for (std::size_t i = 0; i < staged_.size(); ++i) {
+    try {
+      rename_into_place(staged_[i].first, staged_[i].second);
+    } catch (...) {
+      staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i + 1));
+      discard();
+      throw;
+    }
+  }
+  staged_.clear();
 }
 
 }  // namespace silclip

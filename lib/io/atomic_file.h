@@ -6,6 +6,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace silclip {
 
@@ -17,5 +18,26 @@ void write_file_atomically(const std::string& path,
 
 // Convenience: the bytes of `content` to `path`, atomically.
 void write_text_atomically(const std::string& path, const std::string& content);
+
+// Several files that belong together (a bake's maps, layout and hull): each is written to its
+// temporary name by stage(), and only commit() renames them all into place, so a failure while
+// writing any of them leaves none of the new files and every old one untouched. A set
+// destroyed before commit() removes what it staged.
+class AtomicFileSet {
+ public:
+  AtomicFileSet() = default;
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+  ~AtomicFileSet();
+  // As write_file_atomically, up to the rename; on failure everything staged so far is removed.
+  void stage(const std::string& path, const std::function<bool(const std::string& tmp_path)>& write);
+  void stage_text(const std::string& path, const std::string& content);
+  // Renames every staged file over its destination, in the order staged.
+  void commit();
+
+ private:
+  void discard();
+  std::vector<std::pair<std::string, std::string>> staged_;  // (temporary, destination)
+};
 
 }  // namespace silclip

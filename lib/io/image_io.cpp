@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 
@@ -57,7 +58,10 @@ const OiioPlugin& plugin() {
 
 }  // namespace
 
-void write_image_rgba8(const std::string& path, int w, int h, const std::uint8_t* rgba) {
+namespace {
+
+// Checks that `path` can be written as an image of w × h and returns the writer of its bytes.
+std::function<bool(const std::string&)> image_writer(const std::string& path, int w, int h, const std::uint8_t* rgba) {
   if (w <= 0 || h <= 0 || !rgba)
     throw InputError("cannot write " + path + ": the image is empty (" + std::to_string(w) + "x" +
                      std::to_string(h) + ")");
@@ -66,11 +70,21 @@ void write_image_rgba8(const std::string& path, int w, int h, const std::uint8_t
   if (!p.can_write(path.c_str()))
     throw InputError("cannot write " + path + ": no image writer for the extension '" +
                      std::filesystem::path(path).extension().string() + "' (use .png)");
-  write_file_atomically(path, [&](const std::string& tmp) {
+  return [&p, w, h, rgba](const std::string& tmp) {
     char err[512] = {0};
     if (!p.write_rgba8(tmp.c_str(), w, h, rgba, err, sizeof err)) throw std::runtime_error(err);
     return true;
-  });
+  };
+}
+
+}  // namespace
+
+void write_image_rgba8(const std::string& path, int w, int h, const std::uint8_t* rgba) {
+  write_file_atomically(path, image_writer(path, w, h, rgba));
+}
+
+void stage_image_rgba8(AtomicFileSet& set, const std::string& path, int w, int h, const std::uint8_t* rgba) {
+  set.stage(path, image_writer(path, w, h, rgba));
 }
 
 ImageRGBA8 read_image_rgba8(const std::string& path) {

@@ -15,6 +15,9 @@ namespace silclip {
 // OpenImageIO writes; formats without alpha get RGB). Written atomically
 // (io/atomic_file.h): a failure leaves no partial file. Throws InputError with one line.
 void write_image_rgba8(const std::string& path, int w, int h, const std::uint8_t* rgba_top_row_first);
+// The same, staged in `set` (renamed into place by set.commit(), with the set's other files).
+class AtomicFileSet;
+void stage_image_rgba8(AtomicFileSet& set, const std::string& path, int w, int h, const std::uint8_t* rgba_top_row_first);
 
 struct ImageRGBA8 {
   int width = 0, height = 0;
