@@ -1,10 +1,14 @@
 #include "cli_args.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -53,7 +57,8 @@ CliArgs parse_cli_args(const std::string& command, const std::vector<std::string
   CliArgs out;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string a = args[i];
-    if (a == "-o") a = "--output";
+    const bool short_o = a == "-o";
+    if (short_o) a = "--output";
     if (a.size() < 2 || a[0] != '-' || a == "-") {
       out.positional.push_back(a);
       continue;
@@ -68,12 +73,15 @@ CliArgs parse_cli_args(const std::string& command, const std::vector<std::string
     const OptionSpec* s = nullptr;
     for (const auto& o : spec)
       if (o.name == name) s = &o;
-    if (!s) throw InputError("unknown option " + name + " for '" + command + "'; see silclip " + command + " --help");
+    if (!s)
+      throw InputError("unknown option " + (short_o ? std::string("-o") : name) + " for '" + command + "'; see silclip " +
+                       command + " --help");
     if (s->takes_value) {
       if (has_inline) {
         out.values[name] = inline_value;
       } else {
-        if (i + 1 >= args.size()) throw InputError(name + " needs a value; see silclip " + command + " --help");
+        if (i + 1 >= args.size())
+          throw InputError((short_o ? std::string("-o") : name) + " needs a value; see silclip " + command + " --help");
         out.values[name] = args[++i];
       }
     } else {
@@ -115,18 +123,41 @@ void parse_size_option(const CliArgs& a, int min_side, int* w, int* h) {
   *h = y;
 }
 
+namespace {
+std::string shown(const std::string& option) { return option == "--output" ? "-o" : option; }
+}  // namespace
+
+void check_output_path(const std::string& option, const std::string& path) {
+  const std::string o = shown(option);
+  if (path.empty()) throw InputError(o + " needs a file name");
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+    throw InputError(o + " " + path + ": folder " + parent.string() + " does not exist");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(o + " " + path + " is a folder: name a file in it");
+  // A folder that exists may still refuse new files (permissions, a read-only or special file
+  // system): a probe beside the destination says so now, with the reason.
+  const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
+  const std::string probe = (folder / (".tmp-probe-" + std::to_string(::getpid()) + "-" +
+                                       std::filesystem::path(path).filename().string()))
+                                .string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) {
+    const int err = errno;
+    throw InputError(o + " " + path + ": cannot write in " + folder.string() + " (" + std::strerror(err) + ")");
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 std::string output_file_option(const CliArgs& a, const std::string& option, const std::string& command,
                                const std::string& extension) {
   const std::string path = a.value(option);
   std::string ext = path.size() >= extension.size() ? path.substr(path.size() - extension.size()) : "";
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != extension)
-    throw InputError(option + " " + path + ": " + command + " writes " + extension);
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
-    throw InputError(option + " " + path + ": no directory " + parent.string());
-  if (std::filesystem::is_directory(path, ec)) throw InputError(option + " " + path + " is a folder: name a file in it");
+    throw InputError(shown(option) + " " + path + ": " + command + " writes " + extension);
+  check_output_path(option, path);
   return path;
 }
 

@@ -31,8 +31,14 @@ void parse_xyz(const std::string& option, const std::string& text, double out[3]
 // --size WxH into *w, *h when given (each side in [min_side, 16384]); an InputError otherwise.
 void parse_size_option(const CliArgs& a, int min_side, int* w, int* h);
 
+// `path`, the value of `option`, can be written: not empty, its folder exists and takes a new
+// file (tried with a probe file, made and removed), and it is no folder itself. Checked before any
+// work, so a bad path fails at once, not after the hull. An InputError (one line, with the
+// system's reason) otherwise. "--output" is named "-o" in the messages.
+void check_output_path(const std::string& option, const std::string& path);
+
 // The value of `option` as a file to write: ends in `extension` (".png", ".glb"; any case) and
-// its folder exists, checked before any work so a bad path fails at once. An InputError otherwise.
+// passes check_output_path. An InputError otherwise.
 std::string output_file_option(const CliArgs& a, const std::string& option, const std::string& command,
                                const std::string& extension);
 inline std::string png_output_option(const CliArgs& a, const std::string& option, const std::string& command) {

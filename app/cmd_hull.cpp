@@ -39,7 +39,9 @@ int cmd_hull(const Args& argv) {
     // Refuse a bad output path before the work, not after it.
     std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (out.empty()) throw InputError("-o needs a file name");
     if (ext != ".obj" && ext != ".ply") throw InputError(out + ": cannot write this format; use .obj or .ply");
+    check_output_path("--output", out);
   }
   const LoadedMesh lm = load_closed_model(a);
   const std::size_t n_faces = lm.mesh.face_count();

@@ -81,6 +81,7 @@ int cmd_render(const Args& argv) {
     std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (ext != ".png") throw InputError(out + ": render writes .png");
+    check_output_path("--output", out);
   }
   RenderCamera cam;
   cam.eye = parse_vec3("--eye", a.value("--eye"));

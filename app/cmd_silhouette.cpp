@@ -55,6 +55,7 @@ int cmd_silhouette(const Args& argv) {
     std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (ext != ".obj") throw InputError(out + ": silhouette edges are written as .obj polylines");
+    check_output_path("--output", out);
   }
   const long long views = a.integer("--views", 1000, 1, 100000000);
   const long long seed = a.integer("--seed", 1, 0, (1LL << 62));

@@ -47,6 +47,9 @@ TEST(CliHull, BadUsageWritesNothing) {
   struct Case { std::string args, fragment; } cases[] = {
       {"hull " + open + " --faces 4 -o " + dir + "/a.obj", "pass --close-holes"},
       {"hull builtin:sphere --faces 10", "-o OUT.obj"},
+      // A folder that takes no new file is found before the hull, with the system's reason.
+      {"hull builtin:sphere --faces 10 -o /proc/silclip-h.obj", "cannot write in /proc ("},
+      {"hull builtin:sphere --faces 10 -o ''", "-o needs a file name"},
       {"hull builtin:sphere -o " + dir + "/a.obj", "--faces N"},
       {"hull builtin:sphere --faces ten -o " + dir + "/a.obj", "whole number"},
       {"hull builtin:sphere --faces 2 -o " + dir + "/a.obj", "between 4 and"},

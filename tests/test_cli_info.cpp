@@ -130,4 +130,5 @@ TEST(CliErrors, BadUsageAndBadInputExitWithTwo) {
   expect_one_line_error("frobnicate", "unknown command");
   expect_one_line_error("view builtin:sphere --size 10x", "--size");
   expect_one_line_error("view builtin:sphere --edge-cost 0", "--edge-cost");
+  expect_one_line_error("bench -o x.md", "unknown option -o for 'bench'");
 }

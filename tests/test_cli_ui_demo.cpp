@@ -20,7 +20,7 @@ TEST(CliUiDemo, BadUsageWritesNothing) {
       {"ui-demo --bogus" + shot, "unknown option --bogus"},
       {"ui-demo --screenshot", "needs a value"},
       {"ui-demo --screenshot " + dir + "/a.jpg", "writes .png"},
-      {"ui-demo --screenshot " + dir + "/missing/a.png", "no directory"},
+      {"ui-demo --screenshot " + dir + "/missing/a.png", "does not exist"},
       {"ui-demo --size 10x10" + shot, "--size"},
       {"ui-demo --size 640" + shot, "--size"},
       {"ui-demo --size 640x400x3" + shot, "--size"},

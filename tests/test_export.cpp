@@ -273,7 +273,7 @@ TEST(CliExport, BadUsage) {
       {"export builtin:sphere -o " + dir + "/s.glb", "--faces"},
       {"export builtin:sphere --faces 100", "-o OUT.glb"},
       {"export builtin:sphere --faces 100 -o " + dir + "/s.gltf", "writes .glb"},
-      {"export builtin:sphere --faces 100 -o " + dir + "/missing/s.glb", "no directory"},
+      {"export builtin:sphere --faces 100 -o " + dir + "/missing/s.glb", "does not exist"},
       {"export builtin:sphere --faces 100 --sampler ray -o " + dir + "/s.glb", "normal or closest"},
       {"export builtin:sphere --faces 2 -o " + dir + "/s.glb", "--faces"},
       {"export " + dir + "/none.obj --faces 100 -o " + dir + "/s.glb", "none.obj"},

@@ -34,11 +34,16 @@ std::string write_temporary(const std::string& path, const std::function<bool(co
                         "-" + dest.filename().string());
   bool ok = false;
   std::string why;
+  errno = 0;
   try {
     ok = write(tmp.string());
   } catch (const std::exception& e) {
     why = e.what();
   }
+  if (!ok && why.empty() && errno != 0) why = std::strerror(errno);
+  // The writer's message names the temporary file: the user knows the destination.
+  for (std::size_t at; !tmp.string().empty() && (at = why.find(tmp.string())) != std::string::npos;)
+    why.replace(at, tmp.string().size(), path);
   if (!ok || !fs::exists(tmp, ec)) {
     fs::remove(tmp, ec);
     throw InputError("cannot write " + path + (why.empty() ? std::string() : ": " + why));
