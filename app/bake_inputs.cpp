@@ -30,6 +30,8 @@ void parse_bake_options(const CliArgs& a, BakeInputs* in) {
     bo.sampler = BakeSampler::ClosestPoint;
   else if (in->sampler != "normal")
     throw InputError("--sampler is normal or closest, got '" + in->sampler + "'");
+  if (bo.sampler == BakeSampler::ClosestPoint && a.has("--max-distance"))
+    throw InputError("--max-distance is normal shooting's reach; --sampler closest has none");
   bo.texels_per_face = static_cast<int>(a.integer("--texels", 512, 8, 1 << 20));
   bo.max_distance = a.number("--max-distance", 0.05, 1e-9, 10.0);
   a.integer("--faces", 0, 4, std::numeric_limits<std::uint32_t>::max());  // its form; the model bounds it later

@@ -104,7 +104,9 @@ int cmd_render(const Args& argv) {
   const double load_s = seconds_since(t_load);
   const glm::dvec3 centre(lm.report.bbox.centre()[0], lm.report.bbox.centre()[1], lm.report.bbox.centre()[2]);
   cam.target = a.has("--target") ? parse_vec3("--target", a.value("--target")) : centre;
-  if (glm::length(cam.target - cam.eye) <= 0) throw InputError("--eye and --target must differ");
+  if (glm::length(cam.target - cam.eye) <= 0)
+    throw InputError(a.has("--target") ? std::string("--eye and --target must differ")
+                                       : "--eye is the model's centre, where the camera looks (give another --eye, or a --target)");
 
   const bool needs_hull = mode != RenderMode::Original;
   const long long faces = a.integer("--faces", 500, 4, static_cast<long long>(lm.mesh.face_count()));

@@ -47,6 +47,9 @@ int cmd_silhouette(const Args& argv) {
   if (!one_view && a.has("--output")) throw InputError("silhouette -o needs --eye x,y,z (one view); see silclip silhouette --help");
   if (one_view && a.has("--views")) throw InputError("silhouette takes either --eye or --views, not both");
   if (one_view && a.flag("--orbit")) throw InputError("silhouette --orbit is for --views K (one turn in K steps), not --eye");
+  // The options of the statistics over many views have nothing to act on in one view.
+  for (const char* o : {"--seed", "--adversarial", "--cluster-faces"})
+    if (one_view && a.has(o)) throw InputError(std::string("silhouette ") + o + " is for --views K, not --eye");
   double eye[3] = {0, 0, 0};
   if (one_view) parse_xyz("--eye", a.value("--eye"), eye);
   std::string out;

@@ -149,9 +149,9 @@ void run_interactive(GLFWwindow* win, const DemoOptions& o) {
   }
   if (app.state.dock.changed() && !app.state.dock.autosave_path.empty()) {
     std::string error;
-    if (!app.state.dock.save_to(app.state.dock.autosave_path, &error)) std::fprintf(stderr, "ui-demo: %s\n", error.c_str());
+    if (!app.state.dock.save_to(app.state.dock.autosave_path, &error)) std::fprintf(stderr, "silclip ui-demo: %s\n", error.c_str());
   }
-  if (!app.state.dock.last_error.empty()) std::fprintf(stderr, "ui-demo: %s\n", app.state.dock.last_error.c_str());
+  if (!app.state.dock.last_error.empty()) std::fprintf(stderr, "silclip ui-demo: %s\n", app.state.dock.last_error.c_str());
 }
 
 }  // namespace

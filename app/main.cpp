@@ -185,8 +185,11 @@ const char* kBakeUsage =
     "DIR/layout.json and DIR/coarse.obj (the hull with the atlas UVs), each atomically.\n"
     "\n"
     "  --texels T         texels per face (default 512: tiles with legs of 32 texels)\n"
+    "  --sampler S        normal (default: shoot along the interpolated normal, the paper's) or\n"
+    "                     closest (the closest point of the original, for comparison)\n"
     "  --texture FILE     the original's texture (read from the model when it names one)\n"
-    "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05)\n"
+    "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
+    "                     with --sampler closest)\n"
     "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height\n";
 
 const char* kExportUsage =
@@ -202,8 +205,10 @@ const char* kExportUsage =
     "Written atomically.\n"
     "\n"
     "  --texels T         texels per face (default 512)\n"
+    "  --sampler S        normal (default, the paper's) or closest, as silclip bake\n"
     "  --texture FILE     the original's texture (read from the model when it names one)\n"
-    "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05)\n"
+    "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
+    "                     with --sampler closest)\n"
     "  --json             faces, width, height, bytes, color_map, hull_s, bake_s, time_s\n";
 
 const char* kBenchUsage =

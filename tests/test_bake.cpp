@@ -166,6 +166,7 @@ TEST(CliBake, BadUsage) {
       {"bake builtin:sphere -o " + dir + "/m", "--faces"},
       {"bake builtin:sphere --faces 100", "-o DIR"},
       {"bake builtin:sphere --faces 100 --sampler ray -o " + dir + "/m", "normal or closest"},
+      {"bake builtin:sphere --faces 100 --sampler closest --max-distance 0.1 -o " + dir + "/m", "has none"},
       {"bake builtin:sphere --faces 100 --texels 2 -o " + dir + "/m", "--texels"},
       {"bake builtin:sphere --faces 100 -o " + dir + "/missing/m", "does not exist"},
       {"bake builtin:sphere --faces 100 --texture " + dir + "/none.png -o " + dir + "/m", "none.png"},

@@ -26,6 +26,7 @@ TEST(CliRender, BadUsageWritesNothing) {
       {"render builtin:sphere --mode clipped --eye 0,0,4 --faces 100 --size 8x8" + o, "--size"},
       {"render builtin:sphere --mode clipped --eye 0,0,4 --faces 100 --max-loop 2" + o, "--max-loop"},
       {"render builtin:sphere --mode clipped --eye 0,0,0 --target 0,0,0 --faces 100" + o, "must differ"},
+      {"render builtin:sphere --mode clipped --eye 0,0,0 --faces 100" + o, "--eye is the model's centre"},
   };
   for (const auto& c : cases) {
     const auto r = run_silclip(c.args);

@@ -131,6 +131,7 @@ TEST(CliSilhouette, BadUsageWritesNothing) {
       {"silhouette builtin:sphere --edge-cost nan", "--edge-cost"},
       {"silhouette builtin:sphere --compare-edge-cost -1", "--compare-edge-cost"},
       {"silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/a.obj --compare-edge-cost 3", "not --eye"},
+      {"silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/a.obj --seed 3", "--seed is for --views K"},
       {"silhouette builtin:sphere --frobnicate", "--frobnicate"},
   };
   for (const auto& c : cases) {
