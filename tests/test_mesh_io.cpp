@@ -1,6 +1,7 @@
 // Reading OBJ and glTF/GLB into a RawMesh, writing OBJ/PLY, and every bad input the readers must
 // answer with one InputError line (issue 2). PLY/OFF/STL readers: test_read_ply_off_stl.cpp.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <unistd.h>
 
@@ -144,6 +145,20 @@ TEST(ReadMesh, MissingFileFolderAndUnknownExtension) {
   EXPECT_NE(message_of([&] { read_mesh_file(dir); }).find("folder"), std::string::npos);
   const std::string txt = write_file(dir, "mesh.xyz", "1 2 3\n");
   EXPECT_NE(message_of([&] { read_mesh_file(txt); }).find("unsupported extension"), std::string::npos);
+}
+
+TEST(ReadMesh, APipeIsRefusedWithoutWaitingForAWriter) {
+  const std::string dir = silclip_test::temp_dir("read_fifo");
+  const std::string fifo = dir + "/pipe.obj";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    read_mesh_file(fifo);
+    ADD_FAILURE() << "a pipe was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(fifo);
 }
 
 TEST(ReadMesh, UnreadableFileIsReported) {

@@ -13,6 +13,8 @@ RawMesh read_mesh_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not a mesh file");
+  // Before any open: opening a FIFO for reading waits for a writer, forever.
+  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a regular file (a pipe or a device?)");
   if (!std::ifstream(path, std::ios::binary)) throw InputError(path + ": cannot open for reading (permissions?)");
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
