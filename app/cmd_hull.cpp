@@ -66,6 +66,9 @@ int cmd_hull(const Args& argv) {
   if (coarse.face_count() > ho.target_faces)
     std::fprintf(stderr, "silclip: note: stopped at %zu faces: no further collapse is valid (%zu refusals)\n",
                  coarse.face_count(), st.refused.total());
+  else if (coarse.face_count() < ho.target_faces)  // a closed mesh's face count is even
+    std::fprintf(stderr, "silclip: note: %zu faces, not %zu: each collapse removes two faces\n", coarse.face_count(),
+                 ho.target_faces);
   write_mesh_file(out, coarse);
 
   nlohmann::ordered_json j;

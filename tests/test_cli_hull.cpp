@@ -41,6 +41,16 @@ TEST(CliHull, InnerHullIsSmaller) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/h.ply"));
 }
 
+TEST(CliHull, AnOddFaceCountIsSaidToBeOneLess) {
+  const std::string dir = temp_dir("cli_hull_odd");
+  const auto r = run_silclip("hull builtin:sphere?level=3 --faces 101 --json -o " + dir + "/h.obj");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["faces"], 100);
+  EXPECT_NE(r.err.find("100 faces, not 101"), std::string::npos) << r.err;
+  const auto even = run_silclip("hull builtin:sphere?level=3 --faces 100 -o " + dir + "/e.obj");
+  EXPECT_EQ(even.err.find("not 100"), std::string::npos) << even.err;
+}
+
 TEST(CliHull, BadUsageWritesNothing) {
   const std::string dir = temp_dir("cli_hull_bad");
   const std::string open = write_file(dir, "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n");
