@@ -69,8 +69,8 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
                      " has no texture coordinates, so the texture has nowhere to be read from");
   if (!a.has("--texture")) texture = texture_of_model(mesh);
   if (mesh.has_texcoords() && texture.pixels.empty())
-    std::fprintf(stderr, "silclip: note: %s has texture coordinates but no texture; pass --texture FILE for the colour map\n",
-                 in->model.report.source.c_str());
+    defer_notice("note: " + in->model.report.source +
+                 " has texture coordinates but no texture; pass --texture FILE for the colour map");
   use_texture(texture, &bo);
   in->faces = static_cast<std::size_t>(a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count())));
   // The atlas's size is known from the face count: a too large one fails now, not after the hull.

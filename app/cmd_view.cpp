@@ -15,12 +15,13 @@ int cmd_view(const Args& argv) {
                                    {{"--close-holes", false}, {"--split-vertices", false}, {"--faces", true}, {"--screenshot", true}, {"--size", true},
                                     {"--frames", true}, {"--scale", true}, {"--layout", true}, {"--reset-layout", false},
                                     {"--panel", true}, {"--mode", true}, {"--node", true},
-                                    {"--verify", false}, {"--geometry", true}, {"--edge-cost", true}});
+                                    {"--verify", false}, {"--geometry", true}, {"--edge-cost", true}, {"--texture", true}});
   if (a.positional.size() > 1) throw InputError("view takes at most one MODEL; see silclip view --help");
   WorkbenchOptions o;
   o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
   o.session.close_holes = a.flag("--close-holes");
   o.session.split_vertices = a.flag("--split-vertices");
+  o.session.texture = a.value("--texture");
   o.session.faces = static_cast<std::size_t>(a.integer("--faces", 500, 4, 100000000));
   o.faces_given = a.has("--faces");
   o.session.edge_cost = a.number("--edge-cost", o.session.edge_cost, 0.01, 64.0);

@@ -35,7 +35,8 @@ const char* kInfoUsage =
 const char* kViewUsage =
     "usage: silclip [view] [MODEL] [--close-holes] [--split-vertices] [--faces N] [--mode M]\n"
     "                   [--verify] [--node U] [--layout FILE] [--reset-layout] [--panel NAME]\n"
-    "                   [--size WxH] [--scale S] [--edge-cost K] [--geometry FILE]\n"
+    "                   [--size WxH] [--scale S] [--edge-cost K] [--texture FILE]\n"
+    "                   [--geometry FILE]\n"
     "                   [--screenshot FILE.png] [--frames N]\n"
     "\n"
     "Opens the desktop application on MODEL (default builtin:knot, which needs no file): every\n"
@@ -52,6 +53,8 @@ const char* kViewUsage =
     "  --close-holes         close boundary loops first (silhouette clipping needs a closed mesh)\n"
     "  --split-vertices      give each fan of faces at a non-manifold vertex its own copy first\n"
     "                        (cow.obj needs it)\n"
+    "  --texture FILE        the original's colour map, instead of the one the model names (for\n"
+    "                        spot_triangulated.obj, whose OBJ names none)\n"
     "  --faces N             the outer hull level shown first (default 500 faces; the sequences\n"
     "                        go down to 200)\n"
     "  --mode M              the viewport's first mode: original, coarse, clipped, clipped-aa\n"

@@ -117,6 +117,7 @@ struct App {
     so.model = path;
     so.close_holes = true;
     so.split_vertices = true;
+    so.texture.clear();  // --texture was the first model's
     std::unique_ptr<Session> next;
     try {
       next = std::make_unique<Session>(so);

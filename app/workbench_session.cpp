@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "bake_inputs.h"
+#include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
 
@@ -29,12 +30,19 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   lo.require_closed = true;
   prep->original = load_mesh(options_.model, lo).mesh;
   original_faces_ = prep->original.face_count();
-  // The texture the model names, for the bake's colour map; a model whose texture is missing
-  // is still shown (shaded, without the colour map).
-  try {
-    prep->texture = texture_of_model(prep->original);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "silclip: note: %s; the Atlas has no colour map\n", e.what());
+  // The texture given, or the one the model names, for the bake's colour map. A texture given
+  // must be readable and have texture coordinates to be read through (InputError, before any
+  // window); a model whose own texture is missing is still shown, without the colour map.
+  if (!options_.texture.empty()) {
+    prep->texture = read_image_rgba8(options_.texture);
+    if (!prep->original.has_texcoords())
+      throw InputError("--texture: " + options_.model + " has no texture coordinates, so the texture has nowhere to be read from");
+  } else {
+    try {
+      prep->texture = texture_of_model(prep->original);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "silclip: note: %s; the Atlas has no colour map\n", e.what());
+    }
   }
   load_s = seconds_since(t0);
   loaded_ = std::move(prep);

@@ -30,6 +30,7 @@ struct SessionOptions {
   std::string model = "builtin:knot";
   bool close_holes = false;
   bool split_vertices = false;    // give each fan at a non-manifold vertex its own copy (cow.obj)
+  std::string texture;            // the colour map's image instead of the one the model names
   std::size_t faces = 500;        // the hull level shown first (outer)
   std::size_t coarsest = 200;     // the hull sequences are built down to this many faces
   int bake_texels = 512;          // texels per face of the atlas

@@ -200,6 +200,23 @@ TEST(Workbench, SplitVerticesOpensAModelWithANonManifoldVertex) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/s.png"));
 }
 
+// --texture is checked before any window: a missing image, or a model with no texture
+// coordinates to read it through, is one line and exit 2.
+TEST(Workbench, TextureIsCheckedBeforeAnyWindow) {
+  const std::string dir = silclip_test::temp_dir("workbench_texture");
+  const std::vector<std::uint8_t> grey(16, 128);
+  silclip::write_image_rgba8(dir + "/grey.png", 2, 2, grey.data());
+  for (const auto& c : {std::make_pair(std::string("view builtin:sphere --texture ") + dir + "/none.png", std::string("none.png")),
+                        std::make_pair(std::string("view builtin:sphere --texture ") + dir + "/grey.png",
+                                       std::string("no texture coordinates"))}) {
+    const auto r = silclip_test::run_silclip(c.first + " --screenshot " + dir + "/x.png");
+    EXPECT_EQ(r.exit_code, 2) << c.first << ": " << r.err;
+    EXPECT_NE(r.err.find(c.second), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+}
+
 TEST(Workbench, VerifyRunsTheNestingCheckOfTheFirstLevel) {
   const std::string dir = silclip_test::temp_dir("workbench_verify");
   const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --verify --screenshot " + dir +
