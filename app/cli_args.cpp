@@ -135,24 +135,32 @@ void check_output_path(const std::string& option, const std::string& path) {
   if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
     throw InputError(o + " " + path + ": folder " + parent.string() + " does not exist");
   if (std::filesystem::is_directory(path, ec)) throw InputError(o + " " + path + " is a folder: name a file in it");
+  check_folder_takes_files(o + " " + path, parent.empty() ? std::string(".") : parent.string());
+}
+
+void check_folder_takes_files(const std::string& what, const std::string& folder) {
   // A folder that exists may still refuse new files (permissions, a read-only or special file
-  // system): a probe beside the destination says so now, with the reason.
-  const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
-  const std::string probe = (folder / (".tmp-probe-" + std::to_string(::getpid()) + "-" +
-                                       std::filesystem::path(path).filename().string()))
-                                .string();
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-  if (fd < 0) {
+  // system, where access() says yes to root): a probe file says so now, with the reason. A name
+  // already taken (a probe left by a killed run, a reused pid) is skipped, not a refusal.
+  for (unsigned k = 0;; ++k) {
+    const std::string probe =
+        (std::filesystem::path(folder) / (".tmp-probe-" + std::to_string(::getpid()) + "-" + std::to_string(k))).string();
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+    if (fd >= 0) {
+      ::close(fd);
+      ::unlink(probe.c_str());
+      return;
+    }
     const int err = errno;
-    throw InputError(o + " " + path + ": cannot write in " + folder.string() + " (" + std::strerror(err) + ")");
+    if (err == EEXIST && k < 64) continue;
+    throw InputError(what + ": cannot write in " + folder + " (" + std::strerror(err) + ")");
   }
-  ::close(fd);
-  ::unlink(probe.c_str());
 }
 
 std::string output_file_option(const CliArgs& a, const std::string& option, const std::string& command,
                                const std::string& extension) {
   const std::string path = a.value(option);
+  if (path.empty()) throw InputError(shown(option) + " needs a file name");
   std::string ext = path.size() >= extension.size() ? path.substr(path.size() - extension.size()) : "";
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != extension)

@@ -36,6 +36,9 @@ void parse_size_option(const CliArgs& a, int min_side, int* w, int* h);
 // work, so a bad path fails at once, not after the hull. An InputError (one line, with the
 // system's reason) otherwise. "--output" is named "-o" in the messages.
 void check_output_path(const std::string& option, const std::string& path);
+// The probe alone: `folder` takes a new file; otherwise an InputError "<what>: cannot write in
+// <folder> (<reason>)".
+void check_folder_takes_files(const std::string& what, const std::string& folder);
 
 // The value of `option` as a file to write: ends in `extension` (".png", ".glb"; any case) and
 // passes check_output_path. An InputError otherwise.

@@ -25,6 +25,7 @@ int cmd_bake(const Args& argv) {
   BakeInputs in;
   parse_bake_options(a, &in);
   namespace fs = std::filesystem;
+  if (a.value("--output").empty()) throw InputError("-o needs a folder name");
   const fs::path dir(a.value("--output"));
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
   if (fs::exists(parent) && !fs::is_directory(parent))
@@ -36,6 +37,7 @@ int cmd_bake(const Args& argv) {
   const fs::path written = fs::exists(dir) ? dir : parent;
   if (::access(written.c_str(), W_OK | X_OK) != 0)
     throw InputError(written.string() + " is not writable: cannot write the maps there");
+  check_folder_takes_files("-o " + dir.string(), written.string());  // what access() cannot tell root
   for (const char* name : {"normal.png", "debug.png", "color.png", "layout.json", "coarse.obj"})
     if (fs::is_directory(dir / name))
       throw InputError((dir / name).string() + " is a folder: the bake cannot write its " + name + " there");
@@ -59,7 +61,10 @@ int cmd_bake(const Args& argv) {
   AtomicFileSet files;
   stage_image_rgba8(files, (dir / "normal.png").string(), W, H, r.normal_map.data());
   stage_image_rgba8(files, (dir / "debug.png").string(), W, H, r.debug_map.data());
-  if (!r.color_map.empty()) stage_image_rgba8(files, (dir / "color.png").string(), W, H, r.color_map.data());
+  if (!r.color_map.empty())
+    stage_image_rgba8(files, (dir / "color.png").string(), W, H, r.color_map.data());
+  else
+    files.remove_on_commit((dir / "color.png").string());  // an older bake's: not this layout's
   files.stage_text((dir / "layout.json").string(), atlas_layout_json(r.layout));
 
   {

@@ -77,6 +77,7 @@ int cmd_render(const Args& argv) {
   if (!a.has("--eye")) throw InputError("render needs --eye x,y,z (the eye point, model coordinates)");
   if (!a.has("--output")) throw InputError("render needs -o OUT.png");
   const std::string out = a.value("--output");
+  if (out.empty()) throw InputError("-o needs a file name");
   {
     std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));

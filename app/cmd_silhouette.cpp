@@ -55,6 +55,7 @@ int cmd_silhouette(const Args& argv) {
   std::string out;
   if (one_view) {
     out = a.value("--output");
+    if (out.empty()) throw InputError("-o needs a file name");
     std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (ext != ".obj") throw InputError(out + ": silhouette edges are written as .obj polylines");

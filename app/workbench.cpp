@@ -11,6 +11,7 @@
 #include <memory>
 #include <thread>
 
+#include "commands.h"
 #include "gl_context.h"
 #include "ui_frame.h"
 #include "io/atomic_file.h"
@@ -122,9 +123,11 @@ struct App {
     try {
       next = std::make_unique<Session>(so);
     } catch (const std::exception& e) {
+      drop_deferred_notices();
       saved_message = std::string("cannot open: ") + e.what();
       return;
     }
+    print_deferred_notices();
     next->start();
     current->cancel();  // its hulls or forest would only compete with the new model's
     if (current->any_work_pending()) {
@@ -396,6 +399,7 @@ int run_workbench(const WorkbenchOptions& o) {
     use_layout(app.dock, o.layout, o.reset_layout);
     select_tab(app.dock, o.panel);
     first.start();  // nothing above can fail from here on without waiting for it
+    print_deferred_notices();  // the first model's, once the checks above have passed
     if (shot) {
       Session& session = first;
       app.dock.autosave_path.clear();

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "bake_inputs.h"
+#include "commands.h"
 #include "mesh/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
@@ -41,7 +42,7 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
     try {
       prep->texture = texture_of_model(prep->original);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "silclip: note: %s; the Atlas has no colour map\n", e.what());
+      defer_notice(std::string("note: ") + e.what() + "; the Atlas has no colour map");
     }
   }
   load_s = seconds_since(t0);

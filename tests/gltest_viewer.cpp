@@ -217,6 +217,24 @@ TEST(Workbench, TextureIsCheckedBeforeAnyWindow) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
 
+// A note about the model (its texture is missing) waits for the checks: a bad --faces is still
+// the one line on stderr.
+TEST(Workbench, AModelNoteDoesNotPrecedeTheErrorLine) {
+  const std::string dir = silclip_test::temp_dir("workbench_note");
+  silclip_test::write_file(dir, "t.mtl", "newmtl m\nmap_Kd missing.png\n");
+  const std::string obj = silclip_test::write_file(
+      dir, "t.obj",
+      "mtllib t.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 0 1\n"
+      "f 1/1 3/3 2/2\nf 1/1 2/2 4/3\nf 1/1 4/3 3/3\nf 2/2 3/3 4/1\n");
+  const auto r = silclip_test::run_silclip("view " + obj + " --faces 99 --screenshot " + dir + "/x.png");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--faces"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  const auto ok = silclip_test::run_silclip("view " + obj + " --screenshot " + dir + "/y.png --size 640x400");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.err.find("no colour map"), std::string::npos) << ok.err;
+}
+
 TEST(Workbench, VerifyRunsTheNestingCheckOfTheFirstLevel) {
   const std::string dir = silclip_test::temp_dir("workbench_verify");
   const auto r = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --verify --screenshot " + dir +

@@ -167,6 +167,9 @@ TEST(CliBake, BadUsage) {
       {"bake builtin:sphere --faces 100", "-o DIR"},
       {"bake builtin:sphere --faces 100 --sampler ray -o " + dir + "/m", "normal or closest"},
       {"bake builtin:sphere --faces 100 --sampler closest --max-distance 0.1 -o " + dir + "/m", "has none"},
+      // Found before the hull: /proc takes no new file, whatever access() tells root.
+      {"bake builtin:sphere --faces 100 -o /proc/silclip-test-m", "cannot write in /proc ("},
+      {"bake builtin:sphere --faces 100 -o ''", "-o needs a folder name"},
       {"bake builtin:sphere --faces 100 --texels 2 -o " + dir + "/m", "--texels"},
       {"bake builtin:sphere --faces 100 -o " + dir + "/missing/m", "does not exist"},
       {"bake builtin:sphere --faces 100 --texture " + dir + "/none.png -o " + dir + "/m", "none.png"},
@@ -194,4 +197,12 @@ TEST(CliBake, BadUsage) {
   EXPECT_NE(r.err.find("layout.json is a folder"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/old/normal.png"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/old/debug.png"));
+  // A bake without a colour map into a folder that holds an older one removes it: a color.png
+  // beside a layout it does not belong to would be read with the wrong atlas.
+  std::filesystem::create_directories(dir + "/stale");
+  silclip_test::write_file(dir, "stale/color.png", "an older bake's");
+  const auto again = silclip_test::run_silclip("bake builtin:sphere --faces 100 -o " + dir + "/stale");
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/stale/normal.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/stale/color.png"));
 }

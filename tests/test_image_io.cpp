@@ -59,6 +59,12 @@ TEST(AtomicFileSet, AllOrNothing) {
     set.stage_text(dir + "/a.txt", "new a");
     stage_image_rgba8(set, dir + "/b.png", 4, 4, px.data());
     EXPECT_THROW(set.stage(dir + "/c.txt", [](const std::string&) { return false; }), InputError);
+    EXPECT_THROW(set.stage(dir + "/c.txt",
+                           [](const std::string& tmp) {
+                             std::ofstream(tmp) << "half";
+                             return false;
+                           }),
+                 InputError);
     EXPECT_EQ(read(dir + "/a.txt"), "old a") << "nothing renamed before commit";
     EXPECT_EQ(entries(), 1u) << "the staged temporaries are gone";
   }

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <filesystem>
@@ -152,12 +153,19 @@ TEST(ReadMesh, APipeIsRefusedWithoutWaitingForAWriter) {
   const std::string fifo = dir + "/pipe.obj";
   std::filesystem::remove(fifo);
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  try {
-    read_mesh_file(fifo);
-    ADD_FAILURE() << "a pipe was read";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
-  }
+  // In a child with an alarm: a regression would wait for a writer forever, and then fails
+  // here in 10 s instead of hanging the suite.
+  EXPECT_EXIT(
+      {
+        ::alarm(10);
+        try {
+          read_mesh_file(fifo);
+        } catch (const InputError& e) {
+          std::_Exit(std::string(e.what()).find("not a regular file") != std::string::npos ? 0 : 3);
+        }
+        std::_Exit(4);
+      },
+      ::testing::ExitedWithCode(0), "");
   std::filesystem::remove(fifo);
 }
 

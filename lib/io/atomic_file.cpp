@@ -88,10 +88,12 @@ void AtomicFileSet::discard() {
   std::error_code ec;
   for (const auto& s : staged_) fs::remove(s.first, ec);
   staged_.clear();
+  stale_.clear();  // a set that failed replaces nothing, so it removes nothing either
 }
 
 void AtomicFileSet::stage(const std::string& path, const std::function<bool(const std::string&)>& write) {
   try {
+    staged_.reserve(staged_.size() + 1);  // so that recording the written file cannot throw
     staged_.emplace_back(write_temporary(path, write), path);
   } catch (...) {
     discard();
@@ -100,6 +102,8 @@ void AtomicFileSet::stage(const std::string& path, const std::function<bool(cons
 }
 
 void AtomicFileSet::stage_text(const std::string& path, const std::string& content) { stage(path, text_writer(content)); }
+
+void AtomicFileSet::remove_on_commit(const std::string& path) { stale_.push_back(path); }
 
 void AtomicFileSet::commit() {
   // Every destination checked before the first rename: a folder in the way fails the whole set.
@@ -120,6 +124,9 @@ void AtomicFileSet::commit() {
     }
   }
   staged_.clear();
+  for (const std::string& p : stale_)
+    if (fs::is_regular_file(p, ec)) fs::remove(p, ec);
+  stale_.clear();
 }
 
 }  // namespace silclip

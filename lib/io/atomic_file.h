@@ -22,7 +22,9 @@ void write_text_atomically(const std::string& path, const std::string& content);
 // Several files that belong together (a bake's maps, layout and hull): each is written to its
 // temporary name by stage(), and only commit() renames them all into place, so a failure while
 // writing any of them leaves none of the new files and every old one untouched. A set
-// destroyed before commit() removes what it staged.
+// destroyed before commit() removes what it staged. The renames themselves are one after the
+// other, not one atomic step: a rename failing midway (the files share one folder, checked just
+// before) would leave the earlier ones replaced; commit() then removes the rest and throws.
 class AtomicFileSet {
  public:
   AtomicFileSet() = default;
@@ -32,12 +34,15 @@ class AtomicFileSet {
   // As write_file_atomically, up to the rename; on failure everything staged so far is removed.
   void stage(const std::string& path, const std::function<bool(const std::string& tmp_path)>& write);
   void stage_text(const std::string& path, const std::string& content);
+  // A file of an older set that this one has no version of: removed by commit(), after the renames.
+  void remove_on_commit(const std::string& path);
   // Renames every staged file over its destination, in the order staged.
   void commit();
 
  private:
   void discard();
   std::vector<std::pair<std::string, std::string>> staged_;  // (temporary, destination)
+  std::vector<std::string> stale_;
 };
 
 }  // namespace silclip
