@@ -157,14 +157,17 @@ void check_folder_takes_files(const std::string& what, const std::string& folder
   }
 }
 
-std::string output_file_option(const CliArgs& a, const std::string& option, const std::string& command,
-                               const std::string& extension) {
+std::string output_file_option(const CliArgs& a, const std::string& option, const std::vector<std::string>& extensions,
+                               const std::string& wrong_extension) {
   const std::string path = a.value(option);
   if (path.empty()) throw InputError(shown(option) + " needs a file name");
-  std::string ext = path.size() >= extension.size() ? path.substr(path.size() - extension.size()) : "";
-  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (ext != extension)
-    throw InputError(shown(option) + " " + path + ": " + command + " writes " + extension);
+  bool known = false;
+  for (const std::string& e : extensions) {
+    std::string ext = path.size() >= e.size() ? path.substr(path.size() - e.size()) : "";
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    known |= ext == e;
+  }
+  if (!known) throw InputError(shown(option) + " " + path + ": " + wrong_extension);
   check_output_path(option, path);
   return path;
 }

@@ -40,12 +40,13 @@ void check_output_path(const std::string& option, const std::string& path);
 // <folder> (<reason>)".
 void check_folder_takes_files(const std::string& what, const std::string& folder);
 
-// The value of `option` as a file to write: ends in `extension` (".png", ".glb"; any case) and
-// passes check_output_path. An InputError otherwise.
-std::string output_file_option(const CliArgs& a, const std::string& option, const std::string& command,
-                               const std::string& extension);
+// The value of `option` as a file to write: named, ending in one of `extensions` (".png",
+// ".glb"; any case; otherwise an InputError "<option> <path>: <wrong_extension>") and passing
+// check_output_path, in that order.
+std::string output_file_option(const CliArgs& a, const std::string& option, const std::vector<std::string>& extensions,
+                               const std::string& wrong_extension);
 inline std::string png_output_option(const CliArgs& a, const std::string& option, const std::string& command) {
-  return output_file_option(a, option, command, ".png");
+  return output_file_option(a, option, {".png"}, command + " writes .png");
 }
 
 // args excludes the program and command names. Accepts "--opt value" and "--opt=value";

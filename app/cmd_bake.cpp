@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "bake/bake_maps.h"
 #include "bake_inputs.h"
@@ -33,11 +32,9 @@ int cmd_bake(const Args& argv) {
   if (!fs::is_directory(parent))
     throw InputError(parent.string() + " does not exist: cannot write the maps there");
   if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(dir.string() + " is a file, not a folder");
-  // Refused now, not after the hull and the bake: a folder that cannot be written to.
-  const fs::path written = fs::exists(dir) ? dir : parent;
-  if (::access(written.c_str(), W_OK | X_OK) != 0)
-    throw InputError(written.string() + " is not writable: cannot write the maps there");
-  check_folder_takes_files("-o " + dir.string(), written.string());  // what access() cannot tell root
+  // Refused now, not after the hull and the bake: a folder that takes no new file (a probe file
+  // tells what access() cannot tell root: /proc, a read-only file system).
+  check_folder_takes_files("-o " + dir.string(), (fs::exists(dir) ? dir : parent).string());
   for (const char* name : {"normal.png", "debug.png", "color.png", "layout.json", "coarse.obj"})
     if (fs::is_directory(dir / name))
       throw InputError((dir / name).string() + " is a folder: the bake cannot write its " + name + " there");

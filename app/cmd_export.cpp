@@ -23,7 +23,7 @@ int cmd_export(const Args& argv) {
   if (!a.has("--output")) throw InputError("export needs -o OUT.glb (the binary glTF to write)");
   BakeInputs in;
   parse_bake_options(a, &in);
-  const std::string out = output_file_option(a, "--output", "export", ".glb");
+  const std::string out = output_file_option(a, "--output", {".glb"}, "export writes .glb");
   load_bake_inputs(a, &in);
   const LoadedMesh& lm = in.model;
 

@@ -34,15 +34,8 @@ int cmd_hull(const Args& argv) {
   if (a.positional.size() != 1) throw InputError("hull needs exactly one MODEL; see silclip hull --help");
   if (!a.has("--faces")) throw InputError("hull needs --faces N (the hull's face count); see silclip hull --help");
   if (!a.has("--output")) throw InputError("hull needs -o OUT.obj (or .ply); see silclip hull --help");
-  const std::string out = a.value("--output");
-  {
-    // Refuse a bad output path before the work, not after it.
-    std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
-    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (out.empty()) throw InputError("-o needs a file name");
-    if (ext != ".obj" && ext != ".ply") throw InputError(out + ": cannot write this format; use .obj or .ply");
-    check_output_path("--output", out);
-  }
+  // Refused before the work, not after it.
+  const std::string out = output_file_option(a, "--output", {".obj", ".ply"}, "cannot write this format; use .obj or .ply");
   const LoadedMesh lm = load_closed_model(a);
   const std::size_t n_faces = lm.mesh.face_count();
   const std::size_t input_pairs = count_self_intersections(lm.mesh.positions.data(), lm.mesh.vertex_count(),

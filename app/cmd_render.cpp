@@ -76,14 +76,7 @@ int cmd_render(const Args& argv) {
                      a.value("--mode") + "'");
   if (!a.has("--eye")) throw InputError("render needs --eye x,y,z (the eye point, model coordinates)");
   if (!a.has("--output")) throw InputError("render needs -o OUT.png");
-  const std::string out = a.value("--output");
-  if (out.empty()) throw InputError("-o needs a file name");
-  {
-    std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
-    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (ext != ".png") throw InputError(out + ": render writes .png");
-    check_output_path("--output", out);
-  }
+  const std::string out = output_file_option(a, "--output", {".png"}, "render writes .png");
   RenderCamera cam;
   cam.eye = parse_vec3("--eye", a.value("--eye"));
   cam.fov_y_deg = a.number("--fov", 40.0, 1.0, 170.0);

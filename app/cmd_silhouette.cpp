@@ -52,15 +52,8 @@ int cmd_silhouette(const Args& argv) {
     if (one_view && a.has(o)) throw InputError(std::string("silhouette ") + o + " is for --views K, not --eye");
   double eye[3] = {0, 0, 0};
   if (one_view) parse_xyz("--eye", a.value("--eye"), eye);
-  std::string out;
-  if (one_view) {
-    out = a.value("--output");
-    if (out.empty()) throw InputError("-o needs a file name");
-    std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
-    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (ext != ".obj") throw InputError(out + ": silhouette edges are written as .obj polylines");
-    check_output_path("--output", out);
-  }
+  const std::string out =
+      one_view ? output_file_option(a, "--output", {".obj"}, "silhouette edges are written as .obj polylines") : "";
   const long long views = a.integer("--views", 1000, 1, 100000000);
   const long long seed = a.integer("--seed", 1, 0, (1LL << 62));
   const long long adversarial = a.integer("--adversarial", 1000, 0, 100000000);

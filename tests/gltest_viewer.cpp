@@ -148,11 +148,9 @@ TEST(Workbench, SelectedForestNodeDrawsItsConesOverTheViewport) {
   // A unit inside a record, or past the stream, is no node: said once the forest is known,
   // with the nearest nodes, exit 2 and no image (it used to show nothing, silently).
   for (const char* node : {"1", "99999999"}) {
-    const auto bad = silclip_test::run_silclip(std::string("view builtin:sphere?level=3 --faces 120 --node ") + node +
-                                               " --screenshot " + dir + "/n" + node + ".png --size 1000x640 --scale 1");
-    EXPECT_EQ(bad.exit_code, 2) << node << ": " << bad.err;
-    EXPECT_NE(bad.err.find("is not a node of this forest"), std::string::npos) << bad.err;
-    EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+    silclip_test::expect_one_line_error(std::string("view builtin:sphere?level=3 --faces 120 --node ") + node +
+                                            " --screenshot " + dir + "/n" + node + ".png --size 1000x640 --scale 1",
+                                        "is not a node of this forest");
     EXPECT_FALSE(std::filesystem::exists(dir + "/n" + node + ".png"));
   }
   // The nearest: node 0 and the record after it (units 1 and on belong to node 0's record).
@@ -176,9 +174,7 @@ TEST(Workbench, SelectedForestNodeDrawsItsConesOverTheViewport) {
 // --faces beyond the model is refused, as by hull, bake, render and export.
 TEST(Workbench, FacesBeyondTheModelIsRefused) {
   const std::string dir = silclip_test::temp_dir("workbench_faces");
-  const auto r = silclip_test::run_silclip("view builtin:sphere --faces 99999 --screenshot " + dir + "/x.png");
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("between 4 and 5120"), std::string::npos) << r.err;
+  silclip_test::expect_one_line_error("view builtin:sphere --faces 99999 --screenshot " + dir + "/x.png", "between 4 and 5120");
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
 
@@ -191,9 +187,7 @@ TEST(Workbench, SplitVerticesOpensAModelWithANonManifoldVertex) {
       dir, "two.obj",
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv -1 0 0\nv 0 -1 0\nv 0 0 -1\n"
       "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 5 6\nf 1 6 7\nf 1 7 5\nf 5 7 6\n");
-  const auto refused = silclip_test::run_silclip("view " + two + " --faces 4 --screenshot " + dir + "/r.png");
-  EXPECT_EQ(refused.exit_code, 2) << refused.err;
-  EXPECT_NE(refused.err.find("--split-vertices"), std::string::npos) << refused.err;
+  silclip_test::expect_one_line_error("view " + two + " --faces 4 --screenshot " + dir + "/r.png", "--split-vertices");
   const auto opened = silclip_test::run_silclip("view " + two + " --split-vertices --faces 8 --screenshot " + dir +
                                                 "/s.png --size 640x400");
   EXPECT_EQ(opened.exit_code, 0) << opened.err;
@@ -206,14 +200,9 @@ TEST(Workbench, TextureIsCheckedBeforeAnyWindow) {
   const std::string dir = silclip_test::temp_dir("workbench_texture");
   const std::vector<std::uint8_t> grey(16, 128);
   silclip::write_image_rgba8(dir + "/grey.png", 2, 2, grey.data());
-  for (const auto& c : {std::make_pair(std::string("view builtin:sphere --texture ") + dir + "/none.png", std::string("none.png")),
-                        std::make_pair(std::string("view builtin:sphere --texture ") + dir + "/grey.png",
-                                       std::string("no texture coordinates"))}) {
-    const auto r = silclip_test::run_silclip(c.first + " --screenshot " + dir + "/x.png");
-    EXPECT_EQ(r.exit_code, 2) << c.first << ": " << r.err;
-    EXPECT_NE(r.err.find(c.second), std::string::npos) << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-  }
+  const std::string shot = " --screenshot " + dir + "/x.png";
+  silclip_test::expect_one_line_error("view builtin:sphere --texture " + dir + "/none.png" + shot, "none.png");
+  silclip_test::expect_one_line_error("view builtin:sphere --texture " + dir + "/grey.png" + shot, "no texture coordinates");
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
 
@@ -226,10 +215,7 @@ TEST(Workbench, AModelNoteDoesNotPrecedeTheErrorLine) {
       dir, "t.obj",
       "mtllib t.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 0 1\n"
       "f 1/1 3/3 2/2\nf 1/1 2/2 4/3\nf 1/1 4/3 3/3\nf 2/2 3/3 4/1\n");
-  const auto r = silclip_test::run_silclip("view " + obj + " --faces 99 --screenshot " + dir + "/x.png");
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("--faces"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  silclip_test::expect_one_line_error("view " + obj + " --faces 99 --screenshot " + dir + "/x.png", "--faces");
   const auto ok = silclip_test::run_silclip("view " + obj + " --screenshot " + dir + "/y.png --size 640x400");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.err.find("no colour map"), std::string::npos) << ok.err;

@@ -59,9 +59,7 @@ TEST(CliHull, TheSelfIntersectionWarningDoesNotPrecedeAnErrorLine) {
                                          "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
                                          "v 0.3 0.3 0.3\nv 1.3 0.3 0.3\nv 0.3 1.3 0.3\nv 0.3 0.3 1.3\n"
                                          "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 5 7 6\nf 5 6 8\nf 5 8 7\nf 6 7 8\n");
-  const auto bad = run_silclip("hull " + crossed + " --faces 99 -o " + dir + "/h.obj");
-  EXPECT_EQ(bad.exit_code, 2) << bad.err;
-  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+  silclip_test::expect_one_line_error("hull " + crossed + " --faces 99 -o " + dir + "/h.obj", "--faces");
   const auto ok = run_silclip("hull " + crossed + " --faces 8 -o " + dir + "/h.obj");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.err.find("intersects itself"), std::string::npos) << ok.err;

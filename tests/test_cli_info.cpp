@@ -6,6 +6,7 @@
 
 #include "test_support.h"
 
+using silclip_test::expect_one_line_error;
 using silclip_test::run_silclip;
 using silclip_test::temp_dir;
 using silclip_test::write_file;
@@ -18,14 +19,6 @@ nlohmann::json info_json(const std::string& args) {
   return nlohmann::json::parse(r.out);
 }
 
-void expect_one_line_error(const std::string& args, const std::string& fragment) {
-  const auto r = run_silclip(args);
-  EXPECT_EQ(r.exit_code, 2) << args << "\nstderr: " << r.err;
-  EXPECT_TRUE(r.out.empty()) << args << "\nstdout: " << r.out;
-  ASSERT_FALSE(r.err.empty()) << args;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << args << ": not one line: " << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << ": " << r.err;
-}
 
 }  // namespace
 
@@ -80,12 +73,8 @@ TEST(CliErrors, ARepairNoticeDoesNotPrecedeTheErrorLine) {
   const std::string open = write_file(dir, "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n");
   for (const std::string& cmd : {"hull " + open + " --close-holes --faces 99 -o " + dir + "/h.obj",
                                  "silhouette " + open + " --close-holes --faces 99 --views 5",
-                                 "export " + open + " --close-holes --faces 99 -o " + dir + "/h.glb"}) {
-    const auto r = run_silclip(cmd);
-    EXPECT_EQ(r.exit_code, 2) << cmd;
-    EXPECT_NE(r.err.find("--faces"), std::string::npos) << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << cmd << ": " << r.err;
-  }
+                                 "export " + open + " --close-holes --faces 99 -o " + dir + "/h.glb"})
+    expect_one_line_error(cmd, "--faces");
   const auto ok = run_silclip("silhouette " + open + " --close-holes --views 5 --adversarial 0");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.err.find("closed 1 boundary loop"), std::string::npos) << ok.err;

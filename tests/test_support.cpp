@@ -3,6 +3,7 @@
 #include "mesh/clean_mesh.h"
 #include "mesh/mesh_measures.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -40,6 +41,15 @@ std::string shared_model(const std::string& relative) {
 static std::string slurp(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+void expect_one_line_error(const std::string& args, const std::string& fragment) {
+  const auto r = run_silclip(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\nstderr: " << r.err;
+  EXPECT_TRUE(r.out.empty()) << args << "\nstdout: " << r.out;
+  ASSERT_FALSE(r.err.empty()) << args;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << args << ": not one line: " << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << ": " << r.err;
 }
 
 RunResult run_silclip(const std::string& args) {

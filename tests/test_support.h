@@ -23,6 +23,9 @@ struct RunResult {
 };
 // Runs the built silclip with the given argument string (shell-quoted by the caller).
 RunResult run_silclip(const std::string& args);
+// Runs it and expects what bad usage or input gets: exit status 2, nothing on stdout, one line
+// on stderr that holds `fragment` (GoogleTest expectations).
+void expect_one_line_error(const std::string& args, const std::string& fragment);
 
 }  // namespace silclip_test
 

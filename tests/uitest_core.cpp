@@ -23,6 +23,17 @@ namespace {
 
 using uitest::Harness;
 
+// One frame of a text field "path" editing `value`, its rectangle recorded: the run of the
+// text-editing tests.
+std::function<void()> path_field(Harness& h, std::string& value) {
+  return [&h, &value] {
+    h.frame([&] {
+      ui::input_text(h.ctx, "path", &value);
+      h.record();
+    });
+  };
+}
+
 // ---------------------------------------------------------------------------------------------
 // Button
 
@@ -341,12 +352,7 @@ TEST(UiCore, CharactersTypedInTheFrameOfEnterArePartOfTheCommittedText) {
   // the rest (the workbench mouse test once opened "builtin:sphere?level=" for "...level=3").
   Harness h;
   std::string path = "old";
-  auto run = [&] {
-    h.frame([&] {
-      ui::input_text(h.ctx, "path", &path);
-      h.record();
-    });
-  };
+  const auto run = path_field(h, path);
   run();
   h.click_into_field(run);
   h.ctx.input.text = "builtin:sphere?level=";
@@ -373,12 +379,7 @@ TEST(UiCore, AHeldKeysRepeatsEachActOnTheText) {
   // A held Backspace or arrow acts once per auto-repeat, however many one frame receives.
   Harness h;
   std::string path = "old";
-  auto run = [&] {
-    h.frame([&] {
-      ui::input_text(h.ctx, "path", &path);
-      h.record();
-    });
-  };
+  const auto run = path_field(h, path);
   run();
   h.click_into_field(run);
   h.ctx.input.text = "abcdefgh";
