@@ -21,7 +21,7 @@ set(SILCLIP_WARNINGS -Wall -Wextra)
 
 # --- silclip_core: everything that is not GL -----------------------------------------------
 file(GLOB SILCLIP_CORE_SOURCES CONFIGURE_DEPENDS
-  lib/mesh/*.cpp lib/geom/*.cpp lib/hull/*.cpp lib/bake/*.cpp
+  lib/core/*.cpp lib/mesh/*.cpp lib/geom/*.cpp lib/hull/*.cpp lib/bake/*.cpp
   lib/silhouette/*.cpp lib/stencil/*.cpp lib/io/*.cpp)
 add_library(silclip_core STATIC ${SILCLIP_CORE_SOURCES})
 target_include_directories(silclip_core PUBLIC ${CMAKE_SOURCE_DIR}/lib)

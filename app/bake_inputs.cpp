@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "commands.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

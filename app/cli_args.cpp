@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

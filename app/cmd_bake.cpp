@@ -10,9 +10,9 @@
 #include "commands.h"
 #include "json_output.h"
 #include "hull/progressive_hull.h"
-#include "io/atomic_file.h"
+#include "core/atomic_file.h"
 #include "io/image_io.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 
 namespace silclip {

@@ -25,7 +25,7 @@
 #include "json_output.h"
 #include "gl_context.h"
 #include "hull/progressive_hull.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
 #include "render/coverage_error.h"

@@ -10,9 +10,9 @@
 #include "commands.h"
 #include "json_output.h"
 #include "hull/progressive_hull.h"
-#include "io/atomic_file.h"
+#include "core/atomic_file.h"
 #include "io/baked_hull_gltf.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

@@ -7,7 +7,7 @@
 #include "json_output.h"
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
 #include "mesh/self_intersections.h"

@@ -5,7 +5,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "json_output.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/self_intersections.h"
 

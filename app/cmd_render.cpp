@@ -16,7 +16,7 @@
 #include "hull/progressive_hull.h"
 #include "bake/bake_maps.h"
 #include "io/image_io.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "render/gl_program.h"
 #include "render/offscreen_target.h"

@@ -4,7 +4,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "ui/dock.h"
 #include "workbench.h"
 

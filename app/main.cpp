@@ -9,7 +9,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "mesh/load_mesh.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

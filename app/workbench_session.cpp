@@ -6,7 +6,7 @@
 
 #include "bake_inputs.h"
 #include "commands.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
 

@@ -46,7 +46,7 @@ class Session {
   // fail (the window is open).
   explicit Session(SessionOptions options);
   void start();
-  // Stops the hull and forest builds within a step (mesh/cancellation.h): the stage becomes
+  // Stops the hull and forest builds within a step (core/cancellation.h): the stage becomes
   // Failed, the status "cancelled". For a session being replaced; a bake or a nesting check
   // already running still ends on its own (seconds).
   void cancel() { cancel_ = true; }

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace {
 

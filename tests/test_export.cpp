@@ -18,7 +18,7 @@
 #include "hull/progressive_hull.h"
 #include "io/baked_hull_gltf.h"
 #include "mesh/builtin_models.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "test_support.h"
 

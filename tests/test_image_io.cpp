@@ -5,9 +5,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "io/atomic_file.h"
+#include "core/atomic_file.h"
 #include "io/image_io.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "test_support.h"
 
 using namespace silclip;

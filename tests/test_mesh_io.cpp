@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/read_mesh.h"
 #include "mesh/write_mesh.h"
 #include "test_support.h"

@@ -8,7 +8,7 @@
 #include "mesh/builtin_models.h"
 #include "mesh/clean_mesh.h"
 #include "mesh/close_holes.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
 #include "mesh/mesh_topology.h"

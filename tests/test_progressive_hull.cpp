@@ -11,9 +11,9 @@
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/builtin_models.h"
-#include "mesh/cancellation.h"
+#include "core/cancellation.h"
 #include "mesh/clean_mesh.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
 #include "mesh/mesh_topology.h"
@@ -251,7 +251,7 @@ TEST(ProgressiveHull, QualityGuardsRefuseAndCountButKeepNesting) {
   for (int d : valence) EXPECT_LE(d, 7);
 }
 
-// The application cancels the build of a model it no longer shows (mesh/cancellation.h): a flag
+// The application cancels the build of a model it no longer shows (core/cancellation.h): a flag
 // already set stops it at once, one set while it runs stops it within a step, and one never set
 // changes nothing.
 TEST(ProgressiveHull, ACancelledBuildThrowsAndAnUnsetFlagChangesNothing) {

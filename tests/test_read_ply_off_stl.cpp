@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/raw_mesh.h"
 #include "mesh/read_mesh.h"
 

@@ -11,7 +11,7 @@
 
 #include "geom/gilbert_closest_point.h"
 #include "mesh/builtin_models.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/load_mesh.h"
 #include "silhouette/adversarial_views.h"
 #include "silhouette/anchored_cones.h"
@@ -362,7 +362,7 @@ TEST(SilhouetteForest, SharedModelsExact) {
 
 }  // namespace
 
-// The application cancels the forest of a model it no longer shows (mesh/cancellation.h): the
+// The application cancels the forest of a model it no longer shows (core/cancellation.h): the
 // greedy build and the cone computation both stop on the flag, and a flag never set changes
 // nothing.
 TEST(SilhouetteForest, ACancelledBuildThrowsAndAnUnsetFlagChangesNothing) {

@@ -20,7 +20,7 @@
 
 #include "geom/robust_predicates.h"
 #include "geom/triangle_triangle.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/self_intersections.h"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "bake/original_sampler.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/vertex_normals.h"
 
 namespace silclip {

@@ -12,7 +12,7 @@
 #include "hull/face_box_tree.h"
 #include "hull/hull_placement.h"
 #include "hull/progressive_hull.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/tri_mesh.h"
 
 namespace silclip {

@@ -33,7 +33,7 @@
 
 #include "geom/robust_predicates.h"
 #include "geom/winding_number.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/self_intersections.h"
 
 namespace silclip {

@@ -3,8 +3,8 @@
 #include <cstring>
 #include <fstream>
 
-#include "io/atomic_file.h"
-#include "mesh/input_error.h"
+#include "core/atomic_file.h"
+#include "core/input_error.h"
 #include "mesh/mesh_measures.h"
 
 namespace silclip {

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "hull/collapse_record.h"
-#include "mesh/cancellation.h"
+#include "core/cancellation.h"
 #include "mesh/raw_mesh.h"
 
 namespace silclip {

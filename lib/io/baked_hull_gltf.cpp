@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "bake/tangent_space_map.h"
-#include "io/atomic_file.h"
-#include "mesh/input_error.h"
+#include "core/atomic_file.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

@@ -23,7 +23,7 @@ namespace silclip {
 // be encoded.
 std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const std::string& name);
 
-// The same, written atomically to path (io/atomic_file.h).
+// The same, written atomically to path (core/atomic_file.h).
 void write_baked_hull_glb(const std::string& path, const RawMesh& coarse, const BakeResult& bake,
                           const std::string& name);
 

@@ -8,8 +8,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "io/atomic_file.h"
-#include "mesh/input_error.h"
+#include "core/atomic_file.h"
+#include "core/input_error.h"
 
 namespace silclip {
 namespace {

@@ -22,7 +22,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

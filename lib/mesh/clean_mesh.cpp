@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "geom/robust_predicates.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

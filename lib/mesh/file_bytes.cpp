@@ -7,7 +7,7 @@
 #include <limits>
 #include <system_error>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

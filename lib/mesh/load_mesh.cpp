@@ -4,7 +4,7 @@
 
 #include "mesh/builtin_models.h"
 #include "mesh/close_holes.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/read_mesh.h"
 #include "mesh/split_vertices.h"
 

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/read_mesh.h"
 
 namespace silclip {

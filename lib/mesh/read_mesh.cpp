@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/read_mesh.h"
 
 namespace silclip {

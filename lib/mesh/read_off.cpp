@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "mesh/file_bytes.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 #include "mesh/read_mesh.h"
 
 namespace silclip {

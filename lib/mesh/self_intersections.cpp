@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "geom/triangle_triangle.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 namespace {

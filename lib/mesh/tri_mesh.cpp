@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

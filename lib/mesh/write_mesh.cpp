@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/atomic_file.h"
-#include "mesh/input_error.h"
+#include "core/atomic_file.h"
+#include "core/input_error.h"
 
 namespace silclip {
 

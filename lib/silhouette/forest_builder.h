@@ -33,7 +33,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh/cancellation.h"
+#include "core/cancellation.h"
 #include "silhouette/silhouette_mesh.h"
 
 namespace silclip {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "mesh/half_edges.h"
-#include "mesh/input_error.h"
+#include "core/input_error.h"
 
 namespace silclip {
 
