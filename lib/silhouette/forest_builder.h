@@ -8,26 +8,12 @@
 // A heap orders the possible joins by the predicted decrease in the expected extraction cost;
 // joins are made while one decreases it. Cost of a node visited by the traversal:
 //   cost(node) = k_a + P(node | parent not culled) · (k_e·|edges| + Σ cost(children)),
-// k_a the cost of the cone test, k_e of an edge test. The paper measured k_a / k_e = 4/3 on its
-// scalar code; here a node's test is a branch on a dependent load (mispredicted about half the
-// time) while a node's edges are tested four to an SSE2 group (flat_forest.h), so an edge costs
-// far less than a third of a node: fitting the time per view to the tested nodes and edges of
-// forests built with other ratios gives ~18 ns per node against ~0.8 ns per edge (bunny). The
-// default ratio, 16, is where the measured time per view is least, or within the noise of
-// least, on every model we have (docs/benchmarks.md, "the cost ratio"); 4/3 remains an option
-// (--edge-cost 3).
-//
-// P: the probability that a random eye is in neither cone. Far-field solid-angle limit (for eyes
-// uniform in a sphere much larger than the model, the apex positions stop mattering): a cone of
-// half-angle θ covers (1 − cos θ)/2 of the directions, the two cones together 1 − cos θ, so
-// P = cos θ = sin α with α = 90° − θ the half-angle of the cluster's normal cone. During the
-// build α is the half-angle of a bounding cone of the normals kept per node in O(1) (the smallest
-// cone containing the two children's cones), an upper bound of the exact one; the exact cones
-// (Gilbert's axis, anchors from the LP) are computed once per node afterwards
-// (flat_forest.h). Since a parent's normal cone contains its children's, P(child) <= P(parent)
-// and P(child | parent not culled) = P(child) / P(parent); the tree's expected cost is then the
-// plain sum Σ_nodes [P(parent)·k_a + P(node)·k_e·|edges|] with P(parent of a root) = 1, and every
-// join's change of it is closed-form (forest_builder.cpp).
+// k_a the cost of the cone test, k_e of an edge test, P the probability that a random eye is in
+// neither of the node's cones (far field: P = sin α, α the half-angle of a bound of the node's
+// normal cone). The expected cost is then a plain sum over the nodes and every join's change of
+// it is closed-form: docs/correctness.md, "The forest's expected cost". k_a / k_e = 16 by
+// default, measured on this run time (the paper's 4/3 is --edge-cost 3; docs/benchmarks.md,
+// "The cost ratio k_a/k_e").
 #pragma once
 #include <cstddef>
 #include <cstdint>
