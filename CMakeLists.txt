@@ -59,7 +59,7 @@ if(SILCLIP_UI_SOURCES)
   target_compile_options(silclip_ui PRIVATE ${SILCLIP_WARNINGS})
   set(SILCLIP_UI_SCOPE PUBLIC)
 else()
-  # The toolkit is issue 7; until its first file lands the target is an empty interface.
+  # A checkout without ui/ sources still configures: the target is then an empty interface.
   add_library(silclip_ui INTERFACE)
   set(SILCLIP_UI_SCOPE INTERFACE)
 endif()

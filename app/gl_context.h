@@ -7,9 +7,10 @@ struct GLFWwindow;
 
 namespace silclip {
 
-// Starts GLFW (once per session), creates a window with a 3.3 core context (multisampled when
-// samples > 0 and the visual exists, else without) and makes it current. On failure returns
-// nullptr and puts one line in *error: no display, no 3.3 core context, the version the driver gave.
+// Starts GLFW (once, until a GlfwSession ends it), creates a window with a 3.3 core context
+// (multisampled when samples > 0 and the visual exists, else without) and makes it current. On
+// failure returns nullptr and puts one line in *error: no display, no 3.3 core context, the
+// version the driver gave.
 GLFWwindow* open_gl_window(int width, int height, const std::string& title, bool visible, int samples,
                            std::string* error);
 

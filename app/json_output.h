@@ -1,5 +1,6 @@
-// silclip — the one JSON object a command prints on stdout with --json (DESIGN.md): indented,
-// with any text that is not UTF-8 (a file name's bytes) replaced instead of throwing.
+// silclip — the one JSON object a command prints on stdout with --json (human text goes to
+// stderr): indented, with any text that is not UTF-8 (a file name's bytes) replaced instead of
+// throwing.
 #pragma once
 #include <cstdio>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// silclip — Google Benchmark of per-view silhouette extraction (issue 4): the forest, brute
+// silclip — Google Benchmark of per-view silhouette extraction (paper §5): the forest, brute
 // force and flat clusters on the same views. The model is $SILCLIP_BENCH_MODEL (a file or
 // builtin:…, default builtin:holes3); hole closing is applied when it has holes.
 //   build/bin/silclip_bench --benchmark_filter=Silhouette --benchmark_repetitions=5

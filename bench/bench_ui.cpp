@@ -1,4 +1,4 @@
-// silclip — Google Benchmark of the UI toolkit (issue 7): the CPU time to build one frame of
+// silclip — Google Benchmark of the UI toolkit (ui/): the CPU time to build one frame of
 // 8 panels holding 500 widgets in all, and the draw calls (commands) each panel's list needs.
 // Headless: no GL, the frame's draw data is built and counted, not drawn.
 //   build/bin/silclip_bench --benchmark_filter=Ui --benchmark_repetitions=9

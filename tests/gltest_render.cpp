@@ -1,4 +1,4 @@
-// Silhouette clipping on Mesa llvmpipe (issue 5): the stencil read-back against the CPU
+// Silhouette clipping on Mesa llvmpipe (paper §6 and §7): the stencil read-back against the CPU
 // winding-number reference, the clipped coverage against the original's, loop decomposition,
 // and the antialiased alpha against a 4x4-supersampled original. Run under xvfb-run by ctest.
 #include <gtest/gtest.h>

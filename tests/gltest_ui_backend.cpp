@@ -509,7 +509,8 @@ TEST_F(UiBackend, PlatformKeepsTheOrderOfCharactersAndKeys) {
   ctx.input.text.clear();
 
   // A held Backspace: every repeat one poll delivers deletes in the next frame, and none is left
-  // to go on deleting once the key is up (they used to be release + press, one per two frames).
+  // to go on deleting once the key is up (repeats are counted, not queued as release + press,
+  // which would delete one per two frames).
   for (char ch : std::string("abcdefgh")) platform.on_char(static_cast<unsigned char>(ch));
   frame();  // replaces the selected text
   platform.on_key(GLFW_KEY_BACKSPACE, 0, GLFW_PRESS, 0);

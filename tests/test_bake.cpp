@@ -1,4 +1,4 @@
-// Tests of bake/bake_maps (issue 6): normals of a baked sphere against the analytic ones, every
+// Tests of bake/bake_maps (paper §4): normals of a baked sphere against the analytic ones, every
 // texel of every tile and its gutter written, the colour map against the texture, normal
 // shooting against closest point on the shared models, and `silclip bake` as a user meets it.
 #include <gtest/gtest.h>
@@ -190,7 +190,8 @@ TEST(CliBake, BadUsage) {
   }
   EXPECT_FALSE(std::filesystem::exists(dir + "/m"));
   // A folder where one of the files should go: refused before the bake, and none of the files
-  // is written (they used to land one by one until the folder stopped them).
+  // is written (the maps, layout and hull are one AtomicFileSet: all are staged before any is
+  // renamed into place).
   std::filesystem::create_directories(dir + "/old/layout.json");
   const auto r = silclip_test::run_silclip("bake builtin:sphere --faces 100 -o " + dir + "/old");
   EXPECT_EQ(r.exit_code, 2) << r.err;

@@ -1,4 +1,4 @@
-// `silclip hull` as a user meets it (issue 3): the JSON contract, the written file, --verify,
+// `silclip hull` as a user meets it: the JSON contract, the written file, --verify,
 // and exit status 2 with one line for bad usage (nothing written).
 #include <gtest/gtest.h>
 

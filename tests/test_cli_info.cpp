@@ -1,4 +1,4 @@
-// The command line as a user meets it (issue 2): `silclip info` figures and JSON, help on every
+// The command line as a user meets it: `silclip info` figures and JSON, help on every
 // subcommand, and exit status 2 with one line on stderr for every kind of bad input.
 #include <gtest/gtest.h>
 

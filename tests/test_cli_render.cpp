@@ -1,4 +1,4 @@
-// `silclip render` bad usage (issue 5): exit status 2 with one line, before any GL work, and
+// `silclip render` bad usage: exit status 2 with one line, before any GL work, and
 // nothing written. The images themselves are tested under Xvfb (gltest_render.cpp).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// `silclip silhouette` as a user meets it (issue 4): the JSON contract over random views, the
+// `silclip silhouette` as a user meets it: the JSON contract over random views, the
 // OBJ polylines of one view, and exit status 2 with one line for bad usage (nothing written).
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Reading OBJ and glTF/GLB into a RawMesh, writing OBJ/PLY, and every bad input the readers must
-// answer with one InputError line (issue 2). PLY/OFF/STL readers: test_read_ply_off_stl.cpp.
+// answer with one InputError line. PLY/OFF/STL readers: test_read_ply_off_stl.cpp.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 

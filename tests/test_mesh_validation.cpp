@@ -1,4 +1,4 @@
-// Cleaning, topology, hole closing and the load pipeline (issue 2): every count that
+// Cleaning, topology, hole closing and the load pipeline: every count that
 // `silclip info` reports, and every refusal, on small meshes built here and on the shared ones.
 #include <gtest/gtest.h>
 

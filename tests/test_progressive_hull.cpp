@@ -1,4 +1,4 @@
-// Progressive hulls (issue 3): every level encloses the next finer one and the original (outer),
+// Progressive hulls (paper §3): every level encloses the next finer one and the original (outer),
 // or is enclosed by them (inner), checked by the independent nesting checker; on the built-in
 // models, on hard cases built here, and at extreme scales and offsets.
 #include <gtest/gtest.h>

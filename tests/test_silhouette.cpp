@@ -1,4 +1,4 @@
-// Tests of lib/silhouette and geom/gilbert_closest_point (issue 4): Gilbert's nearest point,
+// Tests of lib/silhouette and geom/gilbert_closest_point (paper §5): Gilbert's nearest point,
 // the anchored cones' guarantee against the float face test, and the forest (and the flat
 // clusters) returning exactly the brute-force set on random and adversarial views.
 #include <gtest/gtest.h>

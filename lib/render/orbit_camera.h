@@ -26,7 +26,7 @@ struct OrbitCamera {
   double distance = 3.0;      // eye to target
   double yaw = 0.0;           // radians about +Y; 0 puts the eye on +Z of the target
   double pitch = 0.0;         // radians above the horizontal plane, |pitch| <= max_pitch
-  double fov_y = 0.6981317;   // vertical field of view, radians (40°, as in DESIGN.md)
+  double fov_y = 0.6981317;   // vertical field of view, radians (40°, render's --fov default too)
   double max_pitch = 1.5533430;  // 89°: the turntable never flips over the pole
   double min_distance = 1e-3, max_distance = 1e3;  // zoom clamp, set by frame_bounds()
   glm::dvec3 scene_center{0.0};  // bounding sphere of what is drawn: near/far planes

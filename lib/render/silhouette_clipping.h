@@ -100,7 +100,7 @@ FrameStats render_frame(SilhouetteClippingScene& scene, RenderMode mode, const R
 FrameStats median_frame_stats(const std::vector<FrameStats>& runs);
 
 // The three eyes the benchmarks (silclip bench, scripts/render_table.py) and the GL tests draw
-// from: 3 bounding radii (DESIGN.md's distance) from the bounding-box centre, in the fixed
+// from: 3 bounding radii (the random views' distance) from the bounding-box centre, in the fixed
 // directions (0.3, 0.5, 1), (−1, 0.2, −0.4), (0.1, −1, 0.3), looking at the centre.
 std::vector<RenderCamera> three_fixed_eyes(const RawMesh& mesh, int width, int height);
 

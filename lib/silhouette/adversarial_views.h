@@ -1,7 +1,8 @@
-// silclip — eye points chosen to break a silhouette extractor (issue 4's "Exactness"): on a
-// face's plane, a hair off the surface on either side, very far away, on and beside the
-// boundaries of the forest's cones, and at the cones' apexes. Local float-frame positions are
-// returned as absolute eyes (add nothing: eye_to_local rounds them the same way every path does).
+// silclip — eye points chosen to break a silhouette extractor, which must still return brute
+// force's set on each: on a face's plane, a hair off the surface on either side, very far away,
+// on and beside the boundaries of the forest's cones, and at the cones' apexes. Local
+// float-frame positions are returned as absolute eyes (add nothing: eye_to_local rounds them the
+// same way every path does).
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -1,5 +1,5 @@
-// silclip — the random views every statistic uses (DESIGN.md, "Random views"): the eye uniform
-// on the sphere of radius 3R about the bounding-sphere centre c, looking at c.
+// silclip — the random views every statistic uses (docs/benchmarks.md, "Random views"): the eye
+// uniform on the sphere of radius 3R about the bounding-sphere centre c, looking at c.
 //
 // The redraw rule for an eye inside the model's convex hull never fires at 3R: the bounding
 // sphere (centre c, radius R, holding every vertex) contains the convex hull. The generator is
@@ -15,7 +15,7 @@ namespace silclip {
 std::vector<double> random_view_eyes(const double centre[3], double radius, std::size_t count, std::uint64_t seed,
                                      double distance_in_radii = 3.0);
 
-// The coherent alternative, for measuring what an interactive session sees: `count` eyes one
+// The coherent alternative, for measuring what interactive use sees: `count` eyes one
 // after the other on one great circle of the same sphere, a whole turn in equal steps (360° /
 // count apart), about an axis drawn from `seed` as random_view_eyes draws an eye. Not the
 // statistics' distribution: `silclip silhouette --orbit` reports it beside the random one.
