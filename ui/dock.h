@@ -32,12 +32,15 @@
 // Persistence: serialize()/deserialize() give a line-based text form (dock_layout_file.cpp);
 // save_to()/load_from() write it atomically and read it back. Ratios are relative, so a
 // layout survives a different display size. The layout is saved only after the user changed
-// it (never the default over a saved one).
+// it (never the default over a saved one). The application may keep each panel's options in
+// the same file (set_panel_options / panel_options): key=value pairs the dock stores, checks
+// when read and saves with the layout, without knowing what they mean.
 #pragma once
 
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "ui/context.h"
@@ -57,6 +60,10 @@ struct DockNode {
   Rect rect;                      // this frame's rectangle (begin)
   bool is_leaf() const { return child[0] < 0; }
 };
+
+// A panel's options: key=value pairs in the order the application gives them. A key is 1 to 64
+// characters of [A-Za-z0-9_.-]; a value at most 1024 characters, none a tab, CR or LF.
+using DockOptions = std::vector<std::pair<std::string, std::string>>;
 
 struct DockPanel {
   std::string name;   // the panel's title, also its window title and its key in the file
@@ -122,6 +129,17 @@ class DockSpace {
   bool dragging() const { return !drag_panel_.empty(); }
   const std::string& dragged_panel() const { return drag_panel_; }
 
+  // --- the application's per-panel options, saved with the layout ---
+  // The options last set for `panel` or read from the layout file (empty when none).
+  const DockOptions& panel_options(std::string_view panel) const;
+  // Replaces `panel`'s options. When they differ from those held and `user_change` is set, the
+  // layout counts as changed (autosaved like a moved splitter); `user_change` false records a
+  // baseline (the options a program starts with) without saving. Returns false, changing
+  // nothing, for a key or value the file could not hold (valid_option_key / _value).
+  bool set_panel_options(std::string_view panel, DockOptions options, bool user_change = true);
+  static bool valid_option_key(std::string_view key);
+  static bool valid_option_value(std::string_view value);
+
   // --- persistence ---
   std::string serialize() const;
   // Replaces the tree and panels from `text`; on failure changes nothing and puts one line in
@@ -164,6 +182,7 @@ class DockSpace {
 
   std::vector<DockNode> nodes_;
   std::vector<DockPanel> panels_;
+  std::vector<std::pair<std::string, DockOptions>> options_;  // per panel name (dock_layout_file.cpp)
   Rect area_;
   float gap_ = 4.0f;          // splitter width, framebuffer pixels (content-scaled in begin)
   float tab_height_ = 20.0f;

@@ -6,10 +6,13 @@
 //   node	<index>	<parent>	leaf	<selected>
 //   tab	<leaf index>	<panel>                          (in tab order)
 //   panel	<open 0|1>	<x>	<y>	<w>	<h>	<floating 0|1>	<name>	<home>
+//   option	<panel>	<key>	<value>                     (the application's, per panel)
 //
 // Nodes are numbered 0..n-1 with the root 0. Reading checks every index, the parent/child
 // agreement, that each node is reached once from the root, ratios in (0, 1), tabs on leaves
-// only and each panel in one leaf; any failure rejects the whole file (nothing is changed).
+// only and each panel in one leaf, option keys and values of the allowed form (DockOptions) and
+// each key once per panel; any failure rejects the whole file (nothing is changed, the options
+// included).
 // Lines starting with '#' and blank lines are ignored; unknown record types are an error
 // (a newer file is not half-read).
 #include <cerrno>
@@ -66,6 +69,45 @@ bool valid_name(const std::string& s) {
 
 }  // namespace
 
+bool DockSpace::valid_option_key(std::string_view key) {
+  if (key.empty() || key.size() > 64) return false;
+  for (const char c : key)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-'))
+      return false;
+  return true;
+}
+
+bool DockSpace::valid_option_value(std::string_view value) {
+  return value.size() <= 1024 && value.find_first_of("\t\r\n") == std::string_view::npos;
+}
+
+const DockOptions& DockSpace::panel_options(std::string_view panel) const {
+  static const DockOptions kNone;
+  for (const auto& p : options_)
+    if (p.first == panel) return p.second;
+  return kNone;
+}
+
+bool DockSpace::set_panel_options(std::string_view panel, DockOptions options, bool user_change) {
+  if (!valid_name(std::string(panel))) return false;
+  for (std::size_t i = 0; i < options.size(); ++i) {
+    if (!valid_option_key(options[i].first) || !valid_option_value(options[i].second)) return false;
+    for (std::size_t j = 0; j < i; ++j)
+      if (options[j].first == options[i].first) return false;
+  }
+  for (auto& p : options_) {
+    if (p.first != panel) continue;
+    if (p.second == options) return true;
+    p.second = std::move(options);
+    if (user_change) changed_ = true;
+    return true;
+  }
+  if (options.empty()) return true;
+  options_.emplace_back(std::string(panel), std::move(options));
+  if (user_change) changed_ = true;
+  return true;
+}
+
 std::string DockSpace::serialize() const {
   std::ostringstream out;
   out << "silclip-ui-layout\t1\n";
@@ -87,6 +129,8 @@ std::string DockSpace::serialize() const {
         << p.floating.width() << '\t' << p.floating.height() << '\t' << (p.closed_floating ? 1 : 0) << '\t' << p.name
         << '\t' << p.home << '\n';
   }
+  for (const auto& p : options_)
+    for (const auto& kv : p.second) out << "option\t" << p.first << '\t' << kv.first << '\t' << kv.second << '\n';
   return out.str();
 }
 
@@ -104,6 +148,7 @@ bool DockSpace::deserialize(std::string_view text, std::string* error) {
     int line;
   };
   std::vector<Tab> tabs;
+  std::vector<std::pair<std::string, DockOptions>> options;
   bool header = false;
   int line_no = 0;
   std::size_t pos = 0;
@@ -162,6 +207,19 @@ bool DockSpace::deserialize(std::string_view text, std::string* error) {
       for (const DockPanel& q : panels)
         if (q.name == p.name) return fail(line_no, "panel \"" + p.name + "\" listed twice");
       panels.push_back(std::move(p));
+    } else if (f[0] == "option") {
+      if (f.size() != 4 || !valid_name(f[1]) || !valid_option_key(f[2]) || !valid_option_value(f[3]))
+        return fail(line_no, "bad option record (panel, key of letters, digits, '_', '.' or '-', value)");
+      DockOptions* of = nullptr;
+      for (auto& p : options)
+        if (p.first == f[1]) of = &p.second;
+      if (!of) {
+        options.emplace_back(f[1], DockOptions{});
+        of = &options.back().second;
+      }
+      for (const auto& kv : *of)
+        if (kv.first == f[2]) return fail(line_no, "option \"" + f[2] + "\" of panel \"" + f[1] + "\" given twice");
+      of->emplace_back(f[2], f[3]);
     } else {
       return fail(line_no, "unknown record \"" + f[0] + "\"");
     }
@@ -216,6 +274,7 @@ bool DockSpace::deserialize(std::string_view text, std::string* error) {
     if (n.is_leaf()) n.selected = n.tabs.empty() ? 0 : std::min(n.selected, static_cast<int>(n.tabs.size()) - 1);
   nodes_ = std::move(nodes);
   panels_ = std::move(panels);
+  options_ = std::move(options);
   drag_panel_.clear();
   tab_press_panel_.clear();
   normalize();
