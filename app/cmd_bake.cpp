@@ -1,4 +1,4 @@
-// silclip bake: normal and colour maps of the original over the coarse hull's atlas (issue 6).
+// silclip bake: normal and colour maps of the original over the coarse hull's atlas (paper §4).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +16,28 @@
 #include "mesh/load_mesh.h"
 
 namespace silclip {
+
+const char* const kBakeHelp =
+    "usage: silclip bake MODEL --faces N [--texels T] [--sampler normal|closest] [--texture FILE]\n"
+    "                    [--max-distance F] [--close-holes] [--split-vertices] -o DIR [--json]\n"
+    "\n"
+    "Bakes the original's look onto its outer progressive hull with N faces (paper section 4):\n"
+    "one right-triangle tile per coarse face in one atlas, each texel sampled by shooting along\n"
+    "the coarse surface's interpolated normal (or, with --sampler closest, by the closest point,\n"
+    "for comparison). Writes DIR/normal.png (object-space normals), DIR/color.png (when the model\n"
+    "has vertex colours or a texture), DIR/debug.png (grey inside, blue gutter, red fallback,\n"
+    "yellow where neighbouring texels sample far-apart points of the original),\n"
+    "DIR/layout.json and DIR/coarse.obj (the hull with the atlas UVs), all together: written to\n"
+    "temporary names first, renamed only once every one is written (an older color.png that this\n"
+    "bake has no colour map for is removed).\n"
+    "\n"
+    "  --texels T         texels per face (default 512: tiles with legs of 32 texels)\n"
+    "  --sampler S        normal (default: shoot along the interpolated normal, the paper's) or\n"
+    "                     closest (the closest point of the original, for comparison)\n"
+    "  --texture FILE     the original's texture (read from the model when it names one)\n"
+    "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
+    "                     with --sampler closest)\n"
+    "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height\n";
 
 int cmd_bake(const Args& argv) {
   const CliArgs a = parse_cli_args("bake", argv, bake_option_specs({}));

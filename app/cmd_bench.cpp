@@ -1,6 +1,6 @@
-// silclip bench: the paper's Tables 1 and 2 and the speed-against-error report, for each MODEL
-// (DESIGN.md's contract). Table 2: the anchored-cone forest against brute force over random
-// views (silhouette_statistics.h, as `silclip silhouette`). Table 1: per-frame times of drawing
+// silclip bench: the paper's Tables 1 and 2 and the speed-against-error report, for each MODEL,
+// as markdown or one JSON object. Table 2: the anchored-cone forest against brute force over
+// random views (silhouette_statistics.h, as `silclip silhouette`). Table 1: per-frame times of drawing
 // the original against silhouette clipping, three eyes at 3R. Speed against error: for coarse
 // hulls of several sizes, one level of one progressive hull each, the frame time of silhouette
 // clipping beside what the coarse hull alone would get wrong (its outline, in pixels per pixel
@@ -295,6 +295,33 @@ void print_tables(const nlohmann::ordered_json& out, bool render) {
 }
 
 }  // namespace
+
+const char* const kBenchHelp =
+    "usage: silclip bench [MODEL...] [--views K] [--seed S] [--adversarial A] [--faces N]\n"
+    "                     [--levels N1,N2,...] [--size WxH] [--frames F] [--no-render]\n"
+    "                     [--close-holes] [--split-vertices] [--json]\n"
+    "\n"
+    "The paper's tables for each MODEL (default builtin:knot builtin:holes3), as markdown on\n"
+    "stdout (or one JSON object with --json; progress on stderr):\n"
+    "  Table 2  the anchored-cone forest against brute force over K random views (as silclip\n"
+    "           silhouette): tested edges and nodes, times, speed-up, mismatched views (must be 0;\n"
+    "           the exit status is 1 otherwise);\n"
+    "  Table 1  per frame, drawing the original against silhouette clipping with the N-face outer\n"
+    "           hull and its baked normal map, from three eyes at 3 bounding radii;\n"
+    "  speed against error  for outer hulls of each --levels size (one progressive hull): the\n"
+    "           clipping's time per frame, the coverage error of the coarse hull alone and of\n"
+    "           the clipped one (pixels whose coverage differs from the original's, per pixel of\n"
+    "           the original's outline), and the hull's volume excess.\n"
+    "The rendering tables need a display (xvfb-run -a without one); GPU times are GL_TIME_ELAPSED.\n"
+    "\n"
+    "  --views K       random views for Table 2 (default 1000); --seed S (default 1)\n"
+    "  --adversarial A adversarial views also checked against brute force (default 200)\n"
+    "  --faces N       the coarse hull of Table 1 (default 500)\n"
+    "  --levels L      hull sizes for speed against error (default 100,200,500,1000,2000; sizes\n"
+    "                  not below the model's face count are left out)\n"
+    "  --size WxH      image size (default 512x512); --frames F frames per eye, median (default 10)\n"
+    "  --no-render     Table 2 alone, no GL\n"
+    "  --close-holes   for models with holes (the Stanford bunny), applied to every MODEL\n";
 
 int cmd_bench(const Args& argv) {
   const auto t0 = Clock::now();

@@ -1,4 +1,4 @@
-// silclip export: the coarse hull with its baked maps as binary glTF (DESIGN.md's contract).
+// silclip export: the coarse hull with its baked maps as binary glTF 2.0 (.glb).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +15,25 @@
 #include "core/input_error.h"
 
 namespace silclip {
+
+const char* const kExportHelp =
+    "usage: silclip export MODEL --faces N [--texels T] [--sampler normal|closest] [--texture FILE]\n"
+    "                      [--max-distance F] [--close-holes] [--split-vertices] -o OUT.glb [--json]\n"
+    "\n"
+    "The outer progressive hull with N faces and the maps baked from the original (as silclip\n"
+    "bake makes them) in one binary glTF 2.0 file, for any glTF viewer or engine: the normal map\n"
+    "in tangent space (each face has its own corners, NORMAL and TANGENT, so the conversion from\n"
+    "the bake's object space is exact) as the material's normalTexture, the colour map (when the\n"
+    "model has vertex colours or a texture) as its baseColorTexture, both PNG inside the file.\n"
+    "The silhouette is not clipped: that needs the original at draw time (silclip render).\n"
+    "Written atomically.\n"
+    "\n"
+    "  --texels T         texels per face (default 512)\n"
+    "  --sampler S        normal (default, the paper's) or closest, as silclip bake\n"
+    "  --texture FILE     the original's texture (read from the model when it names one)\n"
+    "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
+    "                     with --sampler closest)\n"
+    "  --json             faces, width, height, bytes, color_map, hull_s, bake_s, time_s\n";
 
 int cmd_export(const Args& argv) {
   const auto t0 = std::chrono::steady_clock::now();

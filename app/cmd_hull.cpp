@@ -1,4 +1,4 @@
-// silclip hull: the coarse progressive hull with N faces (issue 3).
+// silclip hull: the coarse progressive hull with N faces (paper §3).
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -24,6 +24,33 @@ nlohmann::ordered_json refusals_json(const HullRefusals& r) {
 }
 
 }  // namespace
+
+const char* const kHullHelp =
+    "usage: silclip hull MODEL --faces N [--inner] [--close-holes] [--split-vertices] [--verify]\n"
+    "                    [--no-intersection-check] [--max-valence K] [--max-normal-change DEG]\n"
+    "                    -o OUT.obj|OUT.ply [--json]\n"
+    "\n"
+    "Writes the progressive hull of MODEL with N faces (paper section 3): edge collapses by\n"
+    "increasing volume, each merged vertex placed on or outside every face plane around it,\n"
+    "so the hull encloses the original (or, with --inner, is enclosed by it).\n"
+    "\n"
+    "  --faces N                 the face count to reach (it stops earlier only if no valid\n"
+    "                            collapse is left, and says so; an odd N gives N - 1, each\n"
+    "                            collapse removing two faces)\n"
+    "  --inner                   the inner hull instead of the outer one\n"
+    "  --close-holes             close boundary loops first (the hull needs a closed mesh)\n"
+    "  --split-vertices          give each fan at a non-manifold vertex its own vertex\n"
+    "  --verify                  check the nesting independently (winding numbers and edge\n"
+    "                            crossings); exit status 1 if it does not hold\n"
+    "  --no-intersection-check   skip the local self-intersection test of each collapse\n"
+    "  --max-valence K           refuse collapses that make a vertex of valence > K (default 0:\n"
+    "                            no limit)\n"
+    "  --max-normal-change DEG   refuse collapses that turn a face by more than DEG degrees\n"
+    "                            (default 0: no limit)\n"
+    "  -o FILE                   the hull, .obj or .ply, written atomically\n"
+    "  --json                    print one JSON object: time_s, faces, vertices, volume,\n"
+    "                            original_volume, collapses, refused, self_intersections,\n"
+    "                            verified, peak_rss_mb\n";
 
 int cmd_hull(const Args& argv) {
   const CliArgs a = parse_cli_args(

@@ -1,4 +1,4 @@
-// silclip info: counts and validation of one mesh (issue 2).
+// silclip info: counts and validation of one mesh.
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +10,23 @@
 #include "mesh/self_intersections.h"
 
 namespace silclip {
+
+const char* const kInfoHelp =
+    "usage: silclip info MODEL [--close-holes] [--split-vertices] [--weld-epsilon E] [--json]\n"
+    "\n"
+    "Reads MODEL (a .obj .ply .off .stl .gltf .glb file, or builtin:knot, builtin:holes3,\n"
+    "builtin:sphere[?level=N]), cleans it and reports counts and validation: vertices, faces,\n"
+    "edges, boundary loops and their lengths, components, genus, closed, oriented, manifold,\n"
+    "the faces and vertices cleaning removed, volume and bounding box.\n"
+    "\n"
+    "  --close-holes      close each boundary loop with a fan around its centroid\n"
+    "  --split-vertices   give each fan of faces at a non-manifold vertex its own vertex\n"
+    "  --weld-epsilon E   also weld vertices closer than E x bounding-box diagonal (default 0:\n"
+    "                     exactly coincident vertices only)\n"
+    "  --json             print one JSON object on stdout instead of the text report\n"
+    "\n"
+    "Exit status 2 with one line on stderr when MODEL is unusable (missing, unreadable,\n"
+    "non-manifold, inconsistently oriented, ...).\n";
 
 int cmd_info(const Args& argv) {
   const CliArgs a = parse_cli_args("info", argv,

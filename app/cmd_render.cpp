@@ -1,4 +1,4 @@
-// silclip render: one headless image of a mode of silhouette clipping (issue 5).
+// silclip render: one headless image of a mode of silhouette clipping (paper §5 to §7).
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 
@@ -61,6 +61,36 @@ void put_text(std::vector<std::uint8_t>& img, int w, int h, int x, int y, const 
 }
 
 }  // namespace
+
+const char* const kRenderHelp =
+    "usage: silclip render MODEL --mode M --eye x,y,z [--faces N] [--target x,y,z] [--fov DEG]\n"
+    "                      [--size WxH] [--max-loop L] [--frames K] [--vertex-normals]\n"
+    "                      [--texels T] [--close-holes] [--split-vertices] -o OUT.png [--json]\n"
+    "\n"
+    "Renders one headless image (paper sections 5 and 6) with a transparent background (alpha =\n"
+    "coverage). M is one of\n"
+    "  original     the dense mesh, Phong-shaded\n"
+    "  coarse       the outer progressive hull with N faces, with its normal map, unclipped\n"
+    "  clipped      the hull drawn where the stencil winding number of the original's\n"
+    "               silhouette is non-zero\n"
+    "  clipped-aa   the same, antialiased through the alpha buffer\n"
+    "  stencil      the winding numbers, false-coloured, with a legend\n"
+    "  contours     each contour loop of the silhouette in its own colour\n"
+    "When the eye is inside the convex hull of the original the technique does not hold: the\n"
+    "original is drawn and the JSON says fallback. An option the mode does not use (--faces with\n"
+    "original, --max-loop with original and coarse, --texels with a mode that does not shade the\n"
+    "hull) is still checked, then has no effect, so one command line serves every mode.\n"
+    "\n"
+    "  --faces N      the coarse hull's face count (needed by every mode but original)\n"
+    "  --eye x,y,z    the eye point; --target x,y,z where it looks (default the box centre)\n"
+    "  --fov DEG      vertical field of view (default 40); --size WxH (default 1024x1024)\n"
+    "  --max-loop L   split contour loops longer than L edges (default 64; 0: never)\n"
+    "  --frames K     draw the frame K times and report the median times (default 1)\n"
+    "  --vertex-normals  shade the coarse hull by its vertex normals, not the normal map\n"
+    "                 baked from the original (silclip bake); --texels T for that map (512)\n"
+    "  -o OUT.png     written atomically\n"
+    "  --json         times per stage (cpu_ms, gpu_ms from GL_TIME_ELAPSED), silhouette_edges,\n"
+    "                 contours, loops, fan_triangles, fallback\n";
 
 int cmd_render(const Args& argv) {
   const CliArgs a = parse_cli_args("render", argv,

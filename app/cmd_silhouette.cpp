@@ -1,5 +1,5 @@
 // silclip silhouette: forest build and extraction statistics against brute force, or the
-// silhouette of one view as OBJ polylines (issue 4).
+// silhouette of one view as OBJ polylines (paper §5).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,6 +32,48 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
+
+const char* const kSilhouetteHelp =
+    "usage: silclip silhouette MODEL [--views K] [--seed S] [--orbit] [--adversarial A] [--faces N]\n"
+    "                          [--close-holes] [--split-vertices] [--cluster-faces C]\n"
+    "                          [--cone-estimate E] [--probability P] [--edge-cost K]\n"
+    "                          [--compare-edge-cost K2] [--threads T] [--json]\n"
+    "       silclip silhouette MODEL --eye x,y,z -o EDGES.obj [--faces N] [--close-holes] [--json]\n"
+    "\n"
+    "Builds the search forest of anchored cones over MODEL's edges (paper section 5) and\n"
+    "extracts the silhouette for K random views (eye uniform on the sphere of 3 bounding\n"
+    "radii, seeded), against brute force and against flat clusters of C faces. Reports the\n"
+    "forest build, silhouette edges, tested edges and nodes, time per view and speed-up, and\n"
+    "the views on which the forest's set differs from brute force (exit status 1 if any).\n"
+    "With --eye, writes the silhouette of one view as OBJ polylines instead.\n"
+    "\n"
+    "  --views K          random views (default 1000)\n"
+    "  --seed S           the views' seed (default 1)\n"
+    "  --orbit            the K views one after the other on one great circle at 3R, a turn in\n"
+    "                     K steps (what an interactive session sees), instead of random\n"
+    "  --adversarial A    about A extra views built to be hard (on face planes, a hair off\n"
+    "                     the surface, very far, on cone boundaries); checked, not timed\n"
+    "                     (default 1000)\n"
+    "  --faces N          use the outer progressive hull with N faces instead of MODEL\n"
+    "  --cluster-faces C  faces per flat cluster in the comparison (default 128)\n"
+    "  --cone-estimate E  how the build bounds a join's normal cone: support (default; a\n"
+    "                     few extreme normals per node) or merged (the cone of two cones)\n"
+    "  --probability P    the build's chance that a node is not culled: farfield (default;\n"
+    "                     from its normal cone's angle) or sampled (128 eyes, exact cones)\n"
+    "  --edge-cost K      the build's cost of an edge test, a node's cone test costing 4\n"
+    "                     (default 0.25, what this code measures; the paper's ratio is 3):\n"
+    "                     higher tests fewer edges and more nodes\n"
+    "  --compare-edge-cost K2  also build the forest with edge cost K2 (3: the paper's) and\n"
+    "                     time it in the same turns: JSON compared{nodes, tested_edges_avg,\n"
+    "                     tested_nodes_avg, ns_per_view, speedup, mismatched_views, ...}\n"
+    "  --threads T        threads for the cones (default 0: all cores)\n"
+    "  --eye x,y,z        one view: the eye point, in the model's coordinates\n"
+    "  -o EDGES.obj       with --eye: 'v' records, one 'l source target' per directed edge\n"
+    "                     (left face front-facing), written atomically\n"
+    "  --json             print one JSON object: build_s, forest{nodes, memory_mb, ...},\n"
+    "                     silhouette_edges_avg, tested_edges_avg, tested_nodes_avg,\n"
+    "                     tree_ns_per_view, brute_ns_per_view (medians), speedup,\n"
+    "                     mismatched_views, adversarial_mismatched, flat{...}, peak_rss_mb\n";
 
 int cmd_silhouette(const Args& argv) {
   const CliArgs a = parse_cli_args("silhouette", argv,

@@ -156,6 +156,30 @@ void run_interactive(GLFWwindow* win, const DemoOptions& o) {
 
 }  // namespace
 
+const char* const kUiDemoHelp =
+    "usage: silclip ui-demo [--layout FILE] [--reset-layout] [--screenshot FILE.png] [--size WxH]\n"
+    "                       [--frames N] [--scale S]\n"
+    "\n"
+    "Opens a window with the demo of the UI toolkit (ui/demo.h): every widget there is, in\n"
+    "panels docked under a menu bar. Drag a tab out of its bar to float a panel, onto one of the\n"
+    "five drop targets of a panel to dock it there (centre: as a tab), drag the gaps between\n"
+    "panels to resize; the x on a tab closes a panel, Panels reopens it or resets the layout.\n"
+    "Ctrl-click a slider or a drag field to type a value. The layout is saved when you change it.\n"
+    "\n"
+    "  --layout FILE         the layout file (default $XDG_CONFIG_HOME/silclip/ui-demo-layout.txt,\n"
+    "                        else ~/.config/silclip/ui-demo-layout.txt); read at start, written\n"
+    "                        atomically after each change, never with the default layout\n"
+    "  --reset-layout        start from the default layout (the file is replaced on the first change)\n"
+    "  --geometry FILE       for scripted input: write where the tabs, drop targets and splitters are\n"
+    "                        (ui::DockSpace::describe_geometry) whenever that changes\n"
+    "  --size WxH            window size (default 1280x800)\n"
+    "  --screenshot FILE     draw N frames offscreen at exactly WxH, save the last as PNG and exit;\n"
+    "                        the default layout unless --layout is given; the layout is not saved\n"
+    "  --frames N            with --screenshot, the frames drawn before the capture so that the\n"
+    "                        layout settles (default 3); without, quit after N frames\n"
+    "  --scale S             the content scale, 0.5 to 4, instead of the monitor's: HiDPI sizes\n"
+    "                        and font on any screen\n";
+
 int cmd_ui_demo(const Args& argv) {
   const CliArgs a = parse_cli_args("ui-demo", argv,
                                    {{"--screenshot", true}, {"--size", true}, {"--frames", true}, {"--scale", true},

@@ -10,6 +10,53 @@
 
 namespace silclip {
 
+const char* const kViewHelp =
+    "usage: silclip [view] [MODEL] [--close-holes] [--split-vertices] [--faces N] [--mode M]\n"
+    "                   [--verify] [--node U] [--layout FILE] [--reset-layout] [--panel NAME]\n"
+    "                   [--size WxH] [--scale S] [--edge-cost K] [--texture FILE]\n"
+    "                   [--geometry FILE]\n"
+    "                   [--screenshot FILE.png] [--frames N]\n"
+    "\n"
+    "Opens the desktop application on MODEL (default builtin:knot, which needs no file): every\n"
+    "step of silhouette clipping in docked panels. Viewport: the picture (left drag orbits,\n"
+    "right or middle drag pans, the wheel zooms), any render mode. Hull: the nested sequence of\n"
+    "progressive hulls on one slider. Atlas: the maps baked onto the current hull, texel read-out.\n"
+    "Stencil: the winding numbers of the view. Forest: the anchored cones, node by node, and what\n"
+    "the eye does with each. Contours: the silhouette's loops. Stats: where the time goes. The\n"
+    "hulls and the forest are built in the background (the panels say how far); drag tabs to\n"
+    "rearrange the panels; the layout is saved after a change and restored at start. File opens\n"
+    "another model (or drop a mesh file on the window) and saves the viewport (transparent\n"
+    "background) or the whole window as silclip-MODEL-N.png.\n"
+    "\n"
+    "  --close-holes         close boundary loops first (silhouette clipping needs a closed mesh)\n"
+    "  --split-vertices      give each fan of faces at a non-manifold vertex its own copy first\n"
+    "                        (cow.obj needs it)\n"
+    "  --texture FILE        the original's colour map, instead of the one the model names (for\n"
+    "                        spot_triangulated.obj, whose OBJ names none)\n"
+    "  --faces N             the outer hull level shown first (default 500 faces; the sequences\n"
+    "                        go down to 200)\n"
+    "  --mode M              the viewport's first mode: original, coarse, clipped, clipped-aa\n"
+    "                        (default), stencil, contours\n"
+    "  --layout FILE         the layout file (default $XDG_CONFIG_HOME/silclip/view-layout.txt, else\n"
+    "                        ~/.config/silclip/view-layout.txt), written only after you change it\n"
+    "  --reset-layout        start from the default layout\n"
+    "  --panel NAME          bring this docked panel's tab to the front (Viewport, Hull, Stencil,\n"
+    "                        Atlas, Forest, Contours, Stats)\n"
+    "  --verify              run the Hull panel's nesting check of the first level at start\n"
+    "  --node U              select the forest node at stream unit U (as the Forest panel lists\n"
+    "                        them): its edges and anchored cones are drawn over the viewport\n"
+    "                        (-1, the default: none)\n"
+    "  --edge-cost K         the forest build's cost of an edge test, a node's costing 4\n"
+    "                        (default 0.25, the fastest here; 3, the paper's ratio, builds the\n"
+    "                        deeper forest of small nodes the paper draws)\n"
+    "  --size WxH            window size (default 1600x1000)\n"
+    "  --scale S             the content scale, 0.5 to 4, instead of the monitor's\n"
+    "  --screenshot FILE     wait until the model is ready, draw N frames offscreen at exactly\n"
+    "                        WxH, save the last as PNG and exit (default layout unless --layout)\n"
+    "  --frames N            with --screenshot, frames drawn once ready (default 3)\n"
+    "  --geometry FILE       for scripted input: write where the tabs and items are and the model's\n"
+    "                        state whenever they change (tests/workbench_mouse.py)\n";
+
 int cmd_view(const Args& argv) {
   const CliArgs a = parse_cli_args("view", argv,
                                    {{"--close-holes", false}, {"--split-vertices", false}, {"--faces", true}, {"--screenshot", true}, {"--size", true},

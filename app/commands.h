@@ -19,10 +19,21 @@ int cmd_export(const Args& args);
 int cmd_bench(const Args& args);
 int cmd_ui_demo(const Args& args);
 
+// Each command's --help text, printed as it is: defined beside the command, in its cmd_*.cpp.
+extern const char* const kInfoHelp;
+extern const char* const kViewHelp;
+extern const char* const kHullHelp;
+extern const char* const kSilhouetteHelp;
+extern const char* const kRenderHelp;
+extern const char* const kBakeHelp;
+extern const char* const kExportHelp;
+extern const char* const kBenchHelp;
+extern const char* const kUiDemoHelp;
+
 struct CommandInfo {
   const char* name;
   const char* summary;
-  const char* usage;  // the full --help text
+  const char* usage;  // the full --help text (kInfoHelp, ...)
   int (*run)(const Args&);
 };
 
