@@ -1,47 +1,79 @@
 // silclip — the Atlas panel: the texture tiles baked from the original onto the current hull
 // level (paper 4): normal map, colour map, or the debug map (inside grey, gutters blue, normal
 // shooting's fallbacks red, parametric discontinuities yellow), with the texel under the mouse.
-// Opening the panel bakes the current level on a worker thread.
+// Showing the panel bakes the current level (a background job, cancellable: a cancelled level is
+// baked again only when asked). render_gl() uploads the map shown. Option: map (0 normal,
+// 1 colour, 2 debug).
 #include <cstdio>
 
+#include "panel.h"
 #include "ui/backend_gl3.h"
+#include "ui/image_view.h"
 #include "ui/layout.h"
 #include "ui/widgets.h"
-#include "workbench_panels.h"
 
 namespace silclip {
+namespace {
 
-void panel_atlas(ui::Context& ctx, Session& s, ViewState& v) {
+class AtlasPanel final : public Panel {
+ public:
+  const char* name() const override { return "Atlas"; }
+  void ui(ui::Context& ctx, Session& s, SharedView& v) override;
+  void render_gl(Session& s, SharedView& v) override;
+  void release_gl() override {
+    if (texture_) glDeleteTextures(1, &texture_);
+    texture_ = 0;
+    uploaded_level_ = 1 << 30;
+  }
+  void model_replaced() override { uploaded_level_ = 1 << 30; }
+  void save_options(PanelOptions& out) const override { out.emplace_back("map", std::to_string(map_)); }
+  void load_options(const PanelOptions& in) override { read_int_option(in, "map", 0, 2, &map_); }
+
+ private:
+  const std::vector<std::uint8_t>& shown(const BakeResult& b) const {
+    return map_ == 1 ? b.color_map : map_ == 2 ? b.debug_map : b.normal_map;
+  }
+
+  int map_ = 0;  // 0 normal, 1 colour, 2 debug
+  int uploaded_level_ = 1 << 30, uploaded_map_ = -1;
+  GLuint texture_ = 0;
+  ui::ImageViewState image_;
+};
+
+void AtlasPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
     return;
   }
   s.request_bake();
   const BakeResult* b = s.bake();
+  char buf[220];
   if (b == nullptr) {
-    ui::text_disabled(ctx, s.bake_running() ? "baking the current hull level..." : s.status());
+    if (s.bake_running()) {
+      std::snprintf(buf, sizeof buf, "baking the current hull level... %.0f s", s.bake_elapsed_s());
+      ui::text_disabled(ctx, buf);
+      ui::same_line(ctx);
+      if (ui::button(ctx, "Cancel##bake")) s.cancel_bake();
+    } else {
+      ui::text_disabled(ctx, s.status());
+      if (s.bake_cancelled() && ui::button(ctx, "Bake this level")) s.request_bake(true);
+    }
     return;
   }
-  ui::radio_button(ctx, "normal", &v.atlas_map, 0);
+  ui::radio_button(ctx, "normal", &map_, 0);
   ui::same_line(ctx);
   if (!b->color_map.empty()) {
-    ui::radio_button(ctx, "colour", &v.atlas_map, 1);
+    ui::radio_button(ctx, "colour", &map_, 1);
     ui::same_line(ctx);
-  } else if (v.atlas_map == 1) {
-    v.atlas_map = 0;
+  } else if (map_ == 1) {
+    map_ = 0;
   }
-  ui::radio_button(ctx, "debug", &v.atlas_map, 2);
+  ui::radio_button(ctx, "debug", &map_, 2);
   ui::same_line(ctx);
   bool mapped = s.use_normal_map;
   if (ui::checkbox(ctx, "shade the hull with it", &mapped)) s.set_use_normal_map(mapped);
 
-  const std::vector<std::uint8_t>& map = v.atlas_map == 1 ? b->color_map : v.atlas_map == 2 ? b->debug_map : b->normal_map;
-  if (v.atlas_uploaded_level != s.level() || v.atlas_uploaded_map != v.atlas_map) {
-    upload_rgba_texture(&v.atlas_texture, b->layout.width, b->layout.height, map.data(), true);
-    v.atlas_uploaded_level = s.level();
-    v.atlas_uploaded_map = v.atlas_map;
-  }
-  char buf[220];
+  const std::vector<std::uint8_t>& map = shown(*b);
   std::snprintf(buf, sizeof buf, "%d x %d atlas, %zu faces; fallback %.2f %%, %zu discontinuities; baked in %.2f s",
                 b->layout.width, b->layout.height, b->layout.face_count(), 100.0 * b->fallback_fraction,
                 b->discontinuities, s.bake_s);
@@ -49,8 +81,13 @@ void panel_atlas(ui::Context& ctx, Session& s, ViewState& v) {
   const float h = std::max(ctx.frame_height() * 4.0f,
                            ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y - ctx.frame_height() - 8.0f);
   ui::ImageReadout px;
-  ui::image_view(ctx, "atlas", ui::Gl3Renderer::texture_id(v.atlas_texture), b->layout.width, b->layout.height,
-                 {0.0f, h}, &v.atlas_image, &px);
+  // The texture is made by render_gl() after this frame's UI: until its first upload the frame
+  // stays empty (texture 0 is the font's).
+  if (texture_ != 0)
+    ui::image_view(ctx, "atlas", ui::Gl3Renderer::texture_id(texture_), b->layout.width, b->layout.height, {0.0f, h},
+                   &image_, &px);
+  else
+    ui::layout_item(ctx, {0.0f, h});
   if (px.valid) {
     const std::size_t i = static_cast<std::size_t>(px.y) * static_cast<std::size_t>(b->layout.width) + static_cast<std::size_t>(px.x);
     const std::uint8_t* p = &map[4 * i];
@@ -65,5 +102,19 @@ void panel_atlas(ui::Context& ctx, Session& s, ViewState& v) {
   }
   ui::text(ctx, buf);
 }
+
+void AtlasPanel::render_gl(Session& s, SharedView& /*v*/) {
+  const BakeResult* b = s.ready() ? s.bake() : nullptr;
+  if (b == nullptr) return;
+  if (map_ == 1 && b->color_map.empty()) map_ = 0;
+  if (uploaded_level_ == s.level() && uploaded_map_ == map_ && texture_ != 0) return;
+  upload_rgba_texture(&texture_, b->layout.width, b->layout.height, shown(*b).data(), true);
+  uploaded_level_ = s.level();
+  uploaded_map_ = map_;
+}
+
+}  // namespace
+
+std::unique_ptr<Panel> make_atlas_panel() { return std::make_unique<AtlasPanel>(); }
 
 }  // namespace silclip

@@ -1,12 +1,14 @@
 // silclip — the Contours panel: the viewport's silhouette joined into closed contours (paper 6:
 // directed silhouette edges chained on their source vertex) and split into loops no longer than
-// the loop length, with each contour drawn in the image plane.
+// the loop length, with each contour drawn in the image plane. Owns the buffer the extraction
+// writes (room for every edge, kept, so a frame does not allocate and clear megabytes).
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "panel.h"
 #include "silhouette/flat_forest.h"
 #include "stencil/contours.h"
 #include "stencil/loop_decomposition.h"
@@ -14,10 +16,20 @@
 #include "ui/plot.h"
 #include "ui/table.h"
 #include "ui/widgets.h"
-#include "workbench_panels.h"
 
 namespace silclip {
-void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
+namespace {
+
+class ContoursPanel final : public Panel {
+ public:
+  const char* name() const override { return "Contours"; }
+  void ui(ui::Context& ctx, Session& s, SharedView& v) override;
+
+ private:
+  std::vector<std::uint64_t> edges_;  // the view's directed silhouette edges
+};
+
+void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
     return;
@@ -33,7 +45,7 @@ void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
   const double eye_d[3] = {cam.eye.x, cam.eye.y, cam.eye.z};
   float eye[3];
   eye_to_local(sc.silhouette_mesh, eye_d, eye);
-  std::vector<std::uint64_t>& edges = v.contour_edges;
+  std::vector<std::uint64_t>& edges = edges_;
   if (edges.size() < sc.silhouette_mesh.edge_count() + 1) edges.resize(sc.silhouette_mesh.edge_count() + 1);
   const std::size_t n = extract_silhouette(sc.forest, eye, edges.data());
   const Contours contours = build_contours(edges.data(), n);
@@ -106,5 +118,9 @@ void panel_contours(ui::Context& ctx, Session& s, ViewState& v) {
     ui::end_table(ctx);
   }
 }
+
+}  // namespace
+
+std::unique_ptr<Panel> make_contours_panel() { return std::make_unique<ContoursPanel>(); }
 
 }  // namespace silclip

@@ -1,16 +1,38 @@
 // silclip — the Hull panel: the nested sequence of progressive hulls (paper 3), inner coarsest
 // ... original ... outer coarsest, on one slider; what the current level is, and how tightly it
-// encloses (or is enclosed by) the original.
+// encloses (or is enclosed by) the original; its nesting check (a background job, cancellable).
+// Over the viewport: the hull's edges and the check's first offender. Options: hull_edges,
+// offender (0/1).
 #include <cmath>
 #include <cstdio>
 
+#include "panel.h"
 #include "ui/layout.h"
 #include "ui/widgets.h"
-#include "workbench_panels.h"
 
 namespace silclip {
+namespace {
 
-void panel_hull(ui::Context& ctx, Session& s, ViewState& v) {
+class HullPanel final : public Panel {
+ public:
+  const char* name() const override { return "Hull"; }
+  void ui(ui::Context& ctx, Session& s, SharedView& v) override;
+  void overlay(Session& s, SharedView& v, Overlay& o) override;
+  void save_options(PanelOptions& out) const override {
+    out.emplace_back("hull_edges", show_hull_edges_ ? "1" : "0");
+    out.emplace_back("offender", show_offender_ ? "1" : "0");
+  }
+  void load_options(const PanelOptions& in) override {
+    read_bool_option(in, "hull_edges", &show_hull_edges_);
+    read_bool_option(in, "offender", &show_offender_);
+  }
+
+ private:
+  bool show_hull_edges_ = false;  // the coarse hull's edges over the viewport
+  bool show_offender_ = true;     // the nesting check's first offender, marked
+};
+
+void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
     return;
@@ -66,7 +88,7 @@ void panel_hull(ui::Context& ctx, Session& s, ViewState& v) {
   std::snprintf(buf, sizeof buf, "built in %.2f s (outer %zu collapses, inner %zu)", s.hull_s,
                 h.outer_stats().collapses, h.inner_stats().collapses);
   ui::text_disabled(ctx, buf);
-  ui::checkbox(ctx, "hull edges over the viewport", &v.show_hull_edges);
+  ui::checkbox(ctx, "hull edges over the viewport", &show_hull_edges_);
   ui::separator(ctx);
 
   // The independent check (winding numbers, edge crossings; hull/nesting_check.h).
@@ -78,13 +100,62 @@ void panel_hull(ui::Context& ctx, Session& s, ViewState& v) {
     const std::string msg = r->message();
     ui::text_disabled(ctx, msg);
     ui::item_tooltip(ctx, msg);
-    if (!r->nested()) ui::checkbox(ctx, "mark the first offender in the viewport", &v.show_offender);
+    if (!r->nested()) ui::checkbox(ctx, "mark the first offender in the viewport", &show_offender_);
   } else if (s.nesting_pending()) {
-    ui::text_disabled(ctx, "checking the nesting...");
+    std::snprintf(buf, sizeof buf, "checking the nesting... %.0f s", s.nesting_elapsed_s());
+    ui::text_disabled(ctx, buf);
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Cancel##nesting")) s.cancel_nesting_check();
   } else {
     if (ui::button(ctx, level > 0 ? "Check that it encloses the original" : "Check that the original encloses it"))
       s.request_nesting_check();
   }
 }
+
+void HullPanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
+  // The coarse hull's edges, cyan: where they dip behind the original's surface is where the
+  // nesting would fail.
+  if (show_hull_edges_ && s.level() != 0) {
+    const RawMesh& m = s.coarse();
+    for (std::size_t f = 0; f < m.face_count(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = m.triangles[3 * f + k], b = m.triangles[3 * f + (k + 1) % 3];
+        if (a > b) continue;  // each edge once (closed mesh: both half-edges exist)
+        o.point({m.positions[3 * a], m.positions[3 * a + 1], m.positions[3 * a + 2]});
+        o.point({m.positions[3 * b], m.positions[3 * b + 1], m.positions[3 * b + 2]});
+        o.colour(0.3f, 0.85f, 0.95f);
+      }
+  }
+  // The nesting check's first offender, magenta: a point of the inner surface outside the outer
+  // one (a cross), or an edge crossing the other surface.
+  const NestingReport* r = s.nesting();
+  if (!show_offender_ || r == nullptr || r->nested()) return;
+  const bool outer_level = s.level() > 0;
+  const RawMesh& outer = outer_level ? s.coarse() : s.original();
+  const RawMesh& inner = outer_level ? s.original() : s.coarse();
+  const double d = 0.03 * s.scene().silhouette_mesh.radius;
+  auto magenta = [&] { o.colour(1.0f, 0.25f, 0.9f); };
+  if (r->points_outside > 0) {
+    const glm::dvec3 p(r->first_outside.position[0], r->first_outside.position[1], r->first_outside.position[2]);
+    for (int k = 0; k < 3; ++k) {
+      glm::dvec3 e(0.0);
+      e[k] = d;
+      o.point(p - e), o.point(p + e), magenta();
+    }
+  }
+  auto edge = [&](const RawMesh& m, const NestingReport::Edge& e) {
+    if (e.a < 0 || e.b < 0) return;
+    const std::size_t a = static_cast<std::size_t>(e.a), b = static_cast<std::size_t>(e.b);
+    o.point({m.positions[3 * a], m.positions[3 * a + 1], m.positions[3 * a + 2]});
+    o.point({m.positions[3 * b], m.positions[3 * b + 1], m.positions[3 * b + 2]});
+    magenta();
+  };
+  if (r->edges_crossing > 0) edge(inner, r->first_crossing);
+  if (r->outer_edges_crossing > 0) edge(outer, r->first_outer_crossing);
+}
+
+}  // namespace
+
+std::unique_ptr<Panel> make_hull_panel() { return std::make_unique<HullPanel>(); }
 
 }  // namespace silclip

@@ -1,18 +1,34 @@
 // silclip — the Stats panel: where a frame's time goes (CPU per step of paper 5-6, GPU per pass)
-// and the preprocessing, with the time each of the last frames took to make as a plot.
+// and the preprocessing, with the time each of the last frames took to make as a plot. Owns the
+// frame-time history (the main loop reports each frame's time in SharedView::last_frame_ms).
 #include <algorithm>
 #include <cstdio>
 
+#include "panel.h"
 #include "ui/layout.h"
 #include "ui/plot.h"
 #include "ui/table.h"
 #include "ui/widgets.h"
-#include "workbench_panels.h"
 
 namespace silclip {
+namespace {
 
-void panel_stats(ui::Context& ctx, Session& s, ViewState& v) {
-  if (v.last_frame_ms >= 0.0f) v.frame_ms[v.frames++ % ViewState::kHistory] = v.last_frame_ms;
+class StatsPanel final : public Panel {
+ public:
+  const char* name() const override { return "Stats"; }
+  void ui(ui::Context& ctx, Session& s, SharedView& v) override;
+
+ private:
+  // What each of the last frames took to make and show (UI, views, the UI drawn, the swap), the
+  // wait for events excluded: the application sleeps while idle (workbench.cpp), so the time
+  // between frames says nothing about their cost.
+  static constexpr int kHistory = 240;
+  float frame_ms_[kHistory] = {};
+  int frames_ = 0;
+};
+
+void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
+  if (v.last_frame_ms >= 0.0f) frame_ms_[frames_++ % kHistory] = v.last_frame_ms;
   v.last_frame_ms = -1.0f;  // each frame once
   char buf[200];
   if (!s.ready()) {
@@ -57,12 +73,12 @@ void panel_stats(ui::Context& ctx, Session& s, ViewState& v) {
                 v.render_ms);
   ui::text_disabled(ctx, buf);
 
-  const int n = std::min(v.frames, ViewState::kHistory);
-  float xs[ViewState::kHistory], ys[ViewState::kHistory];
+  const int n = std::min(frames_, kHistory);
+  float xs[kHistory], ys[kHistory];
   for (int i = 0; i < n; ++i) {
-    const int f = v.frames - n + i;
+    const int f = frames_ - n + i;
     xs[i] = static_cast<float>(f);
-    ys[i] = v.frame_ms[f % ViewState::kHistory];
+    ys[i] = frame_ms_[f % kHistory];
   }
   ui::PlotAxes axes;
   axes.x_label = "frame";
@@ -74,5 +90,9 @@ void panel_stats(ui::Context& ctx, Session& s, ViewState& v) {
     ui::end_plot(ctx);
   }
 }
+
+}  // namespace
+
+std::unique_ptr<Panel> make_stats_panel() { return std::make_unique<StatsPanel>(); }
 
 }  // namespace silclip

@@ -11,6 +11,8 @@
 #include <memory>
 #include <thread>
 
+#include "background_job.h"
+
 #include "commands.h"
 #include "gl_context.h"
 #include "ui_frame.h"
@@ -25,26 +27,19 @@
 #include "ui/menu.h"
 #include "ui/platform_glfw.h"
 #include "ui/widgets.h"
-#include "workbench_panels.h"
+#include "panel.h"
 
 namespace silclip {
 namespace {
 
 constexpr float kClear[4] = {0.12f, 0.13f, 0.15f, 1.0f};
 
-struct PanelEntry {
-  const char* name;
-  void (*body)(ui::Context&, Session&, ViewState&);
-};
-const PanelEntry kPanels[] = {{"Viewport", panel_viewport}, {"Hull", panel_hull},         {"Stencil", panel_stencil},
-                              {"Atlas", panel_atlas},       {"Forest", panel_forest},     {"Contours", panel_contours},
-                              {"Stats", panel_stats}};
-
 // | Viewport            | Hull              |
 // |                     | Stencil, Atlas    |
 // |---------------------| Forest, Contours  |
 // | Stats               |                   |
-void default_layout(ui::DockSpace& d) {
+// A registered panel not named here is one more tab beside Forest and Contours.
+void default_layout(ui::DockSpace& d, const std::vector<std::string>& panels) {
   d.clear();
   d.dock("Viewport", 0);
   d.dock("Hull", d.split(d.leaf_of("Viewport"), ui::DropSide::Right, 0.36f));
@@ -53,6 +48,15 @@ void default_layout(ui::DockSpace& d) {
   d.dock("Stencil", d.leaf_of("Atlas"));
   d.dock("Contours", d.split(d.leaf_of("Stencil"), ui::DropSide::Bottom, 0.5f));
   d.dock("Forest", d.leaf_of("Contours"));
+  for (const std::string& p : panels)
+    if (d.leaf_of(p) < 0) d.dock(p, d.leaf_of("Forest"));
+  d.select("Forest");
+}
+
+std::vector<std::string> panel_names(const std::vector<std::unique_ptr<Panel>>& panels) {
+  std::vector<std::string> names;
+  for (const auto& p : panels) names.emplace_back(p->name());
+  return names;
 }
 
 struct App {
@@ -60,16 +64,30 @@ struct App {
   ui::Gl3Renderer renderer;
   ui::GlfwPlatform platform;
   ui::DockSpace dock;
-  ViewState views;
+  std::vector<std::unique_ptr<Panel>> panels = make_panels();
+  std::vector<bool> shown;  // this frame: the panels whose ui() ran (their render_gl() follows)
+  SharedView shared;
   Session* session = nullptr;
 
+  App() { shared.panels = &panels; }
   ~App() {
     finish_export();
     platform.uninstall();
-    destroy_views(views);
+    for (auto& p : panels) p->release_gl();
     if (session) session->release_gl();
     for (auto& r : retired) r->release_gl();
     renderer.shutdown();
+  }
+
+  // Each panel's options from the layout file (after the layout is loaded); the options as they
+  // now stand are the baseline a later change is measured against.
+  void load_panel_options() {
+    for (auto& p : panels) {
+      p->load_options(dock.panel_options(p->name()));
+      PanelOptions o;
+      p->save_options(o);
+      dock.set_panel_options(p->name(), std::move(o), false);
+    }
   }
 
   bool verify_pending = false;  // --verify: ask for the nesting check once the model is ready
@@ -97,14 +115,19 @@ struct App {
 
   // Files dropped on the window (GLFW's drop callback): the last one is opened next frame.
   std::vector<std::string> dropped;
-  // Sessions replaced while their worker still builds: cancelled, kept until the worker has
-  // stopped (within one step of its build) or a bake or nesting check has ended, then freed.
+  // Sessions replaced while a job of theirs still runs: every job cancelled, kept until the jobs
+  // have ended (the build within a step, a bake or nesting check at its boundary at the
+  // latest), then freed; nothing waits for them.
   std::vector<std::unique_ptr<Session>> retired;
-  // A worker of the current or a replaced session still runs: freeing them would wait for it.
+  // A job of the current or a replaced session still runs: freeing them would wait for it.
   bool sessions_working() const {
-    bool pending = session->any_work_pending();
-    for (const auto& r : retired) pending = pending || r->any_work_pending();
-    return pending;
+    bool running = session->any_work_running();
+    for (const auto& r : retired) running = running || r->any_work_running();
+    return running;
+  }
+  void cancel_sessions() {
+    session->cancel();
+    for (auto& r : retired) r->cancel();
   }
 
   // Opens `path` in place of the current model (holes closed and non-manifold vertices split,
@@ -129,8 +152,8 @@ struct App {
     }
     print_deferred_notices();
     next->start();
-    current->cancel();  // its hulls or forest would only compete with the new model's
-    if (current->any_work_pending()) {
+    current->cancel();  // its jobs would only compete with the new model's
+    if (current->any_work_running()) {
       retired.push_back(std::move(current));
     } else {
       current->release_gl();
@@ -138,10 +161,10 @@ struct App {
     }
     current = std::move(next);
     session = current.get();
-    views.framed = false;
-    views.selected_node = -1;
-    views.atlas_uploaded_level = 1 << 30;
-    views.forest_counted = nullptr;
+    shared.framed = false;
+    shared.selected_node = -1;
+    shared.forest_records.forget();
+    for (auto& p : panels) p->model_replaced();
     saved_message.clear();
     export_pending = false;  // it was for the model just replaced
     glfwSetWindowTitle(win, ("silclip - " + path).c_str());
@@ -149,7 +172,7 @@ struct App {
 
   void free_retired() {
     for (std::size_t i = 0; i < retired.size();) {
-      if (retired[i]->any_work_pending()) {
+      if (retired[i]->any_work_running()) {
         ++i;
         continue;
       }
@@ -198,9 +221,10 @@ struct App {
     std::snprintf(buf, sizeof buf, "state ready %d\n", s.ready() ? 1 : 0);
     g += buf;
     g += "state model " + s.model_name + "\n";
+    if (!s.ready()) g += "state status " + s.status() + "\n";
     if (s.ready()) {
       std::snprintf(buf, sizeof buf, "state level %d\nstate faces %zu\nstate yaw %.4f\nstate pitch %.4f\n", s.level(),
-                    s.coarse().face_count(), views.orbit.yaw, views.orbit.pitch);
+                    s.coarse().face_count(), shared.orbit.yaw, shared.orbit.pitch);
       g += buf;
       const NestingReport* r = s.nesting();
       g += std::string("state nested ") + (r ? (r->nested() ? "yes" : "no") : "-") + "\n";
@@ -225,11 +249,11 @@ struct App {
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
       } else {
-        if (views.viewport.texture_fbo == 0 || !views.viewport_visible)
-          throw InputError("the Viewport panel is not showing (open it or bring its tab to the front)");
-        w = views.viewport.width, h = views.viewport.height;
+        const SharedView::Picture& pic = shared.viewport_picture;
+        if (pic.fbo == 0) throw InputError("the Viewport panel is not showing (open it or bring its tab to the front)");
+        w = pic.width, h = pic.height;
         px.resize(static_cast<std::size_t>(w) * h * 4);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, views.viewport.texture_fbo);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, pic.fbo);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
@@ -244,24 +268,34 @@ struct App {
 
   // File ▸ Export: the current hull level with its bake as binary glTF, once the level is baked
   // (the bake is started here when no panel asked for it yet). The tangent-space map, the PNGs
-  // and the write (0.1–0.3 s at 500–1000 faces) run on a worker with copies of the hull and its
-  // bake, so the window stays responsive and the slider may move meanwhile.
+  // and the write (0.1–0.3 s at 500–1000 faces) are a background job with copies of the hull and
+  // its bake, so the window stays responsive and the slider may move meanwhile. Cancelled, it
+  // writes nothing (the file is made in memory, then written atomically).
   bool export_pending = false;
-  std::thread export_thread;
-  std::atomic<bool> export_done{false};
-  std::string export_message;  // the worker's result, read once export_done
+  BackgroundJob<std::string> export_job;  // its result: the menu bar's message
 
+  // An export in flight at the window's close is finished (a fraction of a second).
   void finish_export() {
-    if (export_thread.joinable()) export_thread.join();
+    while (export_job.running() && !export_job.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    export_job.poll();
   }
-  bool export_in_flight() const { return export_pending || export_thread.joinable(); }
+  bool export_in_flight() const { return export_pending || export_job.running(); }
+  void cancel_export() {
+    if (export_pending) {
+      export_pending = false;
+      saved_message = "export cancelled";
+    }
+    export_job.cancel();
+  }
 
   void export_when_baked() {
-    if (export_thread.joinable() && export_done.load()) {
-      export_thread.join();
-      saved_message = export_message;
+    switch (export_job.poll()) {
+      case BackgroundJob<std::string>::Outcome::Done: saved_message = *export_job.take_result(); break;
+      case BackgroundJob<std::string>::Outcome::Failed: saved_message = "not exported: " + export_job.error(); break;
+      case BackgroundJob<std::string>::Outcome::Cancelled: saved_message = "export cancelled"; break;
+      case BackgroundJob<std::string>::Outcome::None: break;
     }
-    if (!export_pending || !session->ready() || export_thread.joinable()) return;
+    if (!export_pending || !session->ready() || export_job.running()) return;
     const BakeResult* bake = session->bake();
     if (!bake) {
       if (session->bake_failed()) {
@@ -279,16 +313,40 @@ struct App {
     auto maps = std::make_shared<const BakeResult>(*bake);
     const std::string name = model_base_name();
     saved_message = "exporting " + path;
-    export_done = false;
-    export_thread = std::thread([this, path, coarse, maps, name] {
-      try {
-        write_baked_hull_glb(path, *coarse, *maps, name);
-        export_message = "saved " + path;
-      } catch (const std::exception& e) {
-        export_message = std::string("not exported: ") + e.what();
-      }
-      export_done = true;
+    export_job.start([path, coarse, maps, name](const CancelFlag& cancel, JobProgress& progress) {
+      progress.set(0.0, "exporting " + path);
+      const std::string glb = baked_hull_glb(*coarse, *maps, name);
+      throw_if_cancelled(&cancel);  // nothing is written for an export cancelled by now
+      write_text_atomically(path, glb);
+      return "saved " + path;
     });
+  }
+
+  // The menu bar's status: the model's while it is prepared, else the last message; with the
+  // fraction done and a Cancel button while a job the status speaks of runs.
+  void menu_bar_status() {
+    if (!session->ready()) {
+      std::string text = session->status();
+      if (session->busy()) {
+        char pct[32];
+        std::snprintf(pct, sizeof pct, " (%.0f %%)", 100.0 * session->build_fraction());
+        text += pct;
+      }
+      ui::menu_bar_text(ctx, text);
+      if (session->busy()) {
+        ui::same_line(ctx);
+        if (ui::button(ctx, "Cancel##build")) session->cancel_build();
+      }
+      return;
+    }
+    ui::menu_bar_text(ctx, saved_message);
+    if (export_in_flight()) {
+      ui::same_line(ctx);
+      if (ui::button(ctx, "Cancel##export")) {
+        if (export_pending && session->bake_pending()) session->cancel_bake();
+        cancel_export();
+      }
+    }
   }
 
   void build_frame(GLFWwindow* win) {
@@ -303,12 +361,12 @@ struct App {
     if (node_check_pending && session->ready()) {
       node_check_pending = false;
       const FlatForest& f = session->scene().forest;
-      const long long u = views.selected_node;
-      if (u >= 0 && !is_forest_node(f, views, u)) {
+      const long long u = shared.selected_node;
+      if (u >= 0 && !shared.forest_records.is_node(f, u)) {
         // The nearest records before and after: what the user probably meant.
         long long before = std::min<long long>(u, static_cast<long long>(f.stream.size()) - 1), after = u + 1;
-        while (before > 0 && !is_forest_node(f, views, before)) --before;
-        while (after < static_cast<long long>(f.stream.size()) && !is_forest_node(f, views, after)) ++after;
+        while (before > 0 && !shared.forest_records.is_node(f, before)) --before;
+        while (after < static_cast<long long>(f.stream.size()) && !shared.forest_records.is_node(f, after)) ++after;
         const bool has_after = after < static_cast<long long>(f.stream.size());
         node_error = "--node " + std::to_string(u) +
                      " is not a node of this forest (nodes are the stream units the Forest panel lists; the nearest " +
@@ -316,10 +374,11 @@ struct App {
                                 : "is " + std::to_string(before) + ", the last") +
                      ")";
         saved_message = node_error;
-        views.selected_node = -1;
+        shared.selected_node = -1;
       }
     }
-    views.viewport_visible = views.stencil_visible = false;
+    shared.viewport_picture = {};
+    shared.viewport_stencil.clear();
     if (ui::begin_main_menu_bar(ctx)) {
       if (ui::begin_menu(ctx, "File")) {
         if (ui::menu_item(ctx, "Open a model...", "")) open_dialog = true;
@@ -333,36 +392,58 @@ struct App {
         dock.panels_menu(ctx);
         ui::end_menu(ctx);
       }
-      ui::menu_bar_text(ctx, session->ready() ? saved_message : session->status());
+      menu_bar_status();
       ui::end_main_menu_bar(ctx);
     }
     const float top = ui::main_menu_bar_height(ctx);
     dock.begin(ctx, {0.0f, top, ctx.input.display_size.x, std::max(top, ctx.input.display_size.y)});
-    for (const PanelEntry& p : kPanels) {
-      if (dock.begin_panel(ctx, p.name)) p.body(ctx, *session, views);
+    shown.assign(panels.size(), false);
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+      Panel& p = *panels[i];
+      if (dock.begin_panel(ctx, p.name())) {
+        p.ui(ctx, *session, shared);
+        shown[i] = true;
+      }
       dock.end_panel(ctx);
+      if (shown[i]) {  // an option changed by its UI is saved with the layout
+        PanelOptions o;
+        p.save_options(o);
+        dock.set_panel_options(p.name(), std::move(o));
+      }
     }
     dock.end(ctx);
     if (open_dialog) show_open_dialog();
     ctx.end_frame();
-    render_views(*session, views);
+    // The GL work the showing panels asked for, before the UI that names their textures is drawn.
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < panels.size(); ++i)
+      if (shown[i]) panels[i]->render_gl(*session, shared);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (session->ready())
+      shared.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
 };
 
-void use_layout(ui::DockSpace& dock, const std::string& path, bool reset) {
-  dock.default_layout = default_layout;
-  default_layout(dock);
-  dock.use_layout_file(path, reset, "silclip");
+void use_layout(App& app, const std::string& path, bool reset) {
+  const std::vector<std::string> names = panel_names(app.panels);
+  app.dock.default_layout = [names](ui::DockSpace& d) { default_layout(d, names); };
+  default_layout(app.dock, names);
+  app.dock.use_layout_file(path, reset, "silclip");
+  app.load_panel_options();
 }
 
-void select_tab(ui::DockSpace& dock, const std::string& panel) {
+void select_tab(App& app, const std::string& panel) {
   if (panel.empty()) return;
-  if (!dock.select(panel))
-    throw InputError("--panel " + panel + ": not a docked panel (Viewport, Hull, Stencil, Atlas, Forest, Contours, Stats)");
+  if (!app.dock.select(panel)) {
+    std::string names;
+    for (const std::string& n : panel_names(app.panels)) names += (names.empty() ? "" : ", ") + n;
+    throw InputError("--panel " + panel + ": not a docked panel (" + names + ")");
+  }
 }
 
-// Leaves the process while a worker still runs (a bake or a nesting check cannot be cancelled,
-// and nothing a worker makes would be kept): `message` (if any) as the one line of a failure.
+// Leaves the process while a job still runs after it was cancelled (a bake or a nesting check
+// ends at its boundary at the latest; nothing a job makes would be kept): `message` (if any) as
+// the one line of a failure.
 [[noreturn]] void leave_now(const char* message) {
   if (message) std::fprintf(stderr, "silclip: %s\n", message);
   std::fflush(nullptr);
@@ -389,15 +470,15 @@ int run_workbench(const WorkbenchOptions& o) {
   {
     App app;
     app.session = current.get();
-    app.views.mode = o.mode;
-    app.views.selected_node = static_cast<int>(o.node);
+    app.shared.mode = o.mode;
+    app.shared.selected_node = static_cast<int>(o.node);
     app.verify_pending = o.verify;
     app.node_check_pending = o.node >= 0;
     if (!app.renderer.init(&error)) throw InputError(error);
     app.platform.install(win, &app.ctx);
     app.platform.force_content_scale(o.scale);
-    use_layout(app.dock, o.layout, o.reset_layout);
-    select_tab(app.dock, o.panel);
+    use_layout(app, o.layout, o.reset_layout);
+    select_tab(app, o.panel);
     first.start();  // nothing above can fail from here on without waiting for it
     print_deferred_notices();  // the first model's, once the checks above have passed
     if (shot) {
@@ -432,10 +513,12 @@ int run_workbench(const WorkbenchOptions& o) {
         image = read_ui_frame(target);
         destroy_offscreen_target(target);
       } catch (const GlError& e) {
-        if (session.busy()) leave_now(e.what());
+        session.cancel();
+        if (session.any_work_running()) leave_now(e.what());
         throw InputError(e.what());
       } catch (const InputError& e) {
-        if (session.busy()) leave_now(e.what());
+        session.cancel();
+        if (session.any_work_running()) leave_now(e.what());
         throw;
       }
       write_image_rgba8(o.screenshot, o.width, o.height, image.data());
@@ -493,7 +576,7 @@ int run_workbench(const WorkbenchOptions& o) {
           draw_ui_frame(app.renderer, app.ctx.draw_data(), 0, fw, fh, kClear);
           app.save_if_asked(fw, fh);
           glfwSwapBuffers(win);
-          app.views.last_frame_ms =
+          app.shared.last_frame_ms =
               std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
           if (!o.geometry.empty()) {
             std::string g = app.geometry_text();
@@ -505,6 +588,7 @@ int run_workbench(const WorkbenchOptions& o) {
         }
       } catch (const std::exception& e) {
         app.finish_export();
+        app.cancel_sessions();
         if (app.sessions_working()) leave_now(e.what());
         throw;
       }
@@ -514,8 +598,11 @@ int run_workbench(const WorkbenchOptions& o) {
       }
       glfwSetDropCallback(win, nullptr);
       // Closed while hulls, a forest, a bake or a nesting check are still running (the layout
-      // is saved above): waiting for them would freeze the closing window.
-      app.finish_export();  // a fraction of a second: its file is not left half-made
+      // is saved above): every job is cancelled; one still running after a short grace (a
+      // builder finishing its step, a bake at its boundary) is not waited for.
+      app.finish_export();  // a fraction of a second: the file asked for is written
+      app.cancel_sessions();
+      for (int i = 0; i < 20 && app.sessions_working(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
       if (app.sessions_working()) leave_now(nullptr);
     }
   }

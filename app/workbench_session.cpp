@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <utility>
 
 #include "bake_inputs.h"
 #include "commands.h"
@@ -24,7 +25,7 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   // Loading is quick and its errors are the user's (a missing file, an open mesh): it runs
   // here, so they surface as InputError before any window opens. The rest runs on the worker.
   const auto t0 = std::chrono::steady_clock::now();
-  auto prep = std::make_unique<Prepared>();
+  auto prep = std::make_shared<Prepared>();
   LoadOptions lo;
   lo.close_holes = options_.close_holes;
   lo.split_vertices = options_.split_vertices;
@@ -52,127 +53,155 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
 }
 
 void Session::start() {
-  if (!worker_.joinable() && loaded_) worker_ = std::thread([this] { prepare(); });
+  if (!loaded_ || build_.running()) return;
+  std::shared_ptr<Prepared> prep = std::move(loaded_);
+  build_.start([this, prep](const CancelFlag& cancel, JobProgress& progress) {
+    Prepared p = std::move(*prep);
+    return build(p, cancel, progress);
+  });
+}
+
+void Session::cancel() {
+  build_.cancel();
+  bake_job_.cancel();
+  nesting_job_.cancel();
 }
 
 void Session::release_gl() {
-  if (bake_thread_.joinable()) bake_thread_.join();
-  if (nesting_thread_.joinable()) nesting_thread_.join();
   if (scene_created_) destroy_scene(scene_);
   scene_created_ = false;
 }
 
-Session::~Session() {
-  if (worker_.joinable()) worker_.join();
-  if (bake_thread_.joinable()) bake_thread_.join();
-  if (nesting_thread_.joinable()) nesting_thread_.join();
+Session::~Session() { cancel(); }  // the jobs' destructors join (at once when none runs)
+
+void Session::set_status(const std::string& s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  status_ = s;
 }
 
 std::string Session::status() const {
+  if (build_.running() && !build_.finished()) {
+    const std::string phase = build_.phase();
+    if (!phase.empty()) return phase;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   return status_;
 }
 
-void Session::prepare() {
-  auto set_status = [&](const std::string& s) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    status_ = s;
-  };
-  try {
-    std::unique_ptr<Prepared> prep = std::move(loaded_);
-    auto t0 = std::chrono::steady_clock::now();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "building the progressive hulls of %zu faces down to %zu (paper 3)",
-                  prep->original.face_count(), options_.coarsest);
-    set_status(buf);
-    t0 = std::chrono::steady_clock::now();
-    HullOptions ho;
-    ho.target_faces = options_.coarsest;
-    ho.outer = ho.inner = true;
-    ho.cancel = &cancel_;
-    prep->hull = ProgressiveHull::build(prep->original, ho);
-    hull_s = seconds_since(t0);
+// The hulls' share of the build's fraction, the forest taking the rest: the two take about as
+// long (the closed bunny 23 s each here, the 5120-face sphere 0.6 s and 0.7 s).
+constexpr double kHullShare = 0.5;
 
-    stage_ = Stage::Forest;
-    set_status("building the anchored-cone forest (paper 5)");
-    t0 = std::chrono::steady_clock::now();
-    ForestBuildOptions fo;
-    fo.k_e = options_.edge_cost;
-    fo.cancel = &cancel_;
-    prep->forest = build_scene_forest(prep->original, fo);
-    forest_s = seconds_since(t0);
+Session::Prepared Session::build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "building the progressive hulls of %zu faces down to %zu (paper 3)",
+                prep.original.face_count(), options_.coarsest);
+  progress.set(0.0, buf);
+  auto t0 = std::chrono::steady_clock::now();
+  HullOptions ho;
+  ho.target_faces = options_.coarsest;
+  ho.outer = ho.inner = true;
+  ho.cancel = &cancel;
+  prep.hull = ProgressiveHull::build(prep.original, ho);
+  hull_s = seconds_since(t0);
 
-    prep_ = std::move(prep);
-    set_status("uploading");
-    stage_ = Stage::Scene;  // poll() takes it from here
-  } catch (const Cancelled&) {
-    set_status("cancelled");
-    stage_ = Stage::Failed;
-  } catch (const std::exception& e) {
-    set_status(e.what());
-    stage_ = Stage::Failed;
-  }
+  stage_ = Stage::Forest;
+  progress.set(kHullShare, "building the anchored-cone forest (paper 5)");
+  t0 = std::chrono::steady_clock::now();
+  ForestBuildOptions fo;
+  fo.k_e = options_.edge_cost;
+  fo.cancel = &cancel;
+  prep.forest = build_scene_forest(prep.original, fo);
+  forest_s = seconds_since(t0);
+  progress.set(1.0, "uploading");
+  return std::move(prep);
 }
 
 void Session::poll() {
-  if (stage() == Stage::Scene && !scene_created_) {
-    if (worker_.joinable()) worker_.join();
-    const auto t0 = std::chrono::steady_clock::now();
-    original_volume_ = signed_volume(prep_->original);
-    prep_->hull.set_level(prep_->hull.level_for_faces(options_.faces, false));
-    level_ = prep_->hull.level();
-    coarse_ = prep_->hull.mesh();
-    coarse_volume_ = signed_volume(coarse_);
-    create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
-    scene_created_ = true;
-    scene_s = seconds_since(t0);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_ = "ready";
+  switch (build_.poll()) {
+    case BackgroundJob<Prepared>::Outcome::Done: {
+      prep_ = build_.take_result();
+      stage_ = Stage::Scene;
+      const auto t0 = std::chrono::steady_clock::now();
+      original_volume_ = signed_volume(prep_->original);
+      prep_->hull.set_level(prep_->hull.level_for_faces(options_.faces, false));
+      level_ = prep_->hull.level();
+      coarse_ = prep_->hull.mesh();
+      coarse_volume_ = signed_volume(coarse_);
+      create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
+      scene_created_ = true;
+      scene_s = seconds_since(t0);
+      set_status("ready");
+      stage_ = Stage::Ready;
+      break;
     }
-    stage_ = Stage::Ready;
+    case BackgroundJob<Prepared>::Outcome::Failed:
+      set_status(build_.error());
+      stage_ = Stage::Failed;
+      break;
+    case BackgroundJob<Prepared>::Outcome::Cancelled:
+      set_status("cancelled");
+      stage_ = Stage::Failed;
+      break;
+    case BackgroundJob<Prepared>::Outcome::None:
+      break;
   }
-  if (nesting_thread_.joinable() && nesting_done_.load()) {
-    nesting_thread_.join();
-    if (nesting_result_ && nesting_level_ == level_) {
-      nesting_ = std::move(nesting_result_);
-      nesting_s = nesting_result_s_;
-    } else {
-      nesting_.reset();
-    }
-    nesting_result_.reset();
+  switch (nesting_job_.poll()) {
+    case BackgroundJob<NestingReport>::Outcome::Done:
+      if (nesting_level_ == level_) {
+        nesting_ = nesting_job_.take_result();
+        nesting_s = nesting_job_.seconds();
+      } else {
+        nesting_.reset();
+      }
+      break;
+    case BackgroundJob<NestingReport>::Outcome::Failed:
+      set_status("nesting check failed: " + nesting_job_.error());
+      break;
+    case BackgroundJob<NestingReport>::Outcome::Cancelled:  // the Hull panel offers it again
+    case BackgroundJob<NestingReport>::Outcome::None:
+      break;
   }
-  if (bake_thread_.joinable() && bake_done_.load()) {
-    bake_thread_.join();
-    if (bake_result_ && bake_level_ == level_) {
-      bake_ = std::move(bake_result_);
-      upload_coarse();
-    } else if (!bake_result_) {
+  switch (bake_job_.poll()) {
+    case BackgroundJob<BakeResult>::Outcome::Done:
+      if (bake_level_ == level_) {
+        bake_ = bake_job_.take_result();
+        bake_s = bake_job_.seconds();
+        upload_coarse();
+      }
+      break;
+    case BackgroundJob<BakeResult>::Outcome::Failed:
+      set_status("bake failed: " + bake_job_.error());
       bake_failed_level_ = bake_level_;
-    }
-    bake_result_.reset();
+      bake_cancelled_ = false;
+      break;
+    case BackgroundJob<BakeResult>::Outcome::Cancelled:
+      // Cancelled by the user: not baked again until asked. Cancelled because the slider left
+      // its level: nothing to remember.
+      if (bake_level_ == level_) {
+        set_status("bake cancelled");
+        bake_failed_level_ = bake_level_;
+        bake_cancelled_ = true;
+      }
+      break;
+    case BackgroundJob<BakeResult>::Outcome::None:
+      break;
   }
 }
 
 void Session::request_nesting_check() {
-  if (!ready() || nesting() != nullptr || nesting_thread_.joinable()) return;
+  if (!ready() || nesting() != nullptr || nesting_job_.running()) return;
   nesting_.reset();  // another level's report must never pass for this one's
-  nesting_done_ = false;
   nesting_level_ = level_;
   auto coarse = std::make_shared<RawMesh>(coarse_);
   const RawMesh* original = &prep_->original;
   const bool inner = level_ < 0;
-  nesting_thread_ = std::thread([this, coarse, original, inner] {
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      nesting_result_ = std::make_unique<NestingReport>(inner ? check_enclosure(*original, *coarse)
-                                                              : check_enclosure(*coarse, *original));
-      nesting_result_s_ = seconds_since(t0);
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_ = std::string("nesting check failed: ") + e.what();
-    }
-    nesting_done_ = true;
+  nesting_job_.start([coarse, original, inner](const CancelFlag& cancel, JobProgress& progress) {
+    progress.set(0.0, inner ? "checking that the original encloses the hull" : "checking that the hull encloses the original");
+    NestingReport r = inner ? check_enclosure(*original, *coarse) : check_enclosure(*coarse, *original);
+    throw_if_cancelled(&cancel);  // a report asked for no more is dropped here
+    progress.set(1.0);
+    return r;
   });
 }
 
@@ -187,6 +216,10 @@ void Session::set_level(int level) {
   coarse_volume_ = signed_volume(coarse_);
   bake_.reset();
   nesting_.reset();
+  // The jobs of the level left behind would only make what nobody shows.
+  if (bake_job_.running() && bake_level_ != level_) bake_job_.cancel();
+  if (nesting_job_.running() && nesting_level_ != level_) nesting_job_.cancel();
+  if (bake_cancelled_) bake_failed_level_ = 1 << 30, bake_cancelled_ = false;
   upload_coarse();
 }
 
@@ -195,40 +228,40 @@ void Session::upload_coarse() {
   set_scene_coarse(scene_, coarse_, b);
 }
 
-void Session::request_bake() {
-  // A finished bake not yet collected by poll() still owns the thread: wait for poll().
-  if (!ready() || bake() != nullptr || bake_thread_.joinable() || bake_failed_level_ == level_) return;
+void Session::cancel_bake() {
+  if (bake_job_.running()) bake_job_.cancel();
+}
+
+void Session::request_bake(bool again) {
+  if (again && bake_failed_level_ == level_) bake_failed_level_ = 1 << 30, bake_cancelled_ = false;
+  // A finished bake not yet collected by poll() still owns the job: wait for poll().
+  if (!ready() || bake() != nullptr || bake_job_.running() || bake_failed_level_ == level_) return;
   // The atlas grows with the faces (512 texels each by default): the original's or a fine
   // level's would take gigabytes. Such levels are not baked.
   const double atlas_texels = static_cast<double>(coarse_.face_count()) * options_.bake_texels;
   if (atlas_texels > 32.0 * 1024 * 1024) {
     bake_failed_level_ = level_;
-    std::lock_guard<std::mutex> lock(mutex_);
-    status_ = "not baked: " + std::to_string(coarse_.face_count()) + " faces would make a " +
-              std::to_string(static_cast<long long>(atlas_texels / 1e6)) + "-megatexel atlas; bake a coarser level";
+    bake_cancelled_ = false;
+    set_status("not baked: " + std::to_string(coarse_.face_count()) + " faces would make a " +
+               std::to_string(static_cast<long long>(atlas_texels / 1e6)) + "-megatexel atlas; bake a coarser level");
     return;
   }
-  bake_done_ = false;
   bake_level_ = level_;
-  // The worker bakes a copy of the coarse mesh: the slider may move meanwhile (its result is
-  // then dropped by poll()).
+  // The worker bakes a copy of the coarse mesh: the slider may move meanwhile (the bake is then
+  // cancelled and its result dropped by poll()).
   auto coarse = std::make_shared<RawMesh>(coarse_);
   const RawMesh* original = &prep_->original;
   const ImageRGBA8* texture = &prep_->texture;
   const int texels = options_.bake_texels;
-  bake_thread_ = std::thread([this, coarse, original, texture, texels] {
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      BakeOptions bo;
-      bo.texels_per_face = texels;
-      use_texture(*texture, &bo);
-      bake_result_ = std::make_unique<BakeResult>(bake_maps(*original, *coarse, bo));
-      bake_s = seconds_since(t0);
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_ = std::string("bake failed: ") + e.what();
-    }
-    bake_done_ = true;  // poll() joins, and marks the level failed when there is no result
+  bake_job_.start([coarse, original, texture, texels](const CancelFlag& cancel, JobProgress& progress) {
+    progress.set(0.0, "baking the maps (paper 4)");
+    BakeOptions bo;
+    bo.texels_per_face = texels;
+    use_texture(*texture, &bo);
+    BakeResult r = bake_maps(*original, *coarse, bo);
+    throw_if_cancelled(&cancel);  // a bake asked for no more is dropped here
+    progress.set(1.0);
+    return r;
   });
 }
 

@@ -1,22 +1,29 @@
 // silclip — the desktop application's model: one loaded mesh and everything the panels show of
 // it, built in the background so the window never freezes.
 //
-// Stages, each on a worker thread: load (and close holes), the progressive hull sequence (inner
-// and outer, paper §3), the anchored-cone forest of the original (§5). Then, on the main thread
-// with the GL context current, poll() creates the scene. Later work is lazy: the bake of the
-// current hull level (§4) runs on a worker when a panel asks for it (request_bake), and moving the
-// hull slider (set_level) re-uploads only the coarse mesh.
+// Stages: load (and close holes) on the calling thread, then one background job (background_job.h)
+// builds the progressive hull sequence, inner and outer (paper 3), and the anchored-cone forest of
+// the original (5); poll(), on the main thread with the GL context current, creates the scene.
+// Later work is lazy, each a job of its own: the bake of the current hull level (4) when a panel
+// asks for it (request_bake), the nesting check of the current level (request_nesting_check).
+// Moving the hull slider (set_level) re-uploads only the coarse mesh and cancels the jobs of the
+// level it leaves.
 //
-// Threads: the workers touch only their own result until they publish it under the mutex;
-// everything else (scene, level, bake in use) is main-thread state.
+// Every job can be cancelled (cancel_build, cancel_bake, cancel_nesting_check, cancel for all of
+// them): the build stops within a step of the hull or forest builder; the bake and the nesting
+// check stop at their boundary at the latest (their result is dropped). Nothing here waits for a
+// job: poll() collects the ones that have ended.
+//
+// Threads: a job's worker touches only its inputs (the original, a copy of the coarse level) and
+// its result, which poll() takes; everything else (scene, level, bake in use) is main-thread state.
 #pragma once
 
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 
+#include "background_job.h"
 #include "bake/bake_maps.h"
 #include "io/image_io.h"
 #include "hull/nesting_check.h"
@@ -42,25 +49,31 @@ class Session {
   enum class Stage { Loading, Hull, Forest, Scene, Ready, Failed };
 
   // Loads the model (throws InputError: missing file, garbage, an open mesh without
-  // close_holes). start() then begins the background stages: call it once nothing else can
-  // fail (the window is open).
+  // close_holes). start() then begins the build: call it once nothing else can fail (the
+  // window is open).
   explicit Session(SessionOptions options);
   void start();
-  // Stops the hull and forest builds within a step (core/cancellation.h): the stage becomes
-  // Failed, the status "cancelled". For a session being replaced; a bake or a nesting check
-  // already running still ends on its own (seconds).
-  void cancel() { cancel_ = true; }
+  // Cancels every job of the session (a model being replaced, the window closing): the build
+  // stops within a step and the stage becomes Failed ("cancelled"); a bake or a nesting check
+  // is dropped. Returns at once.
+  void cancel();
   // Frees the GL objects (context current); the destructor touches no GL.
   void release_gl();
-  // True while the worker builds hulls or forest: leaving now means waiting for it.
-  bool busy() const { return worker_.joinable() && stage() != Stage::Scene && stage() != Stage::Ready && stage() != Stage::Failed; }
-  // busy(), or a bake or a nesting check running: freeing the session now would wait for it.
+  // True while the hulls or the forest are being built.
+  bool busy() const { return build_.running(); }
+  // Any job started and not yet collected by poll().
   bool any_work_pending() const { return busy() || bake_pending() || nesting_pending(); }
+  // Any job's worker still executing: freeing the session now would wait for it (one that has
+  // ended is joined at once).
+  bool any_work_running() const {
+    return (build_.running() && !build_.finished()) || (bake_job_.running() && !bake_job_.finished()) ||
+           (nesting_job_.running() && !nesting_job_.finished());
+  }
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  // Main thread, once a frame, GL context current: takes finished background work.
+  // Main thread, once a frame, GL context current: takes the jobs that have ended.
   void poll();
 
   Stage stage() const { return stage_.load(); }
@@ -69,6 +82,11 @@ class Session {
   std::string status() const;
   const SessionOptions& options() const { return options_; }
 
+  // --- the build (hulls, then forest) ---
+  // Its fraction done: per phase (hulls, forest); 1 once it has ended.
+  double build_fraction() const { return build_.running() ? build_.fraction() : 1.0; }
+  void cancel_build() { build_.cancel(); }
+
   // --- after ready() ---
   const RawMesh& original() const { return prep_->original; }
   std::size_t original_faces() const { return original_faces_; }  // known from the constructor on
@@ -76,7 +94,7 @@ class Session {
   const ProgressiveHull& hull() const { return prep_->hull; }
   int level() const { return level_; }
   // Moves the hull to `level` (clamped to the sequence) and re-uploads the coarse mesh; the
-  // bake of the old level is dropped.
+  // bake of the old level is dropped, and its bake or nesting check, if running, cancelled.
   void set_level(int level);
   const RawMesh& coarse() const { return coarse_; }
   double original_volume() const { return original_volume_; }
@@ -85,14 +103,20 @@ class Session {
   const SilhouetteClippingScene& scene() const { return scene_; }
 
   // The bake of the current level: null until it is done. request_bake starts it (once per
-  // level); use_normal_map draws the coarse hull with it once it is there.
+  // level; `again`: also after a cancelled or failed one); use_normal_map draws the coarse hull
+  // with it once it is there.
   const BakeResult* bake() const { return bake_level_ == level_ && bake_ ? bake_.get() : nullptr; }
-  void request_bake();
-  bool bake_running() const { return bake_thread_.joinable() && !bake_done_.load(); }
-  // Running, or done and not yet taken by poll().
-  bool bake_pending() const { return bake_thread_.joinable(); }
-  // The current level's bake threw, or would be too large: request_bake does nothing for it.
+  void request_bake(bool again = false);
+  bool bake_running() const { return bake_job_.running() && !bake_job_.finished(); }
+  // Running, or ended and not yet taken by poll().
+  bool bake_pending() const { return bake_job_.running(); }
+  // The current level's bake threw, was cancelled, or would be too large: request_bake does
+  // nothing for it (status() says why).
   bool bake_failed() const { return bake_failed_level_ == level_; }
+  bool bake_cancelled() const { return bake_failed() && bake_cancelled_; }
+  // Stops the running bake: its result is dropped and the level is not baked again until asked.
+  void cancel_bake();
+  double bake_elapsed_s() const { return bake_job_.elapsed_s(); }
   // Draw the coarse hull with the bake's normal map once there is one (paper 4).
   bool use_normal_map = true;
   void set_use_normal_map(bool on) {
@@ -101,11 +125,14 @@ class Session {
   }
 
   // The independent nesting check (hull/nesting_check.h) of the current level against the
-  // original — outer levels must enclose it, inner levels be enclosed — on a worker thread.
+  // original — outer levels must enclose it, inner levels be enclosed — as a job.
   // null until it is done for the current level.
   void request_nesting_check();
-  bool nesting_pending() const { return nesting_thread_.joinable(); }
+  bool nesting_pending() const { return nesting_job_.running(); }
   const NestingReport* nesting() const { return nesting_level_ == level_ && nesting_ ? nesting_.get() : nullptr; }
+  // Stops the running check (its report is dropped; the panel offers it again).
+  void cancel_nesting_check() { nesting_job_.cancel(); }
+  double nesting_elapsed_s() const { return nesting_job_.elapsed_s(); }
   double nesting_s = 0;
 
   // Seconds each stage took (0 until it ran).
@@ -119,18 +146,18 @@ class Session {
     ProgressiveHull hull;
     SceneForest forest;
   };
-  void prepare();  // the worker's body
+  // The build job's work: the hulls, then the forest, of `prep` (moved into the result).
+  Prepared build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress);
   void upload_coarse();
+  void set_status(const std::string& s);
 
   SessionOptions options_;
   std::atomic<Stage> stage_{Stage::Loading};
-  CancelFlag cancel_{false};
   std::size_t original_faces_ = 0;
   mutable std::mutex mutex_;
   std::string status_;  // under mutex_
-  std::thread worker_;
-  std::unique_ptr<Prepared> loaded_;  // the constructor's, handed to the worker
-  std::unique_ptr<Prepared> prep_;    // written by the worker before stage_ becomes Scene
+  std::shared_ptr<Prepared> loaded_;  // the constructor's, handed to the build job
+  std::unique_ptr<Prepared> prep_;    // the build's result, taken by poll()
 
   bool scene_created_ = false;
   SilhouetteClippingScene scene_;
@@ -138,17 +165,18 @@ class Session {
   RawMesh coarse_;
   double original_volume_ = 0, coarse_volume_ = 0;
 
-  std::thread bake_thread_;
-  std::atomic<bool> bake_done_{false};
-  int bake_failed_level_ = 1 << 30;  // a level whose bake threw: not retried
-  int bake_level_ = 1 << 30;       // the level the finished (or running) bake is of
-  std::unique_ptr<BakeResult> bake_, bake_result_;  // in use; the worker's, taken by poll()
+  int bake_failed_level_ = 1 << 30;  // a level whose bake threw or was cancelled: not retried
+  bool bake_cancelled_ = false;      // ... and it was cancelled (a later visit bakes it again)
+  int bake_level_ = 1 << 30;         // the level the finished (or running) bake is of
+  std::unique_ptr<BakeResult> bake_;  // in use
 
-  std::thread nesting_thread_;
-  std::atomic<bool> nesting_done_{false};
   int nesting_level_ = 1 << 30;
-  std::unique_ptr<NestingReport> nesting_, nesting_result_;  // in use (of nesting_level_); the worker's
-  double nesting_result_s_ = 0;                             // the worker's time, taken by poll()
+  std::unique_ptr<NestingReport> nesting_;  // in use (of nesting_level_)
+
+  // Last: destroyed (cancelled and joined) before the state their workers read.
+  BackgroundJob<Prepared> build_;
+  BackgroundJob<BakeResult> bake_job_;
+  BackgroundJob<NestingReport> nesting_job_;
 };
 
 }  // namespace silclip

@@ -259,3 +259,38 @@ TEST(Workbench, UnknownPanelOrModeIsOneLineExitTwo) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("shiny"), std::string::npos) << r.err;
 }
+
+// A panel's options are kept in the layout file (option <panel> <key> <value>, written by the
+// application once the user changes one): read back at start, the Hull panel's "hull edges over
+// the viewport" draws the coarse hull's edges (cyan) over the model; a bad option record makes
+// the file refused like any other layout error (a note, the default layout, no option applied).
+TEST(Workbench, PanelOptionsAreReadFromTheLayoutFile) {
+  const std::string dir = silclip_test::temp_dir("workbench_options");
+  // Only the viewport, filling the window; the other panels closed.
+  std::string layout = "silclip-ui-layout\t1\nnode\t0\t-1\tleaf\t0\ntab\t0\tViewport\n";
+  for (const char* p : {"Hull", "Stencil", "Atlas", "Forest", "Contours", "Stats"})
+    layout += std::string("panel\t0\t0\t0\t0\t0\t0\t") + p + "\t\n";
+  auto cyan = [](const ImageRGBA8& img) {
+    return fraction_where(img, 0, 60, img.width, img.height, [](const std::uint8_t* p) {
+      return p[2] > 200 && p[1] > 170 && p[0] < 140;  // the hull edges' (0.3, 0.85, 0.95)
+    });
+  };
+  auto shoot = [&](const std::string& name, const std::string& options, silclip_test::RunResult* run) {
+    silclip_test::write_file(dir, name + ".txt", layout + options);
+    *run = silclip_test::run_silclip("view builtin:sphere?level=3 --faces 120 --layout " + dir + "/" + name +
+                                     ".txt --screenshot " + dir + "/" + name + ".png --size 800x500 --scale 1");
+    EXPECT_EQ(run->exit_code, 0) << run->err;
+    return read_image_rgba8(dir + "/" + name + ".png");
+  };
+  silclip_test::RunResult off_run, on_run, bad_run;
+  const ImageRGBA8 off = shoot("off", "option\tHull\thull_edges\t0\n", &off_run);
+  const ImageRGBA8 on = shoot("on", "option\tHull\thull_edges\t1\noption\tHull\toffender\t1\n", &on_run);
+  EXPECT_EQ(on_run.err, "") << "a good file: no note";
+  EXPECT_LT(cyan(off), 0.0005);
+  EXPECT_GT(cyan(on), 0.003) << "the hull's edges over the sphere";
+  // The same option, one field short: the whole file is refused, with its line.
+  const ImageRGBA8 bad = shoot("bad", "option\tHull\thull_edges\n", &bad_run);
+  EXPECT_NE(bad_run.err.find("line 10: bad option record"), std::string::npos) << bad_run.err;
+  EXPECT_NE(bad_run.err.find("using the default layout"), std::string::npos) << bad_run.err;
+  EXPECT_LT(cyan(bad), 0.0005) << "no option applied from a refused file";
+}

@@ -8,15 +8,18 @@ the model's state, rewritten by the program when they change) and, like a person
   1. waits for the hulls and the forest (the panels say how far);
   2. drags across the viewport                       -> the camera orbits;
   3. clicks nine tenths along the hull slider        -> an outer hull between the original and the coarsest;
+     ticks "hull edges over the viewport"            -> an option of the Hull panel, saved with the layout;
   4. clicks "Check that it encloses the original"    -> the nesting check says nested; another
                                                         level then shows no verdict until checked;
   5. clicks the Atlas tab                            -> the level is baked;
   6. File > Save the viewport as PNG                 -> silclip-*.png appears in the working folder;
      File > Export the hull as glTF (.glb)           -> silclip-*.glb appears there, a glTF file;
   7. File > Open a model..., types a name, Enter     -> that model is loaded and prepared;
+     opens builtin:holes3, clicks Cancel in the bar   -> its build stops: "cancelled";
      opens builtin:holes3, then another model while  -> holes3's build is cancelled: nothing of
      holes3's hulls are still being built               it is left working ("state retired 0");
-  8. File > Quit                                     -> the program ends with status 0.
+  8. File > Quit                                     -> the program ends with status 0, and the
+                                                        layout file holds the Hull panel's option.
 Screenshots of each step go to OUT_DIR for a person to look at. Exit 0 when every step held, 1
 otherwise, 77 (skipped) without xdotool.
 """
@@ -71,6 +74,12 @@ def main():
     if not 200 <= faces <= 5000:
         fail("nine tenths along the slider gave %d faces" % faces)
     shot("2-level.png")
+    box = g["item"].get("hull edges over the viewport")
+    if box is None:
+        fail("no hull edges checkbox")
+    w.click(center(box))
+    time.sleep(0.5)  # the option is saved with the layout once the mouse is up
+    g = w.read()
 
     # 4. The nesting check.
     button = g["item"].get("Check that it encloses the original")
@@ -145,7 +154,13 @@ def main():
         subprocess.run(["xdotool", "type", "--delay", "40", name], check=True)
         subprocess.run(["xdotool", "key", "Return"], check=True)
     open_model("builtin:holes3")
-    w.wait_for(lambda g: g["state"].get("model") == "builtin:holes3", "holes3 open", 60)
+    g = w.wait_for(lambda g: g["state"].get("model") == "builtin:holes3" and "Cancel" in g["item"],
+                   "holes3 open, building", 60)
+    w.click(center(g["item"]["Cancel"]))
+    w.wait_for(lambda g: g["state"].get("status") == "cancelled", "the build cancelled by its button", 10)
+    open_model("builtin:holes3")
+    w.wait_for(lambda g: g["state"].get("model") == "builtin:holes3" and g["state"].get("status") != "cancelled",
+               "holes3 open again", 60)
     open_model("builtin:sphere?level=2")
     g = w.wait_for(lambda g: g["state"].get("model") == "builtin:sphere?level=2" and g["state"].get("ready") == "1",
                    "the sphere open and ready", 90)
@@ -168,8 +183,11 @@ def main():
         fail("File > Quit did not end the program")
     if code != 0:
         fail("the program ended with %d: %s" % (code, w.proc.stderr.read()))
+    with open(os.path.join(out, "layout.txt")) as f:
+        if "option\tHull\thull_edges\t1\n" not in f.read():
+            fail("the Hull panel's ticked option is not in the layout file")
     print("ok: orbited, moved to %d faces, nested, baked, saved %s, exported %s, opened another model, "
-          "replaced holes3 while building (freed %.1f s after), quit" %
+          "cancelled holes3's build, replaced holes3 while building (freed %.1f s after), quit, option saved" %
           (faces, os.path.basename(saved), os.path.basename(exported), cancelled_after))
     print("screenshots in " + out)
     return 0
