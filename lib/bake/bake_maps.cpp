@@ -68,15 +68,17 @@ BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeO
     }
   }
 
+  throw_if_cancelled(opt.cancel);
   const auto t_sample = std::chrono::steady_clock::now();
   OriginalSampler sampler(original);
+  throw_if_cancelled(opt.cancel);
   std::vector<SampleHit> hits(n);
   if (opt.sampler == BakeSampler::NormalShooting) {
     sampler.shoot(points.data(), dirs.data(), n, static_cast<float>(opt.max_distance * sampler.bounding_diagonal()),
-                  hits.data());
+                  hits.data(), opt.cancel);
     r.rays = 2 * n;
   } else {
-    sampler.closest(points.data(), n, hits.data());
+    sampler.closest(points.data(), n, hits.data(), opt.cancel);
   }
   r.sample_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_sample).count();
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bake/atlas_layout.h"
+#include "core/cancellation.h"
 #include "mesh/raw_mesh.h"
 
 namespace silclip {
@@ -30,6 +31,9 @@ struct BakeOptions {
   double max_distance = 0.05;  // normal shooting's reach, × the original's bounding-box diagonal
   const std::vector<std::uint8_t>* texture = nullptr;  // RGBA8 rows top first, for the colour map
   int texture_width = 0, texture_height = 0;
+  // Set from another thread: the bake stops between its stages and between chunks of the
+  // sampling (geom/parallel_for) and throws Cancelled. Null: never cancelled.
+  const CancelFlag* cancel = nullptr;
 };
 
 struct BakeResult {
@@ -44,7 +48,8 @@ struct BakeResult {
 };
 
 // original: the dense mesh (positions, triangles; optional per-vertex colours and per-corner
-// texture coordinates); coarse: the hull to bake onto. Throws InputError on bad options.
+// texture coordinates); coarse: the hull to bake onto. Throws InputError on bad options,
+// Cancelled when options.cancel is set.
 BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeOptions& options);
 
 }  // namespace silclip

@@ -5,13 +5,14 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
+
+#include "geom/parallel_for.h"
+#include "geom/point_triangle.h"
 
 namespace silclip {
 
@@ -33,115 +34,6 @@ inline void cross3(const double* a, const double* b, double* r) {
   r[2] = a[0] * b[1] - a[1] * b[0];
 }
 inline bool finite3(const float* p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); }
-
-// Closest point of the segment a + t·(b − a), t in [0, 1], to p: returns t.
-inline double closest_on_segment(const double* p, const double* a, const double* b) {
-  double ab[3], ap[3];
-  sub3(b, a, ab);
-  sub3(p, a, ap);
-  const double len2 = dot3(ab, ab);
-  if (!(len2 > 0)) return 0;
-  return std::min(1.0, std::max(0.0, dot3(ap, ab) / len2));
-}
-
-// Exact closest point on the triangle abc to p, as Embree barycentrics (point = a + u·(b−a) +
-// v·(c−a)). Ericson, "Real-Time Collision Detection" (2005) §5.1.5: p is classified against the
-// Voronoi regions of the vertices, then the edges, then the face, each by signs of dot products
-// (d1..d6) and of the barycentric areas (va, vb, vc). A degenerate triangle (zero or nearly zero
-// area, where the face region's division is meaningless) is the union of its three edges.
-void closest_on_triangle(const double* p, const double* a, const double* b, const double* c, double& u,
-                         double& v) {
-  double ab[3], ac[3], ap[3], bp[3], cp[3];
-  sub3(b, a, ab);
-  sub3(c, a, ac);
-  sub3(p, a, ap);
-  const double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
-  if (d1 <= 0 && d2 <= 0) {  // region of a
-    u = 0, v = 0;
-    return;
-  }
-  sub3(p, b, bp);
-  const double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
-  if (d3 >= 0 && d4 <= d3) {  // region of b
-    u = 1, v = 0;
-    return;
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {  // region of edge ab
-    const double den = d1 - d3;
-    u = den > 0 ? d1 / den : 0, v = 0;
-    return;
-  }
-  sub3(p, c, cp);
-  const double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
-  if (d6 >= 0 && d5 <= d6) {  // region of c
-    u = 0, v = 1;
-    return;
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {  // region of edge ac
-    const double den = d2 - d6;
-    u = 0, v = den > 0 ? d2 / den : 0;
-    return;
-  }
-  const double va = d3 * d6 - d5 * d4;
-  const double e4 = d4 - d3, e5 = d5 - d6;
-  if (va <= 0 && e4 >= 0 && e5 >= 0) {  // region of edge bc
-    const double den = e4 + e5;
-    const double t = den > 0 ? e4 / den : 0;
-    u = 1 - t, v = t;
-    return;
-  }
-  // Face region. va + vb + vc = |ab × ac|², independent of p: compare it with |ab|²·|ac|² to
-  // tell a real triangle from a sliver whose area is rounding noise.
-  const double denom = va + vb + vc;
-  if (denom > 1e-14 * dot3(ab, ab) * dot3(ac, ac) && std::isfinite(denom)) {
-    u = vb / denom, v = vc / denom;
-    u = std::max(0.0, u), v = std::max(0.0, v);
-    const double s = u + v;
-    if (s > 1) u /= s, v /= s;
-    return;
-  }
-  // Degenerate: the nearest of the three edges.
-  double best = kInf;
-  const double* ends[3][2] = {{a, b}, {a, c}, {b, c}};
-  for (int e = 0; e < 3; ++e) {
-    const double t = closest_on_segment(p, ends[e][0], ends[e][1]);
-    double q[3], d[3];
-    for (int k = 0; k < 3; ++k) q[k] = ends[e][0][k] + t * (ends[e][1][k] - ends[e][0][k]);
-    sub3(q, p, d);
-    const double d2e = dot3(d, d);
-    if (d2e < best || e == 0) {
-      best = d2e;
-      if (e == 0) u = t, v = 0;
-      if (e == 1) u = 0, v = t;
-      if (e == 2) u = 1 - t, v = t;
-    }
-  }
-}
-
-// Runs body(begin, end) over [0, count) in chunks, on one thread per core (the calling thread
-// included); chunks are taken from a shared counter so uneven chunks balance.
-template <class Body>
-void parallel_chunks(std::size_t count, std::size_t chunk, const Body& body) {
-  const std::size_t chunks = (count + chunk - 1) / chunk;
-  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t workers = std::min(cores, chunks);
-  if (workers <= 1) {
-    if (count) body(std::size_t(0), count);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < chunks;)
-      body(i * chunk, std::min(count, (i + 1) * chunk));
-  };
-  std::vector<std::thread> threads;
-  threads.reserve(workers - 1);
-  for (std::size_t t = 1; t < workers; ++t) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
-}
 
 }  // namespace
 
@@ -223,7 +115,7 @@ struct OriginalSampler::Scene {
     if (f >= s.usable.size() || !s.usable[f]) return false;
     double u, v;
     const double *a = s.corner(f, 0), *b = s.corner(f, 1), *c = s.corner(f, 2);
-    closest_on_triangle(cq->p, a, b, c, u, v);
+    closest_point_on_triangle(cq->p, a, b, c, u, v);
     double d[3];
     for (int k = 0; k < 3; ++k) d[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]) - cq->p[k];
     const double d2 = dot3(d, d);
@@ -485,16 +377,23 @@ OriginalSampler::~OriginalSampler() = default;
 double OriginalSampler::bounding_diagonal() const { return scene_->diagonal; }
 
 void OriginalSampler::shoot(const float* points, const float* directions, std::size_t count, float max_distance,
-                            SampleHit* out) const {
+                            SampleHit* out, const CancelFlag* cancel) const {
   const Scene& s = *scene_;
-  parallel_chunks(count, kShootChunk, [&](std::size_t begin, std::size_t end) {
+  ParallelOptions parallel;
+  parallel.chunk = kShootChunk;
+  parallel.cancel = cancel;
+  parallel_chunks(count, parallel, [&](std::size_t begin, std::size_t end, unsigned) {
     s.shoot_range(points, directions, begin, end, max_distance, out);
   });
 }
 
-void OriginalSampler::closest(const float* points, std::size_t count, SampleHit* out) const {
+void OriginalSampler::closest(const float* points, std::size_t count, SampleHit* out,
+                              const CancelFlag* cancel) const {
   const Scene& s = *scene_;
-  parallel_chunks(count, kClosestChunk, [&](std::size_t begin, std::size_t end) {
+  ParallelOptions parallel;
+  parallel.chunk = kClosestChunk;
+  parallel.cancel = cancel;
+  parallel_chunks(count, parallel, [&](std::size_t begin, std::size_t end, unsigned) {
     double q_last[3];
     bool have_last = false;
     for (std::size_t i = begin; i < end; ++i) s.closest_into(points + 3 * i, 0, q_last, have_last, out[i]);

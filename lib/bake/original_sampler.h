@@ -13,7 +13,8 @@
 // in coordinates relative to the centre of the original's bounding box, so that a model far from
 // the origin keeps its float precision. Query points and returned positions are absolute; the
 // centre is subtracted in double before anything is rounded to float. Rays go to Embree in
-// packets of 16, queries are split into chunks shared by one thread per core. Positions and
+// packets of 16, queries are split into chunks shared by one thread per core (geom/parallel_for;
+// a set CancelFlag stops them between chunks and the call throws Cancelled). Positions and
 // distances are finished in double on the original's double coordinates (the hit is moved onto
 // its face's plane along the line), so a query point on the surface gets distance 0 up to the
 // rounding of the query point itself.
@@ -24,6 +25,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "core/cancellation.h"
 #include "mesh/raw_mesh.h"
 
 namespace silclip {
@@ -55,11 +57,12 @@ class OriginalSampler {
   // (two rays, along +n̂ and −n̂; a tie goes to +n̂). No intersection, a zero or non-finite n, or
   // max_distance not > 0: the closest point on the original, with fallback = 1. out: count hits.
   void shoot(const float* points, const float* directions, std::size_t count, float max_distance,
-             SampleHit* out) const;
+             SampleHit* out, const CancelFlag* cancel = nullptr) const;
 
   // Closest-point parametrisation (Cignoni et al. 1998): the exact closest point on the original
   // for each query point (points: 3·count floats, absolute). fallback is always 0. out: count hits.
-  void closest(const float* points, std::size_t count, SampleHit* out) const;
+  void closest(const float* points, std::size_t count, SampleHit* out,
+               const CancelFlag* cancel = nullptr) const;
 
   // Length of the diagonal of the original's bounding box (0 for an empty mesh); distance limits
   // are given relative to it.

@@ -36,6 +36,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "geom/splitmix64.h"
+
 namespace silclip {
 namespace {
 
@@ -300,14 +302,6 @@ void move_to_front_tight(Workspace& w, const double x[3]) {
   }
 }
 
-// A small fixed generator (splitmix64) for the shuffle.
-inline std::uint64_t next_random(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 // Normalises n into a; false when n is exactly zero.
 inline bool unit(const double n[3], double a[3]) {
   const double l2 = dot3(n, n);
@@ -358,7 +352,7 @@ LinearProgram3Status linear_program3(int count, const double* normals, const dou
   for (int i = 0; i < count; ++i) order[i] = i;
   std::uint64_t state = 0x5DEECE66Dull + static_cast<std::uint64_t>(count);
   for (int i = count - 1; i > 0; --i) {
-    const std::uint64_t r = next_random(state) >> 32;
+    const std::uint64_t r = splitmix64(state) >> 32;
     const int j = static_cast<int>((r * static_cast<std::uint64_t>(i + 1)) >> 32);
     std::swap(order[i], order[j]);
   }

@@ -6,8 +6,8 @@
 #include <new>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
+#include "geom/parallel_for.h"
 #include "silhouette/anchored_cones.h"
 
 namespace silclip {
@@ -70,42 +70,42 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
 
   // The cones: node i's cluster is every face of the edges in [edge_begin[i], end of subtree).
   const auto t0 = std::chrono::steady_clock::now();
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<std::size_t> next{0}, without{0};
-  auto work = [&]() {
-    std::vector<std::uint32_t> stamp(mesh.face_count(), 0xffffffffu), faces;
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= nn || (i % 256 == 0 && cancel_requested(cancel))) break;
-      OrderedNode& fn = nodes[i];
-      const std::uint32_t end = fn.skip < nn ? nodes[fn.skip].edge_begin : static_cast<std::uint32_t>(ne);
-      faces.clear();
-      for (std::uint32_t j = fn.edge_begin; j < end; ++j)
-        for (int s = 0; s < 2; ++s) {
-          const std::uint32_t f = mesh.edge_faces[2 * edge_order[j] + s];
-          if (stamp[f] != i) stamp[f] = static_cast<std::uint32_t>(i), faces.push_back(f);
-        }
-      const double* hint = forest.node_axis.empty() ? nullptr : &forest.node_axis[3 * source[i]];
-      const AnchoredCones c =
-          compute_anchored_cones(mesh.planes.data(), mesh.centroids.data(), faces.data(), faces.size(), hint);
-      if (!c.valid) {
-        for (int k = 0; k < 3; ++k) fn.front_apex[k] = fn.back_apex[k] = fn.scaled_axis[k] = 0.0f;
-        ++without;
-        continue;
-      }
-      const double inv = 1.0 / std::cos(c.theta_stored);
-      for (int k = 0; k < 3; ++k) {
-        fn.front_apex[k] = static_cast<float>(c.front_apex[k]);
-        fn.back_apex[k] = static_cast<float>(c.back_apex[k]);
-        fn.scaled_axis[k] = static_cast<float>(c.axis[k] * inv);
-      }
-    }
+  ParallelOptions parallel;
+  parallel.threads = threads;
+  parallel.cancel = cancel;  // polled before every node: the cones stay complete or the call throws
+  std::atomic<std::size_t> without{0};
+  struct Scratch {
+    std::vector<std::uint32_t> stamp, faces;
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  throw_if_cancelled(cancel);  // the workers stopped early: the cones are incomplete
+  std::vector<Scratch> scratch(parallel_workers(nn, parallel));
+  parallel_for_workers(nn, parallel, [&](std::size_t i, unsigned worker) {
+    Scratch& sc = scratch[worker];
+    if (sc.stamp.empty()) sc.stamp.assign(mesh.face_count(), 0xffffffffu);
+    std::vector<std::uint32_t>& stamp = sc.stamp;
+    std::vector<std::uint32_t>& faces = sc.faces;
+    OrderedNode& fn = nodes[i];
+    const std::uint32_t end = fn.skip < nn ? nodes[fn.skip].edge_begin : static_cast<std::uint32_t>(ne);
+    faces.clear();
+    for (std::uint32_t j = fn.edge_begin; j < end; ++j)
+      for (int s = 0; s < 2; ++s) {
+        const std::uint32_t f = mesh.edge_faces[2 * edge_order[j] + s];
+        if (stamp[f] != i) stamp[f] = static_cast<std::uint32_t>(i), faces.push_back(f);
+      }
+    const double* hint = forest.node_axis.empty() ? nullptr : &forest.node_axis[3 * source[i]];
+    const AnchoredCones c =
+        compute_anchored_cones(mesh.planes.data(), mesh.centroids.data(), faces.data(), faces.size(), hint);
+    if (!c.valid) {
+      for (int k = 0; k < 3; ++k) fn.front_apex[k] = fn.back_apex[k] = fn.scaled_axis[k] = 0.0f;
+      ++without;
+      return;
+    }
+    const double inv = 1.0 / std::cos(c.theta_stored);
+    for (int k = 0; k < 3; ++k) {
+      fn.front_apex[k] = static_cast<float>(c.front_apex[k]);
+      fn.back_apex[k] = static_cast<float>(c.back_apex[k]);
+      fn.scaled_axis[k] = static_cast<float>(c.axis[k] * inv);
+    }
+  });
   out.nodes_without_cones = without.load();
   out.cones_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
