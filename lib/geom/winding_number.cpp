@@ -2,12 +2,13 @@
 #include "geom/winding_number.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <optional>
-#include <thread>
 #include <utility>
 #include <vector>
+
+#include "geom/face_bvh.h"
+#include "geom/parallel_for.h"
 
 namespace silclip {
 
@@ -37,15 +38,6 @@ inline double face_solid_angle(const double* positions, const std::uint32_t* t, 
 // ---- hierarchy (Jacobson et al. 2013, §3.2) -------------------------------------------------
 
 constexpr std::uint32_t kLeafFaces = 8;
-
-// Depth-first order: an inner node's first child follows it, `right` is its second child.
-struct Node {
-  double lo[3], hi[3];  // closed box of the node's corners (exact: min and max of coordinates)
-  std::uint32_t first = 0, count = 0;  // faces order[first, first + count)
-  std::uint32_t right = 0;             // 0 for a leaf
-  std::uint32_t cap_first = 0, cap_count = 0;
-  bool use_cap = false;  // the cap has fewer triangles than the node has faces
-};
 
 using DirectedEdge = std::pair<std::uint32_t, std::uint32_t>;
 
@@ -77,137 +69,98 @@ void cancel_edges(std::vector<DirectedEdge>& edges) {
   }
 }
 
+// The face hierarchy (geom/face_bvh.h) with each inner node's cap as side data: the fan of
+// triangles (apex, i, j) over the node's boundary edges (i, j), apex the first boundary edge's
+// first vertex; kept where it has fewer triangles than the node has faces.
 class Hierarchy {
  public:
-  Hierarchy(const double* positions, const std::uint32_t* triangles, std::size_t face_count)
-      : positions_(positions), triangles_(triangles), order_(face_count) {
-    for (std::size_t f = 0; f < face_count; ++f) order_[f] = static_cast<std::uint32_t>(f);
-    centroids_.resize(3 * face_count);
-    for (std::size_t f = 0; f < face_count; ++f)
-      for (int k = 0; k < 3; ++k) {
-        double s = 0;
-        for (int c = 0; c < 3; ++c) s += vertex(positions, triangles[3 * f + c])[k];
-        centroids_[3 * f + k] = s / 3;
-      }
-    nodes_.reserve(2 * (face_count / kLeafFaces + 1));
+  Hierarchy(const double* positions, const std::uint32_t* triangles, std::size_t face_count,
+            unsigned threads)
+      : positions_(positions), triangles_(triangles) {
+    FaceBvhOptions options;
+    options.leaf_size = kLeafFaces;
+    options.threads = threads;
+    tree_.build(positions, triangles, face_count, options);
+    caps_.resize(tree_.node_count());
     std::vector<DirectedEdge> boundary;
-    if (face_count > 0) build(0, static_cast<std::uint32_t>(face_count), boundary);
-    centroids_.clear();
-    centroids_.shrink_to_fit();
+    if (!tree_.empty()) make_caps(0, boundary);
   }
 
   double evaluate(const double q[3], bool& near) const {
-    if (nodes_.empty()) return 0;
     double sum = 0;
-    std::uint32_t stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& n = nodes_[stack[--top]];
-      if (n.right == 0) {
-        for (std::uint32_t k = n.first; k < n.first + n.count; ++k)
-          sum += face_solid_angle(positions_, triangles_ + 3 * static_cast<std::size_t>(order_[k]),
-                                  q, near);
-        continue;
-      }
-      if (n.use_cap && outside(n, q)) {
-        bool cap_near = false;
-        double s = 0;
-        for (std::uint32_t k = n.cap_first; k < n.cap_first + n.cap_count; ++k)
-          s += face_solid_angle(positions_, caps_.data() + 3 * static_cast<std::size_t>(k), q,
-                                cap_near);
-        if (!cap_near) {
+    tree_.traverse(
+        [&](std::uint32_t i) {
+          const FaceBvh::Node& n = tree_.node(i);
+          const Cap& cap = caps_[i];
+          if (n.leaf() || cap.count == 0 || !outside(n, q)) return true;
+          bool cap_near = false;
+          double s = 0;
+          for (std::uint32_t k = cap.first; k < cap.first + cap.count; ++k)
+            s += face_solid_angle(positions_, cap_triangles_.data() + 3 * std::size_t{k}, q, cap_near);
+          if (cap_near) return true;  // a cap triangle near q: open the node instead
           sum += s;
-          continue;
-        }
-      }
-      const std::uint32_t self = static_cast<std::uint32_t>(&n - nodes_.data());
-      stack[top++] = n.right;
-      stack[top++] = self + 1;
-    }
+          return false;
+        },
+        [&](std::uint32_t i) {
+          const FaceBvh::Node& n = tree_.node(i);
+          for (std::uint32_t s = n.first; s < n.first + n.count; ++s)
+            sum += face_solid_angle(positions_, triangles_ + 3 * std::size_t{tree_.face_at(s)}, q, near);
+        });
     return sum;
   }
 
  private:
-  static bool outside(const Node& n, const double q[3]) {
-    return q[0] < n.lo[0] || q[0] > n.hi[0] || q[1] < n.lo[1] || q[1] > n.hi[1] ||
-           q[2] < n.lo[2] || q[2] > n.hi[2];
+  struct Cap {
+    std::uint32_t first = 0, count = 0;  // cap_triangles_[first, first + count); 0: none
+  };
+
+  static bool outside(const FaceBvh::Node& n, const double q[3]) {
+    const double *lo = n.lo(), *hi = n.hi();
+    return q[0] < lo[0] || q[0] > hi[0] || q[1] < lo[1] || q[1] > hi[1] || q[2] < lo[2] || q[2] > hi[2];
   }
 
-  // Builds the subtree over order_[first, last); `boundary` receives its boundary edges.
-  std::uint32_t build(std::uint32_t first, std::uint32_t last,
-                      std::vector<DirectedEdge>& boundary) {
-    const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
-    nodes_.emplace_back();
-    {
-      Node& n = nodes_[index];
-      n.first = first;
-      n.count = last - first;
-      for (int k = 0; k < 3; ++k) {
-        n.lo[k] = INFINITY;
-        n.hi[k] = -INFINITY;
-      }
-      for (std::uint32_t i = first; i < last; ++i)
-        for (int c = 0; c < 3; ++c) {
-          const double* p = vertex(positions_, triangles_[3 * static_cast<std::size_t>(order_[i]) + c]);
-          for (int k = 0; k < 3; ++k) {
-            n.lo[k] = std::min(n.lo[k], p[k]);
-            n.hi[k] = std::max(n.hi[k], p[k]);
-          }
-        }
-    }
+  // The boundary edges of node i's faces into `boundary`; the caps of i's subtree.
+  void make_caps(std::uint32_t i, std::vector<DirectedEdge>& boundary) {
+    const FaceBvh::Node& n = tree_.node(i);
     boundary.clear();
-    if (last - first <= kLeafFaces) {
-      for (std::uint32_t i = first; i < last; ++i) {
-        const std::uint32_t* t = triangles_ + 3 * static_cast<std::size_t>(order_[i]);
+    if (n.leaf()) {
+      for (std::uint32_t s = n.first; s < n.first + n.count; ++s) {
+        const std::uint32_t* t = triangles_ + 3 * std::size_t{tree_.face_at(s)};
         for (int c = 0; c < 3; ++c) boundary.emplace_back(t[c], t[(c + 1) % 3]);
       }
       cancel_edges(boundary);
-      return index;
+      return;
     }
-    // Median split of the centroids along the longest axis of their box.
-    double clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (std::uint32_t i = first; i < last; ++i)
-      for (int k = 0; k < 3; ++k) {
-        clo[k] = std::min(clo[k], centroids_[3 * order_[i] + k]);
-        chi[k] = std::max(chi[k], centroids_[3 * order_[i] + k]);
-      }
-    int axis = 0;
-    for (int k = 1; k < 3; ++k)
-      if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
-    const std::uint32_t mid = first + (last - first) / 2;
-    std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + last,
-                     [&](std::uint32_t x, std::uint32_t y) {
-                       const double cx = centroids_[3 * x + axis], cy = centroids_[3 * y + axis];
-                       return cx != cy ? cx < cy : x < y;
-                     });
     std::vector<DirectedEdge> right_boundary;
-    build(first, mid, boundary);
-    const std::uint32_t right = build(mid, last, right_boundary);
-    nodes_[index].right = right;
+    make_caps(i + 1, boundary);
+    make_caps(n.first, right_boundary);
     boundary.insert(boundary.end(), right_boundary.begin(), right_boundary.end());
     cancel_edges(boundary);
-    // The cap: (apex, i, j) for every boundary edge (i, j); its boundary is the node's.
     std::size_t cap_size = 0;
     const std::uint32_t apex = boundary.empty() ? 0 : boundary.front().first;
-    for (const auto& [i, j] : boundary) cap_size += (i != apex && j != apex);
-    if (cap_size < last - first) {
-      Node& n = nodes_[index];
-      n.use_cap = true;
-      n.cap_first = static_cast<std::uint32_t>(caps_.size() / 3);
-      n.cap_count = static_cast<std::uint32_t>(cap_size);
-      for (const auto& [i, j] : boundary)
-        if (i != apex && j != apex) caps_.insert(caps_.end(), {apex, i, j});
+    for (const auto& [a, b] : boundary) cap_size += (a != apex && b != apex);
+    const std::uint32_t faces = subtree_faces(i);
+    if (cap_size < faces) {
+      caps_[i].first = static_cast<std::uint32_t>(cap_triangles_.size() / 3);
+      caps_[i].count = static_cast<std::uint32_t>(cap_size);
+      for (const auto& [a, b] : boundary)
+        if (a != apex && b != apex) cap_triangles_.insert(cap_triangles_.end(), {apex, a, b});
     }
-    return index;
+  }
+
+  // Faces under node i: its leaves' slots are contiguous, from its first leaf to its last.
+  std::uint32_t subtree_faces(std::uint32_t i) const {
+    std::uint32_t first = i, last = i;
+    while (!tree_.node(first).leaf()) first = first + 1;
+    while (!tree_.node(last).leaf()) last = tree_.node(last).first;
+    return tree_.node(last).first + tree_.node(last).count - tree_.node(first).first;
   }
 
   const double* positions_;
   const std::uint32_t* triangles_;
-  std::vector<std::uint32_t> order_;
-  std::vector<double> centroids_;
-  std::vector<Node> nodes_;
-  std::vector<std::uint32_t> caps_;
+  FaceBvh tree_;
+  std::vector<Cap> caps_;                     // per node
+  std::vector<std::uint32_t> cap_triangles_;  // 3 vertex indices per cap triangle
 };
 
 }  // namespace
@@ -247,39 +200,22 @@ void winding_numbers(const double* positions, const std::uint32_t* triangles,
                      double* winding, std::uint8_t* near_surface,
                      const WindingNumberOptions& options) {
   if (query_count == 0) return;
+  ParallelOptions parallel;
+  parallel.threads = options.threads;
+  parallel.chunk = 256;
+  parallel.min_per_worker = 1;  // with chunks of 256: never more than one worker per 256 queries
+  parallel.cancel = options.cancel;
   std::optional<Hierarchy> tree;  // none: brute force
-  if (options.hierarchical && face_count > kLeafFaces) tree.emplace(positions, triangles, face_count);
+  if (options.hierarchical && face_count > kLeafFaces)
+    tree.emplace(positions, triangles, face_count, options.threads);
 
-  auto one = [&](std::size_t i) {
+  parallel_for(query_count, parallel, [&](std::size_t i) {
     bool near = false;
     const double* q = queries + 3 * i;
     winding[i] = tree ? tree->evaluate(q, near) / kFourPi
                       : winding_number(positions, triangles, face_count, q, &near);
     if (near_surface) near_surface[i] = near ? 1 : 0;
-  };
-
-  unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
-  threads = std::max(1u, std::min(threads, 64u));
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, (query_count + 255) / 256));
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < query_count; ++i) one(i);
-    return;
-  }
-  constexpr std::size_t kChunk = 256;
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (;;) {
-      const std::size_t begin = next.fetch_add(kChunk);
-      if (begin >= query_count) return;
-      const std::size_t end = std::min(query_count, begin + kChunk);
-      for (std::size_t i = begin; i < end; ++i) one(i);
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  });
 }
 
 }  // namespace silclip

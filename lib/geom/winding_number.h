@@ -36,6 +36,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/cancellation.h"
+
 namespace silclip {
 
 // Signed solid angle of triangle (A, B, C) seen from q, in [-2π, 2π]. `near_surface`, when not
@@ -48,11 +50,14 @@ double winding_number(const double* positions, const std::uint32_t* triangles,
                       std::size_t face_count, const double q[3], bool* near_surface = nullptr);
 
 struct WindingNumberOptions {
-  // Worker threads: 0 means std::thread::hardware_concurrency(), capped at 64; never more
-  // than one per 256 queries.
+  // Worker threads (geom/parallel_for.h): 0 means all cores; never more than the machine's
+  // cores, nor more than one per 256 queries.
   unsigned threads = 0;
-  // Jacobson et al. 2013, §3.2, hierarchical evaluation: a bounding-volume hierarchy over the
-  // faces; for a node whose box does not contain q, the node's faces S are replaced by a cap C
+  // Set from another thread: the queries stop between chunks of 256 and the call throws
+  // Cancelled. Null: never cancelled.
+  const CancelFlag* cancel = nullptr;
+  // Jacobson et al. 2013, §3.2, hierarchical evaluation: the face hierarchy (geom/face_bvh.h,
+  // leaves of 8 faces); for a node whose box does not contain q, the node's faces S are replaced by a cap C
   // with the same boundary curve (a fan of triangles from one boundary vertex over S's
   // boundary edges). S − C is a closed chain inside the box, whose winding number at q is 0, so
   // w_S(q) = w_C(q) exactly (0 when S is closed); used where C has fewer triangles than S. The

@@ -3,18 +3,20 @@
 // The progressive hull refuses a collapse whose neighbourhood becomes self-intersecting
 // (Sander et al. 2000, §3), and `silclip info` reports it for whole meshes; both ask this.
 //
-// Broad phase: a bounding-volume hierarchy over the faces' axis-aligned boxes, split at the
-// median of the longest axis of the centroids, so its depth is about log2(n) whatever the face
-// sizes (one huge face among many tiny ones costs one wide query, not a flood of grid cells).
-// Each face asks the hierarchy for faces of larger index whose closed boxes touch its own.
-// Narrow phase: mesh_triangles_intersect (geom/triangle_triangle.h), exact, and aware of shared
-// vertices and edges. Large meshes are split into chunks of consecutive faces that worker
-// threads take in increasing order, so the result does not depend on scheduling.
+// Broad phase: the face hierarchy (geom/face_bvh.h: exact boxes, median splits, so its depth
+// is about log2(n) whatever the face sizes; one huge face among many tiny ones costs one wide
+// query, not a flood of grid cells). Each face asks it for faces of larger index whose closed
+// boxes touch its own. Narrow phase: mesh_triangles_intersect (geom/triangle_triangle.h),
+// exact, and aware of shared vertices and edges. Large meshes are split into chunks of 1,024
+// consecutive faces that the workers of geom/parallel_for take in increasing order, so the
+// result does not depend on scheduling.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
+
+#include "core/cancellation.h"
 
 namespace silclip {
 
@@ -26,11 +28,13 @@ using FacePair = std::pair<std::uint32_t, std::uint32_t>;
 // edge are not reported; coincident positions under different indices count as contact —
 // sorted lexicographically. With more than max_pairs such pairs, returns the first max_pairs of
 // that order (the search stops early, and the answer is still deterministic).
-// Throws InputError when an index is not below vertex_count or a coordinate is not finite.
+// Throws InputError when an index is not below vertex_count or a coordinate is not finite;
+// Cancelled when `cancel` is set (polled between chunks of faces). Null: never cancelled.
 std::vector<FacePair> find_self_intersections(const double* positions, std::size_t vertex_count,
                                               const std::uint32_t* triangles,
                                               std::size_t face_count,
-                                              std::size_t max_pairs = SIZE_MAX);
+                                              std::size_t max_pairs = SIZE_MAX,
+                                              const CancelFlag* cancel = nullptr);
 
 // The number of intersecting pairs (all of them).
 std::size_t count_self_intersections(const double* positions, std::size_t vertex_count,
