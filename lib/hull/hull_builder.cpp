@@ -5,11 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <queue>
-#include <thread>
 
 #include "geom/robust_predicates.h"
 #include "geom/triangle_triangle.h"
-#include "hull/face_box_tree.h"
+#include "geom/parallel_for.h"
+#include "geom/face_bvh.h"
 #include "hull/hull_placement.h"
 #include "hull/progressive_hull.h"
 #include "core/input_error.h"
@@ -163,25 +163,14 @@ struct HullBuilder {
   void evaluate_all() {
     const std::size_t ne = m.n_edges();
     std::vector<Placement> initial(ne);
-    const unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-    if (threads == 1 || ne < 4096) {
-      for (std::size_t i = 0; i < ne; ++i) {
-        if (i % 1024 == 0) throw_if_cancelled(opt.cancel);
-        initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), scratch);
-      }
-    } else {
-      std::vector<std::thread> pool;
-      for (unsigned t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] {
-          Scratch sc;
-          for (std::size_t i = t; i < ne; i += threads) {
-            if (i % 1024 < threads && cancel_requested(opt.cancel)) return;
-            initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), sc);
-          }
-        });
-      for (auto& th : pool) th.join();
-      throw_if_cancelled(opt.cancel);
-    }
+    ParallelOptions parallel;
+    parallel.chunk = 256;
+    parallel.min_per_worker = 2048;  // below 4096 edges: on this thread alone
+    parallel.cancel = opt.cancel;
+    std::vector<Scratch> scratches(parallel_workers(ne, parallel));
+    parallel_for_workers(ne, parallel, [&](std::size_t i, unsigned worker) {
+      initial[i] = place(TriMesh::EdgeHandle(static_cast<int>(i)), worker == 0 ? scratch : scratches[worker]);
+    });
     for (std::size_t i = 0; i < ne; ++i) enqueue(TriMesh::EdgeHandle(static_cast<int>(i)), initial[i]);
   }
 
@@ -232,7 +221,8 @@ struct HullBuilder {
             mesh_triangles_intersect(v, &sc.new_faces[6 * f], &sc.new_faces[6 * f + 3], &sc.new_ids[3 * f], v,
                                      &sc.new_faces[6 * g], &sc.new_faces[6 * g + 3], &sc.new_ids[3 * g]))
           return ++stats.refused.intersection, false;
-    // Against every other face of the current mesh (face_box_tree.h), except those of F^{i+1},
+    // Against every other face of the current mesh (the face hierarchy, refitted in place as the
+    // mesh is coarsened: geom/face_bvh.h), except those of F^{i+1},
     // which the collapse replaces.
     ++patch_mark;
     for (std::size_t f = 0; f < sc.n_old; ++f) in_patch[sc.old_handles[f].idx()] = patch_mark;
@@ -251,10 +241,9 @@ struct HullBuilder {
         hi[k] = std::max(hi[k], bx[3 + k]);
       }
     }
-    auto hits = [&](std::uint32_t g) {
+    auto hits = [&](std::uint32_t g, const double* gb) {  // gb: g's box in the tree
       const TriMesh::FaceHandle gh(static_cast<int>(g));
-      if (in_patch[g] == patch_mark) return false;  // the tree skips dead faces itself
-      const double* gb = &boxes[6 * static_cast<std::size_t>(g)];
+      if (in_patch[g] == patch_mark) return false;  // dead faces have empty boxes in the tree
       std::uint32_t ids[3];
       double p[9];
       Orient3dPlane g_plane;
@@ -280,7 +269,8 @@ struct HullBuilder {
       }
       return false;
     };
-    if (tree.query(lo, hi, hits)) return ++stats.refused.intersection, false;
+    if (!tree.query_box(lo, hi, [&](std::uint32_t g, const double* gb) { return !hits(g, gb); }))
+      return ++stats.refused.intersection, false;
     return true;
   }
 
@@ -309,29 +299,36 @@ struct HullBuilder {
     return one_side(f, f_ids, g, g_ids) || one_side(g, g_ids, f, f_ids);
   }
 
-  // Global intersection index (see face_box_tree.h).
-  FaceBoxTree tree;
-  std::vector<double> boxes;            // 6 per face id, current
+  // Global intersection index: the live faces' boxes, refitted in place (geom/face_bvh.h).
+  FaceBvh tree;
+  std::size_t tree_faces = 0;  // faces indexed at the last rebuild
   std::vector<double> new_boxes;        // scratch: 6 per new face of the collapse being checked
   std::vector<Orient3dPlane> new_planes;  // scratch: the plane of each new face
   std::vector<std::uint32_t> in_patch;  // per face id: patch_mark when in the current F^{i+1}
   std::uint32_t patch_mark = 0;
   std::size_t live_faces = 0;
 
-  void update_box(TriMesh::FaceHandle fh) {
-    double* b = &boxes[6 * static_cast<std::size_t>(fh.idx())];
-    for (int k = 0; k < 3; ++k) b[k] = HUGE_VAL, b[3 + k] = -HUGE_VAL;
+  void face_box(TriMesh::FaceHandle fh, double lo[3], double hi[3]) const {
+    for (int k = 0; k < 3; ++k) lo[k] = HUGE_VAL, hi[k] = -HUGE_VAL;
     for (auto w : m.fv_range(fh)) {
       const auto& p = m.point(w);
-      for (int k = 0; k < 3; ++k) b[k] = std::min(b[k], p[k]), b[3 + k] = std::max(b[3 + k], p[k]);
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
     }
   }
 
   void rebuild_tree() {
-    std::vector<std::uint8_t> live(m.n_faces(), 0);
+    std::vector<std::uint32_t> ids;
+    ids.reserve(live_faces);
     for (auto fh : m.faces())
-      if (!m.status(fh).deleted()) live[fh.idx()] = 1;
-    tree.build(boxes, live);
+      if (!m.status(fh).deleted()) ids.push_back(static_cast<std::uint32_t>(fh.idx()));
+    FaceBvhOptions options;  // leaves of 4 faces
+    options.refit = true;
+    options.cancel = opt.cancel;
+    tree.build_with(
+        ids.size(), ids.data(),
+        [&](std::uint32_t i, double lo[3], double hi[3]) { face_box(TriMesh::FaceHandle(static_cast<int>(ids[i])), lo, hi); },
+        options);
+    tree_faces = ids.size();
   }
 
 
@@ -362,13 +359,14 @@ struct HullBuilder {
     live_faces -= (r.removed[0] != UINT32_MAX) + (r.removed[1] != UINT32_MAX);
     if (opt.check_intersections) {
       for (std::uint32_t f : r.removed)
-        if (f != UINT32_MAX) tree.refit(f, true);
+        if (f != UINT32_MAX) tree.remove(f);
       for (auto fh : m.vf_range(to)) {
-        update_box(fh);
-        tree.refit(static_cast<std::uint32_t>(fh.idx()));
+        double lo[3], hi[3];
+        face_box(fh, lo, hi);
+        tree.refit(static_cast<std::uint32_t>(fh.idx()), lo, hi);
       }
       // Refitted boxes only grow around the coarsening mesh; rebuild when it has halved.
-      if (2 * live_faces < tree.indexed_faces() && live_faces > 64) rebuild_tree();
+      if (2 * live_faces < tree_faces && live_faces > 64) rebuild_tree();
     }
     // Every edge with an endpoint in the closed 1-ring of `to` has a new neighbourhood.
     for (auto w : m.vv_range(to))
@@ -382,9 +380,7 @@ struct HullBuilder {
     placed.assign(3 * m.n_edges(), 0.0);
     live_faces = m.n_faces();
     if (opt.check_intersections) {
-      boxes.assign(6 * m.n_faces(), 0.0);
       in_patch.assign(m.n_faces(), 0);
-      for (auto fh : m.faces()) update_box(fh);
       rebuild_tree();
     }
     evaluate_all();
