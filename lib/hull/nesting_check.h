@@ -101,13 +101,15 @@
 // Every decision is exact or relative to the geometry: the result does not change when both
 // meshes are translated by 1e6 or scaled by 1e-4 … 1e4, beyond the rounding such a map does to
 // the coordinates themselves. Work runs on `threads` worker threads; the report, first
-// offenders included, does not depend on the thread count.
+// offenders included, does not depend on the thread count. The algorithms are one file each
+// beside nesting_check.cpp (see there); the faces are searched through geom/face_bvh.h.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
 
+#include "core/cancellation.h"
 #include "mesh/raw_mesh.h"
 
 namespace silclip {
@@ -119,7 +121,10 @@ struct NestingOptions {
   std::uint64_t seed = 1;           // of the random samples
   bool test_inner_edges = true;     // (b)
   bool test_outer_edges = true;     // (c)
-  unsigned threads = 0;             // 0: hardware_concurrency, capped at 64
+  unsigned threads = 0;             // 0: all cores; never more than the machine's cores
+  // Set from another thread: every stage stops between chunks of its work (geom/parallel_for)
+  // and check_enclosure throws Cancelled. Null (every command-line use): never cancelled.
+  const CancelFlag* cancel = nullptr;
   // How (a) computes the winding number of `outer` at the points.
   //  kGeneralized: geom/winding_number.h (hierarchical); the points it flags near the surface
   //    are then decided exactly. Works for open meshes too.
@@ -187,7 +192,7 @@ struct NestingReport {
 
 // Does `outer` enclose `inner`? Both: positions x y z per vertex, triangles counter-clockwise
 // seen from outside (RawMesh's other fields are ignored). Throws InputError when an index is
-// out of range or a coordinate is not finite.
+// out of range or a coordinate is not finite, Cancelled when options.cancel is set.
 NestingReport check_enclosure(const RawMesh& outer, const RawMesh& inner,
                               const NestingOptions& options = {});
 
