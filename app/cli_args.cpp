@@ -113,14 +113,26 @@ namespace silclip {
 
 void parse_size_option(const CliArgs& a, int min_side, int* w, int* h) {
   if (!a.has("--size")) return;
-  int x = 0, y = 0;
-  char sep = 0, extra = 0;
-  if (std::sscanf(a.value("--size").c_str(), "%d%c%d%c", &x, &sep, &y, &extra) != 3 || (sep != 'x' && sep != 'X') ||
+  const std::string text = a.value("--size");
+  // Each side's digits are range-checked as a number before it becomes an int (sscanf's %d on
+  // a number beyond int is undefined behaviour).
+  auto side = [](const std::string& t, long long& out) {
+    if (t.empty() || t.size() > 9) return false;
+    out = 0;
+    for (char c : t) {
+      if (c < '0' || c > '9') return false;
+      out = out * 10 + (c - '0');
+    }
+    return true;
+  };
+  const std::size_t x_at = text.find_first_of("xX");
+  long long x = 0, y = 0;
+  if (x_at == std::string::npos || !side(text.substr(0, x_at), x) || !side(text.substr(x_at + 1), y) ||
       x < min_side || y < min_side || x > 16384 || y > 16384)
     throw InputError("--size expects WxH between " + std::to_string(min_side) + "x" + std::to_string(min_side) +
-                     " and 16384x16384, got '" + a.value("--size") + "'");
-  *w = x;
-  *h = y;
+                     " and 16384x16384, got '" + text + "'");
+  *w = static_cast<int>(x);
+  *h = static_cast<int>(y);
 }
 
 namespace {

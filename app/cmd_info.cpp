@@ -36,6 +36,7 @@ int cmd_info(const Args& argv) {
   opt.close_holes = a.flag("--close-holes");
   opt.split_vertices = a.flag("--split-vertices");
   opt.weld_epsilon = a.number("--weld-epsilon", 0.0, 0.0, 0.1);
+  opt.decode_textures = false;  // info reports a texture, it never uses its pixels
   const LoadedMesh lm = load_mesh(a.positional[0], opt);
   const MeshReport& r = lm.report;
   const TopologyReport& t = r.topology;
@@ -76,7 +77,7 @@ int cmd_info(const Args& argv) {
   j["bbox"] = {{"min", r.bbox.min}, {"max", r.bbox.max}, {"diagonal", r.bbox.diagonal()}};
   j["has_colors"] = lm.mesh.has_colors();
   j["has_texcoords"] = lm.mesh.has_texcoords();
-  j["texture"] = !lm.mesh.texture.empty() ? "embedded" : lm.mesh.texture_path;
+  j["texture"] = lm.mesh.texture.width > 0 ? "embedded" : lm.mesh.texture_path;
   j["time_s"] = r.time_s;
   j["peak_rss_mb"] = peak_rss_mb();
 

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <new>
+#include <stdexcept>
+#include <string>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -71,6 +73,92 @@ double peak_rss_mb() {
 
 namespace {
 
+// Each stderr error line, cleaned once here, whatever threw it: the message quotes paths, uris
+// and tokens from the input, which may hold anything. Line breaks (CR, LF, CR LF, and runs of
+// them) fold into one space, so it stays one line; every other control byte, C1 controls
+// included, and bytes that are not UTF-8 are written as \xHH, so no escape sequence reaches the
+// terminal; a quoted input ('...') longer than kMaxQuoted characters and any run of more than
+// kMaxToken characters without a space are cut with "..."; the whole line is cut at kMaxLine.
+constexpr std::size_t kMaxQuoted = 96, kMaxToken = 160, kMaxLine = 1000;
+
+std::string escape_bytes(const std::string& in) {
+  std::string out;
+  auto hex = [&out](unsigned char c) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "\\x%02x", c);
+    out += buf;
+  };
+  for (std::size_t i = 0; i < in.size();) {
+    const unsigned char c = static_cast<unsigned char>(in[i]);
+    if (c == '\n' || c == '\r') {
+      while (i < in.size() && (in[i] == '\n' || in[i] == '\r')) ++i;
+      if (!out.empty() && out.back() != ' ') out += ' ';
+      continue;
+    }
+    if (c == '\t') { out += ' '; ++i; continue; }
+    if (c < 0x20 || c == 0x7f) { hex(c); ++i; continue; }
+    if (c < 0x80) { out += static_cast<char>(c); ++i; continue; }
+    // A well-formed UTF-8 sequence, not an overlong form, a surrogate or a C1 control, is kept.
+    std::size_t n = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
+    bool ok = n > 0 && i + n <= in.size();
+    std::uint32_t cp = n == 2 ? c & 0x1f : n == 3 ? c & 0x0f : c & 0x07;
+    for (std::size_t k = 1; ok && k < n; ++k) {
+      const unsigned char d = static_cast<unsigned char>(in[i + k]);
+      ok = (d & 0xc0) == 0x80;
+      cp = cp << 6 | (d & 0x3f);
+    }
+    ok = ok && cp >= 0xa0 && !(cp >= 0xd800 && cp <= 0xdfff) && cp <= 0x10ffff &&
+         !(n == 3 && cp < 0x800) && !(n == 4 && cp < 0x10000);
+    if (!ok) { hex(c); ++i; continue; }
+    out.append(in, i, n);
+    i += n;
+  }
+  return out;
+}
+
+std::string cut_long_parts(const std::string& in) {
+  std::string out;
+  std::size_t run = 0;        // characters since the last space
+  bool quoted = false;
+  std::size_t quoted_len = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const char c = in[i];
+    // A quote opens after a space, '(' or '=' or at the start, and closes at the next quote.
+    if (c == '\'' && !quoted && (i == 0 || in[i - 1] == ' ' || in[i - 1] == '(' || in[i - 1] == '=')) {
+      quoted = true;
+      quoted_len = 0;
+    } else if (c == '\'' && quoted) {
+      quoted = false;
+    } else if (quoted && ++quoted_len > kMaxQuoted) {
+      // Skip to the closing quote (or the end) and say that something was cut.
+      std::size_t close = in.find('\'', i);
+      out += "...";
+      i = (close == std::string::npos ? in.size() : close) - 1;
+      quoted_len = 0;
+      continue;
+    }
+    if (c == ' ') run = 0;
+    else if (++run > kMaxToken) {
+      std::size_t space = in.find(' ', i);
+      out += "...";
+      i = (space == std::string::npos ? in.size() : space) - 1;
+      run = 0;
+      continue;
+    }
+    out += c;
+  }
+  if (out.size() > kMaxLine) {
+    std::size_t keep = kMaxLine;
+    while (keep > 0 && (static_cast<unsigned char>(out[keep]) & 0xc0) == 0x80) --keep;  // whole characters
+    out = out.substr(0, keep) + "...";
+  }
+  return out;
+}
+
+void print_error_line(const std::string& text) {
+  std::fprintf(stderr, "silclip: %s\n", cut_long_parts(escape_bytes(text)).c_str());
+}
+
 void print_help() {
   std::printf(
       "silclip — silhouette clipping (Sander, Gu, Gortler, Hoppe, Snyder, SIGGRAPH 2000)\n\n"
@@ -120,15 +208,20 @@ int main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const silclip::InputError& e) {
     silclip::drop_deferred_notices();
-    std::fprintf(stderr, "silclip: %s\n", e.what());
+    print_error_line(e.what());
     return 2;
   } catch (const std::bad_alloc&) {
     silclip::drop_deferred_notices();
-    std::fprintf(stderr, "silclip: out of memory (the input is too large for this machine)\n");
+    print_error_line("out of memory (the input is too large for this machine)");
+    return 2;
+  } catch (const std::length_error&) {
+    // A size beyond what a container can hold comes from a count in the input.
+    silclip::drop_deferred_notices();
+    print_error_line("a count in the input is too large to hold (a corrupt or hostile file?)");
     return 2;
   } catch (const std::exception& e) {
     silclip::print_deferred_notices();
-    std::fprintf(stderr, "silclip: internal error: %s (please report it)\n", e.what());
+    print_error_line(std::string("internal error: ") + e.what() + " (please report it)");
     return 1;
   }
 }

@@ -1,8 +1,19 @@
 // silclip — atomic output: every file the project writes goes through here.
 //
 // The content is written to a temporary name in the destination's own folder (so the rename
-// never crosses a file system), flushed, and renamed over the destination. A failure at any
-// point removes the temporary file and leaves an existing destination untouched.
+// never crosses a file system), flushed and fsync'ed, and renamed over the destination; the
+// folder is fsync'ed after the rename, so after a crash the destination is either the old file
+// or the whole new one. A failure at any point removes the temporary file and leaves an
+// existing destination untouched.
+//
+// A process killed mid-write (kill -9, a crash, power loss) cannot remove its temporary. So
+// temporaries are named ".tmp-<pid>-<counter>-<destination file name>", and every write of a
+// destination first removes the temporaries of the same file name in that folder whose <pid>
+// is not a live process: a stale one lasts until the next write of its destination, never
+// longer. A temporary of a live process is never touched (its write may be running); a pid
+// reused by an unrelated process only delays the removal. The folder probes of the command
+// line (".tmp-probe-<pid>-<k>") of dead processes go the same way. The scheme assumes the processes
+// writing a folder share one pid namespace (not containers writing one shared folder).
 #pragma once
 #include <functional>
 #include <string>

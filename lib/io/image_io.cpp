@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/bounded_file.h"
 #include "core/input_error.h"
 
 namespace silclip {
@@ -17,7 +18,7 @@ namespace {
 struct OiioPlugin {
   int (*can_write)(const char*) = nullptr;
   int (*write_rgba8)(const char*, int, int, const unsigned char*, char*, int) = nullptr;
-  int (*read_rgba8)(const char*, int*, int*, int*, unsigned char**, char*, int) = nullptr;
+  int (*read_rgba8)(const char*, long long, int*, int*, int*, unsigned char**, char*, int) = nullptr;
   void (*release)(void*) = nullptr;
   std::string error;
 };
@@ -47,7 +48,7 @@ const OiioPlugin& plugin() {
     }
     p.can_write = reinterpret_cast<int (*)(const char*)>(dlsym(handle, "silclip_oiio_can_write"));
     p.write_rgba8 = reinterpret_cast<decltype(p.write_rgba8)>(dlsym(handle, "silclip_oiio_write_rgba8"));
-    p.read_rgba8 = reinterpret_cast<decltype(p.read_rgba8)>(dlsym(handle, "silclip_oiio_read_rgba8"));
+    p.read_rgba8 = reinterpret_cast<decltype(p.read_rgba8)>(dlsym(handle, "silclip_oiio_read_rgba8_limited"));
     p.release = reinterpret_cast<void (*)(void*)>(dlsym(handle, "silclip_oiio_free"));
     if (!p.can_write || !p.write_rgba8 || !p.read_rgba8 || !p.release)
       p.error = "the image plugin libsilclip_oiio.so is incomplete; rebuild silclip";
@@ -88,14 +89,19 @@ void stage_image_rgba8(AtomicFileSet& set, const std::string& path, int w, int h
 }
 
 ImageRGBA8 read_image_rgba8(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
+  // A regular file within the cap before OpenImageIO opens it: a FIFO would block its open, a
+  // device feed it without end, a folder confuse it (core/bounded_file.h).
+  check_regular_file(path, FileRole{"image", kMaxImageFileBytes});
   const OiioPlugin& p = plugin();
   ImageRGBA8 img;
   unsigned char* pixels = nullptr;
   char err[512] = {0};
-  if (!p.read_rgba8(path.c_str(), &img.width, &img.height, &img.file_channels, &pixels, err, sizeof err))
-    throw InputError(path + ": not a readable image (" + std::string(err) + ")");
+  const int got = p.read_rgba8(path.c_str(), static_cast<long long>(kMaxImagePixels), &img.width, &img.height,
+                               &img.file_channels, &pixels, err, sizeof err);
+  if (got < 0)
+    throw InputError(path + ": image is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                     " pixels, more than the " + std::to_string(kMaxImagePixels) + " an image may have; scale it down");
+  if (got == 0) throw InputError(path + ": not a readable image (" + std::string(err) + ")");
   img.pixels.assign(pixels, pixels + static_cast<std::size_t>(img.width) * img.height * 4);
   p.release(pixels);
   return img;

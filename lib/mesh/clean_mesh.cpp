@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <string>
 #include <unordered_map>
@@ -65,10 +66,21 @@ std::vector<std::uint32_t> weld_map(const RawMesh& m, double eps) {
   std::unordered_multimap<unsigned long long, std::uint32_t> grid;
   grid.reserve(nv);
   const double eps2 = eps * eps;
+  // Cells are counted from the box's low corner, so a cell number is at most extent / eps,
+  // which clean_mesh keeps below 2^40 (kMinWeldEpsilon); the range is checked before the cast
+  // all the same (a double outside long long's range is undefined behaviour to convert).
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+  for (std::size_t v = 0; v < nv; ++v)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[3 * v + k]);
+  auto cell = [&](std::uint32_t v, int k) -> long long {
+    const double c = std::floor((p[3 * v + k] - lo[k]) / eps);
+    constexpr double kMaxCell = 4503599627370496.0;  // 2^52
+    return c >= 0 && c <= kMaxCell ? static_cast<long long>(c) : c < 0 ? 0 : static_cast<long long>(kMaxCell);
+  };
   for (std::uint32_t v = 0; v < nv; ++v) {
-    const long long cx = static_cast<long long>(std::floor(p[3 * v] / eps));
-    const long long cy = static_cast<long long>(std::floor(p[3 * v + 1] / eps));
-    const long long cz = static_cast<long long>(std::floor(p[3 * v + 2] / eps));
+    const long long cx = cell(v, 0);
+    const long long cy = cell(v, 1);
+    const long long cz = cell(v, 2);
     for (long long dx = -1; dx <= 1; ++dx)
       for (long long dy = -1; dy <= 1; ++dy)
         for (long long dz = -1; dz <= 1; ++dz) {
@@ -126,6 +138,16 @@ CleanReport clean_mesh(RawMesh& m, const CleanOptions& options) {
   r.unreferenced_vertices_removed = compact_vertices(m, referenced(m));
 
   double eps = 0;
+  if (!(options.weld_epsilon >= 0) || options.weld_epsilon > kMaxWeldEpsilon)
+    throw InputError("weld epsilon " + std::to_string(options.weld_epsilon) + " is outside [0, " +
+                     std::to_string(kMaxWeldEpsilon) + "]");
+  if (options.weld_epsilon > 0 && options.weld_epsilon < kMinWeldEpsilon) {
+    char text[64];
+    std::snprintf(text, sizeof text, "weld epsilon %g is below %g", options.weld_epsilon, kMinWeldEpsilon);
+    throw InputError(std::string(text) +
+                     " of the bounding-box diagonal, finer than coordinates can tell apart; use 0 to weld "
+                     "exactly coincident vertices only");
+  }
   if (options.weld_epsilon > 0) {
     double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (std::size_t v = 0; v < m.vertex_count(); ++v)

@@ -13,6 +13,12 @@
 
 namespace silclip {
 
+// The weld epsilon's range. Below kMinWeldEpsilon (2^-40 of the diagonal, about 9e-13) the
+// weld grid would need more than 2^40 cells per axis and doubles barely tell such points apart:
+// refused, with 0 (exact welding) as the remedy. Above kMaxWeldEpsilon everything welds.
+constexpr double kMinWeldEpsilon = 1e-12;
+constexpr double kMaxWeldEpsilon = 0.1;
+
 struct CleanOptions {
   double weld_epsilon = 0.0;  // relative to the bounding-box diagonal; 0 welds exact duplicates only
 };

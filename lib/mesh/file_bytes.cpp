@@ -2,11 +2,10 @@
 #include "mesh/file_bytes.h"
 
 #include <charconv>
-#include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <system_error>
 
+#include "core/bounded_file.h"
 #include "core/input_error.h"
 
 namespace silclip {
@@ -89,35 +88,7 @@ std::string quoted_token(std::string_view token) {
 std::string line_where(std::size_t line) { return "line " + std::to_string(line); }
 
 std::string read_file_bytes(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::file_status st = fs::status(path, ec);
-  if (st.type() == fs::file_type::not_found)
-    throw_input_error(path, "no such file", "", "check the path and the current directory");
-  if (ec) throw_input_error(path, "cannot access the file: " + ec.message(), "");
-  if (fs::is_directory(st)) throw_input_error(path, "is a folder, not a mesh file", "");
-  if (!fs::is_regular_file(st)) throw_input_error(path, "not a regular file", "");
-  std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw_input_error(path, "cannot read the file size: " + ec.message(), "");
-  if (size == 0) throw_input_error(path, "empty file", "");
-  if (size > kMaxMeshFileBytes)
-    throw_input_error(path, "file is " + std::to_string(size) + " bytes, more than the " +
-                                std::to_string(kMaxMeshFileBytes >> 30) + " GiB a mesh file may have",
-                      "");
-
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw_input_error(path, "cannot open for reading (permissions?)", "");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  std::size_t got = std::fread(bytes.data(), 1, bytes.size(), f);
-  // One more byte tells a file that grew while being read from one of the size found above.
-  char extra;
-  bool grew = got == bytes.size() && std::fread(&extra, 1, 1, f) == 1;
-  bool failed = std::ferror(f) != 0;
-  std::fclose(f);
-  if (failed) throw_input_error(path, "read error", "");
-  if (got != bytes.size() || grew)
-    throw_input_error(path, "the file changed size while it was being read", "", "read it again");
-  return bytes;
+  return read_regular_file(path, FileRole{"mesh file", kMaxMeshFileBytes});
 }
 
 bool parse_double(std::string_view token, double& out) {

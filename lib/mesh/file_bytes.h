@@ -16,8 +16,9 @@ namespace silclip {
 // The longest file a reader accepts. Larger files are refused before they are read.
 constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(4) << 30;  // 4 GiB
 
-// The whole file. Throws InputError for a missing or unreadable file, a folder, a file over
-// kMaxMeshFileBytes and an empty file.
+// The whole file, through core/bounded_file.h (regular files only, checked before any byte is
+// read). Throws InputError for a missing or unreadable file, a folder, a FIFO or device, a file
+// over kMaxMeshFileBytes and an empty file.
 std::string read_file_bytes(const std::string& path);
 
 // Throws InputError("<path>: <what> (<where>); <hint>"); where and hint are left out when empty.

@@ -23,7 +23,9 @@ LoadedMesh load_mesh(const std::string& model, const LoadOptions& options) {
   MeshReport& r = out.report;
   r.source = model;
   try {
-    out.mesh = is_builtin_model(model) ? make_builtin_model(model) : read_mesh_file(model);
+    ReadOptions ro;
+    ro.decode_textures = options.decode_textures;
+    out.mesh = is_builtin_model(model) ? make_builtin_model(model) : read_mesh_file(model, ro);
     r.polygons_triangulated = out.mesh.polygons_triangulated;
     r.clean = clean_mesh(out.mesh, CleanOptions{options.weld_epsilon});
   } catch (const InputError& e) {

@@ -21,6 +21,9 @@ struct LoadOptions {
   bool require_closed = false;  // the technique's commands need a closed surface
   bool split_vertices = false;  // give each fan at a non-manifold vertex its own copy
   double weld_epsilon = 0.0;    // see CleanOptions
+  // A glTF's embedded base-colour image is decoded only when true; a command that never uses
+  // the texture (info) passes false and gets its size alone (ReadOptions::decode_textures).
+  bool decode_textures = true;
 };
 
 struct MeshReport {

@@ -2,7 +2,24 @@
 // fans) of every mesh node of the default scene is read with its node transform applied;
 // accessors are bounds-checked against their buffers here, because a malformed accessor
 // would otherwise be read past the end of its buffer.
+//
+// A hostile file is bounded before tinygltf sees it and while it works:
+// - the document's nesting depth is checked on the raw bytes (kMaxJsonNesting), because the
+//   JSON parser recurses once per level and 20,000 nested arrays overflow the stack;
+// - every file the document names (buffers, images) is read through core/bounded_file.h by
+//   tinygltf's file-system callbacks: regular files only, a buffer file no longer than its
+//   declared byteLength is read, an image file within kMaxImageFileBytes;
+// - images are not decoded by tinygltf: the loader hook keeps their encoded bytes and reads
+//   only their header, and the base-colour image is decoded here, when the caller wants it
+//   (ReadOptions::decode_textures) and its pixel count is within kMaxImagePixels;
+// - accessor bounds are checked without overflow (counts against (length - offset) / stride);
+// - the node walk has a visit budget (kMaxGltfNodeVisits) and the instanced vertices and
+//   indices a budget tied to the buffers' size, since a node may list a child many times;
+// - exceptions from tinygltf or the standard library become InputError.
+#include <stb_image.h>
 #include <tiny_gltf.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -10,7 +27,11 @@
 #include <cstring>
 #include <filesystem>
 
+#include <map>
+
+#include "core/bounded_file.h"
 #include "core/input_error.h"
+#include "mesh/file_bytes.h"
 #include "mesh/read_mesh.h"
 
 namespace silclip {
@@ -112,21 +133,107 @@ AccessorView view_accessor(const std::string& path, const tinygltf::Model& model
   const auto& buf = model.buffers[bv.buffer].data;
   const std::size_t elem = static_cast<std::size_t>(csize) * v.components;
   v.stride = bv.byteStride ? bv.byteStride : elem;
-  // The last byte read must lie inside both the buffer view and the buffer.
-  const std::size_t need = v.count == 0 ? 0 : acc.byteOffset + (v.count - 1) * v.stride + elem;
-  if (bv.byteOffset > buf.size() || bv.byteLength > buf.size() - bv.byteOffset || need > bv.byteLength)
+  // The last byte read must lie inside both the buffer view and the buffer. Every quantity may
+  // come from the file as anything up to 2^64 - 1, so nothing is added or multiplied before it
+  // is known not to wrap: offsets against lengths first, then the count against what is left
+  // divided by the stride.
+  const auto past_end = [&] {
     throw InputError(path + ": " + what + " accessor " + std::to_string(index) +
                      " reads past the end of its buffer (truncated or corrupt file)");
+  };
+  if (bv.byteOffset > buf.size() || bv.byteLength > buf.size() - bv.byteOffset) past_end();
+  if (acc.byteOffset > bv.byteLength) past_end();
+  const std::size_t avail = bv.byteLength - acc.byteOffset;
+  if (v.count > 0 && (avail < elem || (v.count - 1) > (avail - elem) / v.stride)) past_end();
   v.data = buf.data() + bv.byteOffset + acc.byteOffset;
   return v;
+}
+
+// What the file-system callbacks and the image hook share with the reader.
+struct LoadContext {
+  std::string path;  // the glTF file, for messages
+  // Declared byteLength of every external buffer, by the paths tinygltf asks for it under.
+  std::map<std::string, std::uint64_t> buffer_lengths;
+  std::string refusal;  // the first file refused by a callback, as an InputError message
+  struct EncodedImage {
+    std::vector<unsigned char> bytes;
+    int width = 0, height = 0, channels = 0;  // from the header; 0 when stb cannot read it
+  };
+  std::map<int, EncodedImage> images;
+};
+
+bool file_exists_cb(const std::string& abs_filename, void*) { return path_exists(abs_filename); }
+
+std::string expand_file_path_cb(const std::string& filepath, void*) { return filepath; }
+
+bool read_whole_file_cb(std::vector<unsigned char>* out, std::string* err, const std::string& filepath,
+                        void* user) {
+  auto* ctx = static_cast<LoadContext*>(user);
+  try {
+    auto it = ctx->buffer_lengths.find(filepath);
+    std::string bytes;
+    if (it != ctx->buffer_lengths.end()) {
+      // tinygltf wants exactly byteLength bytes: a longer file (a sparse 3 GB one behind 72
+      // declared bytes) is refused before reading, not read to be compared.
+      const std::uint64_t size = check_regular_file(filepath, FileRole{"glTF buffer file", kMaxBufferFileBytes});
+      if (size != it->second)
+        throw InputError(filepath + ": glTF buffer file is " + byte_size_phrase(size) + " but " + ctx->path +
+                         " declares " + std::to_string(it->second) + " bytes");
+      bytes = read_regular_file(filepath, FileRole{"glTF buffer file", kMaxBufferFileBytes});
+    } else {
+      bytes = read_regular_file(filepath, FileRole{"glTF image file", kMaxImageFileBytes});
+    }
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const std::exception& e) {  // InputError, or bad_alloc for a file this machine cannot hold
+    if (ctx->refusal.empty()) ctx->refusal = e.what();
+    if (err) *err = e.what();
+    return false;
+  }
+}
+
+bool write_whole_file_cb(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "writing is not supported here";
+  return false;
+}
+
+// Keeps the encoded bytes and reads only the header: an image is decoded when it is used.
+bool load_image_cb(tinygltf::Image* image, const int image_idx, std::string*, std::string*, int, int,
+                   const unsigned char* bytes, int size, void* user) {
+  auto* ctx = static_cast<LoadContext*>(user);
+  if (!bytes || size <= 0) return true;
+  LoadContext::EncodedImage& e = ctx->images[image_idx];
+  e.bytes.assign(bytes, bytes + size);
+  int w = 0, h = 0, c = 0;
+  if (stbi_info_from_memory(bytes, size, &w, &h, &c) && w > 0 && h > 0 && c > 0) {
+    e.width = w;
+    e.height = h;
+    e.channels = c;
+    image->width = w;
+    image->height = h;
+    image->component = c;
+    image->bits = 8;
+  }
+  return true;
 }
 
 struct Reader {
   std::string path;
   const tinygltf::Model& model;
+  LoadContext& ctx;
+  ReadOptions options;
   RawMesh mesh;
   bool want_uv = false, want_color = false, want_normal = false;
   std::size_t triangle_primitives = 0;
+  std::uint64_t visits = 0;
+  std::uint64_t elements = 0, element_budget = 0;  // instanced vertices + indices
+
+  void charge(std::uint64_t n) {
+    elements += n;
+    if (elements > element_budget)
+      throw InputError(path + ": the scene instances more than " + std::to_string(element_budget) +
+                       " vertices and indices (a node hierarchy that lists the same child many times?)");
+  }
 
   void primitive(const tinygltf::Primitive& prim, const Mat4& m) {
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
@@ -138,6 +245,7 @@ struct Reader {
     AccessorView pos = view_accessor(path, model, pos_it->second, "POSITION");
     if (pos.components != 3) throw InputError(path + ": POSITION is not a 3-vector");
     ++triangle_primitives;
+    charge(pos.count);
     const std::size_t base = mesh.vertex_count();
     for (std::size_t i = 0; i < pos.count; ++i) {
       const double x = pos.get(i, 0), y = pos.get(i, 1), z = pos.get(i, 2);
@@ -168,6 +276,7 @@ struct Reader {
       AccessorView ia = view_accessor(path, model, prim.indices, "index");
       if (ia.components != 1 || ia.type == TINYGLTF_COMPONENT_TYPE_FLOAT)
         throw InputError(path + ": indices are not scalar integers");
+      charge(ia.count);
       idx.resize(ia.count);
       for (std::size_t i = 0; i < ia.count; ++i) {
         const double v = ia.get(i, 0);
@@ -228,11 +337,29 @@ struct Reader {
     const int src = model.textures[tex].source;
     if (src < 0 || src >= static_cast<int>(model.images.size())) return;
     const tinygltf::Image& img = model.images[src];
-    if (!img.image.empty() && img.bits == 8 && img.component >= 1 && img.component <= 4) {
-      mesh.texture.width = img.width;
-      mesh.texture.height = img.height;
-      mesh.texture.channels = img.component;
-      mesh.texture.pixels = img.image;
+    auto enc = ctx.images.find(src);
+    if (enc != ctx.images.end() && enc->second.width > 0) {
+      const LoadContext::EncodedImage& e = enc->second;
+      const int channels = std::min(std::max(e.channels, 1), 4);
+      mesh.texture.width = e.width;
+      mesh.texture.height = e.height;
+      mesh.texture.channels = channels;
+      if (!options.decode_textures) return;  // the size is known, the pixels are not needed
+      const std::uint64_t pixels = std::uint64_t(e.width) * std::uint64_t(e.height);
+      if (pixels > kMaxImagePixels)
+        throw InputError(path + ": image " + std::to_string(src) + " is " + std::to_string(e.width) + "x" +
+                         std::to_string(e.height) + " pixels, more than the " + std::to_string(kMaxImagePixels) +
+                         " a texture may have; scale it down");
+      int w = 0, h = 0, c = 0;
+      stbi_uc* px = stbi_load_from_memory(e.bytes.data(), static_cast<int>(e.bytes.size()), &w, &h, &c, channels);
+      if (!px || w != e.width || h != e.height) {
+        if (px) stbi_image_free(px);
+        const char* why = stbi_failure_reason();
+        throw InputError(path + ": image " + std::to_string(src) + " cannot be decoded (" +
+                         (why ? why : "corrupt data") + ")");
+      }
+      mesh.texture.pixels.assign(px, px + std::size_t(w) * std::size_t(h) * std::size_t(channels));
+      stbi_image_free(px);
     } else if (!img.uri.empty() && img.uri.rfind("data:", 0) != 0) {
       mesh.texture_path = (std::filesystem::path(path).parent_path() / img.uri).string();
     }
@@ -241,7 +368,12 @@ struct Reader {
   void node(int index, const Mat4& parent, int depth) {
     if (index < 0 || index >= static_cast<int>(model.nodes.size()))
       throw InputError(path + ": node " + std::to_string(index) + " does not exist");
-    if (depth > 256) throw InputError(path + ": the node hierarchy is cyclic or too deep");
+    if (depth > kMaxGltfNodeDepth) throw InputError(path + ": the node hierarchy is cyclic or too deep");
+    // The depth limit does not bound the walk: 40 nodes that each list the next one twice make
+    // 2^40 visits. The budget does.
+    if (++visits > kMaxGltfNodeVisits)
+      throw InputError(path + ": the node hierarchy makes more than " + std::to_string(kMaxGltfNodeVisits) +
+                       " node visits (a node listed as a child many times?)");
     const tinygltf::Node& n = model.nodes[index];
     const Mat4 m = multiply(parent, node_matrix(n));
     if (n.mesh >= 0) {
@@ -253,26 +385,128 @@ struct Reader {
   }
 };
 
-}  // namespace
 
-RawMesh read_gltf(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw InputError(path + ": cannot read (" + ec.message() + ")");
-  if (size == 0) throw InputError(path + ": empty file");
+// The deepest nesting of arrays and objects in the JSON text, strings skipped; stops counting at
+// limit + 1.
+std::size_t json_nesting(const char* p, std::size_t n, std::size_t limit) {
+  std::size_t depth = 0, deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = p[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > deepest && (deepest = depth) > limit) return deepest;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// tinygltf's urldecode: '+' is a space, %XY a byte.
+std::string url_decode(const std::string& s) {
+  auto hex = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return 0;
+  };
+  std::string r;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '+') r += ' ';
+    else if (s[i] == '%' && s.size() > i + 2) r += static_cast<char>(hex(s[i + 1]) << 4 | hex(s[i + 2])), i += 2;
+    else r += s[i];
+  }
+  return r;
+}
+
+std::string join_path(const std::string& a, const std::string& b) {
+  if (a.empty()) return b;
+  return a.back() == '/' ? a + b : a + "/" + b;
+}
+
+// The declared byteLength of each external buffer, under both paths tinygltf looks for it at.
+void collect_buffer_lengths(const char* json, std::size_t n, const std::string& base_dir, LoadContext& ctx) {
+  const nlohmann::json doc = nlohmann::json::parse(json, json + n, nullptr, /*allow_exceptions=*/false);
+  if (!doc.is_object()) return;
+  auto it = doc.find("buffers");
+  if (it == doc.end() || !it->is_array()) return;
+  for (const auto& b : *it) {
+    if (!b.is_object()) continue;
+    auto uri = b.find("uri"), len = b.find("byteLength");
+    if (uri == b.end() || !uri->is_string() || len == b.end() || !len->is_number_unsigned()) continue;
+    const std::string u = uri->get<std::string>();
+    if (u.rfind("data:", 0) == 0) continue;
+    const std::uint64_t bytes = len->get<std::uint64_t>();
+    for (const std::string& dir : {base_dir, std::string(".")}) {
+      auto [slot, fresh] = ctx.buffer_lengths.emplace(join_path(dir, url_decode(u)), bytes);
+      if (!fresh && slot->second != bytes)
+        throw InputError(ctx.path + ": buffer file " + quoted_token(u) + " is declared with two lengths");
+    }
+  }
+}
+
+// The first line of a tinygltf message, cut to a length fit for one line of stderr.
+std::string first_line_of(const std::string& err) {
+  std::string first = err.substr(0, err.find('\n'));
+  if (first.size() > 160) first = first.substr(0, 157) + "...";
+  return first;
+}
+
+RawMesh read_gltf_bytes(const std::string& path, const std::string& bytes, bool binary, const ReadOptions& options) {
+  if (bytes.size() > 0xffffffffu)
+    throw InputError(path + ": a glTF file may have at most 4 GiB - 1 bytes");
+  LoadContext ctx;
+  ctx.path = path;
+  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  // The JSON text: the whole .gltf, or a GLB's first chunk.
+  const char* json = bytes.data();
+  std::size_t json_size = bytes.size();
+  if (binary) {
+    json_size = 0;
+    if (bytes.size() >= 20) {
+      const auto* u = reinterpret_cast<const unsigned char*>(bytes.data());
+      const std::uint32_t chunk = load_u32(u + 12, false), type = load_u32(u + 16, false);
+      if (type == 0x4E4F534Au && chunk <= bytes.size() - 20) {
+        json = bytes.data() + 20;
+        json_size = chunk;
+      }
+    }
+  }
+  if (json_nesting(json, json_size, kMaxJsonNesting) > kMaxJsonNesting)
+    throw InputError(path + ": the JSON nests arrays and objects more than " + std::to_string(kMaxJsonNesting) +
+                     " deep; not a glTF document");
+  collect_buffer_lengths(json, json_size, base_dir, ctx);
+
   tinygltf::TinyGLTF loader;
+  tinygltf::FsCallbacks fs{};
+  fs.FileExists = file_exists_cb;
+  fs.ExpandFilePath = expand_file_path_cb;
+  fs.ReadWholeFile = read_whole_file_cb;
+  fs.WriteWholeFile = write_whole_file_cb;
+  fs.user_data = &ctx;
+  loader.SetFsCallbacks(fs);
+  loader.SetImageLoader(load_image_cb, &ctx);
   tinygltf::Model model;
   std::string err, warn;
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  const bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           static_cast<unsigned>(bytes.size()), base_dir)
+             : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()),
+                                          base_dir);
+  if (!ctx.refusal.empty()) throw InputError(ctx.refusal);
   if (!ok) {
-    std::string first = err.substr(0, err.find('\n'));
+    const std::string first = first_line_of(err);
     throw InputError(path + ": not a readable glTF file" + (first.empty() ? "" : " (" + first + ")"));
   }
-  Reader r{path, model, {}};
+  std::uint64_t buffer_bytes = 0;
+  for (const auto& b : model.buffers) buffer_bytes += b.data.size();
+  Reader r{path, model, ctx, options, {}};
+  r.element_budget = kMinGltfElementBudget + buffer_bytes;
   if (!model.scenes.empty()) {
     const int s = model.defaultScene >= 0 && model.defaultScene < static_cast<int>(model.scenes.size())
                       ? model.defaultScene : 0;
@@ -289,6 +523,26 @@ RawMesh read_gltf(const std::string& path) {
   if (r.triangle_primitives == 0 || r.mesh.triangles.empty())
     throw InputError(path + ": the glTF has no triangles (only points or lines, or no mesh nodes)");
   return std::move(r.mesh);
+}
+
+}  // namespace
+
+RawMesh read_gltf(const std::string& path, const ReadOptions& options) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string bytes = read_file_bytes(path);
+  try {
+    return read_gltf_bytes(path, bytes, ext == ".glb", options);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::length_error&) {
+    throw InputError(path + ": a count in the glTF is too large to hold");
+  } catch (const std::exception& e) {
+    // tinygltf throws for some malformed files (a GLB buffer of byteLength 0: std::out_of_range).
+    throw InputError(path + ": not a readable glTF file (" + first_line_of(e.what()) + ")");
+  }
 }
 
 }  // namespace silclip

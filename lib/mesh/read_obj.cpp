@@ -1,6 +1,8 @@
 // OBJ through tinyobjloader (double precision build), behind the checks it does not make:
 // tinyobjloader reads "nan" as 0, drops faces with fewer than three corners with a warning
-// and accepts indices past the vertex list, so each of those is caught here.
+// and accepts indices past the vertex list, so each of those is caught here. The OBJ and its
+// material libraries (mtllib) are read through core/bounded_file.h: regular files only,
+// size-capped, so an mtllib naming a FIFO, /dev/zero or a folder is refused, not waited on.
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
@@ -8,10 +10,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "core/bounded_file.h"
 #include "core/input_error.h"
+#include "mesh/file_bytes.h"
 #include "mesh/read_mesh.h"
 
 namespace silclip {
@@ -50,15 +53,39 @@ std::vector<double> parse_vertex_lines(const std::string& path, const std::strin
   return out;
 }
 
+// Material libraries through the bounded reader. A missing library is a warning, as in
+// tinyobjloader; one that is not a regular file, or too large, is a refusal, kept for read_obj
+// to throw once tinyobjloader returns.
+class BoundedMaterialReader : public tinyobj::MaterialReader {
+ public:
+  explicit BoundedMaterialReader(std::string base_dir) : base_dir_(std::move(base_dir)) {}
+  bool operator()(const std::string& mat_id, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* mat_map, std::string* warn, std::string* err) override {
+    const std::string file = base_dir_ + mat_id;
+    if (!path_exists(file)) {
+      if (warn) *warn += "Material file [ " + mat_id + " ] not found\n";
+      return false;
+    }
+    try {
+      std::istringstream in(read_regular_file(file, FileRole{"OBJ material library", kMaxMaterialFileBytes, true}));
+      tinyobj::LoadMtl(mat_map, materials, &in, warn, err);
+      return true;
+    } catch (const std::exception& e) {
+      if (refusal.empty()) refusal = e.what();
+      if (err) *err += std::string(e.what()) + "\n";
+      return false;
+    }
+  }
+  std::string refusal;
+
+ private:
+  std::string base_dir_;
+};
+
 }  // namespace
 
 RawMesh read_obj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open for reading");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  if (text.empty()) throw InputError(path + ": empty file");
+  const std::string text = read_file_bytes(path);
   if (std::memchr(text.data(), '\0', text.size()))
     throw InputError(path + ": not a text OBJ file (contains NUL bytes)");
   std::vector<double> exact_positions = parse_vertex_lines(path, text);
@@ -69,12 +96,13 @@ RawMesh read_obj(const std::string& path) {
   std::string warn, err;
   std::string base_dir = std::filesystem::path(path).parent_path().string();
   if (!base_dir.empty()) base_dir += "/";
-  tinyobj::MaterialFileReader material_reader(base_dir);
+  BoundedMaterialReader material_reader(base_dir);
   std::istringstream stream(text);
   // No triangulation by tinyobjloader: polygons are fanned below so that corner attributes stay
   // in step with the corners and the count is reported.
   bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, &material_reader,
                              /*triangulate=*/false, /*default_vcols_fallback=*/false);
+  if (!material_reader.refusal.empty()) throw InputError(material_reader.refusal);
   if (!ok) {
     std::string first = err.substr(0, err.find('\n'));
     throw InputError(path + ": not a readable OBJ file" + (first.empty() ? "" : " (" + first + ")"));

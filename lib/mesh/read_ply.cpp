@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <unordered_set>
 #include <vector>
 
 #include "mesh/file_bytes.h"
@@ -135,6 +136,7 @@ PlyHeader parse_header(const std::string& path, const std::string& bytes) {
     throw_input_error(path, what, "header " + line_where(lc.line), hint);
   };
   bool ended = false;
+  std::unordered_set<std::string> element_names;
   while (lc.next(line)) {
     TokenCursor tc(line);
     if (!tc.next(tok)) continue;  // blank header line
@@ -174,8 +176,8 @@ PlyHeader parse_header(const std::string& path, const std::string& bytes) {
       e.line = lc.line;
       if (!parse_uint64(count, e.count))
         fail("element count " + quoted_token(count) + " is not a non-negative integer");
-      for (const PlyElement& other : h.elements)
-        if (other.name == e.name) fail("a second element " + quoted_token(name));
+      // A set, not a scan of the elements so far: a header of 200,000 elements stays linear.
+      if (!element_names.insert(e.name).second) fail("a second element " + quoted_token(name));
       h.elements.push_back(std::move(e));
       continue;
     }

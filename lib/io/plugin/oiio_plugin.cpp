@@ -57,18 +57,24 @@ int silclip_oiio_write_rgba8(const char* path, int w, int h, const unsigned char
 }
 
 // Reads an image as 8-bit RGBA (grey and RGB expanded, alpha 255 when absent). *pixels is
-// malloc'd; free it with silclip_oiio_free. Returns 1, or 0 with a message in err.
-int silclip_oiio_read_rgba8(const char* path, int* w, int* h, int* file_channels, unsigned char** pixels,
-                            char* err, int errlen) {
+// malloc'd; free it with silclip_oiio_free. The size comes from the file's header (the spec),
+// before any pixel is read: an image of more than max_pixels pixels returns -1 with *w and *h
+// set and nothing allocated. Returns 1, or 0 with a message in err.
+int silclip_oiio_read_rgba8_limited(const char* path, long long max_pixels, int* w, int* h, int* file_channels,
+                                    unsigned char** pixels, char* err, int errlen) {
   // Straight alpha in, straight alpha out: no premultiplication on the way.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) return set_error(err, errlen, OIIO::geterror()), 0;
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
-      static_cast<long long>(spec.width) * spec.height > (1LL << 28))
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.nchannels > 64 || spec.depth > 1)
     return set_error(err, errlen, "unsupported image size"), 0;
+  if (static_cast<long long>(spec.width) * spec.height > max_pixels) {
+    *w = spec.width;
+    *h = spec.height;
+    return -1;
+  }
   const int nc = spec.nchannels;
   const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
   unsigned char* src = static_cast<unsigned char*>(std::malloc(n * nc));
