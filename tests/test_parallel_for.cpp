@@ -130,3 +130,43 @@ TEST(ParallelFor, NotCancelledWhenEveryChunkRan) {
 }
 
 }  // namespace
+
+// Every parallel stage of the library takes the same flag: set, each call throws Cancelled.
+#include "bake/bake_maps.h"
+#include "geom/winding_number.h"
+#include "hull/nesting_check.h"
+#include "mesh/builtin_models.h"
+#include "mesh/self_intersections.h"
+
+namespace {
+
+TEST(ParallelFor, EveryParallelStageCanBeCancelled) {
+  const silclip::RawMesh fine = silclip::make_icosphere(5);
+  silclip::RawMesh coarse = silclip::make_icosphere(2);
+  for (double& x : coarse.positions) x *= 1.1;
+  silclip::CancelFlag cancel{true};
+
+  silclip::NestingOptions nesting;
+  nesting.cancel = &cancel;
+  EXPECT_THROW(silclip::check_enclosure(coarse, fine, nesting), silclip::Cancelled);
+  nesting.cancel = nullptr;
+  EXPECT_TRUE(silclip::check_enclosure(coarse, fine, nesting).nested());
+
+  silclip::BakeOptions bake;
+  bake.texels_per_face = 16;
+  bake.cancel = &cancel;
+  EXPECT_THROW(silclip::bake_maps(fine, coarse, bake), silclip::Cancelled);
+
+  silclip::WindingNumberOptions winding;
+  winding.cancel = &cancel;
+  std::vector<double> w(fine.vertex_count());
+  EXPECT_THROW(silclip::winding_numbers(coarse.positions.data(), coarse.triangles.data(), coarse.face_count(),
+                                        fine.positions.data(), fine.vertex_count(), w.data(), nullptr, winding),
+               silclip::Cancelled);
+
+  EXPECT_THROW(silclip::find_self_intersections(fine.positions.data(), fine.vertex_count(), fine.triangles.data(),
+                                                fine.face_count(), SIZE_MAX, &cancel),
+               silclip::Cancelled);
+}
+
+}  // namespace

@@ -75,11 +75,12 @@ void cancel_edges(std::vector<DirectedEdge>& edges) {
 class Hierarchy {
  public:
   Hierarchy(const double* positions, const std::uint32_t* triangles, std::size_t face_count,
-            unsigned threads)
+            unsigned threads, const CancelFlag* cancel)
       : positions_(positions), triangles_(triangles) {
     FaceBvhOptions options;
     options.leaf_size = kLeafFaces;
     options.threads = threads;
+    options.cancel = cancel;
     tree_.build(positions, triangles, face_count, options);
     caps_.resize(tree_.node_count());
     std::vector<DirectedEdge> boundary;
@@ -207,7 +208,7 @@ void winding_numbers(const double* positions, const std::uint32_t* triangles,
   parallel.cancel = options.cancel;
   std::optional<Hierarchy> tree;  // none: brute force
   if (options.hierarchical && face_count > kLeafFaces)
-    tree.emplace(positions, triangles, face_count, options.threads);
+    tree.emplace(positions, triangles, face_count, options.threads, options.cancel);
 
   parallel_for(query_count, parallel, [&](std::size_t i) {
     bool near = false;
