@@ -8,13 +8,14 @@
 //
 // Build: boxes are the exact min and max of each face's corner coordinates (FaceBvh, double),
 // so a box query is an exact filter; FaceBvhF stores them in float rounded outward, half the
-// memory, a conservative filter (a superset) for callers with an exact test behind it. A node of more than `leaf_size` faces is split at the median (its
-// first half gets floor(count / 2) faces) of the face-box centres along the longest axis of the
-// centres' box (the lowest axis on a tie), ties in the centre broken by the face id: the tree is
-// a function of the boxes alone, and its depth is about log2(n / leaf_size) whatever the face
-// sizes (one huge face among many tiny ones costs one wide query, not a deep tree). Upper levels are built one level at a time with every node of a level in
-// parallel, then the subtrees below them in parallel (geom/parallel_for); the result does not
-// depend on the thread count.
+// memory, a conservative filter (a superset) for callers with an exact test behind it. A node
+// of more than `leaf_size` faces is split at the median (its first half gets floor(count / 2)
+// faces) of the face-box centres along the longest axis of the centres' box (the lowest axis
+// on a tie), ties in the centre broken by the face id: the tree is a function of the boxes
+// alone, and its depth is about log2(n / leaf_size) whatever the face sizes (one huge face
+// among many tiny ones costs one wide query, not a deep tree). Upper levels are built one level
+// at a time with every node of a level in parallel, then the subtrees below them in parallel
+// (geom/parallel_for); the result does not depend on the thread count.
 // Layout: flat arrays, nodes in depth-first order — an inner node's first child is the next
 // node, `first` is its second child; a leaf owns slots [first, first + count) of the leaf
 // order, in which the faces' ids and boxes are stored. Per-node side data lives in the caller's
@@ -28,8 +29,8 @@
 // By hand, not Embree: Embree's trees are float, opaque (no per-node data, no exact box or
 // padded-segment filter, no single-face refit); the bake keeps Embree for its rays and points.
 #pragma once
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
