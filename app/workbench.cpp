@@ -116,8 +116,8 @@ struct App {
   // Files dropped on the window (GLFW's drop callback): the last one is opened next frame.
   std::vector<std::string> dropped;
   // Sessions replaced while a job of theirs still runs: every job cancelled, kept until the jobs
-  // have ended (the build within a step, a bake or nesting check at its boundary at the
-  // latest), then freed; nothing waits for them.
+  // have ended (the build within a step, a bake or nesting check within a chunk of its work),
+  // then freed; nothing waits for them.
   std::vector<std::unique_ptr<Session>> retired;
   // A job of the current or a replaced session still runs: freeing them would wait for it.
   bool sessions_working() const {
@@ -441,9 +441,8 @@ void select_tab(App& app, const std::string& panel) {
   }
 }
 
-// Leaves the process while a job still runs after it was cancelled (a bake or a nesting check
-// ends at its boundary at the latest; nothing a job makes would be kept): `message` (if any) as
-// the one line of a failure.
+// Leaves the process while a job still runs after it was cancelled (nothing a job makes would be
+// kept): `message` (if any) as the one line of a failure.
 [[noreturn]] void leave_now(const char* message) {
   if (message) std::fprintf(stderr, "silclip: %s\n", message);
   std::fflush(nullptr);
@@ -599,7 +598,7 @@ int run_workbench(const WorkbenchOptions& o) {
       glfwSetDropCallback(win, nullptr);
       // Closed while hulls, a forest, a bake or a nesting check are still running (the layout
       // is saved above): every job is cancelled; one still running after a short grace (a
-      // builder finishing its step, a bake at its boundary) is not waited for.
+      // builder finishing its step, a bake finishing its chunk) is not waited for.
       app.finish_export();  // a fraction of a second: the file asked for is written
       app.cancel_sessions();
       for (int i = 0; i < 20 && app.sessions_working(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));

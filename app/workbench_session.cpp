@@ -198,8 +198,9 @@ void Session::request_nesting_check() {
   const bool inner = level_ < 0;
   nesting_job_.start([coarse, original, inner](const CancelFlag& cancel, JobProgress& progress) {
     progress.set(0.0, inner ? "checking that the original encloses the hull" : "checking that the hull encloses the original");
-    NestingReport r = inner ? check_enclosure(*original, *coarse) : check_enclosure(*coarse, *original);
-    throw_if_cancelled(&cancel);  // a report asked for no more is dropped here
+    NestingOptions no;
+    no.cancel = &cancel;  // every stage stops between chunks of its work
+    NestingReport r = inner ? check_enclosure(*original, *coarse, no) : check_enclosure(*coarse, *original, no);
     progress.set(1.0);
     return r;
   });
@@ -258,8 +259,8 @@ void Session::request_bake(bool again) {
     BakeOptions bo;
     bo.texels_per_face = texels;
     use_texture(*texture, &bo);
+    bo.cancel = &cancel;  // stops between its stages and chunks of the sampling
     BakeResult r = bake_maps(*original, *coarse, bo);
-    throw_if_cancelled(&cancel);  // a bake asked for no more is dropped here
     progress.set(1.0);
     return r;
   });

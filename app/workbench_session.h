@@ -10,9 +10,10 @@
 // level it leaves.
 //
 // Every job can be cancelled (cancel_build, cancel_bake, cancel_nesting_check, cancel for all of
-// them): the build stops within a step of the hull or forest builder; the bake and the nesting
-// check stop at their boundary at the latest (their result is dropped). Nothing here waits for a
-// job: poll() collects the ones that have ended.
+// them): the build stops within a step of the hull or forest builder, the bake and the nesting
+// check between chunks of their work (each lib call takes the job's CancelFlag); a result that
+// comes anyway is dropped (background_job.h). Nothing here waits for a job: poll() collects the
+// ones that have ended.
 //
 // Threads: a job's worker touches only its inputs (the original, a copy of the coarse level) and
 // its result, which poll() takes; everything else (scene, level, bake in use) is main-thread state.
@@ -55,7 +56,7 @@ class Session {
   void start();
   // Cancels every job of the session (a model being replaced, the window closing): the build
   // stops within a step and the stage becomes Failed ("cancelled"); a bake or a nesting check
-  // is dropped. Returns at once.
+  // stops within a chunk of its work and is dropped. Returns at once.
   void cancel();
   // Frees the GL objects (context current); the destructor touches no GL.
   void release_gl();
