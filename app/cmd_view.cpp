@@ -77,7 +77,7 @@ int cmd_view(const Args& argv) {
   o.frames = a.integer("--frames", o.screenshot.empty() ? 0 : 3, 1, 1000000);
   o.scale = static_cast<float>(a.number("--scale", 0.0, 0.5, 4.0));
   o.panel = a.value("--panel");
-  o.node = a.integer("--node", -1, -1, std::numeric_limits<int>::max());  // ViewState keeps an int
+  o.node = a.integer("--node", -1, -1, std::numeric_limits<int>::max());  // SharedView keeps an int
   o.verify = a.flag("--verify");
   if (a.has("--geometry")) {
     if (a.has("--screenshot")) throw InputError("--geometry is for an interactive window, not with --screenshot");
