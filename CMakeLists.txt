@@ -9,6 +9,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 option(SILCLIP_TESTS "Build the GoogleTest suite" ON)
 option(SILCLIP_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Hostile-input checking (docs/hostile_input.md): SILCLIP_SANITIZE builds everything with ASan
+# and UBSan (scripts/sanitize.sh); SILCLIP_FUZZ adds the libFuzzer targets of fuzz/ (clang, with
+# the sanitizers; scripts/fuzz.sh). Both default OFF: the normal build is unchanged.
+option(SILCLIP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SILCLIP_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(SILCLIP_SANITIZE OR SILCLIP_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SILCLIP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Every executable lands in BUILD/bin, whatever BUILD is.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -77,6 +89,10 @@ target_link_libraries(silclip PRIVATE silclip_render silclip_ui silclip_core glf
 if(SILCLIP_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(SILCLIP_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- benchmarks (Google Benchmark): performance goals are measured here, never in tests ----

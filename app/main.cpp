@@ -14,63 +14,6 @@
 #include "mesh/load_mesh.h"
 #include "core/input_error.h"
 
-namespace silclip {
-
-const std::vector<CommandInfo>& commands() {
-  static const std::vector<CommandInfo> list = {
-      {"view", "the desktop application (the default command)", kViewHelp, cmd_view},
-      {"info", "counts and validation of a mesh", kInfoHelp, cmd_info},
-      {"hull", "the progressive hull with N faces (outer or inner)", kHullHelp, cmd_hull},
-      {"silhouette", "the anchored-cone forest: extraction statistics against brute force", kSilhouetteHelp,
-       cmd_silhouette},
-      {"bake", "normal and colour maps over the coarse hull's atlas", kBakeHelp, cmd_bake},
-      {"export", "the coarse hull with its baked maps as binary glTF (.glb)", kExportHelp, cmd_export},
-      {"bench", "the paper's Tables 1 and 2 and the speed-against-error report", kBenchHelp, cmd_bench},
-      {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderHelp,
-       cmd_render},
-      {"ui-demo", "the UI toolkit's widgets in docked panels (or --screenshot FILE.png)", kUiDemoHelp, cmd_ui_demo},
-  };
-  return list;
-}
-
-LoadedMesh load_closed_model(const CliArgs& a) { return load_closed_model(a, a.positional.at(0)); }
-
-LoadedMesh load_closed_model(const CliArgs& a, const std::string& path) {
-  LoadOptions lo;
-  lo.close_holes = a.flag("--close-holes");
-  lo.split_vertices = a.flag("--split-vertices");
-  lo.require_closed = true;
-  LoadedMesh lm = load_mesh(path, lo);
-  for (const auto& n : lm.report.notices) defer_notice(n);
-  return lm;
-}
-
-namespace {
-std::vector<std::string>& deferred_notices() {
-  static std::vector<std::string> list;
-  return list;
-}
-}  // namespace
-
-void defer_notice(const std::string& text) { deferred_notices().push_back(text); }
-
-void print_deferred_notices() {
-  for (const auto& n : deferred_notices()) std::fprintf(stderr, "silclip: %s\n", n.c_str());
-  deferred_notices().clear();
-}
-
-void drop_deferred_notices() { deferred_notices().clear(); }
-
-double peak_rss_mb() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0;
-}
-
-}  // namespace silclip
-
 namespace {
 
 // Each stderr error line, cleaned once here, whatever threw it: the message quotes paths, uris
@@ -158,6 +101,67 @@ std::string cut_long_parts(const std::string& in) {
 void print_error_line(const std::string& text) {
   std::fprintf(stderr, "silclip: %s\n", cut_long_parts(escape_bytes(text)).c_str());
 }
+
+}  // namespace
+
+namespace silclip {
+
+const std::vector<CommandInfo>& commands() {
+  static const std::vector<CommandInfo> list = {
+      {"view", "the desktop application (the default command)", kViewHelp, cmd_view},
+      {"info", "counts and validation of a mesh", kInfoHelp, cmd_info},
+      {"hull", "the progressive hull with N faces (outer or inner)", kHullHelp, cmd_hull},
+      {"silhouette", "the anchored-cone forest: extraction statistics against brute force", kSilhouetteHelp,
+       cmd_silhouette},
+      {"bake", "normal and colour maps over the coarse hull's atlas", kBakeHelp, cmd_bake},
+      {"export", "the coarse hull with its baked maps as binary glTF (.glb)", kExportHelp, cmd_export},
+      {"bench", "the paper's Tables 1 and 2 and the speed-against-error report", kBenchHelp, cmd_bench},
+      {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderHelp,
+       cmd_render},
+      {"ui-demo", "the UI toolkit's widgets in docked panels (or --screenshot FILE.png)", kUiDemoHelp, cmd_ui_demo},
+  };
+  return list;
+}
+
+LoadedMesh load_closed_model(const CliArgs& a) { return load_closed_model(a, a.positional.at(0)); }
+
+LoadedMesh load_closed_model(const CliArgs& a, const std::string& path) {
+  LoadOptions lo;
+  lo.close_holes = a.flag("--close-holes");
+  lo.split_vertices = a.flag("--split-vertices");
+  lo.require_closed = true;
+  LoadedMesh lm = load_mesh(path, lo);
+  for (const auto& n : lm.report.notices) defer_notice(n);
+  return lm;
+}
+
+namespace {
+std::vector<std::string>& deferred_notices() {
+  static std::vector<std::string> list;
+  return list;
+}
+}  // namespace
+
+void defer_notice(const std::string& text) { deferred_notices().push_back(text); }
+
+void print_deferred_notices() {
+  for (const auto& n : deferred_notices()) print_error_line(n);  // cleaned like an error line
+  deferred_notices().clear();
+}
+
+void drop_deferred_notices() { deferred_notices().clear(); }
+
+double peak_rss_mb() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+}  // namespace silclip
+
+namespace {
 
 void print_help() {
   std::printf(

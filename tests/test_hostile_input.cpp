@@ -252,7 +252,7 @@ TEST(HostileGltf, AccessorOffsetsNearTwoToTheSixtyFourAreRefused) {
 TEST(HostileGltf, AHugeIndexCountIsAnInputError) {
   const std::string dir = temp_dir("hostile_gltf_indices");
   write_file(dir, "t.bin", tetra_buffer());
-  for (const char* count : {"2305843009213693952", "1152921504606846976", "13"}) {
+  for (const char* count : {"9223372036854775808", "2305843009213693952", "1152921504606846976", "13"}) {
     GltfParts g;
     g.index_count = count;
     const Result r = run_bounded("info " + write_file(dir, std::string("i") + count + ".gltf", tetra_gltf(g)));
