@@ -315,7 +315,7 @@ TEST(HostileSecondaryFiles, GltfBufferUris) {
   sparse_file(dir, "huge.bin", off_t(3) << 30);
   fs::create_directories(dir + "/folder.bin");
   const std::pair<const char*, const char*> cases[] = {
-      {"pipe.bin", "FIFO"}, {"zero.bin", "character device"}, {"huge.bin", "declares"}, {"folder.bin", "folder"}};
+      {"pipe.bin", "FIFO"}, {"zero.bin", "character device"}, {"huge.bin", "more than the 104 bytes"}, {"folder.bin", "folder"}};
   for (const auto& [uri, fragment] : cases) {
     GltfParts g;
     g.buffer_uri = uri;

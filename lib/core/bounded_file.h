@@ -18,8 +18,8 @@
 
 namespace silclip {
 
-// The caps (docs/hostile_input.md gives the reasons).
-constexpr std::uint64_t kMaxModelFileBytes = std::uint64_t(4) << 30;     // a mesh file: 4 GiB
+// The caps of the files a model names (docs/hostile_input.md gives the reasons; the model
+// itself: kMaxMeshFileBytes, mesh/file_bytes.h).
 constexpr std::uint64_t kMaxBufferFileBytes = std::uint64_t(4) << 30;    // a glTF .bin buffer: 4 GiB
 constexpr std::uint64_t kMaxImageFileBytes = std::uint64_t(512) << 20;   // an image file: 512 MiB
 constexpr std::uint64_t kMaxMaterialFileBytes = std::uint64_t(64) << 20; // an OBJ .mtl: 64 MiB

@@ -173,13 +173,9 @@ bool read_whole_file_cb(std::vector<unsigned char>* out, std::string* err, const
     auto it = ctx->buffer_lengths.find(filepath);
     std::string bytes;
     if (it != ctx->buffer_lengths.end()) {
-      // tinygltf wants exactly byteLength bytes: a longer file (a sparse 3 GB one behind 72
-      // declared bytes) is refused before reading, not read to be compared.
-      const std::uint64_t size = check_regular_file(filepath, FileRole{"glTF buffer file", kMaxBufferFileBytes});
-      if (size != it->second)
-        throw InputError(filepath + ": glTF buffer file is " + byte_size_phrase(size) + " but " + ctx->path +
-                         " declares " + std::to_string(it->second) + " bytes");
-      bytes = read_regular_file(filepath, FileRole{"glTF buffer file", kMaxBufferFileBytes});
+      // tinygltf wants exactly byteLength bytes, so that is the cap: a longer file (a sparse
+      // 3 GB one behind 72 declared bytes) is refused by its size, before any byte is read.
+      bytes = read_regular_file(filepath, FileRole{"glTF buffer file", std::min(it->second, kMaxBufferFileBytes)});
     } else {
       bytes = read_regular_file(filepath, FileRole{"glTF image file", kMaxImageFileBytes});
     }
