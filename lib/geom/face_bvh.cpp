@@ -2,6 +2,7 @@
 #include "geom/face_bvh.h"
 
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 #include "geom/parallel_for.h"
@@ -37,16 +38,34 @@ void expand(Real* box, const Real* other) {
   }
 }
 
-// x rounded to Real, down or up (float: the nearest float on that side; double: x).
+// x rounded to Real, down or up (float: the nearest float on that side; double: x). The float
+// step to the neighbour is taken on the bits (finite or infinite f, x not NaN): this runs for
+// every face a few times per build and per query, where a libm call shows.
+float float_step(float f, bool down) {
+  if (f == 0) return down ? -std::numeric_limits<float>::denorm_min() : std::numeric_limits<float>::denorm_min();
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits += (f > 0) == down ? static_cast<std::uint32_t>(-1) : 1u;  // toward zero: one less
+  std::memcpy(&f, &bits, sizeof bits);
+  return f;
+}
 template <class Real>
 Real round_down(double x) {
-  const Real f = static_cast<Real>(x);
-  return f > x ? std::nextafter(f, static_cast<Real>(-INFINITY)) : f;
+  if constexpr (std::is_same_v<Real, double>) {
+    return x;
+  } else {
+    const float f = static_cast<float>(x);
+    return f > x ? float_step(f, true) : f;
+  }
 }
 template <class Real>
 Real round_up(double x) {
-  const Real f = static_cast<Real>(x);
-  return f < x ? std::nextafter(f, static_cast<Real>(INFINITY)) : f;
+  if constexpr (std::is_same_v<Real, double>) {
+    return x;
+  } else {
+    const float f = static_cast<float>(x);
+    return f < x ? float_step(f, false) : f;
+  }
 }
 template <class Real>
 void store_box(const double* lo, const double* hi, Real* box) {
@@ -66,10 +85,9 @@ double box_distance2(const Real* box, const double* p) {
   return s;
 }
 
-// box_of(item, Real box[6]): the stored box of input item `item`.
-template <class Real, class BoxOf>
+// The split of the items into nodes; the boxes are set afterwards, bottom-up.
+template <class Real>
 struct Builder {
-  BoxOf& box_of;
   std::uint32_t leaf_size;
   std::vector<Item<Real>>& items;
   std::vector<typename BasicFaceBvh<Real>::Node>& nodes;
@@ -79,21 +97,16 @@ struct Builder {
     std::uint32_t node, begin, end;
   };
 
-  // Node t.node over items [t.begin, t.end): a leaf (its box final, returns false), or split
-  // (children's tasks into a and b, returns true; its box is set later from theirs).
+  // Node t.node over items [t.begin, t.end): a leaf (returns false), or split (children's
+  // tasks into a and b, returns true).
   bool split(const Task& t, Task& a, Task& b) {
     typename BasicFaceBvh<Real>::Node& node = nodes[t.node];
     const std::uint32_t count = t.end - t.begin;
     if (count <= leaf_size) {
       node.first = t.begin;
       node.count = count;
-      set_empty(node.box);
-      for (std::uint32_t s = t.begin; s < t.end; ++s) {
-        faces[s] = items[s].item;  // the face ids and slot boxes follow once the items are gone
-        Real box[6];
-        box_of(items[s].item, box);
-        expand(node.box, box);
-      }
+      // The face ids, slot boxes and node boxes follow once the items are gone.
+      for (std::uint32_t s = t.begin; s < t.end; ++s) faces[s] = items[s].item;
       return false;
     }
     Real lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -119,18 +132,11 @@ struct Builder {
     return true;
   }
 
-  void union_children(std::uint32_t v) {
-    typename BasicFaceBvh<Real>::Node& node = nodes[v];
-    for (int k = 0; k < 6; ++k) node.box[k] = nodes[v + 1].box[k];
-    expand(node.box, nodes[node.first].box);
-  }
-
   void subtree(const Task& t) {
     Task a, b;
     if (!split(t, a, b)) return;
     subtree(a);
     subtree(b);
-    union_children(t.node);
   }
 };
 
@@ -225,8 +231,8 @@ void BasicFaceBvh<Real>::build_from(std::size_t count, const std::uint32_t* ids,
   }
   nodes_.resize(nodes_for(n, leaf_size));
   faces_.resize(n);
-  using B = Builder<Real, std::remove_reference_t<BoxOf>>;
-  B builder{box_of, leaf_size, items, nodes_, faces_};
+  using B = Builder<Real>;
+  B builder{leaf_size, items, nodes_, faces_};
 
   ParallelOptions parallel;
   parallel.threads = options.threads;
@@ -240,7 +246,6 @@ void BasicFaceBvh<Real>::build_from(std::size_t count, const std::uint32_t* ids,
     // Upper levels one at a time, every node of a level in parallel, until there are enough
     // subtrees to share; then the subtrees.
     std::vector<typename B::Task> level{{0, 0, n}}, next;
-    std::vector<std::uint32_t> upper;  // nodes split here, level by level
     ParallelOptions per_node = parallel;
     per_node.min_per_worker = 1;
     while (level.size() < 8 * std::size_t{workers}) {
@@ -252,7 +257,6 @@ void BasicFaceBvh<Real>::build_from(std::size_t count, const std::uint32_t* ids,
       next.clear();
       for (std::size_t i = 0; i < level.size(); ++i)
         if (children[2 * i].node != kNone) {
-          upper.push_back(level[i].node);
           next.push_back(children[2 * i]);
           next.push_back(children[2 * i + 1]);
         }
@@ -260,14 +264,28 @@ void BasicFaceBvh<Real>::build_from(std::size_t count, const std::uint32_t* ids,
       if (level.empty()) break;
     }
     parallel_for(level.size(), per_node, [&](std::size_t i) { builder.subtree(level[i]); });
-    for (std::size_t i = upper.size(); i-- > 0;) builder.union_children(upper[i]);
   }
   // The items freed first, so that the build's peak is the larger of the two, not their sum.
   std::vector<Item<Real>>().swap(items);
   boxes_.resize(6 * std::size_t{n});
-  for (std::uint32_t slot = 0; slot < n; ++slot) {
-    box_of(faces_[slot], &boxes_[6 * std::size_t{slot}]);
+  ParallelOptions fill = parallel;
+  fill.chunk = 4096;
+  fill.min_per_worker = kParallelBuildFaces;
+  parallel_for(n, fill, [&](std::size_t slot) {
+    box_of(faces_[slot], &boxes_[6 * slot]);
     if (ids) faces_[slot] = ids[faces_[slot]];
+  });
+  // Node boxes bottom-up: in depth-first order every child comes after its parent.
+  for (std::size_t i = nodes_.size(); i-- > 0;) {
+    Node& node = nodes_[i];
+    if (node.leaf()) {
+      set_empty(node.box);
+      for (std::uint32_t slot = node.first; slot < node.first + node.count; ++slot)
+        expand(node.box, &boxes_[6 * std::size_t{slot}]);
+    } else {
+      for (int k = 0; k < 6; ++k) node.box[k] = nodes_[i + 1].box[k];
+      expand(node.box, nodes_[node.first].box);
+    }
   }
   finish_build(options, id_bound);
 }
