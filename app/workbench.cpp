@@ -274,10 +274,13 @@ struct App {
   bool export_pending = false;
   BackgroundJob<std::string> export_job;  // its result: the menu bar's message
 
-  // An export in flight at the window's close is finished (a fraction of a second).
-  void finish_export() {
-    while (export_job.running() && !export_job.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    export_job.poll();
+  // An export in flight at the window's close is given up to a second to write the file asked
+  // for (0.1–0.3 s at 500–1000 faces), then cancelled; true when it is no longer running.
+  bool finish_export() {
+    for (int i = 0; i < 200 && export_job.running() && !export_job.finished(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    export_job.cancel();
+    return !export_job.running() || export_job.finished();
   }
   bool export_in_flight() const { return export_pending || export_job.running(); }
   void cancel_export() {
@@ -586,9 +589,9 @@ int run_workbench(const WorkbenchOptions& o) {
           }
         }
       } catch (const std::exception& e) {
-        app.finish_export();
+        const bool exported = app.finish_export();
         app.cancel_sessions();
-        if (app.sessions_working()) leave_now(e.what());
+        if (!exported || app.sessions_working()) leave_now(e.what());
         throw;
       }
       if (app.dock.changed() && !app.dock.autosave_path.empty()) {
@@ -596,13 +599,14 @@ int run_workbench(const WorkbenchOptions& o) {
         if (!app.dock.save_to(app.dock.autosave_path, &e)) std::fprintf(stderr, "silclip: %s\n", e.c_str());
       }
       glfwSetDropCallback(win, nullptr);
-      // Closed while hulls, a forest, a bake or a nesting check are still running (the layout
-      // is saved above): every job is cancelled; one still running after a short grace (a
-      // builder finishing its step, a bake finishing its chunk) is not waited for.
-      app.finish_export();  // a fraction of a second: the file asked for is written
+      // Closed while hulls, a forest, a bake, a nesting check or an export are still running (the
+      // layout is saved above): the export has a second to write its file, every other job is
+      // cancelled; one still running after a short grace (a builder finishing its step, a bake
+      // finishing its chunk) is not waited for.
+      const bool exported = app.finish_export();
       app.cancel_sessions();
       for (int i = 0; i < 20 && app.sessions_working(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      if (app.sessions_working()) leave_now(nullptr);
+      if (!exported || app.sessions_working()) leave_now(nullptr);
     }
   }
   glfwMakeContextCurrent(nullptr);
