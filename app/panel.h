@@ -10,10 +10,12 @@
 //     overlay(session, shared, o)    the segments it draws over the viewport
 //   release_gl()                     its GL objects, with the context current (the window closes)
 //   model_replaced()                 another model replaced the session: forget the old one's
-//   save_options / load_options      its options as key=value pairs, kept in the dock layout file
+//   load_options                     its options as key=value pairs from the dock layout file,
+//                                    once it is read (a value it cannot use keeps its default)
+//   save_options                     the same, after each ui(): a change is saved with the layout
 //
 // A panel that is closed or behind another tab is not called (no ui(), no render_gl()), so it
-// costs nothing. Texture names a panel's draw list names never change while the window lives:
+// costs nothing; only its overlay, part of the viewport's picture, is still asked for. Texture names a panel's draw list names never change while the window lives:
 // render_gl() re-specifies a texture's storage in place, so a list built this frame always draws
 // what render_gl() just made.
 //
