@@ -2,7 +2,6 @@
 #include "geom/face_bvh.h"
 
 #include <cmath>
-#include <cstring>
 #include <type_traits>
 
 #include "geom/parallel_for.h"
@@ -19,8 +18,7 @@ constexpr std::size_t kParallelBuildFaces = 8192;
 template <class Real>
 struct Item {
   Real centre[3];
-  std::uint32_t id;    // face id (the tie-break)
-  std::uint32_t item;  // index of the input face or box
+  std::uint32_t item;  // index of the input face or box (the tie-break)
 };
 
 template <class Real>
@@ -35,43 +33,6 @@ void expand(Real* box, const Real* other) {
   for (int k = 0; k < 3; ++k) {
     box[k] = std::min(box[k], other[k]);
     box[3 + k] = std::max(box[3 + k], other[3 + k]);
-  }
-}
-
-// x rounded to Real, down or up (float: the nearest float on that side; double: x). The float
-// step to the neighbour is taken on the bits (finite or infinite f, x not NaN): this runs for
-// every face a few times per build and per query, where a libm call shows.
-float float_step(float f, bool down) {
-  if (f == 0) return down ? -std::numeric_limits<float>::denorm_min() : std::numeric_limits<float>::denorm_min();
-  std::uint32_t bits;
-  std::memcpy(&bits, &f, sizeof bits);
-  bits += (f > 0) == down ? static_cast<std::uint32_t>(-1) : 1u;  // toward zero: one less
-  std::memcpy(&f, &bits, sizeof bits);
-  return f;
-}
-template <class Real>
-Real round_down(double x) {
-  if constexpr (std::is_same_v<Real, double>) {
-    return x;
-  } else {
-    const float f = static_cast<float>(x);
-    return f > x ? float_step(f, true) : f;
-  }
-}
-template <class Real>
-Real round_up(double x) {
-  if constexpr (std::is_same_v<Real, double>) {
-    return x;
-  } else {
-    const float f = static_cast<float>(x);
-    return f < x ? float_step(f, false) : f;
-  }
-}
-template <class Real>
-void store_box(const double* lo, const double* hi, Real* box) {
-  for (int k = 0; k < 3; ++k) {
-    box[k] = round_down<Real>(lo[k]);
-    box[3 + k] = round_up<Real>(hi[k]);
   }
 }
 
@@ -122,7 +83,7 @@ struct Builder {
     std::nth_element(items.begin() + t.begin, items.begin() + mid, items.begin() + t.end,
                      [axis](const Item<Real>& x, const Item<Real>& y) {
                        return x.centre[axis] != y.centre[axis] ? x.centre[axis] < y.centre[axis]
-                                                               : x.id < y.id;
+                                                               : x.item < y.item;
                      });
     const std::uint32_t second = t.node + 1 + BasicFaceBvh<Real>::nodes_for(mid - t.begin, leaf_size);
     node.first = second;
@@ -177,7 +138,7 @@ void BasicFaceBvh<Real>::build(const double* positions, const std::uint32_t* tri
         hi[k] = std::max(hi[k], p[k]);
       }
     }
-    store_box(lo, hi, box);
+    stored_box(lo, hi, box);
   };
   build_from(face_count, nullptr, box_of, options);
 }
@@ -187,7 +148,7 @@ void BasicFaceBvh<Real>::build_boxes(const double* boxes, std::size_t count, con
                                      const FaceBvhOptions& options) {
   auto box_of = [&](std::uint32_t i, Real* box) {
     const double* b = boxes + 6 * std::size_t{i};
-    store_box(b, b + 3, box);
+    stored_box(b, b + 3, box);
   };
   build_from(count, ids, box_of, options);
 }
@@ -198,7 +159,7 @@ void BasicFaceBvh<Real>::build_function(std::size_t count, const std::uint32_t* 
   auto stored = [&](std::uint32_t i, Real* box) {
     double lo[3], hi[3];
     box_of(context, i, lo, hi);
-    store_box(lo, hi, box);
+    stored_box(lo, hi, box);
   };
   build_from(count, ids, stored, options);
 }
@@ -219,9 +180,8 @@ void BasicFaceBvh<Real>::build_from(std::size_t count, const std::uint32_t* ids,
   std::vector<Item<Real>> items(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     Item<Real>& it = items[i];
-    it.id = ids ? ids[i] : i;
     it.item = i;
-    id_bound = std::max<std::size_t>(id_bound, std::size_t{it.id} + 1);
+    id_bound = std::max<std::size_t>(id_bound, std::size_t{ids ? ids[i] : i} + 1);
     Real b[6];
     box_of(i, b);
     for (int k = 0; k < 3; ++k) {
@@ -267,14 +227,18 @@ void BasicFaceBvh<Real>::build_from(std::size_t count, const std::uint32_t* ids,
   }
   // The items freed first, so that the build's peak is the larger of the two, not their sum.
   std::vector<Item<Real>>().swap(items);
+  // Slot boxes in input order (the inputs read in sequence, the boxes scattered), then ids.
   boxes_.resize(6 * std::size_t{n});
+  std::vector<std::uint32_t> slot_of(n);
+  for (std::uint32_t slot = 0; slot < n; ++slot) slot_of[faces_[slot]] = slot;
   ParallelOptions fill = parallel;
   fill.chunk = 4096;
   fill.min_per_worker = kParallelBuildFaces;
-  parallel_for(n, fill, [&](std::size_t slot) {
-    box_of(faces_[slot], &boxes_[6 * slot]);
-    if (ids) faces_[slot] = ids[faces_[slot]];
+  parallel_for(n, fill, [&](std::size_t i) {
+    box_of(static_cast<std::uint32_t>(i), &boxes_[6 * std::size_t{slot_of[i]}]);
   });
+  if (ids)
+    for (std::uint32_t slot = 0; slot < n; ++slot) faces_[slot] = ids[faces_[slot]];
   // Node boxes bottom-up: in depth-first order every child comes after its parent.
   for (std::size_t i = nodes_.size(); i-- > 0;) {
     Node& node = nodes_[i];
@@ -312,14 +276,9 @@ void BasicFaceBvh<Real>::refit(std::uint32_t face, const double lo[3], const dou
   const Node& n = nodes_[leaf];
   for (std::uint32_t s = n.first; s < n.first + n.count; ++s)
     if (faces_[s] == face) {
-      store_box(lo, hi, &boxes_[6 * std::size_t{s}]);
+      stored_box(lo, hi, &boxes_[6 * std::size_t{s}]);
     }
   refit_up(leaf);
-}
-
-template <class Real>
-void BasicFaceBvh<Real>::stored_box(const double lo[3], const double hi[3], Real box[6]) {
-  store_box(lo, hi, box);
 }
 
 template <class Real>

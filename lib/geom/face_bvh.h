@@ -11,7 +11,7 @@
 // memory, a conservative filter (a superset) for callers with an exact test behind it. A node
 // of more than `leaf_size` faces is split at the median (its first half gets floor(count / 2)
 // faces) of the face-box centres along the longest axis of the centres' box (the lowest axis
-// on a tie), ties in the centre broken by the face id: the tree is a function of the boxes
+// on a tie), ties in the centre broken by the input order: the tree is a function of the boxes
 // alone, and its depth is about log2(n / leaf_size) whatever the face sizes (one huge face
 // among many tiny ones costs one wide query, not a deep tree). Upper levels are built one level
 // at a time with every node of a level in parallel, then the subtrees below them in parallel
@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -156,7 +157,12 @@ class BasicFaceBvh {
 
   // The box [lo, hi] as this tree stores it (Real float: rounded outward), for query boxes
   // that match the stored ones.
-  static void stored_box(const double lo[3], const double hi[3], Real box[6]);
+  static void stored_box(const double lo[3], const double hi[3], Real box[6]) {
+    for (int k = 0; k < 3; ++k) {
+      box[k] = round_down(lo[k]);
+      box[3 + k] = round_up(hi[k]);
+    }
+  }
 
   // The number of nodes of the tree over n faces with this leaf size (depth-first positions).
   static std::uint32_t nodes_for(std::uint32_t n, std::uint32_t leaf_size);
@@ -165,6 +171,34 @@ class BasicFaceBvh {
   // Median splits halve the count at every level: no path of a tree over < 2^32 faces is
   // longer than this, and a traversal's stack (at most one entry per level) fits.
   static constexpr int kMaxDepth = 64;
+
+  // x rounded to Real, down or up (float: the nearest float on that side; double: x). The float
+  // step to the neighbour is taken on the bits (f finite or infinite, x not NaN): this runs for
+  // every face a few times per build and per query, where a libm call shows.
+  static float float_step(float f, bool down) {
+    if (f == 0) return down ? -std::numeric_limits<float>::denorm_min() : std::numeric_limits<float>::denorm_min();
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    bits += (f > 0) == down ? static_cast<std::uint32_t>(-1) : 1u;  // toward zero: one less
+    std::memcpy(&f, &bits, sizeof bits);
+    return f;
+  }
+  static Real round_down(double x) {
+    if constexpr (std::is_same_v<Real, double>) {
+      return x;
+    } else {
+      const float f = static_cast<float>(x);
+      return f > x ? float_step(f, true) : f;
+    }
+  }
+  static Real round_up(double x) {
+    if constexpr (std::is_same_v<Real, double>) {
+      return x;
+    } else {
+      const float f = static_cast<float>(x);
+      return f < x ? float_step(f, false) : f;
+    }
+  }
 
   template <class Q>
   static bool overlap(const Real* alo, const Real* ahi, const Q* blo, const Q* bhi) {
