@@ -14,7 +14,7 @@ const char* const kViewHelp =
     "usage: silclip [view] [MODEL] [--close-holes] [--split-vertices] [--faces N] [--mode M]\n"
     "                   [--verify] [--node U] [--layout FILE] [--reset-layout] [--panel NAME]\n"
     "                   [--size WxH] [--scale S] [--edge-cost K] [--texture FILE]\n"
-    "                   [--geometry FILE]\n"
+    "                   [--geometry FILE] [--hull FILE ...] [--set PANEL.KEY=VALUE ...]\n"
     "                   [--screenshot FILE.png] [--frames N]\n"
     "\n"
     "Opens the desktop application on MODEL (default builtin:knot, which needs no file): every\n"
@@ -54,10 +54,39 @@ const char* const kViewHelp =
     "  --screenshot FILE     wait until the model is ready, draw N frames offscreen at exactly\n"
     "                        WxH, save the last as PNG and exit (default layout unless --layout)\n"
     "  --frames N            with --screenshot, frames drawn once ready (default 3)\n"
+    "  --hull FILE           an external hull (another simplifier's, a cage, a hand edit) beside the\n"
+    "                        built sequence, shown first; repeatable. It must load closed, manifold\n"
+    "                        and outward; the Hull panel checks it, the Nesting panel inspects it\n"
+    "  --set PANEL.KEY=VALUE a panel's option as the layout file keeps it (Nesting.view=1 X-ray,\n"
+    "                        2 gap map; Nesting.collapse=1; Slice.axis=0..3, Slice.at=0..1000);\n"
+    "                        repeatable\n"
     "  --geometry FILE       for scripted input: write where the tabs and items are and the model's\n"
     "                        state whenever they change (tests/workbench_mouse.py)\n";
 
-int cmd_view(const Args& argv) {
+int cmd_view(const Args& argv_in) {
+  // --hull and --set may repeat: taken out here, the rest parsed as usual.
+  std::vector<std::string> hulls, sets;
+  Args argv;
+  for (std::size_t i = 0; i < argv_in.size(); ++i) {
+    const std::string& x = argv_in[i];
+    for (const char* opt : {"--hull", "--set"}) {
+      const std::string o = opt;
+      std::vector<std::string>& into = o == "--hull" ? hulls : sets;
+      if (x == o) {
+        if (i + 1 >= argv_in.size() || argv_in[i + 1].empty())
+          throw InputError(o + " expects " + (o == "--hull" ? "a hull file" : "PANEL.KEY=VALUE"));
+        into.push_back(argv_in[++i]);
+        goto next;
+      }
+      if (x.rfind(o + "=", 0) == 0) {
+        into.push_back(x.substr(o.size() + 1));
+        if (into.back().empty()) throw InputError(o + " expects " + (o == "--hull" ? "a hull file" : "PANEL.KEY=VALUE"));
+        goto next;
+      }
+    }
+    argv.push_back(x);
+  next:;
+  }
   const CliArgs a = parse_cli_args("view", argv,
                                    {{"--close-holes", false}, {"--split-vertices", false}, {"--faces", true}, {"--screenshot", true}, {"--size", true},
                                     {"--frames", true}, {"--scale", true}, {"--layout", true}, {"--reset-layout", false},
@@ -87,6 +116,18 @@ int cmd_view(const Args& argv) {
     throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours; got '" +
                      a.value("--mode") + "'");
   o.reset_layout = a.flag("--reset-layout");
+  for (const std::string& h : hulls) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(h, ec))
+      throw InputError("--hull " + h + ": " + (std::filesystem::exists(h, ec) ? "not a regular file" : "no such file"));
+  }
+  o.hulls = hulls;
+  for (const std::string& kv : sets) {
+    const std::size_t dot = kv.find('.'), eq = kv.find('=');
+    if (dot == std::string::npos || eq == std::string::npos || dot == 0 || eq < dot + 2)
+      throw InputError("--set expects PANEL.KEY=VALUE, got '" + kv + "'");
+    o.panel_options.push_back({kv.substr(0, dot), kv.substr(dot + 1, eq - dot - 1), kv.substr(eq + 1)});
+  }
   if (a.has("--layout")) {
     o.layout = a.value("--layout");
     std::error_code ec;

@@ -7,6 +7,11 @@
 //   after ctx.end_frame, before the UI is drawn, for each panel whose ui() ran this frame:
 //     render_gl(session, shared)     the GL work its UI asked for (offscreen pictures, uploads)
 //   any time the viewport is rendered, for every panel (showing or not):
+//     draws_viewport(session, shared) true: the panel makes the viewport's picture itself
+//                                    (the first panel that says so; draw_viewport then draws
+//                                    it instead of the render mode: the inspector's X-ray and
+//                                    gap map)
+//     draw_3d(session, shared, cam)  surfaces it draws into the picture, depth-tested against it
 //     overlay(session, shared, o)    the segments it draws over the viewport
 //   release_gl()                     its GL objects, with the context current (the window closes)
 //   model_replaced()                 another model replaced the session: forget the old one's
@@ -106,6 +111,12 @@ struct SharedView {
   // --- the viewport (set by the Viewport panel) ---
   int viewport_w = 0, viewport_h = 0;  // its picture's size, as last laid out
   FrameStats stats;                    // of the last viewport frame
+  // The mouse over the viewport's picture, in its pixels (x right, y down from the top left);
+  // -1 when it is not over it. Set by the Viewport panel's ui().
+  float viewport_mouse_x = -1.0f, viewport_mouse_y = -1.0f;
+  // Set by a panel for this frame's viewport: the camera frames this box (a violation clicked).
+  bool frame_box = false;
+  glm::dvec3 frame_lo{0.0}, frame_hi{0.0};
   double render_ms = 0;                // CPU time of the panels' GL work in the last frame
   // What each frame took to make and show, set by the main loop after it (< 0 before the first).
   float last_frame_ms = -1.0f;
@@ -140,6 +151,11 @@ class Panel {
   virtual void ui(ui::Context& ctx, Session& s, SharedView& shared) = 0;
   virtual void render_gl(Session& /*s*/, SharedView& /*shared*/) {}
   virtual void overlay(Session& /*s*/, SharedView& /*shared*/, Overlay& /*o*/) {}
+  virtual bool draws_viewport(const Session& /*s*/, const SharedView& /*shared*/) const { return false; }
+  // Draws the whole picture into the bound target of camera.width x camera.height (cleared by
+  // the caller to transparent, depth 1).
+  virtual void draw_viewport(Session& /*s*/, SharedView& /*shared*/, const RenderCamera& /*camera*/) {}
+  virtual void draw_3d(Session& /*s*/, SharedView& /*shared*/, const RenderCamera& /*camera*/) {}
   virtual void release_gl() {}
   virtual void model_replaced() {}
   virtual void save_options(PanelOptions& /*out*/) const {}

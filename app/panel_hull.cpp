@@ -78,10 +78,31 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
     }
   }
   if (ui::button(ctx, "original")) s.set_level(0);
+  // External hulls (--hull, File > Open a hull...): one place each beside the sequence.
+  for (std::size_t i = 0; i < s.externals().size(); ++i) {
+    const ExternalHull& e = s.externals()[i];
+    std::snprintf(buf, sizeof buf, "%s, %zu faces%s%s##external%zu", e.name.c_str(), e.mesh.face_count(), e.note.empty() ? "" : ", ",
+                  e.note.c_str(), i);
+    if (ui::selectable(ctx, buf, s.external() == static_cast<int>(i))) s.select_external(static_cast<int>(i));
+  }
+  if (s.external_loading()) ui::text_disabled(ctx, "loading a hull...");
+  if (!s.external_error().empty()) {
+    ui::text(ctx, s.external_error());
+    ui::item_tooltip(ctx, s.external_error());
+  }
+  if (s.external() >= 0) {
+    const bool outer = !s.current_inner();
+    if (ui::radio_button(ctx, "it must enclose the original (outer)", outer)) s.set_external_outer(true);
+    if (ui::radio_button(ctx, "it must be enclosed (inner)", !outer)) s.set_external_outer(false);
+  }
   ui::separator(ctx);
   const double ratio = s.original_volume() != 0.0 ? s.coarse_volume() / s.original_volume() : 0.0;
-  std::snprintf(buf, sizeof buf, "%s hull, %zu faces, %zu vertices", level > 0 ? "outer" : level < 0 ? "inner" : "the original:",
-                s.coarse().face_count(), s.coarse().vertex_count());
+  if (s.external() >= 0)
+    std::snprintf(buf, sizeof buf, "%s hull %s, %zu faces, %zu vertices", s.current_inner() ? "inner" : "outer",
+                  s.externals()[static_cast<std::size_t>(s.external())].name.c_str(), s.coarse().face_count(), s.coarse().vertex_count());
+  else
+    std::snprintf(buf, sizeof buf, "%s hull, %zu faces, %zu vertices", level > 0 ? "outer" : level < 0 ? "inner" : "the original:",
+                  s.coarse().face_count(), s.coarse().vertex_count());
   ui::text(ctx, buf);
   std::snprintf(buf, sizeof buf, "volume %.6g, %.4f x the original's", s.coarse_volume(), ratio);
   ui::text(ctx, buf);
@@ -92,7 +113,7 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   ui::separator(ctx);
 
   // The independent check (winding numbers, edge crossings; hull/nesting_check.h).
-  if (level == 0) {
+  if (s.showing_original()) {
     ui::text_disabled(ctx, "the original: nothing to check");
   } else if (const NestingReport* r = s.nesting()) {
     std::snprintf(buf, sizeof buf, "%s (%.2f s)", r->nested() ? "nested" : "NOT nested", s.nesting_s);
@@ -107,7 +128,7 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
     ui::same_line(ctx);
     if (ui::button(ctx, "Cancel##nesting")) s.cancel_nesting_check();
   } else {
-    if (ui::button(ctx, level > 0 ? "Check that it encloses the original" : "Check that the original encloses it"))
+    if (ui::button(ctx, !s.current_inner() ? "Check that it encloses the original" : "Check that the original encloses it"))
       s.request_nesting_check();
   }
 }
@@ -115,7 +136,7 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
 void HullPanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
   // The coarse hull's edges, cyan: where they dip behind the original's surface is where the
   // nesting would fail.
-  if (show_hull_edges_ && s.level() != 0) {
+  if (show_hull_edges_ && !s.showing_original()) {
     const RawMesh& m = s.coarse();
     for (std::size_t f = 0; f < m.face_count(); ++f)
       for (int k = 0; k < 3; ++k) {
@@ -130,7 +151,7 @@ void HullPanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
   // one (a cross), or an edge crossing the other surface.
   const NestingReport* r = s.nesting();
   if (!show_offender_ || r == nullptr || r->nested()) return;
-  const bool outer_level = s.level() > 0;
+  const bool outer_level = !s.current_inner();
   const RawMesh& outer = outer_level ? s.coarse() : s.original();
   const RawMesh& inner = outer_level ? s.original() : s.coarse();
   const double d = 0.03 * s.scene().silhouette_mesh.radius;

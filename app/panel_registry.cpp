@@ -8,6 +8,8 @@
 #define SILCLIP_PANEL_LIST(X) \
   X(viewport)                 \
   X(hull)                     \
+  X(nesting)                  \
+  X(slice)                    \
   X(stencil)                  \
   X(atlas)                    \
   X(forest)                   \

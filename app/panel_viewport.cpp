@@ -64,6 +64,12 @@ class ViewportPanel final : public Panel {
     const ui::Vec2 d = ctx.mouse_delta();
     if (it.held && !(d == ui::Vec2{})) orbit(v.orbit, -0.008 * d.x, 0.008 * d.y);
     const bool over = ctx.is_current_window_hovered() && r.contains(ctx.mouse_pos());
+    v.viewport_mouse_x = over ? ctx.mouse_pos().x - r.x0 : -1.0f;
+    v.viewport_mouse_y = over ? ctx.mouse_pos().y - r.y0 : -1.0f;
+    if (v.frame_box) {  // a panel asked to look at a box (a violation clicked)
+      frame_bounds(v.orbit, v.frame_lo, v.frame_hi, r.height() > 0 ? r.width() / r.height() : 1.0);
+      v.frame_box = false;
+    }
     if (over && (ctx.mouse_down(ui::kMouseRight) || ctx.mouse_down(ui::kMouseMiddle)) && !(d == ui::Vec2{}))
       pan(v.orbit, d.x, d.y, r.height());
     if (over && ctx.wheel_available() && ctx.input.wheel.y != 0.0f) {
@@ -85,8 +91,21 @@ class ViewportPanel final : public Panel {
     v.viewport_picture = {picture_.texture_fbo, picture_.width, picture_.height};
     bind_offscreen_target(picture_.target);
     const RenderCamera cam = view_camera(v, v.viewport_w, v.viewport_h);
-    v.stats = render_frame(s.scene(), v.mode, cam);
-    if (v.mode == RenderMode::Stencil && !v.stats.fallback) {
+    Panel* painter = nullptr;
+    if (v.panels)
+      for (const std::unique_ptr<Panel>& p : *v.panels)
+        if (!painter && p->draws_viewport(s, v)) painter = p.get();
+    if (painter) {
+      glViewport(0, 0, cam.width, cam.height);
+      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+      glClearDepth(1.0);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      painter->draw_viewport(s, v, cam);
+      v.stats = {};
+    } else {
+      v.stats = render_frame(s.scene(), v.mode, cam);
+    }
+    if (!painter && v.mode == RenderMode::Stencil && !v.stats.fallback) {
       // Stencil mode colours nothing (render_frame leaves the winding numbers in the stencil):
       // the viewport shows them in the Stencil panel's false colour, rows bottom first as a
       // published texture has them. No overlays in this mode. The Stencil panel reuses them.
@@ -98,6 +117,8 @@ class ViewportPanel final : public Panel {
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, picture_.width, picture_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
       glBindTexture(GL_TEXTURE_2D, 0);
     } else {
+      if (v.panels)
+        for (const std::unique_ptr<Panel>& p : *v.panels) p->draw_3d(s, v, cam);
       draw_overlays(s, v, cam);
       publish_view_texture(picture_);
     }

@@ -112,6 +112,25 @@ struct App {
       open_dialog = false;
     }
   }
+  // File ▸ Open a hull: the same for a hull file, loaded and judged in the background; the Hull
+  // panel lists it beside the sequence, or says why it was not taken.
+  bool hull_dialog = false;
+  std::string hull_path;
+  void show_hull_dialog() {
+    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
+    ui::begin_window(ctx, "Open a hull", {ctx.input.display_size.x * 0.5f - 300.0f * s, 120.0f * s},
+                     {600.0f * s, 150.0f * s}, ui::kWindowNoResize);
+    ui::text_disabled(ctx, "A closed, outward hull of this model (.obj .ply .off .stl .gltf .glb).");
+    bool go = ui::input_text(ctx, "hull path", &hull_path);
+    if (ui::button(ctx, "Open##hull")) go = true;
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Cancel##hull")) hull_dialog = false;
+    ui::end_window(ctx);
+    if (go && !hull_path.empty()) {
+      session->open_external_hull(hull_path);
+      hull_dialog = false;
+    }
+  }
 
   // Files dropped on the window (GLFW's drop callback): the last one is opened next frame.
   std::vector<std::string> dropped;
@@ -229,6 +248,10 @@ struct App {
       const NestingReport* r = s.nesting();
       g += std::string("state nested ") + (r ? (r->nested() ? "yes" : "no") : "-") + "\n";
       g += std::string("state baked ") + (s.bake() ? "yes" : "no") + "\n";
+      g += "state external " + std::to_string(s.external()) + " of " + std::to_string(s.externals().size()) + "\n";
+      g += "state external_error " + s.external_error() + "\n";
+      const HullInspection* in = s.inspection();
+      g += "state inspected " + (in ? std::to_string(in->regions.size()) + " regions" : std::string("-")) + "\n";
     }
     g += "state saved " + saved_message + "\n";
     g += "state retired " + std::to_string(retired.size()) + "\n";  // replaced models still working
@@ -385,6 +408,7 @@ struct App {
     if (ui::begin_main_menu_bar(ctx)) {
       if (ui::begin_menu(ctx, "File")) {
         if (ui::menu_item(ctx, "Open a model...", "")) open_dialog = true;
+        if (ui::menu_item(ctx, "Open a hull...", "")) hull_dialog = true;
         if (ui::menu_item(ctx, "Save the viewport as PNG", "")) save_request = SaveRequest::Viewport;
         if (ui::menu_item(ctx, "Save the window as PNG", "")) save_request = SaveRequest::Window;
         if (ui::menu_item(ctx, "Export the hull as glTF (.glb)", "")) export_pending = true;
@@ -416,6 +440,7 @@ struct App {
     }
     dock.end(ctx);
     if (open_dialog) show_open_dialog();
+    if (hull_dialog) show_hull_dialog();
     ctx.end_frame();
     // The GL work the showing panels asked for, before the UI that names their textures is drawn.
     const auto t0 = std::chrono::steady_clock::now();
@@ -444,6 +469,33 @@ void select_tab(App& app, const std::string& panel) {
   }
 }
 
+// --set PANEL.KEY=VALUE: each over the panel's options from the layout file; a value the panel
+// cannot use keeps its default (as from the file), an unknown panel or a malformed pair is an
+// InputError.
+void set_panel_options(App& app, const std::vector<WorkbenchOptions::PanelOption>& options) {
+  for (const WorkbenchOptions::PanelOption& po : options) {
+    Panel* panel = nullptr;
+    for (auto& p : app.panels)
+      if (po.panel == p->name()) panel = p.get();
+    if (!panel) {
+      std::string names;
+      for (const std::string& n : panel_names(app.panels)) names += (names.empty() ? "" : ", ") + n;
+      throw InputError("--set " + po.panel + "." + po.key + ": not a panel (" + names + ")");
+    }
+    if (!ui::DockSpace::valid_option_key(po.key) || !ui::DockSpace::valid_option_value(po.value))
+      throw InputError("--set " + po.panel + "." + po.key + "=" + po.value + ": not a valid option");
+    PanelOptions current = app.dock.panel_options(po.panel);
+    bool found = false;
+    for (auto& kv : current)
+      if (kv.first == po.key) kv.second = po.value, found = true;
+    if (!found) current.emplace_back(po.key, po.value);
+    panel->load_options(current);
+    PanelOptions saved;
+    panel->save_options(saved);
+    app.dock.set_panel_options(po.panel, std::move(saved), false);
+  }
+}
+
 // Leaves the process while a job still runs after it was cancelled (nothing a job makes would be
 // kept): `message` (if any) as the one line of a failure.
 [[noreturn]] void leave_now(const char* message) {
@@ -463,6 +515,14 @@ int run_workbench(const WorkbenchOptions& o) {
   if (o.faces_given && o.session.faces > first.original_faces())
     throw InputError("--faces must be between 4 and " + std::to_string(first.original_faces()) + " (the faces of " +
                      o.session.model + "), got " + std::to_string(o.session.faces));
+  // External hulls: each loaded and judged now, so a bad one fails before any window opens.
+  for (const std::string& path : o.hulls) {
+    try {
+      first.add_external_hull(load_external_hull(path, first.original_faces(), 0.0));
+    } catch (const InputError& e) {
+      throw InputError(std::string("--hull ") + e.what());
+    }
+  }
   const bool shot = !o.screenshot.empty();
   std::string error;
   GlfwSession glfw;
@@ -480,6 +540,7 @@ int run_workbench(const WorkbenchOptions& o) {
     app.platform.install(win, &app.ctx);
     app.platform.force_content_scale(o.scale);
     use_layout(app, o.layout, o.reset_layout);
+    set_panel_options(app, o.panel_options);
     select_tab(app, o.panel);
     first.start();  // nothing above can fail from here on without waiting for it
     print_deferred_notices();  // the first model's, once the checks above have passed
@@ -502,7 +563,7 @@ int run_workbench(const WorkbenchOptions& o) {
           // Counted once the model is ready and no bake a panel asked for is pending, from the
           // second such frame on (the first made the panels' textures).
           const bool idle = session.ready() && !session.bake_pending() && !session.nesting_pending() &&
-                            !app.verify_pending;
+                            !session.inspection_pending() && !session.external_loading() && !app.verify_pending;
           if (idle && was_idle)
             ++after_ready;
           else if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wait_s)

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "workbench_session.h"
 
@@ -27,6 +28,11 @@ struct WorkbenchOptions {
   bool verify = false;             // run the Hull panel's nesting check once ready
   bool faces_given = false;        // --faces on the command line (checked against the model)
   long long node = -1;             // the forest node selected at start (its stream unit), -1: none
+  std::vector<std::string> hulls;  // external hulls (--hull), checked before any window opens
+  struct PanelOption {
+    std::string panel, key, value;
+  };
+  std::vector<PanelOption> panel_options;  // --set: over the layout file's
 };
 
 // Returns 0; throws InputError (one line) for a display, GL or screenshot failure.

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <utility>
 
 #include "bake_inputs.h"
@@ -65,6 +66,8 @@ void Session::cancel() {
   build_.cancel();
   bake_job_.cancel();
   nesting_job_.cancel();
+  inspect_job_.cancel();
+  external_job_.cancel();
 }
 
 void Session::release_gl() {
@@ -131,8 +134,10 @@ void Session::poll() {
       create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
       scene_created_ = true;
       scene_s = seconds_since(t0);
+      for (ExternalHull& e : externals_) e.outer = e.volume >= original_volume_;
       set_status("ready");
       stage_ = Stage::Ready;
+      if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
       break;
     }
     case BackgroundJob<Prepared>::Outcome::Failed:
@@ -148,7 +153,7 @@ void Session::poll() {
   }
   switch (nesting_job_.poll()) {
     case BackgroundJob<NestingReport>::Outcome::Done:
-      if (nesting_level_ == level_) {
+      if (nesting_level_ == view_key()) {
         nesting_ = nesting_job_.take_result();
         nesting_s = nesting_job_.seconds();
       } else {
@@ -162,9 +167,40 @@ void Session::poll() {
     case BackgroundJob<NestingReport>::Outcome::None:
       break;
   }
+  switch (inspect_job_.poll()) {
+    case BackgroundJob<HullInspection>::Outcome::Done:
+      if (inspection_key_ == view_key()) {
+        inspection_ = inspect_job_.take_result();
+        inspection_s = inspect_job_.seconds();
+      }
+      break;
+    case BackgroundJob<HullInspection>::Outcome::Failed:
+      set_status("inspection failed: " + inspect_job_.error());
+      inspection_key_ = 1 << 30;
+      break;
+    case BackgroundJob<HullInspection>::Outcome::Cancelled:
+      inspection_key_ = 1 << 30;
+      break;
+    case BackgroundJob<HullInspection>::Outcome::None:
+      break;
+  }
+  switch (external_job_.poll()) {
+    case BackgroundJob<ExternalHull>::Outcome::Done: {
+      std::unique_ptr<ExternalHull> e = external_job_.take_result();
+      if (ready()) e->outer = e->volume >= original_volume_;
+      add_external_hull(std::move(*e));
+      break;
+    }
+    case BackgroundJob<ExternalHull>::Outcome::Failed:
+      external_error_ = "not opened: " + external_job_.error();
+      break;
+    case BackgroundJob<ExternalHull>::Outcome::Cancelled:
+    case BackgroundJob<ExternalHull>::Outcome::None:
+      break;
+  }
   switch (bake_job_.poll()) {
     case BackgroundJob<BakeResult>::Outcome::Done:
-      if (bake_level_ == level_) {
+      if (bake_level_ == view_key()) {
         bake_ = bake_job_.take_result();
         bake_s = bake_job_.seconds();
         upload_coarse();
@@ -178,7 +214,7 @@ void Session::poll() {
     case BackgroundJob<BakeResult>::Outcome::Cancelled:
       // Cancelled by the user: not baked again until asked. Cancelled because the slider left
       // its level: nothing to remember.
-      if (bake_level_ == level_) {
+      if (bake_level_ == view_key()) {
         set_status("bake cancelled");
         bake_failed_level_ = bake_level_;
         bake_cancelled_ = true;
@@ -192,10 +228,10 @@ void Session::poll() {
 void Session::request_nesting_check() {
   if (!ready() || nesting() != nullptr || nesting_job_.running()) return;
   nesting_.reset();  // another level's report must never pass for this one's
-  nesting_level_ = level_;
+  nesting_level_ = view_key();
   auto coarse = std::make_shared<RawMesh>(coarse_);
   const RawMesh* original = &prep_->original;
-  const bool inner = level_ < 0;
+  const bool inner = current_inner();
   nesting_job_.start([coarse, original, inner](const CancelFlag& cancel, JobProgress& progress) {
     progress.set(0.0, inner ? "checking that the original encloses the hull" : "checking that the hull encloses the original");
     NestingOptions no;
@@ -210,18 +246,118 @@ void Session::set_level(int level) {
   if (!ready()) return;
   ProgressiveHull& h = prep_->hull;
   level = std::max(h.min_level(), std::min(h.max_level(), level));
-  if (level == level_) return;
-  h.set_level(level);
+  if (level == level_ && external_ < 0) return;
+  external_ = -1;
+  if (level != h.level()) h.set_level(level);
   level_ = h.level();
-  coarse_ = h.mesh();
+  show_coarse(h.mesh());
+}
+
+void Session::show_coarse(RawMesh mesh) {
+  coarse_ = std::move(mesh);
   coarse_volume_ = signed_volume(coarse_);
   bake_.reset();
   nesting_.reset();
-  // The jobs of the level left behind would only make what nobody shows.
-  if (bake_job_.running() && bake_level_ != level_) bake_job_.cancel();
-  if (nesting_job_.running() && nesting_level_ != level_) nesting_job_.cancel();
+  inspection_.reset();
+  // The jobs of the hull left behind would only make what nobody shows.
+  if (bake_job_.running() && bake_level_ != view_key()) bake_job_.cancel();
+  if (nesting_job_.running() && nesting_level_ != view_key()) nesting_job_.cancel();
+  if (inspect_job_.running() && inspection_key_ != view_key()) inspect_job_.cancel();
   if (bake_cancelled_) bake_failed_level_ = 1 << 30, bake_cancelled_ = false;
   upload_coarse();
+}
+
+RawMesh Session::mesh_at_level(int level) {
+  ProgressiveHull& h = prep_->hull;
+  level = std::max(h.min_level(), std::min(h.max_level(), level));
+  if (level == h.level()) return h.mesh();
+  const int back = h.level();
+  h.set_level(level);
+  RawMesh m = h.mesh();
+  h.set_level(back);
+  return m;
+}
+
+ExternalHull load_external_hull(const std::string& path, std::size_t original_faces, double original_volume) {
+  ExternalHull e;
+  e.path = path;
+  e.name = std::filesystem::path(path).filename().string();
+  LoadOptions lo;
+  lo.require_closed = true;  // open, non-manifold, inconsistently oriented: an InputError
+  lo.decode_textures = false;
+  LoadedMesh m;
+  try {
+    m = load_mesh(path, lo);
+  } catch (const std::exception& ex) {
+    throw InputError(path + ": " + ex.what());
+  }
+  if (m.mesh.face_count() == 0) throw InputError(path + ": no faces");
+  if (m.report.flipped)
+    throw InputError(path + ": inside out (its faces turn clockwise seen from outside: its volume is negative)");
+  e.mesh = std::move(m.mesh);
+  e.volume = signed_volume(e.mesh);
+  e.outer = e.volume >= original_volume;
+  if (original_faces > 0 && e.mesh.face_count() >= 10 * original_faces) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "%.0fx the original's faces", static_cast<double>(e.mesh.face_count()) / original_faces);
+    e.note = buf;
+  }
+  return e;
+}
+
+void Session::add_external_hull(ExternalHull hull) {
+  externals_.push_back(std::move(hull));
+  external_error_.clear();
+  if (ready()) select_external(static_cast<int>(externals_.size()) - 1);
+}
+
+void Session::open_external_hull(const std::string& path) {
+  if (external_job_.running()) {
+    external_error_ = "a hull is still loading; open " + path + " once it is there";
+    return;
+  }
+  external_error_.clear();
+  const std::size_t faces = original_faces_;
+  const double volume = ready() ? original_volume_ : 0.0;
+  external_job_.start([path, faces, volume](const CancelFlag& cancel, JobProgress& progress) {
+    progress.set(0.0, "loading " + path);
+    ExternalHull e = load_external_hull(path, faces, volume);
+    throw_if_cancelled(&cancel);
+    return e;
+  });
+}
+
+void Session::select_external(int index) {
+  if (!ready() || index < 0 || index >= static_cast<int>(externals_.size())) return;
+  if (index == external_) return;
+  external_ = index;
+  show_coarse(externals_[static_cast<std::size_t>(index)].mesh);
+  request_nesting_check();  // an external hull is checked as soon as it is shown
+}
+
+void Session::set_external_outer(bool outer) {
+  if (external_ < 0) return;
+  ExternalHull& e = externals_[static_cast<std::size_t>(external_)];
+  if (e.outer == outer) return;
+  e.outer = outer;
+  nesting_.reset();
+  inspection_.reset();
+  nesting_level_ = inspection_key_ = 1 << 30;
+  nesting_job_.cancel();
+  inspect_job_.cancel();
+}
+
+void Session::request_inspection() {
+  if (!ready() || showing_original() || inspection() != nullptr || inspect_job_.running()) return;
+  inspection_.reset();
+  inspection_key_ = view_key();
+  auto coarse = std::make_shared<RawMesh>(coarse_);
+  const RawMesh* original = &prep_->original;
+  const bool outer = !current_inner();
+  inspect_job_.start([coarse, original, outer](const CancelFlag& cancel, JobProgress& progress) {
+    progress.set(0.0, "inspecting the nesting");
+    return inspect_hull(*original, *coarse, outer, &cancel, &progress);
+  });
 }
 
 void Session::upload_coarse() {
@@ -234,20 +370,20 @@ void Session::cancel_bake() {
 }
 
 void Session::request_bake(bool again) {
-  if (again && bake_failed_level_ == level_) bake_failed_level_ = 1 << 30, bake_cancelled_ = false;
+  if (again && bake_failed_level_ == view_key()) bake_failed_level_ = 1 << 30, bake_cancelled_ = false;
   // A finished bake not yet collected by poll() still owns the job: wait for poll().
-  if (!ready() || bake() != nullptr || bake_job_.running() || bake_failed_level_ == level_) return;
+  if (!ready() || bake() != nullptr || bake_job_.running() || bake_failed_level_ == view_key()) return;
   // The atlas grows with the faces (512 texels each by default): the original's or a fine
   // level's would take gigabytes. Such levels are not baked.
   const double atlas_texels = static_cast<double>(coarse_.face_count()) * options_.bake_texels;
   if (atlas_texels > 32.0 * 1024 * 1024) {
-    bake_failed_level_ = level_;
+    bake_failed_level_ = view_key();
     bake_cancelled_ = false;
     set_status("not baked: " + std::to_string(coarse_.face_count()) + " faces would make a " +
                std::to_string(static_cast<long long>(atlas_texels / 1e6)) + "-megatexel atlas; bake a coarser level");
     return;
   }
-  bake_level_ = level_;
+  bake_level_ = view_key();
   // The worker bakes a copy of the coarse mesh: the slider may move meanwhile (the bake is then
   // cancelled and its result dropped by poll()).
   auto coarse = std::make_shared<RawMesh>(coarse_);

@@ -25,6 +25,7 @@
 #include <string>
 
 #include "background_job.h"
+#include "workbench_inspect.h"
 #include "bake/bake_maps.h"
 #include "io/image_io.h"
 #include "hull/nesting_check.h"
@@ -33,6 +34,20 @@
 #include "render/silhouette_clipping.h"
 
 namespace silclip {
+
+// A hull from a file (another simplifier, a cage tool, a hand edit), shown beside the built
+// sequence: checked and inspected against the original like a built level.
+struct ExternalHull {
+  std::string path, name;  // as given; its file name
+  RawMesh mesh;
+  double volume = 0;
+  bool outer = true;  // must enclose the original (else be enclosed by it); default: its volume is the larger
+  std::string note;   // said beside it (a hull of 10x the original's faces, say)
+};
+
+// Loads and judges a hull file against the original: closed, manifold, consistently oriented,
+// outward and not empty, else an InputError naming the file and why. Any thread.
+ExternalHull load_external_hull(const std::string& path, std::size_t original_faces, double original_volume);
 
 struct SessionOptions {
   std::string model = "builtin:knot";
@@ -63,12 +78,16 @@ class Session {
   // True while the hulls or the forest are being built.
   bool busy() const { return build_.running(); }
   // Any job started and not yet collected by poll().
-  bool any_work_pending() const { return busy() || bake_pending() || nesting_pending(); }
+  bool any_work_pending() const {
+    return busy() || bake_pending() || nesting_pending() || inspection_pending() || external_loading();
+  }
   // Any job's worker still executing: freeing the session now would wait for it (one that has
   // ended is joined at once).
   bool any_work_running() const {
     return (build_.running() && !build_.finished()) || (bake_job_.running() && !bake_job_.finished()) ||
-           (nesting_job_.running() && !nesting_job_.finished());
+           (nesting_job_.running() && !nesting_job_.finished()) ||
+           (inspect_job_.running() && !inspect_job_.finished()) ||
+           (external_job_.running() && !external_job_.finished());
   }
   ~Session();
   Session(const Session&) = delete;
@@ -88,6 +107,38 @@ class Session {
   double build_fraction() const { return build_.running() ? build_.fraction() : 1.0; }
   void cancel_build() { build_.cancel(); }
 
+  // --- external hulls (a file each), beside the built sequence ---
+  // Adds a hull loaded beforehand (load_external_hull: the command line's, checked before any
+  // window) or loads one in the background (File > Open a hull: a file that does not load is
+  // said in the Hull panel, external_error()).
+  void add_external_hull(ExternalHull hull);
+  void open_external_hull(const std::string& path);
+  bool external_loading() const { return external_job_.running(); }
+  const std::string& external_error() const { return external_error_; }
+  const std::vector<ExternalHull>& externals() const { return externals_; }
+  // The external hull shown instead of a level (-1: a level of the sequence).
+  int external() const { return external_; }
+  void select_external(int index);
+  // Says whether the external hull shown must enclose the original or be enclosed by it.
+  void set_external_outer(bool outer);
+  // The hull shown: what the checks and the inspection are of (a level, or an external hull).
+  int view_key() const { return external_ >= 0 ? kExternalKey + external_ : level_; }
+  bool showing_original() const { return external_ < 0 && level_ == 0; }
+  bool current_inner() const { return external_ >= 0 ? !externals_[static_cast<std::size_t>(external_)].outer : level_ < 0; }
+  // A level of the sequence as a mesh (the current level stays where it is).
+  RawMesh mesh_at_level(int level);
+
+  // --- the inspection of the hull shown (workbench_inspect.h), a job like the check ---
+  void request_inspection();
+  const HullInspection* inspection() const {
+    return inspection_key_ == view_key() && inspection_ ? inspection_.get() : nullptr;
+  }
+  bool inspection_pending() const { return inspect_job_.running(); }
+  double inspection_fraction() const { return inspect_job_.fraction(); }
+  std::string inspection_phase() const { return inspect_job_.phase(); }
+  void cancel_inspection() { inspect_job_.cancel(); }
+  double inspection_s = 0;
+
   // --- after ready() ---
   const RawMesh& original() const { return prep_->original; }
   std::size_t original_faces() const { return original_faces_; }  // known from the constructor on
@@ -106,14 +157,14 @@ class Session {
   // The bake of the current level: null until it is done. request_bake starts it (once per
   // level; `again`: also after a cancelled or failed one); use_normal_map draws the coarse hull
   // with it once it is there.
-  const BakeResult* bake() const { return bake_level_ == level_ && bake_ ? bake_.get() : nullptr; }
+  const BakeResult* bake() const { return bake_level_ == view_key() && bake_ ? bake_.get() : nullptr; }
   void request_bake(bool again = false);
   bool bake_running() const { return bake_job_.running() && !bake_job_.finished(); }
   // Running, or ended and not yet taken by poll().
   bool bake_pending() const { return bake_job_.running(); }
   // The current level's bake threw, was cancelled, or would be too large: request_bake does
   // nothing for it (status() says why).
-  bool bake_failed() const { return bake_failed_level_ == level_; }
+  bool bake_failed() const { return bake_failed_level_ == view_key(); }
   bool bake_cancelled() const { return bake_failed() && bake_cancelled_; }
   // Stops the running bake: its result is dropped and the level is not baked again until asked.
   void cancel_bake();
@@ -130,7 +181,7 @@ class Session {
   // null until it is done for the current level.
   void request_nesting_check();
   bool nesting_pending() const { return nesting_job_.running(); }
-  const NestingReport* nesting() const { return nesting_level_ == level_ && nesting_ ? nesting_.get() : nullptr; }
+  const NestingReport* nesting() const { return nesting_level_ == view_key() && nesting_ ? nesting_.get() : nullptr; }
   // Stops the running check (its report is dropped; the panel offers it again).
   void cancel_nesting_check() { nesting_job_.cancel(); }
   double nesting_elapsed_s() const { return nesting_job_.elapsed_s(); }
@@ -150,6 +201,7 @@ class Session {
   // The build job's work: the hulls, then the forest, of `prep` (moved into the result).
   Prepared build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress);
   void upload_coarse();
+  void show_coarse(RawMesh mesh);  // the hull shown changed: drop what was of the old one
   void set_status(const std::string& s);
 
   SessionOptions options_;
@@ -171,6 +223,13 @@ class Session {
   int bake_level_ = 1 << 30;         // the level the finished (or running) bake is of
   std::unique_ptr<BakeResult> bake_;  // in use
 
+  static constexpr int kExternalKey = 1 << 28;  // view_key() of external hull 0
+  std::vector<ExternalHull> externals_;
+  int external_ = -1;
+  std::string external_error_;
+  int inspection_key_ = 1 << 30;
+  std::unique_ptr<HullInspection> inspection_;
+
   int nesting_level_ = 1 << 30;
   std::unique_ptr<NestingReport> nesting_;  // in use (of nesting_level_)
 
@@ -178,6 +237,8 @@ class Session {
   BackgroundJob<Prepared> build_;
   BackgroundJob<BakeResult> bake_job_;
   BackgroundJob<NestingReport> nesting_job_;
+  BackgroundJob<HullInspection> inspect_job_;
+  BackgroundJob<ExternalHull> external_job_;
 };
 
 }  // namespace silclip
