@@ -78,12 +78,15 @@ EdgePart test_edges(const RawMesh& e, const std::vector<std::int32_t>& contacts,
 
 // The counts and the first offender of a part, in edge order.
 void reduce_edges(const EdgePart& part, std::size_t& tested, std::size_t& crossing,
-                  NestingReport::Edge& first, std::size_t& unresolved) {
+                  NestingReport::Edge& first, std::size_t& unresolved,
+                  std::vector<NestingReport::Edge>* all) {
   tested = part.edges.size();
   for (std::size_t i = 0; i < part.edges.size(); ++i) {
     unresolved += static_cast<std::size_t>(part.results[i].unresolved);
     if (!part.results[i].crossing) continue;
-    if (crossing++ == 0) first = {part.edges[i].first, part.edges[i].second, part.results[i].face};
+    const NestingReport::Edge e{part.edges[i].first, part.edges[i].second, part.results[i].face};
+    if (all) all->push_back(e);
+    if (crossing++ == 0) first = e;
   }
 }
 
@@ -128,7 +131,8 @@ bool self_intersects(const RawMesh& m, const NestingOptions& options) {
 }  // namespace
 
 NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_mesh,
-                              const NestingOptions& options) {
+                              const NestingOptions& options, NestingDetail* detail) {
+  if (detail) *detail = NestingDetail{};
   validate(outer_mesh, "outer");
   validate(inner_mesh, "inner");
   NestingReport report;
@@ -227,6 +231,10 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
     used[i] = w;
   });
   report.points_tested = n_points;
+  if (detail) {
+    detail->vertex_side.resize(vertex_points);
+    for (std::size_t i = 0; i < vertex_points; ++i) detail->vertex_side[i] = verdict[i] & 3;
+  }
   for (std::size_t i = 0; i < n_points; ++i) {
     const std::uint8_t v = verdict[i];
     report.min_winding = std::min(report.min_winding, used[i]);
@@ -262,7 +270,7 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
     if (outer.closed && flagged(part) > 0 && outer_intersects())
       report.edges_rejudged = judge_flagged(part, inner_mesh, outer, Want::kOutside, options, nullptr);
     reduce_edges(part, report.edges_tested, report.edges_crossing, report.first_crossing,
-                 report.unresolved);
+                 report.unresolved, detail ? &detail->inner_crossings : nullptr);
   }
 
   // ---- (c) edges of outer against inner ----
@@ -279,7 +287,8 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
             judge_flagged(part, outer_mesh, inner, Want::kInside, options, own ? &outer : nullptr);
     }
     reduce_edges(part, report.outer_edges_tested, report.outer_edges_crossing,
-                 report.first_outer_crossing, report.unresolved);
+                 report.first_outer_crossing, report.unresolved,
+                 detail ? &detail->outer_crossings : nullptr);
   } else {
     report.inner_closed = is_closed(inner_mesh);
   }

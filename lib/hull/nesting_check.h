@@ -108,6 +108,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/cancellation.h"
 #include "mesh/raw_mesh.h"
@@ -190,10 +191,23 @@ struct NestingReport {
   std::string message() const;
 };
 
+// Where the nesting fails, item by item, for callers that show it (hull/nesting_inspection.h);
+// filled when check_enclosure is given one, at no extra work.
+struct NestingDetail {
+  enum Side : std::uint8_t { kInside = 0, kOutside = 1, kOn = 2 };
+  // (a) per vertex of inner, the verdict counted in the report (empty unless
+  // options.test_vertices): strictly inside outer's solid, strictly outside it, or on outer.
+  std::vector<std::uint8_t> vertex_side;
+  // (b) every crossing edge of inner and (c) every crossing edge of outer, in the order of their
+  // sorted vertex pairs: the edge (a, b) in its own mesh and a face of the other mesh it crosses.
+  std::vector<NestingReport::Edge> inner_crossings, outer_crossings;
+};
+
 // Does `outer` enclose `inner`? Both: positions x y z per vertex, triangles counter-clockwise
 // seen from outside (RawMesh's other fields are ignored). Throws InputError when an index is
-// out of range or a coordinate is not finite, Cancelled when options.cancel is set.
+// out of range or a coordinate is not finite, Cancelled when options.cancel is set. `detail`
+// (when not null) receives the per-item outcomes above; the report is the same either way.
 NestingReport check_enclosure(const RawMesh& outer, const RawMesh& inner,
-                              const NestingOptions& options = {});
+                              const NestingOptions& options = {}, NestingDetail* detail = nullptr);
 
 }  // namespace silclip

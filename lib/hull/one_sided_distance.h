@@ -1,0 +1,58 @@
+// silclip — one-sided distances between two surfaces, by closest points (the nesting
+// inspector's "how loose" and its gap map, hull/nesting_inspection.h).
+//
+// What: SurfaceDistance answers the distance from a point to a mesh's surface and the nearest
+// point, through the face hierarchy (geom/face_bvh.h, FaceBvh::closest, exact double boxes),
+// each distance computed relative to the query point (geom/point_triangle.h), so it keeps its
+// precision far from the origin and at any scale. one_sided_distance samples the surface of
+// `from` — its vertices, each face's centroid and `samples_per_face` points uniform on the face
+// (splitmix64 seeded by the face, so the same on every run and thread count) — and gives the
+// largest distance to `to` and the area-weighted mean (each face's samples, corners included,
+// averaged and weighted by its area), and the distance of every vertex of `from`.
+// Embree's rtcPointQuery (as lib/bake/original_sampler uses) was not needed: the inspector asks
+// a few thousand points of a hull and a few ten thousand vertices of an original, milliseconds
+// here.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/cancellation.h"
+#include "geom/face_bvh.h"
+#include "mesh/raw_mesh.h"
+
+namespace silclip {
+
+class SurfaceDistance {
+ public:
+  // `to` must outlive this; every index valid, coordinates finite.
+  SurfaceDistance(const RawMesh& to, unsigned threads, const CancelFlag* cancel);
+  // The distance from p to the surface; nearest (when not null) receives the nearest point.
+  // +infinity for a mesh without faces.
+  double distance(const double p[3], double nearest[3] = nullptr) const;
+  // out[i] = distance(points + 3i) for i < n, on `threads` workers.
+  void distances(const double* points, std::size_t n, double* out, unsigned threads,
+                 const CancelFlag* cancel) const;
+
+ private:
+  const RawMesh& to_;
+  FaceBvh bvh_;
+};
+
+// Point s (0 ≤ s < count) of face (A, B, C)'s samples: s = 0 the centroid, s ≥ 1 uniform
+// barycentric points from splitmix64 seeded by (seed, face).
+void face_sample(const double A[3], const double B[3], const double C[3], std::uint64_t seed,
+                 std::size_t face, int s, double out[3]);
+
+struct OneSidedDistance {
+  double max = 0, mean = 0;
+  double max_point[3] = {0, 0, 0};  // the sample of `from` where max is reached
+  std::vector<double> vertex_distance;  // per vertex of `from`
+  std::size_t samples = 0;
+};
+
+OneSidedDistance one_sided_distance(const RawMesh& from, const SurfaceDistance& to,
+                                    int samples_per_face, std::uint64_t seed, unsigned threads,
+                                    const CancelFlag* cancel);
+
+}  // namespace silclip
