@@ -20,6 +20,7 @@
 // The edge parts take 0.05–0.5 s of these. The generalised winding numbers alone, hierarchical
 // against brute force: 1.45 / 1.76 s at 500 faces, 4.06 / 7.84 s at 2,000 (tight hulls: every
 // point is close to the surface, so few nodes can be capped), 0.32 / 1.54 s for the bunny in
+// the 1,280-face sphere.
 #include "hull/nesting_check.h"
 
 #include <algorithm>
