@@ -111,6 +111,8 @@ const std::vector<CommandInfo>& commands() {
       {"view", "the desktop application (the default command)", kViewHelp, cmd_view},
       {"info", "counts and validation of a mesh", kInfoHelp, cmd_info},
       {"hull", "the progressive hull with N faces (outer or inner)", kHullHelp, cmd_hull},
+      {"nesting", "where a hull made anywhere leaves the original, by how much, tight and loose", kNestingHelp,
+       cmd_nesting},
       {"silhouette", "the anchored-cone forest: extraction statistics against brute force", kSilhouetteHelp,
        cmd_silhouette},
       {"bake", "normal and colour maps over the coarse hull's atlas", kBakeHelp, cmd_bake},

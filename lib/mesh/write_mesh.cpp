@@ -44,12 +44,17 @@ void write_obj(const std::string& path, const RawMesh& m) {
   });
 }
 
-void write_ply(const std::string& path, const RawMesh& m) {
+void write_ply(const std::string& path, const RawMesh& m, const std::vector<std::string>& comments) {
   write_file_atomically(path, [&](const std::string& tmp) {
     std::ofstream f(tmp, std::ios::binary);
     if (!f) return false;
-    f << "ply\nformat binary_little_endian 1.0\ncomment written by silclip\n"
-      << "element vertex " << m.vertex_count() << "\n"
+    f << "ply\nformat binary_little_endian 1.0\ncomment written by silclip\n";
+    for (std::string c : comments) {
+      std::replace(c.begin(), c.end(), '\n', ' ');
+      std::replace(c.begin(), c.end(), '\r', ' ');
+      f << "comment " << c << "\n";
+    }
+    f << "element vertex " << m.vertex_count() << "\n"
       << "property double x\nproperty double y\nproperty double z\n";
     if (m.has_colors()) f << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
     f << "element face " << m.face_count() << "\nproperty list uchar uint vertex_indices\nend_header\n";
