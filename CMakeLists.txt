@@ -79,12 +79,18 @@ target_include_directories(silclip_ui ${SILCLIP_UI_SCOPE} ${CMAKE_SOURCE_DIR})
 target_link_libraries(silclip_ui ${SILCLIP_UI_SCOPE} PkgConfig::EPOXY glfw PkgConfig::STB)
 
 # --- the executable ------------------------------------------------------------------------
+# silclip_app: the commands and the desktop application, everything of app/ but main(); the GL
+# tests link it to drive the application's session and panels as the executable does.
 file(GLOB SILCLIP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
-add_executable(silclip ${SILCLIP_APP_SOURCES})
-target_include_directories(silclip PRIVATE ${CMAKE_SOURCE_DIR}/app)
-target_compile_options(silclip PRIVATE ${SILCLIP_WARNINGS})
-target_link_libraries(silclip PRIVATE silclip_render silclip_ui silclip_core glfw
+list(REMOVE_ITEM SILCLIP_APP_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp)
+add_library(silclip_app STATIC ${SILCLIP_APP_SOURCES})
+target_include_directories(silclip_app PUBLIC ${CMAKE_SOURCE_DIR}/app)
+target_compile_options(silclip_app PRIVATE ${SILCLIP_WARNINGS})
+target_link_libraries(silclip_app PUBLIC silclip_render silclip_ui silclip_core glfw
   nlohmann_json::nlohmann_json)
+add_executable(silclip app/main.cpp)
+target_compile_options(silclip PRIVATE ${SILCLIP_WARNINGS})
+target_link_libraries(silclip PRIVATE silclip_app)
 
 if(SILCLIP_TESTS)
   enable_testing()

@@ -27,10 +27,10 @@ endif()
 # GL tests: gltest_<part>.cpp, run under xvfb-run (Mesa llvmpipe) by ctest.
 file(GLOB SILCLIP_GLTEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltest_*.cpp)
 if(SILCLIP_GLTEST_SOURCES)
-  add_executable(silclip_gl_tests ${SILCLIP_GLTEST_SOURCES} test_support.cpp ${CMAKE_SOURCE_DIR}/app/gl_context.cpp)
+  add_executable(silclip_gl_tests ${SILCLIP_GLTEST_SOURCES} test_support.cpp)
   target_compile_options(silclip_gl_tests PRIVATE ${SILCLIP_WARNINGS})
   target_include_directories(silclip_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/app)
-  target_link_libraries(silclip_gl_tests PRIVATE silclip_render silclip_ui silclip_core glfw GTest::gtest_main
+  target_link_libraries(silclip_gl_tests PRIVATE silclip_app GTest::gtest_main
     nlohmann_json::nlohmann_json)
   target_compile_definitions(silclip_gl_tests PRIVATE
     SILCLIP_BINARY="$<TARGET_FILE:silclip>"

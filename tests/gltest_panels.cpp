@@ -2,17 +2,7 @@
 // options survive the trip through the dock layout file into a fresh set of panels, a value a
 // panel cannot use leaves its default, and the registry lists each dock name once, Viewport first.
 //
-// The panels' sources are built into this test (they are the application's, not a library's);
-// the Session they are written against comes from gltest_workbench_session.cpp.
-#include "../app/panel_registry.cpp"
-#include "../app/panel_viewport.cpp"
-#include "../app/panel_hull.cpp"
-#include "../app/panel_stencil.cpp"
-#include "../app/panel_atlas.cpp"
-#include "../app/panel_forest.cpp"
-#include "../app/panel_contours.cpp"
-#include "../app/panel_stats.cpp"
-#include "../app/workbench_views.cpp"
+#include "panel.h"
 
 #include <gtest/gtest.h>
 
@@ -54,7 +44,7 @@ TEST(Panels, TheRegistryNamesEachPanelOnceViewportFirst) {
   EXPECT_STREQ(panels.front()->name(), "Viewport") << "its picture is made before the panels that reuse it";
   std::set<std::string> names;
   for (const auto& p : panels) EXPECT_TRUE(names.insert(p->name()).second) << p->name();
-  EXPECT_EQ(names, (std::set<std::string>{"Viewport", "Hull", "Stencil", "Atlas", "Forest", "Contours", "Stats"}));
+  EXPECT_EQ(names, (std::set<std::string>{"Viewport", "Hull", "Nesting", "Slice", "Stencil", "Atlas", "Forest", "Contours", "Stats"}));
 }
 
 TEST(Panels, OptionsRoundTripThroughTheLayoutFile) {

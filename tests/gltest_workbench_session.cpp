@@ -4,11 +4,7 @@
 // cancelled — the build, a bake, a nesting check — and none of them keeps it waiting; a job
 // cancelled on its own (the panels' Cancel buttons) is dropped and offered again. Run by ctest
 // through xvfb-run with the other GL tests.
-//
-// The Session's sources are built into this test (they are the application's, not a library's).
-#include "../app/workbench_session.cpp"
-#include "../app/bake_inputs.cpp"
-#include "../app/cli_args.cpp"
+#include "workbench_session.h"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +14,10 @@
 #include <functional>
 #include <thread>
 
+#include "cli_args.h"
+#include "core/input_error.h"
 #include "gl_context.h"
+#include "mesh/load_mesh.h"
 
 namespace silclip {
 // What the executable's main.cpp defines for the commands; the Session's notices are not tested.
