@@ -196,6 +196,26 @@ TEST(NestingInspection, AHullAwayFromTheOriginalIsNotNested) {
   EXPECT_GT(n.max_excursion, 7);
 }
 
+TEST(NestingInspection, NothingDependsOnTheThreadCount) {
+  const RawMesh shrunk = scaled_about_centroid(outer_hull(), 0.98);
+  silclip::InspectionOptions one;
+  one.threads = 1;
+  const NestingInspection a = inspect_nesting(sphere(), shrunk, HullSide::kOuter, one);
+  const NestingInspection b = inspect_nesting(sphere(), shrunk, HullSide::kOuter);
+  EXPECT_EQ(a.report.message(), b.report.message());
+  EXPECT_EQ(a.original_wrong_side, b.original_wrong_side);
+  EXPECT_EQ(a.hull_wrong_side, b.hull_wrong_side);
+  EXPECT_EQ(a.face_region, b.face_region);
+  ASSERT_EQ(a.regions.size(), b.regions.size());
+  for (std::size_t i = 0; i < a.regions.size(); ++i) {
+    EXPECT_EQ(a.regions[i].max_excursion, b.regions[i].max_excursion);
+    EXPECT_EQ(a.regions[i].area, b.regions[i].area);
+  }
+  EXPECT_EQ(a.max_gap, b.max_gap);
+  EXPECT_EQ(a.mean_gap, b.mean_gap);
+  EXPECT_EQ(a.hull_vertex_distance, b.hull_vertex_distance);
+}
+
 TEST(NestingInspection, TheDetailAgreesWithTheReport) {
   const RawMesh shrunk = scaled_about_centroid(outer_hull(), 0.98);
   silclip::NestingDetail d;
