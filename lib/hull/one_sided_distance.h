@@ -9,9 +9,13 @@
 // (splitmix64 seeded by the face, so the same on every run and thread count) — and gives the
 // largest distance to `to` and the area-weighted mean (each face's samples, corners included,
 // averaged and weighted by its area), and the distance of every vertex of `from`.
-// Embree's rtcPointQuery (as lib/bake/original_sampler uses) was not needed: the inspector asks
-// a few thousand points of a hull and a few ten thousand vertices of an original, milliseconds
-// here.
+// Not Embree's rtcPointQuery (lib/bake/original_sampler): measured on the closed bunny (69,674
+// faces) and its 500-face outer hull, 2-core machine, seconds, this hierarchy / Embree: the
+// bunny's 34,839 vertices against the hull 0.034–0.045 / 0.027–0.038 (builds 0.0001 / 0.0005),
+// the hull's 752 vertices and centroids against the bunny 0.002–0.004 / 0.002–0.003 (builds
+// 0.03–0.08 / 0.06–0.08) — the same within the noise — while Embree's float coordinates are
+// absolute: 7e-9 off here, and about 0.06 at 1e6 from the origin, where this stays exact to a
+// few ulps of the distance.
 #pragma once
 #include <cstddef>
 #include <cstdint>
