@@ -63,7 +63,17 @@ using Clock = std::chrono::steady_clock;
 LoadedMesh load_hull(const std::string& path, const char* option) {
   LoadOptions lo;
   lo.require_closed = false;
-  LoadedMesh lm = load_mesh(path, lo);
+  LoadedMesh lm;
+  try {
+    lm = load_mesh(path, lo);
+  } catch (const InputError& e) {
+    // The loader's remedy for a non-manifold vertex is an option of ORIGINAL's, not of a hull's.
+    std::string what = e.what();
+    const std::string remedy = "; pass --split-vertices to give each fan its own vertex";
+    const std::size_t at = what.find(remedy);
+    if (at == std::string::npos) throw;
+    throw InputError(what.substr(0, at) + "; a hull must be manifold (--split-vertices applies to ORIGINAL only)");
+  }
   if (!lm.report.topology.closed())
     throw InputError(path + ": open hull (" + option + "): " +
                      describe_boundary_loops(lm.report.topology.boundary_loop_lengths()) +

@@ -299,11 +299,18 @@ TEST(CliNesting, BadInputIsOneLineNamingTheFile) {
                                              "f 1 2 5\nf 1 6 2\nf 1 5 6\nf 2 6 5\n");
   const std::string inside_out = write_file(f.dir, "inside_out.obj",
                                             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n");
+  // Two tetrahedra sharing one vertex: closed, every edge manifold, the vertex not.
+  const std::string bowtie = write_file(f.dir, "bowtie.obj",
+                                        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv -1 0 0\nv 0 -1 0\nv 0 0 -1\n"
+                                        "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+                                        "f 1 5 6\nf 1 7 5\nf 1 6 7\nf 5 7 6\n");
   const std::string empty = write_file(f.dir, "empty.obj", "");
   using silclip_test::expect_one_line_error;
   expect_one_line_error("nesting " + f.original + " --outer " + open, open + ": open hull");
   expect_one_line_error("nesting " + f.original + " --inner " + nonmanifold, nonmanifold + ": not manifold");
   expect_one_line_error("nesting " + f.original + " --outer " + inside_out, inside_out + ": the hull (--outer) is inside out");
+  expect_one_line_error("nesting " + f.original + " --outer " + bowtie, "a hull must be manifold");
+  expect_one_line_error("nesting " + f.original + " --outer " + bowtie, bowtie + ": not manifold");
   expect_one_line_error("nesting " + f.original + " --outer " + empty, empty);
   expect_one_line_error("nesting " + f.original + " --outer " + f.dir + "/missing.obj", "missing.obj");
   expect_one_line_error("nesting " + open + " --outer " + f.outer, "pass --close-holes");
