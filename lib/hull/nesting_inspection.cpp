@@ -6,8 +6,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <memory>
-#include <unordered_set>
+#include <utility>
 
 #include "core/input_error.h"
 #include "geom/parallel_for.h"
@@ -151,6 +152,58 @@ NestingInspection inspect_nesting(const RawMesh& original, const RawMesh& hull, 
       std::copy(vertex(original, v), vertex(original, v) + 3, e.point);
       candidates.push_back(e);
     }
+  // Every flagged face first: the clusters, and in each the largest excursion of its wrong-side
+  // vertices, below which no other candidate can raise it (so its exact side is not asked).
+  std::vector<std::uint32_t> original_edge_face(original_edges.size());  // each edge's lowest face
+  if (!original_edges.empty()) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> crossing;  // (edge, lowest face)
+    for (const auto& e : original_edges)
+      crossing.push_back({edge_key(static_cast<std::uint32_t>(e.a), static_cast<std::uint32_t>(e.b)),
+                          std::numeric_limits<std::uint32_t>::max()});
+    std::sort(crossing.begin(), crossing.end());
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int c = 0; c < 3; ++c) {
+        const std::uint64_t key =
+            edge_key(original.triangles[3 * f + static_cast<std::size_t>(c)], original.triangles[3 * f + (c + 1) % 3]);
+        const auto it = std::lower_bound(crossing.begin(), crossing.end(), std::make_pair(key, std::uint32_t{0}));
+        if (it == crossing.end() || it->first != key) continue;
+        flagged[f] = 1;
+        it->second = std::min(it->second, static_cast<std::uint32_t>(f));
+      }
+    for (std::size_t i = 0; i < original_edges.size(); ++i) {
+      const std::uint64_t key = edge_key(static_cast<std::uint32_t>(original_edges[i].a),
+                                         static_cast<std::uint32_t>(original_edges[i].b));
+      original_edge_face[i] =
+          std::lower_bound(crossing.begin(), crossing.end(), std::make_pair(key, std::uint32_t{0}))->second;
+    }
+  }
+  // A hull edge's face of the original: the one it crosses, or where the check named none (a
+  // crossing found by the winding numbers along the edge), the nearest to its midpoint.
+  std::vector<std::uint32_t> hull_edge_face(hull_edges.size(), 0);
+  for (std::size_t i = 0; i < hull_edges.size(); ++i) {
+    const auto& e = hull_edges[i];
+    if (e.face >= 0 && static_cast<std::size_t>(e.face) < nf) {
+      hull_edge_face[i] = static_cast<std::uint32_t>(e.face);
+    } else {
+      const double* a = vertex(hull, static_cast<std::uint32_t>(e.a));
+      const double* b = vertex(hull, static_cast<std::uint32_t>(e.b));
+      const double m[3] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+      double p[3];
+      to_original.distance(m, p, &hull_edge_face[i]);
+    }
+    flagged[hull_edge_face[i]] = 1;
+  }
+  std::size_t clusters = 0;
+  const std::vector<std::int32_t> cluster = face_clusters(original, flagged, &clusters);
+  std::vector<double> floor(clusters, 0.0);
+  for (const ExcursionCandidate& c : candidates) {
+    double& x = floor[static_cast<std::size_t>(cluster[c.face])];
+    x = std::max(x, c.distance);
+  }
+  auto floor_of = [&](std::uint32_t face) {
+    return face < nf && cluster[face] >= 0 ? floor[static_cast<std::size_t>(cluster[face])] : 0.0;
+  };
+
   // Seven interior points of a crossing edge. On an edge of the original, those strictly on the
   // wrong side of the hull are candidates. On an edge of the hull, those strictly on its wrong
   // side of the original stand for the original's surface above them: their nearest point on
@@ -164,23 +217,20 @@ NestingInspection inspect_nesting(const RawMesh& original, const RawMesh& hull, 
     ExcursionCandidate best;
     best.face = face;
     best.distance = -1;
+    const double at_least = floor_of(face);
     for (int k = 1; k <= 7; ++k) {
       const double t = k / 8.0;
-      double q[3];
+      double q[3], p[3];
       for (int i = 0; i < 3; ++i) q[i] = a[i] + t * (b[i] - a[i]);
       const std::uint64_t s = seed + static_cast<std::uint64_t>(k);
-      if (own_is_hull) {
-        if (!strictly_on(*original_mesh, q, hull_want, s)) continue;
-        double p[3];
-        to_original.distance(q, p);
-        std::copy(p, p + 3, q);
-      }
-      if (!strictly_on(hull_mesh, q, original_want, s)) continue;
-      const double d = to_hull.distance(q);
-      if (d > best.distance) {
-        best.distance = d;
-        std::copy(q, q + 3, best.point);
-      }
+      if (own_is_hull) to_original.distance(q, p);
+      const double* x = own_is_hull ? p : q;
+      const double d = to_hull.distance(x);
+      if (d <= at_least || d <= best.distance) continue;
+      if (own_is_hull && !strictly_on(*original_mesh, q, hull_want, s)) continue;
+      if (!strictly_on(hull_mesh, x, original_want, s)) continue;
+      best.distance = d;
+      std::copy(x, x + 3, best.point);
     }
     if (best.distance < 0) {
       best.distance = 0;
@@ -189,26 +239,9 @@ NestingInspection inspect_nesting(const RawMesh& original, const RawMesh& hull, 
     return best;
   };
   if (!original_edges.empty()) {
-    std::unordered_set<std::uint64_t> crossing;
-    for (const auto& e : original_edges)
-      crossing.insert(edge_key(static_cast<std::uint32_t>(e.a), static_cast<std::uint32_t>(e.b)));
-    std::unordered_set<std::uint64_t> seen;
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> first_face;  // each crossing edge's lowest face
-    for (std::size_t f = 0; f < nf; ++f)
-      for (int c = 0; c < 3; ++c) {
-        const std::uint64_t key =
-            edge_key(original.triangles[3 * f + static_cast<std::size_t>(c)], original.triangles[3 * f + (c + 1) % 3]);
-        if (!crossing.count(key)) continue;
-        flagged[f] = 1;
-        if (seen.insert(key).second) first_face.push_back({key, static_cast<std::uint32_t>(f)});
-      }
-    std::sort(first_face.begin(), first_face.end());
     std::vector<ExcursionCandidate> found(original_edges.size());
     parallel_for(original_edges.size(), loop_options(options, 16), [&](std::size_t i) {
-      const auto& e = original_edges[i];
-      const std::uint64_t key = edge_key(static_cast<std::uint32_t>(e.a), static_cast<std::uint32_t>(e.b));
-      const auto it = std::lower_bound(first_face.begin(), first_face.end(), std::make_pair(key, std::uint32_t{0}));
-      found[i] = edge_candidates(original, e, it->second, false, options.seed + 8 * i);
+      found[i] = edge_candidates(original, original_edges[i], original_edge_face[i], false, options.seed + 8 * i);
     });
     candidates.insert(candidates.end(), found.begin(), found.end());
   }
@@ -217,10 +250,8 @@ NestingInspection inspect_nesting(const RawMesh& original, const RawMesh& hull, 
     std::vector<ExcursionCandidate> found(hull_edges.size());
     parallel_for(hull_edges.size(), loop_options(options, 16), [&](std::size_t i) {
       const auto& e = hull_edges[i];
-      found[i] = edge_candidates(hull, e, static_cast<std::uint32_t>(e.face), true, options.seed + 8 * i);
+      found[i] = edge_candidates(hull, e, hull_edge_face[i], true, options.seed + 8 * i);
     });
-    for (const auto& e : hull_edges)
-      if (e.face >= 0 && static_cast<std::size_t>(e.face) < nf) flagged[static_cast<std::size_t>(e.face)] = 1;
     candidates.insert(candidates.end(), found.begin(), found.end());
   }
   // Samples of every flagged face found, exactly, on the wrong side.
@@ -234,18 +265,18 @@ NestingInspection inspect_nesting(const RawMesh& original, const RawMesh& hull, 
     parallel_for(list.size(), loop_options(options, 64), [&](std::size_t i) {
       const std::uint32_t f = list[i];
       const std::uint32_t* t = &original.triangles[3 * std::size_t{f}];
+      const double at_least = floor_of(f);
       for (int s = 0; s < per_face; ++s) {
         double q[3];
         face_sample(vertex(original, t[0]), vertex(original, t[1]), vertex(original, t[2]), options.seed, f, s, q);
+        const double d = to_hull.distance(q);
+        if (d <= at_least || (any[i] && d <= found[i].distance)) continue;
         if (!strictly_on(hull_mesh, q, original_want, options.seed + 8 * std::uint64_t{f} + static_cast<std::uint64_t>(s)))
           continue;
-        const double d = to_hull.distance(q);
-        if (!any[i] || d > found[i].distance) {
-          any[i] = 1;
-          found[i].face = f;
-          found[i].distance = d;
-          std::copy(q, q + 3, found[i].point);
-        }
+        any[i] = 1;
+        found[i].face = f;
+        found[i].distance = d;
+        std::copy(q, q + 3, found[i].point);
       }
     });
     for (std::size_t i = 0; i < list.size(); ++i)

@@ -40,9 +40,10 @@ SurfaceDistance::SurfaceDistance(const RawMesh& to, unsigned threads, const Canc
   bvh_.build(to.positions.data(), to.triangles.data(), to.face_count(), o);
 }
 
-double SurfaceDistance::distance(const double p[3], double nearest[3]) const {
+double SurfaceDistance::distance(const double p[3], double nearest[3], std::uint32_t* face) const {
   const FaceBvh::Closest c = bvh_.closest(p, to_.positions.data(), to_.triangles.data());
   if (c.face == std::numeric_limits<std::uint32_t>::max()) return std::numeric_limits<double>::infinity();
+  if (face) *face = c.face;
   if (nearest) {
     const double* A = corner(to_, c.face, 0);
     const double* B = corner(to_, c.face, 1);

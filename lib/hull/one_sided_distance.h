@@ -31,9 +31,9 @@ class SurfaceDistance {
  public:
   // `to` must outlive this; every index valid, coordinates finite.
   SurfaceDistance(const RawMesh& to, unsigned threads, const CancelFlag* cancel);
-  // The distance from p to the surface; nearest (when not null) receives the nearest point.
-  // +infinity for a mesh without faces.
-  double distance(const double p[3], double nearest[3] = nullptr) const;
+  // The distance from p to the surface; nearest (when not null) receives the nearest point and
+  // face its face. +infinity (face untouched) for a mesh without faces.
+  double distance(const double p[3], double nearest[3] = nullptr, std::uint32_t* face = nullptr) const;
   // out[i] = distance(points + 3i) for i < n, on `threads` workers.
   void distances(const double* points, std::size_t n, double* out, unsigned threads,
                  const CancelFlag* cancel) const;

@@ -34,15 +34,12 @@ double face_area(const RawMesh& m, std::size_t f) {
 
 }  // namespace
 
-std::vector<ViolationRegion> violation_regions(const RawMesh& mesh, const std::vector<std::uint8_t>& flagged,
-                                               const std::vector<ExcursionCandidate>& candidates,
-                                               double diagonal, std::vector<std::int32_t>* face_region) {
+std::vector<std::int32_t> face_clusters(const RawMesh& mesh, const std::vector<std::uint8_t>& flagged,
+                                        std::size_t* count) {
   const std::size_t nf = mesh.face_count();
   std::vector<std::uint32_t> members;  // flagged faces, increasing
   for (std::size_t f = 0; f < nf; ++f)
     if (flagged[f]) members.push_back(static_cast<std::uint32_t>(f));
-  std::vector<std::int32_t> local(nf, -1);  // face -> index in members
-  for (std::size_t i = 0; i < members.size(); ++i) local[members[i]] = static_cast<std::int32_t>(i);
   struct Edge {
     std::uint32_t lo, hi, member;
   };
@@ -63,21 +60,34 @@ std::vector<ViolationRegion> violation_regions(const RawMesh& mesh, const std::v
     if (edges[k].lo == edges[k - 1].lo && edges[k].hi == edges[k - 1].hi) uf.join(edges[k - 1].member, edges[k].member);
 
   std::vector<std::int32_t> region_of(members.size(), -1);
-  std::vector<ViolationRegion> regions;
+  std::vector<std::int32_t> cluster(nf, -1);
+  std::int32_t n = 0;
   for (std::uint32_t i = 0; i < members.size(); ++i) {
     const std::uint32_t root = uf.find(i);
-    if (region_of[root] < 0) {
-      region_of[root] = static_cast<std::int32_t>(regions.size());
-      regions.emplace_back();
-    }
-    ViolationRegion& r = regions[static_cast<std::size_t>(region_of[root])];
-    r.faces.push_back(members[i]);
-    r.area += face_area(mesh, members[i]);
+    if (region_of[root] < 0) region_of[root] = n++;
+    cluster[members[i]] = region_of[root];
+  }
+  if (count) *count = static_cast<std::size_t>(n);
+  return cluster;
+}
+
+std::vector<ViolationRegion> violation_regions(const RawMesh& mesh, const std::vector<std::uint8_t>& flagged,
+                                               const std::vector<ExcursionCandidate>& candidates,
+                                               double diagonal, std::vector<std::int32_t>* face_region) {
+  const std::size_t nf = mesh.face_count();
+  std::size_t count = 0;
+  const std::vector<std::int32_t> cluster = face_clusters(mesh, flagged, &count);
+  std::vector<ViolationRegion> regions(count);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (cluster[f] < 0) continue;
+    ViolationRegion& r = regions[static_cast<std::size_t>(cluster[f])];
+    r.faces.push_back(static_cast<std::uint32_t>(f));
+    r.area += face_area(mesh, f);
   }
   std::vector<std::uint8_t> has(regions.size(), 0);
   for (const ExcursionCandidate& c : candidates) {
-    if (c.face >= nf || local[c.face] < 0) continue;
-    const std::size_t ri = static_cast<std::size_t>(region_of[uf.find(static_cast<std::uint32_t>(local[c.face]))]);
+    if (c.face >= nf || cluster[c.face] < 0) continue;
+    const std::size_t ri = static_cast<std::size_t>(cluster[c.face]);
     ViolationRegion& r = regions[ri];
     if (!has[ri] || c.distance > r.max_excursion) {
       has[ri] = 1;

@@ -21,6 +21,11 @@ struct ExcursionCandidate {
   double point[3] = {0, 0, 0};
 };
 
+// The clusters alone: per face of `mesh`, its cluster (numbered in the order of their lowest
+// face) or -1 where not flagged; *count (when not null) receives the number of clusters.
+std::vector<std::int32_t> face_clusters(const RawMesh& mesh, const std::vector<std::uint8_t>& flagged,
+                                        std::size_t* count = nullptr);
+
 // flagged: per face of `mesh`, nonzero when on the wrong side. face_region (when not null)
 // receives, per face, the index of its region in the returned order, or -1.
 std::vector<ViolationRegion> violation_regions(const RawMesh& mesh, const std::vector<std::uint8_t>& flagged,
