@@ -172,6 +172,14 @@ TEST(CliNesting, HullsGivenAsTheOtherSideAreNotNested) {
   EXPECT_GT(j["inner"]["vertices_wrong_side"].get<int>(), 0);
   EXPECT_GT(j["outer"]["regions"].size(), 0u);
   EXPECT_GT(j["inner"]["regions"].size(), 0u);
+  // A hull that misses the original altogether is reported, not refused.
+  RawMesh away = silclip::load_mesh(f.outer).mesh;
+  for (std::size_t v = 0; v < away.vertex_count(); ++v) away.positions[3 * v] += 10;
+  silclip::write_obj(f.dir + "/away.obj", away);
+  const auto a = run_json(f.original + " --outer " + f.dir + "/away.obj", 1);
+  EXPECT_EQ(a["outer"]["nested"], false);
+  EXPECT_EQ(a["outer"]["vertices_wrong_side"], a["original"]["vertices"]);
+  EXPECT_EQ(a["outer"]["region_count"], 1);
   // One wrong hull among right ones is enough for exit status 1.
   run_json(f.original + " --outer " + f.outer + " --inner " + f.outer, 1);
 }
