@@ -142,7 +142,10 @@ nlohmann::ordered_json inspection_json(const std::string& path, const RawMesh& h
 void print_inspection(const char* which, const std::string& path, const RawMesh& hull, const NestingInspection& n) {
   std::printf("%s hull %s (%zu faces): %s\n", which, path.c_str(), hull.face_count(),
               n.nested() ? "nested" : "NOT NESTED");
-  std::printf("  check: %s\n", n.report.message().c_str());
+  // The check's message speaks of its own outer and inner meshes.
+  std::printf("  check (%s): %s\n",
+              n.side == HullSide::kOuter ? "outer = the hull, inner = the original" : "outer = the original, inner = the hull",
+              n.report.message().c_str());
   std::printf("  wrong side: %zu of the original's vertices, %zu of the hull's; %zu edges crossing\n",
               n.vertices_wrong_side, n.hull_vertices_wrong_side, n.edges_crossing);
   std::printf("  violation regions: %zu", n.regions.size());
