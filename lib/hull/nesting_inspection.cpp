@@ -95,13 +95,19 @@ NestingInspection inspect_nesting(const RawMesh& original, const RawMesh& hull, 
   // side of the original for the hull: inside it (outer), outside it (inner).
   const Want original_want = outer ? Want::kOutside : Want::kInside;
   const Want hull_want = outer ? Want::kInside : Want::kOutside;
+  // The sides the check did not decide are asked only of a pair it found not nested: a vertex
+  // strictly inside the other mesh's solid has a neighbourhood there, whose points just outside
+  // its own surface lie inside that solid, so the pair would not be nested.
+  const bool nested = r.report.nested();
   if (outer) {
     r.original_wrong_side.resize(nv);
     for (std::size_t v = 0; v < nv; ++v)
       r.original_wrong_side[v] = detail.vertex_side[v] == NestingDetail::kOutside ? 1 : 0;
-    r.hull_wrong_side = vertex_sides(hull, original_index(), hull_want, options);
+    r.hull_wrong_side = nested ? std::vector<std::uint8_t>(hull.vertex_count(), 0)
+                               : vertex_sides(hull, original_index(), hull_want, options);
   } else {
-    r.original_wrong_side = vertex_sides(original, hull_mesh, original_want, options);
+    r.original_wrong_side =
+        nested ? std::vector<std::uint8_t>(nv, 0) : vertex_sides(original, hull_mesh, original_want, options);
     r.hull_wrong_side.resize(hull.vertex_count());
     for (std::size_t v = 0; v < hull.vertex_count(); ++v)
       r.hull_wrong_side[v] = detail.vertex_side[v] == NestingDetail::kOutside ? 1 : 0;

@@ -11,7 +11,9 @@
 //  - per vertex of the original, whether it is on the wrong side — strictly outside the outer
 //    hull's solid, strictly inside the inner hull's — decided exactly (the check's own verdicts
 //    for an outer hull; the exact winding number of hull/exact_side.h for an inner one), and per
-//    vertex of the hull the same against the original (the hull's own wrong side);
+//    vertex of the hull the same against the original (the hull's own wrong side); for a pair
+//    the check finds nested these are all 0 without being asked (a vertex strictly inside the
+//    other solid would make the pair not nested);
 //  - the violation regions (hull/violation_regions.h): the original's faces on the wrong side
 //    (a vertex on it, or crossed by an edge the check found crossing), connected through shared
 //    edges, each with its face count, area and largest excursion, sorted largest first;
