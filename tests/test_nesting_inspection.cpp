@@ -342,6 +342,7 @@ TEST(NestingInspection, AnOpenMeshIsRefused) {
   open.triangles.resize(open.triangles.size() - 3);
   EXPECT_THROW(inspect_nesting(sphere(), open, HullSide::kOuter), silclip::InputError);
   EXPECT_THROW(inspect_nesting(open, sphere(), HullSide::kInner), silclip::InputError);
+  EXPECT_THROW(inspect_nesting(sphere(), RawMesh{}, HullSide::kOuter), silclip::InputError);
 }
 
 }  // namespace

@@ -65,6 +65,8 @@ NestingInspection inspect_nesting(const RawMesh& original, const RawMesh& hull, 
   const Clock::time_point t_start = Clock::now();
   validate(original, "original");
   validate(hull, "hull");
+  if (original.face_count() == 0) throw InputError("original: the mesh has no faces");
+  if (hull.face_count() == 0) throw InputError("hull: the mesh has no faces");
   if (!is_closed(original)) throw InputError("original: the nesting inspector needs a closed mesh");
   if (!is_closed(hull)) throw InputError("hull: the nesting inspector needs a closed mesh");
   NestingInspection r;

@@ -105,8 +105,8 @@ struct NestingInspection {
 };
 
 // Inspects `hull` as the outer or inner hull of `original` (both closed; see above). Throws
-// InputError for an open mesh, a bad index or a coordinate that is not finite; Cancelled when
-// options.cancel is set.
+// InputError for an open or empty mesh, a bad index or a coordinate that is not finite;
+// Cancelled when options.cancel is set.
 NestingInspection inspect_nesting(const RawMesh& original, const RawMesh& hull, HullSide side,
                                   const InspectionOptions& options = {});
 
