@@ -6,8 +6,9 @@
 //    coloured by its signed distance to the original, a colour bar in absolute units and % of
 //    the bounding-box diagonal, the value under the mouse). Either replaces the viewport's
 //    render mode while on (Panel::draws_viewport).
-//  * The inspection (workbench_inspect.h, a background job: progress, Cancel): its figures and
-//    every violation region, largest first; a click frames the camera on it.
+//  * The inspection (hull/nesting_inspection.h through workbench_inspect.h, a background job:
+//    progress, Cancel): its figures and every violation region, largest first (by excursion,
+//    then area); a click frames the camera on it.
 //  * The sequence plot: volume ratio against faces for both sequences (log faces; a background
 //    job over a copy of the hull), the current level marked; a click moves the slider there.
 //  * One collapse: for the current level, the collapsed edge, its neighbourhood before (orange)
@@ -171,6 +172,8 @@ class NestingPanel final : public Panel {
   std::unique_ptr<SequenceCurve> curve_;
   bool curve_wanted_ = false;
 
+  int selected_region_ = -1;
+
   // One collapse.
   CollapseView step_;
   int step_key_ = 1 << 30;
@@ -196,6 +199,8 @@ void NestingPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   ui::radio_button(ctx, "X-ray", &view_, 1);
   ui::same_line(ctx);
   ui::radio_button(ctx, "gap map", &view_, 2);
+  collapse_ui(ctx, s);
+  ui::separator(ctx);
 
   const HullInspection* r = s.inspection();
   if (!s.showing_original()) {
@@ -228,8 +233,8 @@ void NestingPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
       dl.add_rect_filled({x0, bar.y0, x1 + 0.5f, bar.y1}, to_ui(c));
     }
     const double d = r->diagonal > 0 ? 100.0 / r->diagonal : 0.0;
-    std::snprintf(buf, sizeof buf, "wrong side | 0 ... %.3g (%.2f %% of the diagonal): the hull's distance to the original",
-                  r->hull_to_original_max, r->hull_to_original_max * d);
+    std::snprintf(buf, sizeof buf, "wrong side | %.3g (%.2f %%) ... %.3g (%.2f %% of the diagonal): the hull's distance to the original",
+                  r->gap_min, r->gap_min * d, r->gap_max, r->gap_max * d);
     ui::text_disabled(ctx, buf);
     pick(s, v);
     if (picked_) {
@@ -244,30 +249,30 @@ void NestingPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   // The violation regions, largest first.
   if (r) {
     ui::separator(ctx);
-    std::snprintf(buf, sizeof buf, "%zu violation regions%s", r->regions.size(), r->regions.empty() ? ": nested at every vertex" : " (click: frame it)");
+    std::snprintf(buf, sizeof buf, "%zu violation regions%s", r->regions.size(), r->regions.empty() ? "" : ", deepest first (click: frame it)");
     ui::text(ctx, buf);
-    const std::size_t shown = std::min<std::size_t>(r->regions.size(), 12);
+    // Every region, in a scrolled list of at most ten rows.
     const double d = r->diagonal > 0 ? 100.0 / r->diagonal : 0.0;
-    for (std::size_t i = 0; i < shown; ++i) {
-      const InspectionRegion& g = r->regions[i];
-      std::snprintf(buf, sizeof buf, "#%zu  area %.3g, %zu vertices, out by %.3g (%.2f %%)##region%zu", i + 1, g.area, g.vertices,
-                    g.excursion, g.excursion * d, i);
-      if (ui::selectable(ctx, buf, false)) {
-        const double pad = std::max(4.0 * g.excursion, 0.04 * r->diagonal);
-        v.frame_lo = glm::dvec3(g.lo[0], g.lo[1], g.lo[2]) - glm::dvec3(pad);
-        v.frame_hi = glm::dvec3(g.hi[0], g.hi[1], g.hi[2]) + glm::dvec3(pad);
-        v.frame_box = true;
+    const float row = ctx.frame_height() + ctx.metrics().item_spacing_y;
+    if (!r->regions.empty()) {
+      ui::begin_child(ctx, "regions", {0.0f, row * static_cast<float>(std::min<std::size_t>(r->regions.size(), 10)) + 8.0f});
+      for (std::size_t i = 0; i < r->regions.size(); ++i) {
+        const InspectionRegion& g = r->regions[i];
+        std::snprintf(buf, sizeof buf, "#%zu  out by %.3g (%.2f %%), area %.3g, %zu faces##region%zu", i + 1, g.excursion,
+                      g.excursion * d, g.area, g.faces, i);
+        if (ui::selectable(ctx, buf, selected_region_ == static_cast<int>(i))) {
+          selected_region_ = static_cast<int>(i);
+          const double pad = std::max(4.0 * g.excursion, 0.04 * r->diagonal);
+          v.frame_lo = glm::dvec3(g.lo[0], g.lo[1], g.lo[2]) - glm::dvec3(pad);
+          v.frame_hi = glm::dvec3(g.hi[0], g.hi[1], g.hi[2]) + glm::dvec3(pad);
+          v.frame_box = true;
+        }
       }
-    }
-    if (r->regions.size() > shown) {
-      std::snprintf(buf, sizeof buf, "... and %zu smaller", r->regions.size() - shown);
-      ui::text_disabled(ctx, buf);
+      ui::end_child(ctx);
     }
   }
   ui::separator(ctx);
   sequence_plot(ctx, s);
-  ui::separator(ctx);
-  collapse_ui(ctx, s);
 }
 
 void NestingPanel::sequence_plot(ui::Context& ctx, Session& s) {
@@ -387,8 +392,8 @@ void NestingPanel::pick(Session& s, SharedView& v) {
   const double nx = 2.0 * (v.viewport_mouse_x + 0.5) / v.viewport_w - 1.0, ny = 1.0 - 2.0 * (v.viewport_mouse_y + 0.5) / v.viewport_h;
   glm::dvec4 a = inv * glm::dvec4(nx, ny, -1.0, 1.0), b = inv * glm::dvec4(nx, ny, 1.0, 1.0);
   const glm::dvec3 o = glm::dvec3(a) / a.w, e = glm::dvec3(b) / b.w, d = e - o;
-  const RawMesh& m = s.coarse();
-  if (r->hull_gap.size() != m.vertex_count()) return;
+  const RawMesh& m = r->display;
+  if (r->display_gap.size() != m.vertex_count()) return;
   double best = 1e300;
   for (std::size_t f = 0; f < m.face_count(); ++f) {
     const std::uint32_t* t = &m.triangles[3 * f];
@@ -408,7 +413,7 @@ void NestingPanel::pick(Session& s, SharedView& v) {
     if (tt < 0 || tt >= best) continue;
     best = tt;
     pick_point_ = o + tt * d;
-    pick_gap_ = (1 - u - w) * r->hull_gap[t[0]] + u * r->hull_gap[t[1]] + w * r->hull_gap[t[2]];
+    pick_gap_ = (1 - u - w) * r->display_gap[t[0]] + u * r->display_gap[t[1]] + w * r->display_gap[t[2]];
     picked_ = true;
   }
 }
@@ -439,14 +444,16 @@ void NestingPanel::prepare_gl(Session& s) {
     original_key_ = key;
   }
   if (hull_key_ != key) {
-    const RawMesh& h = s.coarse();
+    // The gap map draws the inspection's finer mesh; the X-ray the hull itself.
+    const bool gap = view_ == 2 && r && r->display_gap.size() == r->display.vertex_count();
+    const RawMesh& h = gap ? r->display : s.coarse();
     std::vector<float> c(4 * h.vertex_count());
-    const double top = r && r->hull_to_original_max > 0 ? r->hull_to_original_max : 1.0;
+    const double lo = gap ? r->gap_min : 0.0, span = gap && r->gap_max > r->gap_min ? r->gap_max - r->gap_min : 1.0;
     for (std::size_t i = 0; i < h.vertex_count(); ++i) {
       float* q = &c[4 * i];
-      if (view_ == 2 && r && i < r->hull_gap.size()) {
-        if (r->hull_gap[i] < 0) std::copy(kWrong, kWrong + 3, q);
-        else gap_colour(r->hull_gap[i] / top, q);
+      if (gap) {
+        if (r->display_gap[i] < 0) std::copy(kWrong, kWrong + 3, q);
+        else gap_colour((r->display_gap[i] - lo) / span, q);
       } else {
         q[0] = 0.25f, q[1] = 0.55f, q[2] = 0.95f;  // X-ray: the hull in blue
       }
@@ -545,6 +552,12 @@ void NestingPanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
     }
   };
   if (view_ == 2 && picked_) cross(pick_point_, 1.0f, 1.0f, 1.0f, d);
+  // The selected violation's deepest point, yellow.
+  const HullInspection* r = s.inspection();
+  if (r && selected_region_ >= 0 && selected_region_ < static_cast<int>(r->regions.size())) {
+    const double* p = r->regions[static_cast<std::size_t>(selected_region_)].point;
+    cross(glm::dvec3(p[0], p[1], p[2]), 1.0f, 0.9f, 0.1f, d);
+  }
   if (show_collapse_ && step_.valid && step_key_ == s.level() && s.external() < 0) {
     auto faces = [&](const std::vector<glm::dvec3>& f, float r, float g, float b) {
       for (std::size_t i = 0; i + 2 < f.size(); i += 3)

@@ -4,7 +4,8 @@
 // the viewport and in the panel's own 2D view (ui/plot: the wheel zooms about the mouse), where
 // the nesting reads directly: the original's curve between the inner's and the outer's.
 // The hulls are those of the shown level's face count (an external hull stands for its side;
-// the other side is the sequence's level of as many faces). Options: axis (0-3), at (0-1000).
+// the other side is the sequence's level of as many faces). "sweep" moves the plane a step a
+// frame through the model. Options: axis (0-3), at (0-1000), show, sweep (0/1).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,6 +28,8 @@ class SlicePanel final : public Panel {
   void ui(ui::Context& ctx, Session& s, SharedView& v) override;
   void overlay(Session& s, SharedView& v, Overlay& o) override;
   void model_replaced() override {
+    view_half_ = 0;
+    fitted_for_area_ = false;
     inner_key_ = outer_key_ = kNone;
     section_valid_ = false;
     box_valid_ = false;
@@ -35,6 +38,7 @@ class SlicePanel final : public Panel {
     out.emplace_back("axis", std::to_string(axis_));
     out.emplace_back("at", std::to_string(static_cast<int>(std::lround(at_ * 1000.0f))));
     out.emplace_back("show", show_ ? "1" : "0");
+    out.emplace_back("sweep", sweep_ ? "1" : "0");
   }
   void load_options(const PanelOptions& in) override {
     read_int_option(in, "axis", 0, 3, &axis_);
@@ -42,6 +46,7 @@ class SlicePanel final : public Panel {
     read_int_option(in, "at", 0, 1000, &at);
     at_ = at / 1000.0f;
     read_bool_option(in, "show", &show_);
+    read_bool_option(in, "sweep", &sweep_);
   }
   // For the tests: the last sections' segment counts (inner, original, outer) and their time.
   double last_section_ms = 0;
@@ -56,6 +61,7 @@ class SlicePanel final : public Panel {
   float yaw_ = 0.6f, pitch_ = 0.4f;  // the free plane's normal
   bool show_ = true;        // over the viewport (while the panel is showing)
   bool visible_ = false;    // its ui() ran this frame
+  bool sweep_ = false;      // the position moves a step each frame
 
   bool box_valid_ = false;
   BoundingBox box_;
@@ -70,6 +76,7 @@ class SlicePanel final : public Panel {
   // The 2D view: centre (u, v) and half-width of what is shown.
   double view_u_ = 0, view_v_ = 0, view_half_ = 0;
   ui::Rect plot_area_{};
+  bool fitted_for_area_ = false;
 };
 
 SectionPlane SlicePanel::plane(const Session& /*s*/) const {
@@ -140,25 +147,28 @@ void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   ui::radio_button(ctx, "free", &axis_, 3);
   ui::same_line(ctx);
   ui::checkbox(ctx, "over the viewport", &show_);
+  ui::same_line(ctx);
+  const double diag = box_valid_ ? box_.diagonal() : 1.0;
+  if (ui::button(ctx, "Whole section")) view_u_ = view_v_ = 0, view_half_ = 0;
   ui::slider_float(ctx, "position", &at_, 0.0f, 1.0f, "%.3f");
+  ui::same_line(ctx);
+  ui::checkbox(ctx, "sweep", &sweep_);
+  ui::item_tooltip(ctx, "moves the plane through the model, a step a frame");
+  if (sweep_) at_ = at_ >= 1.0f ? 0.0f : std::min(1.0f, at_ + 0.004f);
   if (axis_ == 3) {
     ui::slider_float(ctx, "normal yaw", &yaw_, -3.14159f, 3.14159f, "%.2f");
     ui::slider_float(ctx, "normal pitch", &pitch_, -1.5707f, 1.5707f, "%.2f");
   }
   update(s);
   char buf[240];
-  std::snprintf(buf, sizeof buf, "segments: inner %zu, original %zu, outer %zu (%.1f ms)", sections_[0].size(), sections_[1].size(),
-                sections_[2].size(), last_section_ms);
+  std::snprintf(buf, sizeof buf, "segments: inner %zu, original %zu, outer %zu (%.1f ms); the wheel over the view zooms",
+                sections_[0].size(), sections_[1].size(), sections_[2].size(), last_section_ms);
   ui::text_disabled(ctx, buf);
 
   // The 2D view: the plane's (u, v) coordinates, equal scales, the wheel zooms about the mouse.
   double e1[3], e2[3];
   plane_basis(plane_, e1, e2);
-  const double diag = box_.diagonal();
-  if (view_half_ <= 0) view_half_ = 0.55 * diag;
-  if (ui::button(ctx, "Whole section")) view_u_ = view_v_ = 0, view_half_ = 0.55 * diag;
-  ui::same_line(ctx);
-  ui::text_disabled(ctx, "the wheel over the view zooms");
+  (void)diag;
   // The plane's origin: the projection of the box centre, so (0, 0) is the middle of the model.
   const auto c = box_.centre();
   double n[3];
@@ -167,6 +177,28 @@ void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   for (int k = 0; k < 3; ++k) oc += (c[k] - plane_.a[k]) * n[k];
   double origin[3];
   for (int k = 0; k < 3; ++k) origin[k] = c[k] - oc * n[k];
+  if (view_half_ <= 0) {
+    // Fit the three sections (the whole box's diagonal when there is none).
+    double lo_u = 1e300, hi_u = -1e300, lo_v = 1e300, hi_v = -1e300;
+    for (const PlaneSection& sec : sections_)
+      for (std::size_t j = 0; j < 2 * sec.size(); ++j) {
+        double u = 0, w = 0;
+        for (int k = 0; k < 3; ++k) {
+          const double d = sec.segments[3 * j + k] - origin[k];
+          u += d * e1[k], w += d * e2[k];
+        }
+        lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u), lo_v = std::min(lo_v, w), hi_v = std::max(hi_v, w);
+      }
+    const double aspect = plot_area_.width() > 0 ? plot_area_.height() / plot_area_.width() : 0.5;
+    if (hi_u >= lo_u) {
+      view_u_ = 0.5 * (lo_u + hi_u), view_v_ = 0.5 * (lo_v + hi_v);
+      view_half_ = 0.55 * std::max(hi_u - lo_u, (hi_v - lo_v) / aspect);
+    } else {
+      view_u_ = view_v_ = 0, view_half_ = 0.55 * box_.diagonal();
+    }
+    if (!(view_half_ > 0)) view_half_ = 1.0;
+    fitted_for_area_ = plot_area_.width() > 0;
+  }
   const ui::Vec2 m = ctx.mouse_pos();
   if (plot_area_.width() > 0 && ctx.is_current_window_hovered() && plot_area_.contains(m) && ctx.wheel_available()) {
     const double f = std::pow(0.8, static_cast<double>(ctx.input.wheel.y));
@@ -184,8 +216,8 @@ void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   const double aspect = plot_area_.width() > 0 ? plot_area_.height() / plot_area_.width() : 0.8;
   axes.x_min = view_u_ - view_half_, axes.x_max = view_u_ + view_half_;
   axes.y_min = view_v_ - view_half_ * aspect, axes.y_max = view_v_ + view_half_ * aspect;
-  const float h = std::max(120.0f, ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y - 4.0f);
-  if (ui::begin_plot(ctx, "Section", {0.0f, h}, axes)) {
+  const float h = std::max(100.0f, ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y - 4.0f);
+  if (ui::begin_plot(ctx, "##section", {0.0f, h}, axes)) {
     static const char* const kNames[3] = {"inner hull", "original", "outer hull"};
     std::vector<double> us, vs;
     for (int i = 0; i < 3; ++i) {
@@ -207,6 +239,7 @@ void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
     }
     const ui::PlotResult& pr = ui::end_plot(ctx);
     plot_area_ = pr.area;
+    if (!fitted_for_area_) view_half_ = 0;  // fitted before the view's size was known: fit again
     ctx.log_item("section view", pr.area);
   }
 }
@@ -217,14 +250,16 @@ void SlicePanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
   visible_ = false;
   if (!show_ || !visible || !s.ready()) return;
   update(s);
-  static const float kColours[3][3] = {{0.35f, 0.9f, 0.35f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.55f, 0.15f}};
+  // The 2D view's colours (the plot palette, in submission order).
   for (int i = 0; i < 3; ++i) {
+    const ui::Color pc = ui::plot_palette_color(i);
+    const float col[3] = {(pc & 255u) / 255.0f, ((pc >> 8) & 255u) / 255.0f, ((pc >> 16) & 255u) / 255.0f};
     const PlaneSection& sec = sections_[i];
     for (std::size_t j = 0; j < sec.size(); ++j) {
       const double* q = &sec.segments[6 * j];
       o.point({q[0], q[1], q[2]});
       o.point({q[3], q[4], q[5]});
-      o.colour(kColours[i][0], kColours[i][1], kColours[i][2]);
+      o.colour(col[0], col[1], col[2]);
     }
   }
   // The plane's outline: a square across the box.
@@ -236,7 +271,7 @@ void SlicePanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
   double oc = 0;
   for (int k = 0; k < 3; ++k) oc += (c[k] - plane_.a[k]) * n[k];
   const glm::dvec3 origin(c[0] - oc * n[0], c[1] - oc * n[1], c[2] - oc * n[2]);
-  const double r = 0.6 * box_.diagonal();
+  const double r = 0.45 * box_.diagonal();
   const glm::dvec3 u(e1[0], e1[1], e1[2]), w(e2[0], e2[1], e2[2]);
   const glm::dvec3 corners[4] = {origin + r * (u + w), origin + r * (-u + w), origin + r * (-u - w), origin + r * (u - w)};
   for (int k = 0; k < 4; ++k) o.point(corners[k]), o.point(corners[(k + 1) % 4]), o.colour(0.8f, 0.8f, 0.3f);

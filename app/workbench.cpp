@@ -2,12 +2,15 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <thread>
 
@@ -36,14 +39,17 @@ constexpr float kClear[4] = {0.12f, 0.13f, 0.15f, 1.0f};
 
 // | Viewport            | Hull              |
 // |                     | Stencil, Atlas    |
-// |---------------------| Forest, Contours  |
-// | Stats               |                   |
-// A registered panel not named here is one more tab beside Forest and Contours.
+// |---------------------| Forest, Contours, |
+// | Stats, Slice        | Nesting           |
+// A registered panel not named here is one more tab beside Forest and Contours. The Slice
+// panel's 2D view wants the width of the Stats leaf.
 void default_layout(ui::DockSpace& d, const std::vector<std::string>& panels) {
   d.clear();
   d.dock("Viewport", 0);
   d.dock("Hull", d.split(d.leaf_of("Viewport"), ui::DropSide::Right, 0.36f));
   d.dock("Stats", d.split(d.leaf_of("Viewport"), ui::DropSide::Bottom, 0.3f));
+  d.dock("Slice", d.leaf_of("Stats"));
+  d.select("Stats");
   d.dock("Atlas", d.split(d.leaf_of("Hull"), ui::DropSide::Bottom, 0.64f));
   d.dock("Stencil", d.leaf_of("Atlas"));
   d.dock("Contours", d.split(d.leaf_of("Stencil"), ui::DropSide::Bottom, 0.5f));
@@ -242,8 +248,8 @@ struct App {
     g += "state model " + s.model_name + "\n";
     if (!s.ready()) g += "state status " + s.status() + "\n";
     if (s.ready()) {
-      std::snprintf(buf, sizeof buf, "state level %d\nstate faces %zu\nstate yaw %.4f\nstate pitch %.4f\n", s.level(),
-                    s.coarse().face_count(), shared.orbit.yaw, shared.orbit.pitch);
+      std::snprintf(buf, sizeof buf, "state level %d\nstate faces %zu\nstate yaw %.4f\nstate pitch %.4f\nstate distance %.6g\n",
+                    s.level(), s.coarse().face_count(), shared.orbit.yaw, shared.orbit.pitch, shared.orbit.distance);
       g += buf;
       const NestingReport* r = s.nesting();
       g += std::string("state nested ") + (r ? (r->nested() ? "yes" : "no") : "-") + "\n";
@@ -457,6 +463,17 @@ void use_layout(App& app, const std::string& path, bool reset) {
   app.dock.default_layout = [names](ui::DockSpace& d) { default_layout(d, names); };
   default_layout(app.dock, names);
   app.dock.use_layout_file(path, reset, "silclip");
+  // A layout file written before a panel existed does not name it: the panel starts closed
+  // (the Panels menu opens it) rather than floating over the others.
+  ui::DockSpace probe;
+  std::string error;
+  if (!reset && !path.empty() && probe.load_from(path, &error)) {
+    std::ifstream in(path, std::ios::binary);  // read just now by load_from: a small text file
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const std::string& n : names)
+      if (text.find("\t" + n + "\t") == std::string::npos && text.find("\t" + n + "\n") == std::string::npos)
+        app.dock.set_open(n, false);
+  }
   app.load_panel_options();
 }
 
@@ -548,12 +565,16 @@ int run_workbench(const WorkbenchOptions& o) {
       Session& session = first;
       app.dock.autosave_path.clear();
       std::vector<std::uint8_t> image;
+      std::string shot_timing;
       try {
         OffscreenTarget target = create_offscreen_target(o.width, o.height);
         const auto t0 = std::chrono::steady_clock::now();
         long long after_ready = 0;
         bool was_idle = false;
+        std::vector<double> frame_ms, render_ms;  // of the frames counted: the whole frame, the panels' GL work
+        auto frame_t0 = std::chrono::steady_clock::now();
         while (after_ready < o.frames) {
+          frame_t0 = std::chrono::steady_clock::now();
           glfwPollEvents();
           app.platform.new_frame();
           app.ctx.input.display_size = {static_cast<float>(o.width), static_cast<float>(o.height)};
@@ -564,16 +585,32 @@ int run_workbench(const WorkbenchOptions& o) {
           // second such frame on (the first made the panels' textures).
           const bool idle = session.ready() && !session.bake_pending() && !session.nesting_pending() &&
                             !session.inspection_pending() && !session.external_loading() && !app.verify_pending;
-          if (idle && was_idle)
+          if (idle && was_idle) {
             ++after_ready;
+            frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_t0).count());
+            render_ms.push_back(app.shared.render_ms);
+          }
           else if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wait_s)
             leave_now(("the model was not ready within " + std::to_string(static_cast<int>(o.wait_s)) + " s").c_str());
           else if (!idle)
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
           was_idle = idle;
           draw_ui_frame(app.renderer, app.ctx.draw_data(), target.fbo, o.width, o.height, kClear);
+          if (idle && was_idle && !frame_ms.empty()) {  // the frame's whole time, its picture drawn
+            glFinish();
+            frame_ms.back() = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_t0).count();
+          }
         }
         image = read_ui_frame(target);
+        if (!frame_ms.empty()) {
+          auto median = [](std::vector<double> v) {
+            std::sort(v.begin(), v.end());
+            return v[v.size() / 2];
+          };
+          shot_timing = "view: per frame (median of " + std::to_string(frame_ms.size()) + "): " +
+                        std::to_string(median(frame_ms)).substr(0, 6) + " ms the whole frame, " +
+                        std::to_string(median(render_ms)).substr(0, 6) + " ms the panels' GL work\n";
+        }
         destroy_offscreen_target(target);
       } catch (const GlError& e) {
         session.cancel();
@@ -589,6 +626,7 @@ int run_workbench(const WorkbenchOptions& o) {
                   o.screenshot.c_str());
       if (const NestingReport* r = session.nesting())
         std::printf("view: level %d (%zu faces): %s\n", session.level(), session.coarse().face_count(), r->message().c_str());
+      std::fputs(shot_timing.c_str(), stdout);
       if (const BakeResult* b = session.bake())
         std::printf("view: level %d baked: %dx%d atlas, normal%s map\n", session.level(), b->layout.width, b->layout.height,
                     b->color_map.empty() ? "" : " and colour");

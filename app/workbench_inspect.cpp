@@ -7,137 +7,139 @@
 #include "geom/face_bvh.h"
 #include "geom/parallel_for.h"
 #include "geom/winding_number.h"
-#include "mesh/mesh_measures.h"
+#include "hull/nesting_inspection.h"
 
 namespace silclip {
-namespace {
-
-// Distance from each of `count` points to the nearest point of `mesh`.
-void distances_to(const RawMesh& mesh, const double* points, std::size_t count, float* out, const CancelFlag* cancel) {
-  FaceBvh bvh;
-  FaceBvhOptions bo;
-  bo.cancel = cancel;
-  bvh.build(mesh.positions.data(), mesh.triangles.data(), mesh.face_count(), bo);
-  ParallelOptions po;
-  po.chunk = 256;
-  po.cancel = cancel;
-  parallel_for(count, po, [&](std::size_t i) {
-    const FaceBvh::Closest c = bvh.closest(points + 3 * i, mesh.positions.data(), mesh.triangles.data());
-    out[i] = static_cast<float>(std::sqrt(c.distance2));
-  });
-}
-
-}  // namespace
 
 std::string HullInspection::summary() const {
-  char buf[320];
+  char buf[400];
   const double d = diagonal > 0 ? 100.0 / diagonal : 0.0;
   std::snprintf(buf, sizeof buf,
-                "%zu original vertices on the wrong side in %zu regions (deepest %.3g, %.2f %% of the diagonal); "
-                "hull to original max %.3g (%.2f %%), original to hull max %.3g (%.2f %%); volume %.4f x",
-                wrong_vertices, regions.size(), wrong_side_max, wrong_side_max * d, hull_to_original_max,
-                hull_to_original_max * d, original_to_hull_max, original_to_hull_max * d, volume_ratio);
+                "%s: %zu original vertices on the wrong side in %zu regions (deepest %.3g, %.2f %% of the diagonal); "
+                "hull to original max %.3g (%.2f %%), mean %.3g; original to hull max %.3g (%.2f %%); volume %.4f x; "
+                "%zu self-intersecting face pairs",
+                nested ? "nested" : "NOT nested", wrong_vertices, regions.size(), wrong_side_max, wrong_side_max * d,
+                hull_to_original_max, hull_to_original_max * d, hull_to_original_mean, original_to_hull_max,
+                original_to_hull_max * d, volume_ratio, self_intersections);
   return buf;
 }
 
 HullInspection inspect_hull(const RawMesh& original, const RawMesh& hull, bool outer, const CancelFlag* cancel,
                             JobProgress* progress) {
+  if (progress) progress->set(0.0, "inspecting the nesting: the check, the sides, the regions, the distances");
+  InspectionOptions io;
+  io.cancel = cancel;
+  const NestingInspection ins = inspect_nesting(original, hull, outer ? HullSide::kOuter : HullSide::kInner, io);
+  if (progress) progress->set(0.95, "the regions' boxes");
   HullInspection r;
   r.outer = outer;
-  const std::size_t nv = original.vertex_count(), hv = hull.vertex_count();
-  const BoundingBox box = bounding_box(original);
-  r.diagonal = box.diagonal();
-  const double ov = signed_volume(original);
-  r.volume_ratio = ov != 0 ? signed_volume(hull) / ov : 0.0;
-
-  // Sides of the original's vertices against the hull.
-  if (progress) progress->set(0.05, "winding numbers of the hull at the original's vertices");
-  std::vector<double> w(nv);
-  WindingNumberOptions wo;
-  wo.cancel = cancel;
-  winding_numbers(hull.positions.data(), hull.triangles.data(), hull.face_count(), original.positions.data(), nv, w.data(),
-                  nullptr, wo);
-  r.wrong_side.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) {
-    const bool inside = w[v] >= 0.5;
-    r.wrong_side[v] = outer ? !inside : inside;
-    r.wrong_vertices += r.wrong_side[v];
+  r.nested = ins.nested();
+  r.self_intersections = ins.self_intersections;
+  r.diagonal = ins.diagonal;
+  r.volume_ratio = ins.volume_ratio;
+  r.wrong_side = ins.original_wrong_side;
+  r.wrong_vertices = ins.vertices_wrong_side;
+  r.original_distance.assign(ins.original_vertex_distance.begin(), ins.original_vertex_distance.end());
+  r.hull_gap.resize(hull.vertex_count());
+  for (std::size_t v = 0; v < r.hull_gap.size(); ++v) {
+    const double d = v < ins.hull_vertex_distance.size() ? ins.hull_vertex_distance[v] : 0.0;
+    const bool wrong = v < ins.hull_wrong_side.size() && ins.hull_wrong_side[v];
+    r.hull_gap[v] = static_cast<float>(wrong ? -d : d);
   }
-  if (progress) progress->set(0.3, "distances of the original to the hull");
-  r.original_distance.resize(nv);
-  distances_to(hull, original.positions.data(), nv, r.original_distance.data(), cancel);
-  if (progress) progress->set(0.6, "distances of the hull to the original");
-  r.hull_gap.resize(hv);
-  distances_to(original, hull.positions.data(), hv, r.hull_gap.data(), cancel);
-  // The hull's vertices inside the original (outer) or outside it (inner) are on the wrong side.
-  std::vector<double> wh(hv);
-  winding_numbers(original.positions.data(), original.triangles.data(), original.face_count(), hull.positions.data(), hv,
-                  wh.data(), nullptr, wo);
-  for (std::size_t v = 0; v < hv; ++v) {
-    const bool inside = wh[v] >= 0.5;
-    const bool wrong = outer ? inside : !inside;
-    if (wrong && r.hull_gap[v] > 0) r.hull_gap[v] = -r.hull_gap[v];
-    r.hull_to_original_max = std::max(r.hull_to_original_max, static_cast<double>(std::fabs(r.hull_gap[v])));
-    r.hull_to_original_mean += std::fabs(r.hull_gap[v]);
-  }
-  if (hv) r.hull_to_original_mean /= static_cast<double>(hv);
-  for (std::size_t v = 0; v < nv; ++v) {
-    r.original_to_hull_max = std::max(r.original_to_hull_max, static_cast<double>(r.original_distance[v]));
-    r.original_to_hull_mean += r.original_distance[v];
-    if (r.wrong_side[v]) r.wrong_side_max = std::max(r.wrong_side_max, static_cast<double>(r.original_distance[v]));
-  }
-  if (nv) r.original_to_hull_mean /= static_cast<double>(nv);
-  throw_if_cancelled(cancel);
-
-  // Regions: connected wrong-side vertices (union-find over the original's edges).
-  if (progress) progress->set(0.9, "violation regions");
-  std::vector<std::uint32_t> parent(nv);
-  for (std::size_t v = 0; v < nv; ++v) parent[v] = static_cast<std::uint32_t>(v);
-  auto find = [&](std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  std::vector<double> corner_area(nv, 0.0);
-  const std::size_t nf = original.face_count();
-  for (std::size_t f = 0; f < nf; ++f) {
-    const std::uint32_t* t = &original.triangles[3 * f];
-    const double* a = &original.positions[3 * t[0]];
-    const double* b = &original.positions[3 * t[1]];
-    const double* c = &original.positions[3 * t[2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, q[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double x = u[1] * q[2] - u[2] * q[1], y = u[2] * q[0] - u[0] * q[2], z = u[0] * q[1] - u[1] * q[0];
-    const double area3 = 0.5 * std::sqrt(x * x + y * y + z * z) / 3.0;
-    for (int k = 0; k < 3; ++k) {
-      corner_area[t[k]] += area3;
-      const std::uint32_t p = t[k], n = t[(k + 1) % 3];
-      if (r.wrong_side[p] && r.wrong_side[n]) {
-        const std::uint32_t rp = find(p), rn = find(n);
-        if (rp != rn) parent[std::max(rp, rn)] = std::min(rp, rn);
+  r.hull_to_original_max = ins.max_gap;
+  r.hull_to_original_mean = ins.mean_gap;
+  for (double d : ins.original_vertex_distance) r.original_to_hull_max = std::max(r.original_to_hull_max, d);
+  double sum = 0;
+  for (double d : ins.original_vertex_distance) sum += d;
+  r.original_to_hull_mean = ins.original_vertex_distance.empty() ? 0.0 : sum / static_cast<double>(ins.original_vertex_distance.size());
+  r.wrong_side_max = ins.max_excursion;
+  std::vector<std::uint32_t> mark(original.vertex_count(), 0);
+  std::uint32_t stamp = 0;
+  for (const ViolationRegion& g : ins.regions) {
+    throw_if_cancelled(cancel);
+    InspectionRegion q;
+    q.faces = g.faces.size();
+    q.area = g.area;
+    q.excursion = g.max_excursion;
+    std::copy(g.point, g.point + 3, q.point);
+    ++stamp;
+    bool first = true;
+    for (std::uint32_t f : g.faces)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = original.triangles[3 * std::size_t{f} + k];
+        const double* p = &original.positions[3 * std::size_t{v}];
+        if (mark[v] != stamp) mark[v] = stamp, ++q.vertices;
+        for (int c = 0; c < 3; ++c) {
+          q.lo[c] = first ? p[c] : std::min(q.lo[c], p[c]);
+          q.hi[c] = first ? p[c] : std::max(q.hi[c], p[c]);
+        }
+        first = false;
       }
+    r.regions.push_back(q);
+  }
+
+  // The gap map's finer mesh.
+  if (progress) progress->set(0.97, "the gap map");
+  const std::size_t hf = hull.face_count();
+  const int n = hf == 0 ? 1 : std::max(1, std::min(8, static_cast<int>(std::sqrt(60000.0 / static_cast<double>(hf)))));
+  RawMesh& m = r.display;
+  if (n == 1) {
+    m.positions = hull.positions;
+    m.triangles = hull.triangles;
+    r.display_gap = r.hull_gap;
+  } else {
+    const std::size_t per = static_cast<std::size_t>((n + 1) * (n + 2) / 2);
+    m.positions.reserve(3 * per * hf);
+    m.triangles.reserve(3 * static_cast<std::size_t>(n * n) * hf);
+    for (std::size_t f = 0; f < hf; ++f) {
+      const double* a = &hull.positions[3 * std::size_t{hull.triangles[3 * f]}];
+      const double* b = &hull.positions[3 * std::size_t{hull.triangles[3 * f + 1]}];
+      const double* c = &hull.positions[3 * std::size_t{hull.triangles[3 * f + 2]}];
+      const std::uint32_t base = static_cast<std::uint32_t>(m.positions.size() / 3);
+      // Row i (0..n) from a towards c, column j (0..n-i) towards b.
+      auto index = [&](int i, int j) { return base + static_cast<std::uint32_t>(i * (n + 1) - i * (i - 1) / 2 + j); };
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n - i; ++j) {
+          const double u = static_cast<double>(j) / n, w = static_cast<double>(i) / n;
+          for (int k = 0; k < 3; ++k) m.positions.push_back(a[k] + u * (b[k] - a[k]) + w * (c[k] - a[k]));
+        }
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n - i; ++j) {
+          m.triangles.insert(m.triangles.end(), {index(i, j), index(i, j + 1), index(i + 1, j)});
+          if (j + 1 < n - i) m.triangles.insert(m.triangles.end(), {index(i, j + 1), index(i + 1, j + 1), index(i + 1, j)});
+        }
+    }
+    const std::size_t dv = m.positions.size() / 3;
+    r.display_gap.resize(dv);
+    FaceBvh bvh;
+    FaceBvhOptions bo;
+    bo.cancel = cancel;
+    bvh.build(original.positions.data(), original.triangles.data(), original.face_count(), bo);
+    ParallelOptions po;
+    po.chunk = 256;
+    po.cancel = cancel;
+    parallel_for(dv, po, [&](std::size_t i) {
+      const FaceBvh::Closest c = bvh.closest(&m.positions[3 * i], original.positions.data(), original.triangles.data());
+      r.display_gap[i] = static_cast<float>(std::sqrt(c.distance2));
+    });
+    std::vector<double> w(dv);
+    WindingNumberOptions wo;
+    wo.cancel = cancel;
+    winding_numbers(original.positions.data(), original.triangles.data(), original.face_count(), m.positions.data(), dv,
+                    w.data(), nullptr, wo);
+    const double on_surface = 1e-9 * r.diagonal;
+    for (std::size_t i = 0; i < dv; ++i) {
+      const bool inside = w[i] >= 0.5;
+      if ((outer ? inside : !inside) && r.display_gap[i] > on_surface) r.display_gap[i] = -r.display_gap[i];
     }
   }
-  std::vector<int> region_of(nv, -1);
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (!r.wrong_side[v]) continue;
-    const std::uint32_t root = find(static_cast<std::uint32_t>(v));
-    if (region_of[root] < 0) {
-      region_of[root] = static_cast<int>(r.regions.size());
-      InspectionRegion g;
-      for (int k = 0; k < 3; ++k) g.lo[k] = g.hi[k] = original.positions[3 * v + k];
-      r.regions.push_back(g);
+  bool any = false;
+  for (float g : r.display_gap)
+    if (g >= 0) {
+      r.gap_min = any ? std::min(r.gap_min, static_cast<double>(g)) : g;
+      r.gap_max = any ? std::max(r.gap_max, static_cast<double>(g)) : g;
+      any = true;
     }
-    InspectionRegion& g = r.regions[static_cast<std::size_t>(region_of[root])];
-    ++g.vertices;
-    g.area += corner_area[v];
-    const double* p = &original.positions[3 * v];
-    for (int k = 0; k < 3; ++k) g.lo[k] = std::min(g.lo[k], p[k]), g.hi[k] = std::max(g.hi[k], p[k]);
-    if (g.vertices == 1 || r.original_distance[v] > g.excursion) {
-      g.excursion = r.original_distance[v];
-      for (int k = 0; k < 3; ++k) g.point[k] = p[k];
-    }
-  }
-  std::stable_sort(r.regions.begin(), r.regions.end(),
-                   [](const InspectionRegion& a, const InspectionRegion& b) { return a.area > b.area; });
   if (progress) progress->set(1.0);
   return r;
 }

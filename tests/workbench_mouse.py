@@ -14,6 +14,14 @@ the model's state, rewritten by the program when they change) and, like a person
   5. clicks the Atlas tab                            -> the level is baked;
   6. File > Save the viewport as PNG                 -> silclip-*.png appears in the working folder;
      File > Export the hull as glTF (.glb)           -> silclip-*.glb appears there, a glTF file;
+  6c. the nesting inspector, on a bad hull written here (the 1280-face sphere 10 % larger, every
+     third vertex pulled in to 0.85):
+     File > Open a hull..., types its path, Enter   -> it joins the Hull panel's list, shown;
+     the Nesting tab, X-ray                         -> inspected: violation regions listed;
+     clicks the first region                        -> the camera frames it (its distance changes);
+     the Slice tab, drags its position slider       -> the option is saved (checked at the end);
+     "outer 500", ticks "one collapse, step by step",
+     clicks "one collapse on >"                     -> the level moves by one collapse;
   7. File > Open a model..., types a name, Enter     -> that model is loaded and prepared;
      opens builtin:holes3, clicks Cancel in the bar   -> its build stops: "cancelled";
      opens builtin:holes3, then another model while  -> holes3's build is cancelled: nothing of
@@ -125,6 +133,63 @@ def main():
         if f.read(4) != b"glTF":
             fail("no binary glTF at " + exported)
 
+    # 6c. The nesting inspector. A bad hull: the original itself (silclip hull with as many faces
+    # as it has writes it) made 10 % larger with every third vertex at radius 0.85.
+    hull_path = os.path.join(out, "bad-hull.obj")
+    subprocess.run([binary, "hull", "builtin:sphere?level=3", "--faces", "1280", "-o", hull_path], check=True,
+                   stdout=subprocess.DEVNULL)
+    lines, k = [], 0
+    with open(hull_path) as f:
+        for line in f:
+            if line.startswith("v "):
+                x, y, z = map(float, line.split()[1:4])
+                r = (x * x + y * y + z * z) ** 0.5
+                q = (0.85 if k % 3 == 0 else 1.1) / r
+                line = "v %.9g %.9g %.9g\n" % (x * q, y * q, z * q)
+                k += 1
+            lines.append(line)
+    with open(hull_path, "w") as f:
+        f.writelines(lines)
+    w.click(center(g["item"]["File"]))
+    g = w.wait_for(lambda g: "Open a hull..." in g["item"], "the File menu")
+    time.sleep(0.2)
+    w.click(center(w.read()["item"]["Open a hull..."]))
+    g = w.wait_for(lambda g: "hull path" in g["item"], "the hull dialog")
+    time.sleep(0.2)
+    w.click(center(w.read()["item"]["hull path"]))
+    time.sleep(0.2)
+    subprocess.run(["xdotool", "type", "--delay", "20", hull_path], check=True)
+    subprocess.run(["xdotool", "key", "Return"], check=True)
+    g = w.wait_for(lambda g: g["state"].get("external", "").startswith("0 of 1"), "the hull opened and shown", 30)
+    w.click(grab(g["tab"]["Nesting"]))
+    g = w.wait_for(lambda g: "X-ray" in g["item"], "the Nesting panel")
+    w.click(center(g["item"]["X-ray"]))
+    g = w.wait_for(lambda g: g["state"].get("inspected", "-").endswith("regions") and
+                   not g["state"]["inspected"].startswith("0 "), "the inspection finding regions", 60)
+    shot("5b-xray.png")
+    first = [k for k in g["item"] if k.startswith("#1 ")]
+    if not first:
+        fail("no violation listed")
+    distance = g["state"]["distance"]
+    w.click(center(g["item"][first[0]]))
+    g = w.wait_for(lambda g: g["state"]["distance"] != distance, "the camera framing the violation")
+    w.click(grab(g["tab"]["Slice"]))
+    g = w.wait_for(lambda g: "position" in g["item"] and "section view" in g["item"], "the Slice panel")
+    p = g["item"]["position"]
+    w.drag((p[0] + 0.5 * (p[2] - p[0] - 60), (p[1] + p[3]) / 2), (p[0] + 0.2 * (p[2] - p[0] - 60), (p[1] + p[3]) / 2))
+    time.sleep(0.5)
+    shot("5c-slice.png")
+    g = w.read()
+    w.click(center(g["item"]["outer 500"]))
+    g = w.wait_for(lambda g: g["state"].get("external", "").startswith("-1"), "a built level again")
+    g = w.wait_for(lambda g: "one collapse, step by step" in g["item"], "the Nesting panel's collapse box")
+    w.click(center(g["item"]["one collapse, step by step"]))
+    g = w.wait_for(lambda g: "one collapse on >" in g["item"], "the collapse view")
+    level = int(g["state"]["level"])
+    w.click(center(g["item"]["one collapse on >"]))
+    g = w.wait_for(lambda g: int(g["state"]["level"]) == level + 1, "one collapse on")
+    shot("5d-collapse.png")
+
     # 7. File > Open a model...: type another model's name, Enter.
     w.click(center(g["item"]["File"]))
     g = w.wait_for(lambda g: "Open a model..." in g["item"], "the File menu")
@@ -184,9 +249,13 @@ def main():
     if code != 0:
         fail("the program ended with %d: %s" % (code, w.proc.stderr.read()))
     with open(os.path.join(out, "layout.txt")) as f:
-        if "option\tHull\thull_edges\t1\n" not in f.read():
+        layout = f.read()
+        if "option\tHull\thull_edges\t1\n" not in layout:
             fail("the Hull panel's ticked option is not in the layout file")
-    print("ok: orbited, moved to %d faces, nested, baked, saved %s, exported %s, opened another model, "
+        if "option\tSlice\tat\t" not in layout or "option\tSlice\tat\t500\n" in layout:
+            fail("the Slice panel's dragged position is not in the layout file")
+    print("ok: orbited, moved to %d faces, nested, baked, saved %s, exported %s, opened a hull, X-ray, framed a "
+          "violation, dragged the slice, stepped a collapse, opened another model, "
           "cancelled holes3's build, replaced holes3 while building (freed %.1f s after), quit, option saved" %
           (faces, os.path.basename(saved), os.path.basename(exported), cancelled_after))
     print("screenshots in " + out)
