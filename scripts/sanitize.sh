@@ -20,11 +20,12 @@ CC_BIN="gcc"
 [[ "$CXX_BIN" == *clang* ]] && CC_BIN="${CXX_BIN/clang++/clang}"
 
 t0=$(date +%s)
+mkdir -p "$BUILD"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CXX_BIN" \
   -DCMAKE_C_COMPILER="$CC_BIN" "${launcher[@]}" -DSILCLIP_SANITIZE=ON -DSILCLIP_BENCHMARKS=OFF \
-  >"$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log" >&2; exit 1; }
+  >"$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log" >&2; exit 1; }
 cmake --build "$BUILD" -j"$JOBS" --target silclip silclip_tests
 t1=$(date +%s)
 echo "sanitize.sh: build $((t1 - t0)) s" >&2
