@@ -43,7 +43,8 @@ struct Map {
   }
 };
 
-// The maps the brief names: rounding changes the coordinates by up to 1e-6 of the model's size.
+// The maps the check's verdicts must not depend on: rounding changes the coordinates by up to
+// 1e-6 of the model's size.
 std::vector<Map> maps() {
   const V3 far{1e6, -1e6, 1e6};
   return {{1, {0, 0, 0}}, {1, far}, {1e-4, far}, {1e4, far}, {1e-4, {0, 0, 0}}, {1e4, {0, 0, 0}}};

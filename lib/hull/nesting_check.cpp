@@ -9,18 +9,7 @@
 // local edge tests), sample_rounding (a sample within its rounding of the surface),
 // winding_along_edge (the judgement of flagged edges), nesting_report (the message).
 //
-// Measured (2-core machine, -O2, seconds; points = vertices + face centroids of the inner mesh;
-// "generalised" and "exact" are NestingOptions::Winding):
-//   case                                                    points  generalised (points)  exact
-//   holes3 (188,416 faces) in its 500-face outer hull      282,620   1.84  (1.51)   0.87
-//   holes3 in its 2,000-face outer hull                    282,620   3.65  (3.60)   1.16
-//   holes3 in its 20,000-face outer level                  282,620  10.73 (10.44)   2.12
-//   holes3 around its 500-face inner hull                      746   0.80  (0.60)   0.48
-//   Stanford bunny (69,451 faces) in a 1,280-face sphere    105,398   0.43  (0.34)   0.17
-// The edge parts take 0.05–0.5 s of these. The generalised winding numbers alone, hierarchical
-// against brute force: 1.45 / 1.76 s at 500 faces, 4.06 / 7.84 s at 2,000 (tight hulls: every
-// point is close to the surface, so few nodes can be capped), 0.32 / 1.54 s for the bunny in
-// the 1,280-face sphere.
+// Its time on holes3, the bunny and their hulls: docs/benchmarks.md, "The nesting check".
 #include "hull/nesting_check.h"
 
 #include <algorithm>
