@@ -14,7 +14,7 @@
 //  * One collapse: for the current level, the collapsed edge, its neighbourhood before (orange)
 //    and after (cyan), the merged vertex, the planes of its linear program (the faces of the
 //    neighbourhood before, translucent) and the volume it added; step by one collapse.
-// Options: view (0 none, 1 X-ray, 2 gap map), collapse (0/1).
+// Options: view (0 none, 1 X-ray, 2 gap map), collapse, plot (0/1).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -123,16 +123,17 @@ class NestingPanel final : public Panel {
     free_gl_later_ = true;
     if (curve_job_.running()) curve_job_.cancel();
     curve_.reset();
-    curve_wanted_ = false;
     step_ = {};
   }
   void save_options(PanelOptions& out) const override {
     out.emplace_back("view", std::to_string(view_));
     out.emplace_back("collapse", show_collapse_ ? "1" : "0");
+    out.emplace_back("plot", curve_wanted_ ? "1" : "0");
   }
   void load_options(const PanelOptions& in) override {
     read_int_option(in, "view", 0, 2, &view_);
     read_bool_option(in, "collapse", &show_collapse_);
+    read_bool_option(in, "plot", &curve_wanted_);
   }
 
  private:
@@ -233,8 +234,11 @@ void NestingPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
       dl.add_rect_filled({x0, bar.y0, x1 + 0.5f, bar.y1}, to_ui(c));
     }
     const double d = r->diagonal > 0 ? 100.0 / r->diagonal : 0.0;
-    std::snprintf(buf, sizeof buf, "wrong side | %.3g (%.2f %%) ... %.3g (%.2f %% of the diagonal): the hull's distance to the original",
-                  r->gap_min, r->gap_min * d, r->gap_max, r->gap_max * d);
+    std::snprintf(buf, sizeof buf, "wrong side | %.3g (%.2f %%) ... %.3g (%.2f %% of the diagonal; largest %.3g, %.2f %%)",
+                  r->gap_min, r->gap_min * d, std::max(r->gap_p98, r->gap_min), std::max(r->gap_p98, r->gap_min) * d, r->gap_max,
+                  r->gap_max * d);
+    ui::text_disabled(ctx, buf);
+    std::snprintf(buf, sizeof buf, "the hull's distance to the original: tight (blue) to loose (yellow), the wrong side red");
     ui::text_disabled(ctx, buf);
     pick(s, v);
     if (picked_) {
@@ -425,22 +429,37 @@ void NestingPanel::prepare_gl(Session& s) {
   const HullInspection* r = s.inspection();
   const long long key = s.view_key() * 2 + (r ? 1 : 0);
   if (original_key_ != key) {
+    // The original grey with its wrong-side vertices red; and, for the pass through the hull,
+    // only its faces with a wrong-side corner (the rest of the original is not drawn twice).
     const RawMesh& o = s.original();
-    std::vector<float> c(4 * o.vertex_count()), red(4 * o.vertex_count());
+    std::vector<float> c(4 * o.vertex_count());
     for (std::size_t i = 0; i < o.vertex_count(); ++i) {
       const bool wrong = r && i < r->wrong_side.size() && r->wrong_side[i];
-      const float* col = wrong ? kWrong : nullptr;
-      for (int k = 0; k < 3; ++k) c[4 * i + k] = col ? col[k] : 0.52f, red[4 * i + k] = kWrong[k];
+      for (int k = 0; k < 3; ++k) c[4 * i + k] = wrong ? kWrong[k] : 0.52f;
       c[4 * i + 3] = 1.0f;
-      red[4 * i + 3] = wrong ? 1.0f : 0.0f;
     }
-    if (original_.mesh.vao == 0) {
+    if (original_.mesh.vao == 0)
       original_ = upload_coloured_mesh(o.positions.data(), o.vertex_count(), o.triangles.data(), o.face_count(), c.data());
-      original_red_ = upload_coloured_mesh(o.positions.data(), o.vertex_count(), o.triangles.data(), o.face_count(), red.data());
-    } else {
+    else
       set_colours(original_, c.data());
-      set_colours(original_red_, red.data());
-    }
+    std::vector<double> p;
+    std::vector<std::uint32_t> t, index(o.vertex_count(), UINT32_MAX);
+    if (r && r->wrong_side.size() == o.vertex_count())
+      for (std::size_t f = 0; f < o.face_count(); ++f) {
+        const std::uint32_t* q = &o.triangles[3 * f];
+        if (!r->wrong_side[q[0]] && !r->wrong_side[q[1]] && !r->wrong_side[q[2]]) continue;
+        for (int k = 0; k < 3; ++k) {
+          if (index[q[k]] == UINT32_MAX) {
+            index[q[k]] = static_cast<std::uint32_t>(p.size() / 3);
+            p.insert(p.end(), {o.positions[3 * q[k]], o.positions[3 * q[k] + 1], o.positions[3 * q[k] + 2]});
+          }
+          t.push_back(index[q[k]]);
+        }
+      }
+    std::vector<float> red(4 * (p.size() / 3));
+    for (std::size_t i = 0; i < p.size() / 3; ++i) std::copy(kWrong, kWrong + 3, &red[4 * i]), red[4 * i + 3] = 1.0f;
+    destroy_coloured_mesh(original_red_);
+    if (!t.empty()) original_red_ = upload_coloured_mesh(p.data(), p.size() / 3, t.data(), t.size() / 3, red.data());
     original_key_ = key;
   }
   if (hull_key_ != key) {
@@ -448,7 +467,10 @@ void NestingPanel::prepare_gl(Session& s) {
     const bool gap = view_ == 2 && r && r->display_gap.size() == r->display.vertex_count();
     const RawMesh& h = gap ? r->display : s.coarse();
     std::vector<float> c(4 * h.vertex_count());
-    const double lo = gap ? r->gap_min : 0.0, span = gap && r->gap_max > r->gap_min ? r->gap_max - r->gap_min : 1.0;
+    // The ramp from the smallest gap to the 98th percentile (a few loose corners would leave
+    // the rest of the hull in one colour), what lies above at the ramp's top.
+    const double top = gap ? std::max(r->gap_p98, r->gap_min) : 1.0;
+    const double lo = gap ? r->gap_min : 0.0, span = gap && top > r->gap_min ? top - r->gap_min : 1.0;
     for (std::size_t i = 0; i < h.vertex_count(); ++i) {
       float* q = &c[4 * i];
       if (gap) {
@@ -491,10 +513,14 @@ void NestingPanel::draw_viewport(Session& s, SharedView& /*v*/, const RenderCame
       g.alpha = 0.3f;
       draw_coloured(pass_, original_, mv_o, proj, g);
     }
-    draw_coloured(pass_, original_red_, mv_o, proj, through);  // the wrong side, through everything
+    // The wrong side, through everything.
+    if (original_red_.mesh.vao)
+      draw_coloured(pass_, original_red_, camera_model_view(cam, original_red_.mesh.origin), proj, through);
   } else {
     if (!inner) {
-      draw_coloured(pass_, original_, mv_o, proj, opaque);
+      // The hull alone: where the original comes out through it, the hull's own points are
+      // inside the original, on the wrong side, red (70,000 faces of the original not drawn:
+      // the frame costs half as much on software GL).
       draw_coloured(pass_, hull_, mv_h, proj, opaque);
     } else {
       draw_coloured(pass_, hull_, mv_h, proj, opaque);

@@ -5,7 +5,8 @@
 // the nesting reads directly: the original's curve between the inner's and the outer's.
 // The hulls are those of the shown level's face count (an external hull stands for its side;
 // the other side is the sequence's level of as many faces). "sweep" moves the plane a step a
-// frame through the model. Options: axis (0-3), at (0-1000), show, sweep (0/1).
+// frame through the model. Options: axis (0-3), at (0-1000), show, sweep (0/1),
+// zoom (% of the fitted view, about the sections' centre).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -39,6 +40,7 @@ class SlicePanel final : public Panel {
     out.emplace_back("at", std::to_string(static_cast<int>(std::lround(at_ * 1000.0f))));
     out.emplace_back("show", show_ ? "1" : "0");
     out.emplace_back("sweep", sweep_ ? "1" : "0");
+    out.emplace_back("zoom", std::to_string(static_cast<int>(std::lround(zoom_ * 100.0))));
   }
   void load_options(const PanelOptions& in) override {
     read_int_option(in, "axis", 0, 3, &axis_);
@@ -47,6 +49,9 @@ class SlicePanel final : public Panel {
     at_ = at / 1000.0f;
     read_bool_option(in, "show", &show_);
     read_bool_option(in, "sweep", &sweep_);
+    int zoom = static_cast<int>(std::lround(zoom_ * 100.0));
+    read_int_option(in, "zoom", 10, 100000, &zoom);
+    zoom_ = zoom / 100.0;
   }
   // For the tests: the last sections' segment counts (inner, original, outer) and their time.
   double last_section_ms = 0;
@@ -75,6 +80,7 @@ class SlicePanel final : public Panel {
 
   // The 2D view: centre (u, v) and half-width of what is shown.
   double view_u_ = 0, view_v_ = 0, view_half_ = 0;
+  double zoom_ = 1.0;  // over the fitted view (the wheel; kept as an option, in %)
   ui::Rect plot_area_{};
   bool fitted_for_area_ = false;
 };
@@ -149,7 +155,7 @@ void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   ui::checkbox(ctx, "over the viewport", &show_);
   ui::same_line(ctx);
   const double diag = box_valid_ ? box_.diagonal() : 1.0;
-  if (ui::button(ctx, "Whole section")) view_u_ = view_v_ = 0, view_half_ = 0;
+  if (ui::button(ctx, "Whole section")) view_u_ = view_v_ = 0, view_half_ = 0, zoom_ = 1.0;
   ui::slider_float(ctx, "position", &at_, 0.0f, 1.0f, "%.3f");
   ui::same_line(ctx);
   ui::checkbox(ctx, "sweep", &sweep_);
@@ -161,8 +167,9 @@ void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   }
   update(s);
   char buf[240];
-  std::snprintf(buf, sizeof buf, "segments: inner %zu, original %zu, outer %zu (%.1f ms); the wheel over the view zooms",
+  std::snprintf(buf, sizeof buf, "inner %zu, original %zu, outer %zu segments (%.1f ms); the wheel zooms",
                 sections_[0].size(), sections_[1].size(), sections_[2].size(), last_section_ms);
+  ui::same_line(ctx);
   ui::text_disabled(ctx, buf);
 
   // The 2D view: the plane's (u, v) coordinates, equal scales, the wheel zooms about the mouse.
@@ -192,7 +199,7 @@ void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
     const double aspect = plot_area_.width() > 0 ? plot_area_.height() / plot_area_.width() : 0.5;
     if (hi_u >= lo_u) {
       view_u_ = 0.5 * (lo_u + hi_u), view_v_ = 0.5 * (lo_v + hi_v);
-      view_half_ = 0.55 * std::max(hi_u - lo_u, (hi_v - lo_v) / aspect);
+      view_half_ = 0.55 * std::max(hi_u - lo_u, (hi_v - lo_v) / aspect) / zoom_;
     } else {
       view_u_ = view_v_ = 0, view_half_ = 0.55 * box_.diagonal();
     }
@@ -208,6 +215,7 @@ void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
     view_u_ = mu + (view_u_ - mu) * f;
     view_v_ = mv + (view_v_ - mv) * f;
     view_half_ *= f;
+    zoom_ = std::min(1000.0, std::max(0.1, zoom_ / f));
     ctx.consume_wheel();
   }
   ui::PlotAxes axes;

@@ -624,6 +624,11 @@ int run_workbench(const WorkbenchOptions& o) {
       write_image_rgba8(o.screenshot, o.width, o.height, image.data());
       std::printf("view: %s, %lld frames at %dx%d -> %s\n", o.session.model.c_str(), o.frames, o.width, o.height,
                   o.screenshot.c_str());
+      for (std::size_t i = 0; i < session.externals().size(); ++i) {
+        const ExternalHull& e = session.externals()[i];
+        std::printf("view: hull %s: %zu faces, %s%s%s\n", e.path.c_str(), e.mesh.face_count(), e.outer ? "outer" : "inner",
+                    e.note.empty() ? "" : ", ", e.note.c_str());
+      }
       if (const NestingReport* r = session.nesting())
         std::printf("view: level %d (%zu faces): %s\n", session.level(), session.coarse().face_count(), r->message().c_str());
       std::fputs(shot_timing.c_str(), stdout);

@@ -150,3 +150,28 @@ TEST(Inspector, BadHullFilesAreOneLineErrors) {
   silclip_test::expect_one_line_error("view builtin:sphere --hull", "--hull");
   silclip_test::expect_one_line_error("view builtin:sphere --set Nowhere.x=1 --screenshot " + dir + "/x.png", "Nowhere");
 }
+
+TEST(Inspector, AHullOfTenTimesTheFacesIsAcceptedAndSaid) {
+  const std::string dir = silclip_test::temp_dir("inspector_fine_hull");
+  // The 320-face sphere as the original, a 5120-face sphere 5 % larger as its hull.
+  const std::string fine = silclip_test::write_file(dir, "fine.obj", sphere_obj(4, 1.05));
+  const auto r = silclip_test::run_silclip("view builtin:sphere?level=2 --hull " + fine + " --screenshot " + dir +
+                                           "/fine.png --size 640x400 --scale 1 --frames 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("fine.obj: 5120 faces, outer, 16x the original's faces"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("nested"), std::string::npos) << r.out;  // checked as soon as shown
+}
+
+TEST(Inspector, SequencePlotShowsBothSequences) {
+  const std::string dir = silclip_test::temp_dir("inspector_plot");
+  const ImageRGBA8 p = shot(dir, "plot", "--panel Nesting --set Nesting.plot=1 --frames 60", "1000x1000");
+  const ImageRGBA8 n = shot(dir, "plain", "--panel Nesting --frames 60", "1000x1000");
+  // The Nesting panel (bottom right, its plot below y = 830 here): the outer and inner curves in the plot palette's first two
+  // colours, and neither before the plot is asked for.
+  for (int i = 0; i < 2; ++i) {
+    const ui::Color c = ui::plot_palette_color(i);
+    auto is = [c](const std::uint8_t* q) { return near_colour(q, c, 60); };
+    EXPECT_GT(count_where(p, 660, 830, p.width, p.height, is), 30u) << "series " << i;
+    EXPECT_LT(count_where(n, 660, 830, n.width, n.height, is), 10u) << "series " << i;
+  }
+}
