@@ -36,6 +36,18 @@ struct ParallelOptions {
   const CancelFlag* cancel = nullptr;
 };
 
+// The options of most of the library's loops: `threads` (0: all cores) and `cancel` as the
+// caller's options give them, chunks of 64 indices, and no more workers than one per
+// `min_per_worker` indices (the work one thread start pays for).
+inline ParallelOptions chunked_options(unsigned threads, const CancelFlag* cancel, std::size_t min_per_worker) {
+  ParallelOptions p;
+  p.threads = threads;
+  p.chunk = 64;
+  p.min_per_worker = min_per_worker;
+  p.cancel = cancel;
+  return p;
+}
+
 // How many workers parallel_for will use for n indices: 1 .. cores. worker indices passed to
 // the body are below this (for per-worker scratch).
 unsigned parallel_workers(std::size_t n, const ParallelOptions& options);

@@ -34,15 +34,10 @@ using namespace nesting;
 
 namespace {
 
-// The loop's options for the check: options.threads and options.cancel, chunks of 64 items,
-// and no more workers than one per `per_worker` items.
+// The loop's options for the check: options.threads and options.cancel, no more workers than
+// one per `per_worker` items.
 ParallelOptions parallel_options(const NestingOptions& options, std::size_t per_worker) {
-  ParallelOptions parallel;
-  parallel.threads = options.threads;
-  parallel.chunk = 64;
-  parallel.min_per_worker = per_worker;
-  parallel.cancel = options.cancel;
-  return parallel;
+  return chunked_options(options.threads, options.cancel, per_worker);
 }
 
 // Part (b) or (c): the edges of `e` against mesh m, by the local tests.

@@ -29,12 +29,7 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 ParallelOptions loop_options(const InspectionOptions& o, std::size_t per_worker) {
-  ParallelOptions p;
-  p.threads = o.threads;
-  p.chunk = 64;
-  p.min_per_worker = per_worker;
-  p.cancel = o.cancel;
-  return p;
+  return chunked_options(o.threads, o.cancel, per_worker);
 }
 
 // Strictly on the `want` side of closed mesh m (not on its surface), exactly.

@@ -22,15 +22,6 @@ double triangle_area(const double* A, const double* B, const double* C) {
   return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 }
 
-ParallelOptions loop_options(unsigned threads, const CancelFlag* cancel, std::size_t per_worker) {
-  ParallelOptions p;
-  p.threads = threads;
-  p.chunk = 64;
-  p.min_per_worker = per_worker;
-  p.cancel = cancel;
-  return p;
-}
-
 }  // namespace
 
 SurfaceDistance::SurfaceDistance(const RawMesh& to, unsigned threads, const CancelFlag* cancel) : to_(to) {
@@ -55,7 +46,7 @@ double SurfaceDistance::distance(const double p[3], double nearest[3], std::uint
 
 void SurfaceDistance::distances(const double* points, std::size_t n, double* out, unsigned threads,
                                 const CancelFlag* cancel) const {
-  parallel_for(n, loop_options(threads, cancel, 1024), [&](std::size_t i) { out[i] = distance(points + 3 * i); });
+  parallel_for(n, chunked_options(threads, cancel, 1024), [&](std::size_t i) { out[i] = distance(points + 3 * i); });
 }
 
 void face_sample(const double A[3], const double B[3], const double C[3], std::uint64_t seed, std::size_t face,
@@ -85,7 +76,7 @@ OneSidedDistance one_sided_distance(const RawMesh& from, const SurfaceDistance& 
     double point[3] = {0, 0, 0};
   };
   std::vector<FaceResult> faces(nf);
-  parallel_for(nf, loop_options(threads, cancel, 256), [&](std::size_t f) {
+  parallel_for(nf, chunked_options(threads, cancel, 256), [&](std::size_t f) {
     const double *A = corner(from, f, 0), *B = corner(from, f, 1), *C = corner(from, f, 2);
     FaceResult& fr = faces[f];
     fr.area = triangle_area(A, B, C);
