@@ -8,6 +8,7 @@
 // through CGAL::CGAL).
 #include "geom/robust_predicates.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -55,6 +56,22 @@ int orient2d_projected(const double a[3], const double b[3], const double c[3], 
   if (decided) return sign;
   return static_cast<int>(
       CGAL::orientation(Point2(a[u], a[v]), Point2(b[u], b[v]), Point2(c[u], c[v])));
+}
+
+int projection_axis(const double a[3], const double b[3], const double c[3], int* orientation) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double n[3] = {std::fabs(u[1] * v[2] - u[2] * v[1]), std::fabs(u[2] * v[0] - u[0] * v[2]),
+                       std::fabs(u[0] * v[1] - u[1] * v[0])};
+  int order[3] = {0, 1, 2};
+  std::sort(order, order + 3, [&](int i, int j) { return n[i] > n[j]; });
+  for (int k : order)
+    if (const int o = orient2d_projected(a, b, c, k); o != 0) {
+      if (orientation) *orientation = o;
+      return k;
+    }
+  if (orientation) *orientation = 0;
+  return -1;
 }
 
 bool collinear3d(const double a[3], const double b[3], const double c[3]) {

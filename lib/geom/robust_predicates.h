@@ -91,6 +91,12 @@ int orient2d(const double a[2], const double b[2], const double c[2]);
 // exactly the sign of component `axis` of the normal (b-a) x (c-a).
 int orient2d_projected(const double a[3], const double b[3], const double c[3], int axis);
 
+// An axis whose projection (as in orient2d_projected) is one-to-one on the plane of triangle
+// a b c, and *orientation, its orient2d_projected there (nonzero); -1 (and 0) when a, b, c are
+// collinear. The approximate normal ranks the axes, largest component first; the exact
+// predicate decides.
+int projection_axis(const double a[3], const double b[3], const double c[3], int* orientation = nullptr);
+
 // True when a, b, c lie on one line (also when two or all three coincide).
 bool collinear3d(const double a[3], const double b[3], const double c[3]);
 

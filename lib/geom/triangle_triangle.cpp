@@ -61,18 +61,11 @@ bool segment_triangle_2d(const Flat& a, const Flat& b, const Flat t[3], int turn
          segments_meet_2d(a, b, t[1], t[2]) || segments_meet_2d(a, b, t[2], t[0]);
 }
 
-// An axis whose projection is one-to-one on the plane of the non-degenerate triangle a b c.
-// The approximate normal ranks the axes; the exact predicate decides.
+// An axis whose projection is one-to-one on the plane of the non-degenerate triangle a b c
+// (projection_axis).
 int plane_axis(Point a, Point b, Point c) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double n[3] = {std::fabs(u[1] * v[2] - u[2] * v[1]), std::fabs(u[2] * v[0] - u[0] * v[2]),
-                       std::fabs(u[0] * v[1] - u[1] * v[0])};
-  int order[3] = {0, 1, 2};
-  std::sort(order, order + 3, [&](int i, int j) { return n[i] > n[j]; });
-  for (int k : order)
-    if (orient2d_projected(a, b, c, k) != 0) return k;
-  return 2;  // a b c collinear: callers never ask
+  const int axis = projection_axis(a, b, c);
+  return axis < 0 ? 2 : axis;  // a b c collinear: callers never ask
 }
 
 // Points known to be coplanar: an axis whose projection is one-to-one on their affine hull, or

@@ -13,20 +13,8 @@ bool in_closed_face(const Mesh& m, std::uint32_t f, const double* v, const doubl
   const std::uint32_t* t = m.face(f);
   const double *A = m.p(t[0]), *B = m.p(t[1]), *C = m.p(t[2]);
   // A coordinate plane onto which the face projects one-to-one (exists: f is not degenerate).
-  int axis = -1, orientation = 0;
-  {
-    const double u[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]};
-    const double w[3] = {C[0] - A[0], C[1] - A[1], C[2] - A[2]};
-    const double n[3] = {std::fabs(u[1] * w[2] - u[2] * w[1]), std::fabs(u[2] * w[0] - u[0] * w[2]),
-                         std::fabs(u[0] * w[1] - u[1] * w[0])};
-    int order[3] = {0, 1, 2};
-    std::sort(order, order + 3, [&](int x, int y) { return n[x] > n[y]; });
-    for (int k : order)
-      if ((orientation = orient2d_projected(A, B, C, k)) != 0) {
-        axis = k;
-        break;
-      }
-  }
+  int orientation = 0;
+  const int axis = projection_axis(A, B, C, &orientation);
   if (axis < 0) return false;
   const double* e[4] = {A, B, C, A};
   bool all_strict = true;
