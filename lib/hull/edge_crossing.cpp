@@ -24,27 +24,11 @@ EdgeResult test_edge(const Mesh& m, const double* p, const double* r, std::int32
       ++out.unresolved;
       return true;
     }
-    const std::uint32_t* tg = m.face(other);
-    std::uint32_t d = tg[0];
-    for (int c = 0; c < 3; ++c)
-      if (tg[c] != a && tg[c] != b) d = tg[c];
+    const std::uint32_t d = m.apex(other, a, b);
     const int bend = m.side(f, m.p(d));  // < 0 convex, > 0 reflex, 0 flat (or folded)
-    if (bend == 0) {
-      const std::uint32_t* tf = m.face(f);
-      std::uint32_t c = tf[0];
-      for (int k = 0; k < 3; ++k)
-        if (tf[k] != a && tf[k] != b) c = tf[k];
-      bool opposite = false;
-      for (int axis = 0; axis < 3 && !opposite; ++axis) {
-        const int sc = orient2d_projected(m.p(a), m.p(b), m.p(c), axis);
-        if (sc == 0) continue;
-        opposite = sc * orient2d_projected(m.p(a), m.p(b), m.p(d), axis) < 0;
-        break;
-      }
-      if (!opposite) {  // folded: the two faces lie on each other
-        ++out.unresolved;
-        return true;
-      }
+    if (bend == 0 && !m.opposite_across(a, b, m.apex(f, a, b), d)) {  // folded: the faces lie on each other
+      ++out.unresolved;
+      return true;
     }
     for (const double* x : {r, p}) {
       const int s1 = m.side(f, x), s2 = m.side(other, x);

@@ -92,6 +92,23 @@ struct Mesh {
     const std::uint32_t* t = face(f);
     return orient3d(p(t[0]), p(t[1]), p(t[2]), x);
   }
+  // The corner of face f that is neither a nor b, for a face with the edge (a, b).
+  std::uint32_t apex(std::uint32_t f, std::uint32_t a, std::uint32_t b) const {
+    const std::uint32_t* t = face(f);
+    for (int c = 0; c < 3; ++c)
+      if (t[c] != a && t[c] != b) return t[c];
+    return t[0];
+  }
+  // For vertices c and d coplanar with the edge (a, b), c off its line: c and d strictly on
+  // opposite sides of the line a b, judged in the first coordinate projection in which a b c
+  // does not degenerate. False for c and d on one side, or lying on each other (a fold).
+  bool opposite_across(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) const {
+    for (int axis = 0; axis < 3; ++axis) {
+      const int sc = orient2d_projected(p(a), p(b), p(c), axis);
+      if (sc != 0) return sc * orient2d_projected(p(a), p(b), p(d), axis) < 0;
+    }
+    return false;
+  }
 };
 
 }  // namespace silclip::nesting

@@ -178,24 +178,9 @@ bool sector_winding(const Mesh& own, std::uint32_t ia, std::uint32_t ib, const d
   if (faces != 2 || f == UINT32_MAX || g == UINT32_MAX || !own.has_directed(g, ib, ia) ||
       own.degenerate[f] || own.degenerate[g])
     return false;
-  auto apex = [&](std::uint32_t face) {
-    const std::uint32_t* t = own.face(face);
-    for (int c = 0; c < 3; ++c)
-      if (t[c] != ia && t[c] != ib) return t[c];
-    return t[0];
-  };
-  const std::uint32_t cf = apex(f), cg = apex(g);
+  const std::uint32_t cf = own.apex(f, ia, ib), cg = own.apex(g, ia, ib);
   const int bend = own.side(f, own.p(cg));  // < 0 convex, > 0 reflex, 0 flat or folded
-  if (bend == 0 && own.side(g, own.p(cf)) == 0) {
-    bool opposite = false;
-    for (int axis = 0; axis < 3 && !opposite; ++axis) {
-      const int sc = orient2d_projected(own.p(ia), own.p(ib), own.p(cf), axis);
-      if (sc == 0) continue;
-      opposite = sc * orient2d_projected(own.p(ia), own.p(ib), own.p(cg), axis) < 0;
-      break;
-    }
-    if (!opposite) return false;  // folded
-  }
+  if (bend == 0 && own.side(g, own.p(cf)) == 0 && !own.opposite_across(ia, ib, cf, cg)) return false;  // folded
   // The room around x: the other faces, and the other edges of f and g.
   double room2 = half * half;
   for (const std::uint32_t c : {cf, cg})
