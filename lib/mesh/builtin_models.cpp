@@ -1,18 +1,8 @@
-// OpenMesh's VectorT default constructor leaves its coordinates unset, and the vertex property
-// that holds them default-constructs one per new vertex before assigning it; GCC's
-// -Wmaybe-uninitialized flags that inside the standard headers. Those headers are first read
-// here, so the suppression is scoped to them and OpenMesh, not to this file's own code.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include "mesh/builtin_models.h"
+// OpenMesh's headers come first, so that the standard headers are first read under their
+// warning suppression (mesh/openmesh_headers.h).
+#include "mesh/openmesh_headers.h"
 
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "mesh/builtin_models.h"
 
 #include <array>
 #include <cmath>

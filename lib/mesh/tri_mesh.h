@@ -2,16 +2,7 @@
 // progressive hull). Double-precision points: hull placement must stay exact-ish far from the
 // origin. Built only from a validated RawMesh (load_mesh), never by OpenMesh's own readers.
 #pragma once
-// OpenMesh's VectorT leaves its storage uninitialised, which GCC 12 reports from inside the STL
-// when a point is copied in; the suppression covers OpenMesh's headers only.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "mesh/openmesh_headers.h"
 
 #include "mesh/raw_mesh.h"
 
