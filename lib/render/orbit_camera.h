@@ -115,6 +115,27 @@ inline void zoom(OrbitCamera& c, double steps) {
   c.distance = std::clamp(c.distance * std::exp(-0.15 * steps), c.min_distance, c.max_distance);
 }
 
+// The frustum of camera c (its orientation and fov_y), at `aspect` = width / height, shrunk by
+// `margin` (a fraction of the half-extent of the screen, 0 to 0.9) on every side.
+struct FrustumFit {
+  FrustumFit(const OrbitCamera& c, double aspect, double margin)
+      : r(camera_right(c)), u(camera_up(c)), b(camera_back(c)) {
+    if (!(aspect > 0) || !std::isfinite(aspect)) aspect = 1.0;
+    const double shrink = 1.0 - std::clamp(margin, 0.0, 0.9);
+    tan_y = std::tan(0.5 * c.fov_y) * shrink;
+    tan_x = std::tan(0.5 * c.fov_y) * aspect * shrink;
+  }
+  // The least distance d from a centre, along b, of an eye whose shrunk frustum holds point p
+  // (relative to that centre): p at (x, y, z) in the camera basis is inside when
+  // |x| <= (d - z) tan_x and |y| <= (d - z) tan_y.
+  double distance(const glm::dvec3& p) const {
+    const double x = glm::dot(p, r), y = glm::dot(p, u), z = glm::dot(p, b);
+    return z + std::max(std::abs(x) / tan_x, std::abs(y) / tan_y);
+  }
+  glm::dvec3 r, u, b;  // the camera's right, up and back
+  double tan_x = 0, tan_y = 0;
+};
+
 // Looks at the centre of the box [lo, hi] from the current direction, from the nearest
 // distance at which all eight corners of the box lie inside the view frustum with a margin of
 // `margin` (a fraction of the half-extent of the screen) on every side; also sets the scene
@@ -124,20 +145,13 @@ inline void frame_bounds(OrbitCamera& c, const glm::dvec3& lo, const glm::dvec3&
   const glm::dvec3 center = 0.5 * (lo + hi);
   double radius = 0.5 * glm::length(hi - lo);
   if (!(radius > 0) || !std::isfinite(radius)) radius = 1.0;
-  if (!(aspect > 0) || !std::isfinite(aspect)) aspect = 1.0;
-  const double shrink = 1.0 - std::clamp(margin, 0.0, 0.9);
-  const double tan_y = std::tan(0.5 * c.fov_y) * shrink;
-  const double tan_x = std::tan(0.5 * c.fov_y) * aspect * shrink;
-  const glm::dvec3 r = camera_right(c), u = camera_up(c), b = camera_back(c);
-  // Corner k at (x, y, z) in the camera basis around the centre is inside the (shrunk)
-  // frustum of an eye at distance d along b when |x| <= (d - z) tan_x and |y| <= (d - z) tan_y.
+  const FrustumFit fit(c, aspect, margin);
   double d = 0.0;
   const glm::dvec3 half = 0.5 * (hi - lo);
   for (int k = 0; k < 8; ++k) {
     const glm::dvec3 corner((k & 1) ? half.x : -half.x, (k & 2) ? half.y : -half.y,
                             (k & 4) ? half.z : -half.z);
-    const double x = glm::dot(corner, r), y = glm::dot(corner, u), z = glm::dot(corner, b);
-    d = std::max(d, z + std::max(std::abs(x) / tan_x, std::abs(y) / tan_y));
+    d = std::max(d, fit.distance(corner));
   }
   if (!(d > 0) || !std::isfinite(d)) d = radius / std::sin(0.5 * c.fov_y);
   c.target = center;
@@ -156,17 +170,10 @@ inline void frame_points(OrbitCamera& c, const glm::dvec3& lo, const glm::dvec3&
                          const double* xyz, std::size_t count, double margin = 0.1) {
   frame_bounds(c, lo, hi, aspect, margin);
   if (count == 0 || !xyz) return;
-  if (!(aspect > 0) || !std::isfinite(aspect)) aspect = 1.0;
-  const double shrink = 1.0 - std::clamp(margin, 0.0, 0.9);
-  const double tan_y = std::tan(0.5 * c.fov_y) * shrink;
-  const double tan_x = std::tan(0.5 * c.fov_y) * aspect * shrink;
-  const glm::dvec3 r = camera_right(c), u = camera_up(c), b = camera_back(c);
+  const FrustumFit fit(c, aspect, margin);
   double d = 0.0;
-  for (std::size_t i = 0; i < count; ++i) {
-    const glm::dvec3 p = glm::dvec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]) - c.target;
-    const double x = glm::dot(p, r), y = glm::dot(p, u), z = glm::dot(p, b);
-    d = std::max(d, z + std::max(std::abs(x) / tan_x, std::abs(y) / tan_y));
-  }
+  for (std::size_t i = 0; i < count; ++i)
+    d = std::max(d, fit.distance(glm::dvec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]) - c.target));
   if (d > 0 && std::isfinite(d)) c.distance = std::clamp(d, c.min_distance, c.distance);
 }
 
