@@ -260,22 +260,18 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
     st.fallback = !(to_centre > s.silhouette_mesh.radius) && eye_inside_convex_hull(*s.original, cam.eye);
     st.cpu_hull_test_ms = ms_since(t);
   }
-  if (mode == RenderMode::Original || st.fallback) {
+  // One mesh drawn whole and shaded, its GPU time into *gpu_ms: the original, or the coarse hull.
+  auto draw_whole = [&](const MeshBuffers& buffers, const glm::mat4& mv, const OriginalStyle& with, double* gpu_ms) {
     GpuTimer g;
     g.begin();
-    draw_original(s.shading, s.original_buffers, mv_original, proj, style);
+    draw_original(s.shading, buffers, mv, proj, with);
     g.end();
-    st.gpu_original_ms = g.ms();
+    *gpu_ms = g.ms();
     return st;
-  }
-  if (mode == RenderMode::Coarse) {
-    GpuTimer g;
-    g.begin();
-    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, coarse_style);
-    g.end();
-    st.gpu_coarse_ms = g.ms();
-    return st;
-  }
+  };
+  if (mode == RenderMode::Original || st.fallback)
+    return draw_whole(s.original_buffers, mv_original, style, &st.gpu_original_ms);
+  if (mode == RenderMode::Coarse) return draw_whole(s.coarse_buffers, mv_coarse, coarse_style, &st.gpu_coarse_ms);
 
   // Per view on the CPU (paper §5, §6): silhouette, contours, loops, fans.
   auto t = Clock::now();
