@@ -5,6 +5,18 @@
 
 namespace silclip {
 
+namespace {
+
+// body(a, b, c) with the corner positions of every face of m, in face order.
+template <class Body>
+void for_each_face_corners(const RawMesh& m, Body&& body) {
+  const double* p = m.positions.data();
+  for (std::size_t f = 0; f < m.face_count(); ++f)
+    body(p + 3 * m.triangles[3 * f], p + 3 * m.triangles[3 * f + 1], p + 3 * m.triangles[3 * f + 2]);
+}
+
+}  // namespace
+
 double BoundingBox::diagonal() const {
   double s = 0;
   for (int k = 0; k < 3; ++k) s += (max[k] - min[k]) * (max[k] - min[k]);
@@ -25,32 +37,24 @@ BoundingBox bounding_box(const RawMesh& m) {
 
 double signed_volume(const RawMesh& m) {
   const auto o = bounding_box(m).centre();
-  const double* p = m.positions.data();
   double six_v = 0;
-  for (std::size_t f = 0; f < m.face_count(); ++f) {
-    const double* a = p + 3 * m.triangles[3 * f];
-    const double* b = p + 3 * m.triangles[3 * f + 1];
-    const double* c = p + 3 * m.triangles[3 * f + 2];
+  for_each_face_corners(m, [&](const double* a, const double* b, const double* c) {
     const double ax = a[0] - o[0], ay = a[1] - o[1], az = a[2] - o[2];
     const double bx = b[0] - o[0], by = b[1] - o[1], bz = b[2] - o[2];
     const double cx = c[0] - o[0], cy = c[1] - o[1], cz = c[2] - o[2];
     six_v += ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
-  }
+  });
   return six_v / 6.0;
 }
 
 double surface_area(const RawMesh& m) {
-  const double* p = m.positions.data();
   double area2 = 0;
-  for (std::size_t f = 0; f < m.face_count(); ++f) {
-    const double* a = p + 3 * m.triangles[3 * f];
-    const double* b = p + 3 * m.triangles[3 * f + 1];
-    const double* c = p + 3 * m.triangles[3 * f + 2];
+  for_each_face_corners(m, [&](const double* a, const double* b, const double* c) {
     const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     area2 += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  }
+  });
   return area2 / 2.0;
 }
 
