@@ -177,21 +177,17 @@ bool solve_plane(const Workspace& w, int i, const double c[3], double R, double 
     const double f = ga / len2;
     const double px = al * f, py = be * f;  // the line's point nearest q
     double lo = -kInf, hi = kInf;
-    if (std::fabs(dx) > 0.5 * kTiny) {
-      const double r = 1.0 / dx;
-      const double t0 = (-R2 - px) * r, t1 = (R2 - px) * r;
-      lo = std::max(lo, std::min(t0, t1));
-      hi = std::min(hi, std::max(t0, t1));
-    } else if (std::fabs(px) > R2) {
-      return false;
-    }
-    if (std::fabs(dy) > 0.5 * kTiny) {
-      const double r = 1.0 / dy;
-      const double t0 = (-R2 - py) * r, t1 = (R2 - py) * r;
-      lo = std::max(lo, std::min(t0, t1));
-      hi = std::min(hi, std::max(t0, t1));
-    } else if (std::fabs(py) > R2) {
-      return false;
+    // The square's slabs |s| <= R2 and |t| <= R2 cut the line's parameter range.
+    const double dir[2] = {dx, dy}, at[2] = {px, py};
+    for (int k = 0; k < 2; ++k) {
+      if (std::fabs(dir[k]) > 0.5 * kTiny) {
+        const double r = 1.0 / dir[k];
+        const double t0 = (-R2 - at[k]) * r, t1 = (R2 - at[k]) * r;
+        lo = std::max(lo, std::min(t0, t1));
+        hi = std::min(hi, std::max(t0, t1));
+      } else if (std::fabs(at[k]) > R2) {
+        return false;
+      }
     }
     // lo, hi are finite: one of |dx|, |dy| is at least |d| / sqrt(2) >= kTiny / sqrt(2).
     double P0[3], D[3];
