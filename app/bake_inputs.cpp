@@ -19,7 +19,6 @@ std::vector<OptionSpec> bake_option_specs(std::vector<OptionSpec> more) {
 }
 
 void check_bake_usage(const CliArgs& a, const std::string& command) {
-  if (a.positional.size() != 1) throw InputError(command + " needs exactly one MODEL; see silclip " + command + " --help");
   if (!a.has("--faces")) throw InputError(command + " needs --faces N (the coarse hull's face count)");
 }
 

@@ -26,7 +26,8 @@ struct BakeInputs {
   std::size_t faces = 0;  // the coarse hull's face count
 };
 
-// MODEL and --faces given: the first errors a user meets. Throws InputError.
+// --faces given (after parse_model_args: one MODEL): the first errors a user meets. Throws
+// InputError.
 void check_bake_usage(const CliArgs& a, const std::string& command);
 
 // --sampler, --texels, --max-distance and the form of --faces, without reading anything.

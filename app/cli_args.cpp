@@ -92,6 +92,14 @@ CliArgs parse_cli_args(const std::string& command, const std::vector<std::string
   return out;
 }
 
+CliArgs parse_model_args(const std::string& command, const std::vector<std::string>& args,
+                         const std::vector<OptionSpec>& spec, const std::string& what) {
+  CliArgs out = parse_cli_args(command, args, spec);
+  if (out.positional.size() != 1)
+    throw InputError(command + " needs exactly one " + what + "; see silclip " + command + " --help");
+  return out;
+}
+
 void parse_xyz(const std::string& option, const std::string& text, double out[3]) {
   std::stringstream ss(text);
   std::string part;

@@ -54,4 +54,10 @@ inline std::string png_output_option(const CliArgs& a, const std::string& option
 CliArgs parse_cli_args(const std::string& command, const std::vector<std::string>& args,
                        const std::vector<OptionSpec>& spec);
 
+// parse_cli_args for a command that reads exactly one `what` (its MODEL): any other count of
+// positional arguments is an InputError "<command> needs exactly one <what>; see silclip
+// <command> --help", after the options have been checked.
+CliArgs parse_model_args(const std::string& command, const std::vector<std::string>& args,
+                         const std::vector<OptionSpec>& spec, const std::string& what = "MODEL");
+
 }  // namespace silclip

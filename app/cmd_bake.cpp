@@ -40,7 +40,7 @@ const char* const kBakeHelp =
     "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height\n";
 
 int cmd_bake(const Args& argv) {
-  const CliArgs a = parse_cli_args("bake", argv, bake_option_specs({}));
+  const CliArgs a = parse_model_args("bake", argv, bake_option_specs({}));
   check_bake_usage(a, "bake");
   if (!a.has("--output")) throw InputError("bake needs -o DIR (the folder for the maps)");
   BakeInputs in;

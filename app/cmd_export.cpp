@@ -37,7 +37,7 @@ const char* const kExportHelp =
 
 int cmd_export(const Args& argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  const CliArgs a = parse_cli_args("export", argv, bake_option_specs({}));
+  const CliArgs a = parse_model_args("export", argv, bake_option_specs({}));
   check_bake_usage(a, "export");
   if (!a.has("--output")) throw InputError("export needs -o OUT.glb (the binary glTF to write)");
   BakeInputs in;

@@ -53,12 +53,11 @@ const char* const kHullHelp =
     "                            verified, peak_rss_mb\n";
 
 int cmd_hull(const Args& argv) {
-  const CliArgs a = parse_cli_args(
+  const CliArgs a = parse_model_args(
       "hull", argv,
       {{"--faces", true}, {"--inner", false}, {"--close-holes", false}, {"--split-vertices", false},
        {"--verify", false}, {"--output", true}, {"--json", false}, {"--no-intersection-check", false},
        {"--max-valence", true}, {"--max-normal-change", true}});
-  if (a.positional.size() != 1) throw InputError("hull needs exactly one MODEL; see silclip hull --help");
   if (!a.has("--faces")) throw InputError("hull needs --faces N (the hull's face count); see silclip hull --help");
   if (!a.has("--output")) throw InputError("hull needs -o OUT.obj (or .ply); see silclip hull --help");
   // Refused before the work, not after it.

@@ -29,9 +29,8 @@ const char* const kInfoHelp =
     "non-manifold, inconsistently oriented, ...).\n";
 
 int cmd_info(const Args& argv) {
-  const CliArgs a = parse_cli_args("info", argv,
-                                   {{"--close-holes", false}, {"--json", false}, {"--weld-epsilon", true}, {"--split-vertices", false}});
-  if (a.positional.size() != 1) throw InputError("info needs exactly one MODEL; see silclip info --help");
+  const CliArgs a = parse_model_args("info", argv,
+                                     {{"--close-holes", false}, {"--json", false}, {"--weld-epsilon", true}, {"--split-vertices", false}});
   LoadOptions opt;
   opt.close_holes = a.flag("--close-holes");
   opt.split_vertices = a.flag("--split-vertices");

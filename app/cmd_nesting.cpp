@@ -182,12 +182,11 @@ void ramp(double t, float rgb[3]) {
 
 int cmd_nesting(const Args& argv) {
   const Clock::time_point t0 = Clock::now();
-  const CliArgs a = parse_cli_args("nesting", argv,
-                                   {{"--outer", true}, {"--inner", true}, {"--close-holes", false},
-                                    {"--split-vertices", false}, {"--output", true}, {"--mark", true},
-                                    {"--json", false}});
-  if (a.positional.size() != 1)
-    throw InputError("nesting needs exactly one ORIGINAL; see silclip nesting --help");
+  const CliArgs a = parse_model_args("nesting", argv,
+                                     {{"--outer", true}, {"--inner", true}, {"--close-holes", false},
+                                      {"--split-vertices", false}, {"--output", true}, {"--mark", true},
+                                      {"--json", false}},
+                                     "ORIGINAL");
   if (!a.has("--outer") && !a.has("--inner"))
     throw InputError("nesting needs --outer HULL or --inner HULL (or both); see silclip nesting --help");
   const std::string mark = a.value("--mark", "hull");

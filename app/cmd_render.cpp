@@ -93,12 +93,11 @@ const char* const kRenderHelp =
     "                 contours, loops, fan_triangles, fallback\n";
 
 int cmd_render(const Args& argv) {
-  const CliArgs a = parse_cli_args("render", argv,
-                                   {{"--mode", true}, {"--faces", true}, {"--eye", true}, {"--target", true},
-                                    {"--fov", true}, {"--size", true}, {"--output", true}, {"--json", false},
-                                    {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true},
-                                    {"--frames", true}, {"--vertex-normals", false}, {"--texels", true}});
-  if (a.positional.size() != 1) throw InputError("render needs exactly one MODEL; see silclip render --help");
+  const CliArgs a = parse_model_args("render", argv,
+                                     {{"--mode", true}, {"--faces", true}, {"--eye", true}, {"--target", true},
+                                      {"--fov", true}, {"--size", true}, {"--output", true}, {"--json", false},
+                                      {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true},
+                                      {"--frames", true}, {"--vertex-normals", false}, {"--texels", true}});
   RenderMode mode;
   if (!a.has("--mode")) throw InputError("render needs --mode original|coarse|clipped|clipped-aa|stencil|contours");
   if (!parse_render_mode(a.value("--mode"), &mode))

@@ -76,14 +76,13 @@ const char* const kSilhouetteHelp =
     "                     mismatched_views, adversarial_mismatched, flat{...}, peak_rss_mb\n";
 
 int cmd_silhouette(const Args& argv) {
-  const CliArgs a = parse_cli_args("silhouette", argv,
-                                   {{"--views", true}, {"--seed", true}, {"--close-holes", false},
-                                    {"--split-vertices", false}, {"--json", false}, {"--faces", true},
-                                    {"--eye", true}, {"--output", true}, {"--adversarial", true},
-                                    {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true},
-                                    {"--edge-cost", true}, {"--compare-edge-cost", true},
-                                    {"--orbit", false}});
-  if (a.positional.size() != 1) throw InputError("silhouette needs exactly one MODEL; see silclip silhouette --help");
+  const CliArgs a = parse_model_args("silhouette", argv,
+                                     {{"--views", true}, {"--seed", true}, {"--close-holes", false},
+                                      {"--split-vertices", false}, {"--json", false}, {"--faces", true},
+                                      {"--eye", true}, {"--output", true}, {"--adversarial", true},
+                                      {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true},
+                                      {"--edge-cost", true}, {"--compare-edge-cost", true},
+                                      {"--orbit", false}});
   const bool one_view = a.has("--eye");
   if (one_view && !a.has("--output")) throw InputError("silhouette --eye needs -o EDGES.obj; see silclip silhouette --help");
   if (!one_view && a.has("--output")) throw InputError("silhouette -o needs --eye x,y,z (one view); see silclip silhouette --help");
