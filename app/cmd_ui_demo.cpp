@@ -61,6 +61,16 @@ struct DemoApp {
     renderer.shutdown();
   }
 
+  // The renderer's GL objects, the platform's input on `win` at content scale `scale` (0: the
+  // monitor's), the image; an InputError when the renderer cannot start.
+  void start(GLFWwindow* win, float scale) {
+    std::string error;
+    if (!renderer.init(&error)) throw InputError(error);
+    platform.install(win, &ctx);
+    platform.force_content_scale(scale);
+    make_image();
+  }
+
   // The image panel's texture and its CPU copy (for the read-out); nearest filtering, so a
   // zoomed texel is a crisp square.
   void make_image() {
@@ -87,11 +97,7 @@ struct DemoApp {
 
 void run_screenshot(GLFWwindow* win, const DemoOptions& o) {
   DemoApp app;
-  std::string error;
-  if (!app.renderer.init(&error)) throw InputError(error);
-  app.platform.install(win, &app.ctx);
-  app.platform.force_content_scale(o.scale);
-  app.make_image();
+  app.start(win, o.scale);
   app.state.showcase = true;
   if (!o.layout.empty()) app.use_layout(o.layout, o.reset_layout);
   app.state.dock.autosave_path.clear();  // a screenshot never writes the layout
@@ -122,11 +128,7 @@ void run_screenshot(GLFWwindow* win, const DemoOptions& o) {
 
 void run_interactive(GLFWwindow* win, const DemoOptions& o) {
   DemoApp app;
-  std::string error;
-  if (!app.renderer.init(&error)) throw InputError(error);
-  app.platform.install(win, &app.ctx);
-  app.platform.force_content_scale(o.scale);
-  app.make_image();
+  app.start(win, o.scale);
   app.use_layout(o.layout, o.reset_layout);
   glfwSwapInterval(1);
   std::string last_geometry;
