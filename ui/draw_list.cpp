@@ -260,25 +260,25 @@ void DrawList::add_triangle_filled(Vec2 a, Vec2 b, Vec2 c, Color color) {
   add_convex_poly_filled(pts, 3, color);
 }
 
-void DrawList::add_circle(Vec2 center, float radius, Color color, int segments, float thickness) {
-  if (radius <= 0.0f) return;
+int DrawList::path_circle(Vec2 center, float radius, int segments) {
   if (segments <= 0) segments = circle_segment_count(radius);
   path_.clear();
   for (int i = 0; i < segments; ++i) {
     const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(segments);
     path_.push_back({center.x + std::cos(a) * radius, center.y + std::sin(a) * radius});
   }
+  return segments;
+}
+
+void DrawList::add_circle(Vec2 center, float radius, Color color, int segments, float thickness) {
+  if (radius <= 0.0f) return;
+  segments = path_circle(center, radius, segments);
   add_polyline(path_.data(), segments, color, true, thickness);
 }
 
 void DrawList::add_circle_filled(Vec2 center, float radius, Color color, int segments) {
   if (radius <= 0.0f) return;
-  if (segments <= 0) segments = circle_segment_count(radius);
-  path_.clear();
-  for (int i = 0; i < segments; ++i) {
-    const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(segments);
-    path_.push_back({center.x + std::cos(a) * radius, center.y + std::sin(a) * radius});
-  }
+  segments = path_circle(center, radius, segments);
   add_convex_poly_filled(path_.data(), segments, color);
 }
 

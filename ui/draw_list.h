@@ -108,6 +108,8 @@ class DrawList {
   void add_quad_uv(const Rect& r, Vec2 uv0, Vec2 uv1, Color color);
   void path_rect(const Rect& r, float rounding);
   void path_arc(Vec2 center, float radius, float a0, float a1, int segments);
+  // The circle's points into path_, `segments` of them (<= 0: circle_segment_count); their count.
+  int path_circle(Vec2 center, float radius, int segments);
 
   std::vector<Rect> clip_stack_;
   std::vector<TextureId> texture_stack_;

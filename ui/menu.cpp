@@ -5,6 +5,7 @@
 
 #include "ui/layout.h"
 #include "ui/popup.h"
+#include "ui/widget_util.h"
 
 namespace ui {
 namespace {
@@ -33,8 +34,7 @@ void end_main_menu_bar(Context& ctx) { end_window(ctx); }
 bool begin_menu(Context& ctx, std::string_view label) {
   WindowState* w = ctx.current_window();
   if (!w) return false;
-  const Id id = ctx.get_id(label);
-  ctx.register_item(id, label);
+  const Id id = detail::item_id(ctx, label);
   const Style& m = ctx.metrics();
   const std::string_view shown = label_display_text(label);
   if (w->last_item_id != 0) same_line(ctx, 0.0f);
@@ -71,8 +71,7 @@ void menu_bar_text(Context& ctx, std::string_view text, bool disabled) {
 bool menu_item(Context& ctx, std::string_view label, std::string_view shortcut, bool* selected) {
   WindowState* w = ctx.current_window();
   if (!w) return false;
-  const Id id = ctx.get_id(label);
-  ctx.register_item(id, label);
+  const Id id = detail::item_id(ctx, label);
   const Style& m = ctx.metrics();
   const std::string_view shown = label_display_text(label);
   const float check_w = ctx.font().line_height();

@@ -48,54 +48,39 @@ int key_slot(int glfw_key) {
 }
 
 // The static callbacks: ours first, then whatever the window had before install().
-void cb_cursor_pos(GLFWwindow* w, double x, double y) {
+// on(args...) on the window's platform, then its previous callback `previous` with the same
+// arguments when it had one.
+using Previous = GlfwPlatform::PreviousCallbacks;
+template <class... Args>
+void forward(GLFWwindow* w, void (GlfwPlatform::*on)(Args...), void (*Previous::*previous)(GLFWwindow*, Args...),
+             Args... args) {
   GlfwPlatform* p = platform_of(w);
   if (!p) return;
-  p->on_cursor_pos(x, y);
-  if (p->previous().cursor_pos) p->previous().cursor_pos(w, x, y);
+  (p->*on)(args...);
+  if (const auto chained = p->previous().*previous) chained(w, args...);
+}
+void cb_cursor_pos(GLFWwindow* w, double x, double y) {
+  forward(w, &GlfwPlatform::on_cursor_pos, &Previous::cursor_pos, x, y);
 }
 void cb_cursor_enter(GLFWwindow* w, int entered) {
-  GlfwPlatform* p = platform_of(w);
-  if (!p) return;
-  p->on_cursor_enter(entered);
-  if (p->previous().cursor_enter) p->previous().cursor_enter(w, entered);
+  forward(w, &GlfwPlatform::on_cursor_enter, &Previous::cursor_enter, entered);
 }
 void cb_mouse_button(GLFWwindow* w, int button, int action, int mods) {
-  GlfwPlatform* p = platform_of(w);
-  if (!p) return;
-  p->on_mouse_button(button, action, mods);
-  if (p->previous().mouse_button) p->previous().mouse_button(w, button, action, mods);
+  forward(w, &GlfwPlatform::on_mouse_button, &Previous::mouse_button, button, action, mods);
 }
 void cb_scroll(GLFWwindow* w, double dx, double dy) {
-  GlfwPlatform* p = platform_of(w);
-  if (!p) return;
-  p->on_scroll(dx, dy);
-  if (p->previous().scroll) p->previous().scroll(w, dx, dy);
+  forward(w, &GlfwPlatform::on_scroll, &Previous::scroll, dx, dy);
 }
 void cb_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
-  GlfwPlatform* p = platform_of(w);
-  if (!p) return;
-  p->on_key(key, scancode, action, mods);
-  if (p->previous().key) p->previous().key(w, key, scancode, action, mods);
+  forward(w, &GlfwPlatform::on_key, &Previous::key, key, scancode, action, mods);
 }
 void cb_char(GLFWwindow* w, unsigned int codepoint) {
-  GlfwPlatform* p = platform_of(w);
-  if (!p) return;
-  p->on_char(codepoint);
-  if (p->previous().character) p->previous().character(w, codepoint);
+  forward(w, &GlfwPlatform::on_char, &Previous::character, codepoint);
 }
 void cb_content_scale(GLFWwindow* w, float xs, float ys) {
-  GlfwPlatform* p = platform_of(w);
-  if (!p) return;
-  p->on_content_scale(xs, ys);
-  if (p->previous().content_scale) p->previous().content_scale(w, xs, ys);
+  forward(w, &GlfwPlatform::on_content_scale, &Previous::content_scale, xs, ys);
 }
-void cb_focus(GLFWwindow* w, int focused) {
-  GlfwPlatform* p = platform_of(w);
-  if (!p) return;
-  p->on_focus(focused);
-  if (p->previous().focus) p->previous().focus(w, focused);
-}
+void cb_focus(GLFWwindow* w, int focused) { forward(w, &GlfwPlatform::on_focus, &Previous::focus, focused); }
 
 // A previous callback that is one of ours would call us again, forever.
 template <typename F>

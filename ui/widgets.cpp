@@ -179,20 +179,39 @@ bool button(Context& ctx, std::string_view label) {
   return it.clicked;
 }
 
+namespace {
+
+// A check box or radio button: a square of the frame height and the label right of it, laid
+// out, recorded as the last item and interacted with.
+struct BoxItem {
+  std::string_view shown;  // the label's text
+  float box = 0;           // the square's side
+  Rect bb;                 // square and label
+  ItemInteraction it;
+};
+BoxItem box_item(Context& ctx, std::string_view label) {
+  BoxItem b;
+  const Id id = item_id(ctx, label);
+  b.shown = label_display_text(label);
+  b.box = ctx.frame_height();
+  b.bb = layout_item(ctx, framed_size(ctx, b.box, b.shown));
+  set_last_item(ctx, id, b.bb);
+  b.it = ctx.interact(id, b.bb);
+  return b;
+}
+
+}  // namespace
+
 bool checkbox(Context& ctx, std::string_view label, bool* value) {
   if (!ctx.current_window()) return false;
-  const Id id = item_id(ctx, label);
-  const std::string_view shown = label_display_text(label);
-  const Style& m = ctx.metrics();
-  const float box = ctx.frame_height();
-  const Rect bb = layout_item(ctx, framed_size(ctx, box, shown));
-  set_last_item(ctx, id, bb);
-  const ItemInteraction it = ctx.interact(id, bb);
-  if (it.clicked) *value = !*value;
-  if (visible(ctx, bb)) {
+  const BoxItem b = box_item(ctx, label);
+  if (b.it.clicked) *value = !*value;
+  if (visible(ctx, b.bb)) {
+    const Style& m = ctx.metrics();
     DrawList& dl = ctx.current_window()->draw_list;
-    const Rect square{bb.x0, bb.y0, bb.x0 + box, bb.y1};
-    dl.add_rect_filled(square, it.held ? m.frame_bg_active : it.hovered ? m.frame_bg_hovered : m.frame_bg,
+    const float box = b.box;
+    const Rect square{b.bb.x0, b.bb.y0, b.bb.x0 + box, b.bb.y1};
+    dl.add_rect_filled(square, b.it.held ? m.frame_bg_active : b.it.hovered ? m.frame_bg_hovered : m.frame_bg,
                        m.frame_rounding);
     if (*value) {
       // A tick: two strokes through (0.22, 0.52), (0.42, 0.72), (0.78, 0.30) of the box.
@@ -201,9 +220,9 @@ bool checkbox(Context& ctx, std::string_view label, bool* value) {
                            {square.x0 + box * 0.78f, square.y0 + box * 0.30f}};
       dl.add_polyline(pts, 3, m.check_mark, false, std::max(1.5f, box / 7.0f));
     }
-    draw_label(ctx, square, shown);
+    draw_label(ctx, square, b.shown);
   }
-  return it.clicked;
+  return b.it.clicked;
 }
 
 bool slider_float(Context& ctx, std::string_view label, float* value, float min, float max,
@@ -248,23 +267,18 @@ void separator(Context& ctx) {
 
 bool radio_button(Context& ctx, std::string_view label, bool active) {
   if (!ctx.current_window()) return false;
-  const Id id = item_id(ctx, label);
-  const std::string_view shown = label_display_text(label);
-  const Style& m = ctx.metrics();
-  const float box = ctx.frame_height();
-  const Rect bb = layout_item(ctx, framed_size(ctx, box, shown));
-  set_last_item(ctx, id, bb);
-  const ItemInteraction it = ctx.interact(id, bb);
-  if (visible(ctx, bb)) {
+  const BoxItem b = box_item(ctx, label);
+  if (visible(ctx, b.bb)) {
+    const Style& m = ctx.metrics();
     DrawList& dl = ctx.current_window()->draw_list;
-    const Vec2 center{bb.x0 + box * 0.5f, bb.y0 + box * 0.5f};
-    const float radius = (box - 1.0f) * 0.5f;  // the fringe adds half a pixel outside
+    const Vec2 center{b.bb.x0 + b.box * 0.5f, b.bb.y0 + b.box * 0.5f};
+    const float radius = (b.box - 1.0f) * 0.5f;  // the fringe adds half a pixel outside
     dl.add_circle_filled(center, radius,
-                         it.held ? m.frame_bg_active : it.hovered ? m.frame_bg_hovered : m.frame_bg);
+                         b.it.held ? m.frame_bg_active : b.it.hovered ? m.frame_bg_hovered : m.frame_bg);
     if (active) dl.add_circle_filled(center, std::max(2.0f, radius * 0.45f), m.check_mark);
-    draw_label(ctx, {bb.x0, bb.y0, bb.x0 + box, bb.y1}, shown);
+    draw_label(ctx, {b.bb.x0, b.bb.y0, b.bb.x0 + b.box, b.bb.y1}, b.shown);
   }
-  return it.clicked;
+  return b.it.clicked;
 }
 
 bool radio_button(Context& ctx, std::string_view label, int* value, int v_button) {
