@@ -20,15 +20,28 @@ using namespace silclip;
 
 namespace {
 
+// The outer hull of `faces` faces of the icosphere of `level`, and the maps baked from the sphere
+// onto it at `texels` texels per face.
+struct SphereBake {
+  RawMesh coarse;
+  BakeResult r;
+};
+SphereBake bake_sphere(int level, std::size_t faces, int texels) {
+  const RawMesh fine = make_icosphere(level);
+  SphereBake b;
+  b.coarse = outer_hull_mesh(fine, faces);
+  BakeOptions o;
+  o.texels_per_face = texels;
+  b.r = bake_maps(fine, b.coarse, o);
+  return b;
+}
 
 }  // namespace
 
 TEST(BakeMaps, SphereNormalsWithinTwoDegreesOfTheAnalyticOnes) {
-  const RawMesh fine = make_icosphere(5);
-  const RawMesh coarse = outer_hull_mesh(fine, 200);
-  BakeOptions o;
-  o.texels_per_face = 128;
-  const BakeResult r = bake_maps(fine, coarse, o);
+  const SphereBake b = bake_sphere(5, 200, 128);
+  const RawMesh& coarse = b.coarse;
+  const BakeResult& r = b.r;
   ASSERT_GT(r.inside_texels, 100u * coarse.face_count() / 2);
   EXPECT_EQ(r.fallback_texels, 0u);
   // Every texel a tile or its gutter claims is written; the normal is the sphere's at the hit,
@@ -51,11 +64,9 @@ TEST(BakeMaps, SphereNormalsWithinTwoDegreesOfTheAnalyticOnes) {
 }
 
 TEST(BakeMaps, BilinearLookupsInsideATileReadWrittenTexelsOnly) {
-  const RawMesh fine = make_icosphere(4);
-  const RawMesh coarse = outer_hull_mesh(fine, 100);
-  BakeOptions o;
-  o.texels_per_face = 64;
-  const BakeResult r = bake_maps(fine, coarse, o);
+  const SphereBake b = bake_sphere(4, 100, 64);
+  const RawMesh& coarse = b.coarse;
+  const BakeResult& r = b.r;
   std::mt19937 gen(4);
   std::uniform_real_distribution<double> u(0, 1);
   const int W = r.layout.width, H = r.layout.height;
@@ -160,9 +171,7 @@ TEST(CliBake, BadUsage) {
   silclip_test::write_file(dir, "afile", "not a folder\n");
   const std::vector<std::uint8_t> grey(16, 128);
   write_image_rgba8(dir + "/grey.png", 2, 2, grey.data());
-  struct Case {
-    std::string args, fragment;
-  } cases[] = {
+  const std::vector<silclip_test::UsageCase> cases = {
       {"bake builtin:sphere -o " + dir + "/m", "--faces"},
       {"bake builtin:sphere --faces 100", "-o DIR"},
       {"bake builtin:sphere --faces 100 --sampler ray -o " + dir + "/m", "normal or closest"},
@@ -183,11 +192,7 @@ TEST(CliBake, BadUsage) {
       // Two bad inputs: the options are reported before the folder, as they always were.
       {"bake builtin:sphere --faces 100 --sampler ray -o " + dir + "/missing/m", "normal or closest"},
   };
-  for (const auto& c : cases) {
-    const auto r = silclip_test::run_silclip(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
-  }
+  silclip_test::expect_one_line_errors(cases);
   EXPECT_FALSE(std::filesystem::exists(dir + "/m"));
   // A folder where one of the files should go: refused before the bake, and none of the files
   // is written (the maps, layout and hull are one AtomicFileSet: all are staged before any is

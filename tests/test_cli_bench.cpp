@@ -40,9 +40,7 @@ TEST(CliBench, MarkdownTablesOnStdout) {
 
 TEST(CliBench, BadUsage) {
   const std::string dir = silclip_test::temp_dir("cli_bench_bad");
-  struct Case {
-    std::string args, fragment;
-  } cases[] = {
+  const std::vector<silclip_test::UsageCase> cases = {
       {"bench builtin:sphere --levels 100,abc", "--levels"},
       {"bench builtin:sphere --levels 2", "--levels"},
       {"bench builtin:sphere --levels ,", "--levels"},
@@ -57,10 +55,5 @@ TEST(CliBench, BadUsage) {
       // Checked against the model before any window opens: no display needed to see it.
       {"bench builtin:sphere --faces 100000", "has only 5120 faces"},
   };
-  for (const auto& c : cases) {
-    const auto r = run_silclip(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": one line, got " << r.err;
-  }
+  silclip_test::expect_one_line_errors(cases);
 }

@@ -68,7 +68,7 @@ TEST(CliHull, TheSelfIntersectionWarningDoesNotPrecedeAnErrorLine) {
 TEST(CliHull, BadUsageWritesNothing) {
   const std::string dir = temp_dir("cli_hull_bad");
   const std::string open = write_file(dir, "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n");
-  struct Case { std::string args, fragment; } cases[] = {
+  const std::vector<silclip_test::UsageCase> cases = {
       {"hull " + open + " --faces 4 -o " + dir + "/a.obj", "pass --close-holes"},
       {"hull builtin:sphere --faces 10", "-o OUT.obj"},
       // A folder that takes no new file is found before the hull, with the system's reason.
@@ -80,12 +80,7 @@ TEST(CliHull, BadUsageWritesNothing) {
       {"hull builtin:sphere --faces 10 -o " + dir + "/a.stl", "use .obj or .ply"},
       {"hull builtin:sphere --faces 10 -o " + dir + "/missing/a.obj", "does not exist"},
   };
-  for (const auto& c : cases) {
-    const auto r = run_silclip(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << c.args << ": " << r.err;
-  }
+  silclip_test::expect_one_line_errors(cases);
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.path().filename() != "open.obj";
   EXPECT_EQ(files, 0u);

@@ -12,9 +12,7 @@ using silclip_test::temp_dir;
 TEST(CliRender, BadUsageWritesNothing) {
   const std::string dir = temp_dir("cli_render_bad");
   const std::string o = " -o " + dir + "/a.png";
-  struct Case {
-    std::string args, fragment;
-  } cases[] = {
+  const std::vector<silclip_test::UsageCase> cases = {
       {"render builtin:sphere --eye 0,0,4 --faces 100" + o, "--mode"},
       {"render builtin:sphere --mode shiny --eye 0,0,4 --faces 100" + o, "one of original"},
       {"render builtin:sphere --mode clipped --faces 100" + o, "--eye"},
@@ -28,12 +26,7 @@ TEST(CliRender, BadUsageWritesNothing) {
       {"render builtin:sphere --mode clipped --eye 0,0,0 --target 0,0,0 --faces 100" + o, "must differ"},
       {"render builtin:sphere --mode clipped --eye 0,0,0 --faces 100" + o, "--eye is the model's centre"},
   };
-  for (const auto& c : cases) {
-    const auto r = run_silclip(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << c.args << ": " << r.err;
-  }
+  silclip_test::expect_one_line_errors(cases);
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.png"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.jpg"));
 }

@@ -113,9 +113,7 @@ TEST(CliSilhouette, OneViewAsObjPolylines) {
 TEST(CliSilhouette, BadUsageWritesNothing) {
   const std::string dir = temp_dir("cli_silhouette_bad");
   const std::string open = write_file(dir, "open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n");
-  struct Case {
-    std::string args, fragment;
-  } cases[] = {
+  const std::vector<silclip_test::UsageCase> cases = {
       {"silhouette " + open + " --views 10", "pass --close-holes"},
       {"silhouette", "exactly one MODEL"},
       {"silhouette builtin:sphere --views 0", "--views"},
@@ -134,12 +132,7 @@ TEST(CliSilhouette, BadUsageWritesNothing) {
       {"silhouette builtin:sphere --eye 0,0,5 -o " + dir + "/a.obj --seed 3", "--seed is for --views K"},
       {"silhouette builtin:sphere --frobnicate", "--frobnicate"},
   };
-  for (const auto& c : cases) {
-    const auto r = run_silclip(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << c.args << ": " << r.err;
-  }
+  silclip_test::expect_one_line_errors(cases);
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.obj"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.ply"));
 }

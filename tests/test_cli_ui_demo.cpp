@@ -13,9 +13,7 @@ using silclip_test::temp_dir;
 TEST(CliUiDemo, BadUsageWritesNothing) {
   const std::string dir = temp_dir("cli_ui_demo_bad");
   const std::string shot = " --screenshot " + dir + "/a.png";
-  struct Case {
-    std::string args, fragment;
-  } cases[] = {
+  const std::vector<silclip_test::UsageCase> cases = {
       {"ui-demo builtin:knot" + shot, "takes no MODEL"},
       {"ui-demo --bogus" + shot, "unknown option --bogus"},
       {"ui-demo --screenshot", "needs a value"},
@@ -29,13 +27,7 @@ TEST(CliUiDemo, BadUsageWritesNothing) {
       {"ui-demo --scale 9" + shot, "--scale"},
       {"ui-demo --scale big" + shot, "--scale"},
   };
-  for (const auto& c : cases) {
-    const auto r = run_silclip(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << c.args << ": " << r.err;
-    EXPECT_TRUE(r.out.empty()) << c.args << ": " << r.out;
-  }
+  silclip_test::expect_one_line_errors(cases);
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.png"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.jpg"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/missing"));

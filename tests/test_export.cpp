@@ -267,9 +267,7 @@ TEST(CliExport, WritesAGlbThatSilclipReadsBack) {
 
 TEST(CliExport, BadUsage) {
   const std::string dir = silclip_test::temp_dir("cli_export_bad");
-  struct Case {
-    std::string args, fragment;
-  } cases[] = {
+  const std::vector<silclip_test::UsageCase> cases = {
       {"export builtin:sphere -o " + dir + "/s.glb", "--faces"},
       {"export builtin:sphere --faces 100", "-o OUT.glb"},
       {"export builtin:sphere --faces 100 -o " + dir + "/s.gltf", "writes .glb"},
@@ -281,12 +279,7 @@ TEST(CliExport, BadUsage) {
       // Too large an atlas is refused before the hull is built.
       {"export builtin:knot --faces 100000 --texels 1048576 -o " + dir + "/k.glb", "16384"},
   };
-  for (const auto& c : cases) {
-    const auto r = silclip_test::run_silclip(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": one line, got " << r.err;
-  }
+  silclip_test::expect_one_line_errors(cases);
   EXPECT_TRUE(std::filesystem::is_empty(dir));
   // A folder named like the output: refused before any work, and left alone.
   std::filesystem::create_directory(dir + "/d.glb");

@@ -19,6 +19,7 @@
 using namespace silclip;
 using silclip_test::temp_dir;
 using silclip_test::write_file;
+using silclip_test::message_of;
 
 namespace {
 
@@ -26,15 +27,6 @@ const char* kCubeObj =
     "# unit cube, quads\n"
     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "<no InputError>";
-}
 
 // --- a tiny glTF writer for the tests: one buffer as a base64 data URI -----------------------
 std::string base64(const std::string& bytes) {

@@ -18,6 +18,7 @@
 #include "test_support.h"
 
 using namespace silclip;
+using silclip_test::message_of;
 
 namespace {
 
@@ -27,15 +28,6 @@ RawMesh octahedron() {
   m.positions = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
   m.triangles = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
   return m;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "<no InputError>";
 }
 
 std::string save(const RawMesh& m, const std::string& dir, const std::string& name) {

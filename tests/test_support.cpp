@@ -1,5 +1,6 @@
 #include "test_support.h"
 
+#include "core/input_error.h"
 #include "mesh/clean_mesh.h"
 #include "mesh/mesh_measures.h"
 
@@ -16,6 +17,15 @@
 namespace fs = std::filesystem;
 
 namespace silclip_test {
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const silclip::InputError& e) {
+    return e.what();
+  }
+  return "<no InputError>";
+}
 
 std::string temp_dir(const std::string& name) {
   fs::path p = fs::path(SILCLIP_TEST_TMP) / name;
@@ -50,6 +60,10 @@ void expect_one_line_error(const std::string& args, const std::string& fragment)
   ASSERT_FALSE(r.err.empty()) << args;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << args << ": not one line: " << r.err;
   EXPECT_NE(r.err.find(fragment), std::string::npos) << args << ": " << r.err;
+}
+
+void expect_one_line_errors(const std::vector<UsageCase>& cases) {
+  for (const UsageCase& c : cases) expect_one_line_error(c.args, c.fragment);
 }
 
 RunResult run_silclip(const std::string& args) {

@@ -1,7 +1,9 @@
 // Shared helpers for the test programs: temporary files, the shared data folder, running the
 // silclip executable.
 #pragma once
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "mesh/raw_mesh.h"
 
@@ -9,6 +11,9 @@ namespace silclip_test {
 
 // A unit cube whose faces are n x n grids of coplanar triangles (12·n² faces), closed, outward.
 silclip::RawMesh gridded_cube(int n);
+
+// The message of the InputError that f throws, or "<no InputError>" when it throws none.
+std::string message_of(const std::function<void()>& f);
 
 // A fresh, empty directory for one test, under the build's tests/tmp.
 std::string temp_dir(const std::string& name);
@@ -26,6 +31,12 @@ RunResult run_silclip(const std::string& args);
 // Runs it and expects what bad usage or input gets: exit status 2, nothing on stdout, one line
 // on stderr that holds `fragment` (GoogleTest expectations).
 void expect_one_line_error(const std::string& args, const std::string& fragment);
+// A bad usage (the argument string) and what its error line holds.
+struct UsageCase {
+  std::string args, fragment;
+};
+// expect_one_line_error for every case, in order.
+void expect_one_line_errors(const std::vector<UsageCase>& cases);
 
 }  // namespace silclip_test
 
