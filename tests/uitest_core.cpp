@@ -40,12 +40,7 @@ std::function<void()> path_field(Harness& h, std::string& value) {
 TEST(UiCore, ButtonClickIsTrueExactlyOnTheReleaseFrame) {
   Harness h;
   std::vector<bool> clicked;
-  auto run = [&] {
-    h.frame([&] {
-      clicked.push_back(ui::button(h.ctx, "OK"));
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { clicked.push_back(ui::button(h.ctx, "OK")); });
   h.move(-100, -100);
   run();                         // 0: lay out, find the button
   const ui::Rect bb = h.last_rect;
@@ -67,12 +62,7 @@ TEST(UiCore, ButtonClickIsTrueExactlyOnTheReleaseFrame) {
 TEST(UiCore, ButtonPressedThenReleasedOutsideDoesNotClick) {
   Harness h;
   bool any_click = false;
-  auto run = [&] {
-    h.frame([&] {
-      any_click |= ui::button(h.ctx, "OK");
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { any_click |= ui::button(h.ctx, "OK"); });
   run();
   const ui::Rect bb = h.last_rect;
   h.move_to(bb);
@@ -93,12 +83,7 @@ TEST(UiCore, ButtonPressedThenReleasedOutsideDoesNotClick) {
 TEST(UiCore, PressOnEmptySpaceThenDragOntoButtonNeitherHotNorClick) {
   Harness h;
   bool any_click = false;
-  auto run = [&] {
-    h.frame([&] {
-      any_click |= ui::button(h.ctx, "OK");
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { any_click |= ui::button(h.ctx, "OK"); });
   run();
   const ui::Rect bb = h.last_rect;
   h.move(300.0f, 250.0f);  // window background, no item
@@ -122,15 +107,9 @@ TEST(UiCore, PressOnEmptySpaceThenDragOntoButtonNeitherHotNorClick) {
 TEST(UiCore, SliderDraggedPastRightEndClampsAtMaxAndStaysActive) {
   Harness h;
   float value = 0.5f;
-  ui::Id id = 0;
-  auto run = [&] {
-    h.frame([&] {
-      ui::slider_float(h.ctx, "speed", &value, 0.0f, 2.0f);
-      h.record();
-      id = h.last_id;
-    });
-  };
+  auto run = h.item_frame([&] { ui::slider_float(h.ctx, "speed", &value, 0.0f, 2.0f); });
   run();
+  const ui::Id id = h.last_id;  // the slider's
   const ui::Rect bb = h.last_rect;
   h.move((bb.x0 + bb.x1) * 0.25f, (bb.y0 + bb.y1) * 0.5f);  // on the frame (left part of bb)
   run();
@@ -159,12 +138,7 @@ TEST(UiCore, SliderDraggedPastRightEndClampsAtMaxAndStaysActive) {
 TEST(UiCore, SliderIntRoundsAndClamps) {
   Harness h;
   int value = 3;
-  auto run = [&] {
-    h.frame([&] {
-      ui::slider_int(h.ctx, "count", &value, 1, 10);
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { ui::slider_int(h.ctx, "count", &value, 1, 10); });
   run();
   const ui::Rect bb = h.last_rect;
   h.move(bb.x0 + 2.0f, (bb.y0 + bb.y1) * 0.5f);
@@ -197,22 +171,14 @@ void ctrl_click_and_type(Harness& h, const ui::Rect& bb, const std::function<voi
 TEST(UiCore, SliderCtrlClickTypeValueAndEnterSetsIt) {
   Harness h;
   float value = 0.75f;
-  ui::Id id = 0;
-  auto run = [&] {
-    h.frame([&] {
-      ui::slider_float(h.ctx, "alpha", &value, 0.0f, 1.0f);
-      h.record();
-      id = h.last_id;
-    });
-  };
+  auto run = h.item_frame([&] { ui::slider_float(h.ctx, "alpha", &value, 0.0f, 1.0f); });
   run();
+  const ui::Id id = h.last_id;  // the slider's
   ctrl_click_and_type(h, h.last_rect, run, "0.25");
   EXPECT_EQ(h.ctx.text_edit.id, id) << "ctrl-click turns the slider into a text field";
   EXPECT_EQ(h.ctx.text_edit.buffer, "0.25") << "typing replaces the selected value";
   EXPECT_FLOAT_EQ(value, 0.75f) << "nothing changes before Enter";
-  h.key(ui::Key::Enter, true);
-  run();
-  h.key(ui::Key::Enter, false);
+  h.tap_key(ui::Key::Enter, run);
   run();
   EXPECT_FLOAT_EQ(value, 0.25f);
   EXPECT_EQ(h.ctx.text_edit.id, 0u);
@@ -221,12 +187,7 @@ TEST(UiCore, SliderCtrlClickTypeValueAndEnterSetsIt) {
 TEST(UiCore, SliderCtrlClickTypedValueIsClamped) {
   Harness h;
   float value = 0.5f;
-  auto run = [&] {
-    h.frame([&] {
-      ui::slider_float(h.ctx, "alpha", &value, 0.0f, 1.0f);
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { ui::slider_float(h.ctx, "alpha", &value, 0.0f, 1.0f); });
   run();
   ctrl_click_and_type(h, h.last_rect, run, "7");
   h.key(ui::Key::Enter, true);
@@ -237,18 +198,11 @@ TEST(UiCore, SliderCtrlClickTypedValueIsClamped) {
 TEST(UiCore, SliderCtrlClickEscapeCancels) {
   Harness h;
   float value = 0.75f;
-  auto run = [&] {
-    h.frame([&] {
-      ui::slider_float(h.ctx, "alpha", &value, 0.0f, 1.0f);
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { ui::slider_float(h.ctx, "alpha", &value, 0.0f, 1.0f); });
   run();
   ctrl_click_and_type(h, h.last_rect, run, "0.25");
   ASSERT_NE(h.ctx.text_edit.id, 0u);
-  h.key(ui::Key::Escape, true);
-  run();
-  h.key(ui::Key::Escape, false);
+  h.tap_key(ui::Key::Escape, run);
   run();
   EXPECT_FLOAT_EQ(value, 0.75f);
   EXPECT_EQ(h.ctx.text_edit.id, 0u);
@@ -258,19 +212,10 @@ TEST(UiCore, InputFloatClickTypeEnter) {
   Harness h;
   float value = 1.0f;
   bool changed = false;
-  auto run = [&] {
-    h.frame([&] {
-      changed |= ui::input_float(h.ctx, "scale", &value);
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { changed |= ui::input_float(h.ctx, "scale", &value); });
   run();
-  h.click_into_field(run);
-  h.ctx.input.text = "-2.5x";  // 'x' is filtered out of a number field
-  run();
-  h.key(ui::Key::Backspace, true);  // deletes the '5'
-  run();
-  h.key(ui::Key::Backspace, false);
+  h.type_into_field(run, "-2.5x");  // 'x' is filtered out of a number field
+  h.tap_key(ui::Key::Backspace, run);  // deletes the '5'
   h.ctx.input.text = "75";
   run();
   EXPECT_EQ(h.ctx.text_edit.buffer, "-2.75");
@@ -286,28 +231,17 @@ TEST(UiCore, InputFieldCopiesAndPastesThroughTheClipboardHooks) {
   h.ctx.get_clipboard_text = [&] { return clipboard; };
   h.ctx.set_clipboard_text = [&](const std::string& t) { clipboard = t; };
   float value = 3.0f;
-  auto run = [&] {
-    h.frame([&] {
-      ui::input_float(h.ctx, "scale", &value, "%.1f");
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { ui::input_float(h.ctx, "scale", &value, "%.1f"); });
   run();
   h.click_into_field(run);
   h.ctx.input.ctrl = true;
-  h.key(ui::Key::C, true);  // copies "3.0"
-  run();
-  h.key(ui::Key::C, false);
+  h.tap_key(ui::Key::C, run);  // copies "3.0"
   EXPECT_EQ(clipboard, "3.0");
   clipboard = "12.5e1zz";
-  h.key(ui::Key::V, true);  // replaces the selected text
-  run();
-  h.key(ui::Key::V, false);
+  h.tap_key(ui::Key::V, run);  // replaces the selected text
   h.ctx.input.ctrl = false;
   EXPECT_EQ(h.ctx.text_edit.buffer, "12.5e1");
-  h.key(ui::Key::Enter, true);
-  run();
-  h.key(ui::Key::Enter, false);
+  h.tap_key(ui::Key::Enter, run);
   EXPECT_FLOAT_EQ(value, 125.0f);
 }
 
@@ -325,10 +259,8 @@ TEST(UiCore, LongTextInAFieldScrollsToKeepTheCursorInView) {
     });
   };
   run();
-  h.click_into_field(run);
   // Far more than the field holds.
-  h.ctx.input.text = "/a/very/long/path/to/some/folder/of/meshes/and/then/the/stanford-bunny-closed.obj";
-  run();
+  h.type_into_field(run, "/a/very/long/path/to/some/folder/of/meshes/and/then/the/stanford-bunny-closed.obj");
   // Where the cursor (at the end) is drawn: the text's start, moved left by the scroll.
   const float pad = h.ctx.metrics().frame_padding_x;
   const float cursor_x =
@@ -337,13 +269,9 @@ TEST(UiCore, LongTextInAFieldScrollsToKeepTheCursorInView) {
   EXPECT_GT(h.ctx.text_edit.scroll_x, 0.0f);
   EXPECT_GE(cursor_x, field.x0 + pad);
   EXPECT_LE(cursor_x, field.x0 + frame_w - pad + 1.0f) << "the cursor is inside the frame";
-  h.key(ui::Key::Home, true);  // back to the start: the scroll follows
-  run();
-  h.key(ui::Key::Home, false);
+  h.tap_key(ui::Key::Home, run);  // back to the start: the scroll follows
   EXPECT_EQ(h.ctx.text_edit.scroll_x, 0.0f);
-  h.key(ui::Key::Enter, true);
-  run();
-  h.key(ui::Key::Enter, false);
+  h.tap_key(ui::Key::Enter, run);
   EXPECT_EQ(path, "/a/very/long/path/to/some/folder/of/meshes/and/then/the/stanford-bunny-closed.obj");
 }
 
@@ -354,13 +282,9 @@ TEST(UiCore, CharactersTypedInTheFrameOfEnterArePartOfTheCommittedText) {
   std::string path = "old";
   const auto run = path_field(h, path);
   run();
-  h.click_into_field(run);
-  h.ctx.input.text = "builtin:sphere?level=";
-  run();
+  h.type_into_field(run, "builtin:sphere?level=");
   h.ctx.input.text = "3";
-  h.key(ui::Key::Enter, true);
-  run();
-  h.key(ui::Key::Enter, false);
+  h.tap_key(ui::Key::Enter, run);
   EXPECT_EQ(path, "builtin:sphere?level=3");
   EXPECT_EQ(h.ctx.text_edit.id, 0u) << "committed";
 
@@ -381,9 +305,7 @@ TEST(UiCore, AHeldKeysRepeatsEachActOnTheText) {
   std::string path = "old";
   const auto run = path_field(h, path);
   run();
-  h.click_into_field(run);
-  h.ctx.input.text = "abcdefgh";
-  run();
+  h.type_into_field(run, "abcdefgh");
   h.key(ui::Key::Backspace, true);
   run();  // the press: "abcdefg"
   h.ctx.input.key_repeats[static_cast<int>(ui::Key::Backspace)] = 3;
@@ -399,9 +321,7 @@ TEST(UiCore, AHeldKeysRepeatsEachActOnTheText) {
   h.key(ui::Key::Left, false);
   h.ctx.input.text = "X";
   run();
-  h.key(ui::Key::Enter, true);
-  run();
-  h.key(ui::Key::Enter, false);
+  h.tap_key(ui::Key::Enter, run);
   EXPECT_EQ(path, "aXbcd");
 }
 
@@ -479,12 +399,7 @@ TEST(UiCore, HashSuffixGivesDistinctIdsButShowsTheSameText) {
 TEST(UiCore, CheckboxTogglesOnClick) {
   Harness h;
   bool value = false;
-  auto run = [&] {
-    h.frame([&] {
-      ui::checkbox(h.ctx, "wireframe", &value);
-      h.record();
-    });
-  };
+  auto run = h.item_frame([&] { ui::checkbox(h.ctx, "wireframe", &value); });
   run();
   h.move_to(h.last_rect);
   run();

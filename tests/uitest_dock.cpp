@@ -14,6 +14,7 @@
 #include "ui/dock.h"
 #include "ui/layout.h"
 #include "ui/widgets.h"
+#include "uitest_harness.h"
 
 namespace {
 
@@ -29,55 +30,8 @@ void default_abc(ui::DockSpace& d) {
   d.dock("C", d.leaf_of("B"));
 }
 
-struct DockHarness {
-  ui::Context ctx;
-  ui::DockSpace dock;
-  ui::Rect area{0, 0, 800, 600};
-  std::vector<std::string> shown;  // panels whose widgets were built last frame
-  std::vector<std::string> names{"A", "B", "C"};  // the panels the program has
-
-  DockHarness() {
-    ctx.input.display_size = {800.0f, 600.0f};
-    dock.default_layout = default_abc;
-    default_abc(dock);
-    frame();
-  }
-  void frame() {
-    shown.clear();
-    ctx.begin_frame();
-    dock.begin(ctx, area);
-    for (const std::string& name : names) {
-      if (dock.begin_panel(ctx, name)) {
-        shown.push_back(name);
-        ui::text(ctx, "panel " + name);
-      }
-      dock.end_panel(ctx);
-    }
-    dock.end(ctx);
-    ctx.end_frame();
-    ctx.input.time += 1.0 / 60.0;
-  }
-  void move(ui::Vec2 p) {
-    ctx.input.mouse_pos = p;
-    frame();
-  }
-  void press() {
-    ctx.input.mouse_down[0] = true;
-    frame();
-  }
-  void release() {
-    ctx.input.mouse_down[0] = false;
-    frame();
-  }
-  // Press at `from`, move in a few steps to `to`, release there.
-  void drag(ui::Vec2 from, ui::Vec2 to, const std::function<void()>& before_release = {}) {
-    move(from);
-    press();
-    for (int i = 1; i <= 4; ++i) move(from + (to - from) * (static_cast<float>(i) / 4.0f));
-    frame();
-    if (before_release) before_release();
-    release();
-  }
+struct DockHarness : uitest::DockHarness {
+  DockHarness() : uitest::DockHarness({"A", "B", "C"}, default_abc) {}
 };
 
 TEST(UiDock, DefaultLayoutHasTheExpectedTree) {
@@ -96,9 +50,7 @@ TEST(UiDock, PressOnATabSelectsIt) {
   DockHarness h;
   const ui::Rect tb = h.dock.tab_rect("B");
   ASSERT_FALSE(tb.empty());
-  h.move(grab(tb));
-  h.press();
-  h.release();
+  h.click(grab(tb));
   EXPECT_EQ(h.dock.describe(), "X0.30([A*]|[B*,C])");
   EXPECT_EQ(h.shown, (std::vector<std::string>{"A", "B"}));
 }
@@ -186,9 +138,7 @@ TEST(UiDock, CloseButtonClosesAndReopeningReturnsNextToItsNeighbour) {
   DockHarness h;
   const ui::Rect close = h.dock.tab_close_rect("C");
   ASSERT_FALSE(close.empty());
-  h.move(center(close));
-  h.press();
-  h.release();
+  h.click(center(close));
   EXPECT_FALSE(h.dock.is_open("C"));
   EXPECT_EQ(h.dock.describe(), "X0.30([A*]|[B*])");
   h.frame();
@@ -324,9 +274,7 @@ TEST(UiDock, AClickOnAFloatingTitleOverADropTargetDocksNothing) {
   const ui::Vec2 at = center(target);
   h.dock.undock("C", ui::rect_from_size({at.x - 40.0f, at.y - 8.0f}, {220.0f, 160.0f}));
   h.frame();
-  h.move(at);
-  h.press();
-  h.release();
+  h.click(at);
   h.frame();
   EXPECT_EQ(h.dock.leaf_of("C"), -1) << "still floating";
 }

@@ -13,6 +13,7 @@
 #include "ui/dock.h"
 #include "ui/layout.h"
 #include "ui/widgets.h"
+#include "uitest_harness.h"
 
 namespace {
 
@@ -22,26 +23,8 @@ void default_ab(ui::DockSpace& d) {
   d.dock("Atlas", d.split(0, ui::DropSide::Right, 0.6f));
 }
 
-struct OptionsHarness {
-  ui::Context ctx;
-  ui::DockSpace dock;
-  OptionsHarness() {
-    ctx.input.display_size = {800.0f, 600.0f};
-    dock.default_layout = default_ab;
-    default_ab(dock);
-    frame();
-  }
-  void frame() {
-    ctx.begin_frame();
-    dock.begin(ctx, {0, 0, 800, 600});
-    for (const char* name : {"Hull", "Atlas"}) {
-      if (dock.begin_panel(ctx, name)) ui::text(ctx, name);
-      dock.end_panel(ctx);
-    }
-    dock.end(ctx);
-    ctx.end_frame();
-    ctx.input.time += 1.0 / 60.0;
-  }
+struct OptionsHarness : uitest::DockHarness {
+  OptionsHarness() : uitest::DockHarness({"Hull", "Atlas"}, default_ab) {}
 };
 
 const ui::DockOptions kHull = {{"hull_edges", "1"}, {"offender", "0"}};

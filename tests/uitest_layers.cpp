@@ -35,57 +35,55 @@ void rows(ui::Context& ctx, int n) {
   }
 }
 
-TEST(UiScroll, TallContentGetsAScrollbarAndTheWheelScrollsWithinRange) {
-  Frames f;
+// The window "Long" (300 x 200 at the origin, 60 rows of buttons): what its last frame reported.
+struct LongWindow {
   float scroll = -1.0f, max_scroll = -1.0f;
   ui::Rect content;
-  auto frame = [&] {
-    f.run([&] {
-      ui::begin_window(f.ctx, "Long", {0, 0}, {300, 200});
-      rows(f.ctx, 60);
-      scroll = ui::scroll_y(f.ctx);
-      max_scroll = ui::scroll_max_y(f.ctx);
-      content = f.ctx.current_window()->content_rect;
-      ui::end_window(f.ctx);
-    });
-  };
+};
+void long_window_frame(Frames& f, LongWindow* w) {
+  f.run([&] {
+    ui::begin_window(f.ctx, "Long", {0, 0}, {300, 200});
+    rows(f.ctx, 60);
+    w->scroll = ui::scroll_y(f.ctx);
+    w->max_scroll = ui::scroll_max_y(f.ctx);
+    w->content = f.ctx.current_window()->content_rect;
+    ui::end_window(f.ctx);
+  });
+}
+
+TEST(UiScroll, TallContentGetsAScrollbarAndTheWheelScrollsWithinRange) {
+  Frames f;
+  LongWindow w;
+  auto frame = [&] { long_window_frame(f, &w); };
   frame();
-  const float full_width = content.width();
+  const float full_width = w.content.width();
   frame();  // now last frame's content height is known
-  EXPECT_LT(content.width(), full_width) << "the scrollbar takes room on the right";
-  EXPECT_GT(max_scroll, 1000.0f);
-  EXPECT_EQ(scroll, 0.0f);
+  EXPECT_LT(w.content.width(), full_width) << "the scrollbar takes room on the right";
+  EXPECT_GT(w.max_scroll, 1000.0f);
+  EXPECT_EQ(w.scroll, 0.0f);
 
   f.move(150, 100);
   f.ctx.input.wheel.y = -2.0f;  // two lines down
   frame();
   frame();
-  EXPECT_GT(scroll, 0.0f);
-  const float after_two = scroll;
+  EXPECT_GT(w.scroll, 0.0f);
+  const float after_two = w.scroll;
   EXPECT_NEAR(after_two, 2.0f * 3.0f * f.ctx.font().line_height(), 1.0f);
 
   f.ctx.input.wheel.y = -1000.0f;
   frame();
   frame();
-  EXPECT_EQ(scroll, max_scroll) << "clamped at the end";
+  EXPECT_EQ(w.scroll, w.max_scroll) << "clamped at the end";
   f.ctx.input.wheel.y = 1000.0f;
   frame();
   frame();
-  EXPECT_EQ(scroll, 0.0f) << "clamped at the top";
+  EXPECT_EQ(w.scroll, 0.0f) << "clamped at the top";
 }
 
 TEST(UiScroll, DraggingTheGrabToTheBottomScrollsToTheEnd) {
   Frames f;
-  float scroll = 0.0f, max_scroll = 0.0f;
-  auto frame = [&] {
-    f.run([&] {
-      ui::begin_window(f.ctx, "Long", {0, 0}, {300, 200});
-      rows(f.ctx, 60);
-      scroll = ui::scroll_y(f.ctx);
-      max_scroll = ui::scroll_max_y(f.ctx);
-      ui::end_window(f.ctx);
-    });
-  };
+  LongWindow w;
+  auto frame = [&] { long_window_frame(f, &w); };
   frame();
   frame();
   const float sb = f.ctx.metrics().scrollbar_size;
@@ -96,11 +94,11 @@ TEST(UiScroll, DraggingTheGrabToTheBottomScrollsToTheEnd) {
   f.move(300 - sb * 0.5f, 5000.0f);  // far below the window: still held
   frame();
   frame();
-  EXPECT_EQ(scroll, max_scroll);
+  EXPECT_EQ(w.scroll, w.max_scroll);
   f.mouse(false);
   frame();
   frame();
-  EXPECT_EQ(scroll, max_scroll) << "stays after release";
+  EXPECT_EQ(w.scroll, w.max_scroll) << "stays after release";
 }
 
 TEST(UiScroll, TheWheelScrollsTheInnermostRegionUnderTheMouse) {

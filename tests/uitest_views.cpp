@@ -48,6 +48,11 @@ struct ImageFixture {
       frame = h.ctx.current_window()->last_item;
     });
   }
+  // The mouse to p, then a frame.
+  void move(ui::Vec2 p) {
+    h.move(p);
+    run();
+  }
   // The screen position of continuous texel (tx, ty) under the current view.
   ui::Vec2 at(float tx, float ty) const { return ui::image_to_screen(frame, state, {tx, ty}); }
 };
@@ -78,27 +83,23 @@ TEST(UiImageView, FitShowsTheWholeImageAndReadsOutTexels) {
   EXPECT_FLOAT_EQ(f.state.center.y, 10.0f);
   EXPECT_FALSE(f.px.valid) << "the mouse is far away";
 
-  f.h.move({f.frame.x0 + 5.0f * 7 + 2.5f, f.frame.y0 + 5.0f * 3 + 2.5f});  // centre of texel (7, 3)
-  f.run();
+  f.move({f.frame.x0 + 5.0f * 7 + 2.5f, f.frame.y0 + 5.0f * 3 + 2.5f});  // centre of texel (7, 3)
   ASSERT_TRUE(f.px.valid);
   EXPECT_EQ(f.px.x, 7);
   EXPECT_EQ(f.px.y, 3);
   EXPECT_NEAR(f.px.texel.x, 7.5f, 1e-4f);
 
-  f.h.move({f.frame.x1 - 0.5f, f.frame.y1 - 0.5f});  // last pixel: the bottom-right texel
-  f.run();
+  f.move({f.frame.x1 - 0.5f, f.frame.y1 - 0.5f});  // last pixel: the bottom-right texel
   ASSERT_TRUE(f.px.valid);
   EXPECT_EQ(f.px.x, 39);
   EXPECT_EQ(f.px.y, 19);
 
-  f.h.move({f.frame.x0 + 0.25f, f.frame.y0 + 4.9f});
-  f.run();
+  f.move({f.frame.x0 + 0.25f, f.frame.y0 + 4.9f});
   ASSERT_TRUE(f.px.valid);
   EXPECT_EQ(f.px.x, 0);
   EXPECT_EQ(f.px.y, 0);
 
-  f.h.move({f.frame.x1 + 3.0f, f.frame.y0 + 10.0f});  // right of the frame
-  f.run();
+  f.move({f.frame.x1 + 3.0f, f.frame.y0 + 10.0f});  // right of the frame
   EXPECT_FALSE(f.px.valid);
 }
 
@@ -107,11 +108,9 @@ TEST(UiImageView, ReadOutIsInvalidOverTheFrameButOffTheImage) {
   f.tex_w = f.tex_h = 40;  // square: fit zoom 2.5, the image spans x in [50, 150) of the frame
   f.run();
   EXPECT_FLOAT_EQ(f.state.zoom, 2.5f);
-  f.h.move({f.frame.x0 + 20.0f, f.frame.y0 + 50.0f});
-  f.run();
+  f.move({f.frame.x0 + 20.0f, f.frame.y0 + 50.0f});
   EXPECT_FALSE(f.px.valid);
-  f.h.move({f.frame.x0 + 51.0f, f.frame.y0 + 99.0f});
-  f.run();
+  f.move({f.frame.x0 + 51.0f, f.frame.y0 + 99.0f});
   ASSERT_TRUE(f.px.valid);
   EXPECT_EQ(f.px.x, 0);
   EXPECT_EQ(f.px.y, 39);
@@ -121,8 +120,7 @@ TEST(UiImageView, WheelZoomKeepsTheTexelUnderTheMouse) {
   ImageFixture f;
   f.run();
   const ui::Vec2 mouse = f.at(12.3f, 7.6f);
-  f.h.move(mouse);
-  f.run();
+  f.move(mouse);
   ASSERT_TRUE(f.px.valid);
   EXPECT_EQ(f.px.x, 12);
   EXPECT_EQ(f.px.y, 7);
@@ -162,13 +160,11 @@ TEST(UiImageView, LeftAndMiddleDragPanByTheMouseDelta) {
   ImageFixture f;
   f.run();
   const ui::Vec2 p0 = f.at(20.0f, 10.0f);
-  f.h.move(p0);
-  f.run();
+  f.move(p0);
   f.h.button(ui::kMouseLeft, true);
   f.run();
   EXPECT_FALSE(f.changed) << "the press itself does not pan";
-  f.h.move(p0 + ui::Vec2{30.0f, -10.0f});
-  f.run();
+  f.move(p0 + ui::Vec2{30.0f, -10.0f});
   EXPECT_TRUE(f.changed);
   EXPECT_FALSE(f.state.fit);
   EXPECT_FLOAT_EQ(f.state.center.x, 20.0f - 30.0f / 5.0f);
@@ -179,14 +175,12 @@ TEST(UiImageView, LeftAndMiddleDragPanByTheMouseDelta) {
   EXPECT_EQ(f.h.ctx.cursor, ui::Cursor::ResizeAll);
   f.h.button(ui::kMouseLeft, false);
   f.run();
-  f.h.move(p0);
-  f.run();
+  f.move(p0);
   EXPECT_FLOAT_EQ(f.state.center.x, 14.0f) << "released: moving no longer pans";
 
   f.h.button(ui::kMouseMiddle, true);
   f.run();
-  f.h.move(p0 + ui::Vec2{-5.0f, 15.0f});
-  f.run();
+  f.move(p0 + ui::Vec2{-5.0f, 15.0f});
   EXPECT_FLOAT_EQ(f.state.center.x, 14.0f + 1.0f);
   EXPECT_FLOAT_EQ(f.state.center.y, 12.0f - 3.0f);
   f.h.button(ui::kMouseMiddle, false);
@@ -195,8 +189,7 @@ TEST(UiImageView, LeftAndMiddleDragPanByTheMouseDelta) {
   // The centre is kept over the image however far the drag goes.
   f.h.button(ui::kMouseLeft, true);
   f.run();
-  f.h.move(p0 + ui::Vec2{5000.0f, 5000.0f});
-  f.run();
+  f.move(p0 + ui::Vec2{5000.0f, 5000.0f});
   EXPECT_FLOAT_EQ(f.state.center.x, 0.0f);
   EXPECT_FLOAT_EQ(f.state.center.y, 0.0f);
   f.h.button(ui::kMouseLeft, false);
@@ -250,8 +243,7 @@ TEST(UiImageView, StatePersistsInWindowStorageWithoutACallerState) {
   ui::image_view_zoom_at(&expect, f.frame, 40, 20, anchor, 10.0f);
   const ui::Vec2 probe{f.frame.x0 + 3.0f, f.frame.y0 + 97.0f};
   const ui::Vec2 t = ui::screen_to_image(f.frame, expect, probe);
-  f.h.move(probe);
-  f.run();
+  f.move(probe);
   f.run();
   ASSERT_TRUE(f.px.valid);
   EXPECT_EQ(f.px.x, static_cast<int>(std::floor(t.x)));
@@ -276,11 +268,9 @@ TEST(UiImageView, QuadStaysInsideTheFrameWithUvsOfTheVisiblePart) {
   f.run();
   f.h.button(ui::kMouseLeft, true);
   f.run();
-  f.h.move(f.at(3.0f, 2.0f) + ui::Vec2{37.0f, 11.0f});
-  f.run();
+  f.move(f.at(3.0f, 2.0f) + ui::Vec2{37.0f, 11.0f});
   f.h.button(ui::kMouseLeft, false);
-  f.h.move({-100.0f, -100.0f});
-  f.run();
+  f.move({-100.0f, -100.0f});
   const std::vector<ui::DrawVertex> q = image_vertices(f.h.draw_list());
   ASSERT_EQ(q.size(), 4u);
   float umin = 1, umax = 0, vmin = 1, vmax = 0;
@@ -319,8 +309,7 @@ TEST(UiImageView, PixelGridAppearsFromZoom8) {
   f.h.ctx.input.wheel = {0.0f, 2.0f};  // ×2 about the centre: zoom 10, centre still (20, 10)
   f.run();
   ASSERT_FLOAT_EQ(f.state.zoom, 10.0f);
-  f.h.move({-100.0f, -100.0f});  // no hovered-texel outline
-  f.run();
+  f.move({-100.0f, -100.0f});  // no hovered-texel outline
   // Visible texels [10, 30] × [5, 15]: 21 vertical and 11 horizontal lines, one quad each.
   EXPECT_EQ(f.h.draw_list().indices.size(), fit_indices + (21 + 11) * 6);
 }
@@ -337,8 +326,7 @@ TEST(UiImageView, EmptyTextureDrawsAFrameAndNothingElse) {
     f.run();
     f.h.button(ui::kMouseLeft, true);
     f.run();
-    f.h.move(center_of(f.frame) + ui::Vec2{10.0f, 10.0f});
-    f.run();
+    f.move(center_of(f.frame) + ui::Vec2{10.0f, 10.0f});
     EXPECT_FALSE(f.changed);
     EXPECT_FALSE(f.px.valid);
     EXPECT_EQ(f.state.zoom, before.zoom);
