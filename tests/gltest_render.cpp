@@ -84,9 +84,16 @@ WindingImage cpu_winding(SilhouetteClippingScene& s, const RenderCamera& cam, st
   return rasterize_winding(fans.triangles.data(), fans.triangle_count(), &mvp[0][0], cam.width, cam.height);
 }
 
+// The scene over `original` and its coarse hull, destroyed when it goes out of scope.
+struct ScopedScene : SilhouetteClippingScene {
+  ScopedScene(const RawMesh& original, const RawMesh& hull) { create_scene(*this, original, hull); }
+  ~ScopedScene() { destroy_scene(*this); }
+  ScopedScene(const ScopedScene&) = delete;
+  ScopedScene& operator=(const ScopedScene&) = delete;
+};
+
 void expect_stencil_matches_cpu(const RawMesh& m) {
-  SilhouetteClippingScene scene;
-  create_scene(scene, m, m);
+  ScopedScene scene(m, m);
   for (const RenderCamera& cam : cameras(m, 320)) {
     const Frame f = render(scene, RenderMode::Stencil, cam);
     ASSERT_FALSE(f.stats.fallback);
@@ -101,7 +108,6 @@ void expect_stencil_matches_cpu(const RawMesh& m) {
     EXPECT_EQ(differ, 0u) << "of " << compared << " pixels compared";
     EXPECT_GT(inside, 1000u);
   }
-  destroy_scene(scene);
 }
 
 struct CoverageFigures {
@@ -110,8 +116,7 @@ struct CoverageFigures {
 
 CoverageFigures expect_clipped_coverage(const RawMesh& m, const std::string& name) {
   const RawMesh hull = outer_hull_mesh(m, 500);
-  SilhouetteClippingScene scene;
-  create_scene(scene, m, hull);
+  ScopedScene scene(m, hull);
   CoverageFigures worst;
   for (const RenderCamera& cam : cameras(m, 384)) {
     const Frame orig = render(scene, RenderMode::Original, cam);
@@ -133,7 +138,6 @@ CoverageFigures expect_clipped_coverage(const RawMesh& m, const std::string& nam
   }
   std::printf("[ figure ] %s: mismatched coverage / silhouette length, worst of 3 views: clipped %.3f, coarse %.3f\n",
               name.c_str(), worst.clipped, worst.coarse);
-  destroy_scene(scene);
   return worst;
 }
 
@@ -146,8 +150,7 @@ TEST(RenderGl, CoarseHullBeyondTheBoundingSphereIsNotCutByTheNearPlane) {
   if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 core context";
   const RawMesh m = make_builtin_model("builtin:sphere?level=4");
   const RawMesh hull = outer_hull_mesh(m, 200);
-  SilhouetteClippingScene scene;
-  create_scene(scene, m, hull);
+  ScopedScene scene(m, hull);
   RenderCamera cam;
   cam.eye = {1.5, 0.9, 2.6};
   cam.width = cam.height = 300;
@@ -160,7 +163,6 @@ TEST(RenderGl, CoarseHullBeyondTheBoundingSphereIsNotCutByTheNearPlane) {
   }
   EXPECT_GT(inside, 20000u);
   EXPECT_EQ(uncovered, 0u);
-  destroy_scene(scene);
 }
 
 TEST(RenderGl, StencilEqualsTheCpuWindingReference) {
@@ -191,8 +193,7 @@ TEST(RenderGl, AntialiasedAlphaFollowsSupersampledCoverage) {
   if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
   const RawMesh m = make_builtin_model("builtin:knot");
   const RawMesh hull = outer_hull_mesh(m, 500);
-  SilhouetteClippingScene scene;
-  create_scene(scene, m, hull);
+  ScopedScene scene(m, hull);
   for (const RenderCamera& cam : cameras(m, 256)) {
     RenderCamera big = cam;
     big.width *= 4;
@@ -219,14 +220,12 @@ TEST(RenderGl, AntialiasedAlphaFollowsSupersampledCoverage) {
     std::printf("[ figure ] knot clipped-aa: mean |alpha - 4x4 coverage| = %.3f over %zu silhouette pixels\n",
                 sum / static_cast<double>(n), n);
   }
-  destroy_scene(scene);
 }
 
 TEST(RenderGl, EyeInsideTheConvexHullFallsBackToTheOriginal) {
   if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
   const RawMesh m = make_builtin_model("builtin:knot");
-  SilhouetteClippingScene scene;
-  create_scene(scene, m, m);
+  ScopedScene scene(m, m);
   RenderCamera cam = cameras(m, 128)[0];
   const BoundingBox b = bounding_box(m);
   cam.eye = glm::dvec3(b.centre()[0], b.centre()[1], b.centre()[2]);  // the knot's centre: inside its hull
@@ -252,7 +251,6 @@ TEST(RenderGl, EyeInsideTheConvexHullFallsBackToTheOriginal) {
   }
   EXPECT_GT(covered, 500u);
   EXPECT_EQ(agree, depth.size());
-  destroy_scene(scene);
 }
 
 TEST(RenderCli, EveryModeWritesATransparentPng) {

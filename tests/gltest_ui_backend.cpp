@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <algorithm>
 #include <vector>
@@ -329,6 +330,23 @@ TEST_F(UiBackend, FontAtlasIsUploadedAgainAfterAContentScaleChange) {
 
 // A press and its release that arrive between the same two frames: the UI sees the button
 // down for one frame and up the next, so the click is not lost; a button gets its click.
+namespace {
+
+// One frame of the platform's input into ctx on a 400 x 300 display: `body` inside the
+// 300 x 200 window `title`.
+void platform_frame(ui::GlfwPlatform& platform, ui::Context& ctx, const char* title,
+                    const std::function<void()>& body) {
+  platform.new_frame();
+  ctx.input.display_size = {400.0f, 300.0f};
+  ctx.begin_frame();
+  ui::begin_window(ctx, title, {0.0f, 0.0f}, {300.0f, 200.0f});
+  body();
+  ui::end_window(ctx);
+  ctx.end_frame();
+}
+
+}  // namespace
+
 TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   ui::Context ctx;
   ui::GlfwPlatform platform;
@@ -337,14 +355,10 @@ TEST_F(UiBackend, PlatformKeepsAPressAndReleaseBetweenTwoFrames) {
   int clicks = 0;
   ui::Rect button_rect;
   auto frame = [&] {
-    platform.new_frame();
-    ctx.input.display_size = {400.0f, 300.0f};
-    ctx.begin_frame();
-    ui::begin_window(ctx, "Platform", {0.0f, 0.0f}, {300.0f, 200.0f});
-    clicks += ui::button(ctx, "Press me");
-    button_rect = ctx.current_window()->last_item;
-    ui::end_window(ctx);
-    ctx.end_frame();
+    platform_frame(platform, ctx, "Platform", [&] {
+      clicks += ui::button(ctx, "Press me");
+      button_rect = ctx.current_window()->last_item;
+    });
   };
   frame();
   ctx.input.mouse_pos = {(button_rect.x0 + button_rect.x1) * 0.5f, (button_rect.y0 + button_rect.y1) * 0.5f};
@@ -444,14 +458,10 @@ TEST_F(UiBackend, PlatformKeepsTheOrderOfCharactersAndKeys) {
   std::string value = "old";
   ui::Rect field;
   auto frame = [&] {
-    platform.new_frame();
-    ctx.input.display_size = {400.0f, 300.0f};
-    ctx.begin_frame();
-    ui::begin_window(ctx, "Typing", {0.0f, 0.0f}, {300.0f, 200.0f});
-    ui::input_text(ctx, "name", &value);
-    field = ctx.current_window()->last_item;
-    ui::end_window(ctx);
-    ctx.end_frame();
+    platform_frame(platform, ctx, "Typing", [&] {
+      ui::input_text(ctx, "name", &value);
+      field = ctx.current_window()->last_item;
+    });
   };
   ctx.input.mouse_pos = {5.0f, 5.0f};
   frame();

@@ -308,6 +308,15 @@ void expect_valid_solid(const char* name, const RawMesh& m, long expected_genus,
   print_figures(name, m, g, build_s);
 }
 
+// The mesh has no intersecting face pairs, and the search tested some (its figures printed).
+void expect_no_self_intersections(const char* name, const RawMesh& m) {
+  const SelfIntersection r = self_intersections(m);
+  std::printf("[ figures  ] %s: %zu broad-phase pairs, %zu tested, %zu intersecting\n", name, r.candidate_pairs,
+              r.tested_pairs, r.intersecting_pairs);
+  EXPECT_GT(r.tested_pairs, 0u);
+  EXPECT_EQ(r.intersecting_pairs, 0u);
+}
+
 // ---------------------------------------------------------------------------------------------
 
 // The checkers themselves catch what they are for.
@@ -439,13 +448,7 @@ TEST(BuiltinModels, KnotTubeIsThinnerThanTheKnot) {
   EXPECT_GT(0.5 * min_distance - tube, 10 * spacing);
 }
 
-TEST(BuiltinModels, KnotHasNoSelfIntersections) {
-  const SelfIntersection r = self_intersections(knot().mesh);
-  std::printf("[ figures  ] knot: %zu broad-phase pairs, %zu tested, %zu intersecting\n", r.candidate_pairs,
-              r.tested_pairs, r.intersecting_pairs);
-  EXPECT_GT(r.tested_pairs, 0u);
-  EXPECT_EQ(r.intersecting_pairs, 0u);
-}
+TEST(BuiltinModels, KnotHasNoSelfIntersections) { expect_no_self_intersections("knot", knot().mesh); }
 
 TEST(BuiltinModels, Holes3CountsAndTopology) {
   const RawMesh& m = holes3().mesh;
@@ -467,13 +470,7 @@ TEST(BuiltinModels, Holes3EveryLevelIsValid) {
   }
 }
 
-TEST(BuiltinModels, Holes3HasNoSelfIntersections) {
-  const SelfIntersection r = self_intersections(holes3().mesh);
-  std::printf("[ figures  ] holes3: %zu broad-phase pairs, %zu tested, %zu intersecting\n", r.candidate_pairs,
-              r.tested_pairs, r.intersecting_pairs);
-  EXPECT_GT(r.tested_pairs, 0u);
-  EXPECT_EQ(r.intersecting_pairs, 0u);
-}
+TEST(BuiltinModels, Holes3HasNoSelfIntersections) { expect_no_self_intersections("holes3", holes3().mesh); }
 
 // The plate's layout cannot be mirror-symmetric (10 columns, 3 holes); its widths are fitted so the
 // surface nearly is, about x = 0, the middle hole's centre. Measured as the distance of each

@@ -104,6 +104,21 @@ void face_box(const Soup& s, std::size_t f, double* b) {
     }
 }
 
+// Every face's box, six doubles a face (face_box).
+std::vector<double> face_boxes(const Soup& s) {
+  std::vector<double> boxes(6 * s.faces());
+  for (std::size_t f = 0; f < s.faces(); ++f) face_box(s, f, &boxes[6 * f]);
+  return boxes;
+}
+
+// The tree (FaceBvh or FaceBvhF) over the soup, with the default options.
+template <class Tree>
+Tree tree_of(const Soup& s) {
+  Tree tree;
+  tree.build(s.positions.data(), s.triangles.data(), s.faces());
+  return tree;
+}
+
 bool boxes_meet(const double* b, const double* lo, const double* hi) {
   for (int k = 0; k < 3; ++k)
     if (b[k] > hi[k] || lo[k] > b[3 + k]) return false;
@@ -213,10 +228,8 @@ TEST(FaceBvh, BoxQueryMatchesBruteForce) {
   std::mt19937 rng(7);
   for (const Soup& s : soups()) {
     SCOPED_TRACE(s.name);
-    FaceBvh tree;
-    tree.build(s.positions.data(), s.triangles.data(), s.faces());
-    std::vector<double> boxes(6 * s.faces());
-    for (std::size_t f = 0; f < s.faces(); ++f) face_box(s, f, &boxes[6 * f]);
+    FaceBvh tree = tree_of<FaceBvh>(s);
+    const std::vector<double> boxes = face_boxes(s);
     for (int trial = 0; trial < 300; ++trial) {
       double a[3], b[3], lo[3], hi[3];
       query_point(s, rng, a);
@@ -241,10 +254,8 @@ TEST(FaceBvh, FloatBoxesAreAConservativeFilter) {
   std::mt19937 rng(31);
   for (const Soup& s : soups()) {
     SCOPED_TRACE(s.name);
-    FaceBvh exact;
-    silclip::FaceBvhF rounded;
-    exact.build(s.positions.data(), s.triangles.data(), s.faces());
-    rounded.build(s.positions.data(), s.triangles.data(), s.faces());
+    FaceBvh exact = tree_of<FaceBvh>(s);
+    silclip::FaceBvhF rounded = tree_of<silclip::FaceBvhF>(s);
     for (int trial = 0; trial < 200; ++trial) {
       double a[3], b[3], lo[3], hi[3];
       query_point(s, rng, a);
@@ -277,8 +288,7 @@ TEST(FaceBvh, FloatBoxesAreAConservativeFilter) {
 TEST(FaceBvh, QueriesStopWhenTheVisitorSaysSo) {
   std::mt19937 rng(3);
   const Soup s = random_soup(rng, 500, 1, 0);
-  FaceBvh tree;
-  tree.build(s.positions.data(), s.triangles.data(), s.faces());
+  FaceBvh tree = tree_of<FaceBvh>(s);
   const double lo[3] = {-1, -1, -1}, hi[3] = {2, 2, 2};
   int visits = 0;
   EXPECT_FALSE(tree.query_box(lo, hi, [&](std::uint32_t) { return ++visits < 10; }));
@@ -293,10 +303,8 @@ TEST(FaceBvh, SegmentAndRayQueriesMatchBruteForce) {
   std::mt19937 rng(11);
   for (const Soup& s : soups()) {
     SCOPED_TRACE(s.name);
-    FaceBvh tree;
-    tree.build(s.positions.data(), s.triangles.data(), s.faces());
-    std::vector<double> boxes(6 * s.faces());
-    for (std::size_t f = 0; f < s.faces(); ++f) face_box(s, f, &boxes[6 * f]);
+    FaceBvh tree = tree_of<FaceBvh>(s);
+    const std::vector<double> boxes = face_boxes(s);
     for (int trial = 0; trial < 300; ++trial) {
       double a[3], b[3];
       query_point(s, rng, a);
@@ -322,8 +330,7 @@ TEST(FaceBvh, SegmentThroughAFaceFindsIt) {
   std::mt19937 rng(5);
   for (const Soup& s : soups()) {
     SCOPED_TRACE(s.name);
-    FaceBvh tree;
-    tree.build(s.positions.data(), s.triangles.data(), s.faces());
+    FaceBvh tree = tree_of<FaceBvh>(s);
     std::uniform_real_distribution<double> u(0, 1);
     for (int trial = 0; trial < 200; ++trial) {
       const std::uint32_t f = static_cast<std::uint32_t>(rng() % s.faces());
@@ -348,8 +355,7 @@ TEST(FaceBvh, ClosestPointMatchesBruteForce) {
   std::mt19937 rng(13);
   for (const Soup& s : soups()) {
     SCOPED_TRACE(s.name);
-    FaceBvh tree;
-    tree.build(s.positions.data(), s.triangles.data(), s.faces());
+    FaceBvh tree = tree_of<FaceBvh>(s);
     for (int trial = 0; trial < 200; ++trial) {
       double q[3];
       query_point(s, rng, q);

@@ -85,12 +85,13 @@ void add_triangle(RawMesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c,
   m.triangles.insert(m.triangles.end(), {a, b, c});
 }
 
-// The box [lo, hi]^3 in 12 triangles. Vertex x + 2y + 4z (bits: 0 low, 1 high). The top face's
-// diagonal runs from (lo, lo) to (hi, hi). With `dent`, the top face is replaced by a fan of
-// four triangles from the point `dent` to the top corners.
-RawMesh make_box(double lo, double hi, const V3* dent = nullptr) {
+// The box [lo, hi] (per axis) in 12 triangles. Vertex x + 2y + 4z (bits: 0 low, 1 high). The
+// top face's diagonal runs from (lo, lo) to (hi, hi). With `dent`, the top face is replaced by
+// a fan of four triangles from the point `dent` to the top corners.
+RawMesh make_cuboid(const V3& lo, const V3& hi, const V3* dent = nullptr) {
   RawMesh m;
-  for (int i = 0; i < 8; ++i) add_vertex(m, {i & 1 ? hi : lo, i & 2 ? hi : lo, i & 4 ? hi : lo});
+  for (int i = 0; i < 8; ++i)
+    add_vertex(m, {i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
   auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, V3 out) {
     add_triangle(m, a, b, c, out);
     add_triangle(m, a, c, d, out);
@@ -111,6 +112,9 @@ RawMesh make_box(double lo, double hi, const V3* dent = nullptr) {
   }
   return m;
 }
+
+// The cube [lo, hi]^3: make_cuboid.
+RawMesh make_box(double lo, double hi, const V3* dent = nullptr) { return make_cuboid({lo, lo, lo}, {hi, hi, hi}, dent); }
 
 RawMesh make_tetrahedron(const V3& a, const V3& b, const V3& c, const V3& d) {
   RawMesh m;
@@ -343,15 +347,15 @@ TEST(NestingCheck, OneProtrudingVertexIsCaughtDownToTheLastBit) {
 // only below the cone z = -0.5 + 1.5 max(|x|, |y|).
 const V3 kDent{0, 0, -0.5};
 
+// A thin spike from x = -0.8 to x = 0.8 at height about 0.45: in the box dented by kDent, its
+// vertices are below the cone (inside), its long edges pass above the dip (outside) and back.
+RawMesh make_spike() { return make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45}, {0.8, 0, 0.4}); }
+
 TEST(NestingCheck, EdgeThatLeavesAndComesBackIsCaught) {
   for (const Map& map : maps()) {
     SCOPED_TRACE(map.name());
     const RawMesh outer = mapped(make_box(-1, 1, &kDent), map);
-    // A thin spike from x = -0.8 to x = 0.8 at height about 0.45: its vertices are below the
-    // cone (inside), its long edges pass above the dip (outside) and back.
-    const RawMesh spike = mapped(make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45},
-                                                  {0.8, 0, 0.4}),
-                                 map);
+    const RawMesh spike = mapped(make_spike(), map);
     for (const Winding mode : kModes) {
       const NestingReport c = check_enclosure(outer, spike, points_only_vertices(mode));
       EXPECT_EQ(c.points_outside, 0u) << mode_name(mode);
@@ -489,7 +493,7 @@ TEST(NestingCheck, CoplanarFacesOverLongSliversAreOnTheSurface) {
 
 TEST(NestingCheck, ReportDoesNotDependOnThreads) {
   const RawMesh outer = make_box(-1, 1, &kDent);
-  const RawMesh spike = make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45}, {0.8, 0, 0.4});
+  const RawMesh spike = make_spike();
   NestingOptions one;
   one.threads = 1;
   one.samples_per_face = 50;
@@ -516,24 +520,6 @@ TEST(NestingCheck, OpenOuterMeshIsReported) {
 
 
 // ---- self-intersecting meshes ---------------------------------------------------------------
-
-// The box [lo, hi] (per axis) in 12 triangles, numbered and split like make_box.
-RawMesh make_cuboid(const V3& lo, const V3& hi) {
-  RawMesh m;
-  for (int i = 0; i < 8; ++i)
-    add_vertex(m, {i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
-  auto quad = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, V3 out) {
-    add_triangle(m, a, b, c, out);
-    add_triangle(m, a, c, d, out);
-  };
-  quad(0, 2, 3, 1, {0, 0, -1});
-  quad(0, 1, 5, 4, {0, -1, 0});
-  quad(2, 6, 7, 3, {0, 1, 0});
-  quad(0, 4, 6, 2, {-1, 0, 0});
-  quad(1, 3, 7, 5, {1, 0, 0});
-  quad(4, 5, 7, 6, {0, 0, 1});
-  return m;
-}
 
 // Both meshes in one (the second's vertices renumbered): two closed shells that may overlap.
 RawMesh joined(const RawMesh& a, const RawMesh& b) {
@@ -665,9 +651,7 @@ TEST(NestingCheck, WindingNumbersAlongEdgesAgreeWithTheLocalTestsOnEmbeddedMeshe
   for (const Map& map : maps()) {
     SCOPED_TRACE(map.name());
     const RawMesh dented = mapped(make_box(-1, 1, &kDent), map);
-    const RawMesh spike = mapped(make_tetrahedron({-0.8, 0, 0.5}, {0.8, 0, 0.5}, {0.8, 0.05, 0.45},
-                                                  {0.8, 0, 0.4}),
-                                 map);
+    const RawMesh spike = mapped(make_spike(), map);
     const NestingReport s = check_enclosure(dented, spike, declared);
     EXPECT_EQ(s.edges_crossing, 3u) << s.message();
     EXPECT_EQ(s.edges_rejudged, 3u);

@@ -227,28 +227,32 @@ TEST(Contours, EmptyInputHasNoLoops) {
   EXPECT_EQ(c.loop_start[0], 0u);
 }
 
-TEST(Contours, ConvexSphereSilhouetteIsExactlyOneLoop) {
-  Model& s = sphere_model();
-  const std::vector<double> eyes = eyes_for(s.mesh, 20, 11);
-  for (std::size_t v = 0; v < 20; ++v) {
-    const Edges e = s.silhouette(&eyes[3 * v]);
-    ASSERT_GT(e.size(), 10u);
+namespace {
+
+// The contours of the silhouettes of `model` from `views` eyes (eyes_for, `seed`), each of more
+// than `min_edges` edges and checked by expect_contours_of: their loop counts, view by view.
+std::vector<std::size_t> contour_loops(Model& model, std::size_t views, std::uint64_t seed, std::size_t min_edges) {
+  std::vector<std::size_t> loops;
+  const std::vector<double> eyes = eyes_for(model.mesh, views, seed);
+  for (std::size_t v = 0; v < views; ++v) {
+    const Edges e = model.silhouette(&eyes[3 * v]);
+    EXPECT_GT(e.size(), min_edges) << "view " << v;
     const Contours c = build_contours(e.data(), e.size());
-    EXPECT_EQ(c.loops(), 1u) << "view " << v;
     expect_contours_of(e, c);
+    loops.push_back(c.loops());
   }
+  return loops;
+}
+
+}  // namespace
+
+TEST(Contours, ConvexSphereSilhouetteIsExactlyOneLoop) {
+  const std::vector<std::size_t> loops = contour_loops(sphere_model(), 20, 11, 10);
+  for (std::size_t v = 0; v < loops.size(); ++v) EXPECT_EQ(loops[v], 1u) << "view " << v;
 }
 
 TEST(Contours, KnotSilhouettesCloseAndUseEveryEdgeOnce) {
-  Model& k = knot_model();
-  const std::vector<double> eyes = eyes_for(k.mesh, 5, 23);
-  for (std::size_t v = 0; v < 5; ++v) {
-    const Edges e = k.silhouette(&eyes[3 * v]);
-    ASSERT_GT(e.size(), 100u);
-    const Contours c = build_contours(e.data(), e.size());
-    EXPECT_GE(c.loops(), 1u);
-    expect_contours_of(e, c);
-  }
+  for (std::size_t loops : contour_loops(knot_model(), 5, 23, 100)) EXPECT_GE(loops, 1u);
 }
 
 // --- LoopDecomposition -----------------------------------------------------------------------
