@@ -104,6 +104,15 @@ void face_box(const Soup& s, std::size_t f, double* b) {
     }
 }
 
+// body(s) for every soup of soups(), traced by its name.
+template <class Body>
+void for_each_soup(Body&& body) {
+  for (const Soup& s : soups()) {
+    SCOPED_TRACE(s.name);
+    body(s);
+  }
+}
+
 // Every face's box, six doubles a face (face_box).
 std::vector<double> face_boxes(const Soup& s) {
   std::vector<double> boxes(6 * s.faces());
@@ -178,8 +187,7 @@ TEST(FaceBvh, NodeCountAndLayout) {
 }
 
 TEST(FaceBvh, EveryFaceInOneLeafAndBoxesNest) {
-  for (const Soup& s : soups()) {
-    SCOPED_TRACE(s.name);
+  for_each_soup([&](const Soup& s) {
     for (std::uint32_t leaf : {1u, 4u, 8u}) {
       FaceBvhOptions options;
       options.leaf_size = leaf;
@@ -221,13 +229,12 @@ TEST(FaceBvh, EveryFaceInOneLeafAndBoxesNest) {
       EXPECT_EQ(opened, tree.node_count());
       for (std::size_t f = 0; f < s.faces(); ++f) ASSERT_EQ(seen[f], 1) << "face " << f;
     }
-  }
+  });
 }
 
 TEST(FaceBvh, BoxQueryMatchesBruteForce) {
   std::mt19937 rng(7);
-  for (const Soup& s : soups()) {
-    SCOPED_TRACE(s.name);
+  for_each_soup([&](const Soup& s) {
     FaceBvh tree = tree_of<FaceBvh>(s);
     const std::vector<double> boxes = face_boxes(s);
     for (int trial = 0; trial < 300; ++trial) {
@@ -245,15 +252,14 @@ TEST(FaceBvh, BoxQueryMatchesBruteForce) {
       EXPECT_TRUE(tree.query_box(lo, hi, [&](std::uint32_t f) { got.push_back(f); }));
       ASSERT_EQ(sorted(got), expected) << "trial " << trial;
     }
-  }
+  });
 }
 
 // The float tree's boxes are rounded outward: its box query finds every face the exact one
 // finds, and only faces whose exact box is within float rounding of the query box.
 TEST(FaceBvh, FloatBoxesAreAConservativeFilter) {
   std::mt19937 rng(31);
-  for (const Soup& s : soups()) {
-    SCOPED_TRACE(s.name);
+  for_each_soup([&](const Soup& s) {
     FaceBvh exact = tree_of<FaceBvh>(s);
     silclip::FaceBvhF rounded = tree_of<silclip::FaceBvhF>(s);
     for (int trial = 0; trial < 200; ++trial) {
@@ -282,7 +288,7 @@ TEST(FaceBvh, FloatBoxesAreAConservativeFilter) {
       want = sorted(want);
       ASSERT_TRUE(std::includes(got.begin(), got.end(), want.begin(), want.end())) << "trial " << trial;
     }
-  }
+  });
 }
 
 TEST(FaceBvh, QueriesStopWhenTheVisitorSaysSo) {
@@ -301,8 +307,7 @@ TEST(FaceBvh, QueriesStopWhenTheVisitorSaysSo) {
 
 TEST(FaceBvh, SegmentAndRayQueriesMatchBruteForce) {
   std::mt19937 rng(11);
-  for (const Soup& s : soups()) {
-    SCOPED_TRACE(s.name);
+  for_each_soup([&](const Soup& s) {
     FaceBvh tree = tree_of<FaceBvh>(s);
     const std::vector<double> boxes = face_boxes(s);
     for (int trial = 0; trial < 300; ++trial) {
@@ -323,13 +328,12 @@ TEST(FaceBvh, SegmentAndRayQueriesMatchBruteForce) {
       ASSERT_EQ(sorted(got), expected) << "trial " << trial;
       ASSERT_EQ(sorted(got_ray), expected_ray) << "trial " << trial;
     }
-  }
+  });
 }
 
 TEST(FaceBvh, SegmentThroughAFaceFindsIt) {
   std::mt19937 rng(5);
-  for (const Soup& s : soups()) {
-    SCOPED_TRACE(s.name);
+  for_each_soup([&](const Soup& s) {
     FaceBvh tree = tree_of<FaceBvh>(s);
     std::uniform_real_distribution<double> u(0, 1);
     for (int trial = 0; trial < 200; ++trial) {
@@ -348,13 +352,12 @@ TEST(FaceBvh, SegmentThroughAFaceFindsIt) {
       tree.query_segment(a, b, pad, [&](std::uint32_t g) { found = found || g == f; });
       ASSERT_TRUE(found) << "face " << f << " trial " << trial;
     }
-  }
+  });
 }
 
 TEST(FaceBvh, ClosestPointMatchesBruteForce) {
   std::mt19937 rng(13);
-  for (const Soup& s : soups()) {
-    SCOPED_TRACE(s.name);
+  for_each_soup([&](const Soup& s) {
     FaceBvh tree = tree_of<FaceBvh>(s);
     for (int trial = 0; trial < 200; ++trial) {
       double q[3];
@@ -382,7 +385,7 @@ TEST(FaceBvh, ClosestPointMatchesBruteForce) {
         EXPECT_EQ(none.face, std::numeric_limits<std::uint32_t>::max());
       }
     }
-  }
+  });
 }
 
 TEST(FaceBvh, RefitAfterMovingVerticesMatchesBruteForce) {

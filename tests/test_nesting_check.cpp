@@ -143,6 +143,17 @@ using Winding = NestingOptions::Winding;
 const Winding kModes[] = {Winding::kGeneralized, Winding::kExact};
 std::string mode_name(Winding w) { return w == Winding::kExact ? "exact winding" : "generalised winding"; }
 
+// body(map, o) for every map and winding mode, o being `options` with that mode; traced by both.
+template <class Body>
+void for_each_map_and_mode(NestingOptions options, Body&& body) {
+  for (const Winding mode : kModes)
+    for (const Map& map : maps()) {
+      SCOPED_TRACE(map.name() + ", " + mode_name(mode));
+      options.winding = mode;
+      body(map, static_cast<const NestingOptions&>(options));
+    }
+}
+
 NestingOptions points_only_vertices(Winding w = Winding::kAuto) {
   NestingOptions o;
   o.test_face_centroids = false;
@@ -254,15 +265,11 @@ TEST(NestingCheck, CubeEnclosesASmallerCube) {
 
 TEST(NestingCheck, ScaledSpheres) {
   const RawMesh unit = sphere(3);
-  for (const Winding mode : kModes)
-  for (const Map& map : maps()) {
-    SCOPED_TRACE(map.name() + ", " + mode_name(mode));
-    NestingOptions o;
-    o.winding = mode;
+  for_each_map_and_mode({}, [&](const Map& map, const NestingOptions& o) {
     const RawMesh s = mapped(unit, map);
     const RawMesh larger = mapped(scaled(unit, 1.01), map), smaller = mapped(scaled(unit, 0.99), map);
     const NestingReport in = check_enclosure(larger, s, o);
-    EXPECT_EQ(in.exact_winding, mode == Winding::kExact);
+    EXPECT_EQ(in.exact_winding, o.winding == Winding::kExact);
     EXPECT_TRUE(in.nested()) << in.message();
     EXPECT_EQ(in.points_on_surface, 0u);
     EXPECT_EQ(in.edges_tested, 3 * unit.face_count() / 2);
@@ -272,16 +279,13 @@ TEST(NestingCheck, ScaledSpheres) {
     EXPECT_EQ(out.first_outside.vertex, 0);
     // The inner-hull form: the original encloses a smaller copy.
     EXPECT_TRUE(check_enclosure(s, smaller, o).nested());
-  }
+  });
 }
 
 TEST(NestingCheck, SphereEnclosesItself) {
-  NestingOptions o;
-  o.samples_per_face = 3;
-  for (const Winding mode : kModes)
-  for (const Map& map : maps()) {
-    SCOPED_TRACE(map.name() + ", " + mode_name(mode));
-    o.winding = mode;
+  NestingOptions three_samples;
+  three_samples.samples_per_face = 3;
+  for_each_map_and_mode(three_samples, [&](const Map& map, const NestingOptions& o) {
     const RawMesh s = mapped(sphere(2), map);
     const NestingReport r = check_enclosure(s, s, o);
     EXPECT_TRUE(r.nested()) << r.message();
@@ -289,7 +293,7 @@ TEST(NestingCheck, SphereEnclosesItself) {
     EXPECT_GE(r.points_on_surface, s.vertex_count());  // every vertex, exactly
     EXPECT_GE(r.min_winding, 0.5);
     EXPECT_EQ(r.unresolved, 0u);
-  }
+  });
 }
 
 // Moves vertex v of `inner` (a copy of the convex `outer`) away from `centre` by the relative
@@ -474,12 +478,9 @@ TEST(NestingCheck, CoplanarFacesOverLongSliversAreOnTheSurface) {
   std::vector<double> fine, ends{-1, 1};
   for (int i = 0; i <= 20; ++i) fine.push_back(-1 + 0.1 * i);
   fine.back() = 1;
-  NestingOptions o;
-  o.samples_per_face = 20;
-  for (const Winding mode : kModes)
-  for (const Map& map : maps()) {
-    SCOPED_TRACE(map.name() + ", " + mode_name(mode));
-    o.winding = mode;
+  NestingOptions twenty_samples;
+  twenty_samples.samples_per_face = 20;
+  for_each_map_and_mode(twenty_samples, [&](const Map& map, const NestingOptions& o) {
     const RawMesh outer = mapped(make_prism({fine, ends, ends}), map);
     const RawMesh inner = mapped(make_prism({fine, fine, ends}), map);
     const NestingReport r = check_enclosure(outer, inner, o);
@@ -488,7 +489,7 @@ TEST(NestingCheck, CoplanarFacesOverLongSliversAreOnTheSurface) {
     EXPECT_EQ(r.unresolved, 0u);
     const NestingReport back = check_enclosure(inner, outer, o);
     EXPECT_TRUE(back.nested()) << back.message();
-  }
+  });
 }
 
 TEST(NestingCheck, ReportDoesNotDependOnThreads) {
