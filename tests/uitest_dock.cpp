@@ -171,12 +171,9 @@ TEST(UiDock, SavedLayoutReloadsToTheSameTree) {
   ASSERT_NE(other.find_panel("C"), nullptr);
   EXPECT_EQ(other.find_panel("C")->floating, h.dock.find_panel("C")->floating);
 
-  const std::string dir = std::string(SILCLIP_TEST_TMP) + "/dock";
-  std::filesystem::remove_all(dir);
-  const std::string path = dir + "/nested/ui-layout.txt";
-  ASSERT_TRUE(h.dock.save_to(path, &error)) << error;
+  const std::string dir = uitest::fresh_dir("dock");
   ui::DockSpace third;
-  ASSERT_TRUE(third.load_from(path, &error)) << error;
+  ASSERT_NO_FATAL_FAILURE(uitest::save_and_load(h.dock, dir + "/nested/ui-layout.txt", &third));
   EXPECT_EQ(third.serialize(), text);
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir + "/nested")) files += e.is_regular_file();
@@ -209,8 +206,7 @@ TEST(UiDock, BadLayoutFilesAreRejectedWithTheLineAndChangeNothing) {
 }
 
 TEST(UiDock, AutosaveWritesOnlyAfterTheUserChangedTheLayout) {
-  const std::string dir = std::string(SILCLIP_TEST_TMP) + "/dock-autosave";
-  std::filesystem::remove_all(dir);
+  const std::string dir = uitest::fresh_dir("dock-autosave");
   const std::string path = dir + "/ui-layout.txt";
   DockHarness h;
   h.dock.autosave_path = path;
@@ -311,8 +307,7 @@ TEST(UiDock, SelectBringsATabToTheFrontWithoutReordering) {
 // --layout naming some other file by mistake: it is never overwritten. A damaged layout file
 // (ours) is replaced at the next change, and --reset-layout replaces whatever is there.
 TEST(UiDock, AFileThatIsNoLayoutIsNeverOverwritten) {
-  const std::string dir = std::string(SILCLIP_TEST_TMP) + "/dock-foreign";
-  std::filesystem::remove_all(dir);
+  const std::string dir = uitest::fresh_dir("dock-foreign");
   std::filesystem::create_directories(dir);
   auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir + "/" + name, std::ios::binary) << text;

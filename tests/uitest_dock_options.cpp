@@ -46,12 +46,9 @@ TEST(UiDockOptions, OptionsRoundTripThroughTheLayoutTextAndFile) {
   EXPECT_EQ(other.serialize(), text);
   EXPECT_EQ(other.describe(), h.dock.describe()) << "the layout itself is unchanged";
 
-  const std::string dir = std::string(SILCLIP_TEST_TMP) + "/dock-options";
-  std::filesystem::remove_all(dir);
-  const std::string path = dir + "/layout.txt";
-  ASSERT_TRUE(h.dock.save_to(path, &error)) << error;
+  const std::string dir = uitest::fresh_dir("dock-options");
   ui::DockSpace third;
-  ASSERT_TRUE(third.load_from(path, &error)) << error;
+  ASSERT_NO_FATAL_FAILURE(uitest::save_and_load(h.dock, dir + "/layout.txt", &third));
   EXPECT_EQ(third.panel_options("Hull"), kHull);
   EXPECT_EQ(third.panel_options("Atlas"), kAtlas);
 
@@ -62,8 +59,7 @@ TEST(UiDockOptions, OptionsRoundTripThroughTheLayoutTextAndFile) {
 }
 
 TEST(UiDockOptions, AUserChangeIsAutosavedABaselineIsNot) {
-  const std::string dir = std::string(SILCLIP_TEST_TMP) + "/dock-options-autosave";
-  std::filesystem::remove_all(dir);
+  const std::string dir = uitest::fresh_dir("dock-options-autosave");
   const std::string path = dir + "/layout.txt";
   OptionsHarness h;
   h.dock.autosave_path = path;

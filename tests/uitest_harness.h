@@ -3,6 +3,9 @@
 // advances the clock by `step` seconds.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <utility>
@@ -88,6 +91,20 @@ struct Harness {
     run();
   }
 };
+
+// A fresh, empty folder tests/tmp/<name> for one test's files (not made yet).
+inline std::string fresh_dir(const std::string& name) {
+  const std::string dir = std::string(SILCLIP_TEST_TMP) + "/" + name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+// `dock` saved to `path`, then read back from it into *loaded; a failure is a fatal one.
+inline void save_and_load(ui::DockSpace& dock, const std::string& path, ui::DockSpace* loaded) {
+  std::string error;
+  ASSERT_TRUE(dock.save_to(path, &error)) << error;
+  ASSERT_TRUE(loaded->load_from(path, &error)) << error;
+}
 
 // The dock tests' harness: a DockSpace over the whole 800 × 600 display holding the panels
 // `names`, each a line of text, laid out by `default_layout` (also its default_layout) and drawn
