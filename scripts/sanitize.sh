@@ -7,7 +7,8 @@
 #   scripts/sanitize.sh [FUZZ_SECONDS_PER_TARGET]          (default 60; 0 skips the fuzz pass)
 #
 # Environment: SANITIZE_BUILD (default build-sanitize), SANITIZE_JOBS (default 2),
-# SANITIZE_CXX (default g++; clang++ works too), FUZZ_BUILD (default build-fuzz).
+# SANITIZE_CXX (default g++; clang++ works too), SANITIZE_TESTS (a ctest -R regex: only those CPU
+# tests, e.g. 'Hostile|Read|Mesh'), FUZZ_BUILD (default build-fuzz).
 # Prints the time of each part and the total; exits non-zero when any part fails.
 set -euo pipefail
 
@@ -35,7 +36,7 @@ echo "sanitize.sh: build $((t1 - t0)) s" >&2
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 status=0
-ctest --test-dir "$BUILD" -L cpu -j"$JOBS" --output-on-failure --timeout 600 >"$BUILD/ctest.log" 2>&1 || status=1
+ctest --test-dir "$BUILD" -L cpu ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} -j"$JOBS" --output-on-failure --timeout 600 >"$BUILD/ctest.log" 2>&1 || status=1
 t2=$(date +%s)
 grep -E "tests passed|tests failed" "$BUILD/ctest.log" >&2 || tail -20 "$BUILD/ctest.log" >&2
 [ $status -ne 0 ] && grep -E "^\s+[0-9]+ - .*\((Failed|Timeout|SEGFAULT|Subprocess aborted)\)" "$BUILD/ctest.log" >&2 || true
