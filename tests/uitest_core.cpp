@@ -48,12 +48,10 @@ TEST(UiCore, ButtonClickIsTrueExactlyOnTheReleaseFrame) {
   h.move_to(bb);
   run();                         // 1: hover
   EXPECT_EQ(h.ctx.hot_id(), h.last_id);
-  h.mouse(true);
-  run();                         // 2: press
+  h.mouse(true, run);            // 2: press
   EXPECT_EQ(h.ctx.active_id(), h.last_id);
   run();                         // 3: held
-  h.mouse(false);
-  run();                         // 4: release over it
+  h.mouse(false, run);           // 4: release over it
   run();                         // 5: after
   EXPECT_EQ(clicked, (std::vector<bool>{false, false, false, false, true, false}));
   EXPECT_EQ(h.ctx.active_id(), 0u);
@@ -67,14 +65,12 @@ TEST(UiCore, ButtonPressedThenReleasedOutsideDoesNotClick) {
   const ui::Rect bb = h.last_rect;
   h.move_to(bb);
   run();
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   h.move(bb.x1 + 50.0f, bb.y1 + 50.0f);  // leave the button, still held
   run();
   EXPECT_EQ(h.ctx.active_id(), h.last_id) << "a held item stays active outside it";
   EXPECT_NE(h.ctx.hot_id(), h.last_id);
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
   run();
   EXPECT_FALSE(any_click);
   EXPECT_EQ(h.ctx.active_id(), 0u);
@@ -88,14 +84,12 @@ TEST(UiCore, PressOnEmptySpaceThenDragOntoButtonNeitherHotNorClick) {
   const ui::Rect bb = h.last_rect;
   h.move(300.0f, 250.0f);  // window background, no item
   run();
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   EXPECT_EQ(h.ctx.active_id(), ui::Context::kVoidId);
   h.move_to(bb);
   run();
   EXPECT_EQ(h.ctx.hot_id(), 0u) << "no item becomes hot while a press elsewhere is held";
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
   EXPECT_FALSE(any_click);
   run();
   EXPECT_EQ(h.ctx.hot_id(), h.last_id);  // hovering normally again
@@ -113,8 +107,7 @@ TEST(UiCore, SliderDraggedPastRightEndClampsAtMaxAndStaysActive) {
   const ui::Rect bb = h.last_rect;
   h.move((bb.x0 + bb.x1) * 0.25f, (bb.y0 + bb.y1) * 0.5f);  // on the frame (left part of bb)
   run();
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   EXPECT_EQ(h.ctx.active_id(), id);
   EXPECT_GT(value, 0.0f);
   EXPECT_LT(value, 2.0f);
@@ -129,8 +122,7 @@ TEST(UiCore, SliderDraggedPastRightEndClampsAtMaxAndStaysActive) {
   h.move(-300.0f, bb.y0);  // past the left end
   run();
   EXPECT_FLOAT_EQ(value, 0.0f);
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
   EXPECT_EQ(h.ctx.active_id(), 0u);
   EXPECT_FLOAT_EQ(value, 0.0f);
 }
@@ -143,14 +135,12 @@ TEST(UiCore, SliderIntRoundsAndClamps) {
   const ui::Rect bb = h.last_rect;
   h.move(bb.x0 + 2.0f, (bb.y0 + bb.y1) * 0.5f);
   run();
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   EXPECT_EQ(value, 1);
   h.move(bb.x1 + 1000.0f, bb.y0);
   run();
   EXPECT_EQ(value, 10);
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
 }
 
 // Ctrl-clicks the slider of `h` at `bb`, then types `typed` over a frame.
@@ -159,8 +149,7 @@ void ctrl_click_and_type(Harness& h, const ui::Rect& bb, const std::function<voi
   h.move(bb.x0 + 4.0f, (bb.y0 + bb.y1) * 0.5f);
   run();
   h.ctx.input.ctrl = true;
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   h.mouse(false);
   h.ctx.input.ctrl = false;
   run();
@@ -292,10 +281,8 @@ TEST(UiCore, CharactersTypedInTheFrameOfEnterArePartOfTheCommittedText) {
   h.click_into_field(run);
   h.ctx.input.text = "x";
   h.move(h.last_rect.x1 + 300.0f, h.last_rect.y1 + 200.0f);
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
+  h.mouse(true, run);
+  h.mouse(false, run);
   EXPECT_EQ(path, "x") << "the selected text was replaced by the typed character, then committed";
 }
 
@@ -388,10 +375,8 @@ TEST(UiCore, HashSuffixGivesDistinctIdsButShowsTheSameText) {
   EXPECT_FLOAT_EQ(r2.width(), r_plain.width());
   h.move_to(r2);
   run();
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
+  h.mouse(true, run);
+  h.mouse(false, run);
   EXPECT_FALSE(clicked1);
   EXPECT_TRUE(clicked2);
 }
@@ -403,11 +388,9 @@ TEST(UiCore, CheckboxTogglesOnClick) {
   run();
   h.move_to(h.last_rect);
   run();
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   EXPECT_FALSE(value);
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
   EXPECT_TRUE(value);
 }
 

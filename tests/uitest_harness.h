@@ -53,6 +53,11 @@ struct Harness {
   void move(ui::Vec2 p) { ctx.input.mouse_pos = p; }
   void move_to(const ui::Rect& r) { move((r.x0 + r.x1) * 0.5f, (r.y0 + r.y1) * 0.5f); }
   void mouse(bool down) { ctx.input.mouse_down[ui::kMouseLeft] = down; }
+  // The left button down or up, then a frame of `run`.
+  void mouse(bool down, const std::function<void()>& run) {
+    mouse(down);
+    run();
+  }
   void button(int b, bool down) { ctx.input.mouse_down[b] = down; }
   void key(ui::Key k, bool down) { ctx.input.set_key(k, down); }
   // The `run` of most tests: one frame that draws `item` and records it (last_rect, last_id).

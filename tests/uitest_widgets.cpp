@@ -110,8 +110,7 @@ TEST(UiWidgets, DragChangesBySpeedTimesPixelsWithModifiersAndClamps) {
   h.move(x, y);
   run();
   EXPECT_EQ(h.ctx.cursor, ui::Cursor::ResizeEW) << "hovered";
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   EXPECT_FLOAT_EQ(v, 20.0f) << "a press alone does not change it";
   h.move(x + 10.0f, y + 40.0f);  // 10 px right (and off the field: still held)
   run();
@@ -137,8 +136,7 @@ TEST(UiWidgets, DragChangesBySpeedTimesPixelsWithModifiersAndClamps) {
   h.move(x - 2000.0f, y);
   run();
   EXPECT_FLOAT_EQ(v, 0.0f) << "clamped at min";
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
   h.move(x - 5.0f, y);
   run();
   EXPECT_FLOAT_EQ(v, 0.0f) << "released: moving does nothing";
@@ -160,14 +158,12 @@ TEST(UiWidgets, DragIntCarriesFractionsAndIsUnboundedWithoutARange) {
   const float x = frame.x0 + 10.0f, y = (frame.y0 + frame.y1) * 0.5f;
   h.move(x, y);
   run();
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   for (int i = 1; i <= 8; ++i) {  // 8 frames of 1 px at 0.25 per px: a step every 4 px
     h.move(x - static_cast<float>(i), y);
     run();
   }
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
   EXPECT_EQ(v, -2) << "below 0: min == max means no clamp";
   EXPECT_EQ(std::vector<int>(seen.end() - 9, seen.end()), (std::vector<int>{0, 0, 0, -1, -1, -1, -1, -2, -2}));
 }
@@ -208,14 +204,10 @@ TEST(UiWidgets, DragCtrlClickAndDoubleClickTypeAValue) {
   // Two presses 2/60 s apart: a double-click.
   h.step = 1.0 / 60.0;
   run();
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
-  h.mouse(true);
-  run();
-  h.mouse(false);
-  run();
+  h.mouse(true, run);
+  h.mouse(false, run);
+  h.mouse(true, run);
+  h.mouse(false, run);
   ASSERT_EQ(h.ctx.text_edit.id, id) << "double-click edits";
   h.ctx.input.text = "2.5";
   run();
@@ -250,11 +242,9 @@ TEST(UiWidgets, ComboOpensBelowChoosesClosesAndPressOutsideCancels) {
   // Press on the box (its left part: the whole item includes the label on the right).
   h.move(frame.x0 + 10.0f, (frame.y0 + frame.y1) * 0.5f);
   run();
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   ASSERT_EQ(h.ctx.popup_stack().size(), 1u) << "opens on the press";
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
   run();  // auto-sized: drawn from its second frame
   ui::WindowState* p = popup();
   ASSERT_NE(p, nullptr);
@@ -485,12 +475,10 @@ TEST(UiWidgets, ColorEditDragsAComponent) {
   const float x = whole.x0 + 4.0f, y = (whole.y0 + whole.y1) * 0.5f;  // on the R field
   h.move(x, y);
   run();
-  h.mouse(true);
-  run();
+  h.mouse(true, run);
   h.move(x + 10.0f, y);
   run();
-  h.mouse(false);
-  run();
+  h.mouse(false, run);
   EXPECT_TRUE(changed);
   EXPECT_NEAR(col[0], (128.0f + 10.0f) / 255.0f, 1e-5f);
   EXPECT_FLOAT_EQ(col[1], 0.2f) << "the others untouched";
