@@ -30,20 +30,23 @@ std::string one_line(std::string log) {
   return out.empty() ? std::string("(no info log)") : out;
 }
 
-std::string shader_log(GLuint shader) {
+// A shader or a program built: `status` (GL_COMPILE_STATUS, GL_LINK_STATUS) of `object` is
+// GL_TRUE. Otherwise the object is deleted and a GlError "<failure>: <its info log on one line>"
+// thrown. get_iv, get_log, remove: glGetShaderiv, glGetShaderInfoLog, glDeleteShader, or the
+// program's.
+template <class GetIv, class GetLog, class Remove>
+void check_built(GLuint object, GLenum status, GetIv get_iv, GetLog get_log, Remove remove,
+                 const std::string& failure) {
+  GLint ok = GL_FALSE;
+  get_iv(object, status, &ok);
+  if (ok == GL_TRUE) return;
   GLint len = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
+  get_iv(object, GL_INFO_LOG_LENGTH, &len);
   std::vector<char> buf(static_cast<size_t>(std::max(len, 1)));
-  glGetShaderInfoLog(shader, static_cast<GLsizei>(buf.size()), nullptr, buf.data());
-  return one_line(std::string(buf.data()));
-}
-
-std::string program_log(GLuint program) {
-  GLint len = 0;
-  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
-  std::vector<char> buf(static_cast<size_t>(std::max(len, 1)));
-  glGetProgramInfoLog(program, static_cast<GLsizei>(buf.size()), nullptr, buf.data());
-  return one_line(std::string(buf.data()));
+  get_log(object, static_cast<GLsizei>(buf.size()), nullptr, buf.data());
+  const std::string log = one_line(std::string(buf.data()));
+  remove(object);
+  throw GlError(failure + ": " + log);
 }
 
 GLuint compile(GLenum type, const std::string& src, const std::string& name) {
@@ -52,13 +55,8 @@ GLuint compile(GLenum type, const std::string& src, const std::string& name) {
   const char* text = src.c_str();
   glShaderSource(s, 1, &text, nullptr);
   glCompileShader(s);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    std::string log = shader_log(s);
-    glDeleteShader(s);
-    throw GlError("shader " + name + " does not compile: " + log);
-  }
+  check_built(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
+              "shader " + name + " does not compile");
   return s;
 }
 
@@ -117,13 +115,8 @@ GLuint link(const std::string& vert_src, const std::string& vert_label,
   glDetachShader(prog, fs_);
   glDeleteShader(vs);
   glDeleteShader(fs_);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    std::string log = program_log(prog);
-    glDeleteProgram(prog);
-    throw GlError("program " + name + " does not link: " + log);
-  }
+  check_built(prog, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram,
+              "program " + name + " does not link");
   return prog;
 }
 
