@@ -5,15 +5,14 @@
 
 Each round runs every workload once with OLD, then once with NEW (then NEW before OLD in the
 next round, so neither always runs second); the table gives the median of each over the rounds
-and NEW / OLD. The workloads exercise the face hierarchy, the parallel loop and the nesting
-check:
+and NEW / OLD. The workloads exercise the face hierarchy and the parallel loop (the nesting check
+alone is timed in process by bench/bench_shared_pieces.cpp, where two whole commands' difference
+would drown in their noise):
 
 - hull: `hull bunny --close-holes --faces 500` (its JSON time_s: the collapses, with the
   hierarchy the new faces are tested against);
-- nesting check: `hull ... --verify` minus `hull ...`, wall clock (winding numbers at the
-  original's vertices, exact edge crossings);
-- info holes3: `info builtin:holes3` (its JSON time_s: read, clean, topology, all
-  self-intersecting pairs);
+- info holes3: `info builtin:holes3`, wall clock (its time_s leaves out the search for all
+  self-intersecting pairs, which this row is for);
 - bake: `bake bunny --close-holes --faces 500` (its JSON time_s, the hull's time excluded);
 - forest build: `silhouette builtin:holes3 --views 64` (its JSON build_s).
 
@@ -45,19 +44,13 @@ def workloads(bunny, tmp):
 
     def timed(args, key):
         def f(binary):
-            j, _ = run(binary, args)
-            return j[key], j.get("peak_rss_mb")
+            j, wall = run(binary, args)
+            return (wall if key == "wall" else j[key]), j.get("peak_rss_mb")
         return f
-
-    def nesting(binary):
-        verified, wall_verified = run(binary, hull + ["--verify"])
-        _, wall_plain = run(binary, hull)
-        return wall_verified - wall_plain, verified.get("peak_rss_mb")
 
     return [
         ("hull bunny -> 500 faces", timed(hull, "time_s")),
-        ("nesting check of that hull", nesting),
-        ("info holes3 (self-intersections)", timed(["info", "builtin:holes3"], "time_s")),
+        ("info holes3 (self-intersections)", timed(["info", "builtin:holes3"], "wall")),
         ("bake bunny, 500 faces", timed(["bake", bunny, "--close-holes", "--faces", "500", "-o", os.path.join(tmp, "bake")], "time_s")),
         ("forest build holes3", timed(["silhouette", "builtin:holes3", "--views", "64"], "build_s")),
     ]
