@@ -15,6 +15,10 @@
 // included).
 // Lines starting with '#' and blank lines are ignored; unknown record types are an error
 // (a newer file is not half-read).
+// Bounds: a layout is read only from a regular file (a FIFO, a device or a folder is refused
+// before it is opened: opening a FIFO waits for a writer), at most 1 MiB of it, and it names at
+// most kMaxLayoutTabs tabs and as many panel records (a frame's docking work grows with the
+// panels: 80,000 of them in a valid 1 MiB file took seconds a frame).
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +28,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <unistd.h>
 
@@ -31,6 +36,14 @@
 
 namespace ui {
 namespace {
+
+constexpr std::size_t kMaxLayoutTabs = 1024;
+constexpr std::size_t kMaxLayoutBytes = std::size_t{1} << 20;
+
+bool regular_file(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) && !ec;
+}
 
 std::vector<std::string> split_tabs(std::string_view line) {
   std::vector<std::string> out;
@@ -190,6 +203,7 @@ bool DockSpace::deserialize(std::string_view text, std::string* error) {
       if (f.size() != 3 || !parse_int(f[1], 0, 4095, &t.leaf) || !valid_name(f[2])) return fail(line_no, "bad tab record");
       t.name = f[2];
       t.line = line_no;
+      if (tabs.size() == kMaxLayoutTabs) return fail(line_no, "more than " + std::to_string(kMaxLayoutTabs) + " tabs");
       tabs.push_back(std::move(t));
     } else if (f[0] == "panel") {
       DockPanel p;
@@ -204,6 +218,8 @@ bool DockSpace::deserialize(std::string_view text, std::string* error) {
       p.closed_floating = closed_floating != 0;
       p.name = f[7];
       p.home = f[8];
+      if (panels.size() == kMaxLayoutTabs)
+        return fail(line_no, "more than " + std::to_string(kMaxLayoutTabs) + " panel records");
       for (const DockPanel& q : panels)
         if (q.name == p.name) return fail(line_no, "panel \"" + p.name + "\" listed twice");
       panels.push_back(std::move(p));
@@ -317,14 +333,23 @@ bool DockSpace::save_to(const std::string& path, std::string* error) {
 }
 
 bool DockSpace::is_layout_file(const std::string& path) {
+  if (!regular_file(path)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
-  std::string line;
-  // The header is the first record; comments before it are few (4 KiB are plenty).
-  for (std::size_t read = 0; read < 4096 && std::getline(in, line); read += line.size() + 1) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  // The header is the first record; comments before it are few: 4 KiB are plenty, and no more
+  // is read (a huge file without a newline is not swallowed).
+  std::string head(4096, '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  std::size_t pos = 0;
+  while (pos < head.size()) {
+    std::size_t nl = head.find('\n', pos);
+    if (nl == std::string::npos) nl = head.size();
+    std::string_view line(head.data() + pos, nl - pos);
+    pos = nl + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line[0] == '#') continue;
-    return line.rfind("silclip-ui-layout\t", 0) == 0;
+    return line.substr(0, 18) == "silclip-ui-layout\t";
   }
   return false;
 }
@@ -351,13 +376,17 @@ void DockSpace::use_layout_file(const std::string& path, bool reset, const char*
 }
 
 bool DockSpace::load_from(const std::string& path, std::string* error) {
+  if (!regular_file(path)) {
+    if (error) *error = path + ": not a regular file, not a layout file";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     if (error) *error = "cannot read " + path;
     return false;
   }
   // At most 1 MiB + 1 bytes are read (a device or a huge file is refused, not swallowed).
-  constexpr std::size_t kMax = 1u << 20;
+  constexpr std::size_t kMax = kMaxLayoutBytes;
   std::string text(kMax + 1, '\0');
   in.read(&text[0], static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
