@@ -737,6 +737,24 @@ TEST(SelfIntersections, AgreesWithBruteForceOnAThreadedRun) {
   EXPECT_EQ(m.find(some), std::vector<FacePair>(expected.begin(), expected.begin() + some));
 }
 
+// Counting stores no pair and stops at its cap: min(all pairs, cap), the same on every run.
+TEST(SelfIntersections, CountsUpToItsCapWithoutStoringPairs) {
+  std::mt19937 rng(5);
+  const Soup m = random_soup(rng, 3000, 10000, false, 0.04, 40);
+  const size_t all = m.find().size();
+  ASSERT_GT(all, 100u);
+  auto count = [&](size_t cap) {
+    return silclip::count_self_intersections(m.positions.data(), m.vertices(), m.triangles.data(), m.faces(), cap);
+  };
+  EXPECT_EQ(count(SIZE_MAX), all);
+  EXPECT_EQ(count(all), all);
+  EXPECT_EQ(count(all + 1), all);
+  EXPECT_EQ(count(all - 1), all - 1);
+  EXPECT_EQ(count(all / 3), all / 3);
+  EXPECT_EQ(count(1), 1u);
+  EXPECT_EQ(count(0), 0u);
+}
+
 TEST(SelfIntersections, OneHugeFaceAmongManyTinyOnes) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(0, 1);

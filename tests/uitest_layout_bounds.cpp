@@ -12,16 +12,17 @@
 #include <string>
 
 #include "ui/dock.h"
+#include "uitest_harness.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(SILCLIP_TEST_TMP) / name;
-  fs::remove_all(dir);
+// An empty folder of the test's own.
+std::string empty_dir(const std::string& name) {
+  const std::string dir = uitest::fresh_dir(name);
   fs::create_directories(dir);
-  return dir.string();
+  return dir;
 }
 
 // A valid layout: one leaf holding `panels` panels as its tabs.
@@ -32,7 +33,7 @@ std::string layout_with_panels(int panels) {
 }
 
 TEST(LayoutBounds, AFifoOrAFolderIsRefusedWithoutWaiting) {
-  const std::string dir = fresh_dir("layout-bounds-fifo");
+  const std::string dir = empty_dir("layout-bounds-fifo");
   const std::string fifo = dir + "/layout.txt";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_FALSE(ui::DockSpace::is_layout_file(fifo));  // returns at once: nothing is opened
@@ -47,7 +48,7 @@ TEST(LayoutBounds, AFifoOrAFolderIsRefusedWithoutWaiting) {
 }
 
 TEST(LayoutBounds, AHugeFileWithoutANewlineIsNotReadWhole) {
-  const std::string dir = fresh_dir("layout-bounds-huge");
+  const std::string dir = empty_dir("layout-bounds-huge");
   const std::string path = dir + "/layout.txt";
   {
     std::ofstream out(path, std::ios::binary);

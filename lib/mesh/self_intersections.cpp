@@ -47,14 +47,24 @@ void validate(const double* positions, std::size_t vertex_count, const std::uint
 
 }  // namespace
 
-std::vector<FacePair> find_self_intersections(const double* positions, std::size_t vertex_count,
-                                              const std::uint32_t* triangles,
-                                              std::size_t face_count, std::size_t max_pairs,
-                                              const CancelFlag* cancel) {
+namespace {
+
+// The search both entry points share. Pairs are found chunk by chunk (chunk c: faces
+// [c * kChunk, (c + 1) * kChunk)); chunks are taken in increasing order, so the taken ones
+// always form a prefix, and `found` counts the pairs of finished chunks: once it reaches `limit`
+// a chunk taken after that finds nothing, since the first `limit` pairs lie in the finished
+// chunks before it. With `pairs` null only the counts are kept (no pair is stored).
+std::size_t search_pairs(const double* positions, std::size_t vertex_count, const std::uint32_t* triangles,
+                         std::size_t face_count, std::size_t limit, const CancelFlag* cancel,
+                         std::vector<FacePair>* pairs) {
   validate(positions, vertex_count, triangles, face_count);
-  std::vector<FacePair> result;
-  if (max_pairs == 0 || face_count < 2) return result;
+  if (limit == 0 || face_count < 2) return 0;
   const std::uint32_t n = static_cast<std::uint32_t>(face_count);
+  std::size_t total = 0;
+  auto take = [&](std::uint32_t f, std::uint32_t g) {
+    ++total;
+    if (pairs) pairs->emplace_back(f, g);
+  };
 
   // A neighbourhood of a few dozen faces (the hull's collapse test): all pairs, no tree.
   if (n <= 32) {
@@ -65,10 +75,10 @@ std::vector<FacePair> find_self_intersections(const double* positions, std::size
         if (boxes[f][k] > boxes[g][3 + k] || boxes[g][k] > boxes[f][3 + k]) return false;
       return true;
     };
-    for (std::uint32_t f = 0; f < n && result.size() < max_pairs; ++f)
-      for (std::uint32_t g = f + 1; g < n && result.size() < max_pairs; ++g)
-        if (overlap(f, g) && faces_intersect(positions, triangles, f, g)) result.emplace_back(f, g);
-    return result;
+    for (std::uint32_t f = 0; f < n && total < limit; ++f)
+      for (std::uint32_t g = f + 1; g < n && total < limit; ++g)
+        if (overlap(f, g) && faces_intersect(positions, triangles, f, g)) take(f, g);
+    return total;
   }
 
   // Boxes in single precision, rounded outward: half the memory of doubles, and still a
@@ -80,21 +90,18 @@ std::vector<FacePair> find_self_intersections(const double* positions, std::size
   constexpr std::uint32_t kChunk = 1024;
   const std::uint32_t chunk_count = (n + kChunk - 1) / kChunk;
 
-  // Chunk c covers faces [c * kChunk, (c + 1) * kChunk). Chunks are taken in increasing order,
-  // so the taken ones always form a prefix; `found` counts pairs of finished chunks, and once it
-  // reaches max_pairs a chunk taken after that finds nothing: the first max_pairs pairs lie in
-  // the finished chunks before it.
-  std::vector<std::vector<FacePair>> chunk_pairs(chunk_count);
+  std::vector<std::vector<FacePair>> chunk_pairs(pairs ? chunk_count : 0);
+  std::vector<std::size_t> chunk_counts(chunk_count, 0);
   std::atomic<std::size_t> found{0};
   ParallelOptions parallel;
   parallel.min_per_worker = 8;  // chunks: no more workers than one per 8,192 faces
   parallel.cancel = cancel;
   std::vector<std::vector<std::uint32_t>> partners(parallel_workers(chunk_count, parallel));
   parallel_for_workers(chunk_count, parallel, [&](std::size_t c, unsigned worker) {
-    if (found.load(std::memory_order_relaxed) >= max_pairs) return;
-    std::vector<FacePair>& out = chunk_pairs[c];
+    if (found.load(std::memory_order_relaxed) >= limit) return;
+    std::size_t& count = chunk_counts[c];
     const std::uint32_t begin = static_cast<std::uint32_t>(c) * kChunk, end = std::min(n, begin + kChunk);
-    for (std::uint32_t f = begin; f < end && out.size() < max_pairs; ++f) {
+    for (std::uint32_t f = begin; f < end && count < limit; ++f) {
       std::vector<std::uint32_t>& with = partners[worker];
       with.clear();
       double lo[3], hi[3];
@@ -104,24 +111,43 @@ std::vector<FacePair> find_self_intersections(const double* positions, std::size
       tree.query_box(box, box + 3, [&](std::uint32_t g) {
         if (g > f && faces_intersect(positions, triangles, f, g)) with.push_back(g);
       });
-      std::sort(with.begin(), with.end());
-      for (std::uint32_t g : with) out.emplace_back(f, g);
+      count += with.size();
+      if (pairs) {
+        std::sort(with.begin(), with.end());
+        for (std::uint32_t g : with) chunk_pairs[c].emplace_back(f, g);
+      }
     }
-    found.fetch_add(out.size());
+    found.fetch_add(count);
   });
 
-  for (const std::vector<FacePair>& pairs : chunk_pairs) {
-    for (const FacePair& p : pairs) {
-      if (result.size() == max_pairs) return result;
-      result.push_back(p);
+  for (std::uint32_t c = 0; c < chunk_count && total < limit; ++c) {
+    if (!pairs) {
+      total += chunk_counts[c];
+      continue;
+    }
+    for (const FacePair& p : chunk_pairs[c]) {
+      if (total == limit) break;
+      take(p.first, p.second);
     }
   }
+  return std::min(total, limit);
+}
+
+}  // namespace
+
+std::vector<FacePair> find_self_intersections(const double* positions, std::size_t vertex_count,
+                                              const std::uint32_t* triangles,
+                                              std::size_t face_count, std::size_t max_pairs,
+                                              const CancelFlag* cancel) {
+  std::vector<FacePair> result;
+  search_pairs(positions, vertex_count, triangles, face_count, max_pairs, cancel, &result);
   return result;
 }
 
 std::size_t count_self_intersections(const double* positions, std::size_t vertex_count,
-                                     const std::uint32_t* triangles, std::size_t face_count) {
-  return find_self_intersections(positions, vertex_count, triangles, face_count).size();
+                                     const std::uint32_t* triangles, std::size_t face_count,
+                                     std::size_t max_count, const CancelFlag* cancel) {
+  return search_pairs(positions, vertex_count, triangles, face_count, max_count, cancel, nullptr);
 }
 
 }  // namespace silclip

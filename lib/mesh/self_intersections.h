@@ -36,8 +36,11 @@ std::vector<FacePair> find_self_intersections(const double* positions, std::size
                                               std::size_t max_pairs = SIZE_MAX,
                                               const CancelFlag* cancel = nullptr);
 
-// The number of intersecting pairs (all of them).
+// The number of intersecting pairs, min(all of them, max_count): the search stops once it has
+// counted max_count (a file of thousands of overlapping faces has millions of pairs), and no
+// pair is stored, so memory does not grow with the count. Throws as find_self_intersections.
 std::size_t count_self_intersections(const double* positions, std::size_t vertex_count,
-                                     const std::uint32_t* triangles, std::size_t face_count);
+                                     const std::uint32_t* triangles, std::size_t face_count,
+                                     std::size_t max_count = SIZE_MAX, const CancelFlag* cancel = nullptr);
 
 }  // namespace silclip
