@@ -124,6 +124,7 @@ class NestingPanel final : public Panel {
     if (curve_job_.running()) curve_job_.cancel();
     curve_.reset();
     step_ = {};
+    step_key_ = 1 << 30;
   }
   void save_options(PanelOptions& out) const override {
     out.emplace_back("view", std::to_string(view_));

@@ -114,8 +114,10 @@ void SlicePanel::update(Session& s) {
                                                        : (s.level() < 0 ? s.level() : s.hull().level_for_faces(faces, true)));
   const int out_level = s.showing_original() ? 0 : (ext ? (!ext_inner ? kNone : s.hull().level_for_faces(faces, false))
                                                         : (s.level() > 0 ? s.level() : s.hull().level_for_faces(faces, false)));
-  const int in_key = in_level == kNone ? s.view_key() : in_level;
-  const int out_key = out_level == kNone ? s.view_key() : out_level;
+  // An external hull's key also says its side (the user may change it).
+  const int ext_key = -(2 * s.view_key() + (ext_inner ? 1 : 0)) - 1000000;
+  const int in_key = in_level == kNone ? ext_key : in_level;
+  const int out_key = out_level == kNone ? ext_key : out_level;
   if (inner_key_ != in_key) {
     inner_ = in_level == kNone ? s.coarse() : (in_level == s.level() && !ext ? s.coarse() : s.mesh_at_level(in_level));
     inner_key_ = in_key;

@@ -27,7 +27,12 @@ class ViewportPanel final : public Panel {
     ui::same_line(ctx);
     if (ui::button(ctx, "Frame")) v.framed = false;
     char buf[200];
-    if (s.ready()) {
+    bool painted = false;  // a panel makes the picture (the Nesting panel's X-ray or gap map)
+    if (v.panels)
+      for (const std::unique_ptr<Panel>& p : *v.panels) painted = painted || p->draws_viewport(s, v);
+    if (s.ready() && painted) {
+      ui::text(ctx, "the Nesting panel's X-ray or gap map (the mode is back once it is off)");
+    } else if (s.ready()) {
       const FrameStats& st = v.stats;
       std::snprintf(buf, sizeof buf, "%s%zu silhouette edges, %zu contours, %zu loops, %zu fan triangles",
                     st.fallback ? "eye inside the convex hull: the original is drawn. " : "", st.silhouette_edges,

@@ -629,8 +629,13 @@ int run_workbench(const WorkbenchOptions& o) {
         std::printf("view: hull %s: %zu faces, %s%s%s\n", e.path.c_str(), e.mesh.face_count(), e.outer ? "outer" : "inner",
                     e.note.empty() ? "" : ", ", e.note.c_str());
       }
-      if (const NestingReport* r = session.nesting())
-        std::printf("view: level %d (%zu faces): %s\n", session.level(), session.coarse().face_count(), r->message().c_str());
+      if (const NestingReport* r = session.nesting()) {
+        if (session.external() >= 0)
+          std::printf("view: hull %s (%zu faces): %s\n", session.externals()[static_cast<std::size_t>(session.external())].path.c_str(),
+                      session.coarse().face_count(), r->message().c_str());
+        else
+          std::printf("view: level %d (%zu faces): %s\n", session.level(), session.coarse().face_count(), r->message().c_str());
+      }
       std::fputs(shot_timing.c_str(), stdout);
       if (const BakeResult* b = session.bake())
         std::printf("view: level %d baked: %dx%d atlas, normal%s map\n", session.level(), b->layout.width, b->layout.height,
