@@ -140,6 +140,14 @@ HullInspection inspect_hull(const RawMesh& original, const RawMesh& hull, bool o
       r.gap_max = any ? std::max(r.gap_max, static_cast<double>(g)) : g;
       any = true;
     }
+  std::vector<float> right;
+  for (float g : r.display_gap)
+    if (g >= 0) right.push_back(g);
+  if (!right.empty()) {
+    const std::size_t k = std::min(right.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(right.size())));
+    std::nth_element(right.begin(), right.begin() + static_cast<std::ptrdiff_t>(k), right.end());
+    r.gap_p98 = right[k];
+  }
   if (progress) progress->set(1.0);
   return r;
 }
