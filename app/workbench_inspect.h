@@ -42,7 +42,7 @@ struct HullInspection {
   std::vector<float> display_gap;
   double gap_min = 0, gap_max = 0;  // the range of display_gap on the right side (>= 0)
   double gap_p98 = 0;               // its 98th percentile: the top of the gap map's ramp
-  std::vector<InspectionRegion> regions;  // largest area first
+  std::vector<InspectionRegion> regions;  // the inspector's order: deepest first, then largest
   double hull_to_original_max = 0, hull_to_original_mean = 0;  // one-sided, over hull vertices
   double original_to_hull_max = 0, original_to_hull_mean = 0;  // over original vertices
   double wrong_side_max = 0;   // the largest distance of a wrong-side original vertex
