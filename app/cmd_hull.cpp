@@ -65,9 +65,11 @@ int cmd_hull(const Args& argv) {
   const LoadedMesh lm = load_closed_model(a);
   const std::size_t n_faces = lm.mesh.face_count();
   const std::size_t input_pairs = count_self_intersections(lm.mesh.positions.data(), lm.mesh.vertex_count(),
-                                                           lm.mesh.triangles.data(), n_faces);
+                                                           lm.mesh.triangles.data(), n_faces,
+                                                           kReportedSelfIntersections);
   if (input_pairs)  // deferred like the load's notices: a bad --faces below stays one line
     defer_notice("warning: " + lm.report.source + " intersects itself (" + std::to_string(input_pairs) +
+                 (input_pairs == kReportedSelfIntersections ? " or more" : "") +
                  " face pairs): enclosure is not defined there");
   const long long target = a.integer("--faces", 0, 4, static_cast<long long>(n_faces));
 

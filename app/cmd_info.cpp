@@ -69,8 +69,12 @@ int cmd_info(const Args& argv) {
   // A volume is only defined for a closed surface.
   // Pairs of faces that cross each other (not counting neighbours meeting along a shared corner
   // or edge): the technique needs an embedded surface.
-  j["self_intersections"] = count_self_intersections(lm.mesh.positions.data(), lm.mesh.vertex_count(),
-                                                     lm.mesh.triangles.data(), lm.mesh.face_count());
+  // Counted up to kReportedSelfIntersections (self_intersections_capped: there may be more).
+  const std::size_t pairs = count_self_intersections(lm.mesh.positions.data(), lm.mesh.vertex_count(),
+                                                     lm.mesh.triangles.data(), lm.mesh.face_count(),
+                                                     kReportedSelfIntersections);
+  j["self_intersections"] = pairs;
+  j["self_intersections_capped"] = pairs == kReportedSelfIntersections;
   j["volume"] = t.closed() ? nlohmann::ordered_json(r.volume) : nlohmann::ordered_json(nullptr);
   j["area"] = r.area;
   j["bbox"] = {{"min", r.bbox.min}, {"max", r.bbox.max}, {"diagonal", r.bbox.diagonal()}};
@@ -91,7 +95,8 @@ int cmd_info(const Args& argv) {
               t.components, t.genus);
   if (!t.closed()) std::printf("  %s\n", describe_boundary_loops(t.boundary_loop_lengths()).c_str());
   if (t.closed()) std::printf("  volume %.9g%s\n", r.volume, r.flipped ? " (after flipping the inside-out mesh)" : "");
-  std::printf("  self-intersecting face pairs %zu\n", j["self_intersections"].get<std::size_t>());
+  std::printf("  self-intersecting face pairs %zu%s\n", pairs,
+              pairs == kReportedSelfIntersections ? " or more (counting stops there)" : "");
   std::printf("  area %.9g\n", r.area);
   std::printf("  bbox [%.6g %.6g %.6g] .. [%.6g %.6g %.6g], diagonal %.6g\n", r.bbox.min[0], r.bbox.min[1],
               r.bbox.min[2], r.bbox.max[0], r.bbox.max[1], r.bbox.max[2], r.bbox.diagonal());

@@ -35,6 +35,31 @@ TEST(CliInfo, BuiltinSphereJsonHasTheContractFields) {
   EXPECT_LT(j["volume"].get<double>(), 4.19);
 }
 
+// 500 overlapping tetrahedra have about a million intersecting face pairs: info counts up to
+// its cap and says that it stopped; a mesh without any says 0, not capped.
+TEST(CliInfo, SelfIntersectionsAreCountedUpToACap) {
+  std::string off = "OFF\n2000 2000 0\n";
+  for (int i = 0; i < 500; ++i) {
+    const double d = 0.002 * i, e = 0.0013 * (i % 7);
+    const double v[4][3] = {{d, e, 0}, {1 + d, e, 0}, {d, 1 + e, 0}, {d, e, 1}};
+    for (const auto& p : v) off += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+  }
+  for (int i = 0; i < 500; ++i) {
+    const int b = 4 * i;  // faces counter-clockwise from outside
+    const int faces[4][3] = {{b, b + 2, b + 1}, {b, b + 1, b + 3}, {b, b + 3, b + 2}, {b + 1, b + 2, b + 3}};
+    for (const auto& f : faces)
+      off += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  }
+  const std::string path = write_file(temp_dir("info-overlap"), "tets.off", off);
+  const auto j = info_json(path);
+  EXPECT_EQ(j["self_intersections"], 100000);
+  EXPECT_EQ(j["self_intersections_capped"], true);
+  EXPECT_EQ(j["components"], 500);
+  const auto sphere = info_json("builtin:sphere?level=2");
+  EXPECT_EQ(sphere["self_intersections"], 0);
+  EXPECT_EQ(sphere["self_intersections_capped"], false);
+}
+
 TEST(CliInfo, KnotAndHoles3) {
   auto k = info_json("builtin:knot");
   EXPECT_EQ(k["faces"], 185856);

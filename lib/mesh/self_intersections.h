@@ -36,6 +36,10 @@ std::vector<FacePair> find_self_intersections(const double* positions, std::size
                                               std::size_t max_pairs = SIZE_MAX,
                                               const CancelFlag* cancel = nullptr);
 
+// The most pairs a command's report counts (info, hull): enough to say that a mesh intersects
+// itself badly, bounded in time for a file of overlapping faces.
+constexpr std::size_t kReportedSelfIntersections = 100000;
+
 // The number of intersecting pairs, min(all of them, max_count): the search stops once it has
 // counted max_count (a file of thousands of overlapping faces has millions of pairs), and no
 // pair is stored, so memory does not grow with the count. Throws as find_self_intersections.
