@@ -1,10 +1,11 @@
 // silclip — Google Benchmark of the work that runs on the library's shared pieces (the face
 // hierarchy, the parallel loop): the nesting check of an outer hull against its original
-// (paper §3), the self-intersection search, and one outer hull built to 500 faces. The model is
+// (paper §3), the self-intersection search, one outer hull built to 500 faces, and the bake of
+// that hull's maps (§4). The model is
 // $SILCLIP_BENCH_MODEL (a file or builtin:…, default builtin:holes3; holes are closed), its hull
 // built once at start-up with $SILCLIP_BENCH_HULL_FACES faces (default 500).
 //   SILCLIP_BENCH_MODEL=…/stanford-bunny.obj build/bin/silclip_bench \
-//       --benchmark_filter='Nesting|SelfIntersections|HullBuild' --benchmark_repetitions=5
+//       --benchmark_filter='Nesting|SelfIntersections|HullBuild|Bake' --benchmark_repetitions=5
 // Written against the library's public headers only, so that the same file measures two builds
 // of it (docs/benchmarks.md, "The shared pieces").
 #include <benchmark/benchmark.h>
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "bake/bake_maps.h"
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/load_mesh.h"
@@ -84,8 +86,17 @@ void BM_HullBuildOuter(benchmark::State& state) {
   }
 }
 
+void BM_BakeMapsOfOuterHull(benchmark::State& state) {
+  const HullScene& s = hull_scene();
+  for (auto _ : state) {
+    const BakeResult r = bake_maps(s.original, s.outer, BakeOptions{});
+    benchmark::DoNotOptimize(r.normal_map.data());
+  }
+}
+
 BENCHMARK(BM_NestingCheckOuterHull)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfIntersectionsOfOriginal)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HullBuildOuter)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_BakeMapsOfOuterHull)->Unit(benchmark::kMillisecond);
 
 }  // namespace
