@@ -146,7 +146,7 @@ TEST(Workbench, SelectedForestNodeDrawsItsConesOverTheViewport) {
   EXPECT_GT(count(img, true), 150u) << "front cone";
   EXPECT_GT(count(img, false), 150u) << "back cone";
   // A unit inside a record, or past the stream, is no node: said once the forest is known,
-  // with the nearest nodes, exit 2 and no image (it used to show nothing, silently).
+  // with the nearest nodes, exit 2 and no image (not a picture that silently shows nothing).
   for (const char* node : {"1", "99999999"}) {
     silclip_test::expect_one_line_error(std::string("view builtin:sphere?level=3 --faces 120 --node ") + node +
                                             " --screenshot " + dir + "/n" + node + ".png --size 1000x640 --scale 1",
