@@ -9,8 +9,9 @@
 //  * The inspection (hull/nesting_inspection.h through workbench_inspect.h, a background job:
 //    progress, Cancel): its figures and every violation region, largest first (by excursion,
 //    then area); a click frames the camera on it.
-//  * The sequence plot: volume ratio against faces for both sequences (log faces; a background
-//    job over a copy of the hull), the current level marked; a click moves the slider there.
+//  * The sequence plots: the volume ratio and the largest gap to the original (% of the
+//    diagonal) against faces for both sequences (log faces; a background job over a copy of the
+//    hull), the current level marked on the first; a click moves the slider there.
 //  * One collapse: for the current level, the collapsed edge, its neighbourhood before (orange)
 //    and after (cyan), the merged vertex, the planes of its linear program (the faces of the
 //    neighbourhood before, translucent) and the volume it added; step by one collapse.
@@ -25,6 +26,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "hull/one_sided_distance.h"
 #include "mesh/mesh_measures.h"
 #include "panel.h"
 #include "render/inspect_pass.h"
@@ -51,9 +53,12 @@ ui::Color to_ui(const float* c) {
   return ui::rgba(g(c[0]), g(c[1]), g(c[2]));
 }
 
-// The volume ratio along both sequences, sampled geometrically in the faces.
+// The volume ratio and the largest gap (the farthest of a level's vertices, centroids and
+// samples from the original, in % of its bounding-box diagonal) along both sequences, sampled
+// geometrically in the faces.
 struct SequenceCurve {
   std::vector<double> outer_faces, outer_ratio, inner_faces, inner_ratio;
+  std::vector<double> outer_gap, inner_gap;
   std::vector<int> outer_levels, inner_levels;
 };
 
@@ -287,15 +292,18 @@ void NestingPanel::sequence_plot(ui::Context& ctx, Session& s) {
   }
   if (!curve_ && !curve_job_.running()) {
     if (!curve_wanted_) {
-      if (ui::button(ctx, "Plot the volume ratio along the sequences")) curve_wanted_ = true;
+      if (ui::button(ctx, "Plot the volume ratio and the gap along the sequences")) curve_wanted_ = true;
       return;
     }
     // The worker walks a copy of the hull: the slider's hull stays the main thread's.
     auto hull = std::make_shared<ProgressiveHull>(s.hull());
+    auto original = std::make_shared<const RawMesh>(s.original());
     const double v0 = s.original_volume();
-    curve_job_.start([hull, v0](const CancelFlag& cancel, JobProgress& progress) {
+    curve_job_.start([hull, original, v0](const CancelFlag& cancel, JobProgress& progress) {
       SequenceCurve c;
       ProgressiveHull& h = *hull;
+      const SurfaceDistance to_original(*original, 0, &cancel);
+      const double diagonal = bounding_box(*original).diagonal();
       for (const bool inner : {false, true}) {
         const int end = inner ? h.min_level() : h.max_level();
         const double full = static_cast<double>(h.faces_at_level(0));
@@ -303,15 +311,18 @@ void NestingPanel::sequence_plot(ui::Context& ctx, Session& s) {
         int last = 1 << 30;
         for (int i = 0; i <= 48; ++i) {
           throw_if_cancelled(&cancel);
-          progress.set((inner ? 0.5 : 0.0) + i / 98.0, "volume along the sequences");
+          progress.set((inner ? 0.5 : 0.0) + i / 98.0, "volume and gap along the sequences");
           const double faces = full * std::pow(coarsest / full, i / 48.0);
           const int l = i == 0 ? 0 : h.level_for_faces(static_cast<std::size_t>(std::llround(faces)), inner);
           if (l == last) continue;
           last = l;
           h.set_level(l);
-          const double ratio = v0 != 0 ? signed_volume(h.mesh()) / v0 : 0.0;
+          const RawMesh level = h.mesh();
+          const double ratio = v0 != 0 ? signed_volume(level) / v0 : 0.0;
+          const double gap = one_sided_distance(level, to_original, 1, 1, 0, &cancel).max;
           (inner ? c.inner_faces : c.outer_faces).push_back(static_cast<double>(h.face_count()));
           (inner ? c.inner_ratio : c.outer_ratio).push_back(ratio);
+          (inner ? c.inner_gap : c.outer_gap).push_back(diagonal > 0 ? 100.0 * gap / diagonal : 0.0);
           (inner ? c.inner_levels : c.outer_levels).push_back(l);
         }
       }
@@ -319,7 +330,7 @@ void NestingPanel::sequence_plot(ui::Context& ctx, Session& s) {
     });
   }
   if (curve_job_.running()) {
-    ui::progress_bar(ctx, static_cast<float>(curve_job_.fraction()), {-1.0f, 0.0f}, "volume along the sequences");
+    ui::progress_bar(ctx, static_cast<float>(curve_job_.fraction()), {-1.0f, 0.0f}, "volume and gap along the sequences");
     if (ui::button(ctx, "Cancel##curve")) {
       curve_job_.cancel();
       curve_wanted_ = false;
@@ -327,6 +338,12 @@ void NestingPanel::sequence_plot(ui::Context& ctx, Session& s) {
     return;
   }
   if (!curve_) return;
+  // A click on a curve's point moves the slider to that level.
+  auto go_to_clicked_level = [&](const ui::PlotResult& pr) {
+    if (!pr.hovered || !ctx.mouse_pressed() || pr.hovered_series > 1) return;
+    const std::vector<int>& levels = pr.hovered_series == 0 ? curve_->outer_levels : curve_->inner_levels;
+    if (pr.hovered_index >= 0 && pr.hovered_index < static_cast<int>(levels.size())) s.set_level(levels[pr.hovered_index]);
+  };
   ui::PlotAxes axes;
   axes.x_label = "faces";
   axes.y_label = "volume / original's";
@@ -340,10 +357,19 @@ void NestingPanel::sequence_plot(ui::Context& ctx, Session& s) {
     ui::plot_scatter(ctx, "current", &cur_x, &cur_y, 1);
     const ui::PlotResult& pr = ui::end_plot(ctx);
     ctx.log_item("sequence plot", pr.area);
-    if (pr.hovered && ctx.mouse_pressed() && pr.hovered_series <= 1) {
-      const std::vector<int>& levels = pr.hovered_series == 0 ? c.outer_levels : c.inner_levels;
-      if (pr.hovered_index >= 0 && pr.hovered_index < static_cast<int>(levels.size())) s.set_level(levels[pr.hovered_index]);
-    }
+    go_to_clicked_level(pr);
+  }
+  ui::PlotAxes gap_axes;
+  gap_axes.x_label = "faces";
+  gap_axes.y_label = "largest gap, % of the diagonal";
+  gap_axes.log_x = true;
+  if (ui::begin_plot(ctx, "Largest gap to the original along the sequences (click: go there)", {0.0f, 0.0f}, gap_axes)) {
+    const SequenceCurve& c = *curve_;
+    ui::plot_line(ctx, "outer", c.outer_faces.data(), c.outer_gap.data(), static_cast<int>(c.outer_faces.size()));
+    ui::plot_line(ctx, "inner", c.inner_faces.data(), c.inner_gap.data(), static_cast<int>(c.inner_faces.size()));
+    const ui::PlotResult& pr = ui::end_plot(ctx);
+    ctx.log_item("gap plot", pr.area);
+    go_to_clicked_level(pr);
   }
 }
 
