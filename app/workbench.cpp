@@ -100,13 +100,18 @@ struct App {
   bool node_check_pending = false;  // --node: is it a node of the forest? (known once ready)
   std::string node_error;           // why --node was refused, when it was
 
+  // The File menu's dialogs and the question a dropped file asks: a small floating window at
+  // the top of the display.
+  void begin_dialog(const char* title) {
+    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
+    ui::begin_window(ctx, title, {ctx.input.display_size.x * 0.5f - 300.0f * s, 120.0f * s}, {600.0f * s, 150.0f * s},
+                     ui::kWindowNoResize);
+  }
   // File ▸ Open: a small floating window with the path (files can also be dropped on the window).
   bool open_dialog = false;
   std::string open_path;
   void show_open_dialog() {
-    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
-    ui::begin_window(ctx, "Open a model", {ctx.input.display_size.x * 0.5f - 300.0f * s, 120.0f * s},
-                     {600.0f * s, 150.0f * s}, ui::kWindowNoResize);
+    begin_dialog("Open a model");
     ui::text_disabled(ctx, "A mesh file (.obj .ply .off .stl .gltf .glb) or builtin:...; holes are closed.");
     bool go = ui::input_text(ctx, "path", &open_path);
     if (ui::button(ctx, "Open")) go = true;
@@ -123,9 +128,7 @@ struct App {
   bool hull_dialog = false;
   std::string hull_path;
   void show_hull_dialog() {
-    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
-    ui::begin_window(ctx, "Open a hull", {ctx.input.display_size.x * 0.5f - 300.0f * s, 120.0f * s},
-                     {600.0f * s, 150.0f * s}, ui::kWindowNoResize);
+    begin_dialog("Open a hull");
     ui::text_disabled(ctx, "A closed, outward hull of this model (.obj .ply .off .stl .gltf .glb).");
     bool go = ui::input_text(ctx, "hull path", &hull_path);
     if (ui::button(ctx, "Open##hull")) go = true;
@@ -138,7 +141,27 @@ struct App {
     }
   }
 
-  // Files dropped on the window (GLFW's drop callback): the last one is opened next frame.
+  // A file dropped on the window while a model is shown: a new model, or a hull of this one?
+  // (Dropped before the model is ready, it opens as a model.)
+  std::string dropped_file;
+  void show_drop_question() {
+    begin_dialog("A file was dropped");
+    ui::text(ctx, std::filesystem::path(dropped_file).filename().string());
+    if (ui::button(ctx, "Open it as a new model")) {
+      dropped.push_back(dropped_file);
+      dropped_file.clear();
+    }
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Check it as a hull of this model")) {
+      session->open_external_hull(dropped_file);
+      dropped_file.clear();
+    }
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Cancel##drop")) dropped_file.clear();
+    ui::end_window(ctx);
+  }
+
+  // Files to open as a model (File ▸ Open, a drop): the last one is opened next frame.
   std::vector<std::string> dropped;
   // Sessions replaced while a job of theirs still runs: every job cancelled, kept until the jobs
   // have ended (the build within a step, a bake or nesting check within a chunk of its work),
@@ -447,6 +470,7 @@ struct App {
     dock.end(ctx);
     if (open_dialog) show_open_dialog();
     if (hull_dialog) show_hull_dialog();
+    if (!dropped_file.empty()) show_drop_question();
     ctx.end_frame();
     // The GL work the showing panels asked for, before the UI that names their textures is drawn.
     const auto t0 = std::chrono::steady_clock::now();
@@ -646,7 +670,11 @@ int run_workbench(const WorkbenchOptions& o) {
       glfwSetWindowUserPointer(win, &app);
       glfwSetDropCallback(win, [](GLFWwindow* w, int count, const char** paths) {
         App* a = static_cast<App*>(glfwGetWindowUserPointer(w));
-        for (int i = 0; i < count; ++i) a->dropped.emplace_back(paths[i]);
+        if (count <= 0) return;
+        if (a->session->ready())
+          a->dropped_file = paths[count - 1];  // asked in the next frame
+        else
+          for (int i = 0; i < count; ++i) a->dropped.emplace_back(paths[i]);
       });
       std::string last_geometry;
       // An error here (GL, an unwritable --geometry) is reported at once, not after the
