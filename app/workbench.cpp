@@ -378,7 +378,8 @@ struct App {
   }
 
   // The menu bar's status: the model's while it is prepared, else the last message; with the
-  // fraction done and a Cancel button while a job the status speaks of runs.
+  // fraction done and a Cancel button while a job the status speaks of runs. The button comes
+  // first, so it stays where it is while the text beside it changes (phase, fraction).
   void menu_bar_status() {
     if (!session->ready()) {
       std::string text = session->status();
@@ -386,22 +387,20 @@ struct App {
         char pct[32];
         std::snprintf(pct, sizeof pct, " (%.0f %%)", 100.0 * session->build_fraction());
         text += pct;
-      }
-      ui::menu_bar_text(ctx, text);
-      if (session->busy()) {
-        ui::same_line(ctx);
+        ui::same_line(ctx, 3.0f * ctx.metrics().item_spacing_x);
         if (ui::button(ctx, "Cancel##build")) session->cancel_build();
       }
+      ui::menu_bar_text(ctx, text);
       return;
     }
-    ui::menu_bar_text(ctx, saved_message);
     if (export_in_flight()) {
-      ui::same_line(ctx);
+      ui::same_line(ctx, 3.0f * ctx.metrics().item_spacing_x);
       if (ui::button(ctx, "Cancel##export")) {
         if (export_pending && session->bake_pending()) session->cancel_bake();
         cancel_export();
       }
     }
+    ui::menu_bar_text(ctx, saved_message);
   }
 
   void build_frame(GLFWwindow* win) {
