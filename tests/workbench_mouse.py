@@ -150,16 +150,20 @@ def main():
             lines.append(line)
     with open(hull_path, "w") as f:
         f.writelines(lines)
-    w.click(center(g["item"]["File"]))
-    g = w.wait_for(lambda g: "Open a hull..." in g["item"], "the File menu")
-    time.sleep(0.2)
-    w.click(center(w.read()["item"]["Open a hull..."]))
-    g = w.wait_for(lambda g: "hull path" in g["item"], "the hull dialog")
-    time.sleep(0.2)
-    w.click(center(w.read()["item"]["hull path"]))
-    time.sleep(0.2)
-    subprocess.run(["xdotool", "type", "--delay", "20", hull_path], check=True)
-    subprocess.run(["xdotool", "key", "Return"], check=True)
+    # File > an item with a path field: click the item, the field, type the path, Enter.
+    def open_from_file_menu(menu_item, field, path, delay):
+        w.click(center(w.read()["item"]["File"]))
+        w.wait_for(lambda g: menu_item in g["item"], "the File menu")
+        time.sleep(0.2)
+        w.click(center(w.read()["item"][menu_item]))
+        w.wait_for(lambda g: field in g["item"], "the dialog of " + menu_item)
+        time.sleep(0.2)
+        w.click(center(w.read()["item"][field]))
+        time.sleep(0.2)
+        subprocess.run(["xdotool", "type", "--delay", str(delay), path], check=True)
+        subprocess.run(["xdotool", "key", "Return"], check=True)
+
+    open_from_file_menu("Open a hull...", "hull path", hull_path, 20)
     g = w.wait_for(lambda g: g["state"].get("external", "").startswith("0 of 1"), "the hull opened and shown", 30)
     w.click(grab(g["tab"]["Nesting"]))
     g = w.wait_for(lambda g: "X-ray" in g["item"], "the Nesting panel")
@@ -191,33 +195,16 @@ def main():
     shot("5d-collapse.png")
 
     # 7. File > Open a model...: type another model's name, Enter.
-    w.click(center(g["item"]["File"]))
-    g = w.wait_for(lambda g: "Open a model..." in g["item"], "the File menu")
-    time.sleep(0.2)
-    w.click(center(w.read()["item"]["Open a model..."]))
-    g = w.wait_for(lambda g: "path" in g["item"], "the open dialog")
-    time.sleep(0.2)
-    w.click(center(w.read()["item"]["path"]))
-    time.sleep(0.2)
-    subprocess.run(["xdotool", "type", "--delay", "40", "builtin:sphere?level=3"], check=True)
-    subprocess.run(["xdotool", "key", "Return"], check=True)
+    def open_model(name):
+        open_from_file_menu("Open a model...", "path", name, 40)
+
+    open_model("builtin:sphere?level=3")
     g = w.wait_for(lambda g: g["state"].get("model") == "builtin:sphere?level=3" and g["state"].get("ready") == "1",
                    "the other model open and ready", 90)
     shot("6-opened.png")
 
     # 7b. A model replaced while its hulls are still being built: its build is cancelled, so it
     # is freed at once (holes3's hulls and forest take half a minute and more here).
-    def open_model(name):
-        w.click(center(w.read()["item"]["File"]))
-        w.wait_for(lambda g: "Open a model..." in g["item"], "the File menu")
-        time.sleep(0.2)
-        w.click(center(w.read()["item"]["Open a model..."]))
-        w.wait_for(lambda g: "path" in g["item"], "the open dialog")
-        time.sleep(0.2)
-        w.click(center(w.read()["item"]["path"]))
-        time.sleep(0.2)
-        subprocess.run(["xdotool", "type", "--delay", "40", name], check=True)
-        subprocess.run(["xdotool", "key", "Return"], check=True)
     open_model("builtin:holes3")
     g = w.wait_for(lambda g: g["state"].get("model") == "builtin:holes3" and "Cancel" in g["item"],
                    "holes3 open, building", 60)
