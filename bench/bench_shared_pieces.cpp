@@ -29,6 +29,15 @@ std::size_t hull_faces() {
   return env && *env ? static_cast<std::size_t>(std::atoll(env)) : 500;
 }
 
+// The outer sequence alone, down to hull_faces().
+HullOptions outer_hull_options() {
+  HullOptions ho;
+  ho.target_faces = hull_faces();
+  ho.outer = true;
+  ho.inner = false;
+  return ho;
+}
+
 struct HullScene {
   RawMesh original, outer;
 };
@@ -41,10 +50,7 @@ const HullScene& hull_scene() {
     lo.close_holes = true;
     lo.require_closed = true;
     sc.original = load_mesh(env && *env ? env : "builtin:holes3", lo).mesh;
-    HullOptions ho;
-    ho.target_faces = hull_faces();
-    ho.outer = true;
-    ho.inner = false;
+    const HullOptions ho = outer_hull_options();
     ProgressiveHull hull = ProgressiveHull::build(sc.original, ho);
     hull.set_level(hull.level_for_faces(ho.target_faces, false));
     sc.outer = hull.mesh();
@@ -77,10 +83,7 @@ void BM_SelfIntersectionsOfOriginal(benchmark::State& state) {
 void BM_HullBuildOuter(benchmark::State& state) {
   const HullScene& s = hull_scene();
   for (auto _ : state) {
-    HullOptions ho;
-    ho.target_faces = hull_faces();
-    ho.outer = true;
-    ho.inner = false;
+    const HullOptions ho = outer_hull_options();
     ProgressiveHull hull = ProgressiveHull::build(s.original, ho);
     benchmark::DoNotOptimize(hull.outer_stats().collapses);
   }
