@@ -48,6 +48,10 @@ namespace ui {
 
 enum class Key : int {
   Tab, Left, Right, Up, Down, Home, End, Backspace, Delete, Enter, Escape, A, C, V, X,
+  // The application's shortcuts: letters and digits by their position on a US keyboard
+  // (pressed with or without Ctrl; a panel acts on them only while no text field edits,
+  // Context::shortcuts_available), the function key F1, page up/down and the space bar.
+  E, F, O, R, S, T, Digit1, Digit3, Digit7, F1, PageUp, PageDown, Space,
   Count
 };
 enum Layer : int { kLayerDocked = 0, kLayerFloating = 1, kLayerPopup = 2, kLayerTooltip = 3, kLayerCount = 4 };
@@ -182,6 +186,8 @@ class Context {
   // --- text editing (one field at a time) ---
   TextEditState text_edit;
   void mark_text_edit_alive() { text_edit_alive_ = true; }
+  // True while no text field edits: a plain letter, digit or arrow is then a shortcut, not text.
+  bool shortcuts_available() const { return text_edit.id == 0; }
 
   // --- windows: state found by id, z-order back to front ---
   WindowState* find_window(Id id);

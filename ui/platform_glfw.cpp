@@ -42,6 +42,19 @@ int key_slot(int glfw_key) {
     case GLFW_KEY_C: k = Key::C; break;
     case GLFW_KEY_V: k = Key::V; break;
     case GLFW_KEY_X: k = Key::X; break;
+    case GLFW_KEY_E: k = Key::E; break;
+    case GLFW_KEY_F: k = Key::F; break;
+    case GLFW_KEY_O: k = Key::O; break;
+    case GLFW_KEY_R: k = Key::R; break;
+    case GLFW_KEY_S: k = Key::S; break;
+    case GLFW_KEY_T: k = Key::T; break;
+    case GLFW_KEY_1: case GLFW_KEY_KP_1: k = Key::Digit1; break;
+    case GLFW_KEY_3: case GLFW_KEY_KP_3: k = Key::Digit3; break;
+    case GLFW_KEY_7: case GLFW_KEY_KP_7: k = Key::Digit7; break;
+    case GLFW_KEY_F1: k = Key::F1; break;
+    case GLFW_KEY_PAGE_UP: k = Key::PageUp; break;
+    case GLFW_KEY_PAGE_DOWN: k = Key::PageDown; break;
+    case GLFW_KEY_SPACE: k = Key::Space; break;
     default: return -1;
   }
   return kMouseButtonCount + static_cast<int>(k);
