@@ -4,7 +4,8 @@
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      (default 60 s; all seven targets)
 #
-# Environment: FUZZ_BUILD (default build-fuzz), FUZZ_JOBS (build jobs, default 2),
+# Environment: FUZZ_BUILD (default build-fuzz), FUZZ_JOBS (build jobs, default 2), FUZZ_PREBUILT
+# (set: FUZZ_BUILD already holds the targets, built by the caller, e.g. scripts/ci-hostile.sh),
 # CLANGXX / CLANG (default /usr/bin/clang++, /usr/bin/clang). Needs Debian's libclang-rt-14-dev
 # (libFuzzer's runtime). Each run starts from a copy of the seed corpus in
 # FUZZ_BUILD/corpus/TARGET, which keeps what it finds between runs; a crash leaves its input in
@@ -29,17 +30,18 @@ fi
 
 t0=$(date +%s)
 mkdir -p "$BUILD"
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER="$CXX_BIN" -DCMAKE_C_COMPILER="$CC_BIN" "${launcher[@]}" \
-  -DSILCLIP_FUZZ=ON -DSILCLIP_TESTS=OFF -DSILCLIP_BENCHMARKS=OFF >"$BUILD/configure.log" 2>&1 ||
-  { cat "$BUILD/configure.log" >&2; exit 1; }
-build_targets=()
-for t in "${TARGETS[@]}"; do build_targets+=("fuzz_$t"); done
-cmake --build "$BUILD" -j"$JOBS" --target "${build_targets[@]}"
-t1=$(date +%s)
-echo "fuzz.sh: built ${#build_targets[@]} targets in $((t1 - t0)) s" >&2
+if [ -z "${FUZZ_PREBUILT:-}" ]; then
+  launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_COMPILER="$CXX_BIN" -DCMAKE_C_COMPILER="$CC_BIN" "${launcher[@]}" \
+    -DSILCLIP_FUZZ=ON -DSILCLIP_TESTS=OFF -DSILCLIP_BENCHMARKS=OFF >"$BUILD/configure.log" 2>&1 ||
+    { cat "$BUILD/configure.log" >&2; exit 1; }
+  build_targets=()
+  for t in "${TARGETS[@]}"; do build_targets+=("fuzz_$t"); done
+  cmake --build "$BUILD" -j"$JOBS" --target "${build_targets[@]}"
+  echo "fuzz.sh: built ${#build_targets[@]} targets in $(( $(date +%s) - t0 )) s" >&2
+fi
 
 status=0
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages silclip needs, and only those that are absent:
 # a second run touches no network and returns in well under a second.
+#   scripts/install-deps.sh [--hostile]
 set -euo pipefail
 
 PACKAGES=(
@@ -10,6 +11,9 @@ PACKAGES=(
   libepoxy-dev libcgal-dev libgmp-dev libmpfr-dev libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core xvfb xauth xdotool libgl1-mesa-dri libglx-mesa0 libegl-mesa0
 )
+
+# --hostile: also clang and libFuzzer's runtime, for the sanitizer and fuzz job (scripts/ci-hostile.sh).
+if [ "${1:-}" = "--hostile" ]; then PACKAGES+=(clang libclang-rt-14-dev); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -192,8 +192,9 @@ TEST(CliNesting, ScaleAndOffsetKeepTheVerdicts) {
   const auto base_shrunk = run_json(f.original + " --outer " + f.shrunk, 1);
   const auto base_dent = run_json(f.original + " --outer " + f.dented, 1);
   int k = 0;
-  for (const auto& [scale, offset] : {std::pair{1e-4, 0.0}, std::pair{1e4, 0.0}, std::pair{1.0, 1e6},
-                                      std::pair{1e-4, 1e6}, std::pair{1e4, -1e6}}) {
+  for (const auto& scale_offset : {std::pair{1e-4, 0.0}, std::pair{1e4, 0.0}, std::pair{1.0, 1e6},
+                                   std::pair{1e-4, 1e6}, std::pair{1e4, -1e6}}) {
+    const double scale = scale_offset.first, offset = scale_offset.second;  // named: a lambda captures them
     SCOPED_TRACE(std::to_string(scale) + " " + std::to_string(offset));
     const std::string d = f.dir + "/m" + std::to_string(k++);
     // The map's rounding of the coordinates, relative to the diagonal (~2 x scale).
