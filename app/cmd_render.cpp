@@ -64,7 +64,7 @@ void put_text(std::vector<std::uint8_t>& img, int w, int h, int x, int y, const 
 
 const char* const kRenderHelp =
     "usage: silclip render MODEL --mode M --eye x,y,z [--faces N] [--target x,y,z] [--fov DEG]\n"
-    "                      [--size WxH] [--max-loop L] [--frames K] [--vertex-normals]\n"
+    "                      [--up x,y,z] [--size WxH] [--max-loop L] [--frames K] [--vertex-normals]\n"
     "                      [--texels T] [--close-holes] [--split-vertices] -o OUT.png [--json]\n"
     "\n"
     "Renders one headless image (paper sections 5 and 6) with a transparent background (alpha =\n"
@@ -84,6 +84,7 @@ const char* const kRenderHelp =
     "  --faces N      the coarse hull's face count (needed by every mode but original)\n"
     "  --eye x,y,z    the eye point; --target x,y,z where it looks (default the box centre)\n"
     "  --fov DEG      vertical field of view (default 40); --size WxH (default 1024x1024)\n"
+    "  --up x,y,z     the picture's up (default +Y; the viewer's Copy gives it in free orbit)\n"
     "  --max-loop L   split contour loops longer than L edges (default 64; 0: never)\n"
     "  --frames K     draw the frame K times and report the median times (default 1)\n"
     "  --vertex-normals  shade the coarse hull by its vertex normals, not the normal map\n"
@@ -95,7 +96,7 @@ const char* const kRenderHelp =
 int cmd_render(const Args& argv) {
   const CliArgs a = parse_model_args("render", argv,
                                      {{"--mode", true}, {"--faces", true}, {"--eye", true}, {"--target", true},
-                                      {"--fov", true}, {"--size", true}, {"--output", true}, {"--json", false},
+                                      {"--fov", true}, {"--up", true}, {"--size", true}, {"--output", true}, {"--json", false},
                                       {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true},
                                       {"--frames", true}, {"--vertex-normals", false}, {"--texels", true}});
   RenderMode mode;
@@ -109,6 +110,7 @@ int cmd_render(const Args& argv) {
   RenderCamera cam;
   cam.eye = parse_vec3("--eye", a.value("--eye"));
   cam.fov_y_deg = a.number("--fov", 40.0, 1.0, 170.0);
+  if (a.has("--up")) cam.up = parse_vec3("--up", a.value("--up"));
   if (a.has("--size")) {
     int w = 0, h = 0;
     char x = 0, extra = 0;
@@ -127,6 +129,9 @@ int cmd_render(const Args& argv) {
   const double load_s = seconds_since(t_load);
   const glm::dvec3 centre(lm.report.bbox.centre()[0], lm.report.bbox.centre()[1], lm.report.bbox.centre()[2]);
   cam.target = a.has("--target") ? parse_vec3("--target", a.value("--target")) : centre;
+  if (a.has("--up") && !(glm::length(glm::cross(cam.target - cam.eye, cam.up)) >
+                          1e-6 * glm::length(cam.target - cam.eye) * glm::length(cam.up)))
+    throw InputError("--up must not be zero or along the view direction (--target minus --eye)");
   if (glm::length(cam.target - cam.eye) <= 0)
     throw InputError(a.has("--target") ? std::string("--eye and --target must differ")
                                        : "--eye is the model's centre, where the camera looks (give another --eye, or a --target)");

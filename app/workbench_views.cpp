@@ -94,6 +94,7 @@ RenderCamera view_camera(const SharedView& v, int width, int height) {
   RenderCamera c;
   c.eye = camera_eye(v.orbit);
   c.target = v.orbit.target;
+  c.up = camera_up(v.orbit);
   c.fov_y_deg = v.orbit.fov_y * 180.0 / 3.14159265358979323846;
   c.width = std::max(width, 1);
   c.height = std::max(height, 1);

@@ -1,10 +1,13 @@
 // Tests for render/orbit_camera.h: the viewer's turntable camera (pure math, no GL).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "render/orbit_camera.h"
+#include "render/view_flags.h"
 
 using silclip::OrbitCamera;
 
@@ -257,4 +260,241 @@ TEST(OrbitCamera, ClipPlanesEncloseTheSceneOrFallBackInside) {
   EXPECT_GT(n, 0.0);
   EXPECT_LT(n, f);
   EXPECT_TRUE(finite(silclip::projection_matrix(cam, 1.0)));
+}
+
+// ---- free orbit, pivot, axis views, zoom and pan bounds, the view string ----
+
+namespace {
+void expect_near(const glm::dvec3& a, const glm::dvec3& b, double tol) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+}  // namespace
+
+TEST(OrbitCamera, FreeOrbitGoesOverThePoleWithAnOrthonormalBasis) {
+  OrbitCamera cam;
+  silclip::reset_camera(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  const glm::dvec3 eye0 = silclip::camera_eye(cam);
+  silclip::set_free_orbit(cam, true);
+  // Switching keeps the view.
+  expect_near(silclip::camera_eye(cam), eye0, 1e-12);
+  // 200 small vertical drags: 2 radians, past the pole (a turntable stops at 89 degrees).
+  for (int i = 0; i < 200; ++i) silclip::orbit(cam, 0.0, 0.01);
+  const glm::dvec3 b = silclip::camera_back(cam), u = silclip::camera_up(cam), r = silclip::camera_right(cam);
+  EXPECT_NEAR(glm::length(b), 1.0, 1e-12);
+  EXPECT_NEAR(glm::length(u), 1.0, 1e-12);
+  EXPECT_NEAR(glm::dot(b, u), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(r), 1.0, 1e-12);
+  expect_rigid(silclip::view_matrix(cam));
+  // Over the pole: the eye's elevation went up to 90 degrees and down the other side; the up
+  // vector now points below the horizon's plane (the view is upside down for a turntable).
+  EXPECT_LT(u.y, 0.0);
+  // The angle turned is the drag's: back after 2 rad about the right axis.
+  OrbitCamera tt;
+  silclip::reset_camera(tt, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  const glm::dvec3 b0 = silclip::camera_back(tt);
+  EXPECT_NEAR(std::acos(std::clamp(glm::dot(b, b0), -1.0, 1.0)), 2.0, 1e-9);
+  // A turntable given the same drags stops at max_pitch.
+  for (int i = 0; i < 200; ++i) silclip::orbit(tt, 0.0, 0.01);
+  EXPECT_DOUBLE_EQ(tt.pitch, tt.max_pitch);
+  // Distance and target never change with the rotation.
+  EXPECT_NEAR(glm::length(silclip::camera_eye(cam) - cam.target), cam.distance, 1e-12);
+  // Back to the turntable: the view direction is kept where it can be (the roll dropped).
+  silclip::orbit(cam, 0.0, 1.0);  // 3 rad in all: below the horizon on the far side
+  const glm::dvec3 bf = silclip::camera_back(cam);
+  silclip::set_free_orbit(cam, false);
+  expect_near(silclip::camera_back(cam), bf, 1e-12);
+  EXPECT_NEAR(silclip::camera_up(cam).y, std::cos(cam.pitch), 1e-12);  // level horizon
+  // Non-finite drags are ignored in free orbit too.
+  silclip::set_free_orbit(cam, true);
+  const glm::dvec3 before = silclip::camera_back(cam);
+  silclip::orbit(cam, std::nan(""), 0.0);
+  expect_near(silclip::camera_back(cam), before, 0.0);
+}
+
+TEST(OrbitCamera, PivotLooksAtThePointFromTheSameEye) {
+  for (bool free : {false, true}) {
+    OrbitCamera cam;
+    silclip::reset_camera(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+    silclip::set_free_orbit(cam, free);
+    const glm::dvec3 eye = silclip::camera_eye(cam);
+    const glm::dvec3 p(0.7, -0.4, 0.2);
+    ASSERT_TRUE(silclip::set_pivot(cam, p));
+    expect_near(cam.target, p, 0.0);
+    expect_near(silclip::camera_eye(cam), eye, 1e-12);
+    // An orbit now turns about p: the distance to p stays.
+    silclip::orbit(cam, 0.4, -0.3);
+    EXPECT_NEAR(glm::length(silclip::camera_eye(cam) - p), glm::length(eye - p), 1e-12);
+    // p is at the centre of the picture.
+    const glm::dvec4 clip = to_clip(cam, 1.0, p);
+    EXPECT_NEAR(clip.x / clip.w, 0.0, 1e-12);
+    EXPECT_NEAR(clip.y / clip.w, 0.0, 1e-12);
+    // The eye itself or a non-finite point is refused, the camera unchanged.
+    const OrbitCamera keep = cam;
+    EXPECT_FALSE(silclip::set_pivot(cam, silclip::camera_eye(cam)));
+    EXPECT_FALSE(silclip::set_pivot(cam, {std::nan(""), 0, 0}));
+    expect_near(cam.target, keep.target, 0.0);
+    EXPECT_EQ(cam.distance, keep.distance);
+  }
+  // A pivot nearer than the zoom allows: the eye backs off to min_distance along the line.
+  OrbitCamera cam;
+  silclip::frame_bounds(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  const glm::dvec3 p = silclip::camera_eye(cam) - 1e-6 * silclip::camera_back(cam);
+  ASSERT_TRUE(silclip::set_pivot(cam, p));
+  EXPECT_DOUBLE_EQ(cam.distance, cam.min_distance);
+}
+
+TEST(OrbitCamera, AxisViewsLookAlongTheAxes) {
+  struct Case {
+    silclip::AxisView v;
+    bool opposite;
+    glm::dvec3 back;
+  };
+  const Case cases[] = {{silclip::AxisView::Front, false, {0, 0, 1}}, {silclip::AxisView::Front, true, {0, 0, -1}},
+                        {silclip::AxisView::Right, false, {1, 0, 0}}, {silclip::AxisView::Right, true, {-1, 0, 0}},
+                        {silclip::AxisView::Top, false, {0, 1, 0}},   {silclip::AxisView::Top, true, {0, -1, 0}}};
+  for (bool free : {false, true})
+    for (const Case& c : cases) {
+      OrbitCamera cam;
+      silclip::reset_camera(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+      silclip::set_free_orbit(cam, free);
+      silclip::orbit(cam, 0.3, 0.2);
+      const glm::dvec3 target = cam.target;
+      const double d = cam.distance;
+      silclip::set_axis_view(cam, c.v, c.opposite);
+      const double tol = (c.v == silclip::AxisView::Top && !free) ? 0.02 : 1e-12;  // turntable: 89 degrees
+      expect_near(silclip::camera_back(cam), c.back, tol);
+      expect_near(cam.target, target, 0.0);
+      EXPECT_EQ(cam.distance, d);
+      // Front and right views keep +Y up; the top view has -Z up (+Z from below).
+      if (c.v != silclip::AxisView::Top) expect_near(silclip::camera_up(cam), {0, 1, 0}, 1e-12);
+      else if (free) expect_near(silclip::camera_up(cam), {0, 0, c.opposite ? 1 : -1}, 1e-12);
+      expect_rigid(silclip::view_matrix(cam));
+    }
+}
+
+TEST(OrbitCamera, WheelZoomAndPanStayWithinTheModelsBounds) {
+  OrbitCamera cam;
+  silclip::frame_bounds(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  for (int i = 0; i < 1000; ++i) silclip::zoom(cam, 1.0);
+  EXPECT_DOUBLE_EQ(cam.distance, cam.min_distance);
+  for (int i = 0; i < 1000; ++i) silclip::zoom(cam, -1.0);
+  EXPECT_DOUBLE_EQ(cam.distance, cam.max_distance);
+  silclip::zoom(cam, std::numeric_limits<double>::infinity());
+  EXPECT_DOUBLE_EQ(cam.distance, cam.max_distance);
+  // A huge pan (far away, a long drag many times): the target stays within reach of the model.
+  for (int i = 0; i < 100; ++i) silclip::pan(cam, 5000, -3000, 100);
+  EXPECT_LE(glm::length(cam.target - cam.scene_center), silclip::kPanReach * cam.scene_radius * (1 + 1e-12));
+  // Looking at a small box keeps the scene's sphere and the zoom's range.
+  const double r = cam.scene_radius, lo = cam.min_distance, hi = cam.max_distance;
+  silclip::look_at_box(cam, {0.1, 0.1, 0.1}, {0.1 + 1e-9, 0.1 + 1e-9, 0.1 + 1e-9}, 1.0);
+  EXPECT_EQ(cam.scene_radius, r);
+  EXPECT_EQ(cam.min_distance, lo);
+  EXPECT_EQ(cam.max_distance, hi);
+  EXPECT_DOUBLE_EQ(cam.distance, lo);
+  expect_near(cam.target, {0.1 + 5e-10, 0.1 + 5e-10, 0.1 + 5e-10}, 1e-15);
+}
+
+TEST(OrbitCamera, PixelRayPassesThroughTheProjectedPoint) {
+  OrbitCamera cam;
+  silclip::reset_camera(cam, {-1, -2, -1}, {3, 1, 2}, 1.6);
+  silclip::set_free_orbit(cam, true);
+  silclip::orbit(cam, 0.3, 1.9);
+  const double w = 640, h = 400;
+  const glm::dvec3 p(0.4, -0.3, 0.9);
+  const glm::dvec4 clip = to_clip(cam, w / h, p);
+  const double x = (clip.x / clip.w + 1) * 0.5 * w, y = (1 - clip.y / clip.w) * 0.5 * h;
+  glm::dvec3 o, d;
+  silclip::pixel_ray(cam, w, h, x, y, &o, &d);
+  const glm::dvec3 to_p = p - o;
+  EXPECT_NEAR(glm::length(glm::cross(glm::normalize(d), to_p)), 0.0, 1e-9);
+  EXPECT_GT(glm::dot(d, to_p), 0.0);
+}
+
+TEST(ViewFlags, RoundTripReproducesTheCamera) {
+  for (bool free : {false, true}) {
+    OrbitCamera cam;
+    silclip::reset_camera(cam, {-1e3, 2e3, -1}, {-1e3 + 2, 2e3 + 1, 0.5}, 1.5);
+    silclip::set_free_orbit(cam, free);
+    silclip::orbit(cam, 0.123456789, free ? 2.2 : 0.3);
+    silclip::pan(cam, 13.25, -7.5, 480);
+    cam.fov_y = 0.61;
+    const silclip::ViewFlags f = silclip::view_flags_of(cam, 720, 480, "clipped-aa", 500);
+    const std::string s = silclip::format_view_flags(f);
+    EXPECT_EQ(s.find("--up") != std::string::npos, free) << s;
+    EXPECT_NE(s.find(" --size 720x480 --mode clipped-aa --faces 500"), std::string::npos) << s;
+    silclip::ViewFlags g;
+    std::string why;
+    ASSERT_TRUE(silclip::parse_view_flags("silclip render model.obj " + s + " -o out.png", &g, &why)) << why;
+    // %.17g: the doubles read back exactly.
+    EXPECT_EQ(g.eye, f.eye);
+    EXPECT_EQ(g.target, f.target);
+    EXPECT_EQ(g.fov_deg, f.fov_deg);
+    EXPECT_EQ(g.width, 720);
+    EXPECT_EQ(g.height, 480);
+    EXPECT_EQ(g.mode, "clipped-aa");
+    EXPECT_EQ(g.faces, 500);
+    OrbitCamera other;
+    silclip::reset_camera(other, {-1e3, 2e3, -1}, {-1e3 + 2, 2e3 + 1, 0.5}, 1.5);
+    ASSERT_TRUE(silclip::apply_view_flags(other, g, &why)) << why;
+    const double scale = 1e-12 * glm::length(f.eye);
+    expect_near(silclip::camera_eye(other), silclip::camera_eye(cam), scale);
+    expect_near(other.target, cam.target, scale);
+    expect_near(silclip::camera_up(other), silclip::camera_up(cam), 1e-12);
+    EXPECT_NEAR(other.fov_y, cam.fov_y, 1e-15);
+    EXPECT_EQ(other.free_orbit, free);
+  }
+}
+
+TEST(ViewFlags, AStringThatDoesNotParseIsRefusedWithWhy) {
+  OrbitCamera cam;
+  silclip::reset_camera(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  const struct {
+    const char* text;
+    const char* says;
+  } bad[] = {
+      {"", "needs --eye"},
+      {"--eye 1,2,3", "needs --target"},
+      {"--eye 1,2 --target 0,0,0", "--eye expects x,y,z"},
+      {"--eye 1,2,3,4 --target 0,0,0", "--eye expects x,y,z"},
+      {"--eye 1,nan,3 --target 0,0,0", "--eye expects x,y,z"},
+      {"--eye 1,1e999,3 --target 0,0,0", "--eye expects x,y,z"},
+      {"--eye 1,2,3 --target", "--target expects x,y,z"},
+      {"--eye 1,2,3 --target 0,0,0 --fov 0", "--fov expects degrees"},
+      {"--eye 1,2,3 --target 0,0,0 --fov x", "--fov expects degrees"},
+      {"--eye 1,2,3 --target 0,0,0 --size 10x10", "--size expects"},
+      {"--eye 1,2,3 --target 0,0,0 --mode shiny", "--mode is one of"},
+      {"--eye 1,2,3 --target 0,0,0 --faces 2.5", "--faces expects"},
+      {"--eye 1,2,3 --target 0,0,0 --zoom 3", "is not a view flag"},
+      {"--eye 1,2,3 --target 1,2,3", "must differ"},
+      {"--eye 0,0,3 --target 0,0,0 --up 0,0,1", "--up must not be"},
+      {"--eye 0,0,3 --target 0,0,0 --up 0,0,0", "--up must not be"},
+  };
+  for (const auto& b : bad) {
+    silclip::ViewFlags f;
+    std::string why;
+    EXPECT_FALSE(silclip::parse_view_flags(b.text, &f, &why)) << b.text;
+    EXPECT_NE(why.find(b.says), std::string::npos) << b.text << " -> " << why;
+    EXPECT_EQ(why.find('\n'), std::string::npos);
+  }
+  // Parses, but is not a view of this model: refused by apply, the camera unchanged.
+  const OrbitCamera keep = cam;
+  for (const char* text : {"--eye 1e9,0,0 --target 0,0,0", "--eye 1,0,0 --target 0.9999999,0,0",
+                           "--eye 100,0,0 --target 90,0,0"}) {
+    silclip::ViewFlags f;
+    std::string why;
+    ASSERT_TRUE(silclip::parse_view_flags(text, &f, &why)) << why;
+    EXPECT_FALSE(silclip::apply_view_flags(cam, f, &why)) << text;
+    EXPECT_FALSE(why.empty());
+    EXPECT_EQ(cam.target, keep.target);
+    EXPECT_EQ(cam.distance, keep.distance);
+  }
+  // Straight down without --up: free orbit with render's own up (+Z), not a clamped pitch.
+  silclip::ViewFlags f;
+  std::string why;
+  ASSERT_TRUE(silclip::parse_view_flags("--eye 0,3,0 --target 0,0,0 --fov 40", &f, &why)) << why;
+  ASSERT_TRUE(silclip::apply_view_flags(cam, f, &why)) << why;
+  expect_near(silclip::camera_eye(cam), {0, 3, 0}, 1e-12);
+  expect_near(silclip::camera_up(cam), {0, 0, 1}, 1e-12);
 }

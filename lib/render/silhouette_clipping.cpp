@@ -97,7 +97,8 @@ bool parse_render_mode(const std::string& name, RenderMode* m) {
 
 glm::mat4 camera_model_view(const RenderCamera& c, const glm::dvec3& origin) {
   const glm::dvec3 dir = c.target - c.eye;
-  glm::dvec3 up(0, 1, 0);
+  glm::dvec3 up = c.up;
+  if (!(glm::length(glm::cross(dir, up)) >= 1e-6 * glm::length(dir) * glm::length(up))) up = glm::dvec3(0, 1, 0);
   if (glm::length(glm::cross(dir, up)) < 1e-6 * glm::length(dir)) up = glm::dvec3(0, 0, 1);
   return glm::mat4(glm::lookAt(c.eye - origin, c.target - origin, up));
 }

@@ -36,6 +36,9 @@ bool parse_render_mode(const std::string& name, RenderMode* m);
 
 struct RenderCamera {
   glm::dvec3 eye{0, 0, 3}, target{0.0};
+  // The picture's up (towards the top edge, made orthogonal to the view): +Y unless a
+  // free-orbit camera rolled it; +Z where the view runs along it.
+  glm::dvec3 up{0, 1, 0};
   double fov_y_deg = 40.0;
   int width = 1024, height = 1024;
 };
