@@ -77,14 +77,25 @@ void upload_rgba_texture(GLuint* texture, int width, int height, const std::uint
 // The shared winding-number palette (stencil/winding_raster.h) with 0 on the panels' dark grey.
 void winding_colour(int n, std::uint8_t* rgba);
 
-// Segments over the viewport: 6 floats a segment (relative to `origin`), 4 a colour.
+// Segments over the viewport: 6 floats a segment (relative to `origin`), 4 a colour. A segment
+// is its two point()s, then its colour().
 struct Overlay {
   glm::dvec3 origin{0.0};
   std::vector<float> seg, col;
+  // Segments whose colour() is given while depth_test is true are depth-tested against the
+  // picture (with a small bias towards the eye, so those on the drawn surface show: edges of a
+  // surface, a picked face); the others are drawn on top (cones, offenders, sections: for
+  // teaching). The Viewport panel sets it before asking each panel (panel_viewport.cpp says
+  // which panels' segments lie on the surface); a panel may set it itself around its segments.
+  bool depth_test = false;
+  std::vector<std::uint8_t> tested;  // per segment: depth-tested
   void point(const glm::dvec3& world) {
     for (int k = 0; k < 3; ++k) seg.push_back(static_cast<float>(world[k] - origin[k]));
   }
-  void colour(float r, float g, float b) { col.insert(col.end(), {r, g, b, 1.0f}); }
+  void colour(float r, float g, float b) {
+    col.insert(col.end(), {r, g, b, 1.0f});
+    tested.push_back(depth_test ? 1 : 0);
+  }
   bool empty() const { return seg.empty(); }
 };
 
@@ -142,6 +153,10 @@ struct SharedView {
 
 // The camera of the viewport of width x height.
 RenderCamera view_camera(const SharedView& v, int width, int height);
+// The `silclip render` command line that reproduces the viewport's picture (the Viewport
+// panel's Copy): the model and its options, --mode, --faces, the camera (render/view_flags.h),
+// --size of the picture, -o view.png. panel_viewport.cpp.
+std::string viewport_render_command(const Session& s, const SharedView& v);
 
 class Panel {
  public:

@@ -1,13 +1,35 @@
 // silclip — the Viewport panel: the model through silhouette clipping (or any reference mode)
-// under the orbit camera. Left drag orbits, right or middle drag pans, the wheel zooms; the
-// picture is rendered by render_gl() into a texture at the panel's size, with every panel's
-// overlay (Panel::overlay) drawn over it. Owns the picture; the camera, the mode and the frame's
-// statistics are shared (SharedView).
+// under the orbit camera, with every panel's overlay (Panel::overlay) drawn over it; the picture
+// is rendered by render_gl() into a texture at the panel's size. Owns the picture, the pick and
+// the view field; the camera, the mode and the frame's statistics are shared (SharedView).
+//
+// Mouse and keys (docs/ui.md, "The viewport: mouse and keys"): left drag orbits (turntable, or
+// free orbit after T), right or middle drag pans, the wheel zooms (bounded by the camera's
+// range), a click picks the surface point under the mouse (read-out; the forest node holding
+// its edge is selected), a double-click sets the orbit pivot there, F frames the model (or the
+// pick), R or Home resets the view, 1 / 3 / 7 the front / right / top views (Ctrl: back / left /
+// bottom), Escape clears the pick. Keys act only while no text field edits and the mouse is
+// over the picture or no widget is active.
+//
+// Picking: a ray from the eye through the pixel against the original and the current hull
+// (geom/surface_pick.h, each over a copy of its mesh built by a background job once per model
+// or hull level), the surface visible in the current mode kept: the original in original,
+// stencil and contours modes and in the convex-hull fallback; the hull in coarse mode; in the
+// clipped modes the hull where the ray meets the original (inside its silhouette), nothing
+// elsewhere. The hover read-out is the same pick at most 20 times a second while the mouse
+// moves; an idle frame picks nothing.
+#include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
+#include "background_job.h"
+#include "geom/surface_pick.h"
 #include "panel.h"
+#include "render/view_flags.h"
+#include "silhouette/forest_edge_owner.h"
 #include "ui/backend_gl3.h"
 #include "ui/combo.h"
 #include "ui/layout.h"
@@ -16,30 +38,43 @@
 namespace silclip {
 namespace {
 
+// Panels whose overlay segments lie on the drawn surface: depth-tested against the picture
+// (Overlay::depth_test). The hull's edges are on the hull (drawn in the coarse and clipped
+// modes) or outside the original (drawn in original mode): depth-tested, they show the front
+// edges, not a blob of every edge. Cones, offenders and sections stay on top, as taught.
+bool overlay_on_surface(const Panel& p) {
+  const std::string n = p.name();
+  return n == "Hull" || n == "Viewport";
+}
+
+// What a pick found.
+struct Pick {
+  bool valid = false;      // a ray was cast (the model was ready)
+  bool hit = false;        // it met the visible surface
+  bool on_hull = false;    // the visible surface was the hull (else the original)
+  int hull_key = INT_MIN;  // the hull level it was made on
+  std::uint32_t face = 0;
+  glm::dvec3 point{0.0};
+  FaceFeatures features;
+  bool other_known = false;    // the other surface's index was ready
+  double other_distance = 0;   // to the other surface
+  glm::dvec3 other_point{0.0};
+  long long node = -1;         // the forest node holding the original's nearest edge
+  std::uint32_t node_edge[2] = {0, 0};
+  std::string text;            // the read-out
+};
+
+struct OriginalIndex {
+  std::unique_ptr<SurfacePicker> picker;
+  ForestEdgeOwner owner;
+};
+
 class ViewportPanel final : public Panel {
  public:
   const char* name() const override { return "Viewport"; }
 
   void ui(ui::Context& ctx, Session& s, SharedView& v) override {
-    static const char* const kModes[] = {"original", "coarse", "clipped", "clipped-aa", "stencil", "contours"};
-    int mode = static_cast<int>(v.mode);
-    if (ui::combo(ctx, "mode", &mode, kModes, 6)) v.mode = static_cast<RenderMode>(mode);
-    ui::same_line(ctx);
-    if (ui::button(ctx, "Frame")) v.framed = false;
-    char buf[200];
-    bool painted = false;  // a panel makes the picture (the Nesting panel's X-ray or gap map)
-    if (v.panels)
-      for (const std::unique_ptr<Panel>& p : *v.panels) painted = painted || p->draws_viewport(s, v);
-    if (s.ready() && painted) {
-      ui::text(ctx, "the Nesting panel's X-ray or gap map (the mode is back once it is off)");
-    } else if (s.ready()) {
-      const FrameStats& st = v.stats;
-      std::snprintf(buf, sizeof buf, "%s%zu silhouette edges, %zu contours, %zu loops, %zu fan triangles",
-                    st.fallback ? "eye inside the convex hull: the original is drawn. " : "", st.silhouette_edges,
-                    st.contours, st.loops, st.fan_triangles);
-      ui::text(ctx, buf);
-    }
-
+    controls(ctx, s, v);
     ui::WindowState& w = *ctx.current_window();
     const float top = w.cursor_y;
     const ui::Rect area{w.content_rect.x0, top, w.content_rect.x1, std::max(top + 1.0f, w.content_rect.y1)};
@@ -52,36 +87,31 @@ class ViewportPanel final : public Panel {
       ww.draw_list.add_text(ctx.font(), {r.x0 + 10.0f, r.y0 + 10.0f}, ctx.metrics().text_disabled, status);
       return;
     }
+    const double aspect = r.height() > 0 ? r.width() / r.height() : 1.0;
     if (!v.framed) {
-      const auto& c = s.scene().silhouette_mesh.centre;
-      const double rad = s.scene().silhouette_mesh.radius;
-      const glm::dvec3 centre(c[0], c[1], c[2]);
-      v.orbit.yaw = kDefaultYaw, v.orbit.pitch = kDefaultPitch;
-      frame_bounds(v.orbit, centre - glm::dvec3(rad * 0.62), centre + glm::dvec3(rad * 0.62),
-                   r.height() > 0 ? r.width() / r.height() : 1.0);
+      reset_view(s, v, aspect);
       v.framed = true;
     }
+    if (!pending_view_.empty()) {  // --set Viewport.view=...: once the model's range is known
+      restore_view(v, pending_view_);
+      pending_view_.clear();
+    }
+    poll_indexes(s);
 
     // Mouse: an item over the picture owns presses on it.
     const ui::Id id = ctx.get_id("##viewport");
     ctx.log_item("viewport", r);
     const ui::ItemInteraction it = ctx.interact(id, r);
-    const ui::Vec2 d = ctx.mouse_delta();
-    if (it.held && !(d == ui::Vec2{})) orbit(v.orbit, -0.008 * d.x, 0.008 * d.y);
     const bool over = ctx.is_current_window_hovered() && r.contains(ctx.mouse_pos());
     v.viewport_mouse_x = over ? ctx.mouse_pos().x - r.x0 : -1.0f;
     v.viewport_mouse_y = over ? ctx.mouse_pos().y - r.y0 : -1.0f;
+    camera_mouse(ctx, v, r, it, over);
     if (v.frame_box) {  // a panel asked to look at a box (a violation clicked)
-      frame_bounds(v.orbit, v.frame_lo, v.frame_hi, r.height() > 0 ? r.width() / r.height() : 1.0);
+      look_at_box(v.orbit, v.frame_lo, v.frame_hi, aspect);
       v.frame_box = false;
     }
-    if (over && (ctx.mouse_down(ui::kMouseRight) || ctx.mouse_down(ui::kMouseMiddle)) && !(d == ui::Vec2{}))
-      pan(v.orbit, d.x, d.y, r.height());
-    if (over && ctx.wheel_available() && ctx.input.wheel.y != 0.0f) {
-      zoom(v.orbit, ctx.input.wheel.y);
-      ctx.consume_wheel();
-    }
-    if (it.held) ctx.cursor = ui::Cursor::ResizeAll;
+    if (ctx.shortcuts_available() && (over || ctx.active_id() == 0)) camera_keys(ctx, s, v, aspect);
+    pick_mouse(ctx, s, v, r, it, over);
 
     // The texture's rows are bottom first: flip v.
     if (picture_.texture != 0)
@@ -130,29 +160,451 @@ class ViewportPanel final : public Panel {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
 
+  // The pick's marks: its face (yellow), the nearest edge (magenta), a cross at the point, and
+  // the segment to the other surface's nearest point (white); the hovered face in grey-blue.
+  void overlay(Session& s, SharedView& /*v*/, Overlay& o) override {
+    if (!s.ready()) return;
+    const double size = 0.02 * s.scene().silhouette_mesh.radius;
+    auto face_outline = [&](const Pick& p, float r, float g, float b) {
+      const SurfacePicker* sp = p.on_hull ? hull_.get() : (original_ ? original_->picker.get() : nullptr);
+      if (!sp || std::size_t{p.face} >= sp->face_count()) return;
+      const std::uint32_t* t = &sp->triangles()[3 * std::size_t{p.face}];
+      for (int k = 0; k < 3; ++k) {
+        o.point(vertex(*sp, t[k]));
+        o.point(vertex(*sp, t[(k + 1) % 3]));
+        o.colour(r, g, b);
+      }
+    };
+    if (hover_.hit && current(s, hover_) && !(pick_.hit && hover_.face == pick_.face && hover_.on_hull == pick_.on_hull))
+      face_outline(hover_, 0.55f, 0.7f, 0.95f);
+    if (!pick_.hit || !current(s, pick_)) return;
+    face_outline(pick_, 1.0f, 0.9f, 0.2f);
+    const SurfacePicker* sp = pick_.on_hull ? hull_.get() : original_->picker.get();
+    if (sp) {
+      o.point(vertex(*sp, pick_.features.edge[0]));
+      o.point(vertex(*sp, pick_.features.edge[1]));
+      o.colour(1.0f, 0.3f, 0.9f);
+    }
+    const glm::dvec3 axes[3] = {{size, 0, 0}, {0, size, 0}, {0, 0, size}};
+    for (const glm::dvec3& a : axes) {
+      o.point(pick_.point - a);
+      o.point(pick_.point + a);
+      o.colour(1.0f, 1.0f, 1.0f);
+    }
+    if (pick_.other_known && pick_.other_distance > 0) {
+      const bool was = o.depth_test;
+      o.depth_test = false;  // often inside the drawn surface (the original under the hull)
+      o.point(pick_.point);
+      o.point(pick_.other_point);
+      o.colour(1.0f, 1.0f, 1.0f);
+      o.depth_test = was;
+    }
+  }
+
   void release_gl() override { destroy_view_texture(picture_); }
 
+  void model_replaced() override {
+    // The jobs read copies only; cancelled, their results are dropped.
+    original_job_.cancel();
+    hull_job_.cancel();
+    original_.reset();
+    hull_.reset();
+    hull_key_ = hull_job_key_ = INT_MIN;
+    original_started_ = false;
+    pick_ = hover_ = Pick{};
+  }
+
+  void load_options(const PanelOptions& in) override {
+    // view: a view string (render/view_flags.h) put on the camera once the model is ready
+    // (`silclip view --set Viewport.view=...`); not saved, the camera is not part of the layout.
+    if (const std::string* view = find_option(in, "view")) pending_view_ = *view;
+  }
+
  private:
-  // Everything the panels draw over the viewport, in one draw (depth test off: on top, for
-  // teaching).
+  static glm::dvec3 vertex(const SurfacePicker& sp, std::uint32_t i) {
+    const double* p = &sp.positions()[3 * std::size_t{i}];
+    return {p[0], p[1], p[2]};
+  }
+  bool current(const Session& s, const Pick& p) const { return !p.on_hull || p.hull_key == hull_key_of(s); }
+  static int hull_key_of(const Session& s) { return s.view_key(); }
+
+  // ---- the controls above the picture ---------------------------------------------------------
+
+  void controls(ui::Context& ctx, Session& s, SharedView& v) {
+    static const char* const kModes[] = {"original", "coarse", "clipped", "clipped-aa", "stencil", "contours"};
+    int mode = static_cast<int>(v.mode);
+    if (ui::combo(ctx, "mode", &mode, kModes, 6)) v.mode = static_cast<RenderMode>(mode);
+    const double aspect = v.viewport_h > 0 ? static_cast<double>(v.viewport_w) / v.viewport_h : 1.0;
+    if (ui::button(ctx, "Frame (F)") && s.ready()) frame(s, v, aspect);
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Reset (R)") && s.ready()) reset_view(s, v, aspect);
+    ui::same_line(ctx);
+    if (ui::button(ctx, v.orbit.free_orbit ? "Free orbit (T)##orbit" : "Turntable (T)##orbit"))
+      set_free_orbit(v.orbit, !v.orbit.free_orbit);
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Copy view") && s.ready()) {
+      const std::string cmd = viewport_render_command(s, v);
+      if (ctx.set_clipboard_text) ctx.set_clipboard_text(cmd);
+      view_message_ = ctx.set_clipboard_text ? "copied: " + cmd : "no clipboard here: " + cmd;
+      if (v.mode != RenderMode::Original && (s.current_inner() || s.external() >= 0))
+        view_message_ += " (render draws the outer hull of that many faces; this view shows " +
+                         std::string(s.external() >= 0 ? "an external" : "an inner") + " hull)";
+      view_refused_ = false;
+    }
+    char buf[400];
+    bool painted = false;  // a panel makes the picture (the Nesting panel's X-ray or gap map)
+    if (v.panels)
+      for (const std::unique_ptr<Panel>& p : *v.panels) painted = painted || p->draws_viewport(s, v);
+    if (s.ready() && painted) {
+      ui::text(ctx, "the Nesting panel's X-ray or gap map (the mode is back once it is off)");
+    } else if (s.ready()) {
+      const FrameStats& st = v.stats;
+      if (st.fallback)
+        ui::text(ctx,
+                 "The eye is inside the original's convex hull: the fans would wrap the eye, and silhouette "
+                 "clipping needs the eye outside the convex hull (paper section 6), so the original is drawn, "
+                 "tinted red. Zoom out or press F.");
+      std::snprintf(buf, sizeof buf, "%zu silhouette edges, %zu contours, %zu loops, %zu fan triangles",
+                    st.silhouette_edges, st.contours, st.loops, st.fan_triangles);
+      ui::text(ctx, buf);
+    }
+    if (!s.ready()) return;
+    // The camera, as render's flags say it (short here; Copy gives every digit).
+    const glm::dvec3 e = camera_eye(v.orbit), t = v.orbit.target;
+    std::snprintf(buf, sizeof buf, "eye %.5g,%.5g,%.5g  target %.5g,%.5g,%.5g  fov %.4g  %dx%d  %s", e.x, e.y, e.z,
+                  t.x, t.y, t.z, v.orbit.fov_y / kRadiansPerDegree, v.viewport_w, v.viewport_h,
+                  v.orbit.free_orbit ? "free orbit" : "turntable");
+    ui::text_disabled(ctx, buf);
+    // The view field: paste a copied view (or the flags alone) and press Enter.
+    if (ui::input_text(ctx, "view", &view_text_) && !view_text_.empty()) restore_view(v, view_text_);
+    if (!view_message_.empty()) {
+      const std::string line = (view_refused_ ? "view refused: " : "") + view_message_;
+      ui::text(ctx, line);
+      ctx.log_item("view-message: " + line, ctx.current_window()->last_item);
+    }
+    // The pick's read-out (and the hover's, when it differs).
+    const std::string pick_line = pick_.valid ? pick_.text : "click the picture to pick a point (double-click: orbit about it)";
+    ui::text(ctx, pick_line);
+    ctx.log_item("pick: " + pick_line, ctx.current_window()->last_item);
+    if (hover_.valid && hover_.hit) {
+      std::snprintf(buf, sizeof buf, "under the mouse: %s face %u", hover_.on_hull ? "hull" : "original", hover_.face);
+      ui::text_disabled(ctx, buf);
+    }
+  }
+
+  // Puts a view string on the camera, or says why not.
+  void restore_view(SharedView& v, const std::string& text) {
+    ViewFlags f;
+    std::string why;
+    if (!parse_view_flags(text, &f, &why) || !apply_view_flags(v.orbit, f, &why)) {
+      view_message_ = why;
+      view_refused_ = true;
+      return;
+    }
+    RenderMode m;
+    if (!f.mode.empty() && parse_render_mode(f.mode, &m)) v.mode = m;
+    view_message_ = "view restored";
+    if (f.width > 0 && (f.width != v.viewport_w || f.height != v.viewport_h))
+      view_message_ += " (it was " + std::to_string(f.width) + "x" + std::to_string(f.height) +
+                       "; the picture keeps the panel's size)";
+    view_refused_ = false;
+  }
+
+  // ---- the camera ----------------------------------------------------------------------------
+
+  static void model_box(const Session& s, glm::dvec3* lo, glm::dvec3* hi) {
+    const auto& c = s.scene().silhouette_mesh.centre;
+    const double rad = s.scene().silhouette_mesh.radius;
+    const glm::dvec3 centre(c[0], c[1], c[2]);
+    *lo = centre - glm::dvec3(rad * 0.62);
+    *hi = centre + glm::dvec3(rad * 0.62);
+  }
+  static void reset_view(const Session& s, SharedView& v, double aspect) {
+    glm::dvec3 lo, hi;
+    model_box(s, &lo, &hi);
+    reset_camera(v.orbit, lo, hi, aspect);
+  }
+  // F: the pick (a box about its point, a tenth of the model's radius), else the whole model
+  // from the current direction.
+  void frame(const Session& s, SharedView& v, double aspect) {
+    if (pick_.hit && current(s, pick_)) {
+      const glm::dvec3 half(0.1 * v.orbit.scene_radius);
+      look_at_box(v.orbit, pick_.point - half, pick_.point + half, aspect);
+      return;
+    }
+    glm::dvec3 lo, hi;
+    model_box(s, &lo, &hi);
+    frame_bounds(v.orbit, lo, hi, aspect);
+  }
+
+  void camera_mouse(ui::Context& ctx, SharedView& v, const ui::Rect& r, const ui::ItemInteraction& it, bool over) {
+    const ui::Vec2 d = ctx.mouse_delta();
+    if (it.pressed) press_ = ctx.mouse_pos(), dragged_ = false;
+    if (it.held && !(d == ui::Vec2{})) {
+      const ui::Vec2 m = ctx.mouse_pos();
+      if (std::abs(m.x - press_.x) + std::abs(m.y - press_.y) > 3.0f) dragged_ = true;
+      orbit(v.orbit, -0.008 * d.x, 0.008 * d.y);
+    }
+    if (over && (ctx.mouse_down(ui::kMouseRight) || ctx.mouse_down(ui::kMouseMiddle)) && !(d == ui::Vec2{}))
+      pan(v.orbit, d.x, d.y, r.height());
+    if (over && ctx.wheel_available() && ctx.input.wheel.y != 0.0f) {
+      zoom(v.orbit, ctx.input.wheel.y);
+      ctx.consume_wheel();
+    }
+    if (it.held && dragged_) ctx.cursor = ui::Cursor::ResizeAll;
+  }
+
+  void camera_keys(ui::Context& ctx, const Session& s, SharedView& v, double aspect) {
+    const bool ctrl = ctx.input.ctrl;
+    if (ctx.key_pressed(ui::Key::F) && !ctrl) frame(s, v, aspect);
+    if ((ctx.key_pressed(ui::Key::R) && !ctrl) || ctx.key_pressed(ui::Key::Home)) reset_view(s, v, aspect);
+    if (ctx.key_pressed(ui::Key::T) && !ctrl) set_free_orbit(v.orbit, !v.orbit.free_orbit);
+    if (ctx.key_pressed(ui::Key::Digit1)) set_axis_view(v.orbit, AxisView::Front, ctrl);
+    if (ctx.key_pressed(ui::Key::Digit3)) set_axis_view(v.orbit, AxisView::Right, ctrl);
+    if (ctx.key_pressed(ui::Key::Digit7)) set_axis_view(v.orbit, AxisView::Top, ctrl);
+    if (ctx.key_pressed(ui::Key::Escape) && pick_.valid) {
+      if (pick_.node >= 0 && v.selected_node == pick_.node) v.selected_node = -1;
+      pick_ = Pick{};
+    }
+  }
+
+  // ---- picking -------------------------------------------------------------------------------
+
+  // Starts the indexes' builds (the original once per model, the hull once per level) and
+  // takes their results.
+  void poll_indexes(Session& s) {
+    if (original_job_.poll() == BackgroundJob<OriginalIndex>::Outcome::Done)
+      original_ = original_job_.take_result();
+    if (!original_started_ && !original_job_.running()) {
+      original_started_ = true;
+      auto pos = std::make_shared<std::vector<double>>(s.original().positions);
+      auto tri = std::make_shared<std::vector<std::uint32_t>>(s.original().triangles);
+      auto forest = std::make_shared<FlatForest>(s.scene().forest);
+      original_job_.start([pos, tri, forest](const CancelFlag& cancel, JobProgress& progress) {
+        progress.set(0.0, "picking index");
+        OriginalIndex ix;
+        ix.picker = std::make_unique<SurfacePicker>(std::move(*pos), std::move(*tri), 0, &cancel);
+        throw_if_cancelled(&cancel);
+        ix.owner = ForestEdgeOwner(*forest);
+        return ix;
+      });
+    }
+    if (hull_job_.poll() == BackgroundJob<SurfacePicker>::Outcome::Done) {
+      hull_ = hull_job_.take_result();
+      hull_key_ = hull_job_key_;
+    }
+    const int key = hull_key_of(s);
+    if (key != hull_key_ && !hull_job_.running()) {
+      if (hull_key_ != INT_MIN) hull_.reset();
+      hull_key_ = INT_MIN;
+      hull_job_key_ = key;
+      auto pos = std::make_shared<std::vector<double>>(s.coarse().positions);
+      auto tri = std::make_shared<std::vector<std::uint32_t>>(s.coarse().triangles);
+      hull_job_.start([pos, tri](const CancelFlag& cancel, JobProgress&) {
+        return SurfacePicker(std::move(*pos), std::move(*tri), 0, &cancel);
+      });
+    } else if (key != hull_job_key_ && hull_job_.running()) {
+      hull_job_.cancel();  // a level built meanwhile: this one is no longer wanted
+    }
+  }
+
+  void pick_mouse(ui::Context& ctx, const Session& s, SharedView& v, const ui::Rect& r,
+                  const ui::ItemInteraction& it, bool over) {
+    const double now = ctx.input.time;
+    const double x = ctx.mouse_pos().x - r.x0, y = ctx.mouse_pos().y - r.y0;
+    if (it.clicked && !dragged_) {
+      const bool twice = now - last_click_time_ < 0.4 && std::abs(ctx.mouse_pos().x - last_click_.x) < 6.0f &&
+                         std::abs(ctx.mouse_pos().y - last_click_.y) < 6.0f;
+      pick_ = pick_at(s, v, r, x, y);
+      if (pick_.hit && pick_.node >= 0) v.selected_node = static_cast<int>(pick_.node);
+      if (twice && pick_.hit) {
+        set_pivot(v.orbit, pick_.point);
+        pick_.text += "; orbit pivot set here";
+      }
+      last_click_time_ = twice ? -1.0 : now;
+      last_click_ = ctx.mouse_pos();
+    }
+    // Hover: while the mouse moves over the picture and nothing is dragged, 20 times a second.
+    const bool moved = !(ctx.mouse_delta() == ui::Vec2{});
+    if (over && moved && !it.held && now - last_hover_time_ >= 0.05) {
+      hover_ = pick_at(s, v, r, x, y);
+      last_hover_time_ = now;
+    } else if (!over) {
+      hover_ = Pick{};
+    }
+  }
+
+  Pick pick_at(const Session& s, const SharedView& v, const ui::Rect& r, double x, double y) const {
+    Pick p;
+    p.valid = true;
+    if (!original_) {
+      p.text = "pick: the picking index is still being built";
+      return p;
+    }
+    glm::dvec3 o, d;
+    pixel_ray(v.orbit, r.width(), r.height(), x, y, &o, &d);
+    const double od[3] = {o.x, o.y, o.z}, dd[3] = {d.x, d.y, d.z};
+    const SurfaceHit ho = original_->picker->cast(od, dd);
+    const bool hull_ready = hull_ && hull_key_ == hull_key_of(s);
+    const SurfaceHit hh = hull_ready ? hull_->cast(od, dd) : SurfaceHit{};
+    bool painted = false;
+    if (v.panels)
+      for (const std::unique_ptr<Panel>& q : *v.panels) painted = painted || q->draws_viewport(s, v);
+    // The surface the picture shows at this pixel.
+    const RenderMode m = v.mode;
+    const bool original_shown = painted || v.stats.fallback || m == RenderMode::Original || m == RenderMode::Stencil ||
+                                m == RenderMode::Contours;
+    SurfaceHit hit;
+    if (original_shown) {
+      hit = ho;
+    } else if (m == RenderMode::Coarse) {
+      hit = hh, p.on_hull = true;
+    } else {  // clipped: the hull, inside the original's silhouette
+      if (ho.hit()) hit = hh, p.on_hull = true;
+    }
+    p.hull_key = hull_key_of(s);
+    if (!hit.hit()) {
+      p.text = !original_shown && !hull_ready ? "pick: the hull's picking index is still being built"
+                                             : "pick: nothing here (the background)";
+      return p;
+    }
+    p.hit = true;
+    p.face = hit.face;
+    p.point = {hit.point[0], hit.point[1], hit.point[2]};
+    const SurfacePicker& own = p.on_hull ? *hull_ : *original_->picker;
+    p.features = own.features(hit.face, hit.point);
+    // The other surface: its distance; the original's nearest edge: the forest node.
+    std::uint32_t orig_face = hit.face;
+    glm::dvec3 orig_point = p.point;
+    if (p.on_hull) {
+      double q[3];
+      p.other_distance = original_->picker->distance(hit.point, q, &orig_face);
+      p.other_point = {q[0], q[1], q[2]};
+      p.other_known = std::isfinite(p.other_distance);
+      orig_point = p.other_point;
+    } else if (hull_ready && !s.showing_original()) {
+      double q[3];
+      p.other_distance = hull_->distance(hit.point, q);
+      p.other_point = {q[0], q[1], q[2]};
+      p.other_known = std::isfinite(p.other_distance);
+    }
+    const double op[3] = {orig_point.x, orig_point.y, orig_point.z};
+    const FaceFeatures of = p.on_hull ? original_->picker->features(orig_face, op) : p.features;
+    p.node = original_->owner.node_of(of.edge[0], of.edge[1]);
+    p.node_edge[0] = of.edge[0], p.node_edge[1] = of.edge[1];
+    char buf[600];
+    const double radius = s.scene().silhouette_mesh.radius;
+    std::string other;
+    if (p.other_known) {
+      char o2[160];
+      std::snprintf(o2, sizeof o2, "; %.4g to the %s (%.3g%% of the radius)", p.other_distance,
+                    p.on_hull ? "original" : "hull", 100.0 * p.other_distance / std::max(radius, 1e-300));
+      other = o2;
+    } else if (!p.on_hull && s.showing_original()) {
+      other = "; the hull level is the original itself";
+    }
+    std::string node;
+    if (p.node >= 0)
+      node = "; forest node " + std::to_string(p.node) + " holds edge " + std::to_string(p.node_edge[0]) + "-" +
+             std::to_string(p.node_edge[1]) + (p.on_hull ? " (the original's nearest)" : "");
+    std::snprintf(buf, sizeof buf, "pick: %s face %u at %.5g,%.5g,%.5g; nearest vertex %u, edge %u-%u%s%s",
+                  p.on_hull ? "hull" : "original", p.face, p.point.x, p.point.y, p.point.z, p.features.vertex,
+                  p.features.edge[0], p.features.edge[1], other.c_str(), node.c_str());
+    p.text = buf;
+    return p;
+  }
+
+  // ---- overlays ------------------------------------------------------------------------------
+
+  // Everything the panels draw over the viewport: the segments on the surface depth-tested
+  // against the picture (moved towards the eye by 0.3% of the model's radius along their eye
+  // rays, which leaves their image unchanged and keeps those on the drawn surface in front of
+  // it), the others in a second draw on top.
   static void draw_overlays(Session& s, SharedView& v, const RenderCamera& cam) {
     SilhouetteClippingScene& sc = s.scene();
     Overlay o;
     o.origin = sc.original_buffers.origin;
     if (v.panels)
-      for (const std::unique_ptr<Panel>& p : *v.panels) p->overlay(s, v, o);
+      for (const std::unique_ptr<Panel>& p : *v.panels) {
+        o.depth_test = overlay_on_surface(*p);
+        p->overlay(s, v, o);
+      }
     if (o.empty()) return;
-    upload_segments(sc.lines, o.seg.data(), o.seg.size() / 6, o.col.data());
+    const std::size_t n = o.seg.size() / 6;
+    if (o.tested.size() != n || o.col.size() != 4 * n) o.tested.assign(n, 0);  // a panel broke the pattern
     const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
     const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, o.origin);
-    draw_segments(sc.lines, mvp, cam.width, cam.height, 1.0f, LineBlend::Over);
+    const glm::dvec3 eye = cam.eye - o.origin;
+    const double bias = 0.003 * sc.silhouette_mesh.radius;
+    for (int pass = 1; pass >= 0; --pass) {
+      std::vector<float> seg, col;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (o.tested[i] != pass) continue;
+        for (int e = 0; e < 2; ++e) {
+          glm::dvec3 q(o.seg[6 * i + 3 * e], o.seg[6 * i + 3 * e + 1], o.seg[6 * i + 3 * e + 2]);
+          if (pass == 1) {
+            const glm::dvec3 to_eye = eye - q;
+            const double len = glm::length(to_eye);
+            if (len > 0) q += to_eye * (std::min(bias, 0.5 * len) / len);
+          }
+          seg.insert(seg.end(), {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)});
+        }
+        col.insert(col.end(), o.col.begin() + 4 * static_cast<std::ptrdiff_t>(i),
+                   o.col.begin() + 4 * static_cast<std::ptrdiff_t>(i) + 4);
+      }
+      if (seg.empty()) continue;
+      upload_segments(sc.lines, seg.data(), seg.size() / 6, col.data());
+      draw_segments(sc.lines, mvp, cam.width, cam.height, 1.0f, LineBlend::Over, 0, pass == 1);
+    }
   }
 
   ViewTexture picture_;
+
+  // The view field and what the last Copy or restore said.
+  std::string view_text_, view_message_, pending_view_;
+  bool view_refused_ = false;
+
+  // The mouse: the press that may become a click, and the last click (double-click).
+  ui::Vec2 press_{}, last_click_{-1e9f, -1e9f};
+  bool dragged_ = false;
+  double last_click_time_ = -1.0, last_hover_time_ = -1.0;
+
+  // The picking indexes (background builds of copies) and the picks.
+  BackgroundJob<OriginalIndex> original_job_;
+  BackgroundJob<SurfacePicker> hull_job_;
+  std::unique_ptr<OriginalIndex> original_;
+  std::unique_ptr<SurfacePicker> hull_;
+  bool original_started_ = false;
+  int hull_key_ = INT_MIN, hull_job_key_ = INT_MIN;
+  Pick pick_, hover_;
 };
 
 }  // namespace
 
 std::unique_ptr<Panel> make_viewport_panel() { return std::make_unique<ViewportPanel>(); }
+
+std::string viewport_render_command(const Session& s, const SharedView& v) {
+  const SessionOptions& so = s.options();
+  std::string model = so.model;
+  if (model.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_./:=+,@%-") !=
+      std::string::npos) {  // quoted for a POSIX shell (builtin:sphere?level=3 has a glob character)
+    std::string q = "'";
+    for (char c : model) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    model = q + "'";
+  }
+  std::string cmd = "silclip render " + model;
+  if (so.close_holes) cmd += " --close-holes";
+  if (so.split_vertices) cmd += " --split-vertices";
+  const bool original = v.mode == RenderMode::Original;
+  const long long faces = original ? -1 : static_cast<long long>(s.coarse().face_count());
+  cmd += " " + format_view_flags(view_flags_of(v.orbit, v.viewport_w, v.viewport_h, render_mode_name(v.mode), faces));
+  // render bakes the normal map unless told not to: say so when the viewport draws without it.
+  const bool shades_hull = v.mode == RenderMode::Coarse || v.mode == RenderMode::Clipped || v.mode == RenderMode::ClippedAA;
+  if (shades_hull && (!s.use_normal_map || s.bake() == nullptr)) cmd += " --vertex-normals";
+  if (shades_hull && s.use_normal_map && s.bake() != nullptr && so.bake_texels != 512)
+    cmd += " --texels " + std::to_string(so.bake_texels);
+  cmd += " -o view.png";
+  return cmd;
+}
 
 }  // namespace silclip

@@ -78,7 +78,7 @@ void upload_segments(SilhouetteLinesPass& p, const float* segments, std::size_t 
 }
 
 void draw_segments(const SilhouetteLinesPass& p, const glm::mat4& mvp, int width, int height, float half_width_px,
-                   LineBlend blend, GLuint mask_texture) {
+                   LineBlend blend, GLuint mask_texture, bool depth_test) {
   glUseProgram(p.program);
   glUniformMatrix4fv(p.u_mvp, 1, GL_FALSE, glm::value_ptr(mvp));
   glUniform2f(p.u_viewport, static_cast<float>(width), static_cast<float>(height));
@@ -86,7 +86,14 @@ void draw_segments(const SilhouetteLinesPass& p, const glm::mat4& mvp, int width
   glUniform1i(p.u_mask, 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, mask_texture);
-  glDisable(GL_DEPTH_TEST);
+  GLint depth_func = GL_LESS;
+  if (depth_test) {
+    glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+  }
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
@@ -116,6 +123,10 @@ void draw_segments(const SilhouetteLinesPass& p, const glm::mat4& mvp, int width
   glBindTexture(GL_TEXTURE_2D, 0);
   glBlendEquation(GL_FUNC_ADD);
   glDisable(GL_BLEND);
+  if (depth_test) {
+    glDisable(GL_DEPTH_TEST);
+    glDepthFunc(static_cast<GLenum>(depth_func));
+  }
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   glUseProgram(0);

@@ -27,10 +27,11 @@ enum class LineBlend {
   SilhouetteOutside,  // the AA pass, pixels outside the silhouette: alpha = max(alpha, coverage)
   SilhouetteInside,   // the AA pass, pixels inside: alpha = min(alpha, coverage)
 };
-// Depth test off. The Silhouette* modes read `mask_texture` (R8, 1 where the stencil is
-// non-zero, same size as the target) to tell the interior side of each edge. Leaves blending
-// off and the colour mask all on.
+// Depth test off (depth_test: on, GL_LEQUAL against the bound target's depth, no depth write).
+// The Silhouette* modes read `mask_texture` (R8, 1 where the stencil is non-zero, same size as
+// the target) to tell the interior side of each edge. Leaves blending off, the depth test off
+// and the colour mask all on.
 void draw_segments(const SilhouetteLinesPass& p, const glm::mat4& mvp, int width, int height, float half_width_px,
-                   LineBlend blend, GLuint mask_texture = 0);
+                   LineBlend blend, GLuint mask_texture = 0, bool depth_test = false);
 
 }  // namespace silclip

@@ -8,7 +8,8 @@
 // doubles. --up is written only in free orbit (the turntable's up is the one render derives
 // from +Y). Parsing also takes the whole command line a person may paste — `silclip`,
 // `render`, the model (a word not starting with '-'), `-o FILE`, `--output FILE`, `--json` and
-// `--vertex-normals` are skipped — and refuses anything else with one line that says why.
+// `--vertex-normals`, `--close-holes`, `--split-vertices`, `--texture F`, `--texels T`,
+// `--max-loop L`, `--frames K` are skipped — and refuses anything else with one line that says why.
 #pragma once
 #include <cerrno>
 #include <cmath>
@@ -136,8 +137,9 @@ inline bool parse_view_flags(const std::string& text, ViewFlags* out, std::strin
         return fail("--faces expects a whole number of at least 4, got '" + v + "'");
       f.faces = static_cast<long long>(n);
       ++i;
-    } else if (t == "-o" || t == "--output") {
-      ++i;  // the picture's file: not part of the view
+    } else if (t == "-o" || t == "--output" || t == "--texture" || t == "--texels" || t == "--max-loop" ||
+               t == "--frames") {
+      ++i;  // render's other options and their values: not part of the view
     } else if (t == "--json" || t == "--vertex-normals" || t == "--close-holes" || t == "--split-vertices") {
     } else if (t.rfind("-", 0) == 0) {
       return fail("'" + t + "' is not a view flag (--eye, --target, --fov, --up, --size, --mode, --faces)");
