@@ -61,7 +61,8 @@ struct Pick {
   glm::dvec3 other_point{0.0};
   long long node = -1;         // the forest node holding the original's nearest edge
   std::uint32_t node_edge[2] = {0, 0};
-  std::string text;            // the read-out
+  std::string text;            // the read-out's first line (all of it when nothing was hit)
+  std::string text2;           // its second line: the other surface, the forest node
 };
 
 struct OriginalIndex {
@@ -112,6 +113,12 @@ class ViewportPanel final : public Panel {
     }
     if (ctx.shortcuts_available() && (over || ctx.active_id() == 0)) camera_keys(ctx, s, v, aspect);
     pick_mouse(ctx, s, v, r, it, over);
+    if (ctx.item_log_enabled) {  // for scripted input (tests/viewer_mouse.py): every digit
+      const std::string flags = format_view_flags(view_flags_of(v.orbit, v.viewport_w, v.viewport_h));
+      ctx.log_item("camera: " + flags + (v.orbit.free_orbit ? " free 1" : " free 0") + " node " +
+                       std::to_string(v.selected_node),
+                   camera_row_);
+    }
 
     // The texture's rows are bottom first: flip v.
     if (picture_.texture != 0)
@@ -160,8 +167,9 @@ class ViewportPanel final : public Panel {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
 
-  // The pick's marks: its face (yellow), the nearest edge (magenta), a cross at the point, and
-  // the segment to the other surface's nearest point (white); the hovered face in grey-blue.
+  // The pick's marks: its face (white), the nearest edge (magenta), a light blue cross at the
+  // point, and the segment to the other surface's nearest point (white); the hovered face in
+  // grey-blue.
   void overlay(Session& s, SharedView& /*v*/, Overlay& o) override {
     if (!s.ready()) return;
     const double size = 0.02 * s.scene().silhouette_mesh.radius;
@@ -178,7 +186,7 @@ class ViewportPanel final : public Panel {
     if (hover_.hit && current(s, hover_) && !(pick_.hit && hover_.face == pick_.face && hover_.on_hull == pick_.on_hull))
       face_outline(hover_, 0.55f, 0.7f, 0.95f);
     if (!pick_.hit || !current(s, pick_)) return;
-    face_outline(pick_, 1.0f, 0.9f, 0.2f);
+    face_outline(pick_, 1.0f, 1.0f, 1.0f);
     const SurfacePicker* sp = pick_.on_hull ? hull_.get() : original_->picker.get();
     if (sp) {
       o.point(vertex(*sp, pick_.features.edge[0]));
@@ -189,7 +197,7 @@ class ViewportPanel final : public Panel {
     for (const glm::dvec3& a : axes) {
       o.point(pick_.point - a);
       o.point(pick_.point + a);
-      o.colour(1.0f, 1.0f, 1.0f);
+      o.colour(0.4f, 0.8f, 1.0f);
     }
     if (pick_.other_known && pick_.other_distance > 0) {
       const bool was = o.depth_test;
@@ -251,44 +259,49 @@ class ViewportPanel final : public Panel {
                          std::string(s.external() >= 0 ? "an external" : "an inner") + " hull)";
       view_refused_ = false;
     }
+    // Every row below is there on every frame (empty when it has nothing to say), so the
+    // picture keeps its size and the rows their places while read-outs come and go.
     char buf[400];
     bool painted = false;  // a panel makes the picture (the Nesting panel's X-ray or gap map)
     if (v.panels)
       for (const std::unique_ptr<Panel>& p : *v.panels) painted = painted || p->draws_viewport(s, v);
-    if (s.ready() && painted) {
+    const FrameStats& st = v.stats;
+    if (!s.ready()) {
+      ui::text(ctx, " ");
+    } else if (painted) {
       ui::text(ctx, "the Nesting panel's X-ray or gap map (the mode is back once it is off)");
-    } else if (s.ready()) {
-      const FrameStats& st = v.stats;
-      if (st.fallback)
-        ui::text(ctx,
-                 "The eye is inside the original's convex hull: the fans would wrap the eye, and silhouette "
-                 "clipping needs the eye outside the convex hull (paper section 6), so the original is drawn, "
-                 "tinted red. Zoom out or press F.");
+    } else if (st.fallback) {
+      ui::text(ctx,
+               "eye inside the original's convex hull: the fans would wrap the eye, and silhouette clipping needs "
+               "it outside (paper section 6), so the original is drawn, tinted red; zoom out or press F");
+    } else {
       std::snprintf(buf, sizeof buf, "%zu silhouette edges, %zu contours, %zu loops, %zu fan triangles",
                     st.silhouette_edges, st.contours, st.loops, st.fan_triangles);
       ui::text(ctx, buf);
     }
-    if (!s.ready()) return;
     // The camera, as render's flags say it (short here; Copy gives every digit).
     const glm::dvec3 e = camera_eye(v.orbit), t = v.orbit.target;
     std::snprintf(buf, sizeof buf, "eye %.5g,%.5g,%.5g  target %.5g,%.5g,%.5g  fov %.4g  %dx%d  %s", e.x, e.y, e.z,
                   t.x, t.y, t.z, v.orbit.fov_y / kRadiansPerDegree, v.viewport_w, v.viewport_h,
                   v.orbit.free_orbit ? "free orbit" : "turntable");
-    ui::text_disabled(ctx, buf);
+    ui::text_disabled(ctx, s.ready() ? buf : " ");
+    camera_row_ = ctx.current_window()->last_item;  // logged at the end of ui(), the camera final
     // The view field: paste a copied view (or the flags alone) and press Enter.
-    if (ui::input_text(ctx, "view", &view_text_) && !view_text_.empty()) restore_view(v, view_text_);
-    if (!view_message_.empty()) {
-      const std::string line = (view_refused_ ? "view refused: " : "") + view_message_;
-      ui::text(ctx, line);
-      ctx.log_item("view-message: " + line, ctx.current_window()->last_item);
-    }
-    // The pick's read-out (and the hover's, when it differs).
-    const std::string pick_line = pick_.valid ? pick_.text : "click the picture to pick a point (double-click: orbit about it)";
-    ui::text(ctx, pick_line);
-    ctx.log_item("pick: " + pick_line, ctx.current_window()->last_item);
+    if (ui::input_text(ctx, "view", &view_text_) && !view_text_.empty() && s.ready()) restore_view(v, view_text_);
+    const std::string line = view_message_.empty() ? " " : (view_refused_ ? "view refused: " : "") + view_message_;
+    ui::text(ctx, line);
+    if (!view_message_.empty()) ctx.log_item("view-message: " + line, ctx.current_window()->last_item);
+    // The pick's read-out, and the hover's when it differs.
+    const std::string pick_line =
+        "pick: " + (pick_.valid ? pick_.text : std::string("click the picture to pick a point (double-click: orbit about it)"));
+    ui::text(ctx, s.ready() ? pick_line : " ");
+    if (s.ready()) ctx.log_item(pick_line + (pick_.text2.empty() ? "" : "; " + pick_.text2), ctx.current_window()->last_item);
+    ui::text(ctx, pick_.text2.empty() ? " " : "  " + pick_.text2);
     if (hover_.valid && hover_.hit) {
       std::snprintf(buf, sizeof buf, "under the mouse: %s face %u", hover_.on_hull ? "hull" : "original", hover_.face);
       ui::text_disabled(ctx, buf);
+    } else {
+      ui::text_disabled(ctx, " ");
     }
   }
 
@@ -438,7 +451,7 @@ class ViewportPanel final : public Panel {
     Pick p;
     p.valid = true;
     if (!original_) {
-      p.text = "pick: the picking index is still being built";
+      p.text = "the picking index is still being built";
       return p;
     }
     glm::dvec3 o, d;
@@ -464,8 +477,8 @@ class ViewportPanel final : public Panel {
     }
     p.hull_key = hull_key_of(s);
     if (!hit.hit()) {
-      p.text = !original_shown && !hull_ready ? "pick: the hull's picking index is still being built"
-                                             : "pick: nothing here (the background)";
+      p.text = !original_shown && !hull_ready ? "the hull's picking index is still being built"
+                                             : "nothing here (the background)";
       return p;
     }
     p.hit = true;
@@ -507,10 +520,12 @@ class ViewportPanel final : public Panel {
     if (p.node >= 0)
       node = "; forest node " + std::to_string(p.node) + " holds edge " + std::to_string(p.node_edge[0]) + "-" +
              std::to_string(p.node_edge[1]) + (p.on_hull ? " (the original's nearest)" : "");
-    std::snprintf(buf, sizeof buf, "pick: %s face %u at %.5g,%.5g,%.5g; nearest vertex %u, edge %u-%u%s%s",
+    std::snprintf(buf, sizeof buf, "%s face %u at %.5g,%.5g,%.5g; nearest vertex %u, edge %u-%u",
                   p.on_hull ? "hull" : "original", p.face, p.point.x, p.point.y, p.point.z, p.features.vertex,
-                  p.features.edge[0], p.features.edge[1], other.c_str(), node.c_str());
+                  p.features.edge[0], p.features.edge[1]);
     p.text = buf;
+    p.text2 = (other.empty() ? "" : other.substr(2)) + (other.empty() || node.empty() ? "" : "; ") +
+              (node.empty() ? "" : node.substr(2));
     return p;
   }
 
@@ -559,6 +574,7 @@ class ViewportPanel final : public Panel {
   }
 
   ViewTexture picture_;
+  ui::Rect camera_row_{};  // where the camera's line is (scripted input's log)
 
   // The view field and what the last Copy or restore said.
   std::string view_text_, view_message_, pending_view_;

@@ -65,4 +65,12 @@ if(XVFB_RUN AND XDOTOOL AND Python3_Interpreter_FOUND)
            ${CMAKE_CURRENT_BINARY_DIR}/workbench-mouse)
   set_tests_properties(workbench_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 240
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # The Viewport panel by mouse and keys (tests/viewer_mouse.py): pick, background, double-click
+  # pivot, Escape and F, axis views, free orbit, Copy view, the view field. Screenshots in
+  # BUILD/tests/viewer-mouse/.
+  add_test(NAME viewer_mouse COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_mouse.py $<TARGET_FILE:silclip>
+           ${CMAKE_CURRENT_BINARY_DIR}/viewer-mouse)
+  set_tests_properties(viewer_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 180
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()

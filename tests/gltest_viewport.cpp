@@ -139,3 +139,14 @@ TEST(ViewportPanel, TheCopiedViewReproducesThePictureWithRender) {
   for (auto& p : panels) p->release_gl();
   s.release_gl();
 }
+
+// render's --up (what Copy gives in free orbit) is checked like every other option.
+TEST(ViewportPanel, RenderRefusesAnUpAlongTheViewOrMalformed) {
+  const std::string dir = silclip_test::temp_dir("viewport_up");
+  silclip_test::expect_one_line_error("render builtin:sphere --mode original --eye 0,0,3 --up 0,0,1 -o " + dir + "/a.png",
+                                      "--up must not be zero or along the view direction");
+  silclip_test::expect_one_line_error("render builtin:sphere --mode original --eye 0,0,3 --up 0,0,0 -o " + dir + "/a.png",
+                                      "--up must not be zero");
+  silclip_test::expect_one_line_error("render builtin:sphere --mode original --eye 0,0,3 --up 1,2 -o " + dir + "/a.png",
+                                      "--up");
+}
