@@ -271,9 +271,12 @@ class ViewportPanel final : public Panel {
     } else if (painted) {
       ui::text(ctx, "the Nesting panel's X-ray or gap map (the mode is back once it is off)");
     } else if (st.fallback) {
-      ui::text(ctx,
-               "eye inside the original's convex hull: the fans would wrap the eye, and silhouette clipping needs "
-               "it outside (paper section 6), so the original is drawn, tinted red; zoom out or press F");
+      // One line that fits the panel; the hover says the rest.
+      ui::text(ctx, "eye inside the convex hull: the fans would wrap it, so the original is drawn (zoom out, F)");
+      ui::item_tooltip(ctx,
+                       "Silhouette clipping needs the eye outside the original's convex hull (paper section 6): the "
+                       "fans from the eye to the silhouette's loops would wrap around it and the stencil's winding "
+                       "numbers mean nothing. The original is drawn instead, unclipped.");
     } else {
       std::snprintf(buf, sizeof buf, "%zu silhouette edges, %zu contours, %zu loops, %zu fan triangles",
                     st.silhouette_edges, st.contours, st.loops, st.fan_triangles);
