@@ -113,16 +113,11 @@ class ViewportPanel final : public Panel {
     }
     if (ctx.shortcuts_available() && (over || ctx.active_id() == 0)) camera_keys(ctx, s, v, aspect);
     pick_mouse(ctx, s, v, r, it, over);
-    if (ctx.item_log_enabled) {  // for scripted input (tests/viewer_mouse.py): every digit
-      const std::string flags = format_view_flags(view_flags_of(v.orbit, v.viewport_w, v.viewport_h));
-      ctx.log_item("camera: " + flags + (v.orbit.free_orbit ? " free 1" : " free 0") + " node " +
-                       std::to_string(v.selected_node),
-                   camera_row_);
-    }
 
     // The texture's rows are bottom first: flip v.
     if (picture_.texture != 0)
       w.draw_list.add_image(ui::Gl3Renderer::texture_id(picture_.texture), r, {0.0f, 1.0f}, {1.0f, 0.0f});
+    readouts(ctx, s, v, r);
   }
 
   void render_gl(Session& s, SharedView& v) override {
@@ -259,8 +254,8 @@ class ViewportPanel final : public Panel {
                          std::string(s.external() >= 0 ? "an external" : "an inner") + " hull)";
       view_refused_ = false;
     }
-    // Every row below is there on every frame (empty when it has nothing to say), so the
-    // picture keeps its size and the rows their places while read-outs come and go.
+    // Every row is there on every frame (empty when it has nothing to say), so the picture
+    // keeps its size while messages come and go; the read-outs are drawn over the picture.
     char buf[400];
     bool painted = false;  // a panel makes the picture (the Nesting panel's X-ray or gap map)
     if (v.panels)
@@ -282,30 +277,59 @@ class ViewportPanel final : public Panel {
                     st.silhouette_edges, st.contours, st.loops, st.fan_triangles);
       ui::text(ctx, buf);
     }
-    // The camera, as render's flags say it (short here; Copy gives every digit).
+    // The view field: paste a copied view (or the flags alone) and press Enter; what the last
+    // Copy or restore said beside it.
+    if (ui::input_text(ctx, "view", &view_text_) && !view_text_.empty() && s.ready()) restore_view(v, view_text_);
+    ui::same_line(ctx);
+    const std::string line = view_message_.empty() ? " " : (view_refused_ ? "view refused: " : "") + view_message_;
+    ui::text(ctx, line);
+    if (!view_message_.empty()) ctx.log_item("view-message: " + line, ctx.current_window()->last_item);
+  }
+
+  // The read-outs over the picture's bottom left, each line on a dark band: the camera (short;
+  // Copy gives every digit), the pick (two lines) and the face under the mouse.
+  void readouts(ui::Context& ctx, const Session& s, const SharedView& v, const ui::Rect& r) {
+    char buf[400];
     const glm::dvec3 e = camera_eye(v.orbit), t = v.orbit.target;
     std::snprintf(buf, sizeof buf, "eye %.5g,%.5g,%.5g  target %.5g,%.5g,%.5g  fov %.4g  %dx%d  %s", e.x, e.y, e.z,
                   t.x, t.y, t.z, v.orbit.fov_y / kRadiansPerDegree, v.viewport_w, v.viewport_h,
                   v.orbit.free_orbit ? "free orbit" : "turntable");
-    ui::text_disabled(ctx, s.ready() ? buf : " ");
-    camera_row_ = ctx.current_window()->last_item;  // logged at the end of ui(), the camera final
-    // The view field: paste a copied view (or the flags alone) and press Enter.
-    if (ui::input_text(ctx, "view", &view_text_) && !view_text_.empty() && s.ready()) restore_view(v, view_text_);
-    const std::string line = view_message_.empty() ? " " : (view_refused_ ? "view refused: " : "") + view_message_;
-    ui::text(ctx, line);
-    if (!view_message_.empty()) ctx.log_item("view-message: " + line, ctx.current_window()->last_item);
-    // The pick's read-out, and the hover's when it differs.
+    const std::string camera = buf;
     const std::string pick_line =
         "pick: " + (pick_.valid ? pick_.text : std::string("click the picture to pick a point (double-click: orbit about it)"));
-    ui::text(ctx, s.ready() ? pick_line : " ");
-    if (s.ready()) ctx.log_item(pick_line + (pick_.text2.empty() ? "" : "; " + pick_.text2), ctx.current_window()->last_item);
-    ui::text(ctx, pick_.text2.empty() ? " " : "  " + pick_.text2);
+    std::string hover;
     if (hover_.valid && hover_.hit) {
       std::snprintf(buf, sizeof buf, "under the mouse: %s face %u", hover_.on_hull ? "hull" : "original", hover_.face);
-      ui::text_disabled(ctx, buf);
-    } else {
-      ui::text_disabled(ctx, " ");
+      hover = buf;
     }
+    const struct {
+      const std::string* text;
+      bool dim;
+    } lines[] = {{&camera, true}, {&pick_line, false}, {&pick_.text2, false}, {&hover, true}};
+    const ui::Font& font = ctx.font();
+    const float lh = font.line_height(), pad = 4.0f;
+    int n = 0;
+    for (const auto& l : lines) n += !l.text->empty();
+    float y = r.y1 - pad - n * (lh + 2.0f);
+    ui::DrawList& dl = ctx.current_window()->draw_list;
+    dl.push_clip_rect(r);
+    for (const auto& l : lines) {
+      if (l.text->empty()) continue;
+      const std::string shown = l.text == &pick_.text2 ? "  " + *l.text : *l.text;
+      const ui::Rect band{r.x0 + pad, y, std::min(r.x1, r.x0 + 2 * pad + font.text_width(shown)), y + lh + 2.0f};
+      dl.add_rect_filled(band, ui::rgba(20, 22, 26, 190), 2.0f);
+      dl.add_text(font, {band.x0 + pad * 0.5f, y + 1.0f}, l.dim ? ctx.metrics().text_disabled : ctx.metrics().text, shown);
+      if (l.text == &pick_line) ctx.log_item(pick_line + (pick_.text2.empty() ? "" : "; " + pick_.text2), band);
+      if (l.text == &camera && ctx.item_log_enabled) {  // for scripted input (tests/viewer_mouse.py): every digit
+        const std::string flags = format_view_flags(view_flags_of(v.orbit, v.viewport_w, v.viewport_h));
+        ctx.log_item("camera: " + flags + (v.orbit.free_orbit ? " free 1" : " free 0") + " node " +
+                         std::to_string(v.selected_node),
+                     band);
+      }
+      y += lh + 2.0f;
+    }
+    dl.pop_clip_rect();
+    (void)s;
   }
 
   // Puts a view string on the camera, or says why not.
@@ -577,7 +601,6 @@ class ViewportPanel final : public Panel {
   }
 
   ViewTexture picture_;
-  ui::Rect camera_row_{};  // where the camera's line is (scripted input's log)
 
   // The view field and what the last Copy or restore said.
   std::string view_text_, view_message_, pending_view_;
