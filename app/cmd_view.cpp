@@ -15,7 +15,8 @@ const char* const kViewHelp =
     "                   [--verify] [--node U] [--layout FILE] [--reset-layout] [--panel NAME]\n"
     "                   [--size WxH] [--scale S] [--edge-cost K] [--texture FILE]\n"
     "                   [--geometry FILE] [--hull FILE ...] [--set PANEL.KEY=VALUE ...]\n"
-    "                   [--screenshot FILE.png] [--frames N]\n"
+    "                   [--screenshot FILE.png [--viewport] [--supersample N]\n"
+    "                   [--background transparent|solid]] [--frames N]\n"
     "\n"
     "Opens the desktop application on MODEL (default builtin:knot, which needs no file): every\n"
     "step of silhouette clipping in docked panels. Viewport: the picture (left drag orbits,\n"
@@ -56,6 +57,10 @@ const char* const kViewHelp =
     "  --screenshot FILE     wait until the model is ready, draw N frames offscreen at exactly\n"
     "                        WxH, save the last as PNG and exit (default layout unless --layout)\n"
     "  --frames N            with --screenshot, frames drawn once ready (default 3)\n"
+    "  --viewport            with --screenshot: the viewport's picture alone at WxH, not the window\n"
+    "  --supersample N       with --screenshot: the viewport alone, rendered at N times WxH (1 to 4)\n"
+    "                        and box-filtered down; prints the seconds it took\n"
+    "  --background B        with --viewport: transparent (default) or solid\n"
     "  --hull FILE           an external hull (another simplifier's, a cage, a hand edit) beside the\n"
     "                        built sequence, shown first; repeatable. It must load closed, manifold\n"
     "                        and outward; the Hull panel checks it, the Nesting panel inspects it\n"
@@ -93,7 +98,8 @@ int cmd_view(const Args& argv_in) {
                                    {{"--close-holes", false}, {"--split-vertices", false}, {"--faces", true}, {"--screenshot", true}, {"--size", true},
                                     {"--frames", true}, {"--scale", true}, {"--layout", true}, {"--reset-layout", false},
                                     {"--panel", true}, {"--mode", true}, {"--node", true},
-                                    {"--verify", false}, {"--geometry", true}, {"--edge-cost", true}, {"--texture", true}});
+                                    {"--verify", false}, {"--geometry", true}, {"--edge-cost", true}, {"--texture", true},
+                                    {"--viewport", false}, {"--supersample", true}, {"--background", true}});
   if (a.positional.size() > 1) throw InputError("view takes at most one MODEL; see silclip view --help");
   WorkbenchOptions o;
   o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
@@ -118,6 +124,16 @@ int cmd_view(const Args& argv_in) {
     throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours; got '" +
                      a.value("--mode") + "'");
   o.reset_layout = a.flag("--reset-layout");
+  if ((a.has("--viewport") || a.has("--supersample") || a.has("--background")) && o.screenshot.empty())
+    throw InputError("--viewport, --supersample and --background go with --screenshot FILE.png");
+  o.viewport_only = a.flag("--viewport") || a.has("--supersample") || a.has("--background");
+  o.supersample = static_cast<int>(a.integer("--supersample", 1, 1, 4));
+  if (a.has("--background")) {
+    const std::string b = a.value("--background");
+    if (b != "transparent" && b != "solid")
+      throw InputError("--background is transparent or solid, got '" + b + "'");
+    o.transparent = b == "transparent";
+  }
   for (const std::string& h : hulls) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(h, ec))

@@ -135,6 +135,9 @@ struct SharedView {
   // The viewport's winding numbers (rows bottom first) when it rendered in Stencil mode this
   // frame: the Stencil panel's picture is the same, so it takes these instead of rendering.
   std::vector<std::uint8_t> viewport_stencil;
+  // A panel plays something this frame (the Hull panel's step-through): the window draws the
+  // next frame soon instead of sleeping until an event.
+  bool animating = false;
 
   // Every panel (for the overlays); set by the workbench.
   const std::vector<std::unique_ptr<Panel>>* panels = nullptr;

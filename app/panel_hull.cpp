@@ -1,11 +1,18 @@
-// silclip — the Hull panel: the nested sequence of progressive hulls (paper 3), inner coarsest
+// silclip — the Hull panel: the nested sequence of progressive hulls (paper §3), inner coarsest
 // ... original ... outer coarsest, on one slider; what the current level is, and how tightly it
 // encloses (or is enclosed by) the original; its nesting check (a background job, cancellable).
-// Over the viewport: the hull's edges and the check's first offender. Options: hull_edges,
-// offender (0/1).
+// The slider steps one collapse with the arrow keys or the wheel and takes a typed face count
+// (ctrl-click); a step-through shows the collapses one at a time (back, on, play at a speed;
+// PageUp, PageDown and Space while the panel is in front), drawn over the viewport as the
+// Nesting panel draws its collapse (collapse_view.h). Over the viewport also: the hull's edges
+// and the check's first offender. Options: hull_edges, offender, step_through (0/1), speed
+// (collapses a second).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
+#include "collapse_view.h"
 #include "panel.h"
 #include "ui/layout.h"
 #include "ui/widgets.h"
@@ -13,58 +20,260 @@
 namespace silclip {
 namespace {
 
+// Why a direction of the sequence stopped above the faces it was built towards
+// (hull/progressive_hull.h: a collapse is refused for its link condition, an infeasible or
+// box-bounded program, rounding, a degenerate result or intersecting faces); "" when it got
+// there.
+std::string why_it_stopped(const ProgressiveHull& h, bool inner, std::size_t asked) {
+  const int end = inner ? h.min_level() : h.max_level();
+  const std::size_t coarsest = h.faces_at_level(end);
+  if (coarsest <= asked) return "";
+  const HullRefusals& r = (inner ? h.inner_stats() : h.outer_stats()).refused;
+  std::string why;
+  auto add = [&](std::size_t n, const char* what) {
+    if (n == 0) return;
+    why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+  };
+  add(r.link_condition, "by the link condition");
+  add(r.infeasible, "with no position enclosing the neighbourhood (infeasible program)");
+  add(r.box_limited, "with the position only bounded by its box");
+  add(r.rounding, "by rounding");
+  add(r.degenerate, "as degenerate");
+  add(r.intersection, "as making intersecting faces");
+  add(r.valence + r.normal_change, "by a quality guard");
+  return std::string("the ") + (inner ? "inner" : "outer") + " sequence stopped at " + std::to_string(coarsest) +
+         " faces, above the " + std::to_string(asked) + " it was built towards: every edge left could not collapse " +
+         "(" + (why.empty() ? "none was left" : "refusals: " + why) + ")";
+}
+
+}  // namespace
+
+// The level a typed face count lands on: a positive count on the outer sequence, a negative one
+// (the slider's left half) on the inner; the level with exactly that many faces, else the first
+// with fewer (a collapse removes two faces), clamped to the sequence; *said tells what was done
+// when it is not exactly what was typed ("" when it is).
+int level_for_typed_faces(const ProgressiveHull& h, double typed, std::size_t asked_coarsest, std::string* said) {
+  said->clear();
+  const bool inner = typed < 0;
+  const double want = std::fabs(typed);
+  const std::size_t full = h.faces_at_level(0);
+  const int end = inner ? h.min_level() : h.max_level();
+  const std::size_t coarsest = h.faces_at_level(end);
+  char buf[256];
+  if (want >= static_cast<double>(full)) {
+    if (want > static_cast<double>(full)) {
+      std::snprintf(buf, sizeof buf, "%.0f faces: more than the original's %zu, so the original", want, full);
+      *said = buf;
+    }
+    return 0;
+  }
+  if (want < static_cast<double>(coarsest)) {
+    std::snprintf(buf, sizeof buf, "%.0f faces: fewer than the %s sequence reaches; its coarsest, %zu faces", want,
+                  inner ? "inner" : "outer", coarsest);
+    *said = buf;
+    const std::string why = why_it_stopped(h, inner, asked_coarsest);
+    if (!why.empty()) *said += " (" + why + ")";
+    return end;
+  }
+  const std::size_t n = static_cast<std::size_t>(std::floor(want));
+  const int level = h.level_for_faces(n, inner);
+  if (h.faces_at_level(level) != n || want != std::floor(want)) {
+    std::snprintf(buf, sizeof buf, "no level has %g faces (a collapse removes two): %zu, the next with fewer", want,
+                  h.faces_at_level(level));
+    *said = buf;
+  }
+  return level;
+}
+
+namespace {
+
 class HullPanel final : public Panel {
  public:
   const char* name() const override { return "Hull"; }
   void ui(ui::Context& ctx, Session& s, SharedView& v) override;
   void overlay(Session& s, SharedView& v, Overlay& o) override;
+  void model_replaced() override {
+    playing_ = false;
+    step_ = {};
+    step_key_ = kNoStep;
+    said_.clear();
+  }
   void save_options(PanelOptions& out) const override {
     out.emplace_back("hull_edges", show_hull_edges_ ? "1" : "0");
     out.emplace_back("offender", show_offender_ ? "1" : "0");
+    out.emplace_back("step_through", step_through_ ? "1" : "0");
+    out.emplace_back("speed", std::to_string(speed_));
   }
   void load_options(const PanelOptions& in) override {
     read_bool_option(in, "hull_edges", &show_hull_edges_);
     read_bool_option(in, "offender", &show_offender_);
+    read_bool_option(in, "step_through", &step_through_);
+    read_int_option(in, "speed", 1, 60, &speed_);
   }
 
  private:
+  void slider(ui::Context& ctx, Session& s);
+  void step_through(ui::Context& ctx, Session& s, SharedView& v);
+  // One collapse on (+1: away from the original) or back (-1), stopping at either end (the
+  // original, the coarsest level of the side shown); false when it could not move.
+  bool step(Session& s, int dir);
+
+  static constexpr int kNoStep = 1 << 30;
   bool show_hull_edges_ = false;  // the coarse hull's edges over the viewport
   bool show_offender_ = true;     // the nesting check's first offender, marked
+  bool step_through_ = false;     // the collapse of the current level drawn over the viewport
+  int speed_ = 4;                 // collapses a second while playing
+  bool playing_ = false;
+  double play_acc_ = 0;           // collapses due, not yet made
+  int side_ = 1;                  // the side stepped: +1 outer, -1 inner (the level's, or outer at the original)
+  std::string said_;              // what the last typed value or step did, when not what was asked
+  CollapseView step_;
+  int step_key_ = kNoStep;
 };
 
-void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
-  if (!s.ready()) {
-    ui::text_disabled(ctx, s.status());
-    return;
+bool HullPanel::step(Session& s, int dir) {
+  const ProgressiveHull& h = s.hull();
+  if (s.external() >= 0) {
+    said_ = "an external hull is shown: choose a level of the sequence to step";
+    return false;
   }
+  const int level = s.level();
+  if (level != 0) side_ = level > 0 ? 1 : -1;
+  const int end = side_ > 0 ? h.max_level() : h.min_level();
+  const int next = level + dir * side_;
+  if (dir > 0 && level == end) {
+    said_ = std::string("the coarsest ") + (side_ > 0 ? "outer" : "inner") + " level: no collapse left";
+    const std::string why = why_it_stopped(h, side_ < 0, s.options().coarsest);
+    if (!why.empty()) said_ += " (" + why + ")";
+    return false;
+  }
+  if (dir < 0 && level == 0) {
+    said_ = "the original: no collapse before it";
+    return false;
+  }
+  said_.clear();
+  s.set_level(next);
+  return true;
+}
+
+void HullPanel::slider(ui::Context& ctx, Session& s) {
   ProgressiveHull& h = s.hull();
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%d inner levels, original, %d outer levels", -h.min_level(), h.max_level());
-  ui::text_disabled(ctx, buf);
-  int level = s.level();
+  const int level = s.external() >= 0 ? 0 : s.level();
   // The slider runs from the coarsest inner hull (left) through the original (middle) to the
   // coarsest outer hull (right), geometric in the face count: each step of the grab divides
   // the faces by the same factor, so the coarse levels, where the hulls differ most, are not
-  // squeezed into the last pixels. Its text is the face count.
+  // squeezed into the last pixels. Its text, and what a ctrl-click types, is the face count
+  // (negative: the inner side); an arrow key or the wheel over it is one collapse.
   const double full = static_cast<double>(h.faces_at_level(0));
   auto position_of = [&](int l) {
     const int end = l < 0 ? h.min_level() : h.max_level();
-    if (l == 0 || end == 0) return 0.0f;
+    if (l == 0 || end == 0) return 0.0;
     const double coarsest = static_cast<double>(h.faces_at_level(end));
     const double t = std::log(full / static_cast<double>(h.faces_at_level(l))) / std::log(full / coarsest);
-    return static_cast<float>(l < 0 ? -t : t);
+    return l < 0 ? -t : t;
   };
-  float pos = position_of(level);
+  const double pos = position_of(level);
   std::snprintf(buf, sizeof buf, "%s%zu faces", level < 0 ? "inner, " : level > 0 ? "outer, " : "original, ",
                 h.faces_at_level(level));
-  if (ui::slider_float(ctx, "hull", &pos, -1.0f, 1.0f, buf)) {
-    const bool inner = pos < 0.0f;
+  char typed[64];
+  std::snprintf(typed, sizeof typed, "%s%zu", level < 0 ? "-" : "", h.faces_at_level(level));
+  const ui::SliderSteps r = ui::slider_steps(ctx, "hull", 0.5 * (pos + 1.0), buf, typed);
+  ui::item_tooltip(ctx,
+                   "drag: a level; Left/Right or the wheel: one collapse; ctrl-click: type a face count "
+                   "(negative: the inner hull with that many faces)");
+  if (r.dragged) {
+    const double p = 2.0 * r.position - 1.0;
+    const bool inner = p < 0.0;
     const int end = inner ? h.min_level() : h.max_level();
     const double coarsest = static_cast<double>(h.faces_at_level(end));
-    const double faces = full * std::pow(coarsest / full, static_cast<double>(std::fabs(pos)));
-    s.set_level(std::fabs(pos) < 1e-4f ? 0 : h.level_for_faces(static_cast<std::size_t>(std::llround(faces)), inner));
+    const double faces = full * std::pow(coarsest / full, std::fabs(p));
+    s.set_level(std::fabs(p) < 1e-4 ? 0 : h.level_for_faces(static_cast<std::size_t>(std::llround(faces)), inner));
+    said_.clear();
   }
+  if (r.step != 0) {
+    const int to = std::max(h.min_level(), std::min(h.max_level(), level + r.step));
+    if (to == level) said_ = r.step > 0 ? "the coarsest outer level: the slider's right end" : "the coarsest inner level: the slider's left end";
+    else said_.clear();
+    s.set_level(to);
+  }
+  if (r.typed) s.set_level(level_for_typed_faces(h, r.typed_value, s.options().coarsest, &said_));
+  if (r.typed_invalid) said_ = "not a face count: type a number (negative for the inner side)";
+}
+
+void HullPanel::step_through(ui::Context& ctx, Session& s, SharedView& /*v*/) {
+  ui::checkbox(ctx, "step through the collapses", &step_through_);
+  ui::item_tooltip(ctx, "each collapse drawn over the viewport: the faces it removes (orange), those it makes (cyan), "
+                        "the edge (red) and the merged vertex (white)");
+  const bool in_front = ctx.is_current_window_hovered() || ctx.is_current_window_focused();
+  if (!step_through_) {
+    playing_ = false;
+    return;
+  }
+  int dir = 0;
+  if (ui::button(ctx, "< back##collapse")) dir = -1;
+  ui::item_tooltip(ctx, "one collapse back, towards the original (PageUp)");
+  ui::same_line(ctx);
+  if (ui::button(ctx, playing_ ? "pause##collapse" : "play##collapse")) playing_ = !playing_, play_acc_ = 0;
+  ui::item_tooltip(ctx, "play or pause the collapses at the speed beside (Space)");
+  ui::same_line(ctx);
+  if (ui::button(ctx, "on >##collapse")) dir = 1;
+  ui::item_tooltip(ctx, "one collapse on, away from the original (PageDown)");
+  ui::same_line(ctx);
+  ui::slider_int(ctx, "per s##speed", &speed_, 1, 60);
+  ui::item_tooltip(ctx, "collapses a second while playing");
+  if (in_front) {
+    if (ctx.take_key(ui::Key::PageUp)) dir = -1;
+    if (ctx.take_key(ui::Key::PageDown)) dir = 1;
+    if (ctx.take_key(ui::Key::Space)) playing_ = !playing_, play_acc_ = 0;
+  }
+  if (dir != 0) {
+    playing_ = false;
+    step(s, dir);
+  }
+  if (playing_) {
+    play_acc_ += static_cast<double>(ctx.delta_time()) * speed_;
+    // At most a second's worth a frame: a frame that took long does not jump the sequence.
+    for (int n = std::min(static_cast<int>(play_acc_), speed_); n > 0; --n, play_acc_ -= 1.0)
+      if (!step(s, 1)) {
+        playing_ = false;
+        break;
+      }
+  }
+  if (s.external() >= 0) return;
+  const int level = s.level();
+  if (level == 0) {
+    ui::text_disabled(ctx, "the original: \"on\" makes the first outer collapse");
+    step_key_ = kNoStep;
+    return;
+  }
+  if (step_key_ != level) {
+    step_ = compare_levels(s.mesh_at_level(level - (level > 0 ? 1 : -1)), s.coarse(), level);
+    step_.original_volume = s.original_volume();
+    step_key_ = level;
+  }
+  collapse_view_text(ctx, step_);
+}
+
+void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
+  ui::text_wrapped(ctx, "§3 progressive hull: the original simplified by edge collapses that only add volume (outer) "
+                        "or only remove it (inner), so each level encloses the next.");
+  ui::item_tooltip(ctx, "§3: section 3 of Sander, Gu, Gortler, Hoppe and Snyder, Silhouette Clipping, SIGGRAPH 2000");
+  if (!s.ready()) {
+    ui::text_wrapped_disabled(ctx, s.status());
+    ui::checkbox(ctx, "step through the collapses", &step_through_);
+    if (step_through_ || ctx.key_pressed(ui::Key::Space) || ctx.key_pressed(ui::Key::PageDown) ||
+        ctx.key_pressed(ui::Key::PageUp))
+      ui::text_wrapped_disabled(ctx, "the step-through waits for the hulls to be built");
+    return;
+  }
+  ProgressiveHull& h = s.hull();
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%d inner levels, original, %d outer levels", -h.min_level(), h.max_level());
+  ui::text_disabled(ctx, buf);
+  slider(ctx, s);
   // Shortcuts to the sizes a sequence holds: below the original, not below its coarsest level.
+  const double full = static_cast<double>(h.faces_at_level(0));
   static const int kSteps[] = {200, 500, 2000, 10000};
   for (const bool inner : {false, true}) {
     const double coarsest = static_cast<double>(h.faces_at_level(inner ? h.min_level() : h.max_level()));
@@ -74,10 +283,16 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
       if (!first) ui::same_line(ctx);
       first = false;
       std::snprintf(buf, sizeof buf, "%s %d", inner ? "inner" : "outer", step);
-      if (ui::button(ctx, buf)) s.set_level(h.level_for_faces(static_cast<std::size_t>(step), inner));
+      if (ui::button(ctx, buf)) s.set_level(h.level_for_faces(static_cast<std::size_t>(step), inner)), said_.clear();
     }
   }
-  if (ui::button(ctx, "original")) s.set_level(0);
+  if (ui::button(ctx, "original")) s.set_level(0), said_.clear();
+  if (!said_.empty()) ui::text_wrapped(ctx, said_);
+  // A sequence that stopped above the faces it was built towards: said, with why.
+  for (const bool inner : {false, true}) {
+    const std::string why = why_it_stopped(h, inner, s.options().coarsest);
+    if (!why.empty()) ui::text_wrapped_disabled(ctx, why);
+  }
   // External hulls (--hull, File > Open a hull...): one place each beside the sequence.
   for (std::size_t i = 0; i < s.externals().size(); ++i) {
     const ExternalHull& e = s.externals()[i];
@@ -86,16 +301,14 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
     if (ui::selectable(ctx, buf, s.external() == static_cast<int>(i))) s.select_external(static_cast<int>(i));
   }
   if (s.external_loading()) ui::text_disabled(ctx, "loading a hull...");
-  if (!s.external_error().empty()) {
-    ui::text(ctx, s.external_error());
-    ui::item_tooltip(ctx, s.external_error());
-  }
+  if (!s.external_error().empty()) ui::text_wrapped(ctx, s.external_error());
   if (s.external() >= 0) {
     const bool outer = !s.current_inner();
     if (ui::radio_button(ctx, "it must enclose the original (outer)", outer)) s.set_external_outer(true);
     if (ui::radio_button(ctx, "it must be enclosed (inner)", !outer)) s.set_external_outer(false);
   }
   ui::separator(ctx);
+  const int level = s.level();
   const double ratio = s.original_volume() != 0.0 ? s.coarse_volume() / s.original_volume() : 0.0;
   if (s.external() >= 0)
     std::snprintf(buf, sizeof buf, "%s hull %s, %zu faces, %zu vertices", s.current_inner() ? "inner" : "outer",
@@ -103,13 +316,14 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   else
     std::snprintf(buf, sizeof buf, "%s hull, %zu faces, %zu vertices", level > 0 ? "outer" : level < 0 ? "inner" : "the original:",
                   s.coarse().face_count(), s.coarse().vertex_count());
-  ui::text(ctx, buf);
-  std::snprintf(buf, sizeof buf, "volume %.6g, %.4f x the original's", s.coarse_volume(), ratio);
-  ui::text(ctx, buf);
+  ui::text_wrapped(ctx, buf);
+  std::snprintf(buf, sizeof buf, "volume %.6g, %.4f times the original's", s.coarse_volume(), ratio);
+  ui::text_wrapped(ctx, buf);
   std::snprintf(buf, sizeof buf, "built in %.2f s (outer %zu collapses, inner %zu)", s.hull_s,
                 h.outer_stats().collapses, h.inner_stats().collapses);
-  ui::text_disabled(ctx, buf);
+  ui::text_wrapped_disabled(ctx, buf);
   ui::checkbox(ctx, "hull edges over the viewport", &show_hull_edges_);
+  step_through(ctx, s, v);
   ui::separator(ctx);
 
   // The independent check (winding numbers, edge crossings; hull/nesting_check.h).
@@ -118,9 +332,7 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   } else if (const NestingReport* r = s.nesting()) {
     std::snprintf(buf, sizeof buf, "%s (%.2f s)", r->nested() ? "nested" : "NOT nested", s.nesting_s);
     ui::text(ctx, buf);
-    const std::string msg = r->message();
-    ui::text_disabled(ctx, msg);
-    ui::item_tooltip(ctx, msg);
+    ui::text_wrapped_disabled(ctx, r->message());
     if (!r->nested()) ui::checkbox(ctx, "mark the first offender in the viewport", &show_offender_);
   } else if (s.nesting_pending()) {
     std::snprintf(buf, sizeof buf, "checking the nesting... %.0f s", s.nesting_elapsed_s());
@@ -131,9 +343,12 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
     if (ui::button(ctx, !s.current_inner() ? "Check that it encloses the original" : "Check that the original encloses it"))
       s.request_nesting_check();
   }
+  v.animating = v.animating || playing_;
 }
 
 void HullPanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
+  if (step_through_ && s.ready() && s.external() < 0 && step_key_ == s.level())
+    collapse_view_overlay(step_, 0.02 * s.scene().silhouette_mesh.radius, o);
   // The coarse hull's edges, cyan: where they dip behind the original's surface is where the
   // nesting would fail.
   if (show_hull_edges_ && !s.showing_original()) {

@@ -19,13 +19,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <array>
-#include <map>
-#include <set>
-#include <tuple>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "collapse_view.h"
 #include "hull/one_sided_distance.h"
 #include "mesh/mesh_measures.h"
 #include "panel.h"
@@ -61,57 +58,6 @@ struct SequenceCurve {
   std::vector<double> outer_gap, inner_gap;
   std::vector<int> outer_levels, inner_levels;
 };
-
-// One collapse of the built sequence: level `level` made from `level - step` (towards the
-// original), found by comparing the two meshes' faces by their corner positions.
-struct CollapseView {
-  bool valid = false;
-  int level = 0;
-  glm::dvec3 merged{0.0};
-  std::vector<glm::dvec3> edge;                 // the collapsed edge's two ends (or one)
-  std::vector<glm::dvec3> before, after;        // 3 corners a face
-  double volume_added = 0, original_volume = 0;
-};
-
-using P3 = std::tuple<double, double, double>;
-
-CollapseView compare_levels(const RawMesh& before, const RawMesh& after, int level) {
-  CollapseView c;
-  c.level = level;
-  auto pos = [](const RawMesh& m, std::uint32_t v) { return P3(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]); };
-  auto face_key = [&](const RawMesh& m, std::size_t f) {
-    std::array<P3, 3> k{pos(m, m.triangles[3 * f]), pos(m, m.triangles[3 * f + 1]), pos(m, m.triangles[3 * f + 2])};
-    std::sort(k.begin(), k.end());
-    return k;
-  };
-  std::set<std::array<P3, 3>> fb, fa;
-  for (std::size_t f = 0; f < before.face_count(); ++f) fb.insert(face_key(before, f));
-  for (std::size_t f = 0; f < after.face_count(); ++f) fa.insert(face_key(after, f));
-  std::set<P3> vb, va;
-  for (std::size_t v = 0; v < before.vertex_count(); ++v) vb.insert(pos(before, static_cast<std::uint32_t>(v)));
-  for (std::size_t v = 0; v < after.vertex_count(); ++v) va.insert(pos(after, static_cast<std::uint32_t>(v)));
-  auto push = [](std::vector<glm::dvec3>& out, const std::array<P3, 3>& k) {
-    for (const P3& p : k) out.emplace_back(std::get<0>(p), std::get<1>(p), std::get<2>(p));
-  };
-  std::map<P3, int> corner_count;
-  std::size_t added = 0;
-  for (const auto& k : fa)
-    if (!fb.count(k)) {
-      push(c.after, k);
-      ++added;
-      for (const P3& p : k) ++corner_count[p];
-    }
-  for (const auto& k : fb)
-    if (!fa.count(k)) push(c.before, k);
-  for (const auto& [p, n] : corner_count)
-    if (static_cast<std::size_t>(n) == added) c.merged = glm::dvec3(std::get<0>(p), std::get<1>(p), std::get<2>(p));
-  for (const P3& p : vb)
-    if (!va.count(p)) c.edge.emplace_back(std::get<0>(p), std::get<1>(p), std::get<2>(p));
-  if (c.edge.size() == 1) c.edge.push_back(c.merged);
-  c.volume_added = signed_volume(after) - signed_volume(before);
-  c.valid = added > 0 && c.edge.size() == 2;
-  return c;
-}
 
 class NestingPanel final : public Panel {
  public:
@@ -388,23 +334,7 @@ void NestingPanel::collapse_ui(ui::Context& ctx, Session& s) {
     step_.original_volume = s.original_volume();
     step_key_ = level;
   }
-  char buf[320];
-  if (!step_.valid) {
-    ui::text_disabled(ctx, "this level's collapse could not be told from its neighbours");
-  } else {
-    std::snprintf(buf, sizeof buf, "collapse %d of the %s sequence: edge (%.4g %.4g %.4g)-(%.4g %.4g %.4g)", std::abs(level),
-                  level > 0 ? "outer" : "inner", step_.edge[0].x, step_.edge[0].y, step_.edge[0].z, step_.edge[1].x,
-                  step_.edge[1].y, step_.edge[1].z);
-    ui::text(ctx, buf);
-    std::snprintf(buf, sizeof buf, "merged vertex at (%.4g %.4g %.4g); %zu faces before, %zu after; %zu planes in its linear program",
-                  step_.merged.x, step_.merged.y, step_.merged.z, step_.before.size() / 3, step_.after.size() / 3,
-                  step_.before.size() / 3);
-    ui::text_disabled(ctx, buf);
-    std::snprintf(buf, sizeof buf, "volume %s %.4g (%.3g %% of the original's)", step_.volume_added >= 0 ? "added" : "removed",
-                  std::fabs(step_.volume_added),
-                  step_.original_volume != 0 ? 100.0 * std::fabs(step_.volume_added) / step_.original_volume : 0.0);
-    ui::text(ctx, buf);
-  }
+  collapse_view_text(ctx, step_);
   const int toward = level > 0 ? 1 : -1;
   if (ui::button(ctx, "< one collapse back")) s.set_level(level - toward);
   ui::same_line(ctx);
@@ -611,16 +541,7 @@ void NestingPanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
     const double* p = r->regions[static_cast<std::size_t>(selected_region_)].point;
     cross(glm::dvec3(p[0], p[1], p[2]), 1.0f, 0.9f, 0.1f, d);
   }
-  if (show_collapse_ && step_.valid && step_key_ == s.level() && s.external() < 0) {
-    auto faces = [&](const std::vector<glm::dvec3>& f, float r, float g, float b) {
-      for (std::size_t i = 0; i + 2 < f.size(); i += 3)
-        for (int k = 0; k < 3; ++k) o.point(f[i + k]), o.point(f[i + (k + 1) % 3]), o.colour(r, g, b);
-    };
-    faces(step_.before, 1.0f, 0.6f, 0.1f);
-    faces(step_.after, 0.3f, 0.9f, 1.0f);
-    o.point(step_.edge[0]), o.point(step_.edge[1]), o.colour(1.0f, 0.1f, 0.1f);
-    cross(step_.merged, 1.0f, 1.0f, 1.0f, d);
-  }
+  if (show_collapse_ && step_.valid && step_key_ == s.level() && s.external() < 0) collapse_view_overlay(step_, d, o);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "background_job.h"
+#include "bake_inputs.h"
 
 #include "commands.h"
 #include "gl_context.h"
@@ -29,13 +30,51 @@
 #include "ui/layout.h"
 #include "ui/menu.h"
 #include "ui/platform_glfw.h"
+#include "ui/combo.h"
 #include "ui/widgets.h"
 #include "panel.h"
+#include "ui/file_browser.h"
+#include "ui/popup.h"
+#include "ui/recent_files.h"
+#include "viewport_shot.h"
 
 namespace silclip {
 namespace {
 
 constexpr float kClear[4] = {0.12f, 0.13f, 0.15f, 1.0f};
+
+// The key and mouse map, as the help window (F1) lists it: what, then the keys or the mouse.
+// The viewport's part acts while the mouse is over its picture (or no widget is active); every
+// key waits while a text field is being typed into.
+struct KeyLine {
+  const char* what;
+  const char* how;
+};
+constexpr KeyLine kViewportKeys[] = {
+    {"orbit (turntable; T toggles a free orbit)", "left drag"},
+    {"pan", "right or middle drag"},
+    {"zoom (bounded)", "wheel"},
+    {"pick: the read-out of the point under the mouse", "click"},
+    {"set the orbit pivot at the point under the mouse", "double-click"},
+    {"frame the model (or the picked item)", "F"},
+    {"reset the view", "R or Home"},
+    {"front / right / top view", "1 / 3 / 7"},
+    {"back / left / bottom view", "Ctrl+1 / Ctrl+3 / Ctrl+7"},
+    {"clear the pick", "Escape"},
+};
+constexpr KeyLine kWindowKeys[] = {
+    {"open a model", "Ctrl+O"},
+    {"save the viewport as PNG", "Ctrl+S"},
+    {"save the window as PNG (no menu or popup in it)", "Ctrl+Shift+S"},
+    {"export the hull as glTF (a dialog: level, texels)", "Ctrl+E"},
+    {"this help", "F1"},
+    {"the hull level one collapse down / up (a slider under the mouse: one step)", "Left / Right"},
+    {"the hull level one collapse (the slider under the mouse)", "wheel over the hull slider"},
+    {"type a value into a slider (the hull's: faces)", "Ctrl+click on it"},
+    {"play / pause the step-through of the panel in front", "Space"},
+    {"step it back / on", "PageUp / PageDown"},
+    {"rearrange the panels", "drag a tab; drag the gaps between panels"},
+};
 
 // | Viewport            | Hull              |
 // |                     | Stencil, Atlas    |
@@ -110,18 +149,171 @@ struct App {
   // File ▸ Open: a small floating window with the path (files can also be dropped on the window).
   bool open_dialog = false;
   std::string open_path;
+  ui::FileBrowser browser;
   void show_open_dialog() {
-    begin_dialog("Open a model");
-    ui::text_disabled(ctx, "A mesh file (.obj .ply .off .stl .gltf .glb) or builtin:...; holes are closed.");
+    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
+    ui::begin_window(ctx, "Open a model", {ctx.input.display_size.x * 0.5f - 300.0f * s, 60.0f * s},
+                     {600.0f * s, 440.0f * s}, ui::kWindowNoResize);
+    ui::text_wrapped_disabled(ctx, "A mesh file (.obj .ply .off .stl .gltf .glb) or builtin:...; holes are closed. "
+                                   "Type a path, or choose a file below.");
     bool go = ui::input_text(ctx, "path", &open_path);
     if (ui::button(ctx, "Open")) go = true;
     ui::same_line(ctx);
     if (ui::button(ctx, "Cancel")) open_dialog = false;
+    if (browser.extensions.empty()) browser.extensions = {".obj", ".ply", ".off", ".stl", ".gltf", ".glb"};
+    if (ui::file_browser(ctx, "files", &browser, &open_path, 250.0f * s)) go = true;
     ui::end_window(ctx);
     if (go && !open_path.empty()) {
       dropped.push_back(open_path);
       open_dialog = false;
     }
+  }
+
+  // File > Recent: the models opened last, kept beside the layout file.
+  ui::RecentFiles recent{10};
+  std::string recent_path;  // "" : not kept (no layout file)
+  void note_opened(const std::string& path) {
+    recent.add(path);
+    std::string e;
+    if (!recent_path.empty() && !recent.save(recent_path, &e)) saved_message = "recent files not kept: " + e;
+  }
+  void open_recent(const std::string& path) {
+    std::error_code ec;
+    if (path.rfind("builtin:", 0) != 0 && !std::filesystem::exists(path, ec)) {
+      saved_message = "not opened: " + path + " is no longer there (taken off File > Recent)";
+      recent.remove(path);
+      std::string e;
+      if (!recent_path.empty()) recent.save(recent_path, &e);
+      return;
+    }
+    dropped.push_back(path);
+  }
+
+  // F1: the key and mouse map.
+  bool help_open = false;
+  void show_help() {
+    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
+    ui::begin_window(ctx, "Keys and mouse (F1)", {ctx.input.display_size.x * 0.5f - 330.0f * s, 80.0f * s},
+                     {660.0f * s, 560.0f * s});
+    auto table = [&](const char* title, const KeyLine* lines, std::size_t n) {
+      ui::text(ctx, title);
+      for (std::size_t i = 0; i < n; ++i) {
+        ui::text_disabled(ctx, lines[i].how);
+        ui::same_line(ctx, 260.0f * s - ctx.font().text_width(lines[i].how));
+        ui::text(ctx, lines[i].what);
+      }
+    };
+    table("The viewport (the mouse over its picture):", kViewportKeys, std::size(kViewportKeys));
+    ui::separator(ctx);
+    table("The window (while no text field is being typed into):", kWindowKeys, std::size(kWindowKeys));
+    ui::separator(ctx);
+    if (ui::button(ctx, "Close##help")) help_open = false;
+    ui::end_window(ctx);
+  }
+
+  // File > Screenshot options: the size, the supersampling and the background of a saved
+  // viewport.
+  bool shot_dialog = false;
+  bool shot_viewport_size = true;  // the viewport's own size, else shot_w x shot_h
+  int shot_w = 1600, shot_h = 1000, shot_ss = 1;
+  bool shot_transparent = true;
+  void show_shot_dialog() {
+    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
+    ui::begin_window(ctx, "Screenshot options", {ctx.input.display_size.x * 0.5f - 300.0f * s, 120.0f * s},
+                     {600.0f * s, 260.0f * s}, ui::kWindowNoResize);
+    ui::checkbox(ctx, "the viewport's size", &shot_viewport_size);
+    if (!shot_viewport_size) {
+      if (ui::input_int(ctx, "width", &shot_w)) shot_w = std::max(16, std::min(8192, shot_w));
+      if (ui::input_int(ctx, "height", &shot_h)) shot_h = std::max(16, std::min(8192, shot_h));
+    }
+    ui::text(ctx, "supersampling");
+    for (int k = 1; k <= 4; ++k) {
+      ui::same_line(ctx);
+      const std::string label = std::to_string(k) + "x##ss";
+      ui::radio_button(ctx, label, &shot_ss, k);
+    }
+    ui::item_tooltip(ctx, "rendered at the size times this, then each block of pixels averaged (box filter)");
+    if (ui::radio_button(ctx, "transparent background", shot_transparent)) shot_transparent = true;
+    ui::same_line(ctx);
+    if (ui::radio_button(ctx, "solid background", !shot_transparent)) shot_transparent = false;
+    if (ui::button(ctx, "Save the viewport##shot")) save_request = SaveRequest::Viewport;
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Save the window##shot")) save_request = SaveRequest::Window;
+    ui::same_line(ctx);
+    if (ui::button(ctx, "Close##shot")) shot_dialog = false;
+    ui::end_window(ctx);
+  }
+
+  // File > Export with options (Ctrl+E): the level and the texels per face, then the bake and
+  // the file as one background job, its progress and Cancel in the dialog.
+  bool export_dialog = false;
+  int export_faces = 0, export_texels = 512;
+  std::string export_note;
+  void show_export_dialog() {
+    const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
+    ui::begin_window(ctx, "Export as glTF", {ctx.input.display_size.x * 0.5f - 300.0f * s, 120.0f * s},
+                     {600.0f * s, 230.0f * s}, ui::kWindowNoResize);
+    if (!session->ready()) {
+      ui::text_wrapped_disabled(ctx, "waits for the hulls: " + session->status());
+    } else {
+      const ProgressiveHull& h = session->hull();
+      if (export_faces <= 0) export_faces = static_cast<int>(session->coarse().face_count());
+      ui::input_int(ctx, "faces (outer hull)", &export_faces);
+      ui::input_int(ctx, "texels per face", &export_texels);
+      export_texels = std::max(8, std::min(1 << 16, export_texels));
+      std::string said;
+      const int level = level_for_typed_faces(h, std::max(1, export_faces), session->options().coarsest, &said);
+      const double atlas = static_cast<double>(h.faces_at_level(level)) * export_texels;
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "level %d: %zu faces, an atlas of about %.1f megatexels", level, h.faces_at_level(level),
+                    atlas / 1e6);
+      ui::text_disabled(ctx, buf);
+      if (!said.empty()) ui::text_wrapped_disabled(ctx, said);
+      if (export_job.running()) {
+        ui::progress_bar(ctx, static_cast<float>(export_job.fraction()), {-1.0f, 0.0f}, export_job.phase());
+        if (ui::button(ctx, "Cancel##exportjob")) export_job.cancel();
+      } else if (atlas > 32.0 * 1024 * 1024) {
+        ui::text_wrapped(ctx, "too large to bake here (over 32 megatexels): fewer faces or texels");
+      } else if (ui::button(ctx, "Export##dialog")) {
+        start_export_job(level, export_texels);
+      }
+    }
+    if (!export_note.empty()) ui::text_wrapped(ctx, export_note);
+    if (ui::button(ctx, "Close##export")) export_dialog = false;
+    ui::end_window(ctx);
+  }
+  // The export of `level` with `texels` per face: the level's mesh and a copy of the original
+  // go to the job, which bakes (cancellable between chunks), builds the file in memory and writes
+  // it atomically; the slider may move meanwhile.
+  void start_export_job(int level, int texels) {
+    if (export_job.running()) return;
+    const std::string path = next_output_path(".glb");
+    auto coarse = std::make_shared<const RawMesh>(session->mesh_at_level(level));
+    auto original = std::make_shared<const RawMesh>(session->original());
+    const std::string texture_file = session->options().texture;
+    const std::string name = model_base_name();
+    export_note = "exporting " + path;
+    saved_message = export_note;
+    export_job.start([path, coarse, original, texture_file, texels, name](const CancelFlag& cancel, JobProgress& progress) {
+      progress.set(0.0, "baking the maps");
+      ImageRGBA8 texture;
+      try {  // the colour map's texture as the session read it; without it, no colour map
+        texture = texture_file.empty() ? texture_of_model(*original) : read_image_rgba8(texture_file);
+      } catch (const std::exception&) {
+        texture = {};
+      }
+      BakeOptions bo;
+      bo.texels_per_face = texels;
+      use_texture(texture, &bo);
+      bo.cancel = &cancel;
+      const BakeResult r = bake_maps(*original, *coarse, bo);
+      throw_if_cancelled(&cancel);
+      progress.set(0.8, "writing " + path);
+      const std::string glb = baked_hull_glb(*coarse, r, name);
+      throw_if_cancelled(&cancel);  // nothing is written for an export cancelled by now
+      write_text_atomically(path, glb);
+      return "saved " + path;
+    });
   }
   // File ▸ Open a hull: the same for a hull file, loaded and judged in the background; the Hull
   // panel lists it beside the sequence, or says why it was not taken.
@@ -215,6 +407,8 @@ struct App {
     for (auto& p : panels) p->model_replaced();
     saved_message.clear();
     export_pending = false;  // it was for the model just replaced
+    export_faces = 0;
+    note_opened(path);
     glfwSetWindowTitle(win, ("silclip - " + path).c_str());
   }
 
@@ -283,12 +477,21 @@ struct App {
       g += "state inspected " + (in ? std::to_string(in->regions.size()) + " regions" : std::string("-")) + "\n";
     }
     g += "state saved " + saved_message + "\n";
+    g += std::string("state help ") + (help_open ? "1" : "0") + "\n";
+    g += "state recent " + std::to_string(recent.paths().size()) + "\n";
+    for (const std::string& r : recent.paths()) g += "state recent_file " + r + "\n";
+    g += "state browser " + browser.folder + "\n";
+    g += "state open_path " + open_path + "\n";
     g += "state retired " + std::to_string(retired.size()) + "\n";  // replaced models still working
     return g;
   }
 
+  // The frame being built is for "Save the window": no menu or popup open, no dialog, the mouse
+  // over nothing (no tooltip), so the image is the panels alone.
+  bool clean_frame = false;
   void save_if_asked(int fb_w, int fb_h) {
     if (save_request == SaveRequest::None) return;
+    if (save_request == SaveRequest::Window && !clean_frame) return;  // the next frame is drawn clean
     const SaveRequest what = save_request;
     save_request = SaveRequest::None;
     try {
@@ -300,18 +503,19 @@ struct App {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+        px = flip_rows(px, w, h, 4);
       } else {
-        const SharedView::Picture& pic = shared.viewport_picture;
-        if (pic.fbo == 0) throw InputError("the Viewport panel is not showing (open it or bring its tab to the front)");
-        w = pic.width, h = pic.height;
-        px.resize(static_cast<std::size_t>(w) * h * 4);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, pic.fbo);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        ViewportShot shot;
+        shot.width = shot_viewport_size && shared.viewport_w > 0 ? shared.viewport_w : shot_w;
+        shot.height = shot_viewport_size && shared.viewport_h > 0 ? shared.viewport_h : shot_h;
+        shot.supersample = shot_ss;
+        shot.transparent = shot_transparent;
+        std::copy(kClear, kClear + 4, shot.background);
+        px = render_viewport_shot(*session, shared, shot);
+        w = shot.width, h = shot.height;
       }
       const std::string path = next_output_path(".png");
-      write_image_rgba8(path, w, h, flip_rows(px, w, h, 4).data());
+      write_image_rgba8(path, w, h, px.data());
       saved_message = "saved " + path;
     } catch (const std::exception& e) {
       saved_message = std::string("not saved: ") + e.what();
@@ -345,9 +549,9 @@ struct App {
 
   void export_when_baked() {
     switch (export_job.poll()) {
-      case BackgroundJob<std::string>::Outcome::Done: saved_message = *export_job.take_result(); break;
-      case BackgroundJob<std::string>::Outcome::Failed: saved_message = "not exported: " + export_job.error(); break;
-      case BackgroundJob<std::string>::Outcome::Cancelled: saved_message = "export cancelled"; break;
+      case BackgroundJob<std::string>::Outcome::Done: saved_message = export_note = *export_job.take_result(); break;
+      case BackgroundJob<std::string>::Outcome::Failed: saved_message = export_note = "not exported: " + export_job.error(); break;
+      case BackgroundJob<std::string>::Outcome::Cancelled: saved_message = export_note = "export cancelled"; break;
       case BackgroundJob<std::string>::Outcome::None: break;
     }
     if (!export_pending || !session->ready() || export_job.running()) return;
@@ -403,8 +607,31 @@ struct App {
     ui::menu_bar_text(ctx, saved_message);
   }
 
+  // The window-wide keys (after the panels: a slider under the mouse has taken its arrow keys).
+  void window_keys() {
+    using ui::Key;
+    if (ctx.input.ctrl && ctx.take_key(Key::O)) open_dialog = true;
+    if (ctx.input.ctrl && ctx.take_key(Key::S))
+      save_request = ctx.input.shift ? SaveRequest::Window : SaveRequest::Viewport;
+    if (ctx.input.ctrl && ctx.take_key(Key::E)) export_dialog = true, export_faces = 0;
+    if (ctx.take_key(Key::F1)) help_open = !help_open;
+    int step = 0;
+    if (ctx.take_key(Key::Left)) step -= ctx.key_presses(Key::Left);
+    if (ctx.take_key(Key::Right)) step += ctx.key_presses(Key::Right);
+    if (step != 0 && session->ready()) {
+      const int from = session->external() >= 0 ? 0 : session->level();
+      session->set_level(from + step);
+    }
+  }
+
   void build_frame(GLFWwindow* win) {
+    clean_frame = save_request == SaveRequest::Window;
+    const ui::Vec2 mouse = ctx.input.mouse_pos;
+    const bool held = ctx.input.mouse_down[0] || ctx.input.mouse_down[1] || ctx.input.mouse_down[2];
+    if (clean_frame && !held) ctx.input.mouse_pos = {-1e30f, -1e30f};
     ctx.begin_frame();
+    if (clean_frame) ctx.popup_stack().clear();
+    if (clean_frame && !held) ctx.input.mouse_pos = mouse;  // the next frame sees the mouse where it is
     renderer.update_font(ctx);
     session->poll();
     export_when_baked();
@@ -433,18 +660,39 @@ struct App {
     }
     shared.viewport_picture = {};
     shared.viewport_stencil.clear();
+    shared.animating = false;
     if (ui::begin_main_menu_bar(ctx)) {
       if (ui::begin_menu(ctx, "File")) {
-        if (ui::menu_item(ctx, "Open a model...", "")) open_dialog = true;
+        if (ui::menu_item(ctx, "Open a model...", "Ctrl+O")) open_dialog = true;
         if (ui::menu_item(ctx, "Open a hull...", "")) hull_dialog = true;
-        if (ui::menu_item(ctx, "Save the viewport as PNG", "")) save_request = SaveRequest::Viewport;
-        if (ui::menu_item(ctx, "Save the window as PNG", "")) save_request = SaveRequest::Window;
+        if (ui::menu_item(ctx, "Save the viewport as PNG", "Ctrl+S")) save_request = SaveRequest::Viewport;
+        if (ui::menu_item(ctx, "Save the window as PNG", "Ctrl+Shift+S")) save_request = SaveRequest::Window;
+        if (ui::menu_item(ctx, "Screenshot options...", "")) shot_dialog = true;
         if (ui::menu_item(ctx, "Export the hull as glTF (.glb)", "")) export_pending = true;
+        if (ui::menu_item(ctx, "Export with options...", "Ctrl+E")) export_dialog = true, export_faces = 0;
+        if (!recent.paths().empty()) {
+          ui::separator(ctx);
+          ui::text_disabled(ctx, "Recent");
+          for (std::size_t i = 0; i < recent.paths().size(); ++i) {
+            const std::string& r = recent.paths()[i];
+            const std::string shown = std::filesystem::path(r).filename().string();
+            if (ui::menu_item(ctx, (shown.empty() ? r : shown) + "##recent" + std::to_string(i), "")) {
+              open_recent(r);
+              break;  // the list may have changed
+            }
+            ui::item_tooltip(ctx, r);
+          }
+          ui::separator(ctx);
+        }
         if (ui::menu_item(ctx, "Quit", "")) glfwSetWindowShouldClose(win, GLFW_TRUE);
         ui::end_menu(ctx);
       }
       if (ui::begin_menu(ctx, "Panels")) {
         dock.panels_menu(ctx);
+        ui::end_menu(ctx);
+      }
+      if (ui::begin_menu(ctx, "Help")) {
+        if (ui::menu_item(ctx, "Keys and mouse", "F1")) help_open = true;
         ui::end_menu(ctx);
       }
       menu_bar_status();
@@ -466,10 +714,16 @@ struct App {
         dock.set_panel_options(p.name(), std::move(o));
       }
     }
+    window_keys();
     dock.end(ctx);
-    if (open_dialog) show_open_dialog();
-    if (hull_dialog) show_hull_dialog();
-    if (!dropped_file.empty()) show_drop_question();
+    if (!clean_frame) {
+      if (open_dialog) show_open_dialog();
+      if (hull_dialog) show_hull_dialog();
+      if (!dropped_file.empty()) show_drop_question();
+      if (shot_dialog) show_shot_dialog();
+      if (export_dialog) show_export_dialog();
+      if (help_open) show_help();
+    }
     ctx.end_frame();
     // The GL work the showing panels asked for, before the UI that names their textures is drawn.
     const auto t0 = std::chrono::steady_clock::now();
@@ -498,6 +752,12 @@ void use_layout(App& app, const std::string& path, bool reset) {
         app.dock.set_open(n, false);
   }
   app.load_panel_options();
+  // The recent files beside the layout file (none kept without one).
+  if (!path.empty()) {
+    app.recent_path = (std::filesystem::path(path).parent_path() / "recent-files.txt").string();
+    std::string error;
+    if (!app.recent.load(app.recent_path, &error)) app.saved_message = "recent files not read: " + error;
+  }
 }
 
 void select_tab(App& app, const std::string& panel) {
@@ -583,12 +843,14 @@ int run_workbench(const WorkbenchOptions& o) {
     set_panel_options(app, o.panel_options);
     select_tab(app, o.panel);
     first.start();  // nothing above can fail from here on without waiting for it
+    if (!shot) app.note_opened(o.session.model);
     print_deferred_notices();  // the first model's, once the checks above have passed
     if (shot) {
       Session& session = first;
       app.dock.autosave_path.clear();
       std::vector<std::uint8_t> image;
       std::string shot_timing;
+      std::chrono::steady_clock::time_point viewport_t0;
       try {
         OffscreenTarget target = create_offscreen_target(o.width, o.height);
         const auto t0 = std::chrono::steady_clock::now();
@@ -625,6 +887,14 @@ int run_workbench(const WorkbenchOptions& o) {
           }
         }
         image = read_ui_frame(target);
+        if (o.viewport_only) {
+          // The viewport's picture alone, timed from the render to the file written below.
+          ViewportShot vs;
+          vs.width = o.width, vs.height = o.height, vs.supersample = o.supersample, vs.transparent = o.transparent;
+          std::copy(kClear, kClear + 4, vs.background);
+          viewport_t0 = std::chrono::steady_clock::now();
+          image = render_viewport_shot(session, app.shared, vs);
+        }
         if (!frame_ms.empty()) {
           auto median = [](std::vector<double> v) {
             std::sort(v.begin(), v.end());
@@ -647,6 +917,12 @@ int run_workbench(const WorkbenchOptions& o) {
       write_image_rgba8(o.screenshot, o.width, o.height, image.data());
       std::printf("view: %s, %lld frames at %dx%d -> %s\n", o.session.model.c_str(), o.frames, o.width, o.height,
                   o.screenshot.c_str());
+      if (o.viewport_only)
+        std::printf("view: the viewport alone at %dx%d, %dx supersampled (rendered at %dx%d), %s background: %.3f s "
+                    "from the render to the file written\n",
+                    o.width, o.height, o.supersample, o.width * o.supersample, o.height * o.supersample,
+                    o.transparent ? "transparent" : "solid",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - viewport_t0).count());
       for (std::size_t i = 0; i < session.externals().size(); ++i) {
         const ExternalHull& e = session.externals()[i];
         std::printf("view: hull %s: %zu faces, %s%s%s\n", e.path.c_str(), e.mesh.face_count(), e.outer ? "outer" : "inner",
@@ -693,7 +969,7 @@ int run_workbench(const WorkbenchOptions& o) {
                                app.export_in_flight() || app.verify_pending ||
                                app.save_request != App::SaveRequest::None;
           if (frames_since_input < 3 || app.platform.input_queued() || n == 0) glfwPollEvents();
-          else glfwWaitEventsTimeout(working ? 0.1 : 0.25);
+          else glfwWaitEventsTimeout(app.shared.animating ? 1.0 / 60.0 : working ? 0.1 : 0.25);
           // A resized window settles over frames like input does (the dock lays out again).
           int size_w = 0, size_h = 0;
           glfwGetFramebufferSize(win, &size_w, &size_h);

@@ -33,7 +33,20 @@ struct WorkbenchOptions {
     std::string panel, key, value;
   };
   std::vector<PanelOption> panel_options;  // --set: over the layout file's
+  // --screenshot with --viewport: the viewport's picture alone at width x height, rendered at
+  // `supersample` times that and box-filtered, on a transparent (or solid) background.
+  bool viewport_only = false;
+  int supersample = 1;
+  bool transparent = true;
 };
+
+// The hull level a typed face count lands on (the Hull slider's ctrl-click, the export dialog):
+// a positive count on the outer sequence, a negative one on the inner; the level with exactly
+// that many faces, else the next with fewer (a collapse removes two), clamped to the sequence.
+// *said tells what was done when it is not exactly what was typed (more faces than the
+// original's, fewer than the sequence reaches and why it stopped there), "" when it is.
+// `asked_coarsest`: the faces the sequence was built towards (SessionOptions::coarsest).
+int level_for_typed_faces(const ProgressiveHull& h, double typed, std::size_t asked_coarsest, std::string* said);
 
 // Returns 0; throws InputError (one line) for a display, GL or screenshot failure.
 int run_workbench(const WorkbenchOptions& options);

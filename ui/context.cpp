@@ -48,6 +48,7 @@ void Context::begin_frame() {
   first_duplicate_label_.clear();
   window_stack_.clear();
   wheel_consumed_ = false;
+  std::fill(std::begin(key_taken_), std::end(key_taken_), false);
   has_next_window_rect_ = false;
 
   // The window under the mouse, from the rectangles of the windows drawn last frame: the top

@@ -136,6 +136,16 @@ class Context {
   bool key_pressed(Key k) const { return key_presses_[static_cast<int>(k)] != 0; }
   // Presses this frame, the held key's auto-repeats included: what an editing key acts on.
   int key_presses(Key k) const { return key_presses_[static_cast<int>(k)]; }
+  // A key press goes to one taker a frame, as the wheel does: the first (a hovered slider's
+  // arrow step) takes it, the window-wide shortcut after it finds it taken. True when `k` was
+  // pressed this frame (auto-repeats count), shortcuts are available and nothing took it yet;
+  // it is then taken. A text field does not call it (it reads key_presses itself).
+  bool take_key(Key k) {
+    if (!key_pressed(k) || key_taken_[static_cast<int>(k)] || !shortcuts_available()) return false;
+    key_taken_[static_cast<int>(k)] = true;
+    return true;
+  }
+  bool key_taken(Key k) const { return key_taken_[static_cast<int>(k)]; }
 
   // --- ID stack: ids are hashes of labels seeded by the top of the stack ---
   Id get_id(std::string_view label) const { return hash_label(label, id_stack_.back()); }
@@ -257,6 +267,7 @@ class Context {
   bool mouse_released_[kMouseButtonCount] = {};
   bool prev_key_down_[static_cast<int>(Key::Count)] = {};
   int key_presses_[static_cast<int>(Key::Count)] = {};
+  bool key_taken_[static_cast<int>(Key::Count)] = {};
   Vec2 prev_mouse_pos_;
   bool has_prev_mouse_ = false;
   Vec2 mouse_delta_;

@@ -1,5 +1,7 @@
 #include "ui/dock.h"
 
+#include "ui/popup.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -632,6 +634,7 @@ void DockSpace::panels_menu(Context& ctx) {
     normalize();
     layout(0, area_);
     changed_ = true;
+    close_current_popup(ctx);  // the menu it was chosen from has done its work
   }
 }
 

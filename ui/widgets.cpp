@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "ui/layout.h"
 #include "ui/popup.h"
@@ -39,6 +41,19 @@ bool slider_scalar(Context& ctx, std::string_view label, double* value, double m
   if (ctx.text_edit.id == id) return detail::edit_number_in_place(ctx, item, value, integer, true, lo, hi);
 
   const ItemInteraction it = ctx.interact(id, frame);
+  // Left/Right while the mouse is over it (or it is held): one step (1 for an integer slider,
+  // a hundredth of the range otherwise), taken before the window-wide arrow keys see them.
+  if (it.hovered || ctx.active_id() == id) {
+    const double step = integer ? 1.0 : (hi - lo) / 100.0;
+    int steps = 0;
+    if (ctx.take_key(Key::Left)) steps -= ctx.key_presses(Key::Left);
+    if (ctx.take_key(Key::Right)) steps += ctx.key_presses(Key::Right);
+    if (steps != 0) {
+      const double v = std::clamp(*value + steps * step, lo, hi);
+      changed = v != *value;
+      *value = v;
+    }
+  }
   if (it.pressed && ctx.input.ctrl) {
     // Ctrl-click: type a value instead of dragging.
     char buf[64];
@@ -158,6 +173,128 @@ void text(Context& ctx, std::string_view utf8) { text_colored(ctx, utf8, ctx.met
 
 void text_disabled(Context& ctx, std::string_view utf8) {
   text_colored(ctx, utf8, ctx.metrics().text_disabled);
+}
+
+namespace {
+
+// `utf8` broken into lines no wider than `width` at spaces (a word wider than the line is cut
+// between characters); '\n' always breaks.
+std::vector<std::string_view> wrap_lines(const Font& font, std::string_view utf8, float width) {
+  std::vector<std::string_view> lines;
+  std::size_t start = 0;
+  while (start <= utf8.size()) {
+    const std::size_t nl = utf8.find('\n', start);
+    const std::string_view para = utf8.substr(start, nl == std::string_view::npos ? std::string_view::npos : nl - start);
+    std::size_t b = 0;
+    while (true) {
+      std::string_view rest = para.substr(b);
+      if (font.text_width(rest) <= width || rest.empty()) {
+        lines.push_back(rest);
+        break;
+      }
+      // The longest prefix ending before a space that fits; else the longest that fits at all.
+      std::size_t cut = 0, last_space = std::string_view::npos;
+      for (std::size_t i = 0; i < rest.size(); ++i) {
+        if ((static_cast<unsigned char>(rest[i]) & 0xC0) == 0x80) continue;  // inside a character
+        if (font.text_width(rest.substr(0, i)) > width) break;
+        cut = i;
+        if (rest[i] == ' ') last_space = i;
+      }
+      if (last_space != std::string_view::npos && last_space > 0) {
+        lines.push_back(rest.substr(0, last_space));
+        b += last_space + 1;
+      } else {
+        if (cut == 0) {  // not even one character fits: take one anyway
+          cut = 1;
+          while (cut < rest.size() && (static_cast<unsigned char>(rest[cut]) & 0xC0) == 0x80) ++cut;
+        }
+        lines.push_back(rest.substr(0, cut));
+        b += cut;
+      }
+      while (b < para.size() && para[b] == ' ') ++b;
+      if (b >= para.size()) break;
+    }
+    if (nl == std::string_view::npos) break;
+    start = nl + 1;
+  }
+  return lines;
+}
+
+void text_wrapped_colored(Context& ctx, std::string_view utf8, Color color) {
+  WindowState* w = ctx.current_window();
+  if (!w) return;
+  const float width = std::max(content_width(ctx), ctx.font().text_width("M") * 4.0f);
+  const std::vector<std::string_view> lines = wrap_lines(ctx.font(), utf8, width);
+  const float lh = ctx.font().line_height();
+  float widest = 0.0f;
+  for (std::string_view l : lines) widest = std::max(widest, ctx.font().text_width(l));
+  const Rect bb = layout_item(ctx, {widest, lh * static_cast<float>(lines.size())});
+  if (!visible(ctx, bb)) return;
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    w->draw_list.add_text(ctx.font(), {bb.x0, bb.y0 + lh * static_cast<float>(i)}, color, lines[i]);
+}
+
+}  // namespace
+
+void text_wrapped(Context& ctx, std::string_view utf8) { text_wrapped_colored(ctx, utf8, ctx.metrics().text); }
+void text_wrapped_disabled(Context& ctx, std::string_view utf8) {
+  text_wrapped_colored(ctx, utf8, ctx.metrics().text_disabled);
+}
+int wrapped_line_count(const Context& ctx, std::string_view utf8, float width) {
+  return static_cast<int>(wrap_lines(ctx.font(), utf8, width).size());
+}
+
+SliderSteps slider_steps(Context& ctx, std::string_view label, double position, std::string_view shown_text,
+                         std::string_view typed_text, bool wheel_steps) {
+  SliderSteps r;
+  if (!ctx.current_window()) return r;
+  const FramedItem item = place_framed_item(ctx, label);
+  const Id id = item.id;
+  const Style& m = ctx.metrics();
+  const Rect bb = item.bb, frame = item.frame;
+  const float frame_w = frame.x1 - frame.x0;
+  if (ctx.text_edit.id == id) {
+    const TextEditResult t = text_edit_field(ctx, id, frame, true);
+    draw_label(ctx, frame, item.shown);
+    if (t == TextEditResult::Committed) {
+      double v = 0;
+      if (parse_number(ctx.text_edit.buffer, &v)) r.typed = true, r.typed_value = v;
+      else r.typed_invalid = true;
+    }
+    return r;
+  }
+  const ItemInteraction it = ctx.interact(id, frame);
+  if (it.hovered || ctx.active_id() == id) {
+    if (ctx.take_key(Key::Left)) r.step -= ctx.key_presses(Key::Left);
+    if (ctx.take_key(Key::Right)) r.step += ctx.key_presses(Key::Right);
+    if (wheel_steps && it.hovered && ctx.wheel_available() && ctx.input.wheel.y != 0.0f) {
+      r.step += ctx.input.wheel.y > 0.0f ? 1 : -1;
+      ctx.consume_wheel();
+    }
+  }
+  position = std::clamp(position, 0.0, 1.0);
+  if (it.pressed && ctx.input.ctrl) {
+    text_edit_begin(ctx, id, typed_text);
+    ctx.clear_active();
+  } else if (it.held) {
+    const float grab = std::min(m.grab_width, frame_w);
+    const float track = std::max(frame_w - grab, 1.0f);
+    const double t = std::clamp((ctx.mouse_pos().x - (frame.x0 + grab * 0.5f)) / track, 0.0f, 1.0f);
+    if (it.pressed || t != position) r.dragged = true, r.position = t;
+  }
+  if (visible(ctx, bb)) {
+    DrawList& dl = ctx.current_window()->draw_list;
+    const bool active = ctx.active_id() == id;
+    dl.add_rect_filled(frame, active ? m.frame_bg_active : it.hovered ? m.frame_bg_hovered : m.frame_bg, m.frame_rounding);
+    const float grab = std::min(m.grab_width, frame_w);
+    const float gx = std::round(frame.x0 + static_cast<float>(position) * (frame_w - grab));
+    const float inset = std::max(1.0f, std::round(m.frame_padding_y * 0.5f));
+    dl.add_rect_filled({gx + inset, frame.y0 + inset, gx + grab - inset, frame.y1 - inset},
+                       active ? m.slider_grab_active : m.slider_grab, m.frame_rounding);
+    detail::draw_centered_text(ctx, frame, shown_text, m.text);
+    draw_label(ctx, frame, item.shown);
+  }
+  return r;
 }
 
 bool button(Context& ctx, std::string_view label) {

@@ -17,6 +17,11 @@ namespace ui {
 // A line (or lines, split at '\n') of text.
 void text(Context& ctx, std::string_view utf8);
 void text_disabled(Context& ctx, std::string_view utf8);
+// Text broken at spaces into lines no wider than the content width (a long message in a
+// narrow panel); '\n' breaks too. wrapped_line_count: how many lines it makes at `width`.
+void text_wrapped(Context& ctx, std::string_view utf8);
+void text_wrapped_disabled(Context& ctx, std::string_view utf8);
+int wrapped_line_count(const Context& ctx, std::string_view utf8, float width);
 
 // True on the frame the left button is released over the button after a press on it.
 bool button(Context& ctx, std::string_view label);
@@ -32,6 +37,26 @@ bool slider_float(Context& ctx, std::string_view label, float* value, float min,
                   const char* format = "%.3f");
 bool slider_int(Context& ctx, std::string_view label, int* value, int min, int max,
                 const char* format = "%d");
+// Both sliders step with the Left/Right arrows while the mouse is over them (or they are held):
+// 1 for slider_int, a hundredth of the range for slider_float (Context::take_key: the
+// window-wide arrow keys then do nothing that frame).
+
+// A slider whose value, steps and typed numbers are the caller's: a sequence of levels on a
+// track that is not linear in them (a hull's faces on a geometric track). `position` in [0, 1]
+// places the grab; `shown_text` is drawn on it; a ctrl-click turns it into a field that starts
+// with `typed_text`. What the user did this frame comes back; the caller moves its value and
+// passes the new position next frame.
+struct SliderSteps {
+  bool dragged = false;      // pressed or dragged to `position`, in [0, 1]
+  double position = 0;
+  int step = 0;              // Left/Right arrows (auto-repeats count) and, with wheel_steps,
+                             // the wheel while hovered (up: +1): the steps asked for
+  bool typed = false;        // Enter on the field: `typed_value`, the number as typed
+  double typed_value = 0;
+  bool typed_invalid = false;  // Enter on a field that holds no number
+};
+SliderSteps slider_steps(Context& ctx, std::string_view label, double position, std::string_view shown_text,
+                         std::string_view typed_text, bool wheel_steps = true);
 
 // A number field: a click starts editing (all selected), Enter commits, Escape cancels.
 // True on the frame a committed value changed it.

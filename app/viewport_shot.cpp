@@ -1,0 +1,113 @@
+#include "viewport_shot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/input_error.h"
+#include "render/offscreen_target.h"
+
+namespace silclip {
+
+std::vector<std::uint8_t> box_downsample(const std::vector<std::uint8_t>& src, int sw, int sh, int ss,
+                                         const float* background) {
+  ss = std::max(1, ss);
+  const int w = sw / ss, h = sh / ss;
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  const double n = static_cast<double>(ss) * ss;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      double r = 0, g = 0, b = 0, a = 0;  // premultiplied sums
+      for (int j = 0; j < ss; ++j) {
+        const std::uint8_t* p = &src[(static_cast<std::size_t>(y * ss + j) * sw + static_cast<std::size_t>(x * ss)) * 4];
+        for (int i = 0; i < ss; ++i, p += 4) {
+          const double al = p[3] / 255.0;
+          r += p[0] * al, g += p[1] * al, b += p[2] * al, a += al;
+        }
+      }
+      std::uint8_t* q = &out[(static_cast<std::size_t>(y) * w + x) * 4];
+      const double alpha = a / n;  // coverage of the block
+      if (background) {
+        // Over the background: premultiplied colour plus the background where uncovered.
+        q[0] = static_cast<std::uint8_t>(std::lround(std::min(255.0, r / n + (1.0 - alpha) * 255.0 * background[0])));
+        q[1] = static_cast<std::uint8_t>(std::lround(std::min(255.0, g / n + (1.0 - alpha) * 255.0 * background[1])));
+        q[2] = static_cast<std::uint8_t>(std::lround(std::min(255.0, b / n + (1.0 - alpha) * 255.0 * background[2])));
+        q[3] = 255;
+      } else if (a > 0) {
+        q[0] = static_cast<std::uint8_t>(std::lround(std::min(255.0, r / a)));
+        q[1] = static_cast<std::uint8_t>(std::lround(std::min(255.0, g / a)));
+        q[2] = static_cast<std::uint8_t>(std::lround(std::min(255.0, b / a)));
+        q[3] = static_cast<std::uint8_t>(std::lround(255.0 * alpha));
+      } else {
+        q[0] = q[1] = q[2] = q[3] = 0;
+      }
+    }
+  return out;
+}
+
+std::vector<std::uint8_t> render_viewport_shot(Session& s, SharedView& v, const ViewportShot& shot) {
+  if (!s.ready()) throw InputError("the model is not ready yet");
+  const int ss = std::max(1, std::min(4, shot.supersample));
+  if (shot.width < 1 || shot.height < 1) throw InputError("the image needs a size of at least 1 x 1");
+  GLint max_rb = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
+  const long long W = static_cast<long long>(shot.width) * ss, H = static_cast<long long>(shot.height) * ss;
+  if (W > max_rb || H > max_rb)
+    throw InputError(std::to_string(shot.width) + " x " + std::to_string(shot.height) + " at " + std::to_string(ss) +
+                     "x is " + std::to_string(W) + " x " + std::to_string(H) + ": this GL renders at most " +
+                     std::to_string(max_rb) + " pixels a side (a smaller size or less supersampling)");
+  OffscreenTarget t = create_offscreen_target(static_cast<int>(W), static_cast<int>(H));
+  std::vector<std::uint8_t> px;
+  try {
+    bind_offscreen_target(t);
+    const RenderCamera cam = view_camera(v, static_cast<int>(W), static_cast<int>(H));
+    Panel* painter = nullptr;
+    if (v.panels)
+      for (const std::unique_ptr<Panel>& p : *v.panels)
+        if (!painter && p->draws_viewport(s, v)) painter = p.get();
+    FrameStats st;
+    if (painter) {
+      glViewport(0, 0, cam.width, cam.height);
+      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+      glClearDepth(1.0);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      painter->draw_viewport(s, v, cam);
+    } else {
+      st = render_frame(s.scene(), v.mode, cam);
+    }
+    if (!painter && v.mode == RenderMode::Stencil && !st.fallback) {
+      // The winding numbers in the Stencil panel's false colour, as the viewport shows them.
+      const std::vector<std::uint8_t> w = read_stencil(t);
+      px.resize(w.size() * 4);
+      for (std::size_t i = 0; i < w.size(); ++i) winding_colour(static_cast<std::int8_t>(w[i]), &px[4 * i]);
+    } else {
+      bind_offscreen_target(t);
+      if (v.panels)
+        for (const std::unique_ptr<Panel>& p : *v.panels) p->draw_3d(s, v, cam);
+      SilhouetteClippingScene& sc = s.scene();
+      Overlay o;
+      o.origin = sc.original_buffers.origin;
+      if (v.panels)
+        for (const std::unique_ptr<Panel>& p : *v.panels) p->overlay(s, v, o);
+      if (!o.empty()) {
+        upload_segments(sc.lines, o.seg.data(), o.seg.size() / 6, o.col.data());
+        const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
+        const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, o.origin);
+        // The overlay's lines as thick in the image as in the viewport.
+        draw_segments(sc.lines, mvp, cam.width, cam.height, static_cast<float>(ss), LineBlend::Over);
+      }
+      px = read_rgba(t);
+    }
+  } catch (...) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    destroy_offscreen_target(t);
+    throw;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  destroy_offscreen_target(t);
+  const std::vector<std::uint8_t> small =
+      box_downsample(px, static_cast<int>(W), static_cast<int>(H), ss, shot.transparent ? nullptr : shot.background);
+  return flip_rows(small, shot.width, shot.height, 4);
+}
+
+}  // namespace silclip
