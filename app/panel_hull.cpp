@@ -239,6 +239,9 @@ void HullPanel::step_through(ui::Context& ctx, Session& s, SharedView& /*v*/) {
         playing_ = false;
         break;
       }
+    // At the coarsest level it stops there (pressed again, it says there is no collapse left).
+    const ProgressiveHull& h = s.hull();
+    if (s.external() < 0 && s.level() == (side_ > 0 ? h.max_level() : h.min_level())) playing_ = false;
   }
   if (s.external() >= 0) return;
   const int level = s.level();

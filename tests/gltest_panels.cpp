@@ -53,7 +53,7 @@ TEST(Panels, OptionsRoundTripThroughTheLayoutFile) {
   find(panels, "Hull").load_options({{"hull_edges", "1"}, {"offender", "0"}});
   find(panels, "Atlas").load_options({{"map", "2"}});
   find(panels, "Forest").load_options({{"show_node", "0"}});
-  EXPECT_EQ(options_of(find(panels, "Hull")), (PanelOptions{{"hull_edges", "1"}, {"offender", "0"}}));
+  EXPECT_EQ(options_of(find(panels, "Hull")), (PanelOptions{{"hull_edges", "1"}, {"offender", "0"}, {"step_through", "0"}, {"speed", "4"}}));
   EXPECT_EQ(options_of(find(panels, "Atlas")), (PanelOptions{{"map", "2"}}));
   EXPECT_EQ(options_of(find(panels, "Forest")), (PanelOptions{{"show_node", "0"}}));
 

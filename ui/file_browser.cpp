@@ -27,7 +27,9 @@ void FileBrowser::list(const std::string& dir) {
   error.clear();
   std::error_code ec;
   fs::path p = dir.empty() ? fs::current_path(ec) : fs::path(dir);
-  if (!ec && !fs::is_directory(p, ec)) p = p.parent_path();
+  // A file, or a path that is not there (yet): the nearest folder above it that is.
+  for (int up = 0; up < 64 && !p.empty() && !fs::is_directory(p, ec); ++up)
+    p = p.has_filename() ? p.parent_path() : p.parent_path().parent_path();
   if (p.empty()) p = fs::current_path(ec);
   const fs::path abs = fs::weakly_canonical(fs::absolute(p, ec), ec);
   folder = (ec ? p : abs).string();
