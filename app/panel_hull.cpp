@@ -219,9 +219,8 @@ void HullPanel::step_through(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   ui::same_line(ctx);
   if (ui::button(ctx, "on >##collapse")) dir = 1;
   ui::item_tooltip(ctx, "one collapse on, away from the original (PageDown)");
-  ui::same_line(ctx);
-  ui::slider_int(ctx, "per s##speed", &speed_, 1, 60);
-  ui::item_tooltip(ctx, "collapses a second while playing");
+  ui::slider_int(ctx, "collapses a second##speed", &speed_, 1, 60);
+  ui::item_tooltip(ctx, "the speed of play");
   if (in_front) {
     if (ctx.take_key(ui::Key::PageUp)) dir = -1;
     if (ctx.take_key(ui::Key::PageDown)) dir = 1;

@@ -68,7 +68,7 @@ constexpr KeyLine kWindowKeys[] = {
     {"save the window as PNG (no menu or popup in it)", "Ctrl+Shift+S"},
     {"export the hull as glTF (a dialog: level, texels)", "Ctrl+E"},
     {"this help", "F1"},
-    {"the hull level one collapse down / up (a slider under the mouse: one step)", "Left / Right"},
+    {"the hull level one collapse left / right (a slider under the mouse: its step)", "Left / Right"},
     {"the hull level one collapse (the slider under the mouse)", "wheel over the hull slider"},
     {"type a value into a slider (the hull's: faces)", "Ctrl+click on it"},
     {"play / pause the step-through of the panel in front", "Space"},
@@ -193,13 +193,22 @@ struct App {
   bool help_open = false;
   void show_help() {
     const float s = ctx.input.content_scale > 0.0f ? ctx.input.content_scale : 1.0f;
-    ui::begin_window(ctx, "Keys and mouse (F1)", {ctx.input.display_size.x * 0.5f - 330.0f * s, 80.0f * s},
-                     {660.0f * s, 560.0f * s});
+    // Two columns: the keys or the mouse, then what they do; as wide as the longest of each.
+    float how_w = 0.0f, what_w = 0.0f;
+    for (const KeyLine* table : {kViewportKeys, kWindowKeys})
+      for (std::size_t i = 0, n = table == kViewportKeys ? std::size(kViewportKeys) : std::size(kWindowKeys); i < n; ++i) {
+        how_w = std::max(how_w, ctx.font().text_width(table[i].how));
+        what_w = std::max(what_w, ctx.font().text_width(table[i].what));
+      }
+    const float gap = 2.0f * ctx.metrics().item_spacing_x;
+    const float w = std::min(ctx.input.display_size.x - 20.0f * s, how_w + what_w + 2.0f * gap + 40.0f * s);
+    ui::begin_window(ctx, "Keys and mouse (F1)", {std::max(0.0f, ctx.input.display_size.x * 0.5f - w * 0.5f), 80.0f * s},
+                     {w, 600.0f * s});
     auto table = [&](const char* title, const KeyLine* lines, std::size_t n) {
       ui::text(ctx, title);
       for (std::size_t i = 0; i < n; ++i) {
         ui::text_disabled(ctx, lines[i].how);
-        ui::same_line(ctx, 260.0f * s - ctx.font().text_width(lines[i].how));
+        ui::same_line(ctx, how_w + gap - ctx.font().text_width(lines[i].how));
         ui::text(ctx, lines[i].what);
       }
     };

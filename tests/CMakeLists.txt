@@ -65,4 +65,13 @@ if(XVFB_RUN AND XDOTOOL AND Python3_Interpreter_FOUND)
            ${CMAKE_CURRENT_BINARY_DIR}/workbench-mouse)
   set_tests_properties(workbench_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 240
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # The window-wide controls by keyboard and mouse (tests/workbench_keys_mouse.py): every item
+  # inside the window at 1280x800 and 1600x1000, the hull slider's typed faces, arrows and wheel,
+  # F1, screenshots (a size, supersampling, the window without its menu), the step-through, the
+  # export dialog, the file browser and File > Recent. Screenshots in BUILD/tests/workbench-keys-mouse/.
+  add_test(NAME workbench_keys_mouse COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/workbench_keys_mouse.py $<TARGET_FILE:silclip>
+           ${CMAKE_CURRENT_BINARY_DIR}/workbench-keys-mouse)
+  set_tests_properties(workbench_keys_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 180
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()
