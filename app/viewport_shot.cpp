@@ -45,6 +45,25 @@ std::vector<std::uint8_t> box_downsample(const std::vector<std::uint8_t>& src, i
   return out;
 }
 
+namespace {
+
+// Pixels whose colour is already weighted by their coverage (the GPU's 2 x 2 averages of a
+// picture drawn over transparent black): divided by it for a transparent image, or put over the
+// background.
+void resolve_premultiplied(std::vector<std::uint8_t>& px, const float* background) {
+  for (std::size_t i = 0; i + 3 < px.size(); i += 4) {
+    const double a = px[i + 3] / 255.0;
+    for (int k = 0; k < 3; ++k) {
+      const double c = px[i + k];
+      const double v = background ? c + (1.0 - a) * 255.0 * background[k] : (a > 0 ? c / a : 0.0);
+      px[i + k] = static_cast<std::uint8_t>(std::lround(std::min(255.0, v)));
+    }
+    if (background) px[i + 3] = 255;
+  }
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> render_viewport_shot(Session& s, SharedView& v, const ViewportShot& shot) {
   if (!s.ready()) throw InputError("the model is not ready yet");
   const int ss = std::max(1, std::min(4, shot.supersample));
@@ -66,6 +85,10 @@ std::vector<std::uint8_t> render_viewport_shot(Session& s, SharedView& v, const 
       for (const std::unique_ptr<Panel>& p : *v.panels)
         if (!painter && p->draws_viewport(s, v)) painter = p.get();
     FrameStats st;
+    // Supersampled, the box filter antialiases the silhouette: the clipped picture without the
+    // antialiasing pass (its lines would be a quarter as wide after the filter, and it is 40 % of
+    // the frame on software GL).
+    const RenderMode mode = ss > 1 && v.mode == RenderMode::ClippedAA ? RenderMode::Clipped : v.mode;
     if (painter) {
       glViewport(0, 0, cam.width, cam.height);
       glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
@@ -73,9 +96,9 @@ std::vector<std::uint8_t> render_viewport_shot(Session& s, SharedView& v, const 
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
       painter->draw_viewport(s, v, cam);
     } else {
-      st = render_frame(s.scene(), v.mode, cam);
+      st = render_frame(s.scene(), mode, cam);
     }
-    if (!painter && v.mode == RenderMode::Stencil && !st.fallback) {
+    if (!painter && mode == RenderMode::Stencil && !st.fallback) {
       // The winding numbers in the Stencil panel's false colour, as the viewport shows them.
       const std::vector<std::uint8_t> w = read_stencil(t);
       px.resize(w.size() * 4);
@@ -95,6 +118,26 @@ std::vector<std::uint8_t> render_viewport_shot(Session& s, SharedView& v, const 
         const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, o.origin);
         // The overlay's lines as thick in the image as in the viewport.
         draw_segments(sc.lines, mvp, cam.width, cam.height, static_cast<float>(ss), LineBlend::Over);
+      }
+      if (ss == 2 || ss == 4) {
+        // The box filter on the GPU: each halving is a linear blit at exactly half the size,
+        // whose every sample falls between four texels and so averages them (over transparent
+        // black: the colour comes out weighted by coverage). Only the small image is read back.
+        OffscreenTarget from = t;
+        for (int f = ss; f > 1; f /= 2) {
+          OffscreenTarget half = create_offscreen_target(from.width / 2, from.height / 2);
+          glBindFramebuffer(GL_READ_FRAMEBUFFER, from.fbo);
+          glBindFramebuffer(GL_DRAW_FRAMEBUFFER, half.fbo);
+          glBlitFramebuffer(0, 0, from.width, from.height, 0, 0, half.width, half.height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+          if (from.fbo != t.fbo) destroy_offscreen_target(from);
+          from = half;
+        }
+        px = read_rgba(from);
+        destroy_offscreen_target(from);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        destroy_offscreen_target(t);
+        resolve_premultiplied(px, shot.transparent ? nullptr : shot.background);
+        return flip_rows(px, shot.width, shot.height, 4);
       }
       px = read_rgba(t);
     }

@@ -258,6 +258,18 @@ TEST(WorkbenchKeys, TheViewportRenderedOffscreenHasTheSizeAskedForAndItsBackgrou
   const std::vector<std::uint8_t> b = render_viewport_shot(*rig.s, rig.v, shot);
   EXPECT_EQ(b[3], 255) << "a solid corner";
   EXPECT_NEAR(b[0], 0.12 * 255, 1.0);
+  // 4x: halved twice on the GPU; the same picture as 3x, within the filters' difference.
+  shot.supersample = 4;
+  const std::vector<std::uint8_t> c = render_viewport_shot(*rig.s, rig.v, shot);
+  ASSERT_EQ(c.size(), b.size());
+  EXPECT_EQ(c[3], 255);
+  EXPECT_NEAR(c[0], 0.12 * 255, 1.0);
+  EXPECT_EQ(c[mid + 3], 255);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[mid + k], b[mid + k], 6) << "the sphere's middle, channel " << k;
+  shot.transparent = true;
+  const std::vector<std::uint8_t> d = render_viewport_shot(*rig.s, rig.v, shot);
+  EXPECT_EQ(d[3], 0);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(d[mid + k], a[mid + k], 6) << "transparent, channel " << k;
   shot.width = 100000;
   EXPECT_THROW(render_viewport_shot(*rig.s, rig.v, shot), std::exception);
 }
