@@ -859,7 +859,7 @@ int run_workbench(const WorkbenchOptions& o) {
       app.dock.autosave_path.clear();
       std::vector<std::uint8_t> image;
       std::string shot_timing;
-      std::chrono::steady_clock::time_point viewport_t0;
+      std::chrono::steady_clock::time_point viewport_t0, viewport_t1;
       try {
         OffscreenTarget target = create_offscreen_target(o.width, o.height);
         const auto t0 = std::chrono::steady_clock::now();
@@ -903,6 +903,7 @@ int run_workbench(const WorkbenchOptions& o) {
           std::copy(kClear, kClear + 4, vs.background);
           viewport_t0 = std::chrono::steady_clock::now();
           image = render_viewport_shot(session, app.shared, vs);
+          viewport_t1 = std::chrono::steady_clock::now();
         }
         if (!frame_ms.empty()) {
           auto median = [](std::vector<double> v) {
@@ -928,10 +929,12 @@ int run_workbench(const WorkbenchOptions& o) {
                   o.screenshot.c_str());
       if (o.viewport_only)
         std::printf("view: the viewport alone at %dx%d, %dx supersampled (rendered at %dx%d), %s background: %.3f s "
-                    "from the render to the file written\n",
+                    "from the render to the file written (%.3f s the render and the filter, %.3f s the PNG)\n",
                     o.width, o.height, o.supersample, o.width * o.supersample, o.height * o.supersample,
                     o.transparent ? "transparent" : "solid",
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - viewport_t0).count());
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - viewport_t0).count(),
+                    std::chrono::duration<double>(viewport_t1 - viewport_t0).count(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - viewport_t1).count());
       for (std::size_t i = 0; i < session.externals().size(); ++i) {
         const ExternalHull& e = session.externals()[i];
         std::printf("view: hull %s: %zu faces, %s%s%s\n", e.path.c_str(), e.mesh.face_count(), e.outer ? "outer" : "inner",
