@@ -72,6 +72,7 @@ if(XVFB_RUN AND XDOTOOL AND Python3_Interpreter_FOUND)
            ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_mouse.py $<TARGET_FILE:silclip>
            ${CMAKE_CURRENT_BINARY_DIR}/viewer-mouse)
   set_tests_properties(viewer_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 180
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
   # The window-wide controls by keyboard and mouse (tests/workbench_keys_mouse.py): every item
   # inside the window at 1280x800 and 1600x1000, the hull slider's typed faces, arrows and wheel,
   # F1, screenshots (a size, supersampling, the window without its menu), the step-through, the
