@@ -1,9 +1,14 @@
 // silclip — the Atlas panel: the texture tiles baked from the original onto the current hull
 // level (paper 4): normal map, colour map, or the debug map (inside grey, gutters blue, normal
-// shooting's fallbacks red, parametric discontinuities yellow), with the texel under the mouse.
-// Showing the panel bakes the current level (a background job, cancellable: a cancelled level is
-// baked again only when asked). render_gl() uploads the map shown. Option: map (0 normal,
-// 1 colour, 2 debug).
+// shooting's fallbacks red, parametric discontinuities yellow, with its legend), with the texel
+// under the mouse. The session bakes the level shown by itself (workbench_session.h), whatever
+// panel shows; the panel offers a cancelled level's bake again. render_gl() uploads the map
+// shown. Options: map (0 normal, 1 colour, 2 debug); shade (1, the default: the hull is drawn
+// with the maps in every mode that draws it; 0: plain, to compare — `--set Atlas.shade=0`),
+// applied to the session from every viewport frame (draw_3d), so it holds with the panel hidden.
+#include <cstdio>
+
+#include "ui/color.h"
 #include <cstdio>
 
 #include "panel.h"
@@ -26,8 +31,18 @@ class AtlasPanel final : public Panel {
     uploaded_level_ = 1 << 30;
   }
   void model_replaced() override { uploaded_level_ = 1 << 30; }
-  void save_options(PanelOptions& out) const override { out.emplace_back("map", std::to_string(map_)); }
-  void load_options(const PanelOptions& in) override { read_int_option(in, "map", 0, 2, &map_); }
+  void save_options(PanelOptions& out) const override {
+    out.emplace_back("map", std::to_string(map_));
+    out.emplace_back("shade", shade_ ? "1" : "0");
+  }
+  void load_options(const PanelOptions& in) override {
+    read_int_option(in, "map", 0, 2, &map_);
+    read_bool_option(in, "shade", &shade_);
+  }
+  // Called for every viewport frame, showing or not: the session draws the hull as `shade` says.
+  void draw_3d(Session& s, SharedView& /*v*/, const RenderCamera& /*camera*/) override {
+    if (s.ready() && s.use_normal_map != shade_) s.set_use_normal_map(shade_);
+  }
 
  private:
   const std::vector<std::uint8_t>& shown(const BakeResult& b) const {
@@ -35,21 +50,26 @@ class AtlasPanel final : public Panel {
   }
 
   int map_ = 0;  // 0 normal, 1 colour, 2 debug
+  bool shade_ = true;
   int uploaded_level_ = 1 << 30, uploaded_map_ = -1;
   GLuint texture_ = 0;
   ui::ImageViewState image_;
 };
 
 void AtlasPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
+  ui::text_disabled(ctx, "What is this (paper 4): the original's normals and colours, baked");
+  ui::text_disabled(ctx, "texel by texel into the coarse hull's atlas; the hull drawn with them");
+  ui::text_disabled(ctx, "shows the original's detail inside its clipped outline.");
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
     return;
   }
-  s.request_bake();
   const BakeResult* b = s.bake();
   char buf[220];
   if (b == nullptr) {
-    if (s.bake_running()) {
+    if (s.bake_scheduled()) {
+      ui::text_disabled(ctx, "the level shown is baked once it stays put");
+    } else if (s.bake_running()) {
       std::snprintf(buf, sizeof buf, "baking the current hull level... %.0f s", s.bake_elapsed_s());
       ui::text_disabled(ctx, buf);
       ui::same_line(ctx);
@@ -70,8 +90,21 @@ void AtlasPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
   }
   ui::radio_button(ctx, "debug", &map_, 2);
   ui::same_line(ctx);
-  bool mapped = s.use_normal_map;
-  if (ui::checkbox(ctx, "shade the hull with it", &mapped)) s.set_use_normal_map(mapped);
+  if (ui::checkbox(ctx, "shade the hull with the maps", &shade_)) s.set_use_normal_map(shade_);
+  ui::item_tooltip(ctx, "On: the coarse hull is drawn with the normal map (and the colour map)\nin every mode that draws it. Off: plain, faceted by its own normals.");
+  if (map_ == 2) {  // the debug map's legend, its colours as bake_maps.h writes them
+    static const struct {
+      ui::Color c;
+      const char* what;
+    } kLegend[] = {{ui::rgba(150, 150, 150), "inside a face's tile##legend"},
+                   {ui::rgba(40, 90, 220), "gutter (beside a tile, for filtering)##legend"},
+                   {ui::rgba(230, 40, 30), "fallback: the ray met nothing, closest point used##legend"},
+                   {ui::rgba(250, 220, 30), "discontinuity: neighbours sample far-apart points##legend"}};
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (i % 2 == 1) ui::same_line(ctx);
+      ui::color_swatch(ctx, kLegend[i].what, kLegend[i].c);
+    }
+  }
 
   const std::vector<std::uint8_t>& map = shown(*b);
   std::snprintf(buf, sizeof buf, "%d x %d atlas, %zu faces; fallback %.2f %%, %zu discontinuities; baked in %.2f s",

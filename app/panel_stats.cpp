@@ -3,6 +3,7 @@
 // frame-time history (the main loop reports each frame's time in SharedView::last_frame_ms).
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "panel.h"
 #include "ui/layout.h"
@@ -12,6 +13,24 @@
 
 namespace silclip {
 namespace {
+
+// A tooltip's text broken into lines of about 72 characters at spaces (tooltips do not wrap).
+std::string wrapped(const char* text) {
+  std::string out;
+  std::size_t line = 0;
+  for (const char* p = text; *p; ++p) {
+    if (*p == ' ' && line >= 72) {
+      out += '\n';
+      line = 0;
+      continue;
+    }
+    out += *p;
+    ++line;
+  }
+  return out;
+}
+
+void tip(ui::Context& ctx, const char* text) { ui::item_tooltip(ctx, wrapped(text)); }
 
 class StatsPanel final : public Panel {
  public:
@@ -31,6 +50,12 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   if (v.last_frame_ms >= 0.0f) frame_ms_[frames_++ % kHistory] = v.last_frame_ms;
   v.last_frame_ms = -1.0f;  // each frame once
   char buf[200];
+  ui::text_disabled(ctx, "What is this: where the last frame's time went, step by step (paper 5-6),");
+  ui::text_disabled(ctx, "split as the paper's Table 1: CPU per step, GPU per pass (hover a name).");
+  tip(ctx, "Silhouette clipping draws a coarse hull clipped to the original's exact outline. Per frame: the forest of anchored "
+                        "cones finds the silhouette edges (5), they are joined into contours and loops, each loop becomes a fan of "
+                        "triangles (6) whose winding numbers in the stencil mark the inside of the outline, then the hull is drawn "
+                        "where they are non-zero. Table 1 of the paper compares this against drawing the original.");
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
     return;
@@ -38,28 +63,47 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   std::snprintf(buf, sizeof buf, "%s: %zu faces; load %.2f s, hulls %.2f s, forest %.2f s, upload %.2f s",
                 s.model_name.c_str(), s.original().face_count(), s.load_s, s.hull_s, s.forest_s, s.scene_s);
   ui::text_disabled(ctx, buf);
+  tip(ctx, "The preprocessing, once per model: load (and close holes), the progressive hulls inner and outer (paper 3), "
+                        "the forest of anchored cones (5), the upload of the scene to the GPU.");
   const FrameStats& st = v.stats;
   if (ui::begin_table(ctx, "passes", 3, {}, ui::kTableRowBg)) {
     ui::table_setup_column(ctx, "step");
     ui::table_setup_column(ctx, "CPU ms", 0.6f);
     ui::table_setup_column(ctx, "GPU ms", 0.6f);
     ui::table_headers_row(ctx);
+    tip(ctx, "Milliseconds of the last viewport frame: CPU by a steady clock, GPU by GL_TIME_ELAPSED per pass; an empty "
+                          "cell is a step this mode does not run.");
     struct Row {
       const char* name;
       double cpu, gpu;
+      const char* tip;
     };
-    const Row rows[] = {{"convex-hull test", st.cpu_hull_test_ms, 0},
-                        {"extract silhouette (5)", st.cpu_extract_ms, 0},
-                        {"contours (6)", st.cpu_contours_ms, 0},
-                        {"fans (6)", st.cpu_fans_ms, 0},
-                        {"original pass", 0, st.gpu_original_ms},
-                        {"stencil pass", 0, st.gpu_stencil_ms},
-                        {"coarse pass", 0, st.gpu_coarse_ms},
-                        {"antialias pass", 0, st.gpu_antialias_ms}};
+    const Row rows[] = {
+        {"convex-hull test", st.cpu_hull_test_ms, 0,
+         "Is the eye inside the original's convex hull? There a contour can wrap the eye and the fans lose their meaning, "
+         "so the frame falls back to drawing the original (Gilbert's algorithm; free when the eye is outside the bounding sphere)."},
+        {"extract silhouette (5)", st.cpu_extract_ms, 0,
+         "(5): paper section 5. The forest of anchored cones is walked: a node whose cones hold the eye is skipped with all its "
+         "edges; the other nodes' edges are tested. Its output: the silhouette edges."},
+        {"contours (6)", st.cpu_contours_ms, 0,
+         "(6): paper section 6. The silhouette edges joined end to end into closed contours, then long contours cut into loops "
+         "of at most 64 edges (fewer, thinner fan triangles)."},
+        {"fans (6)", st.cpu_fans_ms, 0,
+         "Fans (6): each loop becomes a fan of triangles from its first vertex; drawn into the stencil with +1/-1 by facing, "
+         "they leave the winding number of the outline at every pixel."},
+        {"original pass", 0, st.gpu_original_ms,
+         "GPU: drawing the original itself - the Original mode, or the fallback (eye inside the convex hull)."},
+        {"stencil pass", 0, st.gpu_stencil_ms, "GPU: the fans drawn into the stencil buffer (winding numbers)."},
+        {"coarse pass", 0, st.gpu_coarse_ms,
+         "GPU: the coarse hull drawn with its normal map where the stencil is non-zero (clipped), or whole (Coarse mode)."},
+        {"antialias pass", 0, st.gpu_antialias_ms,
+         "GPU: the silhouette edges drawn as antialiased lines into alpha, then the hull blended by it (paper 6, clipped-aa); "
+         "in Contours mode, the loops' lines."}};
     for (const Row& r : rows) {
       ui::table_next_row(ctx);
       ui::table_next_column(ctx);
       ui::text(ctx, r.name);
+      tip(ctx, r.tip);
       ui::table_next_column(ctx);
       std::snprintf(buf, sizeof buf, "%.3f", r.cpu);
       ui::text(ctx, r.cpu > 0 ? buf : "");
@@ -69,9 +113,18 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
     }
     ui::end_table(ctx);
   }
+  std::snprintf(buf, sizeof buf, "%zu silhouette edges, %zu contours, %zu loops, %zu fan triangles%s", st.silhouette_edges,
+                st.contours, st.loops, st.fan_triangles, st.fallback ? "; fallback: the original drawn" : "");
+  ui::text_disabled(ctx, buf);
+  tip(ctx, "Edges: the original's edges between a front and a back face for this eye. Contours: those edges joined "
+                        "into closed chains. Loops: the contours cut into pieces of at most 64 edges, each drawn as one fan. "
+                        "Fallback: the eye is inside the original's convex hull, where fans cannot clip, so the original is drawn.");
   std::snprintf(buf, sizeof buf, "views rendered in %.2f ms CPU (GPU times: GL_TIME_ELAPSED; llvmpipe is software GL)",
                 v.render_ms);
   ui::text_disabled(ctx, buf);
+  tip(ctx, "CPU time of every panel's GL work this frame (the viewport and any offscreen picture). GPU times are "
+                        "measured per pass with GL_TIME_ELAPSED queries around a glFinish; under llvmpipe (software GL) the "
+                        "'GPU' is the CPU too.");
 
   const int n = std::min(frames_, kHistory);
   float xs[kHistory], ys[kHistory];

@@ -377,20 +377,31 @@ struct App {
     });
   }
 
-  // The menu bar's status: the model's while it is prepared, else the last message; with the
-  // fraction done and a Cancel button while a job the status speaks of runs. The button comes
-  // first, so it stays where it is while the text beside it changes (phase, fraction).
+  // The menu bar's status: every job running (the build, the bake, a nesting check, an
+  // inspection, a hull loading, the export), each with its Cancel button and its fraction done
+  // (or its seconds, when the job cannot say), then the model's status while it is prepared,
+  // else the last message. Each button comes before its text, so it stays where it is while the
+  // text beside it changes (phase, fraction).
   void menu_bar_status() {
-    if (!session->ready()) {
-      std::string text = session->status();
-      if (session->busy()) {
-        char pct[32];
-        std::snprintf(pct, sizeof pct, " (%.0f %%)", 100.0 * session->build_fraction());
-        text += pct;
-        ui::same_line(ctx, 3.0f * ctx.metrics().item_spacing_x);
-        if (ui::button(ctx, "Cancel##build")) session->cancel_build();
+    static const char* const kCancel[] = {"Cancel##build", "Cancel##bake", "Cancel##nesting", "Cancel##inspection",
+                                          "Cancel##hull"};
+    bool build_shown = false;
+    for (const Session::JobInfo& j : session->jobs()) {
+      char tail[48];
+      if (j.fraction >= 0.0)
+        std::snprintf(tail, sizeof tail, " (%.0f %%)", 100.0 * j.fraction);
+      else
+        std::snprintf(tail, sizeof tail, " (%.0f s)", j.elapsed_s);
+      ui::same_line(ctx, 3.0f * ctx.metrics().item_spacing_x);
+      if (ui::button(ctx, kCancel[static_cast<int>(j.kind)])) {
+        session->cancel_job(j.kind);
+        if (j.kind == Session::JobKind::Bake && export_pending) cancel_export();  // it waited for this bake
       }
-      ui::menu_bar_text(ctx, text);
+      ui::menu_bar_text(ctx, j.what + tail);
+      build_shown = build_shown || j.kind == Session::JobKind::Build;
+    }
+    if (!session->ready()) {
+      if (!build_shown) ui::menu_bar_text(ctx, session->status());
       return;
     }
     if (export_in_flight()) {
@@ -399,6 +410,8 @@ struct App {
         if (export_pending && session->bake_pending()) session->cancel_bake();
         cancel_export();
       }
+      ui::menu_bar_text(ctx, saved_message + (export_job.running() ? " (" + std::to_string(static_cast<int>(export_job.elapsed_s())) + " s)" : std::string()));
+      return;
     }
     ui::menu_bar_text(ctx, saved_message);
   }

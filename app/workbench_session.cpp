@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 #include <exception>
 #include <filesystem>
 #include <utility>
@@ -17,6 +20,25 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The calling thread, and the threads it starts from now on (they inherit it), at nice 10: work
+// the user did not wait for (the automatic bake) yields the cores to the interactive frame and
+// llvmpipe's threads. Linux keeps a nice value per thread; elsewhere nothing changes.
+void lower_this_threads_priority() {
+#ifdef __linux__
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
+}
+
+// 69674 as "69,674".
+std::string with_commas(std::size_t n) {
+  std::string d = std::to_string(n), out;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (i > 0 && (d.size() - i) % 3 == 0) out += ',';
+    out += d[i];
+  }
+  return out;
 }
 
 }  // namespace
@@ -55,6 +77,12 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
 
 void Session::start() {
   if (!loaded_ || build_.running()) return;
+  // The original is drawn from now on, before the build's minute on a large model.
+  SceneTexture tex;
+  if (!loaded_->texture.pixels.empty())
+    tex = {loaded_->texture.pixels.data(), loaded_->texture.width, loaded_->texture.height};
+  create_original_scene(scene_, loaded_->original, tex);
+  scene_created_ = true;
   std::shared_ptr<Prepared> prep = std::move(loaded_);
   build_.start([this, prep](const CancelFlag& cancel, JobProgress& progress) {
     Prepared p = std::move(*prep);
@@ -63,6 +91,7 @@ void Session::start() {
 }
 
 void Session::cancel() {
+  cancelled_ = true;
   build_.cancel();
   bake_job_.cancel();
   nesting_job_.cancel();
@@ -91,9 +120,53 @@ std::string Session::status() const {
   return status_;
 }
 
-// The hulls' share of the build's fraction, the forest taking the rest: the two take about as
-// long (the closed bunny 23 s each here, the 5120-face sphere 0.6 s and 0.7 s).
-constexpr double kHullShare = 0.5;
+// kHullShare, the hulls' share of the build's fraction, the forest taking the rest: the two take
+// about as long (the closed bunny 23 s each here, the 5120-face sphere 0.6 s and 0.7 s).
+
+FrameStats Session::draw(RenderMode mode, const RenderCamera& camera) {
+  if (!drawable()) return {};
+  return render_frame(scene_, mode, camera);
+}
+
+std::string Session::picture_note() const {
+  if (ready() || !drawable()) return {};
+  std::string note = "the original as loaded (" + with_commas(original_faces_) + " faces); ";
+  if (stage() == Stage::Failed) return note + "not prepared: " + status();
+  char pct[32];
+  std::snprintf(pct, sizeof pct, ": %.0f %%", 100.0 * build_fraction());
+  const Stage st = stage();
+  note += st == Stage::Hull ? "building the progressive hulls (paper 3)"
+          : st == Stage::Forest ? "building the anchored-cone forest (paper 5)"
+                                : "uploading the hull and the forest";
+  return note + pct + "; the hull and its silhouette clipping follow";
+}
+
+std::vector<Session::JobInfo> Session::jobs() const {
+  std::vector<JobInfo> out;
+  if (build_.running() && !build_.finished()) out.push_back({JobKind::Build, status(), build_fraction(), build_.elapsed_s()});
+  if (bake_running()) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "baking the maps of the hull's %zu faces (paper 4)", coarse_.face_count());
+    out.push_back({JobKind::Bake, buf, bake_job_.fraction() > 0 ? bake_job_.fraction() : -1.0, bake_job_.elapsed_s()});
+  }
+  if (nesting_job_.running() && !nesting_job_.finished())
+    out.push_back({JobKind::NestingCheck, nesting_job_.phase(), -1.0, nesting_job_.elapsed_s()});
+  if (inspect_job_.running() && !inspect_job_.finished())
+    out.push_back({JobKind::Inspection, inspect_job_.phase(), inspect_job_.fraction(), inspect_job_.elapsed_s()});
+  if (external_job_.running() && !external_job_.finished())
+    out.push_back({JobKind::ExternalHull, external_job_.phase(), -1.0, external_job_.elapsed_s()});
+  return out;
+}
+
+void Session::cancel_job(JobKind kind) {
+  switch (kind) {
+    case JobKind::Build: cancel_build(); break;
+    case JobKind::Bake: cancel_bake(); break;
+    case JobKind::NestingCheck: cancel_nesting_check(); break;
+    case JobKind::Inspection: cancel_inspection(); break;
+    case JobKind::ExternalHull: external_job_.cancel(); break;
+  }
+}
 
 Session::Prepared Session::build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress) {
   char buf[160];
@@ -105,6 +178,7 @@ Session::Prepared Session::build(Prepared& prep, const CancelFlag& cancel, JobPr
   ho.target_faces = options_.coarsest;
   ho.outer = ho.inner = true;
   ho.cancel = &cancel;
+  ho.progress = [&progress](double f) { progress.set(kHullShare * f); };
   prep.hull = ProgressiveHull::build(prep.original, ho);
   hull_s = seconds_since(t0);
 
@@ -114,6 +188,8 @@ Session::Prepared Session::build(Prepared& prep, const CancelFlag& cancel, JobPr
   ForestBuildOptions fo;
   fo.k_e = options_.edge_cost;
   fo.cancel = &cancel;
+  // The forest's own build to 95 % of its share; flattening it the rest.
+  fo.progress = [&progress](double f) { progress.set(kHullShare + (1.0 - kHullShare) * 0.95 * f); };
   prep.forest = build_scene_forest(prep.original, fo);
   forest_s = seconds_since(t0);
   progress.set(1.0, "uploading");
@@ -131,12 +207,14 @@ void Session::poll() {
       level_ = prep_->hull.level();
       coarse_ = prep_->hull.mesh();
       coarse_volume_ = signed_volume(coarse_);
+      note_level_for_faces(options_.faces);
       create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
       scene_created_ = true;
       scene_s = seconds_since(t0);
       for (ExternalHull& e : externals_) e.outer = e.volume >= original_volume_;
       set_status("ready");
       stage_ = Stage::Ready;
+      shown_at_ = std::chrono::steady_clock::time_point{};  // the first level's bake starts at once
       if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
       break;
     }
@@ -223,6 +301,27 @@ void Session::poll() {
     case BackgroundJob<BakeResult>::Outcome::None:
       break;
   }
+  // The hull shown has its bake started by itself once it has stayed put for the debounce.
+  if (bake_scheduled() &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - shown_at_).count() >= kBakeDebounceS)
+    request_bake();
+}
+
+bool Session::bake_scheduled() const {
+  return ready() && !cancelled_ && bake() == nullptr && !bake_job_.running() && bake_failed_level_ != view_key();
+}
+
+void Session::note_level_for_faces(std::size_t faces) {
+  level_note_.clear();
+  const ProgressiveHull& h = prep_->hull;
+  if (coarse_.face_count() <= faces || level_ != h.max_level()) return;
+  char buf[300];
+  const bool stopped_early = h.faces_at_level(h.max_level()) > options_.coarsest;
+  std::snprintf(buf, sizeof buf, "%zu faces asked: the outer sequence ends at %zu faces (level %d), %s", faces,
+                coarse_.face_count(), level_,
+                stopped_early ? "the builder found no further collapse that keeps the hull nested"
+                              : ("the sequences are built down to " + std::to_string(options_.coarsest) + " faces").c_str());
+  level_note_ = buf;
 }
 
 void Session::request_nesting_check() {
@@ -245,7 +344,15 @@ void Session::request_nesting_check() {
 void Session::set_level(int level) {
   if (!ready()) return;
   ProgressiveHull& h = prep_->hull;
+  const int asked = level;
   level = std::max(h.min_level(), std::min(h.max_level(), level));
+  level_note_.clear();
+  if (asked != level) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "level %d is beyond the sequence: it goes from %d (the coarsest inner hull, %zu faces) to %d (the coarsest outer hull, %zu faces)",
+                  asked, h.min_level(), h.faces_at_level(h.min_level()), h.max_level(), h.faces_at_level(h.max_level()));
+    level_note_ = buf;
+  }
   if (level == level_ && external_ < 0) return;
   external_ = -1;
   if (level != h.level()) h.set_level(level);
@@ -254,6 +361,7 @@ void Session::set_level(int level) {
 }
 
 void Session::show_coarse(RawMesh mesh) {
+  shown_at_ = std::chrono::steady_clock::now();  // its bake waits until it stays put
   coarse_ = std::move(mesh);
   coarse_volume_ = signed_volume(coarse_);
   bake_.reset();
@@ -391,6 +499,7 @@ void Session::request_bake(bool again) {
   const ImageRGBA8* texture = &prep_->texture;
   const int texels = options_.bake_texels;
   bake_job_.start([coarse, original, texture, texels](const CancelFlag& cancel, JobProgress& progress) {
+    lower_this_threads_priority();
     progress.set(0.0, "baking the maps (paper 4)");
     BakeOptions bo;
     bo.texels_per_face = texels;

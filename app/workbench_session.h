@@ -1,13 +1,18 @@
 // silclip — the desktop application's model: one loaded mesh and everything the panels show of
 // it, built in the background so the window never freezes.
 //
-// Stages: load (and close holes) on the calling thread, then one background job (background_job.h)
-// builds the progressive hull sequence, inner and outer (paper 3), and the anchored-cone forest of
-// the original (5); poll(), on the main thread with the GL context current, creates the scene.
-// Later work is lazy, each a job of its own: the bake of the current hull level (4) when a panel
-// asks for it (request_bake), the nesting check of the current level (request_nesting_check).
+// Stages: load (and close holes) on the calling thread; start() uploads the original's buffers
+// (and its texture), so it is drawn at once (draw(): the original whatever the mode, with
+// picture_note() saying what is being built), then one background job (background_job.h) builds
+// the progressive hull sequence, inner and outer (paper 3), and the anchored-cone forest of the
+// original (5), its fraction done rising within each phase; poll(), on the main thread with the
+// GL context current, completes the scene. Then the bake of the level shown (4) starts by itself
+// in the background, whatever panel shows, and again each time the level shown has stayed put
+// for kBakeDebounceS (a dragged slider starts no bake per frame); the hull is drawn with its
+// normal and colour maps once it is done. Other work is lazy, each a job of its own: the nesting
+// check of the current level (request_nesting_check), the inspection (request_inspection).
 // Moving the hull slider (set_level) re-uploads only the coarse mesh and cancels the jobs of the
-// level it leaves.
+// level it leaves. jobs() lists what runs, each with its fraction done, for the menu bar.
 //
 // Every job can be cancelled (cancel_build, cancel_bake, cancel_nesting_check, cancel for all of
 // them): the build stops within a step of the hull or forest builder, the bake and the nesting
@@ -20,6 +25,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -65,10 +71,25 @@ class Session {
   enum class Stage { Loading, Hull, Forest, Scene, Ready, Failed };
 
   // Loads the model (throws InputError: missing file, garbage, an open mesh without
-  // close_holes). start() then begins the build: call it once nothing else can fail (the
-  // window is open).
+  // close_holes). start() then uploads the original (GL context current) and begins the build:
+  // call it once nothing else can fail (the window is open).
   explicit Session(SessionOptions options);
   void start();
+
+  // --- the picture, from start() on ---
+  // True once the original is uploaded (start()): draw() makes a picture.
+  bool drawable() const { return scene_has_original(scene_); }
+  // The viewport's frame: render_frame of the scene once ready(); before, the original alone
+  // whatever the mode (FrameStats::original_only). Nothing (empty stats) before start().
+  // GL context current, the target bound.
+  FrameStats draw(RenderMode mode, const RenderCamera& camera);
+  // The bounding sphere of the original (valid once drawable()): what the camera frames.
+  const double* view_centre() const { return scene_.silhouette_mesh.centre; }
+  double view_radius() const { return scene_.silhouette_mesh.radius; }
+  // Said over the picture while it is the original alone: what is being built and how far
+  // ("the original as loaded, 69,674 faces; building the progressive hulls: 37 %"); empty once
+  // ready().
+  std::string picture_note() const;
   // Cancels every job of the session (a model being replaced, the window closing): the build
   // stops within a step and the stage becomes Failed ("cancelled"); a bake or a nesting check
   // stops within a chunk of its work and is dropped. Returns at once.
@@ -103,9 +124,24 @@ class Session {
   const SessionOptions& options() const { return options_; }
 
   // --- the build (hulls, then forest) ---
-  // Its fraction done: per phase (hulls, forest); 1 once it has ended.
+  // Its fraction done, never going back: the hulls to kHullShare by collapses done over
+  // collapses expected, then the forest by its builder's own fraction (forest_builder.h); 1
+  // once it has ended.
   double build_fraction() const { return build_.running() ? build_.fraction() : 1.0; }
   void cancel_build() { build_.cancel(); }
+  static constexpr double kHullShare = 0.5;
+
+  // --- every job running, for the menu bar: what it does, its fraction done (< 0: not known,
+  // the seconds so far say how long), and how to stop it ---
+  enum class JobKind { Build, Bake, NestingCheck, Inspection, ExternalHull };
+  struct JobInfo {
+    JobKind kind;
+    std::string what;
+    double fraction = -1;
+    double elapsed_s = 0;
+  };
+  std::vector<JobInfo> jobs() const;
+  void cancel_job(JobKind kind);
 
   // --- external hulls (a file each), beside the built sequence ---
   // Adds a hull loaded beforehand (load_external_hull: the command line's, checked before any
@@ -146,22 +182,32 @@ class Session {
   const ProgressiveHull& hull() const { return prep_->hull; }
   int level() const { return level_; }
   // Moves the hull to `level` (clamped to the sequence) and re-uploads the coarse mesh; the
-  // bake of the old level is dropped, and its bake or nesting check, if running, cancelled.
+  // bake of the old level is dropped, and its bake or nesting check, if running, cancelled. A
+  // level beyond the sequence is said by level_note().
   void set_level(int level);
+  // Why the level shown is not the one asked for, when it is not: "--faces 100: the outer
+  // sequence ends at 236 faces (level 34,720): the builder found no further collapse that keeps
+  // it nested", or a level asked beyond either end of the sequence. Empty otherwise.
+  const std::string& level_note() const { return level_note_; }
   const RawMesh& coarse() const { return coarse_; }
   double original_volume() const { return original_volume_; }
   double coarse_volume() const { return coarse_volume_; }
   SilhouetteClippingScene& scene() { return scene_; }
   const SilhouetteClippingScene& scene() const { return scene_; }
 
-  // The bake of the current level: null until it is done. request_bake starts it (once per
-  // level; `again`: also after a cancelled or failed one); use_normal_map draws the coarse hull
-  // with it once it is there.
+  // The bake of the current level: null until it is done. poll() starts it by itself once the
+  // hull shown has stayed put for kBakeDebounceS (at once after the build); request_bake starts
+  // it now (once per level; `again`: also after a cancelled or failed one); use_normal_map draws
+  // the coarse hull with its maps once it is there. The bake's worker runs at a lower priority
+  // (nice 10, its loop's threads too), so an interactive frame keeps its time.
   const BakeResult* bake() const { return bake_level_ == view_key() && bake_ ? bake_.get() : nullptr; }
   void request_bake(bool again = false);
   bool bake_running() const { return bake_job_.running() && !bake_job_.finished(); }
-  // Running, or ended and not yet taken by poll().
-  bool bake_pending() const { return bake_job_.running(); }
+  // Running, ended and not yet taken by poll(), or about to start by itself (bake_scheduled).
+  bool bake_pending() const { return bake_job_.running() || bake_scheduled(); }
+  // poll() will start the current level's bake once the debounce has passed.
+  bool bake_scheduled() const;
+  static constexpr double kBakeDebounceS = 0.3;
   // The current level's bake threw, was cancelled, or would be too large: request_bake does
   // nothing for it (status() says why).
   bool bake_failed() const { return bake_failed_level_ == view_key(); }
@@ -169,7 +215,8 @@ class Session {
   // Stops the running bake: its result is dropped and the level is not baked again until asked.
   void cancel_bake();
   double bake_elapsed_s() const { return bake_job_.elapsed_s(); }
-  // Draw the coarse hull with the bake's normal map once there is one (paper 4).
+  // Draw the coarse hull with the bake's normal map (and its colour map, when the original has
+  // a texture or colours) once there is one (paper 4).
   bool use_normal_map = true;
   void set_use_normal_map(bool on) {
     use_normal_map = on;
@@ -201,7 +248,9 @@ class Session {
   // The build job's work: the hulls, then the forest, of `prep` (moved into the result).
   Prepared build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress);
   void upload_coarse();
-  void show_coarse(RawMesh mesh);  // the hull shown changed: drop what was of the old one
+  void show_coarse(RawMesh mesh);
+  // The note of a hull asked for `faces` faces and shown at the current level.
+  void note_level_for_faces(std::size_t faces);  // the hull shown changed: drop what was of the old one
   void set_status(const std::string& s);
 
   SessionOptions options_;
@@ -218,6 +267,9 @@ class Session {
   RawMesh coarse_;
   double original_volume_ = 0, coarse_volume_ = 0;
 
+  std::chrono::steady_clock::time_point shown_at_{};  // when the hull shown last changed
+  bool cancelled_ = false;           // cancel(): nothing more starts by itself
+  std::string level_note_;
   int bake_failed_level_ = 1 << 30;  // a level whose bake threw or was cancelled: not retried
   bool bake_cancelled_ = false;      // ... and it was cancelled (a later visit bakes it again)
   int bake_level_ = 1 << 30;         // the level the finished (or running) bake is of

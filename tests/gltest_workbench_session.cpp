@@ -12,12 +12,14 @@
 
 #include <chrono>
 #include <functional>
+#include <set>
 #include <thread>
 
 #include "cli_args.h"
 #include "core/input_error.h"
 #include "gl_context.h"
 #include "mesh/load_mesh.h"
+#include "render/offscreen_target.h"
 
 namespace silclip {
 // What the executable's main.cpp defines for the commands; the Session's notices are not tested.
@@ -173,5 +175,157 @@ TEST(WorkbenchSession, ACancelledBakeIsDroppedAndBakedAgainOnlyWhenAsked) {
   poll_until(s, [&] { return !s.nesting_pending(); }, 60.0);
   ASSERT_NE(s.nesting(), nullptr);
   EXPECT_TRUE(s.nesting()->nested()) << s.nesting()->message();
+  s.release_gl();
+}
+
+// The original is drawn from start() on, before the hulls and the forest exist: the viewport's
+// picture (Session::draw, whatever the mode) covers the model while stage() is not Ready, and
+// the note over it says what is being built.
+TEST(WorkbenchSession, TheOriginalIsDrawnBeforeTheSceneIsReady) {
+  GlContext gl;
+  ASSERT_TRUE(gl.ok);
+  Session s(options_for("builtin:sphere?level=6", 500, 512));  // 81920 faces: seconds of hulls
+  EXPECT_FALSE(s.drawable()) << "nothing is uploaded before start()";
+  s.start();
+  ASSERT_TRUE(s.drawable());
+  ASSERT_NE(s.stage(), Session::Stage::Ready);
+  const std::string note = s.picture_note();
+  EXPECT_NE(note.find("the original as loaded (81,920 faces)"), std::string::npos) << note;
+  EXPECT_NE(note.find("progressive hulls"), std::string::npos) << note;
+  OffscreenTarget t = create_offscreen_target(160, 120);
+  RenderCamera cam;
+  cam.eye = glm::dvec3(0.0, 0.0, 3.5 * s.view_radius());
+  cam.target = glm::dvec3(s.view_centre()[0], s.view_centre()[1], s.view_centre()[2]);
+  cam.eye += cam.target;
+  cam.width = 160, cam.height = 120;
+  for (RenderMode mode : {RenderMode::Original, RenderMode::ClippedAA, RenderMode::Stencil}) {
+    bind_offscreen_target(t);
+    const FrameStats st = s.draw(mode, cam);
+    EXPECT_TRUE(st.original_only) << render_mode_name(mode);
+    const std::vector<std::uint8_t> px = read_rgba(t);
+    std::size_t covered = 0;
+    for (std::size_t i = 0; i < px.size() / 4; ++i) covered += px[4 * i + 3] > 0;
+    const double f = static_cast<double>(covered) / (160.0 * 120.0);
+    EXPECT_GT(f, 0.1) << render_mode_name(mode) << ": the sphere covers part of the picture";
+    EXPECT_LT(f, 0.9) << render_mode_name(mode);
+  }
+  EXPECT_NE(s.stage(), Session::Stage::Ready) << "drawn while the build still runs";
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  destroy_offscreen_target(t);
+  s.cancel();
+  poll_until(s, [&] { return !s.any_work_pending(); }, 10.0);
+  s.release_gl();
+}
+
+// The build's fraction, polled as the menu bar polls it: it rises within each phase (the hulls
+// by collapses done, the forest by its builder's stages and joins) in many small steps, not one
+// per phase, and never goes back.
+TEST(WorkbenchSession, TheBuildFractionRisesMonotonicallyWithinEachPhase) {
+  GlContext gl;
+  ASSERT_TRUE(gl.ok);
+  Session s(options_for("builtin:sphere?level=5", 500, 512));  // 20480 faces
+  s.start();
+  std::set<double> hull_values, forest_values;
+  double last = 0.0;
+  bool went_back = false;
+  poll_until(s,
+             [&] {
+               const Session::Stage st = s.stage();
+               const double f = s.build_fraction();
+               if (s.busy()) {
+                 went_back = went_back || f < last;
+                 last = f;
+                 if (st == Session::Stage::Hull) hull_values.insert(f);
+                 if (st == Session::Stage::Forest) forest_values.insert(f);
+               }
+               return s.ready() || st == Session::Stage::Failed;
+             },
+             120.0);
+  ASSERT_TRUE(s.ready()) << s.status();
+  EXPECT_FALSE(went_back);
+  for (double f : hull_values) EXPECT_LE(f, Session::kHullShare) << "the hulls' share";
+  for (double f : forest_values) EXPECT_GE(f, Session::kHullShare) << "the forest's share";
+  std::size_t hull_inside = 0, forest_inside = 0;
+  for (double f : hull_values) hull_inside += f > 0.0 && f < Session::kHullShare;
+  for (double f : forest_values) forest_inside += f > Session::kHullShare && f < 1.0;
+  EXPECT_GE(hull_inside, 5u) << "the hulls' fraction moves between the phase's ends";
+  EXPECT_GE(forest_inside, 2u) << "and the forest's";
+  s.cancel();
+  poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+  s.release_gl();
+}
+
+// The level shown is baked by itself — no panel asks — once the build is done, and again after
+// the level changes, but only once it has stayed put for the debounce: steps of the slider one
+// after the other start no bake each.
+TEST(WorkbenchSession, TheLevelShownIsBakedByItselfOnceItStaysPut) {
+  GlContext gl;
+  ASSERT_TRUE(gl.ok);
+  Session s(options_for("builtin:sphere?level=3", 120, 256));
+  s.start();
+  poll_until(s, [&] { return s.ready() || s.stage() == Session::Stage::Failed; }, 120.0);
+  ASSERT_TRUE(s.ready()) << s.status();
+  EXPECT_TRUE(s.bake_pending()) << "the first level's bake is under way, no panel asked";
+  poll_until(s, [&] { return s.bake() != nullptr || !s.bake_pending(); }, 60.0);
+  ASSERT_NE(s.bake(), nullptr) << s.status();
+  const int first = s.level();
+  // Five steps of the slider, one a frame: the bake waits for the level to stay put.
+  bool started_while_moving = false;
+  for (int i = 1; i <= 5; ++i) {
+    s.set_level(first - i);
+    s.poll();
+    started_while_moving = started_while_moving || s.bake_running();
+    EXPECT_TRUE(s.bake_scheduled());
+    EXPECT_EQ(s.bake(), nullptr) << "the old level's maps are not this one's";
+  }
+  EXPECT_FALSE(started_while_moving);
+  std::this_thread::sleep_for(std::chrono::duration<double>(Session::kBakeDebounceS));
+  s.poll();
+  EXPECT_TRUE(s.bake_running() || s.bake() != nullptr) << "started once the level stayed put";
+  poll_until(s, [&] { return s.bake() != nullptr || !s.bake_pending(); }, 60.0);
+  ASSERT_NE(s.bake(), nullptr) << s.status();
+  EXPECT_EQ(s.bake()->layout.face_count(), s.coarse().face_count());
+  // Cancelled by the user (the menu bar's button): not baked again by itself.
+  s.set_level(first);
+  std::this_thread::sleep_for(std::chrono::duration<double>(Session::kBakeDebounceS));
+  s.poll();
+  ASSERT_TRUE(s.bake_running());
+  s.cancel_job(Session::JobKind::Bake);
+  poll_until(s, [&] { return !s.bake_pending(); }, 30.0);
+  EXPECT_TRUE(s.bake_cancelled());
+  EXPECT_FALSE(s.bake_scheduled());
+  s.release_gl();
+}
+
+// Every job running is listed for the menu bar with its fraction (the build's, rising) and can
+// be cancelled from there; a level the sequence cannot reach is said.
+TEST(WorkbenchSession, JobsAreListedWithTheirFractionAndUnreachableLevelsAreSaid) {
+  GlContext gl;
+  ASSERT_TRUE(gl.ok);
+  {
+    Session s(options_for("builtin:sphere?level=3", 50, 256));  // built down to 200 faces only
+    s.start();
+    const std::vector<Session::JobInfo> jobs = s.jobs();
+    ASSERT_EQ(jobs.size(), 1u);
+    EXPECT_EQ(jobs[0].kind, Session::JobKind::Build);
+    EXPECT_GE(jobs[0].fraction, 0.0);
+    poll_until(s, [&] { return s.ready() || s.stage() == Session::Stage::Failed; }, 120.0);
+    ASSERT_TRUE(s.ready()) << s.status();
+    EXPECT_NE(s.level_note().find("50 faces asked"), std::string::npos) << s.level_note();
+    EXPECT_NE(s.level_note().find("down to 200 faces"), std::string::npos) << s.level_note();
+    s.set_level(s.hull().max_level() + 10);
+    EXPECT_NE(s.level_note().find("beyond the sequence"), std::string::npos) << s.level_note();
+    s.set_level(s.hull().max_level() - 10);
+    EXPECT_EQ(s.level_note(), "");
+    s.cancel();
+    poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+    s.release_gl();
+  }
+  Session s(options_for("builtin:sphere?level=6", 500, 512));
+  s.start();
+  s.cancel_job(Session::JobKind::Build);
+  poll_until(s, [&] { return s.stage() == Session::Stage::Failed; }, 10.0);
+  EXPECT_EQ(s.status(), "cancelled");
+  EXPECT_TRUE(s.jobs().empty());
   s.release_gl();
 }

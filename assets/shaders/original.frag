@@ -4,6 +4,9 @@
 // right, a sky/ground hemisphere ambient and a subtle Fresnel-like rim. Lighting is linear;
 // the output is gamma-encoded here because the default framebuffer is not sRGB.
 //
+// The albedo is u_base_color, or the colour map's texel (the original's texture, the hull's baked
+// colour map), lit the same way; the normal the vertex normal, or the normal map's texel.
+//
 // u_mode 0: the shaded surface. Back faces (visible through holes of an open mesh) are
 // tinted so they stand out. u_mode 1: the wireframe overlay, a flat colour with alpha.
 
@@ -18,6 +21,8 @@ uniform vec3 u_back_color;   // linear albedo of back faces
 uniform vec4 u_wire_color;   // gamma-encoded colour and coverage of the overlay
 uniform int u_normal_mapped; // 1: the normal is the object-space normal map's (paper §4)
 uniform sampler2D u_normal_map;
+uniform int u_color_mapped;  // 1: the front faces' albedo is the colour map's (sRGB-encoded)
+uniform sampler2D u_color_map;
 uniform mat3 u_normal_matrix;
 
 out vec4 frag_color;
@@ -48,6 +53,7 @@ void main() {
     if (!gl_FrontFacing) n = -n;
   }
   vec3 albedo = gl_FrontFacing ? u_base_color : u_back_color;
+  if (gl_FrontFacing && u_color_mapped == 1) albedo = pow(texture(u_color_map, v_uv).rgb, vec3(2.2));
   vec3 v = normalize(-v_position_eye);
 
   float ndk = dot(n, kKeyDir);

@@ -385,8 +385,14 @@ struct HullBuilder {
     }
     evaluate_all();
     std::size_t faces = m.n_faces();
+    const std::size_t start_faces = faces;
     for (std::size_t step = 0; faces > target_faces && !heap.empty(); ++step) {
-      if (step % 256 == 0) throw_if_cancelled(opt.cancel);
+      if (step % 256 == 0) {
+        throw_if_cancelled(opt.cancel);
+        // Faces only decrease: the fraction never goes back.
+        if (opt.progress && start_faces > target_faces)
+          opt.progress(static_cast<double>(start_faces - faces) / static_cast<double>(start_faces - target_faces));
+      }
       const Entry top = heap.top();
       heap.pop();
       const auto h = TriMesh::HalfedgeHandle(static_cast<int>(top.halfedge));

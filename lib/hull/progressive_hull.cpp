@@ -16,14 +16,23 @@ ProgressiveHull ProgressiveHull::build(const RawMesh& original, const HullOption
   ProgressiveHull h;
   h.original_.positions = original.positions;
   h.original_.triangles = original.triangles;
-  if (options.outer) build_hull_direction(h.original_, options, h.outer_stats_, h.outer_, h.outer_changed_);
+  // Each direction's progress as its share of the whole: the outer first, then the inner.
+  const int directions = (options.outer ? 1 : 0) + (options.inner ? 1 : 0);
+  auto direction_options = [&](int done_before) {
+    HullOptions o = options;
+    if (options.progress)
+      o.progress = [&options, done_before, directions](double f) { options.progress((done_before + f) / directions); };
+    return o;
+  };
+  if (options.outer) build_hull_direction(h.original_, direction_options(0), h.outer_stats_, h.outer_, h.outer_changed_);
   if (options.inner) {
     // Inner hulls: the outer construction on the reversed mesh; face ids are unchanged by the
     // flip, so the records apply to the original's face list as they are.
     RawMesh reversed = h.original_;
     flip_orientation(reversed);
-    build_hull_direction(reversed, options, h.inner_stats_, h.inner_, h.inner_changed_);
+    build_hull_direction(reversed, direction_options(options.outer ? 1 : 0), h.inner_stats_, h.inner_, h.inner_changed_);
   }
+  if (options.progress) options.progress(1.0);
   h.positions_ = h.original_.positions;
   h.triangles_ = h.original_.triangles;
   h.alive_.assign(h.original_.face_count(), 1);

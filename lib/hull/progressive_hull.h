@@ -17,6 +17,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct HullOptions {
   double max_normal_change_deg = 0; // between a face before and after the collapse
   double box_edge_lengths = 4.0;    // LP box half-width, in multiples of the longest local edge
   const CancelFlag* cancel = nullptr; // set from another thread: build() throws Cancelled
+  // Called on the build's thread every 256 steps with the fraction done, in [0, 1] and never
+  // decreasing: collapses done over collapses expected ((faces - target_faces) / 2 per
+  // direction), the directions one after the other. Null: not called.
+  std::function<void(double)> progress;
 };
 
 // Why collapses were refused (candidate evaluations, not distinct edges).

@@ -21,6 +21,8 @@ OriginalPass create_original_pass() {
     p.u_wire_color = uniform_location(p.program, "u_wire_color", name);
     p.u_normal_mapped = uniform_location(p.program, "u_normal_mapped", name);
     p.u_normal_map = uniform_location(p.program, "u_normal_map", name);
+    p.u_color_mapped = uniform_location(p.program, "u_color_mapped", name);
+    p.u_color_map = uniform_location(p.program, "u_color_map", name);
   } catch (...) {
     destroy_original_pass(p);
     throw;
@@ -42,6 +44,10 @@ void draw_original(const OriginalPass& pass, const MeshBuffers& mesh, const glm:
   glUniform4fv(pass.u_wire_color, 1, glm::value_ptr(style.wire_color));
   glUniform1i(pass.u_normal_mapped, style.normal_map ? 1 : 0);
   glUniform1i(pass.u_normal_map, 0);
+  glUniform1i(pass.u_color_mapped, style.color_map ? 1 : 0);
+  glUniform1i(pass.u_color_map, 1);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, style.color_map);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, style.normal_map);
   glBindVertexArray(mesh.vao);
@@ -78,6 +84,9 @@ void draw_original(const OriginalPass& pass, const MeshBuffers& mesh, const glm:
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
   glBindVertexArray(0);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(0);
 }

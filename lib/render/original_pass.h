@@ -27,6 +27,10 @@ struct OriginalStyle {
   // An object-space normal map (RGBA8 texture, n·0.5 + 0.5) read at the mesh's uv attribute
   // instead of the interpolated vertex normals: the coarse hull with the original's detail.
   GLuint normal_map = 0;
+  // A colour map (RGBA8 texture, sRGB-encoded as images are) read at the same uv attribute as
+  // the surface's albedo instead of base_color: the original's own texture, or the colour map
+  // baked onto the coarse hull (paper §4). Lighting multiplies it as it does base_color.
+  GLuint color_map = 0;
 };
 
 struct OriginalPass {
@@ -34,6 +38,7 @@ struct OriginalPass {
   GLint u_model_view = -1, u_projection = -1, u_normal_matrix = -1;
   GLint u_mode = -1, u_flat = -1, u_base_color = -1, u_back_color = -1, u_wire_color = -1;
   GLint u_normal_mapped = -1, u_normal_map = -1;
+  GLint u_color_mapped = -1, u_color_map = -1;
 };
 
 // Loads the shaders; throws GlError. Needs a current GL 3.3 core context.

@@ -122,11 +122,82 @@ void create_scene(SilhouetteClippingScene& s, const RawMesh& original, const Raw
   create_scene(s, original, build_scene_forest(original), coarse, bake);
 }
 
+namespace {
+
+// An RGBA8 texture of rows top first, so that t = 0 is the first row given; bilinear, no
+// mipmaps. `wrap`: GL_REPEAT for a model's texture, GL_CLAMP_TO_EDGE for an atlas.
+GLuint upload_map(const std::uint8_t* rgba, int width, int height, GLint wrap) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  // Bilinear, no mipmaps: an atlas's gutters are two texels wide (atlas_layout.h), enough for one level.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return t;
+}
+
+void delete_texture(GLuint* t) {
+  if (*t) glDeleteTextures(1, t);
+  *t = 0;
+}
+
+// The bounding sphere make_silhouette_mesh computes (box centre, largest distance to a vertex),
+// for a scene whose silhouette mesh is not built yet.
+void set_bounding_sphere(SilhouetteClippingScene& s, const RawMesh& m) {
+  const BoundingBox b = bounding_box(m);
+  double r2 = 0;
+  for (int k = 0; k < 3; ++k) s.silhouette_mesh.centre[k] = b.centre()[k];
+  const double* c = s.silhouette_mesh.centre;
+  for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+    const double dx = m.positions[3 * v] - c[0], dy = m.positions[3 * v + 1] - c[1], dz = m.positions[3 * v + 2] - c[2];
+    r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+  }
+  s.silhouette_mesh.radius = std::sqrt(r2);
+  s.view_radius = s.silhouette_mesh.radius;
+}
+
+}  // namespace
+
+void create_original_scene(SilhouetteClippingScene& s, const RawMesh& original, SceneTexture texture) {
+  if (!scene_has_original(s)) {
+    if (!texture.empty() && original.has_texcoords()) {
+      // One vertex per corner (texture coordinates are per corner), smooth vertex normals kept;
+      // t flipped, since the texture's first row (t = 0 in GL) is the image's top.
+      const std::size_t nf = original.face_count();
+      std::vector<float> vn(3 * original.vertex_count());
+      area_weighted_vertex_normals(original.positions.data(), original.vertex_count(), original.triangles.data(), nf,
+                                   vn.data());
+      std::vector<double> pos(9 * nf);
+      std::vector<float> nrm(9 * nf), uv(6 * nf);
+      std::vector<std::uint32_t> tri(3 * nf);
+      for (std::size_t c = 0; c < 3 * nf; ++c) {
+        const std::uint32_t v = original.triangles[c];
+        for (int k = 0; k < 3; ++k) pos[3 * c + k] = original.positions[3 * v + k], nrm[3 * c + k] = vn[3 * v + k];
+        uv[2 * c] = original.corner_texcoords[2 * c];
+        uv[2 * c + 1] = 1.0f - original.corner_texcoords[2 * c + 1];
+        tri[c] = static_cast<std::uint32_t>(c);
+      }
+      s.original_buffers = upload_mesh(pos.data(), 3 * nf, tri.data(), nf, nrm.data(), uv.data());
+      s.original_color_map = upload_map(texture.rgba, texture.width, texture.height, GL_REPEAT);
+    } else {
+      s.original_buffers = upload_mesh(original.positions.data(), original.vertex_count(), original.triangles.data(),
+                                       original.face_count());
+    }
+  }
+  if (!s.shading.program) s.shading = create_original_pass();
+  if (s.silhouette_mesh.radius <= 0) set_bounding_sphere(s, original);
+}
+
 void set_scene_coarse(SilhouetteClippingScene& s, const RawMesh& coarse, const BakeResult* bake) {
   destroy_mesh(s.coarse_buffers);
   s.coarse_buffers = MeshBuffers{};
-  if (s.coarse_normal_map) glDeleteTextures(1, &s.coarse_normal_map);
-  s.coarse_normal_map = 0;
+  delete_texture(&s.coarse_normal_map);
+  delete_texture(&s.coarse_color_map);
   s.coarse = &coarse;
   // The depth range must hold the outer hull too, which reaches beyond the original's bounding
   // sphere: a near plane at the original's sphere cut the hull's nearest faces open.
@@ -154,17 +225,9 @@ void set_scene_coarse(SilhouetteClippingScene& s, const RawMesh& coarse, const B
       tri[c] = static_cast<std::uint32_t>(c);
     }
     s.coarse_buffers = upload_mesh(pos.data(), 3 * nf, tri.data(), nf, nrm.data(), uv.data());
-    glGenTextures(1, &s.coarse_normal_map);
-    glBindTexture(GL_TEXTURE_2D, s.coarse_normal_map);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, bake->layout.width, bake->layout.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 bake->normal_map.data());
-    // Bilinear, no mipmaps: the gutters are two texels wide (atlas_layout.h), enough for one level.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    s.coarse_normal_map = upload_map(bake->normal_map.data(), bake->layout.width, bake->layout.height, GL_CLAMP_TO_EDGE);
+    if (!bake->color_map.empty())
+      s.coarse_color_map = upload_map(bake->color_map.data(), bake->layout.width, bake->layout.height, GL_CLAMP_TO_EDGE);
   } else {
     s.coarse_buffers =
         upload_mesh(coarse.positions.data(), coarse.vertex_count(), coarse.triangles.data(), coarse.face_count());
@@ -173,14 +236,12 @@ void set_scene_coarse(SilhouetteClippingScene& s, const RawMesh& coarse, const B
 
 void create_scene(SilhouetteClippingScene& s, const RawMesh& original, SceneForest forest, const RawMesh& coarse,
                   const BakeResult* bake) {
-  s.original = &original;
   s.silhouette_mesh = std::move(forest.silhouette_mesh);
   s.forest = std::move(forest.forest);
   s.edge_buffer.assign(s.silhouette_mesh.edge_count() + 1, 0);
-  s.original_buffers = upload_mesh(original.positions.data(), original.vertex_count(), original.triangles.data(),
-                                   original.face_count());
+  create_original_scene(s, original);  // uploads only what create_original_scene did not
   set_scene_coarse(s, coarse, bake);
-  s.shading = create_original_pass();
+  s.original = &original;
   s.stencil = create_stencil_pass();
   s.lines = create_silhouette_lines_pass();
 }
@@ -230,7 +291,9 @@ void destroy_scene(SilhouetteClippingScene& s) {
   if (s.mask_texture) glDeleteTextures(1, &s.mask_texture);
   destroy_mesh(s.original_buffers);
   destroy_mesh(s.coarse_buffers);
-  if (s.coarse_normal_map) glDeleteTextures(1, &s.coarse_normal_map);
+  delete_texture(&s.coarse_normal_map);
+  delete_texture(&s.coarse_color_map);
+  delete_texture(&s.original_color_map);
   destroy_original_pass(s.shading);
   destroy_stencil_pass(s.stencil);
   destroy_silhouette_lines_pass(s.lines);
@@ -242,9 +305,11 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   const glm::mat4 proj = camera_projection(cam, centre, s.view_radius);
   const glm::mat4 mv_original = camera_model_view(cam, s.original_buffers.origin);
   const glm::mat4 mv_coarse = camera_model_view(cam, s.coarse_buffers.origin);
-  OriginalStyle style;         // the original
-  OriginalStyle coarse_style;  // the coarse hull: its normal map when it has one
+  OriginalStyle style;         // the original: its texture when it has one
+  style.color_map = s.original_color_map;
+  OriginalStyle coarse_style;  // the coarse hull: its normal and colour maps when it has them
   coarse_style.normal_map = s.coarse_normal_map;
+  coarse_style.color_map = s.coarse_color_map;
 
   glClearColor(0, 0, 0, 0);
   glClearDepth(1.0);
@@ -252,7 +317,9 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   glStencilMask(0xFF);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
-  if (mode != RenderMode::Original && mode != RenderMode::Coarse) {
+  // Only the original so far (create_original_scene): it is the picture, whatever the mode.
+  st.original_only = !scene_is_complete(s);
+  if (mode != RenderMode::Original && mode != RenderMode::Coarse && !st.original_only) {
     const auto t = Clock::now();
     // Outside the bounding sphere (which holds every vertex, so the convex hull) needs no
     // Gilbert iteration: the usual case, and exact.
@@ -269,7 +336,7 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
     *gpu_ms = g.ms();
     return st;
   };
-  if (mode == RenderMode::Original || st.fallback)
+  if (mode == RenderMode::Original || st.fallback || st.original_only)
     return draw_whole(s.original_buffers, mv_original, style, &st.gpu_original_ms);
   if (mode == RenderMode::Coarse) return draw_whole(s.coarse_buffers, mv_coarse, coarse_style, &st.gpu_coarse_ms);
 

@@ -42,6 +42,7 @@ struct RenderCamera {
 
 struct FrameStats {
   bool fallback = false;             // eye inside the original's convex hull: original drawn
+  bool original_only = false;        // the scene has no forest and hull yet: the original drawn
   std::size_t silhouette_edges = 0, contours = 0, loops = 0, fan_triangles = 0;
   double cpu_extract_ms = 0, cpu_contours_ms = 0, cpu_fans_ms = 0, cpu_hull_test_ms = 0;
   // GPU time per pass (GL_TIME_ELAPSED), ms; 0 for passes the mode does not draw.
@@ -56,6 +57,8 @@ struct SilhouetteClippingScene {
   FlatForest forest;
   MeshBuffers original_buffers, coarse_buffers;
   GLuint coarse_normal_map = 0;  // the bake's normal map, when one was given (paper §4)
+  GLuint coarse_color_map = 0;   // the bake's colour map, when it has one
+  GLuint original_color_map = 0; // the original's own texture, when it was given one
   OriginalPass shading;
   StencilPass stencil;
   SilhouetteLinesPass lines;
@@ -78,15 +81,38 @@ struct SceneForest {
 // options: the build's (its cost ratio; cancel throws Cancelled, from the cone computation too).
 SceneForest build_scene_forest(const RawMesh& original, const ForestBuildOptions& options = {});
 
+// The original's texture for create_original_scene: RGBA8, rows top first (as read_image_rgba8
+// gives them), read at the original's corner texture coordinates (t = 0 the image's bottom row).
+struct SceneTexture {
+  const std::uint8_t* rgba = nullptr;
+  int width = 0, height = 0;
+  bool empty() const { return rgba == nullptr || width <= 0 || height <= 0; }
+};
+
+// The first half of a scene, made as soon as the original is loaded (the application draws it
+// while the forest and the hulls are built): the original's buffers — one vertex per corner
+// with its texture coordinates when `texture` is given and the original has them — the texture,
+// the shading pass, and the bounding sphere the camera and the depth range use. render_frame on
+// such a scene draws the original whatever the mode (FrameStats::original_only). create_scene
+// later completes it, keeping what was uploaded. `original` must outlive the call only; GL
+// context current.
+void create_original_scene(SilhouetteClippingScene& scene, const RawMesh& original, SceneTexture texture = {});
+// True once create_original_scene or create_scene has uploaded the original.
+inline bool scene_has_original(const SilhouetteClippingScene& s) { return s.original_buffers.vao != 0; }
+// True once create_scene has made the forest and the coarse hull: every mode can be drawn.
+inline bool scene_is_complete(const SilhouetteClippingScene& s) { return s.original != nullptr && s.coarse != nullptr; }
+
 // Builds the forest (CPU) and the GL objects. original and coarse must outlive the scene. With
 // `bake` (bake_maps of the same original and coarse), the coarse hull is drawn with its normal
 // map: its corners carry the atlas's uvs and the shading reads the original's normals.
 void create_scene(SilhouetteClippingScene& scene, const RawMesh& original, const RawMesh& coarse,
                   const BakeResult* bake = nullptr);
-// The same with the forest built beforehand (build_scene_forest of `original`).
+// The same with the forest built beforehand (build_scene_forest of `original`). A scene made by
+// create_original_scene of the same original keeps its buffers, texture and shading pass.
 void create_scene(SilhouetteClippingScene& scene, const RawMesh& original, SceneForest forest, const RawMesh& coarse,
                   const BakeResult* bake = nullptr);
 // Replaces the coarse hull (another level of the sequence, another bake); GL context current.
+// With a bake that has a colour map, the hull is drawn with it as its albedo.
 void set_scene_coarse(SilhouetteClippingScene& scene, const RawMesh& coarse, const BakeResult* bake = nullptr);
 void destroy_scene(SilhouetteClippingScene& scene);
 

@@ -118,6 +118,13 @@ struct Builder {
   std::vector<double> prob_sampled;
   std::vector<float> sample_eyes;
 
+  double reported = 0;  // the largest fraction reported: progress never goes back
+  void report(double f) {
+    if (!opt.progress || !(f > reported)) return;
+    reported = std::min(f, 1.0);
+    opt.progress(reported);
+  }
+
   void make_samples() {
     const std::size_t S = std::max<std::size_t>(1, opt.sample_views);
     const double golden = M_PI * (3.0 - std::sqrt(5.0));
@@ -242,7 +249,10 @@ struct Builder {
     forest.node_children.reserve(2 * ne);
     // Leaves: the normal cone of an edge's two faces.
     for (std::size_t e = 0; e < ne; ++e) {
-      if (e % 4096 == 0) throw_if_cancelled(opt.cancel);
+      if (e % 4096 == 0) {
+        throw_if_cancelled(opt.cancel);
+        report(0.05 * static_cast<double>(e) / static_cast<double>(ne));
+      }
       const std::uint32_t id = add_node();
       forest.node_edges[id].push_back(static_cast<std::uint32_t>(e));
       double n[2][3];
@@ -284,7 +294,10 @@ struct Builder {
       std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
       for (std::size_t i = 0; i < 2 * ne; ++i) list[fill[mesh.edge_vertices[i]]++] = static_cast<std::uint32_t>(i / 2);
       for (std::size_t e = 0; e < ne; ++e) {
-        if (e % 4096 == 0) throw_if_cancelled(opt.cancel);
+        if (e % 4096 == 0) {
+          throw_if_cancelled(opt.cancel);
+          report(0.05 + 0.10 * static_cast<double>(e) / static_cast<double>(ne));
+        }
         for (int s = 0; s < 2; ++s) {
           const std::uint32_t v = mesh.edge_vertices[2 * e + s];
           for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
@@ -297,7 +310,10 @@ struct Builder {
       }
     }
     for (std::size_t step = 0; !heap.empty(); ++step) {
-      if (step % 256 == 0) throw_if_cancelled(opt.cancel);
+      if (step % 256 == 0) {
+        throw_if_cancelled(opt.cancel);
+        report(0.15 + 0.85 * static_cast<double>(step) / static_cast<double>(step + heap.size()));
+      }
       const Candidate c = heap.top();
       heap.pop();
       if (!is_root[c.a] || !is_root[c.b] || version[c.a] != c.va || version[c.b] != c.vb) {
@@ -410,6 +426,7 @@ SilhouetteForest build_silhouette_forest(const SilhouetteMesh& mesh, const Fores
   SilhouetteForest forest;
   Builder b(mesh, options, forest);
   b.run();
+  b.report(1.0);
   b.st.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (stats) *stats = b.st;
   return forest;

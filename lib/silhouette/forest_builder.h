@@ -17,6 +17,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/cancellation.h"
@@ -56,6 +57,11 @@ struct ForestBuildOptions {
   ProbabilityModel probability = ProbabilityModel::FarField;
   std::size_t sample_views = 128;
   const CancelFlag* cancel = nullptr;  // set from another thread: the build throws Cancelled
+  // Called on the build's thread now and then with the fraction done, in [0, 1] and never
+  // decreasing: the leaves to 0.05, the candidate graph to 0.15, then the joins by the heap's
+  // candidates popped over those pushed so far (an estimate: later pushes add work). Null: not
+  // called.
+  std::function<void(double)> progress;
 };
 
 struct ForestBuildStats {
