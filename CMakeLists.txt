@@ -108,5 +108,7 @@ if(SILCLIP_BENCHMARKS)
     add_executable(silclip_bench ${SILCLIP_BENCH_SOURCES})
     target_compile_options(silclip_bench PRIVATE ${SILCLIP_WARNINGS})
     target_link_libraries(silclip_bench PRIVATE silclip_core silclip_ui benchmark::benchmark)
+    # bench_background_bake.cpp: the application's session (a window's GL context, its jobs).
+    target_link_libraries(silclip_bench PRIVATE silclip_app)
   endif()
 endif()

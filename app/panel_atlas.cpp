@@ -57,9 +57,11 @@ class AtlasPanel final : public Panel {
 };
 
 void AtlasPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
-  ui::text_disabled(ctx, "What is this (paper 4): the original's normals and colours, baked");
-  ui::text_disabled(ctx, "texel by texel into the coarse hull's atlas; the hull drawn with them");
-  ui::text_disabled(ctx, "shows the original's detail inside its clipped outline.");
+  ui::text_disabled(ctx, "What is this: the original's look baked onto the hull (paper 4)");
+  ui::item_tooltip(ctx, "The original's normals (normal map) and colours (colour map), baked texel by texel\n"
+                        "into the coarse hull's texture atlas: each texel's point on the hull shoots a ray\n"
+                        "along its normal to the original and keeps what it meets. The hull drawn with them\n"
+                        "shows the original's detail inside its clipped outline, with few faces.");
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
     return;

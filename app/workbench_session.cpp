@@ -22,12 +22,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The calling thread, and the threads it starts from now on (they inherit it), at nice 10: work
+// The calling thread, and the threads it starts from now on (they inherit it), at nice 19: work
 // the user did not wait for (the automatic bake) yields the cores to the interactive frame and
 // llvmpipe's threads. Linux keeps a nice value per thread; elsewhere nothing changes.
 void lower_this_threads_priority() {
 #ifdef __linux__
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
 #endif
 }
 

@@ -199,7 +199,8 @@ class Session {
   // hull shown has stayed put for kBakeDebounceS (at once after the build); request_bake starts
   // it now (once per level; `again`: also after a cancelled or failed one); use_normal_map draws
   // the coarse hull with its maps once it is there. The bake's worker runs at a lower priority
-  // (nice 10, its loop's threads too), so an interactive frame keeps its time.
+  // (nice 19, its loop's threads too): while the window is idle it has the cores, and an
+  // interactive frame keeps its time.
   const BakeResult* bake() const { return bake_level_ == view_key() && bake_ ? bake_.get() : nullptr; }
   void request_bake(bool again = false);
   bool bake_running() const { return bake_job_.running() && !bake_job_.finished(); }

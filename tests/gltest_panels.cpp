@@ -54,7 +54,7 @@ TEST(Panels, OptionsRoundTripThroughTheLayoutFile) {
   find(panels, "Atlas").load_options({{"map", "2"}});
   find(panels, "Forest").load_options({{"show_node", "0"}});
   EXPECT_EQ(options_of(find(panels, "Hull")), (PanelOptions{{"hull_edges", "1"}, {"offender", "0"}}));
-  EXPECT_EQ(options_of(find(panels, "Atlas")), (PanelOptions{{"map", "2"}}));
+  EXPECT_EQ(options_of(find(panels, "Atlas")), (PanelOptions{{"map", "2"}, {"shade", "1"}}));
   EXPECT_EQ(options_of(find(panels, "Forest")), (PanelOptions{{"show_node", "0"}}));
 
   ui::DockSpace dock;

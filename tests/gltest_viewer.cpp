@@ -4,6 +4,9 @@
 // forest — and saves the window. Run by ctest through xvfb-run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -293,4 +296,107 @@ TEST(Workbench, PanelOptionsAreReadFromTheLayoutFile) {
   EXPECT_NE(bad_run.err.find("line 10: bad option record"), std::string::npos) << bad_run.err;
   EXPECT_NE(bad_run.err.find("using the default layout"), std::string::npos) << bad_run.err;
   EXPECT_LT(cyan(bad), 0.0005) << "no option applied from a refused file";
+}
+
+namespace {
+
+// Mean over a box's pixels that differ from the panel background `bg` in either image of the
+// two images' absolute RGB difference, in 0-255 levels: how much a change of shading moved the
+// model's pixels (the background, alike in both, left out).
+double mean_difference(const ImageRGBA8& a, const ImageRGBA8& b, const std::uint8_t* bg, int x0, int y0, int x1, int y1) {
+  auto unlike_bg = [bg](const std::uint8_t* p) {
+    return std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 30;
+  };
+  double sum = 0;
+  std::size_t n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const std::size_t i = 4 * (static_cast<std::size_t>(y) * a.width + x);
+      if (!unlike_bg(&a.pixels[i]) && !unlike_bg(&b.pixels[i])) continue;
+      for (int k = 0; k < 3; ++k) sum += std::abs(a.pixels[i + k] - b.pixels[i + k]);
+      ++n;
+    }
+  return n ? sum / (3.0 * static_cast<double>(n)) : 0;
+}
+
+// The spread of the colours' chroma (max - min of RGB) over a box's pixels that differ from the
+// panel background `bg`: near 0 for a grey surface, large for a textured one.
+double chroma_spread(const ImageRGBA8& img, const std::uint8_t* bg, int x0, int y0, int x1, int y1) {
+  double sum = 0, sum2 = 0;
+  std::size_t n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const std::uint8_t* p = &img.pixels[4 * (static_cast<std::size_t>(y) * img.width + x)];
+      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) <= 30) continue;
+      const double c = std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]});
+      sum += c, sum2 += c * c, ++n;
+    }
+  if (n < 100) return 0;
+  const double mean = sum / static_cast<double>(n);
+  return std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - mean * mean)) + mean;
+}
+
+// `silclip view ARGS --screenshot` at 1000x640 (the default layout: no panel but the defaults
+// showing); its stdout and image.
+struct Shot {
+  silclip_test::RunResult run;
+  ImageRGBA8 image;
+};
+Shot screenshot(const std::string& dir, const std::string& name, const std::string& args) {
+  Shot s;
+  s.run = silclip_test::run_silclip("view " + args + " --screenshot " + dir + "/" + name + " --size 1000x640 --scale 1");
+  if (s.run.exit_code == 0) s.image = read_image_rgba8(dir + "/" + name);
+  return s;
+}
+
+// The viewport's default picture is the hull with the normal map baked from the original — no
+// panel opened (the Atlas tab is behind Stencil in the default layout): the screenshot reports
+// the bake done, and differs from the hull drawn without its maps (--set Atlas.shade=0).
+void expect_normal_mapped_by_default(const std::string& model_args, double min_difference) {
+  const std::string dir = silclip_test::temp_dir("workbench_mapped");
+  const Shot mapped = screenshot(dir, "mapped.png", model_args);
+  ASSERT_EQ(mapped.run.exit_code, 0) << mapped.run.err;
+  EXPECT_NE(mapped.run.out.find(" baked: "), std::string::npos) << "the bake is done: " << mapped.run.out;
+  const Shot plain = screenshot(dir, "plain.png", model_args + " --set Atlas.shade=0");
+  ASSERT_EQ(plain.run.exit_code, 0) << plain.run.err;
+  const std::uint8_t* bg = &plain.image.pixels[4 * (static_cast<std::size_t>(300) * plain.image.width + 20)];
+  const double d = mean_difference(mapped.image, plain.image, bg, 40, 110, 580, 400);
+  std::printf("%s: mean difference with and without the normal map %.2f levels\n", model_args.c_str(), d);
+  EXPECT_GT(d, min_difference) << "the normal map changes the viewport's picture";
+}
+
+}  // namespace
+
+TEST(Workbench, TheDefaultViewportIsNormalMappedOnABuiltIn) {
+  expect_normal_mapped_by_default("builtin:sphere?level=4 --faces 200", 0.6);
+}
+
+TEST(Workbench, TheDefaultViewportOfTheBunnyIsNormalMapped) {
+  SILCLIP_REQUIRE_SHARED(bunny, "stanford-bunny.obj");
+  expect_normal_mapped_by_default(bunny + " --close-holes", 3.0);
+}
+
+// Spot with its texture: the original drawn with it (Original mode) and the hull with the
+// colour map baked from it (the default mode): the viewport's colours spread far more than the
+// hull drawn without its maps.
+TEST(Workbench, SpotsViewportShowsItsTexture) {
+  SILCLIP_REQUIRE_SHARED(spot, "spot/spot_triangulated.obj");
+  SILCLIP_REQUIRE_SHARED(texture, "spot/spot_texture.png");
+  const std::string dir = silclip_test::temp_dir("workbench_spot");
+  const std::string args = spot + " --texture " + texture + " --faces 1000";
+  const Shot hull = screenshot(dir, "hull.png", args);
+  ASSERT_EQ(hull.run.exit_code, 0) << hull.run.err;
+  EXPECT_NE(hull.run.out.find("normal and colour map"), std::string::npos) << hull.run.out;
+  const Shot plain = screenshot(dir, "plain.png", args + " --set Atlas.shade=0");
+  ASSERT_EQ(plain.run.exit_code, 0) << plain.run.err;
+  const Shot original = screenshot(dir, "original.png", args + " --mode original");
+  ASSERT_EQ(original.run.exit_code, 0) << original.run.err;
+  const std::uint8_t* bg = &plain.image.pixels[4 * (static_cast<std::size_t>(300) * plain.image.width + 20)];
+  const double c_plain = chroma_spread(plain.image, bg, 40, 110, 580, 400);
+  const double c_hull = chroma_spread(hull.image, bg, 40, 110, 580, 400);
+  const double c_original = chroma_spread(original.image, bg, 40, 110, 580, 400);
+  std::printf("chroma spread: plain hull %.1f, hull with its colour map %.1f, original with its texture %.1f\n", c_plain,
+              c_hull, c_original);
+  EXPECT_GT(c_hull, c_plain + 15.0) << "the hull carries spot's colours";
+  EXPECT_GT(c_original, c_plain + 15.0) << "the original carries its texture";
 }

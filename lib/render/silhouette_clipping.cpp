@@ -297,6 +297,7 @@ void destroy_scene(SilhouetteClippingScene& s) {
   destroy_original_pass(s.shading);
   destroy_stencil_pass(s.stencil);
   destroy_silhouette_lines_pass(s.lines);
+  s = SilhouetteClippingScene{};  // ready for create_original_scene of another model
 }
 
 FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const RenderCamera& cam) {
