@@ -147,10 +147,10 @@ std::vector<Session::JobInfo> Session::jobs() const {
   if (bake_running()) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "baking the maps of the hull's %zu faces (paper 4)", coarse_.face_count());
-    out.push_back({JobKind::Bake, buf, bake_job_.fraction() > 0 ? bake_job_.fraction() : -1.0, bake_job_.elapsed_s()});
+    out.push_back({JobKind::Bake, buf, bake_job_.fraction(), bake_job_.elapsed_s()});
   }
   if (nesting_job_.running() && !nesting_job_.finished())
-    out.push_back({JobKind::NestingCheck, nesting_job_.phase(), -1.0, nesting_job_.elapsed_s()});
+    out.push_back({JobKind::NestingCheck, nesting_job_.phase(), nesting_job_.fraction(), nesting_job_.elapsed_s()});
   if (inspect_job_.running() && !inspect_job_.finished())
     out.push_back({JobKind::Inspection, inspect_job_.phase(), inspect_job_.fraction(), inspect_job_.elapsed_s()});
   if (external_job_.running() && !external_job_.finished())
@@ -335,6 +335,7 @@ void Session::request_nesting_check() {
     progress.set(0.0, inner ? "checking that the original encloses the hull" : "checking that the hull encloses the original");
     NestingOptions no;
     no.cancel = &cancel;  // every stage stops between chunks of its work
+    no.progress = [&progress](double f) { progress.set(f); };
     NestingReport r = inner ? check_enclosure(*original, *coarse, no) : check_enclosure(*coarse, *original, no);
     progress.set(1.0);
     return r;
@@ -505,6 +506,7 @@ void Session::request_bake(bool again) {
     bo.texels_per_face = texels;
     use_texture(*texture, &bo);
     bo.cancel = &cancel;  // stops between its stages and chunks of the sampling
+    bo.progress = [&progress](double f) { progress.set(f); };
     BakeResult r = bake_maps(*original, *coarse, bo);
     progress.set(1.0);
     return r;

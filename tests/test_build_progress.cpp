@@ -1,12 +1,15 @@
-// The builders' progress (HullOptions::progress, ForestBuildOptions::progress): what the
-// application's menu bar shows while a large model's hulls and forest take a minute. Each report
-// is a fraction in [0, 1], never smaller than the one before, the last one 1, and there are many
-// of them between the ends (finer than one per phase).
+// The builders' progress (HullOptions::progress, ForestBuildOptions::progress) and the bake's and
+// the nesting check's (BakeOptions::progress, NestingOptions::progress): what the application's
+// menu bar shows while a large model's hulls and forest take a minute. Each report is a fraction
+// in [0, 1], never smaller than the one before, the last one 1; the builders' come in many
+// steps between the ends (finer than one per phase), the bake's and the check's one per stage.
 #include <gtest/gtest.h>
 
 #include <set>
 #include <vector>
 
+#include "bake/bake_maps.h"
+#include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/builtin_models.h"
 #include "silhouette/forest_builder.h"
@@ -62,4 +65,32 @@ TEST(BuildProgress, TheForestBuilderReportsItsStagesAndJoins) {
   EXPECT_DOUBLE_EQ(reports.back(), 1.0);
   EXPECT_GE(check_reports(reports), 5u);
   EXPECT_FALSE(f.node_edges.empty());
+}
+
+TEST(BuildProgress, TheBakeAndTheNestingCheckReportTheirStages) {
+  const RawMesh sphere = make_builtin_model("builtin:sphere?level=3");
+  HullOptions ho;
+  ho.target_faces = 200;
+  ProgressiveHull h = ProgressiveHull::build(sphere, ho);
+  h.set_level(h.max_level());
+  const RawMesh hull = h.mesh();
+
+  BakeOptions bo;
+  bo.texels_per_face = 128;
+  std::vector<double> bake_reports;
+  bo.progress = [&](double f) { bake_reports.push_back(f); };
+  const BakeResult b = bake_maps(sphere, hull, bo);
+  EXPECT_EQ(check_reports(bake_reports), 4u) << "points, sampler, sampling, attributes";
+  ASSERT_FALSE(bake_reports.empty());
+  EXPECT_DOUBLE_EQ(bake_reports.back(), 1.0);
+  EXPECT_GT(b.inside_texels, 0u);
+
+  NestingOptions no;
+  std::vector<double> check_reports_seen;
+  no.progress = [&](double f) { check_reports_seen.push_back(f); };
+  const NestingReport r = check_enclosure(hull, sphere, no);
+  EXPECT_EQ(check_reports(check_reports_seen), 3u) << "hierarchy, points, inner edges";
+  ASSERT_FALSE(check_reports_seen.empty());
+  EXPECT_DOUBLE_EQ(check_reports_seen.back(), 1.0);
+  EXPECT_TRUE(r.nested()) << r.message();
 }

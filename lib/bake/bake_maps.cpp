@@ -68,10 +68,15 @@ BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeO
     }
   }
 
+  auto report_progress = [&opt](double f) {
+    if (opt.progress) opt.progress(f);
+  };
   throw_if_cancelled(opt.cancel);
+  report_progress(0.15);
   const auto t_sample = std::chrono::steady_clock::now();
   OriginalSampler sampler(original);
   throw_if_cancelled(opt.cancel);
+  report_progress(0.25);
   std::vector<SampleHit> hits(n);
   if (opt.sampler == BakeSampler::NormalShooting) {
     sampler.shoot(points.data(), dirs.data(), n, static_cast<float>(opt.max_distance * sampler.bounding_diagonal()),
@@ -81,6 +86,7 @@ BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeO
     sampler.closest(points.data(), n, hits.data(), opt.cancel);
   }
   r.sample_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_sample).count();
+  report_progress(0.85);
 
   // The original's attributes at each sample.
   std::vector<float> orig_normals(3 * original.vertex_count());
@@ -147,6 +153,7 @@ BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeO
     }
   }
   r.fallback_fraction = n ? static_cast<double>(r.fallback_texels) / static_cast<double>(n) : 0.0;
+  report_progress(0.95);
 
   // Discontinuities between neighbouring inside texels of one tile (bake_maps.h).
   std::vector<float> coarse_at(3 * W * H, 0.0f);
@@ -174,6 +181,7 @@ BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeO
       }
     }
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report_progress(1.0);
   return r;
 }
 

@@ -13,6 +13,7 @@
 //    mapped to the original). A parametric discontinuity of the paper's Figures 4 and 5.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ struct BakeOptions {
   // Set from another thread: the bake stops between its stages and between chunks of the
   // sampling (geom/parallel_for) and throws Cancelled. Null: never cancelled.
   const CancelFlag* cancel = nullptr;
+  // Called on the calling thread at the end of each stage with the fraction done, in [0, 1] and
+  // never decreasing: the texels' points on the hull 0.15, the sampler's hierarchy 0.25, the
+  // sampling 0.85, the attributes 0.95, the metrics 1. Null: not called.
+  std::function<void(double)> progress;
 };
 
 struct BakeResult {

@@ -123,6 +123,10 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
   NestingReport report;
   throw_if_cancelled(options.cancel);
   const Mesh outer(outer_mesh, options.threads, options.cancel);
+  auto report_progress = [&options](double f) {
+    if (options.progress) options.progress(f);
+  };
+  report_progress(0.1);
   report.outer_closed = outer.closed;
   const std::size_t inner_vertices = inner_mesh.vertex_count();
   const std::size_t inner_faces = inner_mesh.face_count();
@@ -241,6 +245,7 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
   }
   points.clear();
   points.shrink_to_fit();
+  report_progress(0.4);
 
   // ---- (b) edges of inner against outer ----
   // A self-intersecting outer is asked for (options.self_intersection) only when the local tests
@@ -257,6 +262,7 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
     reduce_edges(part, report.edges_tested, report.edges_crossing, report.first_crossing,
                  report.unresolved, detail ? &detail->inner_crossings : nullptr);
   }
+  report_progress(0.7);
 
   // ---- (c) edges of outer against inner ----
   if (options.test_outer_edges) {
@@ -278,6 +284,7 @@ NestingReport check_enclosure(const RawMesh& outer_mesh, const RawMesh& inner_me
     report.inner_closed = is_closed(inner_mesh);
   }
   report.outer_self_intersecting = outer_self == 1;
+  report_progress(1.0);
   return report;
 }
 

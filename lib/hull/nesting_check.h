@@ -36,6 +36,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -56,6 +57,9 @@ struct NestingOptions {
   // Set from another thread: every stage stops between chunks of its work (geom/parallel_for)
   // and check_enclosure throws Cancelled. Null (every command-line use): never cancelled.
   const CancelFlag* cancel = nullptr;
+  // Called on the calling thread at the end of each stage with the fraction done, in [0, 1] and
+  // never decreasing: the outer mesh's hierarchy 0.1, (a) 0.4, (b) 0.7, (c) 1. Null: not called.
+  std::function<void(double)> progress;
   // How (a) computes the winding number of `outer` at the points.
   //  kGeneralized: geom/winding_number.h (hierarchical); the points it flags near the surface
   //    are then decided exactly. Works for open meshes too.
