@@ -99,13 +99,14 @@ void AtlasPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
       ui::Color c;
       const char* what;
     } kLegend[] = {{ui::rgba(150, 150, 150), "inside a face's tile##legend"},
-                   {ui::rgba(40, 90, 220), "gutter (beside a tile, for filtering)##legend"},
-                   {ui::rgba(230, 40, 30), "fallback: the ray met nothing, closest point used##legend"},
-                   {ui::rgba(250, 220, 30), "discontinuity: neighbours sample far-apart points##legend"}};
+                   {ui::rgba(40, 90, 220), "gutter (for filtering)##legend"},
+                   {ui::rgba(230, 40, 30), "fallback: no ray hit, closest point##legend"},
+                   {ui::rgba(250, 220, 30), "discontinuity##legend"}};
     for (std::size_t i = 0; i < 4; ++i) {
       if (i % 2 == 1) ui::same_line(ctx);
       ui::color_swatch(ctx, kLegend[i].what, kLegend[i].c);
     }
+    ui::text_disabled(ctx, "discontinuity: neighbours sampled far apart (paper Fig. 4-5)");
   }
 
   const std::vector<std::uint8_t>& map = shown(*b);

@@ -55,6 +55,7 @@ BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeO
                                coarse.face_count(), coarse_normals.data());
   std::vector<float> points(3 * n), dirs(3 * n);
   for (std::size_t i = 0; i < n; ++i) {
+    if (i % 65536 == 0) throw_if_cancelled(opt.cancel);  // a background bake may run at a low priority
     const TexelSample& s = samples[i];
     for (int k = 0; k < 3; ++k) {
       double p = 0, d = 0;
