@@ -1,22 +1,154 @@
 // silclip — the Forest panel: the search forest of anchored cones (paper 5) as the run time
-// reads it, node by node: each node's own edges, its cone angle and subtree, and what the
-// viewport's eye does with it — inside its front cone (every face below front-facing: skipped),
-// inside its back cone (every face back-facing: skipped), or neither (its edges are tested and
-// its children visited). The node selected (shared: the command line's --node sets it) is drawn
-// over the viewport, its own edges yellow, the rest of its subtree orange and its two anchored
-// cones green (front) and red (back). Option: show_node (0/1).
+// reads it, in two views.
+//
+// "step through": the extraction's walk for the viewport's eye, one node at a time
+// (silhouette/forest_traversal_trace.h, the same walk, its totals the extraction's). Each step
+// draws the current node's two anchored cones over the viewport (front green, back red) and
+// marks it front-culled (its subtree's edges green: every face below faces the eye), back-culled
+// (red: every face below faces away) or tested (its own edges blue, those found to be silhouette
+// edges yellow); the nodes visited before stay in dimmer colours. Buttons: to start, back one,
+// play/pause (a speed in steps a second), on one, to end; with the panel showing and no text
+// field editing, Space plays or pauses, PageUp steps back and PageDown on. Stepping past either
+// end stops there. The trace is made once per eye: an eye that moves (the camera orbits)
+// restarts it at node 0, and the counter says so. The forest is the original's, so the hull
+// level shown does not change the walk.
+//
+// "nodes": every node, roots a hundred at a time: its own edges, its cone angle and subtree,
+// and what the viewport's eye does with it. The node selected (shared: the command line's
+// --node sets it; a step selects the node it stands on) is drawn over the viewport, its own
+// edges yellow, the rest of its subtree orange and its cones green and red.
+//
+// Options kept with the layout: show_node (0/1), view (0 step through, 1 nodes). Read for one
+// run and not kept (--set; a step belongs to one eye): step (the number of nodes visited,
+// clamped to the walk's end), until (a stream unit: step on until that node is visited),
+// play (0/1), speed (steps a second, 1-200).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
 
-#include "panel.h"
+#include "panel.h"  // epoxy before GLFW
+
+#include <GLFW/glfw3.h>
+
 #include "silhouette/anchored_cones.h"
 #include "silhouette/flat_forest.h"
+#include "silhouette/forest_traversal_trace.h"
 #include "ui/layout.h"
 #include "ui/tree.h"
 #include "ui/widgets.h"
 
 namespace silclip {
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// --- the colours, over the viewport and in the legend ---
+struct Hue {
+  float r, g, b;
+};
+constexpr Hue kFrontHue{0.3f, 0.9f, 0.4f}, kBackHue{0.95f, 0.35f, 0.3f}, kTestedHue{0.35f, 0.65f, 1.0f},
+    kFoundHue{1.0f, 0.88f, 0.15f}, kOwnHue{1.0f, 0.9f, 0.2f}, kSubtreeHue{1.0f, 0.55f, 0.1f};
+constexpr float kDim = 0.42f;  // the nodes visited before the current one
+
+ui::Color ui_colour(Hue h, float k = 1.0f) {
+  auto c = [k](float v) { return static_cast<unsigned>(std::lround(std::min(1.0f, v * k) * 255.0f)); };
+  return ui::rgba(c(h.r), c(h.g), c(h.b));
+}
+
+// --- what the words mean (tooltips) ---
+constexpr const char* kWhat =
+    "Which edges can be silhouette edges from this eye (§5): the walk skips whole clusters whose faces "
+    "all face the eye or all face away - their anchored cones say when.";
+constexpr const char* kWhatTip =
+    "A silhouette edge joins a face that faces the eye and one that faces away. The forest groups the\n"
+    "edges into clusters (nodes); each node has two anchored cones. An eye inside the front cone sees\n"
+    "every face below the node from the front, one inside the back cone sees every face from behind:\n"
+    "either way no edge below can be a silhouette edge, and the walk skips the whole subtree. Otherwise\n"
+    "it tests the node's own edges and goes on to its children. The forest is the original mesh's, so\n"
+    "the hull level shown does not change the walk.";
+constexpr const char* kNodeTip =
+    "node U: the stream unit where the node's record starts (view --node U selects it)\n"
+    "E edges: its own edges, tested when the walk reaches it and does not skip it\n"
+    "B below: the edges of its subtree under it (its children's, their children's, ...)\n"
+    "theta: the half-angle of its two anchored cones, in degrees (deg)\n"
+    "front: skipped: the viewport's eye is inside its front cone (every face below faces the eye)\n"
+    "back: skipped: the eye is inside its back cone (every face below faces away)\n"
+    "tested: neither; its own edges are tested and its children visited\n"
+    "no cones: its normals leave no cone (they surround a direction's opposite); never skipped";
+constexpr const char* kStatsTip =
+    "nodes: clusters of edges in the forest; without cones: nodes never skipped; roots: trees the\n"
+    "walk goes through one after another; depth: the longest root-to-leaf path, in nodes; edges: the\n"
+    "original's; MB: the forest's memory (10^6 bytes), node records and edge planes.\n"
+    "k_a/k_e: what the build counted a node's cone test to cost against one edge test.";
+constexpr const char* kCounterTip =
+    "node k of K: k nodes of the walk's K visited so far (K is the number of node records the\n"
+    "extraction reads from this eye, the count it reports as nodes tested)\n"
+    "unit: the node's stream unit (the nodes view lists it); depth: 0 for a root\n"
+    "front-culled / back-culled: the eye is inside its front / back cone: the subtree is skipped\n"
+    "tested: its own edges are classified, and its children visited\n"
+    "edges tested, found: own edges classified, and those that are silhouette edges, over the\n"
+    "k nodes so far; at node K they equal the extraction's totals for this eye";
+
+// --- layout helpers ---
+
+// Puts the next item beside the last one when `width` still fits on that line.
+void next_in_flow(ui::Context& ctx, float width) {
+  const ui::WindowState& w = *ctx.current_window();
+  if (w.last_item.x1 + ctx.metrics().item_spacing_x + width <= w.content_rect.x1) ui::same_line(ctx);
+}
+
+float button_width(ui::Context& ctx, std::string_view shown) {
+  return std::round(ctx.font().text_width(shown) + 2.0f * ctx.metrics().frame_padding_x);
+}
+
+// Text broken at spaces to the content width, one text item a line, each with the tooltip (if
+// any); logged for --geometry under `log` (if any) as one rectangle around all its lines.
+void wrapped_text(ui::Context& ctx, std::string_view s, bool disabled, const char* tooltip, const char* log = nullptr) {
+  const float width = std::max(ui::content_width(ctx), 40.0f);
+  const ui::Font& font = ctx.font();
+  ui::Rect all{0, 0, 0, 0};
+  bool first = true;
+  std::size_t start = 0;
+  while (start < s.size()) {
+    std::size_t end = std::string_view::npos;
+    for (std::size_t at = start;;) {
+      const std::size_t space = s.find(' ', at);
+      const std::size_t cand = space == std::string_view::npos ? s.size() : space;
+      if (end != std::string_view::npos && font.text_width(s.substr(start, cand - start)) > width) break;
+      end = cand;
+      if (cand == s.size()) break;
+      at = cand + 1;
+    }
+    const std::string_view line = s.substr(start, end - start);
+    disabled ? ui::text_disabled(ctx, line) : ui::text(ctx, line);
+    if (tooltip) ui::item_tooltip(ctx, tooltip);
+    const ui::Rect r = ctx.current_window()->last_item;
+    all = first ? r : ui::Rect{std::min(all.x0, r.x0), std::min(all.y0, r.y0), std::max(all.x1, r.x1), std::max(all.y1, r.y1)};
+    first = false;
+    start = end + 1;
+  }
+  if (log && !first) ctx.log_item(log, all);
+}
+
+// One legend entry: a swatch of the colour and its words, beside the last entry while it fits.
+void legend_entry(ui::Context& ctx, ui::Color colour, std::string_view words, const char* tooltip, bool first) {
+  const float h = ctx.font().line_height();
+  const float sq = std::round(h * 0.7f), gap = ctx.metrics().inner_spacing_x;
+  const float w = sq + gap + ctx.font().text_width(words);
+  if (!first) next_in_flow(ctx, w);
+  const ui::Rect r = ui::layout_item(ctx, {w, h});
+  ui::DrawList& dl = ctx.current_window()->draw_list;
+  const float y0 = std::round(r.y0 + (h - sq) * 0.5f);
+  dl.add_rect_filled({r.x0, y0, r.x0 + sq, y0 + sq}, colour);
+  dl.add_text(ctx.font(), {r.x0 + sq + gap, r.y0}, ctx.metrics().text, words);
+  ctx.log_item(std::string("legend ") + std::string(words), r);
+  ui::item_tooltip(ctx, tooltip);
+}
+
+// --- the nodes view ---
 
 struct NodeInfo {
   std::size_t unit;
@@ -25,13 +157,12 @@ struct NodeInfo {
   int verdict;       // 1: in the front cone, -1: in the back cone, 0: tested
 };
 
-
 NodeInfo node_info(const FlatForest& f, const ForestRecords& rec, std::size_t u, const float eye[3]) {
   const StreamNode& n = f.node_at(u);
   NodeInfo info{u, n.edge_count, 0, 0, -1.0, 0};
   const double len = std::sqrt(double(n.scaled_axis[0]) * n.scaled_axis[0] + double(n.scaled_axis[1]) * n.scaled_axis[1] +
                                double(n.scaled_axis[2]) * n.scaled_axis[2]);
-  if (len > 0.0) info.theta_deg = std::acos(std::min(1.0, 1.0 / len)) * 180.0 / 3.14159265358979323846;
+  if (len > 0.0) info.theta_deg = std::acos(std::min(1.0, 1.0 / len)) * 180.0 / kPi;
   if (len > 0.0) {
     if (in_anchored_cone(n.front_apex, n.scaled_axis, eye, 1.0f)) info.verdict = 1;
     else if (in_anchored_cone(n.back_apex, n.scaled_axis, eye, -1.0f)) info.verdict = -1;
@@ -63,131 +194,436 @@ void show_node(ui::Context& ctx, const FlatForest& f, std::size_t u, const float
   if (static_cast<int>(u) == v.selected_node) flags |= ui::kTreeNodeSelected;
   const bool open = ui::tree_node_ex(ctx, buf, flags);
   if (ctx.is_item_hovered() && ctx.mouse_pressed()) v.selected_node = static_cast<int>(u);
+  ui::item_tooltip(ctx, kNodeTip);
   if (!open) return;
   if (!leaf && depth < 64)
     for (std::size_t c = f.next_record(u); c < n.skip; c = f.node_at(c).skip) show_node(ctx, f, c, eye, v, depth + 1);
   ui::tree_pop(ctx);
 }
 
+// --- over the viewport ---
+
+// Segments relative to `origin`, with a colour each (as Overlay keeps them).
+struct Segments {
+  std::vector<float> seg, col;
+  void add(const glm::dvec3& origin, const glm::dvec3& a, const glm::dvec3& b, Hue h, float k = 1.0f) {
+    for (const glm::dvec3* p : {&a, &b})
+      for (int i = 0; i < 3; ++i) seg.push_back(static_cast<float>((*p)[i] - origin[i]));
+    col.insert(col.end(), {std::min(1.0f, h.r * k), std::min(1.0f, h.g * k), std::min(1.0f, h.b * k), 1.0f});
+  }
+  void clear() { seg.clear(), col.clear(); }
+};
+
+// The drawing's context: the original's positions and the forest's local frame.
+struct ModelFrame {
+  const std::vector<double>& positions;
+  glm::dvec3 centre;
+  double radius;
+  glm::dvec3 vertex(std::uint32_t i) const { return {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]}; }
+};
+
+// A node's two anchored cones — apexes af.o and ab.o, axis n and -n, half-angle theta — as 16
+// generators each out to the model's radius, and the circle through their ends.
+void add_cones(Segments& out, const glm::dvec3& origin, const ModelFrame& m, const StreamNode& n) {
+  const glm::dvec3 sa(n.scaled_axis[0], n.scaled_axis[1], n.scaled_axis[2]);
+  const double len = glm::length(sa);
+  if (!(len > 0.0)) return;
+  const glm::dvec3 axis = sa / len;
+  const double cos_t = std::min(1.0, 1.0 / len), sin_t = std::sqrt(std::max(0.0, 1.0 - cos_t * cos_t));
+  const glm::dvec3 t1 = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0))
+                                                               : glm::cross(axis, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 t2 = glm::cross(axis, t1);
+  for (int side = 0; side < 2; ++side) {
+    const float* a = side == 0 ? n.front_apex : n.back_apex;
+    const glm::dvec3 apex = m.centre + glm::dvec3(a[0], a[1], a[2]);
+    const glm::dvec3 dir = side == 0 ? axis : -axis;
+    const Hue hue = side == 0 ? kFrontHue : kBackHue;
+    glm::dvec3 prev{};
+    for (int k = 0; k <= 16; ++k) {
+      const double phi = 2.0 * kPi * k / 16.0;
+      const glm::dvec3 g = cos_t * dir + sin_t * (std::cos(phi) * t1 + std::sin(phi) * t2);
+      const glm::dvec3 tip = apex + m.radius * g;
+      if (k < 16) out.add(origin, apex, tip, hue);
+      if (k > 0) out.add(origin, prev, tip, hue);
+      prev = tip;
+    }
+  }
+}
+
+// The edges of the records in [u, end) of the stream.
+void add_record_edges(Segments& out, const glm::dvec3& origin, const ModelFrame& m, const FlatForest& f, std::size_t u,
+                      std::size_t end, Hue hue, float k) {
+  for (std::size_t c = u; c < end; c = f.next_record(c)) {
+    const StreamNode& r = f.node_at(c);
+    for (std::uint32_t e = 0; e < r.edge_count; ++e) {
+      const std::size_t lane = r.first_edge + e;
+      out.add(origin, m.vertex(f.edge_vertices[2 * lane]), m.vertex(f.edge_vertices[2 * lane + 1]), hue, k);
+    }
+  }
+}
+
+// One visit of the trace: a culled node's subtree in its cone's colour, a tested node's own
+// edges blue and its silhouette edges yellow.
+void add_visit(Segments& out, const glm::dvec3& origin, const ModelFrame& m, const FlatForest& f,
+               const ForestTraversalTrace& t, const TraceVisit& v, float k) {
+  const StreamNode& n = f.node_at(v.unit);
+  if (v.verdict != TraceVerdict::Tested) {
+    add_record_edges(out, origin, m, f, v.unit, n.skip, v.verdict == TraceVerdict::FrontCulled ? kFrontHue : kBackHue, k);
+    return;
+  }
+  add_record_edges(out, origin, m, f, v.unit, f.next_record(v.unit), kTestedHue, k);
+  for (std::uint32_t i = 0; i < v.found_count; ++i) {
+    const std::uint64_t e = t.found[v.found_begin + i];
+    out.add(origin, m.vertex(directed_source(e)), m.vertex(directed_target(e)), kFoundHue, k);
+  }
+}
+
+// --- the panel ---
+
 class ForestPanel final : public Panel {
  public:
   const char* name() const override { return "Forest"; }
   void ui(ui::Context& ctx, Session& s, SharedView& v) override;
+  void render_gl(Session& /*s*/, SharedView& /*v*/) override { shown_ = false; }
   void overlay(Session& s, SharedView& v, Overlay& o) override;
-  void save_options(PanelOptions& out) const override { out.emplace_back("show_node", show_node_ ? "1" : "0"); }
-  void load_options(const PanelOptions& in) override { read_bool_option(in, "show_node", &show_node_); }
+  void model_replaced() override {
+    traced_ = false, step_ = 0, playing_ = false, traced_forest_ = nullptr, cache_valid_ = false;
+    note_.clear();
+  }
+  void save_options(PanelOptions& out) const override {
+    out.emplace_back("show_node", show_node_ ? "1" : "0");
+    if (view_ != 0) out.emplace_back("view", std::to_string(view_));
+  }
+  void load_options(const PanelOptions& in) override {
+    read_bool_option(in, "show_node", &show_node_);
+    read_int_option(in, "view", 0, 1, &view_);
+    int step = -1;
+    read_int_option(in, "step", 0, 1 << 30, &step);
+    if (step >= 0) pending_step_ = step, pending_until_ = -1;
+    int until = -1;
+    read_int_option(in, "until", 0, 1 << 30, &until);
+    if (until >= 0) pending_until_ = until, pending_step_ = -1;
+    read_bool_option(in, "play", &playing_);
+    int speed = -1;
+    read_int_option(in, "speed", 1, 200, &speed);
+    if (speed > 0) speed_ = static_cast<float>(speed);
+  }
 
  private:
+  void step_ui(ui::Context& ctx, SharedView& v);
+  void nodes_ui(ui::Context& ctx, Session& s, SharedView& v, const float eye[3]);
+  // Retraces when the eye or the forest changed; applies a step the options asked for. True
+  // when it retraced.
+  bool update_trace(const FlatForest& f, const float eye[3], const double eye_world[3]);
+  void go_to(int step, SharedView& v);
+  int visits() const { return static_cast<int>(trace_.visits.size()); }
+  void rebuild_cache(Session& s, const glm::dvec3& origin);
+
+  // options
   bool show_node_ = true;  // the selected node's edges and cones over the viewport
-  int page_ = 0;           // which hundred roots the list shows
+  int view_ = 0;           // 0: step through, 1: nodes
+  int page_ = 0;           // which hundred roots the nodes view shows
+  // the step-through
+  ForestTraversalTrace trace_;
+  double eye_world_[3] = {0, 0, 0};  // the eye it is of, in the model's coordinates
+  bool traced_ = false;
+  const FlatForest* traced_forest_ = nullptr;
+  std::vector<std::size_t> tested_before_, found_before_;  // over the first k visits, k = 0..K
+  int step_ = 0;           // visits shown: 0 (not started) .. K (the walk's end)
+  bool playing_ = false;
+  float speed_ = 8.0f;     // steps a second while playing
+  double play_acc_ = 0.0;  // fraction of a step carried to the next frame
+  int pending_step_ = -1;  // options: the step to show once the first trace is made
+  long long pending_until_ = -1;
+  std::string note_;       // why the walk is at node 0 (the eye moved), or where `until` failed
+  bool shown_ = false;     // ui() ran this frame (render_gl clears it): draw the step
+  // what the step draws, remade when the step, the trace or the origin changes
+  Segments cache_;
+  bool cache_valid_ = false;
+  int cached_step_ = -1;
+  glm::dvec3 cached_origin_{0.0};
 };
 
+bool ForestPanel::update_trace(const FlatForest& f, const float eye[3], const double eye_world[3]) {
+  const bool same_eye = traced_ && trace_.eye[0] == eye[0] && trace_.eye[1] == eye[1] && trace_.eye[2] == eye[2];
+  if (traced_ && same_eye && traced_forest_ == &f) return false;
+  const bool moved = traced_ && traced_forest_ == &f;
+  trace_ = trace_forest_traversal(f, eye);
+  for (int k = 0; k < 3; ++k) eye_world_[k] = eye_world[k];
+  traced_ = true, traced_forest_ = &f, cache_valid_ = false;
+  tested_before_.assign(1, 0);
+  found_before_.assign(1, 0);
+  for (const TraceVisit& t : trace_.visits) {
+    tested_before_.push_back(tested_before_.back() + t.edges_tested);
+    found_before_.push_back(found_before_.back() + t.found_count);
+  }
+  if (moved) {
+    step_ = 0, playing_ = false;
+    note_ = "the eye moved, so the trace restarted for the new eye";
+  }
+  if (pending_step_ >= 0) step_ = std::min(pending_step_, visits()), note_.clear();
+  if (pending_until_ >= 0) {
+    note_.clear();
+    step_ = 0;
+    for (int i = 0; i < visits(); ++i)
+      if (trace_.visits[static_cast<std::size_t>(i)].unit == pending_until_) step_ = i + 1;
+    if (step_ == 0)
+      note_ = "node " + std::to_string(pending_until_) + " is not visited from this eye (not a node, or inside a skipped subtree)";
+  }
+  pending_step_ = -1, pending_until_ = -1;
+  step_ = std::max(0, std::min(step_, visits()));
+  return true;
+}
+
+void ForestPanel::go_to(int step, SharedView& v) {
+  const int before = step_;
+  step_ = std::max(0, std::min(step, visits()));
+  if (step_ != before) note_.clear();
+  if (step_ >= 1) v.selected_node = static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit);
+  else if (before >= 1 && v.selected_node == static_cast<int>(trace_.visits[static_cast<std::size_t>(before - 1)].unit))
+    v.selected_node = -1;
+  if (step_ >= visits()) playing_ = false;  // the end: stop there
+}
+
 void ForestPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
+  shown_ = true;
+  wrapped_text(ctx, kWhat, false, kWhatTip, "forest what");
   if (!s.ready()) {
-    ui::text_disabled(ctx, s.status());
+    wrapped_text(ctx, "The step-through and the node list wait for the forest: " + s.status(), true, nullptr,
+                 "forest waiting");
     return;
   }
   const FlatForest& f = s.scene().forest;
   v.forest_records.count(f);
-  char buf[220];
-  std::snprintf(buf, sizeof buf, "%zu nodes (%zu without cones), %zu roots, depth %zu, %zu edges, %.1f MB", f.nodes,
-                f.nodes_without_cones, f.roots, f.max_depth, f.edges, static_cast<double>(f.bytes()) / 1e6);
-  ui::text_disabled(ctx, buf);
-  std::snprintf(buf, sizeof buf, "built with cost ratio k_a/k_e = %.3g (view --edge-cost; 1.33 is the paper's)",
-                ForestBuildOptions{}.k_a / s.options().edge_cost);
-  ui::text_disabled(ctx, buf);
-
   const RenderCamera cam = view_camera(v, std::max(v.viewport_w, 1), std::max(v.viewport_h, 1));
   const double eye_d[3] = {cam.eye.x, cam.eye.y, cam.eye.z};
   float eye[3];
   eye_to_local(s.scene().silhouette_mesh, eye_d, eye);
+  // The first trace waits for the viewport to frame the model (its eye is the one to keep).
+  if (v.framed) {
+    const int selected_by_step = traced_ && step_ >= 1 ? static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit) : -1;
+    if (update_trace(f, eye, eye_d)) {
+      // The node the old step stood on is not the new walk's: unselect it (a node selected by
+      // hand stays); a step the options asked for selects its node.
+      if (selected_by_step >= 0 && v.selected_node == selected_by_step) v.selected_node = -1;
+      if (step_ >= 1) v.selected_node = static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit);
+    }
+  }
+  if (!traced_) {
+    ui::text_disabled(ctx, "waiting for the viewport's eye");
+    return;
+  }
 
+  // The window-wide keys for the step-through of the panel in front.
+  if (ctx.shortcuts_available()) {
+    if (ctx.key_pressed(ui::Key::Space)) {
+      if (!playing_ && step_ >= visits()) go_to(0, v);
+      playing_ = !playing_ && visits() > 0;
+      play_acc_ = 0.0;
+    }
+    if (const int back = ctx.key_presses(ui::Key::PageUp)) go_to(step_ - back, v), playing_ = false;
+    if (const int on = ctx.key_presses(ui::Key::PageDown)) go_to(step_ + on, v), playing_ = false;
+  }
+  if (playing_) {
+    play_acc_ += static_cast<double>(ctx.delta_time()) * speed_;
+    const int n = static_cast<int>(std::floor(play_acc_));
+    play_acc_ -= n;
+    if (n > 0) go_to(step_ + n, v);
+    // The window sleeps between events; while playing it must not.
+    if (playing_) glfwPostEmptyEvent();
+  }
+
+  {  // which view, and the forest's size beside it while it fits
+    ui::radio_button(ctx, "step through", &view_, 0);
+    ui::item_tooltip(ctx, "the walk for the viewport's eye, one node at a time");
+    next_in_flow(ctx, ctx.frame_height() + ctx.font().text_width("nodes") + ctx.metrics().inner_spacing_x);
+    ui::radio_button(ctx, "nodes", &view_, 1);
+    ui::item_tooltip(ctx, "every node of the forest, its cones and what this eye does with it");
+    char stats[160], tip[900];
+    std::snprintf(stats, sizeof stats, "%zu nodes, %zu roots, depth %zu", f.nodes, f.roots, f.max_depth);
+    std::snprintf(tip, sizeof tip,
+                  "%zu nodes (%zu without cones), %zu roots, depth %zu, %zu edges, %.1f MB; built with the cost ratio "
+                  "k_a/k_e = %.3g (view --edge-cost; 1.33 is the paper's)\n%s",
+                  f.nodes, f.nodes_without_cones, f.roots, f.max_depth, f.edges, static_cast<double>(f.bytes()) / 1e6,
+                  ForestBuildOptions{}.k_a / s.options().edge_cost, kStatsTip);
+    next_in_flow(ctx, ctx.font().text_width(stats));
+    ui::text_disabled(ctx, stats);
+    ctx.log_item("forest stats", ctx.current_window()->last_item);
+    ui::item_tooltip(ctx, tip);
+  }
+  if (view_ == 0) step_ui(ctx, v);
+  else nodes_ui(ctx, s, v, eye);
+}
+
+void ForestPanel::step_ui(ui::Context& ctx, SharedView& v) {
+  const int K = visits();
+  // The row of controls, then the speed beside them while it fits.
+  struct Control {
+    const char* label;
+    const char* tip;
+  };
+  const Control controls[] = {
+      {"|<", "to the start: no node visited"},
+      {"<", "back one node (PageUp)"},
+      {playing_ ? "pause###play" : "play###play", "play or pause the walk at the speed beside (Space)"},
+      {">", "on one node (PageDown)"},
+      {">|", "to the end: every node the walk visits from this eye"},
+  };
+  for (int i = 0; i < 5; ++i) {
+    const Control& c = controls[i];
+    if (i > 0) next_in_flow(ctx, button_width(ctx, ui::label_display_text(c.label)));
+    if (ui::button(ctx, c.label)) {
+      if (i == 0) go_to(0, v), playing_ = false;
+      else if (i == 1) go_to(step_ - 1, v), playing_ = false;
+      else if (i == 2) {
+        if (!playing_ && step_ >= K) go_to(0, v);
+        playing_ = !playing_ && K > 0;
+        play_acc_ = 0.0;
+      } else if (i == 3) go_to(step_ + 1, v), playing_ = false;
+      else go_to(K, v), playing_ = false;
+    }
+    ui::item_tooltip(ctx, c.tip);
+  }
+  {
+    // The slider takes the default widget width of the content width: a narrower region for it
+    // (a larger indent for this one item) makes it fill what is left of the line.
+    ui::WindowState& w = *ctx.current_window();
+    const char* label = "steps/s";
+    const float label_w = ctx.metrics().inner_spacing_x + ctx.font().text_width(label);
+    const float room = w.content_rect.x1 - (w.last_item.x1 + ctx.metrics().item_spacing_x) - label_w;
+    const float min_frame = 4.0f * ctx.frame_height();
+    const float saved_indent = w.indent;
+    const float fraction = ctx.metrics().item_width_fraction;
+    if (room >= min_frame) {
+      ui::same_line(ctx);
+      w.indent = (w.content_rect.x1 - w.content_rect.x0) - room / fraction;
+    } else {
+      w.indent = (w.content_rect.x1 - w.content_rect.x0) - std::max(min_frame, ui::content_width(ctx) - label_w) / fraction;
+    }
+    ui::slider_float(ctx, "steps/s", &speed_, 1.0f, 200.0f, "%.0f");
+    w.indent = saved_indent;
+    ui::item_tooltip(ctx, "the speed while playing, in nodes visited a second");
+  }
+
+  // The counter.
+  char buf[320];
+  const std::size_t k = static_cast<std::size_t>(step_);
+  if (step_ == 0) {
+    std::snprintf(buf, sizeof buf, "node 0 of %d: %s", K,
+                  !note_.empty() ? note_.c_str() : "not started; > (or PageDown) visits the first root");
+  } else {
+    const TraceVisit& t = trace_.visits[k - 1];
+    char what[160];
+    if (t.verdict == TraceVerdict::Tested)
+      std::snprintf(what, sizeof what, "tested: its %u edges, %u found", t.edges_tested, t.found_count);
+    else
+      std::snprintf(what, sizeof what, "%s: %u edges below skipped", t.verdict == TraceVerdict::FrontCulled ? "front-culled" : "back-culled",
+                    t.skipped_edges);
+    std::snprintf(buf, sizeof buf, "node %zu of %d: unit %u, depth %u, %s; edges tested %zu, found %zu so far%s", k, K, t.unit,
+                  t.depth, what, tested_before_[k], found_before_[k], step_ == K ? " (the end)" : "");
+  }
+  wrapped_text(ctx, buf, false, kCounterTip, "forest counter");
+  // For scripted input: the counter in numbers, and the eye it is of.
+  std::snprintf(buf, sizeof buf, "forest trace step %d of %d tested %zu found %zu playing %d restarted %d eye %.17g,%.17g,%.17g",
+                step_, K, tested_before_[k], found_before_[k], playing_ ? 1 : 0, step_ == 0 && !note_.empty() ? 1 : 0,
+                eye_world_[0], eye_world_[1], eye_world_[2]);
+  ctx.log_item(buf, ctx.current_window()->last_item);
+
+  // The legend.
+  legend_entry(ctx, ui_colour(kFrontHue), "front cone, front-culled",
+               "green: the current node's front cone, and a subtree skipped because the eye is inside it", true);
+  legend_entry(ctx, ui_colour(kBackHue), "back cone, back-culled",
+               "red: the current node's back cone, and a subtree skipped because the eye is inside it", false);
+  legend_entry(ctx, ui_colour(kTestedHue), "tested", "blue: edges of a tested node, classified by their two faces", false);
+  legend_entry(ctx, ui_colour(kFoundHue), "found", "yellow: tested edges found to be silhouette edges", false);
+  legend_entry(ctx, ui_colour(kTestedHue, kDim), "visited before (dimmer)",
+               "the nodes visited before the current one keep their colour, dimmer", false);
+}
+
+void ForestPanel::nodes_ui(ui::Context& ctx, Session& s, SharedView& v, const float eye[3]) {
+  const FlatForest& f = s.scene().forest;
+  char buf[220];
   // Roots in stream order, a page at a time (a forest has thousands).
   constexpr int kPage = 100;
-  int& page = page_;
   const int pages = static_cast<int>((f.roots + kPage - 1) / kPage);
   if (pages > 1) {
-    std::snprintf(buf, sizeof buf, "roots %d-%d of %zu", page * kPage, std::min<int>((page + 1) * kPage, static_cast<int>(f.roots)) - 1,
+    std::snprintf(buf, sizeof buf, "roots %d-%d of %zu", page_ * kPage, std::min<int>((page_ + 1) * kPage, static_cast<int>(f.roots)) - 1,
                   f.roots);
-    ui::slider_int(ctx, "page", &page, 0, pages - 1, buf);
+    ui::slider_int(ctx, "page", &page_, 0, pages - 1, buf);
   }
-  page = std::max(0, std::min(page, pages - 1));
+  page_ = std::max(0, std::min(page_, pages - 1));
   if (v.forest_records.is_node(f, v.selected_node)) {
     const NodeInfo i = node_info(f, v.forest_records, static_cast<std::size_t>(v.selected_node), eye);
     label(buf, sizeof buf, i);
-    ui::text(ctx, std::string("selected ") + std::string(ui::label_display_text(buf)));
-    ui::checkbox(ctx, "show it in the viewport (own edges yellow, subtree orange, front cone green, back red)",
-                 &show_node_);
-    ui::same_line(ctx);
+    wrapped_text(ctx, std::string("selected ") + std::string(ui::label_display_text(buf)), false, kNodeTip, "forest selected");
+    ui::checkbox(ctx, "show", &show_node_);
+    ui::item_tooltip(ctx, "draw the selected node's edges and anchored cones over the viewport");
+    next_in_flow(ctx, button_width(ctx, "clear"));
     if (ui::button(ctx, "clear")) v.selected_node = -1;
+    ui::item_tooltip(ctx, "select no node");
+    legend_entry(ctx, ui_colour(kOwnHue), "own", "yellow: the selected node's own edges", false);
+    legend_entry(ctx, ui_colour(kSubtreeHue), "below", "orange: the edges below it (of the nodes in its subtree)", false);
+    legend_entry(ctx, ui_colour(kFrontHue), "front", "green: its front anchored cone", false);
+    legend_entry(ctx, ui_colour(kBackHue), "back", "red: its back anchored cone", false);
   } else {
-    ui::text_disabled(ctx, "click a node to show its edges and anchored cones in the viewport");
+    wrapped_text(ctx, "click a node to show its edges and anchored cones in the viewport", true, nullptr);
   }
   ui::separator(ctx);
-  ui::begin_child(ctx, "roots", {0.0f, 0.0f}, false);
+  // The list takes what is left of the panel, two rows at least (the panel is small in the
+  // default layout: three rows at 1280x800).
+  const ui::WindowState& w = *ctx.current_window();
+  const float rest = w.regions.back().inner.y1 - w.cursor_y;
+  ui::begin_child(ctx, "roots", {0.0f, std::max(rest, 2.0f * ctx.frame_height())}, false);
   int index = 0;
   for (std::size_t u = 0; u < f.stream.size(); u = f.node_at(u).skip, ++index) {
-    if (index < page * kPage) continue;
-    if (index >= (page + 1) * kPage) break;
+    if (index < page_ * kPage) continue;
+    if (index >= (page_ + 1) * kPage) break;
     show_node(ctx, f, u, eye, v, 0);
   }
   ui::end_child(ctx);
 }
 
-void ForestPanel::overlay(Session& s, SharedView& v, Overlay& o) {
-  if (!show_node_) return;
+void ForestPanel::rebuild_cache(Session& s, const glm::dvec3& origin) {
   SilhouetteClippingScene& sc = s.scene();
   const FlatForest& f = sc.forest;
-  if (!v.forest_records.is_node(f, v.selected_node)) return;
+  const ModelFrame m{s.original().positions,
+                     {sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]},
+                     sc.silhouette_mesh.radius};
+  cache_.clear();
+  for (int i = 0; i + 1 < step_; ++i) add_visit(cache_, origin, m, f, trace_, trace_.visits[static_cast<std::size_t>(i)], kDim);
+  if (step_ >= 1) {
+    const TraceVisit& cur = trace_.visits[static_cast<std::size_t>(step_ - 1)];
+    add_visit(cache_, origin, m, f, trace_, cur, 1.0f);
+    add_cones(cache_, origin, m, f.node_at(cur.unit));
+  }
+  cache_valid_ = true, cached_step_ = step_, cached_origin_ = origin;
+}
+
+void ForestPanel::overlay(Session& s, SharedView& v, Overlay& o) {
+  SilhouetteClippingScene& sc = s.scene();
+  const FlatForest& f = sc.forest;
+  // The step, while the panel shows it.
+  const bool stepping = shown_ && view_ == 0 && traced_ && traced_forest_ == &f && step_ >= 1;
+  int current = -1;
+  if (stepping) {
+    if (!cache_valid_ || cached_step_ != step_ || cached_origin_ != o.origin) rebuild_cache(s, o.origin);
+    o.seg.insert(o.seg.end(), cache_.seg.begin(), cache_.seg.end());
+    o.col.insert(o.col.end(), cache_.col.begin(), cache_.col.end());
+    current = static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit);
+  }
+  // The node selected, unless it is the step's.
+  if (!show_node_ || v.selected_node == current || !v.forest_records.is_node(f, v.selected_node)) return;
   const std::size_t u = static_cast<std::size_t>(v.selected_node);
   const StreamNode& n = f.node_at(u);
-  const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
-  const std::vector<double>& P = s.original().positions;
-  auto point = [&](const glm::dvec3& world) { o.point(world); };
-  auto vertex = [&](std::uint32_t i) { point({P[3 * i], P[3 * i + 1], P[3 * i + 2]}); };
-  auto colour = [&](float r, float g, float b) { o.colour(r, g, b); };
-  // Edges of the subtree: the records in [u, skip).
-  for (std::size_t c = u; c < n.skip; c = f.next_record(c)) {
-    const StreamNode& m = f.node_at(c);
-    for (std::uint32_t e = 0; e < m.edge_count; ++e) {
-      vertex(f.edge_vertices[2 * (m.first_edge + e)]);
-      vertex(f.edge_vertices[2 * (m.first_edge + e) + 1]);
-      if (c == u) colour(1.0f, 0.9f, 0.2f);
-      else colour(1.0f, 0.55f, 0.1f);
-    }
-  }
-  // Its two anchored cones — apexes af.o and ab.o, axis n and -n, half-angle theta — as 16
-  // generators each out to the model's radius.
-  const glm::dvec3 sa(n.scaled_axis[0], n.scaled_axis[1], n.scaled_axis[2]);
-  const double len = glm::length(sa);
-  if (len > 0.0) {
-    const glm::dvec3 axis = sa / len;
-    const double cos_t = std::min(1.0, 1.0 / len), sin_t = std::sqrt(std::max(0.0, 1.0 - cos_t * cos_t));
-    const glm::dvec3 t1 = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0))
-                                                                 : glm::cross(axis, glm::dvec3(0, 1, 0)));
-    const glm::dvec3 t2 = glm::cross(axis, t1);
-    const double reach = sc.silhouette_mesh.radius;
-    for (int side = 0; side < 2; ++side) {
-      const float* a = side == 0 ? n.front_apex : n.back_apex;
-      const glm::dvec3 apex = centre + glm::dvec3(a[0], a[1], a[2]);
-      const glm::dvec3 dir = side == 0 ? axis : -axis;
-      glm::dvec3 prev{};
-      for (int k = 0; k <= 16; ++k) {
-        const double phi = 2.0 * 3.14159265358979323846 * k / 16.0;
-        const glm::dvec3 g = cos_t * dir + sin_t * (std::cos(phi) * t1 + std::sin(phi) * t2);
-        const glm::dvec3 tip = apex + reach * g;
-        if (k < 16) {
-          point(apex), point(tip);
-          side == 0 ? colour(0.3f, 0.9f, 0.4f) : colour(0.95f, 0.35f, 0.3f);
-        }
-        if (k > 0) {
-          point(prev), point(tip);
-          side == 0 ? colour(0.3f, 0.9f, 0.4f) : colour(0.95f, 0.35f, 0.3f);
-        }
-        prev = tip;
-      }
-    }
-  }
+  const ModelFrame m{s.original().positions,
+                     {sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]},
+                     sc.silhouette_mesh.radius};
+  Segments sel;
+  add_record_edges(sel, o.origin, m, f, u, f.next_record(u), kOwnHue, 1.0f);
+  add_record_edges(sel, o.origin, m, f, f.next_record(u), n.skip, kSubtreeHue, 1.0f);
+  add_cones(sel, o.origin, m, n);
+  o.seg.insert(o.seg.end(), sel.seg.begin(), sel.seg.end());
+  o.col.insert(o.col.end(), sel.col.begin(), sel.col.end());
 }
 
 }  // namespace

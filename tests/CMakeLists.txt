@@ -65,4 +65,12 @@ if(XVFB_RUN AND XDOTOOL AND Python3_Interpreter_FOUND)
            ${CMAKE_CURRENT_BINARY_DIR}/workbench-mouse)
   set_tests_properties(workbench_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 240
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # The Forest panel's step-through by mouse and keys (tests/forest_mouse.py): on, back, to the
+  # ends and past them, play, a moved eye; its totals against the library's for the same eye;
+  # every item inside the panel at 1600x1000 and 1280x800. Screenshots in BUILD/tests/forest-mouse/.
+  add_test(NAME forest_mouse COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/forest_mouse.py $<TARGET_FILE:silclip>
+           ${CMAKE_CURRENT_BINARY_DIR}/forest-mouse)
+  set_tests_properties(forest_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 150
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()
