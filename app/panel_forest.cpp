@@ -51,7 +51,11 @@ struct Hue {
 };
 constexpr Hue kFrontHue{0.3f, 0.9f, 0.4f}, kBackHue{0.95f, 0.35f, 0.3f}, kTestedHue{0.35f, 0.65f, 1.0f},
     kFoundHue{1.0f, 0.88f, 0.15f}, kOwnHue{1.0f, 0.9f, 0.2f}, kSubtreeHue{1.0f, 0.55f, 0.1f};
-constexpr float kDim = 0.42f;  // the nodes visited before the current one
+// The nodes visited before the current one, blended over the picture: a skipped subtree
+// faintly (it covers much of the model), a tested node's edges more, its silhouette edges
+// nearly fully (the silhouette grows as the walk goes on).
+constexpr float kCulledBefore = 0.16f, kTestedBefore = 0.45f, kFoundBefore = 0.8f;
+constexpr float kDim = 0.42f;  // the legend's swatch for them
 
 ui::Color ui_colour(Hue h, float k = 1.0f) {
   auto c = [k](float v) { return static_cast<unsigned>(std::lround(std::min(1.0f, v * k) * 255.0f)); };
@@ -206,12 +210,15 @@ void show_node(ui::Context& ctx, const FlatForest& f, std::size_t u, const float
 // Segments relative to `origin`, with a colour each (as Overlay keeps them).
 struct Segments {
   std::vector<float> seg, col;
-  void add(const glm::dvec3& origin, const glm::dvec3& a, const glm::dvec3& b, Hue h, float k = 1.0f) {
+  // Keep one edge in `stride` of those offered to add_record_edges (1: every one).
+  std::size_t stride = 1, offered = 0;
+  // alpha < 1: blended over the picture (the nodes visited before the current one).
+  void add(const glm::dvec3& origin, const glm::dvec3& a, const glm::dvec3& b, Hue h, float alpha = 1.0f) {
     for (const glm::dvec3* p : {&a, &b})
       for (int i = 0; i < 3; ++i) seg.push_back(static_cast<float>((*p)[i] - origin[i]));
-    col.insert(col.end(), {std::min(1.0f, h.r * k), std::min(1.0f, h.g * k), std::min(1.0f, h.b * k), 1.0f});
+    col.insert(col.end(), {h.r, h.g, h.b, alpha});
   }
-  void clear() { seg.clear(), col.clear(); }
+  void clear() { seg.clear(), col.clear(), stride = 1, offered = 0; }
 };
 
 // The drawing's context: the original's positions and the forest's local frame.
@@ -252,29 +259,31 @@ void add_cones(Segments& out, const glm::dvec3& origin, const ModelFrame& m, con
 
 // The edges of the records in [u, end) of the stream.
 void add_record_edges(Segments& out, const glm::dvec3& origin, const ModelFrame& m, const FlatForest& f, std::size_t u,
-                      std::size_t end, Hue hue, float k) {
+                      std::size_t end, Hue hue, float alpha) {
   for (std::size_t c = u; c < end; c = f.next_record(c)) {
     const StreamNode& r = f.node_at(c);
     for (std::uint32_t e = 0; e < r.edge_count; ++e) {
+      if (out.offered++ % out.stride != 0) continue;
       const std::size_t lane = r.first_edge + e;
-      out.add(origin, m.vertex(f.edge_vertices[2 * lane]), m.vertex(f.edge_vertices[2 * lane + 1]), hue, k);
+      out.add(origin, m.vertex(f.edge_vertices[2 * lane]), m.vertex(f.edge_vertices[2 * lane + 1]), hue, alpha);
     }
   }
 }
 
 // One visit of the trace: a culled node's subtree in its cone's colour, a tested node's own
-// edges blue and its silhouette edges yellow.
+// edges blue and its silhouette edges yellow; `current` at full strength, else blended.
 void add_visit(Segments& out, const glm::dvec3& origin, const ModelFrame& m, const FlatForest& f,
-               const ForestTraversalTrace& t, const TraceVisit& v, float k) {
+               const ForestTraversalTrace& t, const TraceVisit& v, bool current) {
   const StreamNode& n = f.node_at(v.unit);
   if (v.verdict != TraceVerdict::Tested) {
-    add_record_edges(out, origin, m, f, v.unit, n.skip, v.verdict == TraceVerdict::FrontCulled ? kFrontHue : kBackHue, k);
+    add_record_edges(out, origin, m, f, v.unit, n.skip, v.verdict == TraceVerdict::FrontCulled ? kFrontHue : kBackHue,
+                     current ? 1.0f : kCulledBefore);
     return;
   }
-  add_record_edges(out, origin, m, f, v.unit, f.next_record(v.unit), kTestedHue, k);
+  add_record_edges(out, origin, m, f, v.unit, f.next_record(v.unit), kTestedHue, current ? 1.0f : kTestedBefore);
   for (std::uint32_t i = 0; i < v.found_count; ++i) {
     const std::uint64_t e = t.found[v.found_begin + i];
-    out.add(origin, m.vertex(directed_source(e)), m.vertex(directed_target(e)), kFoundHue, k);
+    out.add(origin, m.vertex(directed_source(e)), m.vertex(directed_target(e)), kFoundHue, current ? 1.0f : kFoundBefore);
   }
 }
 
@@ -536,8 +545,11 @@ void ForestPanel::step_ui(ui::Context& ctx, SharedView& v) {
                "red: the current node's back cone, and a subtree skipped because the eye is inside it", false);
   legend_entry(ctx, ui_colour(kTestedHue), "tested", "blue: edges of a tested node, classified by their two faces", false);
   legend_entry(ctx, ui_colour(kFoundHue), "found", "yellow: tested edges found to be silhouette edges", false);
-  legend_entry(ctx, ui_colour(kTestedHue, kDim), "visited before (dimmer)",
-               "the nodes visited before the current one keep their colour, dimmer", false);
+  legend_entry(ctx, ui_colour(kTestedHue, kDim), "visited before (fainter)",
+               "the nodes visited before the current one keep their colours, fainter: a skipped subtree\n"
+               "faintly, a tested node's edges more, the silhouette edges found nearly fully. Of the\n"
+               "edges tested or skipped before, at most 8,000 are drawn (an even sample), so that a step\n"
+               "draws within a frame", false);
 }
 
 void ForestPanel::nodes_ui(ui::Context& ctx, Session& s, SharedView& v, const float eye[3]) {
@@ -590,10 +602,24 @@ void ForestPanel::rebuild_cache(Session& s, const glm::dvec3& origin) {
                      {sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]},
                      sc.silhouette_mesh.radius};
   cache_.clear();
-  for (int i = 0; i + 1 < step_; ++i) add_visit(cache_, origin, m, f, trace_, trace_.visits[static_cast<std::size_t>(i)], kDim);
+  // A step must draw within a frame: software GL takes about 2 us a segment, so the nodes
+  // visited before draw their found edges all and the rest (tested edges, skipped subtrees:
+  // most of the model by the end) as an even sample of at most kBeforeSegments; the current
+  // node draws all of its edges up to kCurrentSegments, a sample beyond.
+  constexpr std::size_t kBeforeSegments = 8000, kCurrentSegments = 16000;
+  std::size_t before = 0;
+  for (int i = 0; i + 1 < step_; ++i) {
+    const TraceVisit& t = trace_.visits[static_cast<std::size_t>(i)];
+    before += t.verdict == TraceVerdict::Tested ? t.edges_tested : t.skipped_edges;
+  }
+  cache_.stride = std::max<std::size_t>(1, (before + kBeforeSegments - 1) / kBeforeSegments);
+  for (int i = 0; i + 1 < step_; ++i) add_visit(cache_, origin, m, f, trace_, trace_.visits[static_cast<std::size_t>(i)], false);
   if (step_ >= 1) {
     const TraceVisit& cur = trace_.visits[static_cast<std::size_t>(step_ - 1)];
-    add_visit(cache_, origin, m, f, trace_, cur, 1.0f);
+    const std::size_t edges = cur.verdict == TraceVerdict::Tested ? cur.edges_tested : cur.skipped_edges;
+    cache_.stride = std::max<std::size_t>(1, (edges + kCurrentSegments - 1) / kCurrentSegments);
+    cache_.offered = 0;
+    add_visit(cache_, origin, m, f, trace_, cur, true);
     add_cones(cache_, origin, m, f.node_at(cur.unit));
   }
   cache_valid_ = true, cached_step_ = step_, cached_origin_ = origin;
