@@ -2,7 +2,7 @@
 // it: ui() once a frame inside a window of a ui::Context, with scripted keys, on a real session of
 // the built-in sphere. Its read-out (the "forest trace ..." item it logs for --geometry) must
 // stand where the keys put it, stop at both ends, end on the extraction's own totals for the
-// viewport's eye, and restart when the eye moves. Run by ctest through xvfb-run with the other
+// viewport's eye, restart when the eye moves, and `until` must stop on the node it names. Run by ctest through xvfb-run with the other
 // GL tests (the session's scene needs a GL context).
 #include "panel.h"  // epoxy before GLFW
 
@@ -141,7 +141,18 @@ TEST(ForestPanel, StepsThroughTheExtractionsWalkAndStopsAtBothEnds) {
   EXPECT_EQ(r.step, 4) << "the step the options asked for";
   ASSERT_EQ(r.of, static_cast<int>(lib.tested_nodes)) << "the walk's nodes are the extraction's";
   ASSERT_GT(r.of, 6);
-  EXPECT_EQ(rig.view.selected_node >= 0, true) << "a step selects its node";
+  const int unit4 = rig.view.selected_node;
+  EXPECT_GE(unit4, 0) << "a step selects its node";
+  {  // until=U steps on until node U is visited; a unit the walk does not visit leaves node 0
+    Rig other(s);
+    other.panel->load_options({{"until", std::to_string(unit4)}});
+    other.frame_camera();
+    EXPECT_EQ(other.frame().step, 4);
+    Rig none(s);
+    none.panel->load_options({{"until", "1"}});  // inside the first record: not a node
+    none.frame_camera();
+    EXPECT_EQ(none.frame().step, 0);
+  }
 
   r = rig.tap(ui::Key::PageDown);
   EXPECT_EQ(r.step, 5);
