@@ -2,8 +2,8 @@
 // it: ui() once a frame inside a window of a ui::Context, with scripted keys, on a real session of
 // the built-in sphere. Its read-out (the "forest trace ..." item it logs for --geometry) must
 // stand where the keys put it, stop at both ends, end on the extraction's own totals for the
-// viewport's eye, restart when the eye moves, and `until` must stop on the node it names. Run by ctest through xvfb-run with the other
-// GL tests (the session's scene needs a GL context).
+// viewport's eye, restart when the eye moves, and `until` must stop on the node it names. Run
+// by ctest through xvfb-run with the other GL tests (the session's scene needs a GL context).
 #include "panel.h"  // epoxy before GLFW
 
 #include <gtest/gtest.h>
