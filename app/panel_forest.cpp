@@ -96,7 +96,7 @@ constexpr const char* kCounterTip =
     "edges tested, found: own edges classified, and those that are silhouette edges, over the\n"
     "k nodes so far; at node K they equal the extraction's totals for this eye";
 
-// --- layout helpers ---
+// --- laying out text, legends and rows ---
 
 // Puts the next item beside the last one when `width` still fits on that line.
 void next_in_flow(ui::Context& ctx, float width) {
