@@ -3,9 +3,11 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -21,6 +23,7 @@
 #include "render/gl_program.h"
 #include "render/offscreen_target.h"
 #include "render/silhouette_clipping.h"
+#include "render/stencil_steps.h"
 #include "stencil/winding_raster.h"
 
 namespace silclip {
@@ -65,7 +68,8 @@ void put_text(std::vector<std::uint8_t>& img, int w, int h, int x, int y, const 
 const char* const kRenderHelp =
     "usage: silclip render MODEL --mode M --eye x,y,z [--faces N] [--target x,y,z] [--fov DEG]\n"
     "                      [--size WxH] [--max-loop L] [--frames K] [--vertex-normals]\n"
-    "                      [--texels T] [--close-holes] [--split-vertices] -o OUT.png [--json]\n"
+    "                      [--texels T] [--close-holes] [--split-vertices] [--fans K]\n"
+    "                      [--background transparent|dark|white] -o OUT.png [--json]\n"
     "\n"
     "Renders one headless image (paper sections 5 and 6) with a transparent background (alpha =\n"
     "coverage). M is one of\n"
@@ -76,6 +80,8 @@ const char* const kRenderHelp =
     "  clipped-aa   the same, antialiased through the alpha buffer\n"
     "  stencil      the winding numbers, false-coloured, with a legend\n"
     "  contours     each contour loop of the silhouette in its own colour\n"
+    "  lines        the antialiased silhouette lines alone: their alpha ramp (the coverage\n"
+    "               across the outline), white on transparent; no hull (--faces not needed)\n"
     "When the eye is inside the convex hull of the original the technique does not hold: the\n"
     "original is drawn and the JSON says fallback. An option the mode does not use (--faces with\n"
     "original, --max-loop with original and coarse, --texels with a mode that does not shade the\n"
@@ -86,23 +92,48 @@ const char* const kRenderHelp =
     "  --fov DEG      vertical field of view (default 40); --size WxH (default 1024x1024)\n"
     "  --max-loop L   split contour loops longer than L edges (default 64; 0: never)\n"
     "  --frames K     draw the frame K times and report the median times (default 1)\n"
+    "  --fans K       stencil: only the first K fans (one per loop, in drawing order) into the\n"
+    "                 winding buffer, the K-th outlined in white; K beyond the view's count is\n"
+    "                 clamped (said on stderr); the JSON's stencil_step_ms is the median time of\n"
+    "                 drawing them and reading the buffer back\n"
+    "  --background B lines: transparent (default; alpha = the ramp), dark or white (opaque,\n"
+    "                 the ramp from the background to white or black)\n"
     "  --vertex-normals  shade the coarse hull by its vertex normals, not the normal map\n"
     "                 baked from the original (silclip bake); --texels T for that map (512)\n"
     "  -o OUT.png     written atomically\n"
     "  --json         times per stage (cpu_ms, gpu_ms from GL_TIME_ELAPSED), silhouette_edges,\n"
-    "                 contours, loops, fan_triangles, fallback\n";
+    "                 contours, loops, fans (one per loop), fan_triangles, fallback\n";
 
 int cmd_render(const Args& argv) {
   const CliArgs a = parse_model_args("render", argv,
                                      {{"--mode", true}, {"--faces", true}, {"--eye", true}, {"--target", true},
                                       {"--fov", true}, {"--size", true}, {"--output", true}, {"--json", false},
                                       {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true},
-                                      {"--frames", true}, {"--vertex-normals", false}, {"--texels", true}});
-  RenderMode mode;
-  if (!a.has("--mode")) throw InputError("render needs --mode original|coarse|clipped|clipped-aa|stencil|contours");
-  if (!parse_render_mode(a.value("--mode"), &mode))
-    throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours; got '" +
+                                      {"--frames", true}, {"--vertex-normals", false}, {"--texels", true},
+                                      {"--fans", true}, {"--background", true}});
+  RenderMode mode = RenderMode::Stencil;
+  if (!a.has("--mode"))
+    throw InputError("render needs --mode original|coarse|clipped|clipped-aa|stencil|contours|lines");
+  // lines: the antialiasing's alpha alone (render/stencil_steps.h), not a mode of render_frame.
+  const bool lines = a.value("--mode") == "lines";
+  if (!lines && !parse_render_mode(a.value("--mode"), &mode))
+    throw InputError("--mode is one of original, coarse, clipped, clipped-aa, stencil, contours, lines; got '" +
                      a.value("--mode") + "'");
+  const char* mode_name = lines ? "lines" : render_mode_name(mode);
+  // --fans K: the first K fans of the stencil pass (checked with every mode, used by stencil).
+  long long fans_wanted = -1;
+  if (a.has("--fans")) {
+    const std::string& t = a.value("--fans");
+    char* end = nullptr;
+    errno = 0;
+    const long long k = std::strtoll(t.c_str(), &end, 10);
+    if (t.empty() || *end != '\0' || errno != 0 || k < 0)
+      throw InputError("--fans K is the number of fans to draw, 0 or more; got '" + t + "'");
+    fans_wanted = k;
+  }
+  const std::string background = a.value("--background", "transparent");
+  if (background != "transparent" && background != "dark" && background != "white")
+    throw InputError("--background is transparent, dark or white; got '" + background + "'");
   if (!a.has("--eye")) throw InputError("render needs --eye x,y,z (the eye point, model coordinates)");
   if (!a.has("--output")) throw InputError("render needs -o OUT.png");
   const std::string out = output_file_option(a, "--output", {".png"}, "render writes .png");
@@ -131,7 +162,7 @@ int cmd_render(const Args& argv) {
     throw InputError(a.has("--target") ? std::string("--eye and --target must differ")
                                        : "--eye is the model's centre, where the camera looks (give another --eye, or a --target)");
 
-  const bool needs_hull = mode != RenderMode::Original;
+  const bool needs_hull = mode != RenderMode::Original && !lines;
   const long long faces = a.integer("--faces", 500, 4, static_cast<long long>(lm.mesh.face_count()));
   if (needs_hull && !a.has("--faces")) throw InputError("render --mode " + a.value("--mode") + " needs --faces N (the coarse hull)");
   const auto t_hull = Clock::now();
@@ -139,7 +170,7 @@ int cmd_render(const Args& argv) {
   if (needs_hull) coarse = outer_hull_mesh(lm.mesh, static_cast<std::size_t>(faces));
   const double hull_s = seconds_since(t_hull);
   // The coarse hull's normal map (paper §4), unless plain vertex normals are asked for.
-  const bool draws_coarse = mode == RenderMode::Coarse || mode == RenderMode::Clipped || mode == RenderMode::ClippedAA;
+  const bool draws_coarse = !lines && (mode == RenderMode::Coarse || mode == RenderMode::Clipped || mode == RenderMode::ClippedAA);
   const bool normal_mapped = draws_coarse && !a.flag("--vertex-normals");
   BakeResult bake;
   double bake_s = 0;
@@ -156,6 +187,8 @@ int cmd_render(const Args& argv) {
   GLFWwindow* win = open_gl_window(64, 64, "silclip render", false, 0, &error);
   if (!win) throw InputError(error);
   nlohmann::ordered_json j;
+  const bool stencil_view = mode == RenderMode::Stencil && !lines;
+  std::size_t fan_count = 0, fans_drawn = 0;
   std::vector<std::uint8_t> image;
   FrameStats fs;
   double scene_s = 0;
@@ -170,13 +203,70 @@ int cmd_render(const Args& argv) {
     // With --frames K the same frame is drawn K times and every time is the median (the first
     // frame pays for lazy uploads and shader compilation in many drivers).
     std::vector<FrameStats> runs;
+    // The step views (--fans, lines) draw the pieces of one frame (render/stencil_steps.h).
+    const bool stepped = lines || (stencil_view && fans_wanted >= 0);
+    StencilSteps steps;
+    if (stepped) {
+      steps = compute_stencil_steps(scene, cam);
+      fan_count = steps.fan_count();
+      fans_drawn = static_cast<std::size_t>(std::min<long long>(std::max(fans_wanted, 0LL), static_cast<long long>(fan_count)));
+      if (stencil_view && fans_wanted > static_cast<long long>(fan_count) && !steps.fallback)
+        std::fprintf(stderr, "--fans %lld: this view has %zu fans; all %zu are drawn\n", fans_wanted, fan_count, fan_count);
+    }
+    std::vector<double> step_ms;
     for (long long f = 0; f < frames; ++f) {
-      runs.push_back(render_frame(scene, mode, cam));
+      if (stepped && !steps.fallback) {
+        const auto t = Clock::now();
+        FrameStats st;
+        if (lines) {
+          if (!draw_antialiasing_alpha(scene, steps)) throw GlError("the offscreen target's stencil cannot be shared");
+          glFinish();
+        } else {
+          draw_first_fans(scene, steps, fans_drawn);
+          // What a step of the Stencil panel does: draw, read the winding numbers back, colour.
+          const std::vector<std::uint8_t> st_buf = read_stencil(target);
+          std::vector<std::uint8_t> colour(4 * st_buf.size());
+          for (std::size_t i = 0; i < st_buf.size(); ++i) winding_number_colour(static_cast<std::int8_t>(st_buf[i]), &colour[4 * i]);
+        }
+        step_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+        st.silhouette_edges = steps.silhouette_edges;
+        st.contours = steps.contours.loops();
+        st.loops = steps.loops.loops();
+        st.fan_triangles = steps.fans.loop_first_triangle[lines ? fan_count : fans_drawn];
+        runs.push_back(st);
+      } else if (lines) {  // eye inside the convex hull: no silhouette, nothing drawn
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        FrameStats st;
+        st.fallback = true;
+        runs.push_back(st);
+      } else {
+        runs.push_back(render_frame(scene, mode, cam));
+      }
       glFinish();
     }
     fs = median_frame_stats(runs);
+    if (!stepped) fan_count = fs.loops;
+    if (!step_ms.empty()) {
+      std::nth_element(step_ms.begin(), step_ms.begin() + step_ms.size() / 2, step_ms.end());
+      j[lines ? "lines_step_ms" : "stencil_step_ms"] = step_ms[step_ms.size() / 2];
+    }
     std::vector<std::uint8_t> rgba = read_rgba(target);
-    if (mode == RenderMode::Stencil && !fs.fallback) {
+    if (lines) {
+      // The ramp alone: the fractional alpha of the antialiasing pass (the interior's 1 left out).
+      const std::vector<std::uint8_t> ramp = ramp_alone(rgba);
+      for (std::size_t i = 0; i < ramp.size(); ++i) {
+        std::uint8_t* p = &rgba[4 * i];
+        const int a = ramp[i];
+        if (background == "transparent") {
+          p[0] = p[1] = p[2] = 255, p[3] = static_cast<std::uint8_t>(a);
+        } else {
+          const int from = background == "dark" ? 28 : 255, to = background == "dark" ? 255 : 0;
+          p[0] = p[1] = p[2] = static_cast<std::uint8_t>((from * (255 - a) + to * a + 127) / 255);
+          p[3] = 255;
+        }
+      }
+    } else if (stencil_view && !fs.fallback) {
       const std::vector<std::uint8_t> stencil = read_stencil(target);
       int lo_w = 0, hi_w = 0;
       for (std::size_t i = 0; i < stencil.size(); ++i) {
@@ -194,7 +284,11 @@ int cmd_render(const Args& argv) {
             rgba[i + k] = static_cast<std::uint8_t>(std::min(255, (rgba[i + k] * 255 + rgba[i + 3] / 2) / rgba[i + 3]));
     }
     image = flip_rows(rgba, cam.width, cam.height, 4);
-    if (mode == RenderMode::Stencil && !fs.fallback) {
+    if (stepped && !lines && !steps.fallback && fans_drawn > 0) {
+      const std::uint8_t white[4] = {255, 255, 255, 255};
+      draw_window_segments(image, cam.width, cam.height, fan_outline(steps, fans_drawn - 1), white);
+    }
+    if (stencil_view && !fs.fallback) {
       // Legend, top left: a swatch and its winding number for -2 .. 2.
       const int scale = std::max(2, cam.height / 160);
       // On a dark opaque box: the labels are white, and the background is transparent.
@@ -226,7 +320,7 @@ int cmd_render(const Args& argv) {
   write_image_rgba8(out, cam.width, cam.height, image.data());
 
   j["model"] = lm.report.source;
-  j["mode"] = render_mode_name(mode);
+  j["mode"] = mode_name;
   j["faces"] = lm.mesh.face_count();
   j["coarse_faces"] = needs_hull ? coarse.face_count() : 0;
   j["width"] = cam.width;
@@ -237,6 +331,8 @@ int cmd_render(const Args& argv) {
   j["silhouette_edges"] = fs.silhouette_edges;
   j["contours"] = fs.contours;
   j["loops"] = fs.loops;
+  j["fans"] = fan_count;
+  if (stencil_view && fans_wanted >= 0) j["fans_drawn"] = fans_drawn;
   j["fan_triangles"] = fs.fan_triangles;
   j["cpu_ms"] = {{"extract", fs.cpu_extract_ms},
                  {"contours", fs.cpu_contours_ms},
@@ -261,10 +357,10 @@ int cmd_render(const Args& argv) {
   // Original and coarse draw a mesh and extract no silhouette: no counts to give.
   {
     char counts[160] = "";
-    if (mode != RenderMode::Original && mode != RenderMode::Coarse)
-      std::snprintf(counts, sizeof counts, ": %zu silhouette edges, %zu contours, %zu loops, %zu fan triangles",
-                    fs.silhouette_edges, fs.contours, fs.loops, fs.fan_triangles);
-    std::printf("%s of %s (%s)%s%s -> %s\n", render_mode_name(mode), lm.report.source.c_str(),
+    if (lines || (mode != RenderMode::Original && mode != RenderMode::Coarse))
+      std::snprintf(counts, sizeof counts, ": %zu silhouette edges, %zu contours, %zu loops, %zu fans, %zu fan triangles",
+                    fs.silhouette_edges, fs.contours, fs.loops, fan_count, fs.fan_triangles);
+    std::printf("%s of %s (%s)%s%s -> %s\n", mode_name, lm.report.source.c_str(),
                 needs_hull ? (std::to_string(coarse.face_count()) + "-face hull").c_str() : "original", counts,
                 fs.fallback ? " (eye inside the convex hull: the original is drawn)" : "", out.c_str());
   }

@@ -76,6 +76,9 @@ void destroy_view_texture(ViewTexture& v);
 void upload_rgba_texture(GLuint* texture, int width, int height, const std::uint8_t* rgba_top_first, bool nearest);
 // The shared winding-number palette (stencil/winding_raster.h) with 0 on the panels' dark grey.
 void winding_colour(int n, std::uint8_t* rgba);
+// The legend of those colours for winding numbers lo .. hi (at least -1 .. 1, at most -4 .. 4),
+// drawn at the top left of `picture` in the current window (app/winding_legend.cpp).
+void draw_winding_legend(ui::Context& ctx, const ui::Rect& picture, int lo, int hi);
 
 // Segments over the viewport: 6 floats a segment (relative to `origin`), 4 a colour.
 struct Overlay {

@@ -86,6 +86,9 @@ class ViewportPanel final : public Panel {
     // The texture's rows are bottom first: flip v.
     if (picture_.texture != 0)
       w.draw_list.add_image(ui::Gl3Renderer::texture_id(picture_.texture), r, {0.0f, 1.0f}, {1.0f, 0.0f});
+    // Stencil mode: which colour is which winding number (the Stencil panel's palette).
+    if (picture_.texture != 0 && v.mode == RenderMode::Stencil && !painted && !v.stats.fallback)
+      draw_winding_legend(ctx, r, -2, 2);
   }
 
   void render_gl(Session& s, SharedView& v) override {

@@ -185,8 +185,6 @@ void create_scene(SilhouetteClippingScene& s, const RawMesh& original, SceneFore
   s.lines = create_silhouette_lines_pass();
 }
 
-namespace {
-
 // Copies "stencil non-zero" of the bound framebuffer into scene.mask_texture; false when the
 // bound framebuffer's stencil is not a renderbuffer that can be shared (the default one).
 bool make_stencil_mask(SilhouetteClippingScene& s, int width, int height) {
@@ -222,8 +220,6 @@ bool make_stencil_mask(SilhouetteClippingScene& s, int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fbo));
   return true;
 }
-
-}  // namespace
 
 void destroy_scene(SilhouetteClippingScene& s) {
   if (s.mask_fbo) glDeleteFramebuffers(1, &s.mask_fbo);

@@ -94,6 +94,9 @@ void destroy_scene(SilhouetteClippingScene& scene);
 // transparent: alpha is coverage). Stencil mode leaves the winding numbers in the stencil for
 // the caller to read (and colours nothing); Contours draws each contour loop in its own colour.
 FrameStats render_frame(SilhouetteClippingScene& scene, RenderMode mode, const RenderCamera& camera);
+// Copies "stencil non-zero" of the bound framebuffer (width x height) into scene.mask_texture,
+// the antialiasing pass's mask; false when that stencil cannot be shared (the default framebuffer).
+bool make_stencil_mask(SilhouetteClippingScene& scene, int width, int height);
 
 // Several runs of one frame as one: the last run's counts and flags, the median of each time
 // (render --frames K and bench: the first runs pay for uploads and shader compiles).

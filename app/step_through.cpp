@@ -1,0 +1,88 @@
+// silclip — a step-through of stages (see step_through.h).
+#include "step_through.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace silclip {
+
+std::size_t StepThrough::total() const {
+  std::size_t n = 0;
+  for (std::size_t s : steps_) n += s;
+  return n;
+}
+
+std::size_t StepThrough::stage_size(int stage) const {
+  return stage >= 0 && static_cast<std::size_t>(stage) < steps_.size() ? steps_[static_cast<std::size_t>(stage)] : 0;
+}
+
+std::size_t StepThrough::position() const {
+  if (empty()) return 0;
+  std::size_t p = 0;
+  for (int s = 0; s < stage_; ++s) p += steps_[static_cast<std::size_t>(s)];
+  return p + index_;
+}
+
+void StepThrough::set_stages(const std::vector<std::size_t>& steps) {
+  steps_ = steps;
+  if (empty()) {
+    stage_ = 0, index_ = 0;
+    pause();
+    return;
+  }
+  const int n = static_cast<int>(steps_.size());
+  stage_ = std::min(std::max(stage_, 0), n - 1);
+  if (steps_[static_cast<std::size_t>(stage_)] == 0) {
+    int s = stage_;
+    while (s < n && steps_[static_cast<std::size_t>(s)] == 0) ++s;
+    if (s == n) {  // none later: the last stage with steps, at its end
+      s = stage_;
+      while (steps_[static_cast<std::size_t>(s)] == 0) --s;
+      index_ = steps_[static_cast<std::size_t>(s)] - 1;
+    } else {
+      index_ = 0;
+    }
+    stage_ = s;
+  }
+  index_ = std::min(index_, steps_[static_cast<std::size_t>(stage_)] - 1);
+}
+
+bool StepThrough::seek(std::size_t p) {
+  if (empty()) return false;
+  p = std::min(p, total() - 1);
+  if (p == position()) return false;
+  int s = 0;
+  while (p >= steps_[static_cast<std::size_t>(s)]) p -= steps_[static_cast<std::size_t>(s++)];
+  stage_ = s, index_ = p;
+  return true;
+}
+
+bool StepThrough::forward() { return !empty() && position() + 1 < total() && seek(position() + 1); }
+bool StepThrough::back() { return !empty() && position() > 0 && seek(position() - 1); }
+bool StepThrough::to_start() { return seek(0); }
+bool StepThrough::to_end() { return !empty() && seek(total() - 1); }
+
+void StepThrough::toggle_play() {
+  if (playing_) {
+    pause();
+    return;
+  }
+  if (empty()) return;
+  if (position() + 1 >= total()) to_start();
+  playing_ = true;
+  carry_ = 0.0;
+}
+
+bool StepThrough::tick(double dt) {
+  if (!playing_ || empty()) return false;
+  carry_ += std::max(0.0, dt) * std::max(speed, 1e-3);
+  const double whole = std::floor(carry_);
+  carry_ -= whole;
+  const std::size_t last = total() - 1, here = position();
+  const std::size_t to = whole >= static_cast<double>(last - here) ? last : here + static_cast<std::size_t>(whole);
+  const bool moved = seek(to);
+  if (to == last) pause();
+  return moved;
+}
+
+}  // namespace silclip
