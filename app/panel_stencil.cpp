@@ -28,7 +28,8 @@
 namespace silclip {
 namespace {
 
-enum Stage : int { kChain = 0, kDecompose = 1, kFans = 2, kRamp = 3, kFinal = 4 };
+constexpr int kChain = kStageChain, kDecompose = kStageDecompose, kFans = kStageFans, kRamp = kStageRamp,
+              kFinal = kStageFinal;
 
 // What a picture was drawn for: the view and the step (and the hull it clips, for the frame).
 struct PictureKey {
@@ -186,10 +187,7 @@ class StencilPanel final : public Panel {
     view_ = compute_stencil_steps(s.scene(), cam);
     view_key_ = k;
     have_steps_ = true;
-    if (view_.fallback)
-      steps_.set_stages({0, 0, 0, 0, 1});  // the frame alone: it draws the original
-    else
-      steps_.set_stages({view_.contours.loops(), view_.loops.loops(), view_.fan_count(), 1, 1});
+    steps_.set_stages(stencil_stage_steps(view_));
     // At first the winding buffer after every fan: the panel's picture before the steps.
     if (first && !view_.fallback) steps_.seek(view_.contours.loops() + view_.loops.loops() + view_.fan_count() - 1);
   }

@@ -65,6 +65,11 @@ StencilSteps compute_stencil_steps(SilhouetteClippingScene& s, const RenderCamer
   return st;
 }
 
+std::vector<std::size_t> stencil_stage_steps(const StencilSteps& st) {
+  if (st.fallback) return {0, 0, 0, 0, 1};
+  return {st.contours.loops(), st.loops.loops(), st.fan_count(), 1, 1};
+}
+
 void draw_first_fans(SilhouetteClippingScene& s, const StencilSteps& st, std::size_t k) {
   glClearColor(0, 0, 0, 0);
   glClearDepth(1.0);

@@ -41,6 +41,13 @@ struct StencilSteps {
   std::size_t fan_count() const { return fans.loops(); }
 };
 
+// The stages a teaching view walks through, in order, and how many steps each has for `steps`:
+// one a contour, one a loop, one a fan (the winding buffer after fans [0, k]), the lines'
+// alpha ramp, the final frame. With the eye inside the convex hull only the frame (the
+// original is drawn instead).
+enum StencilStage : int { kStageChain = 0, kStageDecompose, kStageFans, kStageRamp, kStageFinal, kStageCount };
+std::vector<std::size_t> stencil_stage_steps(const StencilSteps& steps);
+
 // The per-view pieces for `camera` (the scene's current max_loop_length). CPU only.
 StencilSteps compute_stencil_steps(SilhouetteClippingScene& scene, const RenderCamera& camera);
 
