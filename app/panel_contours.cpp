@@ -1,7 +1,10 @@
 // silclip — the Contours panel: the viewport's silhouette joined into closed contours (paper 6:
 // directed silhouette edges chained on their source vertex) and split into loops no longer than
-// the loop length, with each contour drawn in the image plane. Owns the buffer the extraction
-// writes (room for every edge, kept, so a frame does not allocate and clear megabytes).
+// the loop length, with each contour drawn in the image plane. "Step through" walks the first two
+// stages of the Stencil panel's step-through: the contours chained one at a time, then the loops
+// of the decomposition one at a time (the current one and the eleven before it plotted; Space,
+// PageUp and PageDown while the mouse is over the panel). Owns the buffer the extraction writes
+// (room for every edge, kept, so a frame does not allocate and clear megabytes).
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
@@ -9,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "panel.h"
+#include "step_through.h"
 #include "silhouette/flat_forest.h"
 #include "stencil/contours.h"
 #include "stencil/loop_decomposition.h"
@@ -24,9 +28,22 @@ class ContoursPanel final : public Panel {
  public:
   const char* name() const override { return "Contours"; }
   void ui(ui::Context& ctx, Session& s, SharedView& v) override;
+  void save_options(PanelOptions& out) const override {
+    out.emplace_back("step", stepping_ ? "1" : "0");
+    out.emplace_back("speed", std::to_string(static_cast<int>(steps_.speed)));
+  }
+  void load_options(const PanelOptions& in) override {
+    read_bool_option(in, "step", &stepping_);
+    int speed = static_cast<int>(steps_.speed);
+    read_int_option(in, "speed", 1, 60, &speed);
+    steps_.speed = speed;
+  }
+  void model_replaced() override { steps_.pause(); }
 
  private:
   std::vector<std::uint64_t> edges_;  // the view's directed silhouette edges
+  bool stepping_ = false;             // the plot shows the step-through's loops
+  StepThrough steps_;                 // stages: contours chained, loops decomposed
 };
 
 void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
@@ -50,10 +67,32 @@ void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   const std::size_t n = extract_silhouette(sc.forest, eye, edges.data());
   const Contours contours = build_contours(edges.data(), n);
   const Contours loops = sc.max_loop_length >= 3 ? decompose_loops(contours, sc.max_loop_length) : contours;
-  char buf[200];
+  char buf[300];
   std::snprintf(buf, sizeof buf, "%zu silhouette edges in %zu contours; %zu loops after decomposition", n,
                 contours.loops(), loops.loops());
   ui::text(ctx, buf);
+  ui::text_disabled(ctx,
+                    "Paper 6: the silhouette edges are chained end to start into closed contours;\n"
+                    "contours longer than the loop length are halved by chords that cancel in the\n"
+                    "winding number. Each loop is then drawn as a fan (the Stencil panel).");
+
+  ui::checkbox(ctx, "step through", &stepping_);
+  ui::item_tooltip(ctx, "The contours one at a time as they are chained, then the loops of the decomposition");
+  steps_.set_stages({contours.loops(), sc.max_loop_length >= 3 ? loops.loops() : 0});
+  if (stepping_) {
+    ui::same_line(ctx);
+    const bool keys = ctx.shortcuts_available() && ctx.is_current_window_hovered();
+    step_controls(ctx, steps_, keys, "the first contour", "the last loop");
+    const bool chain = steps_.stage() == 0;
+    const Contours& c = chain ? contours : loops;
+    if (!steps_.empty())
+      std::snprintf(buf, sizeof buf, "%s %zu of %zu (%zu edges)%s", chain ? "Contours chained: contour" : "Loops decomposed: loop",
+                    steps_.index() + 1, c.loops(), c.loop_size(steps_.index()),
+                    chain ? ", in the order the walk closes them" : ", in the order the fans are drawn");
+    else
+      std::snprintf(buf, sizeof buf, "no silhouette from this eye");
+    ui::text(ctx, buf);
+  }
 
   // The contours by length, longest first.
   std::vector<std::size_t> order(contours.loops());
@@ -74,19 +113,28 @@ void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   axes.y_min = -0.5 * h, axes.y_max = 0.5 * h;
   const float pw = std::max(1.0f, ctx.current_window()->content_rect.width() - 4.0f * ctx.frame_height());
   const float ph = std::max(ctx.frame_height() * 6.0f, pw * static_cast<float>(h) / static_cast<float>(w) + 4.0f * ctx.frame_height());
+  // What the plot shows: the longest 12 contours, or the step's loop and the eleven before it.
+  const bool step_view = stepping_ && !steps_.empty();
+  const Contours& shown = step_view && steps_.stage() == 1 ? loops : contours;
+  std::vector<std::size_t> plotted;
+  if (step_view)
+    for (std::size_t k = steps_.index() + 1; k-- > 0 && plotted.size() < 12;) plotted.push_back(k);
+  else
+    plotted.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(order.size(), 12)));
   if (ui::begin_plot(ctx, "contours in the image plane", {0.0f, std::round(ph)}, axes)) {
     std::vector<float> xs, ys;
-    for (std::size_t k = 0; k < std::min<std::size_t>(order.size(), 12); ++k) {
-      const std::size_t c = order[k];
+    for (std::size_t k = 0; k < plotted.size(); ++k) {
+      const std::size_t c = plotted[k];
       xs.clear(), ys.clear();
-      for (std::size_t i = 0; i <= contours.loop_size(c); ++i) {  // closed: back to the first vertex
-        const std::uint32_t vi = contours.vertices[contours.loop_start[c] + i % contours.loop_size(c)];
+      for (std::size_t i = 0; i <= shown.loop_size(c); ++i) {  // closed: back to the first vertex
+        const std::uint32_t vi = shown.vertices[shown.loop_start[c] + i % shown.loop_size(c)];
         const glm::vec4 q = mvp * glm::vec4(static_cast<float>(P[3 * vi]), static_cast<float>(P[3 * vi + 1]),
                                             static_cast<float>(P[3 * vi + 2]), 1.0f);
         xs.push_back(q.x / q.w * static_cast<float>(w) * 0.5f);
         ys.push_back(q.y / q.w * static_cast<float>(h) * 0.5f);
       }
-      std::snprintf(buf, sizeof buf, "contour %zu", c);
+      std::snprintf(buf, sizeof buf, "%s %zu%s", &shown == &loops ? "loop" : "contour", c,
+                    step_view && k == 0 ? " (this step)" : "");
       ui::plot_line(ctx, buf, xs.data(), ys.data(), static_cast<int>(xs.size()));
     }
     ui::end_plot(ctx);

@@ -15,9 +15,6 @@
 #include <cstdio>
 
 #include "panel.h"
-
-#include <GLFW/glfw3.h>
-
 #include "render/stencil_steps.h"
 #include "step_through.h"
 #include "ui/backend_gl3.h"
@@ -41,9 +38,11 @@ struct PictureKey {
   const void* bake = nullptr;
   int stage = -1;
   std::size_t index = 0;
+  int radius = 0;  // of the lines drawn (the picture's zoom)
   bool operator==(const PictureKey& o) const {
     return eye == o.eye && target == o.target && fov == o.fov && width == o.width && height == o.height &&
-           max_loop == o.max_loop && hull == o.hull && bake == o.bake && stage == o.stage && index == o.index;
+           max_loop == o.max_loop && hull == o.hull && bake == o.bake && stage == o.stage && index == o.index &&
+           radius == o.radius;
   }
   bool same_view(const PictureKey& o) const {
     return eye == o.eye && target == o.target && fov == o.fov && width == o.width && height == o.height &&
@@ -65,8 +64,9 @@ class StencilPanel final : public Panel {
     }
     update_steps(s, v);
     ui::text_disabled(ctx,
-                      "Paper 6: each fan from a point adds +1 per covered pixel where it turns counter-clockwise, "
-                      "-1 where clockwise;\nthe pixels with a non-zero sum are inside the silhouette.");
+                      "Paper 6: each fan from a point adds +1 per covered pixel where it turns\n"
+                      "counter-clockwise, -1 where clockwise; the pixels with a non-zero sum\n"
+                      "(the winding number) are inside the silhouette.");
     ui::item_tooltip(ctx, "The winding number: how many times the projected silhouette winds around the pixel.");
     controls(ctx);
     char buf[320];
@@ -90,6 +90,8 @@ class StencilPanel final : public Panel {
     want.hull = s.view_key();
     want.bake = s.bake();
     want.stage = steps_.stage(), want.index = steps_.index();
+    // Lines stay visible in a picture shown shrunk: as wide as a screen pixel or more.
+    want.radius = want.stage <= kFans && image_.zoom > 0.0f ? std::min(4, static_cast<int>(0.5f / image_.zoom)) : 0;
     if (want == shown_ && texture_ != 0) return;
     const auto t0 = std::chrono::steady_clock::now();
     const int w = view_.camera.width, h = view_.camera.height;
@@ -100,6 +102,7 @@ class StencilPanel final : public Panel {
     winding_.clear(), alpha_.clear();
     winding_min_ = winding_max_ = 0;
     const std::uint8_t white[4] = {255, 255, 255, 255};
+    const int radius = want.radius;
     switch (want.stage) {
       case kChain:
       case kDecompose: {
@@ -110,14 +113,14 @@ class StencilPanel final : public Panel {
         const std::uint8_t later[4] = {70, 74, 82, 255}, done[4] = {90, 150, 240, 255};
         for (std::size_t k = 0; k < c.loops(); ++k)
           if (k != want.index)
-            draw_window_segments(rgba, w, h, loop_outline(view_, c, k), k < want.index ? done : later);
-        draw_window_segments(rgba, w, h, loop_outline(view_, c, want.index), white);
+            draw_window_segments(rgba, w, h, loop_outline(view_, c, k), k < want.index ? done : later, radius);
+        draw_window_segments(rgba, w, h, loop_outline(view_, c, want.index), white, radius);
         break;
       }
       case kFans: {
         draw_first_fans(s.scene(), view_, want.index + 1);
         take_winding(read_stencil(target_.target), w, h, &rgba);
-        draw_window_segments(rgba, w, h, fan_outline(view_, want.index), white);
+        draw_window_segments(rgba, w, h, fan_outline(view_, want.index), white, radius);
         break;
       }
       case kRamp: {
@@ -172,6 +175,8 @@ class StencilPanel final : public Panel {
     int speed = static_cast<int>(steps_.speed);
     read_int_option(in, "speed", 1, 60, &speed);
     steps_.speed = speed;
+    // Read, never saved: `view --set Stencil.step=N` opens at step N (1-based, clamped), for figures.
+    read_int_option(in, "step", 1, 1 << 30, &start_step_);
   }
 
  private:
@@ -188,35 +193,16 @@ class StencilPanel final : public Panel {
     view_key_ = k;
     have_steps_ = true;
     steps_.set_stages(stencil_stage_steps(view_));
-    // At first the winding buffer after every fan: the panel's picture before the steps.
-    if (first && !view_.fallback) steps_.seek(view_.contours.loops() + view_.loops.loops() + view_.fan_count() - 1);
+    // At first the step asked for (--set Stencil.step=N), else the winding buffer after every fan.
+    if (first && start_step_ > 0)
+      steps_.seek(static_cast<std::size_t>(start_step_ - 1));
+    else if (first && !view_.fallback)
+      steps_.seek(view_.contours.loops() + view_.loops.loops() + view_.fan_count() - 1);
   }
 
   void controls(ui::Context& ctx) {
     const bool keys = ctx.shortcuts_available() && (ctx.is_current_window_hovered() || ctx.is_current_window_focused());
-    if (ui::button(ctx, "|<")) steps_.to_start(), steps_.pause();
-    ui::item_tooltip(ctx, "To the start: the first contour");
-    ui::same_line(ctx);
-    if (ui::button(ctx, "<") || (keys && ctx.key_pressed(ui::Key::PageUp))) steps_.back(), steps_.pause();
-    ui::item_tooltip(ctx, "One step back (PageUp)");
-    ui::same_line(ctx);
-    if (ui::button(ctx, steps_.playing() ? "Pause" : "Play") || (keys && ctx.key_pressed(ui::Key::Space)))
-      steps_.toggle_play();
-    ui::item_tooltip(ctx, "Play the steps at the speed beside, or pause (Space); playing stops at the end");
-    ui::same_line(ctx);
-    if (ui::button(ctx, ">") || (keys && ctx.key_pressed(ui::Key::PageDown))) steps_.forward(), steps_.pause();
-    ui::item_tooltip(ctx, "One step on (PageDown)");
-    ui::same_line(ctx);
-    if (ui::button(ctx, ">|")) steps_.to_end(), steps_.pause();
-    ui::item_tooltip(ctx, "To the end: the final frame");
-    ui::same_line(ctx);
-    int speed = static_cast<int>(steps_.speed);
-    if (ui::slider_int(ctx, "speed", &speed, 1, 60, "%d steps/s")) steps_.speed = speed;
-    ui::item_tooltip(ctx, "Steps a second while playing (s: second)");
-    if (steps_.playing()) {
-      steps_.tick(ctx.delta_time());
-      glfwPostEmptyEvent();  // the next frame comes at once, not at the next input
-    }
+    step_controls(ctx, steps_, keys, "the first contour", "the final frame");
   }
 
   void describe_step(char* buf, std::size_t n) const {
@@ -225,33 +211,33 @@ class StencilPanel final : public Panel {
     switch (view_.fallback ? kFinal : steps_.stage()) {
       case kChain:
         std::snprintf(buf, n,
-                      "Step %zu of %zu. Contours chained: contour %zu of %zu (white), %zu edges; the %zu silhouette "
-                      "edges joined end to start into closed loops.",
+                      "Step %zu/%zu. Contours chained: contour %zu of %zu (white), %zu edges;\n"
+                      "the %zu silhouette edges joined end to start into closed loops.",
                       pos, total, i, of, view_.contours.loop_size(steps_.index()), view_.silhouette_edges);
         break;
       case kDecompose:
         std::snprintf(buf, n,
-                      "Step %zu of %zu. Loops decomposed: loop %zu of %zu (white), %zu edges; contours longer than "
-                      "the loop length halved by chords that cancel in the sum.",
+                      "Step %zu/%zu. Loops decomposed: loop %zu of %zu (white), %zu edges;\n"
+                      "contours longer than the loop length halved by chords that cancel out.",
                       pos, total, i, of, view_.loops.loop_size(steps_.index()));
         break;
       case kFans:
         std::snprintf(buf, n,
-                      "Step %zu of %zu. Fans: %zu of %zu drawn into the winding buffer, the last one outlined (%u "
-                      "triangles).",
+                      "Step %zu/%zu. Fans: %zu of %zu drawn into the winding buffer;\n"
+                      "the last one outlined in white (%u triangles).",
                       pos, total, i, of,
                       view_.fans.loop_first_triangle[steps_.index() + 1] - view_.fans.loop_first_triangle[steps_.index()]);
         break;
       case kRamp:
         std::snprintf(buf, n,
-                      "Step %zu of %zu. Antialiasing: the silhouette lines' alpha ramp alone (grey = alpha), each "
-                      "pixel's coverage across the outline.",
+                      "Step %zu/%zu. Antialiasing: the silhouette lines' alpha ramp alone\n"
+                      "(grey = alpha), each pixel's coverage across the outline.",
                       pos, total);
         break;
       default:
-        std::snprintf(buf, n, "%s the coarse hull where the winding number is not 0, blended by that alpha.",
-                      view_.fallback ? "The eye is inside the original's convex hull: no silhouette steps; the "
-                                       "original is drawn instead of"
+        std::snprintf(buf, n, "%s the coarse hull where the winding number is not 0,\nblended by that alpha.",
+                      view_.fallback ? "The eye is inside the original's convex hull: no steps; the original\n"
+                                       "is drawn instead of"
                                      : "The final frame:");
         break;
     }
@@ -298,6 +284,7 @@ class StencilPanel final : public Panel {
   ui::ImageViewState image_;
   int winding_min_ = 0, winding_max_ = 0;
   double step_ms_ = 0;
+  int start_step_ = 0;  // the first view's step, 1-based (0: after the last fan)
 };
 
 }  // namespace

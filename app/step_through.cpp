@@ -1,8 +1,15 @@
 // silclip — a step-through of stages (see step_through.h).
 #include "step_through.h"
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "ui/layout.h"
+#include "ui/widgets.h"
 
 namespace silclip {
 
@@ -83,6 +90,30 @@ bool StepThrough::tick(double dt) {
   const bool moved = seek(to);
   if (to == last) pause();
   return moved;
+}
+
+void step_controls(ui::Context& ctx, StepThrough& s, bool keys, const char* first, const char* last) {
+  if (ui::button(ctx, "|<")) s.to_start(), s.pause();
+  ui::item_tooltip(ctx, std::string("To the start: ") + first);
+  ui::same_line(ctx);
+  if (ui::button(ctx, "<") || (keys && ctx.key_pressed(ui::Key::PageUp))) s.back(), s.pause();
+  ui::item_tooltip(ctx, "One step back (PageUp); stops at the start");
+  ui::same_line(ctx);
+  if (ui::button(ctx, s.playing() ? "Pause" : "Play") || (keys && ctx.key_pressed(ui::Key::Space))) s.toggle_play();
+  ui::item_tooltip(ctx, "Play the steps at the speed beside, or pause (Space); playing stops at the end");
+  ui::same_line(ctx);
+  if (ui::button(ctx, ">") || (keys && ctx.key_pressed(ui::Key::PageDown))) s.forward(), s.pause();
+  ui::item_tooltip(ctx, "One step on (PageDown); stops at the end");
+  ui::same_line(ctx);
+  if (ui::button(ctx, ">|")) s.to_end(), s.pause();
+  ui::item_tooltip(ctx, std::string("To the end: ") + last);
+  int speed = static_cast<int>(s.speed);
+  if (ui::slider_int(ctx, "speed", &speed, 1, 60, "%d steps/s")) s.speed = speed;
+  ui::item_tooltip(ctx, "Steps a second while playing (steps/s: steps per second)");
+  if (s.playing()) {
+    s.tick(ctx.delta_time());
+    glfwPostEmptyEvent();  // the next frame comes at once, not at the next input
+  }
 }
 
 }  // namespace silclip

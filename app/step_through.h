@@ -3,10 +3,15 @@
 // antialiasing). Forward and back step once and stop at either end; play advances at `speed`
 // steps a second with the frame's time and stops at the end; to_start and to_end jump. A stage
 // with no steps is passed over. The stages' sizes change with the view (set_stages): the
-// position stays in its stage, its index clamped to the new size. No GL, no UI.
+// position stays in its stage, its index clamped to the new size. step_controls is its row of
+// buttons in a panel.
 #pragma once
 #include <cstddef>
 #include <vector>
+
+namespace ui {
+class Context;
+}
 
 namespace silclip {
 
@@ -46,5 +51,11 @@ class StepThrough {
   bool playing_ = false;
   double carry_ = 0.0;  // a part of a step played but not yet taken
 };
+
+// The step-through's buttons in one row: to the start, back, play/pause, forward, to the end and
+// the speed, each with its tooltip; with `keys` also Space (play/pause), PageUp (back) and
+// PageDown (forward). While it plays, advances by the frame's time and asks for the next frame
+// at once. `first` and `last` name the ends in the tooltips ("the first contour").
+void step_controls(ui::Context& ctx, StepThrough& s, bool keys, const char* first, const char* last);
 
 }  // namespace silclip

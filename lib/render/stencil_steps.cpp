@@ -134,7 +134,8 @@ std::vector<float> loop_outline(const StencilSteps& st, const Contours& c, std::
 }
 
 void draw_window_segments(std::vector<std::uint8_t>& img, int w, int h, const std::vector<float>& seg,
-                          const std::uint8_t colour[4]) {
+                          const std::uint8_t colour[4], int radius) {
+  radius = std::max(0, std::min(radius, 8));
   for (std::size_t s = 0; s + 3 < seg.size(); s += 4) {
     const double x0 = seg[s], y0 = seg[s + 1], x1 = seg[s + 2], y1 = seg[s + 3];
     const double len = std::max(std::fabs(x1 - x0), std::fabs(y1 - y0));
@@ -143,10 +144,11 @@ void draw_window_segments(std::vector<std::uint8_t>& img, int w, int h, const st
     const int steps = static_cast<int>(std::min(len, 2.0 * (w + h))) + 1;
     for (int i = 0; i <= steps; ++i) {
       const double t = static_cast<double>(i) / steps;
-      const int x = static_cast<int>(std::floor(x0 + t * (x1 - x0)));
-      const int y = static_cast<int>(std::floor(y0 + t * (y1 - y0)));
-      if (x < 0 || y < 0 || x >= w || y >= h) continue;
-      std::copy_n(colour, 4, &img[4 * (static_cast<std::size_t>(h - 1 - y) * w + x)]);
+      const int xc = static_cast<int>(std::floor(x0 + t * (x1 - x0)));
+      const int yc = static_cast<int>(std::floor(y0 + t * (y1 - y0)));
+      for (int y = yc - radius; y <= yc + radius; ++y)
+        for (int x = xc - radius; x <= xc + radius; ++x)
+          if (x >= 0 && y >= 0 && x < w && y < h) std::copy_n(colour, 4, &img[4 * (static_cast<std::size_t>(h - 1 - y) * w + x)]);
     }
   }
 }

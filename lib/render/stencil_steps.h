@@ -74,10 +74,11 @@ std::vector<float> fan_outline(const StencilSteps& steps, std::size_t k);
 // Loop k of `c` (the contours or the loops of `steps`) in the same window pixels.
 std::vector<float> loop_outline(const StencilSteps& steps, const Contours& c, std::size_t k);
 
-// Draws window-pixel segments (as fan_outline gives them) one pixel wide into an RGBA8 image of
-// width x height whose rows run from the top (row 0 at the top, as a PNG): the outline over a
-// false-colour picture. Clipped to the image.
+// Draws window-pixel segments (as fan_outline gives them) 1 + 2·radius pixels wide into an RGBA8
+// image of width x height whose rows run from the top (row 0 at the top, as a PNG): the outline
+// over a false-colour picture (a picture shown shrunk needs a radius to stay visible). Clipped
+// to the image.
 void draw_window_segments(std::vector<std::uint8_t>& rgba_top_first, int width, int height,
-                          const std::vector<float>& segments, const std::uint8_t colour[4]);
+                          const std::vector<float>& segments, const std::uint8_t colour[4], int radius = 0);
 
 }  // namespace silclip
