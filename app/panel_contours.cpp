@@ -91,7 +91,14 @@ void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
                     chain ? ", in the order the walk closes them" : ", in the order the fans are drawn");
     else
       std::snprintf(buf, sizeof buf, "no silhouette from this eye");
+    const float text_top = ctx.current_window()->cursor_y;
     ui::text(ctx, buf);
+    if (ctx.item_log_enabled) {  // where the step-through stands, for tests driving the window
+      std::snprintf(buf, sizeof buf, "contours step %zu/%zu stage %d", steps_.position() + 1, steps_.total(),
+                    steps_.stage());
+      ctx.log_item(buf, {ctx.current_window()->content_rect.x0, text_top, ctx.current_window()->content_rect.x1,
+                         ctx.current_window()->cursor_y});
+    }
   }
 
   // The contours by length, longest first.

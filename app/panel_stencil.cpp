@@ -71,7 +71,14 @@ class StencilPanel final : public Panel {
     controls(ctx);
     char buf[320];
     describe_step(buf, sizeof buf);
+    const float text_top = ctx.current_window()->cursor_y;
     ui::text(ctx, buf);
+    if (ctx.item_log_enabled) {  // where the step-through stands, for tests driving the window
+      std::snprintf(buf, sizeof buf, "stencil step %zu/%zu stage %d", steps_.position() + 1, steps_.total(),
+                    steps_.stage());
+      const ui::WindowState& win = *ctx.current_window();
+      ctx.log_item(buf, {win.content_rect.x0, text_top, win.content_rect.x1, win.cursor_y});
+    }
 
     ui::WindowState& w = *ctx.current_window();
     const float top = w.cursor_y;
@@ -79,7 +86,7 @@ class StencilPanel final : public Panel {
     ui::ImageReadout px;
     ui::image_view(ctx, "stencil", ui::Gl3Renderer::texture_id(texture_), width_, height_, {0.0f, h}, &image_, &px);
     const ui::Rect picture{w.content_rect.x0, top, w.content_rect.x1, top + h};
-    if (shown_.stage == kFans || shown_.stage == kFinal) draw_winding_legend(ctx, picture, winding_min_, winding_max_);
+    if (shown_.stage == kFans) draw_winding_legend(ctx, picture, winding_min_, winding_max_);
     readout(px, buf, sizeof buf);
     ui::text(ctx, buf);
   }

@@ -65,4 +65,12 @@ if(XVFB_RUN AND XDOTOOL AND Python3_Interpreter_FOUND)
            ${CMAKE_CURRENT_BINARY_DIR}/workbench-mouse)
   set_tests_properties(workbench_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 240
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # The Stencil and Contours panels' step-through by mouse and keys (tests/stencil_mouse.py): to
+  # the end and past it, to the start and before it, PageDown/PageUp, play to the end, Space.
+  # Screenshots in BUILD/tests/stencil-mouse/.
+  add_test(NAME stencil_mouse COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stencil_mouse.py $<TARGET_FILE:silclip>
+           ${CMAKE_CURRENT_BINARY_DIR}/stencil-mouse)
+  set_tests_properties(stencil_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 120
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()
