@@ -87,7 +87,7 @@ const char* const kRenderHelp =
     "original, --max-loop with original and coarse, --texels with a mode that does not shade the\n"
     "hull) is still checked, then has no effect, so one command line serves every mode.\n"
     "\n"
-    "  --faces N      the coarse hull's face count (needed by every mode but original)\n"
+    "  --faces N      the coarse hull's face count (needed by every mode but original and lines)\n"
     "  --eye x,y,z    the eye point; --target x,y,z where it looks (default the box centre)\n"
     "  --fov DEG      vertical field of view (default 40); --size WxH (default 1024x1024)\n"
     "  --max-loop L   split contour loops longer than L edges (default 64; 0: never)\n"
@@ -233,6 +233,9 @@ int cmd_render(const Args& argv) {
         st.contours = steps.contours.loops();
         st.loops = steps.loops.loops();
         st.fan_triangles = steps.fans.loop_first_triangle[lines ? fan_count : fans_drawn];
+        st.cpu_extract_ms = steps.cpu_extract_ms;  // made once, before the runs
+        st.cpu_contours_ms = steps.cpu_contours_ms;
+        st.cpu_fans_ms = steps.cpu_fans_ms;
         runs.push_back(st);
       } else if (lines) {  // eye inside the convex hull: no silhouette, nothing drawn
         glClearColor(0, 0, 0, 0);

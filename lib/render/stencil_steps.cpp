@@ -2,6 +2,7 @@
 #include "render/stencil_steps.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "geom/gilbert_closest_point.h"
@@ -12,6 +13,10 @@ namespace silclip {
 namespace {
 
 // render_frame's test: the technique needs the eye outside the original's convex hull.
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
 bool eye_inside_hull(const SilhouetteClippingScene& s, const glm::dvec3& eye) {
   const glm::dvec3 centre(s.silhouette_mesh.centre[0], s.silhouette_mesh.centre[1], s.silhouette_mesh.centre[2]);
   if (glm::length(eye - centre) > s.silhouette_mesh.radius) return false;
@@ -46,18 +51,24 @@ StencilSteps compute_stencil_steps(SilhouetteClippingScene& s, const RenderCamer
   for (int d = 0; d < 3; ++d) st.origin[d] = s.original_buffers.origin[d];
   st.fallback = eye_inside_hull(s, cam.eye);
   if (st.fallback) return st;
+  auto t = std::chrono::steady_clock::now();
   const double eye_d[3] = {cam.eye.x, cam.eye.y, cam.eye.z};
   float eye[3];
   eye_to_local(s.silhouette_mesh, eye_d, eye);
   if (s.edge_buffer.size() < s.silhouette_mesh.edge_count() + 1) s.edge_buffer.resize(s.silhouette_mesh.edge_count() + 1);
   const std::size_t n = extract_silhouette(s.forest, eye, s.edge_buffer.data());
   st.silhouette_edges = n;
+  st.cpu_extract_ms = ms_since(t);
+  t = std::chrono::steady_clock::now();
   st.contours = build_contours(s.edge_buffer.data(), n);
   st.loops = s.max_loop_length >= 3 ? decompose_loops(st.contours, s.max_loop_length) : st.contours;
+  st.cpu_contours_ms = ms_since(t);
+  t = std::chrono::steady_clock::now();
   const double* origin = st.origin;
   const double* P = s.original->positions.data();
   st.positions = P;
   st.fans = build_fans(st.loops, P, origin);
+  st.cpu_fans_ms = ms_since(t);
   st.segments.reserve(6 * n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t v : {directed_source(s.edge_buffer[i]), directed_target(s.edge_buffer[i])})

@@ -37,6 +37,7 @@ struct StencilSteps {
   glm::mat4 mvp{1.0f};              // projection × model view for that origin, as render_frame's
   double origin[3] = {0, 0, 0};     // the original's buffer origin
   const double* positions = nullptr;  // the original's vertices (3 doubles each), while it lives
+  double cpu_extract_ms = 0, cpu_contours_ms = 0, cpu_fans_ms = 0;  // what making them took
 
   std::size_t fan_count() const { return fans.loops(); }
 };
