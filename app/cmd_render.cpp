@@ -365,7 +365,9 @@ int cmd_render(const Args& argv) {
                     fs.silhouette_edges, fs.contours, fs.loops, fan_count, fs.fan_triangles);
     std::printf("%s of %s (%s)%s%s -> %s\n", mode_name, lm.report.source.c_str(),
                 needs_hull ? (std::to_string(coarse.face_count()) + "-face hull").c_str() : "original", counts,
-                fs.fallback ? " (eye inside the convex hull: the original is drawn)" : "", out.c_str());
+                !fs.fallback ? ""
+                : lines ? " (eye inside the convex hull: no silhouette, nothing drawn)"
+                        : " (eye inside the convex hull: the original is drawn)", out.c_str());
   }
   return 0;
 }
