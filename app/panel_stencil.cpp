@@ -238,7 +238,7 @@ class StencilPanel final : public Panel {
       case kRamp:
         std::snprintf(buf, n,
                       "Step %zu/%zu. Antialiasing: the silhouette lines' alpha ramp alone\n"
-                      "(grey = alpha), each pixel's coverage across the outline.",
+                      "(grey = alpha), each pixel's coverage across the outline; the wheel zooms in.",
                       pos, total);
         break;
       default:
