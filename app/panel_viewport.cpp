@@ -82,7 +82,7 @@ class ViewportPanel final : public Panel {
     const ui::Rect r = ui::layout_item(ctx, {area.width(), area.height()});
     v.viewport_w = static_cast<int>(r.width());
     v.viewport_h = static_cast<int>(r.height());
-    if (!s.ready()) {
+    if (!s.drawable()) {
       ui::WindowState& ww = *ctx.current_window();
       const std::string status = s.status();
       ww.draw_list.add_text(ctx.font(), {r.x0 + 10.0f, r.y0 + 10.0f}, ctx.metrics().text_disabled, status);
@@ -97,7 +97,7 @@ class ViewportPanel final : public Panel {
       restore_view(v, pending_view_);
       pending_view_.clear();
     }
-    poll_indexes(s);
+    if (s.ready()) poll_indexes(s);
 
     // Mouse: an item over the picture owns presses on it.
     const ui::Id id = ctx.get_id("##viewport");
@@ -112,25 +112,39 @@ class ViewportPanel final : public Panel {
       v.frame_box = false;
     }
     if (ctx.shortcuts_available() && (over || ctx.active_id() == 0)) camera_keys(ctx, s, v, aspect);
-    pick_mouse(ctx, s, v, r, it, over);
+    if (s.ready()) pick_mouse(ctx, s, v, r, it, over);
 
     // The texture's rows are bottom first: flip v.
     if (picture_.texture != 0)
       w.draw_list.add_image(ui::Gl3Renderer::texture_id(picture_.texture), r, {0.0f, 1.0f}, {1.0f, 0.0f});
+    if (!s.ready()) {  // the original as loaded, while its hulls and forest are built
+      w.draw_list.add_text(ctx.font(), {r.x0 + 10.0f, r.y0 + 10.0f}, ctx.metrics().text_disabled, s.picture_note());
+      return;
+    }
     // Stencil mode: which colour is which winding number (the Stencil panel's palette).
-    if (picture_.texture != 0 && v.mode == RenderMode::Stencil && !painted && !v.stats.fallback)
-      draw_winding_legend(ctx, r, -2, 2);
+    if (picture_.texture != 0 && v.mode == RenderMode::Stencil && !v.stats.fallback) {
+      bool painted = false;  // the Nesting panel's X-ray or gap map is shown instead
+      if (v.panels)
+        for (const std::unique_ptr<Panel>& p : *v.panels) painted = painted || p->draws_viewport(s, v);
+      if (!painted) draw_winding_legend(ctx, r, -2, 2);
+    }
     readouts(ctx, s, v, r);
   }
 
   void render_gl(Session& s, SharedView& v) override {
     // The picture as it stands is what File > Save the viewport reads, ready or not.
     if (picture_.texture_fbo != 0) v.viewport_picture = {picture_.texture_fbo, picture_.width, picture_.height};
-    if (!s.ready() || v.viewport_w <= 0 || v.viewport_h <= 0) return;
+    if (!s.drawable() || v.viewport_w <= 0 || v.viewport_h <= 0) return;
     resize_view_texture(picture_, v.viewport_w, v.viewport_h);
     v.viewport_picture = {picture_.texture_fbo, picture_.width, picture_.height};
     bind_offscreen_target(picture_.target);
     const RenderCamera cam = view_camera(v, v.viewport_w, v.viewport_h);
+    if (!s.ready()) {  // the original alone until the scene is ready
+      v.stats = s.draw(v.mode, cam);
+      publish_view_texture(picture_);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      return;
+    }
     Panel* painter = nullptr;
     if (v.panels)
       for (const std::unique_ptr<Panel>& p : *v.panels)
@@ -143,7 +157,7 @@ class ViewportPanel final : public Panel {
       painter->draw_viewport(s, v, cam);
       v.stats = {};
     } else {
-      v.stats = render_frame(s.scene(), v.mode, cam);
+      v.stats = s.draw(v.mode, cam);
     }
     if (!painter && v.mode == RenderMode::Stencil && !v.stats.fallback) {
       // Stencil mode colours nothing (render_frame leaves the winding numbers in the stencil):
@@ -356,8 +370,8 @@ class ViewportPanel final : public Panel {
   // ---- the camera ----------------------------------------------------------------------------
 
   static void model_box(const Session& s, glm::dvec3* lo, glm::dvec3* hi) {
-    const auto& c = s.scene().silhouette_mesh.centre;
-    const double rad = s.scene().silhouette_mesh.radius;
+    const double* c = s.view_centre();
+    const double rad = s.view_radius();
     const glm::dvec3 centre(c[0], c[1], c[2]);
     *lo = centre - glm::dvec3(rad * 0.62);
     *hi = centre + glm::dvec3(rad * 0.62);
