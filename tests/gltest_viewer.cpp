@@ -49,7 +49,7 @@ TEST(Workbench, ScreenshotShowsTheModelInTheViewportAndThePanels) {
   // The viewport (left part, below the tab bar and its controls) shows the shaded sphere on the
   // panel background: a good part of it covered, and shaded, not flat.
   const std::uint8_t* panel_bg = &img.pixels[4 * (static_cast<std::size_t>(300) * img.width + 20)];
-  const double covered = fraction_unlike(img, panel_bg, 40, 110, 580, 400);
+  const double covered = fraction_unlike(img, panel_bg, 40, 160, 580, 400);
   EXPECT_GT(covered, 0.2);
   EXPECT_LT(covered, 0.9);
   int lo = 255, hi = 0;
@@ -77,7 +77,7 @@ TEST(Workbench, ViewportInStencilModeShowsTheWindingNumbers) {
                                            "/shot.png --size 1000x640 --scale 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ImageRGBA8 img = read_image_rgba8(dir + "/shot.png");
-  const double one = fraction_where(img, 40, 110, 580, 400, [](const std::uint8_t* p) {
+  const double one = fraction_where(img, 40, 160, 580, 400, [](const std::uint8_t* p) {
     return p[2] > 180 && p[0] < 80 && p[1] < 130;  // winding number 1's blue
   });
   EXPECT_GT(one, 0.2) << "the viewport shows winding number 1 over the sphere";
@@ -360,7 +360,7 @@ void expect_normal_mapped_by_default(const std::string& model_args, double min_d
   const Shot plain = screenshot(dir, "plain.png", model_args + " --set Atlas.shade=0");
   ASSERT_EQ(plain.run.exit_code, 0) << plain.run.err;
   const std::uint8_t* bg = &plain.image.pixels[4 * (static_cast<std::size_t>(300) * plain.image.width + 20)];
-  const double d = mean_difference(mapped.image, plain.image, bg, 40, 110, 580, 400);
+  const double d = mean_difference(mapped.image, plain.image, bg, 40, 160, 580, 400);
   std::printf("%s: mean difference with and without the normal map %.2f levels\n", model_args.c_str(), d);
   EXPECT_GT(d, min_difference) << "the normal map changes the viewport's picture";
 }
@@ -391,10 +391,12 @@ TEST(Workbench, SpotsViewportShowsItsTexture) {
   ASSERT_EQ(plain.run.exit_code, 0) << plain.run.err;
   const Shot original = screenshot(dir, "original.png", args + " --mode original");
   ASSERT_EQ(original.run.exit_code, 0) << original.run.err;
+  // The picture's part of the 1000x640 window: below the Viewport panel's rows of controls
+  // (mode, buttons, counts, the view field), above its read-outs.
   const std::uint8_t* bg = &plain.image.pixels[4 * (static_cast<std::size_t>(300) * plain.image.width + 20)];
-  const double c_plain = chroma_spread(plain.image, bg, 40, 110, 580, 400);
-  const double c_hull = chroma_spread(hull.image, bg, 40, 110, 580, 400);
-  const double c_original = chroma_spread(original.image, bg, 40, 110, 580, 400);
+  const double c_plain = chroma_spread(plain.image, bg, 40, 160, 580, 400);
+  const double c_hull = chroma_spread(hull.image, bg, 40, 160, 580, 400);
+  const double c_original = chroma_spread(original.image, bg, 40, 160, 580, 400);
   std::printf("chroma spread: plain hull %.1f, hull with its colour map %.1f, original with its texture %.1f\n", c_plain,
               c_hull, c_original);
   EXPECT_GT(c_hull, c_plain + 15.0) << "the hull carries spot's colours";
