@@ -17,7 +17,7 @@
 #include <string>
 #include <thread>
 
-#include "gl_context.h"
+#include "gl_test_context.h"
 #include "silhouette/flat_forest.h"
 #include "ui/layout.h"
 #include "workbench_session.h"
@@ -26,28 +26,7 @@ using namespace silclip;
 
 namespace {
 
-// A GL 3.3 core context of this file's own (a hidden window, kept for the program's life), made
-// current for one test; the context current before is current again after.
-struct GlContext {
-  GLFWwindow* previous = nullptr;
-  bool ok = false;
-  GlContext() {
-    static std::unique_ptr<GlfwSession> session;
-    static GLFWwindow* own = nullptr;
-    previous = glfwGetCurrentContext();
-    if (!own) {
-      if (!previous) session = std::make_unique<GlfwSession>();
-      std::string error;
-      own = open_gl_window(64, 64, "silclip forest panel test", false, 0, &error);
-      if (!own) std::fprintf(stderr, "no GL context: %s\n", error.c_str());
-    }
-    if (own) glfwMakeContextCurrent(own);
-    ok = own != nullptr;
-  }
-  ~GlContext() {
-    if (previous) glfwMakeContextCurrent(previous);
-  }
-};
+using GlContext = silclip_test::GlTestContext;
 
 struct Readout {
   int step = -1, of = -1;

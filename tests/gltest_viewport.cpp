@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <thread>
 
-#include "gl_context.h"
+#include "gl_test_context.h"
 #include "io/image_io.h"
 #include "panel.h"
 #include "render/view_flags.h"
@@ -23,27 +23,7 @@ using namespace silclip;
 
 namespace {
 
-// A hidden window's GL 3.3 core context for this file, current while the test runs.
-struct ViewportGl {
-  GLFWwindow* previous = nullptr;
-  bool ok = false;
-  ViewportGl() {
-    static std::unique_ptr<GlfwSession> session;
-    static GLFWwindow* own = nullptr;
-    previous = glfwGetCurrentContext();
-    if (!own) {
-      if (!previous) session = std::make_unique<GlfwSession>();
-      std::string error;
-      own = open_gl_window(64, 64, "silclip viewport test", false, 0, &error);
-      if (!own) std::fprintf(stderr, "no GL context: %s\n", error.c_str());
-    }
-    if (own) glfwMakeContextCurrent(own);
-    ok = own != nullptr;
-  }
-  ~ViewportGl() {
-    if (previous) glfwMakeContextCurrent(previous);
-  }
-};
+using ViewportGl = silclip_test::GlTestContext;
 
 // The picture the Viewport panel published (rows bottom first) as RGBA rows top first.
 std::vector<std::uint8_t> read_picture(const SharedView::Picture& pic) {

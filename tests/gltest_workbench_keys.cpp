@@ -12,7 +12,7 @@
 #include <chrono>
 #include <thread>
 
-#include "gl_context.h"
+#include "gl_test_context.h"
 #include "panel.h"
 #include "ui/layout.h"
 #include "ui/widgets.h"
@@ -23,28 +23,7 @@ using namespace silclip;
 
 namespace {
 
-// A GL 3.3 core context of this file's own (a hidden window kept for the program's life), made
-// current for one test; the context current before is current again after.
-struct KeysGl {
-  GLFWwindow* previous = nullptr;
-  bool ok = false;
-  KeysGl() {
-    static std::unique_ptr<GlfwSession> session;
-    static GLFWwindow* own = nullptr;
-    previous = glfwGetCurrentContext();
-    if (!own) {
-      if (!previous) session = std::make_unique<GlfwSession>();
-      std::string error;
-      own = open_gl_window(64, 64, "silclip keys test", false, 0, &error);
-      if (!own) std::fprintf(stderr, "no GL context: %s\n", error.c_str());
-    }
-    if (own) glfwMakeContextCurrent(own);
-    ok = own != nullptr;
-  }
-  ~KeysGl() {
-    if (previous) glfwMakeContextCurrent(previous);
-  }
-};
+using KeysGl = silclip_test::GlTestContext;
 
 // A ready session of the 1280-face icosphere and the Hull panel in a window of its own.
 struct HullRig {

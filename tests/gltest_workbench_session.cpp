@@ -17,7 +17,7 @@
 
 #include "cli_args.h"
 #include "core/input_error.h"
-#include "gl_context.h"
+#include "gl_test_context.h"
 #include "mesh/load_mesh.h"
 #include "render/offscreen_target.h"
 
@@ -34,28 +34,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A GL 3.3 core context of this file's own (a hidden window, kept for the program's life), made
-// current for one test; the context current before (another GL test's) is current again after.
-struct GlContext {
-  GLFWwindow* previous = nullptr;
-  bool ok = false;
-  GlContext() {
-    static std::unique_ptr<GlfwSession> session;
-    static GLFWwindow* own = nullptr;
-    previous = glfwGetCurrentContext();
-    if (!own) {
-      if (!previous) session = std::make_unique<GlfwSession>();
-      std::string error;
-      own = open_gl_window(64, 64, "silclip session test", false, 0, &error);
-      if (!own) std::fprintf(stderr, "no GL context: %s\n", error.c_str());
-    }
-    if (own) glfwMakeContextCurrent(own);
-    ok = own != nullptr;
-  }
-  ~GlContext() {
-    if (previous) glfwMakeContextCurrent(previous);
-  }
-};
+using GlContext = silclip_test::GlTestContext;
 
 // Polls `s` as the window does (every 5 ms) until `done` or `limit_s`; the seconds it took.
 double poll_until(Session& s, const std::function<bool()>& done, double limit_s) {
