@@ -37,6 +37,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -74,6 +75,11 @@ void publish_view_texture(ViewTexture& v);
 void destroy_view_texture(ViewTexture& v);
 // A texture for CPU pixels (RGBA8, rows top first), created or re-specified in place.
 void upload_rgba_texture(GLuint* texture, int width, int height, const std::uint8_t* rgba_top_first, bool nearest);
+// The line at the top of every panel that says what its picture is, naming the paper's section:
+// "§SECTION: TEXT", wrapped and dimmed, with the section's reference and `more` as its tooltip;
+// `log`: its label for scripted input (--geometry), or null.
+void what_is_this(ui::Context& ctx, const char* section, std::string_view text, std::string_view more = {},
+                  const char* log = nullptr);
 // The shared winding-number palette (stencil/winding_raster.h) with 0 on the panels' dark grey.
 void winding_colour(int n, std::uint8_t* rgba);
 // The legend of those colours for winding numbers lo .. hi (at least -1 .. 1, at most -4 .. 4),

@@ -57,8 +57,8 @@ class AtlasPanel final : public Panel {
 };
 
 void AtlasPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
-  ui::text_disabled(ctx, "What is this: the original's look baked onto the hull (paper 4)");
-  ui::item_tooltip(ctx, "The original's normals (normal map) and colours (colour map), baked texel by texel\n"
+  what_is_this(ctx, "4", "the original's look baked onto the hull: its normals and colours, texel by texel, in the hull's atlas",
+               "The original's normals (normal map) and colours (colour map), baked texel by texel\n"
                         "into the coarse hull's texture atlas: each texel's point on the hull shoots a ray\n"
                         "along its normal to the original and keeps what it meets. The hull drawn with them\n"
                         "shows the original's detail inside its clipped outline, with few faces.");

@@ -47,6 +47,10 @@ class ContoursPanel final : public Panel {
 };
 
 void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
+  what_is_this(ctx, "6", "the silhouette edges chained end to start into closed contours, long ones halved into loops; "
+                         "each loop becomes a fan (the Stencil panel)",
+               "Contours longer than the loop length are halved by chords that cancel in the winding number, so "
+               "the stencil is unchanged and no fan has long thin triangles. Each loop is drawn in its own colour.");
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());
     return;
@@ -71,10 +75,6 @@ void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   std::snprintf(buf, sizeof buf, "%zu silhouette edges in %zu contours; %zu loops after decomposition", n,
                 contours.loops(), loops.loops());
   ui::text(ctx, buf);
-  ui::text_disabled(ctx,
-                    "Paper 6: the silhouette edges are chained end to start into closed contours;\n"
-                    "contours longer than the loop length are halved by chords that cancel in the\n"
-                    "winding number. Each loop is then drawn as a fan (the Stencil panel).");
 
   ui::checkbox(ctx, "step through", &stepping_);
   ui::item_tooltip(ctx, "The contours one at a time as they are chained, then the loops of the decomposition");

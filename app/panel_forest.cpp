@@ -64,7 +64,7 @@ ui::Color ui_colour(Hue h, float k = 1.0f) {
 
 // --- what the words mean (tooltips) ---
 constexpr const char* kWhat =
-    "Which edges can be silhouette edges from this eye (§5): the walk skips whole clusters whose faces "
+    "which edges can be silhouette edges from this eye: the walk skips whole clusters whose faces "
     "all face the eye or all face away - their anchored cones say when.";
 constexpr const char* kWhatTip =
     "A silhouette edge joins a face that faces the eye and one that faces away. The forest groups the\n"
@@ -108,33 +108,12 @@ float button_width(ui::Context& ctx, std::string_view shown) {
   return std::round(ctx.font().text_width(shown) + 2.0f * ctx.metrics().frame_padding_x);
 }
 
-// Text broken at spaces to the content width, one text item a line, each with the tooltip (if
-// any); logged for --geometry under `log` (if any) as one rectangle around all its lines.
+// Text wrapped to the content width (ui::text_wrapped) with its tooltip (if any), logged for
+// --geometry under `log` (if any).
 void wrapped_text(ui::Context& ctx, std::string_view s, bool disabled, const char* tooltip, const char* log = nullptr) {
-  const float width = std::max(ui::content_width(ctx), 40.0f);
-  const ui::Font& font = ctx.font();
-  ui::Rect all{0, 0, 0, 0};
-  bool first = true;
-  std::size_t start = 0;
-  while (start < s.size()) {
-    std::size_t end = std::string_view::npos;
-    for (std::size_t at = start;;) {
-      const std::size_t space = s.find(' ', at);
-      const std::size_t cand = space == std::string_view::npos ? s.size() : space;
-      if (end != std::string_view::npos && font.text_width(s.substr(start, cand - start)) > width) break;
-      end = cand;
-      if (cand == s.size()) break;
-      at = cand + 1;
-    }
-    const std::string_view line = s.substr(start, end - start);
-    disabled ? ui::text_disabled(ctx, line) : ui::text(ctx, line);
-    if (tooltip) ui::item_tooltip(ctx, tooltip);
-    const ui::Rect r = ctx.current_window()->last_item;
-    all = first ? r : ui::Rect{std::min(all.x0, r.x0), std::min(all.y0, r.y0), std::max(all.x1, r.x1), std::max(all.y1, r.y1)};
-    first = false;
-    start = end + 1;
-  }
-  if (log && !first) ctx.log_item(log, all);
+  disabled ? ui::text_wrapped_disabled(ctx, s) : ui::text_wrapped(ctx, s);
+  if (tooltip) ui::item_tooltip(ctx, tooltip);
+  if (log) ctx.log_item(log, ctx.current_window()->last_item);
 }
 
 // One legend entry: a swatch of the colour and its words, beside the last entry while it fits.
@@ -396,7 +375,7 @@ void ForestPanel::go_to(int step, SharedView& v) {
 
 void ForestPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   shown_ = true;
-  wrapped_text(ctx, kWhat, false, kWhatTip, "forest what");
+  what_is_this(ctx, "5", kWhat, kWhatTip, "forest what");
   if (!s.ready()) {
     wrapped_text(ctx, "The step-through and the node list wait for the forest: " + s.status(), true, nullptr,
                  "forest waiting");

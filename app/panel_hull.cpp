@@ -258,9 +258,8 @@ void HullPanel::step_through(ui::Context& ctx, Session& s, SharedView& /*v*/) {
 }
 
 void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
-  ui::text_wrapped(ctx, "§3 progressive hull: the original simplified by edge collapses that only add volume (outer) "
-                        "or only remove it (inner), so each level encloses the next.");
-  ui::item_tooltip(ctx, "§3: section 3 of Sander, Gu, Gortler, Hoppe and Snyder, Silhouette Clipping, SIGGRAPH 2000");
+  what_is_this(ctx, "3", "the progressive hull: the original simplified by edge collapses that only add volume (outer) "
+                         "or only remove it (inner), so each level encloses the next.");
   if (!s.ready()) {
     ui::text_wrapped_disabled(ctx, s.status());
     ui::checkbox(ctx, "step through the collapses", &step_through_);

@@ -57,17 +57,17 @@ class StencilPanel final : public Panel {
   const char* name() const override { return "Stencil"; }
 
   void ui(ui::Context& ctx, Session& s, SharedView& v) override {
+    what_is_this(ctx, "6", "each fan from a point adds +1 per covered pixel where it turns counter-clockwise, -1 "
+                           "where clockwise; the pixels with a non-zero sum (the winding number) are inside the silhouette",
+                 "The winding number: how many times the projected silhouette winds around the pixel. Step through "
+                 "the contours, the loops, the fans one at a time with the buffer accumulating, the silhouette "
+                 "lines' alpha ramp and the clipped hull.");
     if (!s.ready()) {
       ui::text_disabled(ctx, "The step-through waits for the model:");
       ui::text_disabled(ctx, s.status());
       return;
     }
     update_steps(s, v);
-    ui::text_disabled(ctx,
-                      "Paper 6: each fan from a point adds +1 per covered pixel where it turns\n"
-                      "counter-clockwise, -1 where clockwise; the pixels with a non-zero sum\n"
-                      "(the winding number) are inside the silhouette.");
-    ui::item_tooltip(ctx, "The winding number: how many times the projected silhouette winds around the pixel.");
     controls(ctx);
     char buf[320];
     describe_step(buf, sizeof buf);

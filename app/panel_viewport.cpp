@@ -254,6 +254,13 @@ class ViewportPanel final : public Panel {
     static const char* const kModes[] = {"original", "coarse", "clipped", "clipped-aa", "stencil", "contours"};
     int mode = static_cast<int>(v.mode);
     if (ui::combo(ctx, "mode", &mode, kModes, 6)) v.mode = static_cast<RenderMode>(mode);
+    ui::same_line(ctx);
+    ui::text_disabled(ctx, "§6: the picture, in the mode chosen");
+    ui::item_tooltip(ctx, "§6: section 6 of Sander, Gu, Gortler, Hoppe and Snyder, Silhouette Clipping (SIGGRAPH 2000).\n\n"
+                          "clipped-aa (the default): the coarse hull with its baked maps, drawn where the stencil's\n"
+                          "winding number of the original's silhouette is non-zero, its outline antialiased through\n"
+                          "alpha. original: the dense mesh. coarse: the hull unclipped. clipped: without the\n"
+                          "antialiasing. stencil: the winding numbers (legend). contours: the loops in their colours.");
     const double aspect = v.viewport_h > 0 ? static_cast<double>(v.viewport_w) / v.viewport_h : 1.0;
     if (ui::button(ctx, "Frame (F)") && s.ready()) frame(s, v, aspect);
     ui::same_line(ctx);

@@ -8,6 +8,7 @@
 
 #include "stencil/winding_raster.h"
 #include "panel.h"
+#include "ui/widgets.h"
 
 namespace silclip {
 
@@ -119,6 +120,17 @@ void read_int_option(const PanelOptions& options, const std::string& key, int lo
   errno = 0;
   const long n = std::strtol(v->c_str(), &end, 10);
   if (errno == 0 && *end == '\0' && n >= lo && n <= hi) *value = static_cast<int>(n);
+}
+
+void what_is_this(ui::Context& ctx, const char* section, std::string_view text, std::string_view more,
+                  const char* log) {
+  ui::text_wrapped_disabled(ctx, "§" + std::string(section) + ": " + std::string(text));
+  std::string tip = "§" + std::string(section) + ": section " + section +
+                    " of Sander, Gu, Gortler, Hoppe and Snyder, Silhouette Clipping (SIGGRAPH 2000); "
+                    "docs/technique.md teaches it step by step, with figures.";
+  if (!more.empty()) tip += "\n\n" + std::string(more);
+  ui::item_tooltip(ctx, tip);
+  if (log && ctx.current_window()) ctx.log_item(log, ctx.current_window()->last_item);
 }
 
 }  // namespace silclip
