@@ -82,7 +82,7 @@ void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   if (stepping_) {
     ui::same_line(ctx);
     const bool keys = ctx.shortcuts_available() && ctx.is_current_window_hovered();
-    step_controls(ctx, steps_, keys, "the first contour", "the last loop");
+    step_controls(ctx, steps_, v, keys, "the first contour", "the last loop", "contours");
     const bool chain = steps_.stage() == 0;
     const Contours& c = chain ? contours : loops;
     if (!steps_.empty())

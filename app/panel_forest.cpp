@@ -29,13 +29,11 @@
 #include <string>
 #include <string_view>
 
-#include "panel.h"  // epoxy before GLFW
-
-#include <GLFW/glfw3.h>
-
+#include "panel.h"
 #include "silhouette/anchored_cones.h"
 #include "silhouette/flat_forest.h"
 #include "silhouette/forest_traversal_trace.h"
+#include "step_through.h"
 #include "ui/layout.h"
 #include "ui/tree.h"
 #include "ui/widgets.h"
@@ -275,7 +273,8 @@ class ForestPanel final : public Panel {
   void render_gl(Session& /*s*/, SharedView& /*v*/) override { shown_ = false; }
   void overlay(Session& s, SharedView& v, Overlay& o) override;
   void model_replaced() override {
-    traced_ = false, step_ = 0, playing_ = false, traced_forest_ = nullptr, cache_valid_ = false;
+    traced_ = false, step_ = 0, traced_forest_ = nullptr, cache_valid_ = false;
+    steps_.pause();
     note_.clear();
   }
   void save_options(PanelOptions& out) const override {
@@ -291,10 +290,10 @@ class ForestPanel final : public Panel {
     int until = -1;
     read_int_option(in, "until", 0, 1 << 30, &until);
     if (until >= 0) pending_until_ = until, pending_step_ = -1;
-    read_bool_option(in, "play", &playing_);
+    read_bool_option(in, "play", &pending_play_);
     int speed = -1;
     read_int_option(in, "speed", 1, 200, &speed);
-    if (speed > 0) speed_ = static_cast<float>(speed);
+    if (speed > 0) steps_.speed = speed;
   }
 
  private:
@@ -318,9 +317,8 @@ class ForestPanel final : public Panel {
   const FlatForest* traced_forest_ = nullptr;
   std::vector<std::size_t> tested_before_, found_before_;  // over the first k visits, k = 0..K
   int step_ = 0;           // visits shown: 0 (not started) .. K (the walk's end)
-  bool playing_ = false;
-  float speed_ = 8.0f;     // steps a second while playing
-  double play_acc_ = 0.0;  // fraction of a step carried to the next frame
+  StepThrough steps_;          // the controls' state: play, speed (step_ is the position)
+  bool pending_play_ = false;  // option: play once the first trace is made
   int pending_step_ = -1;  // options: the step to show once the first trace is made
   long long pending_until_ = -1;
   std::string note_;       // why the walk is at node 0 (the eye moved), or where `until` failed
@@ -346,7 +344,7 @@ bool ForestPanel::update_trace(const FlatForest& f, const float eye[3], const do
     found_before_.push_back(found_before_.back() + t.found_count);
   }
   if (moved) {
-    step_ = 0, playing_ = false;
+    step_ = 0, steps_.pause();
     note_ = "the eye moved, so the trace restarted for the new eye";
   }
   if (pending_step_ >= 0) step_ = std::min(pending_step_, visits()), note_.clear();
@@ -360,6 +358,9 @@ bool ForestPanel::update_trace(const FlatForest& f, const float eye[3], const do
   }
   pending_step_ = -1, pending_until_ = -1;
   step_ = std::max(0, std::min(step_, visits()));
+  steps_.set_stages({static_cast<std::size_t>(visits()) + 1});
+  steps_.seek(static_cast<std::size_t>(step_));
+  if (pending_play_) steps_.toggle_play(), pending_play_ = false;
   return true;
 }
 
@@ -370,7 +371,7 @@ void ForestPanel::go_to(int step, SharedView& v) {
   if (step_ >= 1) v.selected_node = static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit);
   else if (before >= 1 && v.selected_node == static_cast<int>(trace_.visits[static_cast<std::size_t>(before - 1)].unit))
     v.selected_node = -1;
-  if (step_ >= visits()) playing_ = false;  // the end: stop there
+  steps_.seek(static_cast<std::size_t>(step_));
 }
 
 void ForestPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
@@ -402,25 +403,6 @@ void ForestPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
     return;
   }
 
-  // The window-wide keys for the step-through of the panel in front.
-  if (ctx.shortcuts_available()) {
-    if (ctx.key_pressed(ui::Key::Space)) {
-      if (!playing_ && step_ >= visits()) go_to(0, v);
-      playing_ = !playing_ && visits() > 0;
-      play_acc_ = 0.0;
-    }
-    if (const int back = ctx.key_presses(ui::Key::PageUp)) go_to(step_ - back, v), playing_ = false;
-    if (const int on = ctx.key_presses(ui::Key::PageDown)) go_to(step_ + on, v), playing_ = false;
-  }
-  if (playing_) {
-    play_acc_ += static_cast<double>(ctx.delta_time()) * speed_;
-    const int n = static_cast<int>(std::floor(play_acc_));
-    play_acc_ -= n;
-    if (n > 0) go_to(step_ + n, v);
-    // The window sleeps between events; while playing it must not.
-    if (playing_) glfwPostEmptyEvent();
-  }
-
   {  // which view, and the forest's size beside it while it fits
     ui::radio_button(ctx, "step through", &view_, 0);
     ui::item_tooltip(ctx, "the walk for the viewport's eye, one node at a time");
@@ -445,53 +427,11 @@ void ForestPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
 
 void ForestPanel::step_ui(ui::Context& ctx, SharedView& v) {
   const int K = visits();
-  // The row of controls, then the speed beside them while it fits.
-  struct Control {
-    const char* label;
-    const char* tip;
-  };
-  const Control controls[] = {
-      {"|<", "to the start: no node visited"},
-      {"<", "back one node (PageUp)"},
-      {playing_ ? "pause###play" : "play###play", "play or pause the walk at the speed beside (Space)"},
-      {">", "on one node (PageDown)"},
-      {">|", "to the end: every node the walk visits from this eye"},
-  };
-  for (int i = 0; i < 5; ++i) {
-    const Control& c = controls[i];
-    if (i > 0) next_in_flow(ctx, button_width(ctx, ui::label_display_text(c.label)));
-    if (ui::button(ctx, c.label)) {
-      if (i == 0) go_to(0, v), playing_ = false;
-      else if (i == 1) go_to(step_ - 1, v), playing_ = false;
-      else if (i == 2) {
-        if (!playing_ && step_ >= K) go_to(0, v);
-        playing_ = !playing_ && K > 0;
-        play_acc_ = 0.0;
-      } else if (i == 3) go_to(step_ + 1, v), playing_ = false;
-      else go_to(K, v), playing_ = false;
-    }
-    ui::item_tooltip(ctx, c.tip);
-  }
-  {
-    // The slider takes the default widget width of the content width: a narrower region for it
-    // (a larger indent for this one item) makes it fill what is left of the line.
-    ui::WindowState& w = *ctx.current_window();
-    const char* label = "steps/s";
-    const float label_w = ctx.metrics().inner_spacing_x + ctx.font().text_width(label);
-    const float room = w.content_rect.x1 - (w.last_item.x1 + ctx.metrics().item_spacing_x) - label_w;
-    const float min_frame = 4.0f * ctx.frame_height();
-    const float saved_indent = w.indent;
-    const float fraction = ctx.metrics().item_width_fraction;
-    if (room >= min_frame) {
-      ui::same_line(ctx);
-      w.indent = (w.content_rect.x1 - w.content_rect.x0) - room / fraction;
-    } else {
-      w.indent = (w.content_rect.x1 - w.content_rect.x0) - std::max(min_frame, ui::content_width(ctx) - label_w) / fraction;
-    }
-    ui::slider_float(ctx, "steps/s", &speed_, 1.0f, 200.0f, "%.0f");
-    w.indent = saved_indent;
-    ui::item_tooltip(ctx, "the speed while playing, in nodes visited a second");
-  }
+  // The shared row of controls (app/step_through.h); Space, PageUp and PageDown while the mouse
+  // is over the panel or it was clicked last.
+  const bool keys = ctx.shortcuts_available() && (ctx.is_current_window_hovered() || ctx.is_current_window_focused());
+  step_controls(ctx, steps_, v, keys, "no node visited", "every node the walk visits from this eye", "forest");
+  if (static_cast<int>(steps_.position()) != step_) go_to(static_cast<int>(steps_.position()), v);
 
   // The counter.
   char buf[320];
@@ -513,7 +453,7 @@ void ForestPanel::step_ui(ui::Context& ctx, SharedView& v) {
   wrapped_text(ctx, buf, false, kCounterTip, "forest counter");
   // For scripted input: the counter in numbers, and the eye it is of.
   std::snprintf(buf, sizeof buf, "forest trace step %d of %d tested %zu found %zu playing %d restarted %d eye %.17g,%.17g,%.17g",
-                step_, K, tested_before_[k], found_before_[k], playing_ ? 1 : 0, step_ == 0 && !note_.empty() ? 1 : 0,
+                step_, K, tested_before_[k], found_before_[k], steps_.playing() ? 1 : 0, step_ == 0 && !note_.empty() ? 1 : 0,
                 eye_world_[0], eye_world_[1], eye_world_[2]);
   ctx.log_item(buf, ctx.current_window()->last_item);
 

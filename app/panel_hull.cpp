@@ -14,6 +14,7 @@
 
 #include "collapse_view.h"
 #include "panel.h"
+#include "step_through.h"
 #include "ui/layout.h"
 #include "ui/widgets.h"
 
@@ -93,7 +94,7 @@ class HullPanel final : public Panel {
   void ui(ui::Context& ctx, Session& s, SharedView& v) override;
   void overlay(Session& s, SharedView& v, Overlay& o) override;
   void model_replaced() override {
-    playing_ = false;
+    steps_.pause();
     step_ = {};
     step_key_ = kNoStep;
     said_.clear();
@@ -102,59 +103,31 @@ class HullPanel final : public Panel {
     out.emplace_back("hull_edges", show_hull_edges_ ? "1" : "0");
     out.emplace_back("offender", show_offender_ ? "1" : "0");
     out.emplace_back("step_through", step_through_ ? "1" : "0");
-    out.emplace_back("speed", std::to_string(speed_));
+    out.emplace_back("speed", std::to_string(static_cast<int>(steps_.speed)));
   }
   void load_options(const PanelOptions& in) override {
     read_bool_option(in, "hull_edges", &show_hull_edges_);
     read_bool_option(in, "offender", &show_offender_);
     read_bool_option(in, "step_through", &step_through_);
-    read_int_option(in, "speed", 1, 60, &speed_);
+    int speed = static_cast<int>(steps_.speed);
+    read_int_option(in, "speed", 1, 60, &speed);
+    steps_.speed = speed;
   }
 
  private:
   void slider(ui::Context& ctx, Session& s);
   void step_through(ui::Context& ctx, Session& s, SharedView& v);
-  // One collapse on (+1: away from the original) or back (-1), stopping at either end (the
-  // original, the coarsest level of the side shown); false when it could not move.
-  bool step(Session& s, int dir);
 
   static constexpr int kNoStep = 1 << 30;
   bool show_hull_edges_ = false;  // the coarse hull's edges over the viewport
   bool show_offender_ = true;     // the nesting check's first offender, marked
   bool step_through_ = false;     // the collapse of the current level drawn over the viewport
-  int speed_ = 4;                 // collapses a second while playing
-  bool playing_ = false;
-  double play_acc_ = 0;           // collapses due, not yet made
+  StepThrough steps_;             // the step-through's play and speed (collapses a second); the level is the position
   int side_ = 1;                  // the side stepped: +1 outer, -1 inner (the level's, or outer at the original)
   std::string said_;              // what the last typed value or step did, when not what was asked
   CollapseView step_;
   int step_key_ = kNoStep;
 };
-
-bool HullPanel::step(Session& s, int dir) {
-  const ProgressiveHull& h = s.hull();
-  if (s.external() >= 0) {
-    said_ = "an external hull is shown: choose a level of the sequence to step";
-    return false;
-  }
-  const int level = s.level();
-  if (level != 0) side_ = level > 0 ? 1 : -1;
-  const int end = side_ > 0 ? h.max_level() : h.min_level();
-  const int next = level + dir * side_;
-  if (dir > 0 && level == end) {
-    said_ = std::string("the coarsest ") + (side_ > 0 ? "outer" : "inner") + " level: no collapse left";
-    const std::string why = why_it_stopped(h, side_ < 0, s.options().coarsest);
-    if (!why.empty()) said_ += " (" + why + ")";
-    return false;
-  }
-  if (dir < 0 && level == 0) {
-    said_ = "the original: no collapse before it";
-    return false;
-  }
-  said_.clear();
-  s.set_level(next);
-  return true;
-}
 
 void HullPanel::slider(ui::Context& ctx, Session& s) {
   ProgressiveHull& h = s.hull();
@@ -201,58 +174,51 @@ void HullPanel::slider(ui::Context& ctx, Session& s) {
   if (r.typed_invalid) said_ = "not a face count: type a number (negative for the inner side)";
 }
 
-void HullPanel::step_through(ui::Context& ctx, Session& s, SharedView& /*v*/) {
+void HullPanel::step_through(ui::Context& ctx, Session& s, SharedView& v) {
   ui::checkbox(ctx, "step through the collapses", &step_through_);
   ui::item_tooltip(ctx, "each collapse drawn over the viewport: the faces it removes (orange), those it makes (cyan), "
                         "the edge (red) and the merged vertex (white)");
-  const bool in_front = ctx.is_current_window_hovered() || ctx.is_current_window_focused();
   if (!step_through_) {
-    playing_ = false;
+    steps_.pause();
     return;
   }
-  int dir = 0;
-  if (ui::button(ctx, "< back##collapse")) dir = -1;
-  ui::item_tooltip(ctx, "one collapse back, towards the original (PageUp)");
-  ui::same_line(ctx);
-  if (ui::button(ctx, playing_ ? "pause##collapse" : "play##collapse")) playing_ = !playing_, play_acc_ = 0;
-  ui::item_tooltip(ctx, "play or pause the collapses at the speed beside (Space)");
-  ui::same_line(ctx);
-  if (ui::button(ctx, "on >##collapse")) dir = 1;
-  ui::item_tooltip(ctx, "one collapse on, away from the original (PageDown)");
-  ui::slider_int(ctx, "collapses a second##speed", &speed_, 1, 60);
-  ui::item_tooltip(ctx, "the speed of play");
-  if (in_front) {
-    if (ctx.take_key(ui::Key::PageUp)) dir = -1;
-    if (ctx.take_key(ui::Key::PageDown)) dir = 1;
-    if (ctx.take_key(ui::Key::Space)) playing_ = !playing_, play_acc_ = 0;
+  if (s.external() >= 0) {
+    steps_.pause();
+    ui::text_wrapped_disabled(ctx, "an external hull is shown: choose a level of the sequence to step");
+    return;
   }
-  if (dir != 0) {
-    playing_ = false;
-    step(s, dir);
-  }
-  if (playing_) {
-    play_acc_ += static_cast<double>(ctx.delta_time()) * speed_;
-    // At most a second's worth a frame: a frame that took long does not jump the sequence.
-    for (int n = std::min(static_cast<int>(play_acc_), speed_); n > 0; --n, play_acc_ -= 1.0)
-      if (!step(s, 1)) {
-        playing_ = false;
-        break;
-      }
-    // At the coarsest level it stops there (pressed again, it says there is no collapse left).
-    const ProgressiveHull& h = s.hull();
-    if (s.external() < 0 && s.level() == (side_ > 0 ? h.max_level() : h.min_level())) playing_ = false;
-  }
-  if (s.external() >= 0) return;
+  // The shared row (app/step_through.h) over the levels of one side: position k is the level
+  // after k collapses, 0 the original; Space, PageUp and PageDown while the panel is in front.
+  const ProgressiveHull& h = s.hull();
   const int level = s.level();
-  if (level == 0) {
-    ui::text_disabled(ctx, "the original: \"on\" makes the first outer collapse");
+  if (level != 0) side_ = level > 0 ? 1 : -1;
+  const int end = side_ > 0 ? h.max_level() : -h.min_level();
+  steps_.set_stages({static_cast<std::size_t>(end) + 1});
+  steps_.seek(static_cast<std::size_t>(std::abs(level)));
+  const bool keys = ctx.shortcuts_available() && (ctx.is_current_window_hovered() || ctx.is_current_window_focused());
+  step_controls(ctx, steps_, v, keys, "the original",
+                side_ > 0 ? "the coarsest outer level" : "the coarsest inner level", "hull");
+  const int want = side_ * static_cast<int>(steps_.position());
+  if (want != level) {
+    said_.clear();
+    s.set_level(want);
+  }
+  if (want != 0 && std::abs(want) == end) {  // the coarsest level: say why the sequence ends there
+    std::string note = std::string("the coarsest ") + (side_ > 0 ? "outer" : "inner") + " level: no collapse left";
+    const std::string why = why_it_stopped(h, side_ < 0, s.options().coarsest);
+    if (!why.empty()) note += " (" + why + ")";
+    ui::text_wrapped_disabled(ctx, note);
+  }
+  const int now = s.level();
+  if (now == 0) {
+    ui::text_disabled(ctx, "the original: > makes the first outer collapse");
     step_key_ = kNoStep;
     return;
   }
-  if (step_key_ != level) {
-    step_ = compare_levels(s.mesh_at_level(level - (level > 0 ? 1 : -1)), s.coarse(), level);
+  if (step_key_ != now) {
+    step_ = compare_levels(s.mesh_at_level(now - (now > 0 ? 1 : -1)), s.coarse(), now);
     step_.original_volume = s.original_volume();
-    step_key_ = level;
+    step_key_ = now;
   }
   collapse_view_text(ctx, step_);
 }
@@ -344,7 +310,6 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
     if (ui::button(ctx, !s.current_inner() ? "Check that it encloses the original" : "Check that the original encloses it"))
       s.request_nesting_check();
   }
-  v.animating = v.animating || playing_;
 }
 
 void HullPanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {

@@ -65,7 +65,12 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   tip(ctx, "The preprocessing, once per model: load (and close holes), the progressive hulls inner and outer (paper 3), "
                         "the forest of anchored cones (5), the upload of the scene to the GPU.");
   const FrameStats& st = v.stats;
-  if (ui::begin_table(ctx, "passes", 3, {}, ui::kTableRowBg)) {
+  // The table takes the panel's height left above the two lines under it (at least four rows):
+  // its rows scroll inside it, so in a short panel nothing runs past the window's edge.
+  const ui::WindowState& win = *ctx.current_window();
+  const float line = ctx.font().line_height() + ctx.metrics().item_spacing_y;
+  const float rows_h = std::max(5.0f * line, win.content_rect.y1 - win.cursor_y - 2.0f * line - 4.0f);
+  if (ui::begin_table(ctx, "passes", 3, {0.0f, rows_h}, ui::kTableRowBg)) {
     ui::table_setup_column(ctx, "step");
     ui::table_setup_column(ctx, "CPU ms", 0.6f);
     ui::table_setup_column(ctx, "GPU ms", 0.6f);
@@ -88,7 +93,7 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
          "(6): paper section 6. The silhouette edges joined end to end into closed contours, then long contours cut into loops "
          "of at most 64 edges (fewer, thinner fan triangles)."},
         {"fans (6)", st.cpu_fans_ms, 0,
-         "Fans (6): each loop becomes a fan of triangles from its first vertex; drawn into the stencil with +1/-1 by facing, "
+         "Fans (6): each loop becomes a fan of triangles from its centroid; drawn into the stencil with +1/-1 by facing, "
          "they leave the winding number of the outline at every pixel."},
         {"original pass", 0, st.gpu_original_ms,
          "GPU: drawing the original itself - the Original mode, or the fallback (eye inside the convex hull)."},

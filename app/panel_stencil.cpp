@@ -68,7 +68,7 @@ class StencilPanel final : public Panel {
       return;
     }
     update_steps(s, v);
-    controls(ctx);
+    controls(ctx, v);
     char buf[320];
     describe_step(buf, sizeof buf);
     const float text_top = ctx.current_window()->cursor_y;
@@ -207,9 +207,9 @@ class StencilPanel final : public Panel {
       steps_.seek(view_.contours.loops() + view_.loops.loops() + view_.fan_count() - 1);
   }
 
-  void controls(ui::Context& ctx) {
+  void controls(ui::Context& ctx, SharedView& v) {
     const bool keys = ctx.shortcuts_available() && (ctx.is_current_window_hovered() || ctx.is_current_window_focused());
-    step_controls(ctx, steps_, keys, "the first contour", "the final frame");
+    step_controls(ctx, steps_, v, keys, "the first contour", "the final frame", "stencil");
   }
 
   void describe_step(char* buf, std::size_t n) const {

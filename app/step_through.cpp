@@ -1,13 +1,11 @@
 // silclip — a step-through of stages (see step_through.h).
 #include "step_through.h"
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "panel.h"
 #include "ui/layout.h"
 #include "ui/widgets.h"
 
@@ -92,27 +90,38 @@ bool StepThrough::tick(double dt) {
   return moved;
 }
 
-void step_controls(ui::Context& ctx, StepThrough& s, bool keys, const char* first, const char* last) {
+void step_controls(ui::Context& ctx, StepThrough& s, SharedView& v, bool keys, const char* first, const char* last,
+                   const char* log) {
+  auto logged = [&](const char* what) {
+    if (log && ctx.current_window()) ctx.log_item(std::string(log) + " " + what, ctx.current_window()->last_item);
+  };
   if (ui::button(ctx, "|<")) s.to_start(), s.pause();
+  logged("start");
   ui::item_tooltip(ctx, std::string("To the start: ") + first);
   ui::same_line(ctx);
-  if (ui::button(ctx, "<") || (keys && ctx.key_pressed(ui::Key::PageUp))) s.back(), s.pause();
+  if (ui::button(ctx, "<") || (keys && ctx.take_key(ui::Key::PageUp))) s.back(), s.pause();
+  logged("back");
   ui::item_tooltip(ctx, "One step back (PageUp); stops at the start");
   ui::same_line(ctx);
-  if (ui::button(ctx, s.playing() ? "Pause" : "Play") || (keys && ctx.key_pressed(ui::Key::Space))) s.toggle_play();
+  if (ui::button(ctx, s.playing() ? "Pause###play" : "Play###play") || (keys && ctx.take_key(ui::Key::Space)))
+    s.toggle_play();
+  logged(s.playing() ? "pause" : "play");
   ui::item_tooltip(ctx, "Play the steps at the speed beside, or pause (Space); playing stops at the end");
   ui::same_line(ctx);
-  if (ui::button(ctx, ">") || (keys && ctx.key_pressed(ui::Key::PageDown))) s.forward(), s.pause();
+  if (ui::button(ctx, ">") || (keys && ctx.take_key(ui::Key::PageDown))) s.forward(), s.pause();
+  logged("on");
   ui::item_tooltip(ctx, "One step on (PageDown); stops at the end");
   ui::same_line(ctx);
   if (ui::button(ctx, ">|")) s.to_end(), s.pause();
+  logged("end");
   ui::item_tooltip(ctx, std::string("To the end: ") + last);
   int speed = static_cast<int>(s.speed);
   if (ui::slider_int(ctx, "speed", &speed, 1, 60, "%d steps/s")) s.speed = speed;
+  logged("speed");
   ui::item_tooltip(ctx, "Steps a second while playing (steps/s: steps per second)");
   if (s.playing()) {
     s.tick(ctx.delta_time());
-    glfwPostEmptyEvent();  // the next frame comes at once, not at the next input
+    v.animating = true;  // the next frame comes at once, not at the next input
   }
 }
 

@@ -15,6 +15,8 @@ class Context;
 
 namespace silclip {
 
+struct SharedView;
+
 class StepThrough {
  public:
   // The number of steps of each stage, in order. Keeps the current stage (when it still has
@@ -54,8 +56,13 @@ class StepThrough {
 
 // The step-through's buttons in one row: to the start, back, play/pause, forward, to the end and
 // the speed, each with its tooltip; with `keys` also Space (play/pause), PageUp (back) and
-// PageDown (forward). While it plays, advances by the frame's time and asks for the next frame
-// at once. `first` and `last` name the ends in the tooltips ("the first contour").
-void step_controls(ui::Context& ctx, StepThrough& s, bool keys, const char* first, const char* last);
+// PageDown (forward), each taken (ui::Context::take_key) so one panel acts on a press. While it
+// plays, advances by the frame's time and sets v.animating (the window draws the next frame at
+// once instead of sleeping until input). `first` and `last` name the ends in the tooltips ("the
+// first contour"). `log`: also logs the buttons for scripted input (--geometry) as "LOG start",
+// "LOG back", "LOG play" (or "LOG pause" while it plays), "LOG on", "LOG end" and "LOG speed" (two panels' rows share their
+// labels). Every panel's step-through (Hull, Forest, Contours, Stencil) is one of these.
+void step_controls(ui::Context& ctx, StepThrough& s, SharedView& v, bool keys, const char* first, const char* last,
+                   const char* log = nullptr);
 
 }  // namespace silclip

@@ -35,7 +35,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from xdo_window import Window, center, fail, xdo  # noqa: E402
 
 MODEL = "builtin:sphere?level=4"
-BUTTONS = ["|<", "<", ">", ">|", "steps/s"]
+BUTTONS = ["forest start", "forest back", "forest on", "forest end", "forest speed"]
 
 
 def trace(g):
@@ -72,7 +72,7 @@ def step_items(g):
     legend = [k for k in g["item"] if k.startswith("legend ")]
     if len(legend) < 5:
         fail("the step-through's legend has %d entries" % len(legend))
-    return ["forest what", "forest stats", "forest counter", "play"] + BUTTONS + legend
+    return ["forest what", "forest stats", "forest counter", "forest play"] + BUTTONS + legend
 
 
 def library(binary, out, eye):
@@ -118,7 +118,7 @@ def main():
         return trace(w.wait_for(lambda g: trace(g) is not None and trace(g)["step"] == step, what))
 
     # 2. To the end: the library's totals for this eye.
-    click(">|")
+    click("forest end")
     t = at(trace(w.read())["of"], "the end")
     lib = library(binary, out, t["eye"])
     if (t["of"], t["tested"], t["found"]) != (lib["tested_nodes"], lib["tested_edges"], lib["silhouette_edges"]):
@@ -126,21 +126,21 @@ def main():
              (t["of"], t["tested"], t["found"], lib["tested_nodes"], lib["tested_edges"], lib["silhouette_edges"]))
     K = t["of"]
     shot("2-end.png")
-    click(">")
+    click("forest on")
     time.sleep(0.3)
     if trace(w.read())["step"] != K:
         fail("past the end: node %d of %d" % (trace(w.read())["step"], K))
 
     # 3. The start, past it, and single steps.
-    click("|<")
+    click("forest start")
     at(0, "the start")
-    click("<")
+    click("forest back")
     time.sleep(0.3)
     if trace(w.read())["step"] != 0:
         fail("past the start: node %d" % trace(w.read())["step"])
     for _ in range(3):
-        click(">")
-    click("<")
+        click("forest on")
+    click("forest back")
     at(2, "node 2 after three on and one back")
 
     # 4. The keys, with the mouse over the panel (Xvfb has no window manager: focus follows it).

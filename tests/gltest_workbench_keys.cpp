@@ -170,11 +170,11 @@ TEST(WorkbenchKeys, ASteppedCollapseRestoresTheLevelsMeshExactlyAndTheEndsStop) 
   EXPECT_EQ(rig.s->coarse().triangles, before.triangles);
   // The panel's buttons do the same.
   rig.frame();
-  rig.move_to(rig.item("on >"));
+  rig.move_to(rig.item("hull on"));
   rig.frame();
   rig.click();
   EXPECT_EQ(rig.s->level(), level + 1);
-  rig.move_to(rig.item("< back"));
+  rig.move_to(rig.item("hull back"));
   rig.frame();
   rig.click();
   EXPECT_EQ(rig.s->level(), level);

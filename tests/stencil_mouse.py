@@ -71,20 +71,20 @@ def main():
             return w.wait_for(lambda g: step_of(g, "stencil")[0] == want, what)
 
         # 2. To the end, and one step on there: it stays.
-        g = click_and_wait(">|", total, "the last step")
+        g = click_and_wait("stencil end", total, "the last step")
         if step_of(g, "stencil")[2] != 4:
             fail("the last step is not the final frame: %s" % (step_of(g, "stencil"),))
         shot("1-final.png")
-        w.click(center(g["item"][">"]))
+        w.click(center(g["item"]["stencil on"]))
         time.sleep(0.3)
         if step_of(w.read(), "stencil")[0] != total:
             fail("one step on at the end moved it")
 
         # 3. To the start, and one step back there: it stays.
-        g = click_and_wait("|<", 1, "the first step")
+        g = click_and_wait("stencil start", 1, "the first step")
         if step_of(g, "stencil")[2] != 0:
             fail("the first step is not the first contour: %s" % (step_of(g, "stencil"),))
-        w.click(center(g["item"]["<"]))
+        w.click(center(g["item"]["stencil back"]))
         time.sleep(0.3)
         if step_of(w.read(), "stencil")[0] != 1:
             fail("one step back at the start moved it")
@@ -98,15 +98,15 @@ def main():
         w.wait_for(lambda g: step_of(g, "stencil")[0] == 1, "PageUp: one step back")
 
         # 5. Play: it advances by itself and stops at the end; Space restarts and pauses.
-        w.click(center(w.read()["item"]["Play"]))
+        w.click(center(w.read()["item"]["stencil play"]))
         w.wait_for(lambda g: step_of(g, "stencil")[0] > 1, "play moving on", 10)
-        g = w.wait_for(lambda g: step_of(g, "stencil")[0] == total and "Play" in g["item"], "play stopping at the end",
+        g = w.wait_for(lambda g: step_of(g, "stencil")[0] == total and "stencil play" in g["item"], "play stopping at the end",
                        30)
         shot("3-played.png")
         xdo("key", "space")
-        w.wait_for(lambda g: "Pause" in g["item"] and step_of(g, "stencil")[0] < total, "Space: playing from the start")
+        w.wait_for(lambda g: "stencil pause" in g["item"] and step_of(g, "stencil")[0] < total, "Space: playing from the start")
         xdo("key", "space")
-        g = w.wait_for(lambda g: "Play" in g["item"], "Space: paused")
+        g = w.wait_for(lambda g: "stencil play" in g["item"], "Space: paused")
         paused_at = step_of(g, "stencil")[0]
         time.sleep(0.6)
         if step_of(w.read(), "stencil")[0] != paused_at:

@@ -15,7 +15,7 @@ Runs `silclip view builtin:sphere?level=4 --geometry G` at 1280x800, then at 160
   5. the Panels menu open, Ctrl+Shift+S (save the window)    -> the saved window shows no menu: where the
                                                                 menu was it matches a second save without it;
      Panels > Reset layout                                   -> the menu closes;
-  6. the Hull panel's step-through: "on >", PageUp, Space    -> one collapse on, back to the same level,
+  6. the Hull panel's step-through: "hull on", PageUp, Space    -> one collapse on, back to the same level,
                                                                 playing on until Space pauses it;
   7. Ctrl+E, 300 faces, Export                               -> a glTF file of that level;
   8. Ctrl+O, a click on a mesh file in the browser           -> it opens, and File > Recent lists it;
@@ -259,14 +259,14 @@ def main():
     # 6. The step-through.
     time.sleep(0.3)
     g = w.read()
-    if "on >" not in g["item"]:
+    if "hull on" not in g["item"]:
         w.click(center(g["item"]["step through the collapses"]))
-        g = w.wait_for(lambda g: "on >" in g["item"], "the step-through's buttons")
+        g = w.wait_for(lambda g: "hull on" in g["item"], "the step-through's buttons")
     faces = int(g["state"]["faces"])
-    w.click(center(g["item"]["on >"]))
+    w.click(center(g["item"]["hull on"]))
     g = w.wait_for(lambda g: int(g["state"]["faces"]) == faces - 2, "one collapse on")
     shot("5-step.png")
-    r = g["item"]["on >"]
+    r = g["item"]["hull on"]
     w.move(r[2] + 200, r[1] - 4)  # over the Hull panel, over no widget
     key("Prior")
     g = w.wait_for(lambda g: int(g["state"]["faces"]) == faces, "PageUp: one collapse back")
