@@ -2,7 +2,7 @@
 # The figures of docs/technique.md, each made by silclip itself:
 #   SILCLIP_DATA_DIR=../shared/models scripts/technique-figures.sh [BUILD]
 # The closed Stanford bunny, spot with its texture and the built-in knot. Needs a display (run
-# under xvfb-run -a otherwise) and ImageMagick's montage to put the pictures side by side.
+# under xvfb-run -a otherwise) and ImageMagick (montage and convert) to put the pictures side by side.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD="${1:-build}"
@@ -52,18 +52,23 @@ r "$BUNNY" --close-holes --mode contours --faces 500 $EYE --size 400x400 -o "$T/
 r "$BUNNY" --close-holes --mode stencil --faces 500 $EYE --size 400x400 -o "$T/w.png"
 row "$F/technique_contours_winding.png" 400x400 "$T/c.png" "$T/w.png"
 
-# 5. The fans one at a time (paper §6): the winding buffer after 1, 8 and 64 fans and after all.
-for k in 1 8 64; do
-  r "$BUNNY" --close-holes --mode stencil --fans $k --faces 500 $EYE --size 360x360 -o "$T/f$k.png"
-done
-row "$F/technique_fans.png" 360x360 "$T/f1.png" "$T/f8.png" "$T/f64.png" "$T/w.png"
+# 5. The fans one at a time (paper §6), on the knot: the winding buffer after 1, 4 and 16 of
+#    its fans, and after all of them.
+KFANS="--eye 0,0.8,3.2 --faces 500 --size 360x360"
+for k in 1 4 16; do r builtin:knot --mode stencil --fans $k $KFANS -o "$T/f$k.png"; done
+r builtin:knot --mode stencil $KFANS -o "$T/fall.png"
+row "$F/technique_fans.png" 360x360 "$T/f1.png" "$T/f4.png" "$T/f16.png" "$T/fall.png"
 
-# 6. The antialiasing (paper §6): the silhouette lines' alpha ramp alone, the clipped hull
-#    without it and with it (the head, close).
-r "$BUNNY" --close-holes --mode lines --faces 500 $HEAD --size 360x360 -o "$T/a_lines.png"
+# 6. The antialiasing (paper §6): the silhouette lines' alpha ramp alone (on white: dark is
+#    alpha), then the tip of the ear enlarged five times — the ramp, the clipped hull without it,
+#    with it.
+r "$BUNNY" --close-holes --mode lines --faces 500 $HEAD --size 360x360 --background white -o "$T/a_lines.png"
 r "$BUNNY" --close-holes --mode clipped --faces 500 $HEAD --size 360x360 -o "$T/a_clipped.png"
 r "$BUNNY" --close-holes --mode clipped-aa --faces 500 $HEAD --size 360x360 -o "$T/a_aa.png"
-row "$F/technique_alpha.png" 360x360 "$T/a_lines.png" "$T/a_clipped.png" "$T/a_aa.png"
+for a in lines clipped aa; do
+  convert "$T/a_$a.png" -crop 72x72+200+60 +repage -filter point -resize 500% "$T/z_$a.png"
+done
+row "$F/technique_alpha.png" 360x360 "$T/a_lines.png" "$T/z_lines.png" "$T/z_clipped.png" "$T/z_aa.png"
 
 # 7. What the method cannot do: interior silhouettes come from the coarse hull. The knot where
 #    its tube crosses itself: the original, clipped with the 1000-face hull, with the 300-face hull.
