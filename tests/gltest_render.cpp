@@ -146,6 +146,30 @@ CoverageFigures expect_clipped_coverage(const RawMesh& m, const std::string& nam
 // The outer hull reaches beyond the original's bounding sphere; the depth range must hold it, or
 // the near plane cuts its nearest faces open (seen: a hole with back faces showing at the middle
 // of a 200-face sphere hull). Its picture covers every pixel the original's does.
+// The near and far planes hold the whole bounding sphere when the camera looks past its centre
+// (render --target, a pan, a pivot): every point of the sphere projects inside -w <= z <= w. The
+// planes once came from the distance to the centre, which cut the near cap off such a view and
+// showed the inside of the model through it.
+TEST(RenderGl, TheClipPlanesHoldTheSphereWhenTheTargetIsOffItsCentre) {
+  for (const glm::dvec3 target : {glm::dvec3(0.0), glm::dvec3(0.73269, 0.44487, 0.52368), glm::dvec3(0.9, -0.9, 0.3)}) {
+    RenderCamera cam;
+    cam.eye = {1.5254, 1.1104, 2.6421};
+    cam.target = target;
+    cam.width = cam.height = 512;
+    const glm::dvec3 centre(0.0);
+    const double radius = 1.0;
+    const glm::dmat4 mvp = glm::dmat4(camera_projection(cam, centre, radius)) * glm::dmat4(camera_model_view(cam, centre));
+    int outside = 0;
+    const int n = 4000;
+    for (int i = 0; i < n; ++i) {  // a Fibonacci sphere
+      const double z = 1.0 - 2.0 * (i + 0.5) / n, rho = std::sqrt(1.0 - z * z), phi = 2.399963229728653 * i;
+      const glm::dvec4 c = mvp * glm::dvec4(centre + radius * glm::dvec3(rho * std::cos(phi), rho * std::sin(phi), z), 1.0);
+      if (c.z < -c.w * (1 + 1e-9) || c.z > c.w * (1 + 1e-9)) ++outside;
+    }
+    EXPECT_EQ(outside, 0) << "target " << target.x << "," << target.y << "," << target.z;
+  }
+}
+
 TEST(RenderGl, CoarseHullBeyondTheBoundingSphereIsNotCutByTheNearPlane) {
   if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 core context";
   const RawMesh m = make_builtin_model("builtin:sphere?level=4");

@@ -262,6 +262,29 @@ TEST(OrbitCamera, ClipPlanesEncloseTheSceneOrFallBackInside) {
   EXPECT_TRUE(finite(silclip::projection_matrix(cam, 1.0)));
 }
 
+// With the target panned off the scene's centre, the planes still hold every point of the
+// scene's sphere: depths along the view direction, not distances to the centre.
+TEST(OrbitCamera, ClipPlanesHoldTheSceneWhenTheTargetIsOffItsCentre) {
+  OrbitCamera cam;
+  silclip::frame_bounds(cam, {-1, -1, -1}, {1, 1, 1}, 1.0);
+  cam.target = cam.scene_center + glm::dvec3(0.8, -0.5, 0.4);
+  cam.distance = 2.5;
+  for (double yaw : {0.0, 0.7, 2.0, 4.0}) {
+    cam.yaw = yaw;
+    double n = 0, f = 0;
+    silclip::clip_planes(cam, &n, &f);
+    const glm::dmat4 view = silclip::view_matrix(cam);
+    for (int i = 0; i < 2000; ++i) {
+      const double z = 1.0 - 2.0 * (i + 0.5) / 2000, rho = std::sqrt(1.0 - z * z), phi = 2.399963229728653 * i;
+      const glm::dvec3 p = cam.scene_center + cam.scene_radius * glm::dvec3(rho * std::cos(phi), rho * std::sin(phi), z);
+      const double depth = -(view * glm::dvec4(p, 1.0)).z;
+      if (depth <= 0) continue;  // behind the eye: the eye is inside the sphere there
+      ASSERT_GE(depth, n * (1 - 1e-12)) << "yaw " << yaw << ": a point nearer than the near plane";
+      ASSERT_LE(depth, f * (1 + 1e-12)) << "yaw " << yaw << ": a point beyond the far plane";
+    }
+  }
+}
+
 // ---- free orbit, pivot, axis views, zoom and pan bounds, the view string ----
 
 namespace {

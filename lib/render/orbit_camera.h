@@ -84,12 +84,15 @@ inline glm::dmat4 view_matrix(const OrbitCamera& c, const glm::dvec3& origin = g
 
 // Near and far planes that enclose the scene's bounding sphere from the current eye; when the
 // eye is inside the sphere the near plane falls back to a small fraction of the far plane.
+// Depths are along the view direction: with the target off the scene's centre (a pan, a
+// pivot), the sphere's nearest depth is the centre's depth minus r, less than its distance
+// minus r, which would cut the near cap off.
 inline void clip_planes(const OrbitCamera& c, double* near_plane, double* far_plane) {
-  const double to_center = glm::length(camera_eye(c) - c.scene_center);
+  const double depth = glm::dot(c.scene_center - camera_eye(c), -camera_back(c));
   const double r = 1.02 * c.scene_radius;
-  const double f = std::max(to_center + r, 1e-6);
+  const double f = std::max(depth + r, 1e-6);
   *far_plane = f;
-  *near_plane = std::max(to_center - r, f * 1e-4);
+  *near_plane = std::max(depth - r, f * 1e-4);
 }
 
 // Eye -> clip, perspective, aspect = width / height of the framebuffer.

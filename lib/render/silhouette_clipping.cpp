@@ -104,9 +104,13 @@ glm::mat4 camera_model_view(const RenderCamera& c, const glm::dvec3& origin) {
 }
 
 glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& centre, double radius) {
-  const double to_centre = glm::length(c.eye - centre);
-  const double far_plane = std::max(to_centre + 1.02 * radius, 1e-6);
-  const double near_plane = std::max(to_centre - 1.02 * radius, far_plane * 1e-4);
+  // Depth along the view direction, not the distance to the centre: with the target off the
+  // centre the sphere's nearest depth is smaller, and the distance would clip its near cap.
+  const glm::dvec3 view = c.target - c.eye;
+  const double len = glm::length(view);
+  const double depth = len > 0.0 ? glm::dot(centre - c.eye, view / len) : glm::length(centre - c.eye);
+  const double far_plane = std::max(depth + 1.02 * radius, 1e-6);
+  const double near_plane = std::max(depth - 1.02 * radius, far_plane * 1e-4);
   return glm::mat4(glm::perspective(glm::radians(c.fov_y_deg),
                                     static_cast<double>(c.width) / static_cast<double>(std::max(c.height, 1)),
                                     near_plane, far_plane));
