@@ -152,9 +152,6 @@ struct SharedView {
     GLuint fbo = 0;
     int width = 0, height = 0;
   } viewport_picture;
-  // The viewport's winding numbers (rows bottom first) when it rendered in Stencil mode this
-  // frame: the Stencil panel's picture is the same, so it takes these instead of rendering.
-  std::vector<std::uint8_t> viewport_stencil;
   // A panel plays something this frame (the Hull panel's step-through): the window draws the
   // next frame soon instead of sleeping until an event.
   bool animating = false;

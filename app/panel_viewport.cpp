@@ -162,11 +162,10 @@ class ViewportPanel final : public Panel {
     if (!painter && v.mode == RenderMode::Stencil && !v.stats.fallback) {
       // Stencil mode colours nothing (render_frame leaves the winding numbers in the stencil):
       // the viewport shows them in the Stencil panel's false colour, rows bottom first as a
-      // published texture has them. No overlays in this mode. The Stencil panel reuses them.
-      v.viewport_stencil = read_stencil(picture_.target);
-      std::vector<std::uint8_t> rgba(v.viewport_stencil.size() * 4);
-      for (std::size_t i = 0; i < v.viewport_stencil.size(); ++i)
-        winding_colour(static_cast<std::int8_t>(v.viewport_stencil[i]), &rgba[4 * i]);
+      // published texture has them. No overlays in this mode.
+      const std::vector<std::uint8_t> stencil = read_stencil(picture_.target);
+      std::vector<std::uint8_t> rgba(stencil.size() * 4);
+      for (std::size_t i = 0; i < stencil.size(); ++i) winding_colour(static_cast<std::int8_t>(stencil[i]), &rgba[4 * i]);
       glBindTexture(GL_TEXTURE_2D, picture_.texture);
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, picture_.width, picture_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
       glBindTexture(GL_TEXTURE_2D, 0);

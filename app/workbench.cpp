@@ -681,7 +681,6 @@ struct App {
       }
     }
     shared.viewport_picture = {};
-    shared.viewport_stencil.clear();
     shared.animating = false;
     if (ui::begin_main_menu_bar(ctx)) {
       if (ui::begin_menu(ctx, "File")) {
