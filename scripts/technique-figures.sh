@@ -52,12 +52,12 @@ r "$BUNNY" --close-holes --mode contours --faces 500 $EYE --size 400x400 -o "$T/
 r "$BUNNY" --close-holes --mode stencil --faces 500 $EYE --size 400x400 -o "$T/w.png"
 row "$F/technique_contours_winding.png" 400x400 "$T/c.png" "$T/w.png"
 
-# 5. The fans one at a time (paper §6), on the knot: the winding buffer after 1, 4 and 16 of
-#    its fans, and after all of them.
+# 5. The fans one at a time (paper §6), on the knot: the winding buffer after 8, 24 and 48 of
+#    its 67 fans, and after all of them.
 KFANS="--eye 0,0.8,3.2 --faces 500 --size 360x360"
-for k in 1 4 16; do r builtin:knot --mode stencil --fans $k $KFANS -o "$T/f$k.png"; done
+for k in 8 24 48; do r builtin:knot --mode stencil --fans $k $KFANS -o "$T/f$k.png"; done
 r builtin:knot --mode stencil $KFANS -o "$T/fall.png"
-row "$F/technique_fans.png" 360x360 "$T/f1.png" "$T/f4.png" "$T/f16.png" "$T/fall.png"
+row "$F/technique_fans.png" 360x360 "$T/f8.png" "$T/f24.png" "$T/f48.png" "$T/fall.png"
 
 # 6. The antialiasing (paper §6): the silhouette lines' alpha ramp alone (on white: dark is
 #    alpha), then the tip of the ear enlarged five times — the ramp, the clipped hull without it,
