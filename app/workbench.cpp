@@ -71,7 +71,7 @@ constexpr KeyLine kWindowKeys[] = {
     {"the hull level one collapse left / right (a slider under the mouse: its step)", "Left / Right"},
     {"the hull level one collapse (the slider under the mouse)", "wheel over the hull slider"},
     {"type a value into a slider (the hull's: faces)", "Ctrl+click on it"},
-    {"play / pause the step-through of the panel in front", "Space"},
+    {"play / pause the step-through of the panel under the mouse (or clicked last)", "Space"},
     {"step it back / on", "PageUp / PageDown"},
     {"rearrange the panels", "drag a tab; drag the gaps between panels"},
 };
