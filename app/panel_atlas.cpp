@@ -57,7 +57,7 @@ class AtlasPanel final : public Panel {
 };
 
 void AtlasPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
-  what_is_this(ctx, "4", "the original's look baked onto the hull: its normals and colours, texel by texel, in the hull's atlas",
+  what_is_this(ctx, "4", "the original's look baked onto the hull",
                "The original's normals (normal map) and colours (colour map), baked texel by texel\n"
                         "into the coarse hull's texture atlas: each texel's point on the hull shoots a ray\n"
                         "along its normal to the original and keeps what it meets. The hull drawn with them\n"

@@ -47,9 +47,9 @@ class ContoursPanel final : public Panel {
 };
 
 void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
-  what_is_this(ctx, "6", "the silhouette edges chained end to start into closed contours, long ones halved into loops; "
-                         "each loop becomes a fan (the Stencil panel)",
-               "Contours longer than the loop length are halved by chords that cancel in the winding number, so "
+  what_is_this(ctx, "6", "the silhouette chained into loops",
+               "The silhouette edges chained end to start into closed contours, long ones halved into loops; each "
+               "loop becomes a fan (the Stencil panel). Contours longer than the loop length are halved by chords that cancel in the winding number, so "
                "the stencil is unchanged and no fan has long thin triangles. Each loop is drawn in its own colour.");
   if (!s.ready()) {
     ui::text_disabled(ctx, s.status());

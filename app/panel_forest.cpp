@@ -61,10 +61,10 @@ ui::Color ui_colour(Hue h, float k = 1.0f) {
 }
 
 // --- what the words mean (tooltips) ---
-constexpr const char* kWhat =
-    "which edges can be silhouette edges from this eye: the walk skips whole clusters whose faces "
-    "all face the eye or all face away - their anchored cones say when.";
+constexpr const char* kWhat = "which edges can be silhouette edges from this eye";
 constexpr const char* kWhatTip =
+    "Which edges can be silhouette edges from this eye: the walk skips whole clusters whose faces all face the eye\n"
+    "or all face away - their anchored cones say when.\n\n"
     "A silhouette edge joins a face that faces the eye and one that faces away. The forest groups the\n"
     "edges into clusters (nodes); each node has two anchored cones. An eye inside the front cone sees\n"
     "every face below the node from the front, one inside the back cone sees every face from behind:\n"

@@ -19,35 +19,6 @@
 #include "ui/widgets.h"
 
 namespace silclip {
-namespace {
-
-// Why a direction of the sequence stopped above the faces it was built towards
-// (hull/progressive_hull.h: a collapse is refused for its link condition, an infeasible or
-// box-bounded program, rounding, a degenerate result or intersecting faces); "" when it got
-// there.
-std::string why_it_stopped(const ProgressiveHull& h, bool inner, std::size_t asked) {
-  const int end = inner ? h.min_level() : h.max_level();
-  const std::size_t coarsest = h.faces_at_level(end);
-  if (coarsest <= asked) return "";
-  const HullRefusals& r = (inner ? h.inner_stats() : h.outer_stats()).refused;
-  std::string why;
-  auto add = [&](std::size_t n, const char* what) {
-    if (n == 0) return;
-    why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + what;
-  };
-  add(r.link_condition, "by the link condition");
-  add(r.infeasible, "with no position enclosing the neighbourhood (infeasible program)");
-  add(r.box_limited, "with the position only bounded by its box");
-  add(r.rounding, "by rounding");
-  add(r.degenerate, "as degenerate");
-  add(r.intersection, "as making intersecting faces");
-  add(r.valence + r.normal_change, "by a quality guard");
-  return std::string("the ") + (inner ? "inner" : "outer") + " sequence stopped at " + std::to_string(coarsest) +
-         " faces, above the " + std::to_string(asked) + " it was built towards: every edge left could not collapse " +
-         "(" + (why.empty() ? "none was left" : "refusals: " + why) + ")";
-}
-
-}  // namespace
 
 // The level a typed face count lands on: a positive count on the outer sequence, a negative one
 // (the slider's left half) on the inner; the level with exactly that many faces, else the first
@@ -72,7 +43,7 @@ int level_for_typed_faces(const ProgressiveHull& h, double typed, std::size_t as
     std::snprintf(buf, sizeof buf, "%.0f faces: fewer than the %s sequence reaches; its coarsest, %zu faces", want,
                   inner ? "inner" : "outer", coarsest);
     *said = buf;
-    const std::string why = why_it_stopped(h, inner, asked_coarsest);
+    const std::string why = h.why_stopped(inner, asked_coarsest);
     if (!why.empty()) *said += " (" + why + ")";
     return end;
   }
@@ -205,7 +176,7 @@ void HullPanel::step_through(ui::Context& ctx, Session& s, SharedView& v) {
   }
   if (want != 0 && std::abs(want) == end) {  // the coarsest level: say why the sequence ends there
     std::string note = std::string("the coarsest ") + (side_ > 0 ? "outer" : "inner") + " level: no collapse left";
-    const std::string why = why_it_stopped(h, side_ < 0, s.options().coarsest);
+    const std::string why = h.why_stopped(side_ < 0, s.options().coarsest);
     if (!why.empty()) note += " (" + why + ")";
     ui::text_wrapped_disabled(ctx, note);
   }
@@ -224,8 +195,10 @@ void HullPanel::step_through(ui::Context& ctx, Session& s, SharedView& v) {
 }
 
 void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
-  what_is_this(ctx, "3", "the progressive hull: the original simplified by edge collapses that only add volume (outer) "
-                         "or only remove it (inner), so each level encloses the next.");
+  what_is_this(ctx, "3", "the progressive hull, each level enclosing the next",
+               "The original simplified by edge collapses that only add volume (outer) or only remove it (inner), so "
+               "each level encloses the next: the slider walks the whole sequence, inner-coarsest ... original ... "
+               "outer-coarsest, one collapse a step.");
   if (!s.ready()) {
     ui::text_wrapped_disabled(ctx, s.status());
     ui::checkbox(ctx, "step through the collapses", &step_through_);
@@ -255,9 +228,10 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   }
   if (ui::button(ctx, "original")) s.set_level(0), said_.clear();
   if (!said_.empty()) ui::text_wrapped(ctx, said_);
+  else if (!s.level_note().empty()) ui::text_wrapped(ctx, s.level_note());  // --faces the sequence cannot reach
   // A sequence that stopped above the faces it was built towards: said, with why.
   for (const bool inner : {false, true}) {
-    const std::string why = why_it_stopped(h, inner, s.options().coarsest);
+    const std::string why = h.why_stopped(inner, s.options().coarsest);
     if (!why.empty()) ui::text_wrapped_disabled(ctx, why);
   }
   // External hulls (--hull, File > Open a hull...): one place each beside the sequence.

@@ -133,8 +133,7 @@ class NestingPanel final : public Panel {
 };
 
 void NestingPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
-  what_is_this(ctx, "3", "where the hull shown leaves the original and how tight it is: the X-ray of the wrong side, "
-                         "the gap map, the violation regions, one collapse",
+  what_is_this(ctx, "3", "where the hull leaves the original, how tight it is",
                "An outer hull must enclose the original (an inner one be enclosed by it) for silhouette clipping to "
                "cover the original's outline from every eye. The X-ray draws the original's faces on the wrong side "
                "through the hull (red); the gap map colours the hull by its distance to the original, blue tight to "

@@ -141,9 +141,9 @@ void SlicePanel::update(Session& s) {
 }
 
 void SlicePanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
-  what_is_this(ctx, "3", "a plane's sections of the inner hull, the original and the outer hull: three nested curves "
-                         "when the hulls are nested",
-               "The plane is perpendicular to the axis chosen, at the position given. Nested hulls give nested "
+  what_is_this(ctx, "3", "a plane's sections of the hulls and the original",
+               "The sections of the inner hull, the original and the outer hull: three nested curves when the hulls "
+               "are nested. The plane is perpendicular to the axis chosen, at the position given. Nested hulls give nested "
                "curves: the inner hull's inside the original's inside the outer hull's. A curve that crosses "
                "another is a place where a hull leaves the original (the Nesting panel says how far).");
   if (!s.ready()) {

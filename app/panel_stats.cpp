@@ -50,7 +50,7 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   if (v.last_frame_ms >= 0.0f) frame_ms_[frames_++ % kHistory] = v.last_frame_ms;
   v.last_frame_ms = -1.0f;  // each frame once
   char buf[200];
-  what_is_this(ctx, "5-6, Table 1", "where the last frame's time went, step by step",
+  what_is_this(ctx, "5-6, Table 1", "where the frame's time went",
                "Split as the paper's Table 1: CPU per step, GPU per pass (hover a step's name). Silhouette clipping draws a coarse hull clipped to the original's exact outline. Per frame: the forest of anchored "
                         "cones finds the silhouette edges (5), they are joined into contours and loops, each loop becomes a fan of "
                         "triangles (6) whose winding numbers in the stencil mark the inside of the outline, then the hull is drawn "

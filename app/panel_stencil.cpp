@@ -57,8 +57,9 @@ class StencilPanel final : public Panel {
   const char* name() const override { return "Stencil"; }
 
   void ui(ui::Context& ctx, Session& s, SharedView& v) override {
-    what_is_this(ctx, "6", "each fan from a point adds +1 per covered pixel where it turns counter-clockwise, -1 "
-                           "where clockwise; the pixels with a non-zero sum (the winding number) are inside the silhouette",
+    what_is_this(ctx, "6", "the fans' winding numbers: non-zero is inside",
+                 "Each fan from a point adds +1 per covered pixel where it turns counter-clockwise, -1 where "
+                 "clockwise; the pixels with a non-zero sum (the winding number) are inside the silhouette. "
                  "The winding number: how many times the projected silhouette winds around the pixel. Step through "
                  "the contours, the loops, the fans one at a time with the buffer accumulating, the silhouette "
                  "lines' alpha ramp and the clipped hull.");

@@ -316,12 +316,10 @@ void Session::note_level_for_faces(std::size_t faces) {
   const ProgressiveHull& h = prep_->hull;
   if (coarse_.face_count() <= faces || level_ != h.max_level()) return;
   char buf[300];
-  const bool stopped_early = h.faces_at_level(h.max_level()) > options_.coarsest;
-  std::snprintf(buf, sizeof buf, "%zu faces asked: the outer sequence ends at %zu faces (level %d), %s", faces,
-                coarse_.face_count(), level_,
-                stopped_early ? "the builder found no further collapse that keeps the hull nested"
-                              : ("the sequences are built down to " + std::to_string(options_.coarsest) + " faces").c_str());
-  level_note_ = buf;
+  const std::string why = h.why_stopped(false, options_.coarsest);
+  std::snprintf(buf, sizeof buf, "%zu faces asked: the outer sequence ends at %zu faces (level %d), ", faces,
+                coarse_.face_count(), level_);
+  level_note_ = buf + (why.empty() ? "the sequences are built down to " + std::to_string(options_.coarsest) + " faces" : why);
 }
 
 void Session::request_nesting_check() {

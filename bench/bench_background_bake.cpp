@@ -4,8 +4,7 @@
 // 10), and, for comparison, with the same bake at the frame's own priority. Software GL under
 // xvfb-run here (llvmpipe's threads draw the frame, so a bake competes with them for the cores).
 //
-//   xvfb-run -a build/bin/silclip_bench --benchmark_filter=InteractiveFrame --benchmark_repetitions=5 \
-//       --benchmark_report_aggregates_only=true
+//   xvfb-run -a build/bin/silclip_bench --benchmark_filter=InteractiveFrame --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // SILCLIP_BENCH_MODEL picks the model (default builtin:sphere?level=6, 81,920 faces; a mesh file
 // must be closed). The bakes are large on purpose (4096 texels a face): one lasts seconds, so

@@ -4,8 +4,7 @@
 // that hull's maps (§4). The model is
 // $SILCLIP_BENCH_MODEL (a file or builtin:…, default builtin:holes3; holes are closed), its hull
 // built once at start-up with $SILCLIP_BENCH_HULL_FACES faces (default 500).
-//   SILCLIP_BENCH_MODEL=…/stanford-bunny.obj build/bin/silclip_bench \
-//       --benchmark_filter='Nesting|SelfIntersections|HullBuild|Bake' --benchmark_repetitions=5
+//   SILCLIP_BENCH_MODEL=…/stanford-bunny.obj build/bin/silclip_bench --benchmark_filter='Nesting|SelfIntersections|HullBuild|Bake' --benchmark_repetitions=5
 // Written against the library's public headers only, so that the same file measures two builds
 // of it (docs/benchmarks.md, "The shared pieces").
 #include <benchmark/benchmark.h>

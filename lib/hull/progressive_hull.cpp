@@ -202,4 +202,26 @@ RawMesh outer_hull_mesh(const RawMesh& original, std::size_t faces) {
   return h.mesh();
 }
 
+std::string ProgressiveHull::why_stopped(bool inner, std::size_t asked) const {
+  const int end = inner ? min_level() : max_level();
+  const std::size_t coarsest = faces_at_level(end);
+  if (coarsest <= asked) return "";
+  const HullRefusals& r = (inner ? inner_stats_ : outer_stats_).refused;
+  std::string why;
+  auto add = [&](std::size_t n, const char* what) {
+    if (n == 0) return;
+    why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+  };
+  add(r.link_condition, "by the link condition");
+  add(r.infeasible, "with no position enclosing the neighbourhood (infeasible program)");
+  add(r.box_limited, "with the position only bounded by its box");
+  add(r.rounding, "by rounding");
+  add(r.degenerate, "as degenerate");
+  add(r.intersection, "as making intersecting faces");
+  add(r.valence + r.normal_change, "by a quality guard");
+  return std::string("the ") + (inner ? "inner" : "outer") + " sequence stopped at " + std::to_string(coarsest) +
+         " faces, above the " + std::to_string(asked) + " it was built towards: every edge left could not collapse " +
+         "(" + (why.empty() ? "none was left" : "refusals: " + why) + ")";
+}
+
 }  // namespace silclip

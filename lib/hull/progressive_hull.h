@@ -80,6 +80,10 @@ class ProgressiveHull {
 
   const HullBuildStats& outer_stats() const { return outer_stats_; }
   const HullBuildStats& inner_stats() const { return inner_stats_; }
+  // Why the inner or outer sequence stopped above the `asked` faces it was built towards: its
+  // coarsest face count and the refusals by reason (every edge left could not collapse); ""
+  // when it got there.
+  std::string why_stopped(bool inner, std::size_t asked) const;
   const RawMesh& original() const { return original_; }
 
   // Binary file: the original mesh and both record lists. Written atomically.
