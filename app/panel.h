@@ -186,6 +186,16 @@ class Panel {
   virtual void load_options(const PanelOptions& /*in*/) {}
 };
 
+// The viewport's picture into the bound target of the camera's size (app/panel_viewport.cpp):
+// made by the panel that draws it (draws_viewport: the Nesting panel's X-ray or gap map; its
+// stats are empty, *painted set) or the scene in `mode`. The window's viewport and its
+// screenshots (viewport_shot.h) both draw through these two.
+FrameStats draw_viewport_picture(Session& s, SharedView& v, const RenderCamera& camera, RenderMode mode, bool* painted);
+// Every panel's draw_3d, then their overlays: the segments on the surface (the Hull panel's
+// edges, the pick's marks) depth-tested against the picture, the rest on top; lines
+// `line_scale` pixels wide a pixel of the viewport (a supersampled shot passes its factor).
+void draw_viewport_extras(Session& s, SharedView& v, const RenderCamera& camera, float line_scale);
+
 // Every panel, in the order the workbench builds them each frame (panel_registry.cpp).
 std::vector<std::unique_ptr<Panel>> make_panels();
 

@@ -145,21 +145,9 @@ class ViewportPanel final : public Panel {
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       return;
     }
-    Panel* painter = nullptr;
-    if (v.panels)
-      for (const std::unique_ptr<Panel>& p : *v.panels)
-        if (!painter && p->draws_viewport(s, v)) painter = p.get();
-    if (painter) {
-      glViewport(0, 0, cam.width, cam.height);
-      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-      glClearDepth(1.0);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-      painter->draw_viewport(s, v, cam);
-      v.stats = {};
-    } else {
-      v.stats = s.draw(v.mode, cam);
-    }
-    if (!painter && v.mode == RenderMode::Stencil && !v.stats.fallback) {
+    bool painted = false;
+    v.stats = draw_viewport_picture(s, v, cam, v.mode, &painted);
+    if (!painted && v.mode == RenderMode::Stencil && !v.stats.fallback) {
       // Stencil mode colours nothing (render_frame leaves the winding numbers in the stencil):
       // the viewport shows them in the Stencil panel's false colour, rows bottom first as a
       // published texture has them. No overlays in this mode.
@@ -170,9 +158,7 @@ class ViewportPanel final : public Panel {
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, picture_.width, picture_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
       glBindTexture(GL_TEXTURE_2D, 0);
     } else {
-      if (v.panels)
-        for (const std::unique_ptr<Panel>& p : *v.panels) p->draw_3d(s, v, cam);
-      draw_overlays(s, v, cam);
+      draw_viewport_extras(s, v, cam, 1.0f);
       publish_view_texture(picture_);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -579,50 +565,6 @@ class ViewportPanel final : public Panel {
     return p;
   }
 
-  // ---- overlays ------------------------------------------------------------------------------
-
-  // Everything the panels draw over the viewport: the segments on the surface depth-tested
-  // against the picture (moved towards the eye by 0.3% of the model's radius along their eye
-  // rays, which leaves their image unchanged and keeps those on the drawn surface in front of
-  // it), the others in a second draw on top.
-  static void draw_overlays(Session& s, SharedView& v, const RenderCamera& cam) {
-    SilhouetteClippingScene& sc = s.scene();
-    Overlay o;
-    o.origin = sc.original_buffers.origin;
-    if (v.panels)
-      for (const std::unique_ptr<Panel>& p : *v.panels) {
-        o.depth_test = overlay_on_surface(*p);
-        p->overlay(s, v, o);
-      }
-    if (o.empty()) return;
-    const std::size_t n = o.seg.size() / 6;
-    if (o.tested.size() != n || o.col.size() != 4 * n) o.tested.assign(n, 0);  // a panel broke the pattern
-    const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
-    const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, o.origin);
-    const glm::dvec3 eye = cam.eye - o.origin;
-    const double bias = 0.003 * sc.silhouette_mesh.radius;
-    for (int pass = 1; pass >= 0; --pass) {
-      std::vector<float> seg, col;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (o.tested[i] != pass) continue;
-        for (int e = 0; e < 2; ++e) {
-          glm::dvec3 q(o.seg[6 * i + 3 * e], o.seg[6 * i + 3 * e + 1], o.seg[6 * i + 3 * e + 2]);
-          if (pass == 1) {
-            const glm::dvec3 to_eye = eye - q;
-            const double len = glm::length(to_eye);
-            if (len > 0) q += to_eye * (std::min(bias, 0.5 * len) / len);
-          }
-          seg.insert(seg.end(), {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)});
-        }
-        col.insert(col.end(), o.col.begin() + 4 * static_cast<std::ptrdiff_t>(i),
-                   o.col.begin() + 4 * static_cast<std::ptrdiff_t>(i) + 4);
-      }
-      if (seg.empty()) continue;
-      upload_segments(sc.lines, seg.data(), seg.size() / 6, col.data());
-      draw_segments(sc.lines, mvp, cam.width, cam.height, 1.0f, LineBlend::Over, 0, pass == 1);
-    }
-  }
-
   ViewTexture picture_;
 
   // The view field and what the last Copy or restore said.
@@ -647,6 +589,65 @@ class ViewportPanel final : public Panel {
 }  // namespace
 
 std::unique_ptr<Panel> make_viewport_panel() { return std::make_unique<ViewportPanel>(); }
+
+FrameStats draw_viewport_picture(Session& s, SharedView& v, const RenderCamera& cam, RenderMode mode, bool* painted) {
+  Panel* painter = nullptr;
+  if (v.panels)
+    for (const std::unique_ptr<Panel>& p : *v.panels)
+      if (!painter && p->draws_viewport(s, v)) painter = p.get();
+  if (painted) *painted = painter != nullptr;
+  if (!painter) return s.draw(mode, cam);
+  glViewport(0, 0, cam.width, cam.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  painter->draw_viewport(s, v, cam);
+  return {};
+}
+
+// Every panel's surfaces, then the segments they draw over the viewport: those on the surface
+// (overlay_on_surface) depth-tested against the picture, moved towards the eye by 0.3 % of the
+// model's radius along their eye rays (which leaves their image unchanged and keeps those on
+// the drawn surface in front of it), the others in a second draw on top.
+void draw_viewport_extras(Session& s, SharedView& v, const RenderCamera& cam, float line_scale) {
+  if (v.panels)
+    for (const std::unique_ptr<Panel>& p : *v.panels) p->draw_3d(s, v, cam);
+  SilhouetteClippingScene& sc = s.scene();
+  Overlay o;
+  o.origin = sc.original_buffers.origin;
+  if (v.panels)
+    for (const std::unique_ptr<Panel>& p : *v.panels) {
+      o.depth_test = overlay_on_surface(*p);
+      p->overlay(s, v, o);
+    }
+  if (o.empty()) return;
+  const std::size_t n = o.seg.size() / 6;
+  if (o.tested.size() != n || o.col.size() != 4 * n) o.tested.assign(n, 0);  // a panel broke the pattern
+  const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
+  const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, o.origin);
+  const glm::dvec3 eye = cam.eye - o.origin;
+  const double bias = 0.003 * sc.silhouette_mesh.radius;
+  for (int pass = 1; pass >= 0; --pass) {
+    std::vector<float> seg, col;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (o.tested[i] != pass) continue;
+      for (int e = 0; e < 2; ++e) {
+        glm::dvec3 q(o.seg[6 * i + 3 * e], o.seg[6 * i + 3 * e + 1], o.seg[6 * i + 3 * e + 2]);
+        if (pass == 1) {
+          const glm::dvec3 to_eye = eye - q;
+          const double len = glm::length(to_eye);
+          if (len > 0) q += to_eye * (std::min(bias, 0.5 * len) / len);
+        }
+        seg.insert(seg.end(), {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)});
+      }
+      col.insert(col.end(), o.col.begin() + 4 * static_cast<std::ptrdiff_t>(i),
+                 o.col.begin() + 4 * static_cast<std::ptrdiff_t>(i) + 4);
+    }
+    if (seg.empty()) continue;
+    upload_segments(sc.lines, seg.data(), seg.size() / 6, col.data());
+    draw_segments(sc.lines, mvp, cam.width, cam.height, line_scale, LineBlend::Over, 0, pass == 1);
+  }
+}
 
 std::string viewport_render_command(const Session& s, const SharedView& v) {
   const SessionOptions& so = s.options();

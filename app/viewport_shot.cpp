@@ -80,45 +80,21 @@ std::vector<std::uint8_t> render_viewport_shot(Session& s, SharedView& v, const 
   try {
     bind_offscreen_target(t);
     const RenderCamera cam = view_camera(v, static_cast<int>(W), static_cast<int>(H));
-    Panel* painter = nullptr;
-    if (v.panels)
-      for (const std::unique_ptr<Panel>& p : *v.panels)
-        if (!painter && p->draws_viewport(s, v)) painter = p.get();
-    FrameStats st;
     // Supersampled, the box filter antialiases the silhouette: the clipped picture without the
     // antialiasing pass (its lines would be a quarter as wide after the filter, and it is 40 % of
     // the frame on software GL).
     const RenderMode mode = ss > 1 && v.mode == RenderMode::ClippedAA ? RenderMode::Clipped : v.mode;
-    if (painter) {
-      glViewport(0, 0, cam.width, cam.height);
-      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-      glClearDepth(1.0);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-      painter->draw_viewport(s, v, cam);
-    } else {
-      st = render_frame(s.scene(), mode, cam);
-    }
-    if (!painter && mode == RenderMode::Stencil && !st.fallback) {
+    bool painted = false;
+    const FrameStats st = draw_viewport_picture(s, v, cam, mode, &painted);
+    if (!painted && mode == RenderMode::Stencil && !st.fallback) {
       // The winding numbers in the Stencil panel's false colour, as the viewport shows them.
       const std::vector<std::uint8_t> w = read_stencil(t);
       px.resize(w.size() * 4);
       for (std::size_t i = 0; i < w.size(); ++i) winding_colour(static_cast<std::int8_t>(w[i]), &px[4 * i]);
     } else {
       bind_offscreen_target(t);
-      if (v.panels)
-        for (const std::unique_ptr<Panel>& p : *v.panels) p->draw_3d(s, v, cam);
-      SilhouetteClippingScene& sc = s.scene();
-      Overlay o;
-      o.origin = sc.original_buffers.origin;
-      if (v.panels)
-        for (const std::unique_ptr<Panel>& p : *v.panels) p->overlay(s, v, o);
-      if (!o.empty()) {
-        upload_segments(sc.lines, o.seg.data(), o.seg.size() / 6, o.col.data());
-        const glm::dvec3 centre(sc.silhouette_mesh.centre[0], sc.silhouette_mesh.centre[1], sc.silhouette_mesh.centre[2]);
-        const glm::mat4 mvp = camera_projection(cam, centre, sc.view_radius) * camera_model_view(cam, o.origin);
-        // The overlay's lines as thick in the image as in the viewport.
-        draw_segments(sc.lines, mvp, cam.width, cam.height, static_cast<float>(ss), LineBlend::Over);
-      }
+      // The overlay's lines as thick in the image as in the viewport.
+      draw_viewport_extras(s, v, cam, static_cast<float>(ss));
       if (ss == 2 || ss == 4) {
         // The box filter on the GPU: each halving is a linear blit at exactly half the size,
         // whose every sample falls between four texels and so averages them (over transparent
