@@ -315,6 +315,7 @@ struct App {
       bo.texels_per_face = texels;
       use_texture(texture, &bo);
       bo.cancel = &cancel;
+      bo.progress = [&progress](double f) { progress.set(0.8 * f); };  // the bake's stages: 0 .. 0.8
       const BakeResult r = bake_maps(*original, *coarse, bo);
       throw_if_cancelled(&cancel);
       progress.set(0.8, "writing " + path);
