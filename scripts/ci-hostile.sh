@@ -2,17 +2,15 @@
 # CI's hostile-input job (.ci/run runs it after the normal build and tests): ONE clang build with
 # ASan+UBSan and libFuzzer's coverage (SILCLIP_FUZZ=ON) serves both halves, so silclip_core is
 # compiled once:
-#   1. the CPU tests of everything that reads input or decides a sign — the readers, cleaning
-#      and topology, images, atomic writes, the hostile-input tests (every crash and hang found
-#      so far, each as a generated input), the command line's errors, and the geometric
-#      predicates — under the sanitizers;
+#   1. every CPU test (ctest -L cpu: the library, the command line, the hostile-input tests —
+#      every crash and hang found so far, each as a generated input) under the sanitizers;
 #   2. each libFuzzer target for SECONDS from the seed corpus in tests/fuzz_corpus/, two
 #      targets at a time (one a core; each target is one process).
 #
 #   scripts/ci-hostile.sh [SECONDS_PER_TARGET]        (default 60; 0 skips the fuzz pass)
 #
 # Environment: HOSTILE_BUILD (default build-hostile), HOSTILE_JOBS (default 2), HOSTILE_TESTS (a
-# ctest -R regex replacing the default set). Prints the time of each part; exits non-zero when a
+# ctest -R regex: only the matching CPU tests, e.g. '^(Hostile|Read)' for a quick look). Prints the time of each part; exits non-zero when a
 # test fails or a target finds something (its input is left in HOSTILE_BUILD/findings/TARGET).
 # The full sanitizer check (every CPU test, 60 s a target) is scripts/sanitize.sh.
 set -euo pipefail
@@ -21,7 +19,7 @@ SECONDS_PER_TARGET="${1:-60}"
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HOSTILE_BUILD:-$ROOT/build-hostile}"
 JOBS="${HOSTILE_JOBS:-2}"
-TESTS="${HOSTILE_TESTS:-^(Hostile|Read|LoadMesh|Clean|CloseHoles|Topology|WriteMesh|ImageIo|AtomicFileSet|CliInfo|CliErrors|FaceBvh|ParallelFor|SelfIntersections|MeshTrianglesIntersect|TrianglesIntersect|RobustPredicates|LinearProgram3|PointTriangle|Gilbert|AnchoredCones|SilhouetteMesh|Contours|LoopDecomposition|Fans|WindingRaster|WindingNumber)\.}"
+TESTS="${HOSTILE_TESTS:-}"
 TARGETS=(obj ply off stl gltf glb load_mesh)
 
 if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
@@ -51,7 +49,7 @@ status=0
 (
   export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  ctest --test-dir "$BUILD" -L cpu -R "$TESTS" -j"$JOBS" --output-on-failure --timeout 300 >"$BUILD/ctest.log" 2>&1
+  ctest --test-dir "$BUILD" -L cpu ${TESTS:+-R "$TESTS"} -j"$JOBS" --output-on-failure --timeout 600 >"$BUILD/ctest.log" 2>&1
 ) || status=1
 t2=$(date +%s)
 grep -E "tests passed|tests failed" "$BUILD/ctest.log" >&2 || tail -20 "$BUILD/ctest.log" >&2
