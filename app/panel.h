@@ -94,8 +94,8 @@ struct Overlay {
   // Segments whose colour() is given while depth_test is true are depth-tested against the
   // picture (with a small bias towards the eye, so those on the drawn surface show: edges of a
   // surface, a picked face); the others are drawn on top (cones, offenders, sections: for
-  // teaching). The Viewport panel sets it before asking each panel (panel_viewport.cpp says
-  // which panels' segments lie on the surface); a panel may set it itself around its segments.
+  // teaching). draw_viewport_extras clears it before asking each panel; a panel that draws on
+  // the surface (the Hull panel's edges, the Viewport panel's pick) sets it around those.
   bool depth_test = false;
   std::vector<std::uint8_t> tested;  // per segment: depth-tested
   void point(const glm::dvec3& world) {

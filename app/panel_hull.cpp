@@ -287,6 +287,10 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
 }
 
 void HullPanel::overlay(Session& s, SharedView& /*v*/, Overlay& o) {
+  // On the surface: the hull's edges are on the hull (drawn in the coarse and clipped modes) or
+  // outside the original (original mode); depth-tested, they show the front edges, not a blob
+  // of every edge. The collapse and the offender are tested alike.
+  o.depth_test = true;
   if (step_through_ && s.ready() && s.external() < 0 && step_key_ == s.level())
     collapse_view_overlay(step_, 0.02 * s.scene().silhouette_mesh.radius, o);
   // The coarse hull's edges, cyan: where they dip behind the original's surface is where the

@@ -38,14 +38,6 @@
 namespace silclip {
 namespace {
 
-// Panels whose overlay segments lie on the drawn surface: depth-tested against the picture
-// (Overlay::depth_test). The hull's edges are on the hull (drawn in the coarse and clipped
-// modes) or outside the original (drawn in original mode): depth-tested, they show the front
-// edges, not a blob of every edge. Cones, offenders and sections stay on top, as taught.
-bool overlay_on_surface(const Panel& p) {
-  const std::string n = p.name();
-  return n == "Hull" || n == "Viewport";
-}
 
 // What a pick found.
 struct Pick {
@@ -169,6 +161,7 @@ class ViewportPanel final : public Panel {
   // grey-blue.
   void overlay(Session& s, SharedView& /*v*/, Overlay& o) override {
     if (!s.ready()) return;
+    o.depth_test = true;  // the pick's marks lie on the surface picked
     const double size = 0.02 * s.scene().silhouette_mesh.radius;
     auto face_outline = [&](const Pick& p, float r, float g, float b) {
       const SurfacePicker* sp = p.on_hull ? hull_.get() : (original_ ? original_->picker.get() : nullptr);
@@ -606,7 +599,7 @@ FrameStats draw_viewport_picture(Session& s, SharedView& v, const RenderCamera& 
 }
 
 // Every panel's surfaces, then the segments they draw over the viewport: those on the surface
-// (overlay_on_surface) depth-tested against the picture, moved towards the eye by 0.3 % of the
+// (those a panel gives with Overlay::depth_test set) depth-tested against the picture, moved towards the eye by 0.3 % of the
 // model's radius along their eye rays (which leaves their image unchanged and keeps those on
 // the drawn surface in front of it), the others in a second draw on top.
 void draw_viewport_extras(Session& s, SharedView& v, const RenderCamera& cam, float line_scale) {
@@ -617,7 +610,7 @@ void draw_viewport_extras(Session& s, SharedView& v, const RenderCamera& cam, fl
   o.origin = sc.original_buffers.origin;
   if (v.panels)
     for (const std::unique_ptr<Panel>& p : *v.panels) {
-      o.depth_test = overlay_on_surface(*p);
+      o.depth_test = false;  // each panel says which of its segments lie on the surface
       p->overlay(s, v, o);
     }
   if (o.empty()) return;
