@@ -2,6 +2,8 @@
 // program's own hidden 64x64 window, opened on first use and kept for the program's life (one
 // for every file that uses it); the context current before (another test's) is current again
 // after. `ok` is false when no context could be made (the reason is on stderr).
+// gl_test_context_current() makes the same window current and leaves it so (for files whose
+// tests only draw offscreen and never hand the context back).
 #pragma once
 #include <epoxy/gl.h>  // before GLFW
 
@@ -37,5 +39,12 @@ struct GlTestContext {
   GlTestContext(const GlTestContext&) = delete;
   GlTestContext& operator=(const GlTestContext&) = delete;
 };
+
+// The test window's context made current, for good; false without one.
+inline bool gl_test_context_current() {
+  GlTestContext c;
+  c.previous = nullptr;  // nothing to give back to
+  return c.ok;
+}
 
 }  // namespace silclip_test

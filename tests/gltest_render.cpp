@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "gl_context.h"
+#include "gl_test_context.h"
 #include "hull/progressive_hull.h"
 #include "mesh/builtin_models.h"
 #include "mesh/load_mesh.h"
@@ -32,20 +32,7 @@ using namespace silclip;
 
 namespace {
 
-// One hidden GL 3.3 core context for the whole program.
-bool gl_ready() {
-  static std::unique_ptr<GlfwSession> session;
-  static GLFWwindow* win = nullptr;
-  static bool tried = false;
-  if (!tried) {
-    tried = true;
-    session = std::make_unique<GlfwSession>();
-    std::string error;
-    win = open_gl_window(64, 64, "silclip gl tests", false, 0, &error);
-    if (!win) std::fprintf(stderr, "no GL context: %s\n", error.c_str());
-  }
-  return win != nullptr;
-}
+bool gl_ready() { return silclip_test::gl_test_context_current(); }
 
 
 std::vector<RenderCamera> cameras(const RawMesh& m, int size) { return three_fixed_eyes(m, size, size); }

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gl_context.h"
+#include "gl_test_context.h"
 #include "io/image_io.h"
 #include "mesh/builtin_models.h"
 #include "render/offscreen_target.h"
@@ -28,19 +28,7 @@ using namespace silclip;
 
 namespace {
 
-bool gl_ready() {
-  static std::unique_ptr<GlfwSession> session;
-  static GLFWwindow* win = nullptr;
-  static bool tried = false;
-  if (!tried) {
-    tried = true;
-    session = std::make_unique<GlfwSession>();
-    std::string error;
-    win = open_gl_window(64, 64, "silclip stencil step tests", false, 0, &error);
-    if (!win) std::fprintf(stderr, "no GL context: %s\n", error.c_str());
-  }
-  return win != nullptr;
-}
+bool gl_ready() { return silclip_test::gl_test_context_current(); }
 
 // The knot (several contours that overlap in the image: winding numbers 2 and more) and a scene
 // over it, built once for this file's GL tests; loops split at 48 edges for many fans.
