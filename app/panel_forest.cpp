@@ -273,8 +273,8 @@ class ForestPanel final : public Panel {
   void render_gl(Session& /*s*/, SharedView& /*v*/) override { shown_ = false; }
   void overlay(Session& s, SharedView& v, Overlay& o) override;
   void model_replaced() override {
-    traced_ = false, step_ = 0, traced_forest_ = nullptr, cache_valid_ = false;
-    steps_.pause();
+    traced_ = false, traced_forest_ = nullptr, cache_valid_ = false;
+    steps_.set_stages({});
     note_.clear();
   }
   void save_options(PanelOptions& out) const override {
@@ -302,7 +302,9 @@ class ForestPanel final : public Panel {
   // Retraces when the eye or the forest changed; applies a step the options asked for. True
   // when it retraced.
   bool update_trace(const FlatForest& f, const float eye[3], const double eye_world[3]);
-  void go_to(int step, SharedView& v);
+  // After the position moved from `before`: the node selected follows it, the note goes.
+  void moved_from(int before, SharedView& v);
+  int step() const { return static_cast<int>(steps_.position()); }
   int visits() const { return static_cast<int>(trace_.visits.size()); }
   void rebuild_cache(Session& s, const glm::dvec3& origin);
 
@@ -316,8 +318,7 @@ class ForestPanel final : public Panel {
   bool traced_ = false;
   const FlatForest* traced_forest_ = nullptr;
   std::vector<std::size_t> tested_before_, found_before_;  // over the first k visits, k = 0..K
-  int step_ = 0;           // visits shown: 0 (not started) .. K (the walk's end)
-  StepThrough steps_;          // the controls' state: play, speed (step_ is the position)
+  StepThrough steps_;          // visits shown, 0 (not started) .. K (the walk's end); play, speed
   bool pending_play_ = false;  // option: play once the first trace is made
   int pending_step_ = -1;  // options: the step to show once the first trace is made
   long long pending_until_ = -1;
@@ -343,35 +344,33 @@ bool ForestPanel::update_trace(const FlatForest& f, const float eye[3], const do
     tested_before_.push_back(tested_before_.back() + t.edges_tested);
     found_before_.push_back(found_before_.back() + t.found_count);
   }
+  int at = step();
   if (moved) {
-    step_ = 0, steps_.pause();
+    at = 0, steps_.pause();
     note_ = "the eye moved, so the trace restarted for the new eye";
   }
-  if (pending_step_ >= 0) step_ = std::min(pending_step_, visits()), note_.clear();
+  if (pending_step_ >= 0) at = std::min(pending_step_, visits()), note_.clear();
   if (pending_until_ >= 0) {
     note_.clear();
-    step_ = 0;
+    at = 0;
     for (int i = 0; i < visits(); ++i)
-      if (trace_.visits[static_cast<std::size_t>(i)].unit == pending_until_) step_ = i + 1;
-    if (step_ == 0)
+      if (trace_.visits[static_cast<std::size_t>(i)].unit == pending_until_) at = i + 1;
+    if (at == 0)
       note_ = "node " + std::to_string(pending_until_) + " is not visited from this eye (not a node, or inside a skipped subtree)";
   }
   pending_step_ = -1, pending_until_ = -1;
-  step_ = std::max(0, std::min(step_, visits()));
   steps_.set_stages({static_cast<std::size_t>(visits()) + 1});
-  steps_.seek(static_cast<std::size_t>(step_));
+  steps_.seek(static_cast<std::size_t>(std::max(0, std::min(at, visits()))));
   if (pending_play_) steps_.toggle_play(), pending_play_ = false;
   return true;
 }
 
-void ForestPanel::go_to(int step, SharedView& v) {
-  const int before = step_;
-  step_ = std::max(0, std::min(step, visits()));
-  if (step_ != before) note_.clear();
-  if (step_ >= 1) v.selected_node = static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit);
+void ForestPanel::moved_from(int before, SharedView& v) {
+  const int now = step();
+  note_.clear();
+  if (now >= 1) v.selected_node = static_cast<int>(trace_.visits[static_cast<std::size_t>(now - 1)].unit);
   else if (before >= 1 && v.selected_node == static_cast<int>(trace_.visits[static_cast<std::size_t>(before - 1)].unit))
     v.selected_node = -1;
-  steps_.seek(static_cast<std::size_t>(step_));
 }
 
 void ForestPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
@@ -390,12 +389,12 @@ void ForestPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   eye_to_local(s.scene().silhouette_mesh, eye_d, eye);
   // The first trace waits for the viewport to frame the model (its eye is the one to keep).
   if (v.framed) {
-    const int selected_by_step = traced_ && step_ >= 1 ? static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit) : -1;
+    const int selected_by_step = traced_ && step() >= 1 ? static_cast<int>(trace_.visits[static_cast<std::size_t>(step() - 1)].unit) : -1;
     if (update_trace(f, eye, eye_d)) {
       // The node the old step stood on is not the new walk's: unselect it (a node selected by
       // hand stays); a step the options asked for selects its node.
       if (selected_by_step >= 0 && v.selected_node == selected_by_step) v.selected_node = -1;
-      if (step_ >= 1) v.selected_node = static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit);
+      if (step() >= 1) v.selected_node = static_cast<int>(trace_.visits[static_cast<std::size_t>(step() - 1)].unit);
     }
   }
   if (!traced_) {
@@ -430,13 +429,14 @@ void ForestPanel::step_ui(ui::Context& ctx, SharedView& v) {
   // The shared row of controls (app/step_through.h); Space, PageUp and PageDown while the mouse
   // is over the panel or it was clicked last.
   const bool keys = ctx.shortcuts_available() && (ctx.is_current_window_hovered() || ctx.is_current_window_focused());
+  const int before = step();
   step_controls(ctx, steps_, v, keys, "no node visited", "every node the walk visits from this eye", "forest");
-  if (static_cast<int>(steps_.position()) != step_) go_to(static_cast<int>(steps_.position()), v);
+  if (step() != before) moved_from(before, v);
 
   // The counter.
   char buf[320];
-  const std::size_t k = static_cast<std::size_t>(step_);
-  if (step_ == 0) {
+  const std::size_t k = static_cast<std::size_t>(step());
+  if (step() == 0) {
     std::snprintf(buf, sizeof buf, "node 0 of %d: %s", K,
                   !note_.empty() ? note_.c_str() : "not started; > (or PageDown) visits the first root");
   } else {
@@ -448,12 +448,12 @@ void ForestPanel::step_ui(ui::Context& ctx, SharedView& v) {
       std::snprintf(what, sizeof what, "%s: %u edges below skipped", t.verdict == TraceVerdict::FrontCulled ? "front-culled" : "back-culled",
                     t.skipped_edges);
     std::snprintf(buf, sizeof buf, "node %zu of %d: unit %u, depth %u, %s; edges tested %zu, found %zu so far%s", k, K, t.unit,
-                  t.depth, what, tested_before_[k], found_before_[k], step_ == K ? " (the end)" : "");
+                  t.depth, what, tested_before_[k], found_before_[k], step() == K ? " (the end)" : "");
   }
   wrapped_text(ctx, buf, false, kCounterTip, "forest counter");
   // For scripted input: the counter in numbers, and the eye it is of.
   std::snprintf(buf, sizeof buf, "forest trace step %d of %d tested %zu found %zu playing %d restarted %d eye %.17g,%.17g,%.17g",
-                step_, K, tested_before_[k], found_before_[k], steps_.playing() ? 1 : 0, step_ == 0 && !note_.empty() ? 1 : 0,
+                step(), K, tested_before_[k], found_before_[k], steps_.playing() ? 1 : 0, step() == 0 && !note_.empty() ? 1 : 0,
                 eye_world_[0], eye_world_[1], eye_world_[2]);
   ctx.log_item(buf, ctx.current_window()->last_item);
 
@@ -526,35 +526,36 @@ void ForestPanel::rebuild_cache(Session& s, const glm::dvec3& origin) {
   // most of the model by the end) as an even sample of at most kBeforeSegments; the current
   // node draws all of its edges up to kCurrentSegments, a sample beyond.
   constexpr std::size_t kBeforeSegments = 8000, kCurrentSegments = 16000;
+  const int at = step();
   std::size_t before = 0;
-  for (int i = 0; i + 1 < step_; ++i) {
+  for (int i = 0; i + 1 < at; ++i) {
     const TraceVisit& t = trace_.visits[static_cast<std::size_t>(i)];
     before += t.verdict == TraceVerdict::Tested ? t.edges_tested : t.skipped_edges;
   }
   cache_.stride = std::max<std::size_t>(1, (before + kBeforeSegments - 1) / kBeforeSegments);
-  for (int i = 0; i + 1 < step_; ++i) add_visit(cache_, origin, m, f, trace_, trace_.visits[static_cast<std::size_t>(i)], false);
-  if (step_ >= 1) {
-    const TraceVisit& cur = trace_.visits[static_cast<std::size_t>(step_ - 1)];
+  for (int i = 0; i + 1 < at; ++i) add_visit(cache_, origin, m, f, trace_, trace_.visits[static_cast<std::size_t>(i)], false);
+  if (at >= 1) {
+    const TraceVisit& cur = trace_.visits[static_cast<std::size_t>(at - 1)];
     const std::size_t edges = cur.verdict == TraceVerdict::Tested ? cur.edges_tested : cur.skipped_edges;
     cache_.stride = std::max<std::size_t>(1, (edges + kCurrentSegments - 1) / kCurrentSegments);
     cache_.offered = 0;
     add_visit(cache_, origin, m, f, trace_, cur, true);
     add_cones(cache_, origin, m, f.node_at(cur.unit));
   }
-  cache_valid_ = true, cached_step_ = step_, cached_origin_ = origin;
+  cache_valid_ = true, cached_step_ = at, cached_origin_ = origin;
 }
 
 void ForestPanel::overlay(Session& s, SharedView& v, Overlay& o) {
   SilhouetteClippingScene& sc = s.scene();
   const FlatForest& f = sc.forest;
   // The step, while the panel shows it.
-  const bool stepping = shown_ && view_ == 0 && traced_ && traced_forest_ == &f && step_ >= 1;
+  const bool stepping = shown_ && view_ == 0 && traced_ && traced_forest_ == &f && step() >= 1;
   int current = -1;
   if (stepping) {
-    if (!cache_valid_ || cached_step_ != step_ || cached_origin_ != o.origin) rebuild_cache(s, o.origin);
+    if (!cache_valid_ || cached_step_ != step() || cached_origin_ != o.origin) rebuild_cache(s, o.origin);
     o.seg.insert(o.seg.end(), cache_.seg.begin(), cache_.seg.end());
     o.col.insert(o.col.end(), cache_.col.begin(), cache_.col.end());
-    current = static_cast<int>(trace_.visits[static_cast<std::size_t>(step_ - 1)].unit);
+    current = static_cast<int>(trace_.visits[static_cast<std::size_t>(step() - 1)].unit);
   }
   // The node selected, unless it is the step's.
   if (!show_node_ || v.selected_node == current || !v.forest_records.is_node(f, v.selected_node)) return;
