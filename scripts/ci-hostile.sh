@@ -4,8 +4,9 @@
 # compiled once:
 #   1. every CPU test (ctest -L cpu: the library, the command line, the hostile-input tests —
 #      every crash and hang found so far, each as a generated input) under the sanitizers;
-#   2. each libFuzzer target for SECONDS from the seed corpus in tests/fuzz_corpus/, two
-#      targets at a time (one a core; each target is one process).
+#   2. each libFuzzer target from the seed corpus in tests/fuzz_corpus/, two targets at a time
+#      (one a core; each target is one process): FUZZ_RUNS inputs (default 100000) from seed
+#      FUZZ_SEED (default 20001), at most SECONDS each.
 #
 #   scripts/ci-hostile.sh [SECONDS_PER_TARGET]        (default 60; 0 skips the fuzz pass)
 #
@@ -58,7 +59,9 @@ echo "ci-hostile: CPU tests under ASan+UBSan $((t2 - t1)) s" >&2
 
 if [ "$SECONDS_PER_TARGET" != "0" ]; then
   # Two lanes of about equal length; each lane's fuzz.sh reports its targets and fails on a finding.
-  export FUZZ_PREBUILT=1 FUZZ_BUILD="$BUILD"
+  # A gate must be reproducible: a fixed seed and input count (40–55 s a target here, the time
+  # a cap), so a failing run is rerun with the same command; open-ended fuzzing is fuzz.sh's.
+  export FUZZ_PREBUILT=1 FUZZ_BUILD="$BUILD" FUZZ_SEED="${FUZZ_SEED:-20001}" FUZZ_RUNS="${FUZZ_RUNS:-100000}"
   "$ROOT/scripts/fuzz.sh" "$SECONDS_PER_TARGET" obj off gltf load_mesh & lane=$!
   "$ROOT/scripts/fuzz.sh" "$SECONDS_PER_TARGET" ply stl glb || status=1
   wait "$lane" || status=1

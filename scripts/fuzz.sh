@@ -4,7 +4,10 @@
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      (default 60 s; all seven targets)
 #
-# Environment: FUZZ_BUILD (default build-fuzz), FUZZ_JOBS (build jobs, default 2), FUZZ_PREBUILT
+# Environment: FUZZ_SEED and FUZZ_RUNS (set both for a reproducible pass: libFuzzer's seed and
+# the number of inputs per target, SECONDS_PER_TARGET then only a cap; the same commit, seed and
+# count explore the same inputs on any machine; unset: a fresh random seed, the time decides),
+# FUZZ_BUILD (default build-fuzz), FUZZ_JOBS (build jobs, default 2), FUZZ_PREBUILT
 # (set: FUZZ_BUILD already holds the targets, built by the caller, e.g. scripts/ci-hostile.sh),
 # CLANGXX / CLANG (default /usr/bin/clang++, /usr/bin/clang). Needs Debian's libclang-rt-14-dev
 # (libFuzzer's runtime). Each run starts from a copy of the seed corpus in
@@ -55,7 +58,10 @@ for t in "${TARGETS[@]}"; do
   # -rss_limit_mb / -malloc_limit_mb: the readers' caps keep every allocation far below these;
   # -timeout: one input taking 10 s is a hang. The work folder of the inputs is private.
   mkdir -p "$BUILD/tmp"
-  if ! (cd "$findings" && TMPDIR="$BUILD/tmp" "$BUILD/bin/fuzz_$t" "$corpus" \
+  repeat=()
+  [ -n "${FUZZ_SEED:-}" ] && repeat+=(-seed="$FUZZ_SEED")
+  [ -n "${FUZZ_RUNS:-}" ] && repeat+=(-runs="$FUZZ_RUNS")
+  if ! (cd "$findings" && TMPDIR="$BUILD/tmp" "$BUILD/bin/fuzz_$t" "$corpus" "${repeat[@]}" \
           -max_total_time="$SECONDS_PER_TARGET" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
           -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$findings/" \
           >"$BUILD/fuzz_$t.log" 2>&1); then

@@ -404,6 +404,53 @@ TEST(HostileSecondaryFiles, AGiantEmbeddedImageIsNotDecodedByInfo) {
   expect_refusal("bake " + p + " --faces 4 -o " + dir + "/out", "pixels", 20);
 }
 
+TEST(HostileGltf, ABinChunkRunningPastTheFileIsRefused) {
+  const std::string dir = temp_dir("hostile_glb_bin_chunk");
+  GltfParts g;
+  g.buffer_uri = "";
+  const std::string good = glb(tetra_gltf(g), tetra_buffer());
+  const std::size_t bin_at = 20 + (good[12] & 0xff) + 256 * (good[13] & 0xff);
+  EXPECT_EQ(run_bounded("info " + write_file(dir, "good.glb", good)).exit_code, 0);
+  // The payload's length grown by 4 and by 8: the chunk's header plus payload then end past
+  // the declared length (a check without the 8-byte header lets the second one through).
+  for (const std::uint32_t extra : {4u, 8u}) {
+    std::string bad = good;
+    std::uint32_t payload;
+    std::memcpy(&payload, bad.data() + bin_at, 4);
+    payload += extra;
+    std::memcpy(&bad[bin_at], &payload, 4);
+    expect_refusal("info " + write_file(dir, "bin" + std::to_string(extra) + ".glb", bad), "binary chunk");
+  }
+  // A second chunk cut inside its own header.
+  std::string cut = good.substr(0, bin_at + 4);
+  const std::uint32_t length = static_cast<std::uint32_t>(cut.size());
+  std::memcpy(&cut[8], &length, 4);
+  expect_refusal("info " + write_file(dir, "cut.glb", cut), "second chunk");
+}
+
+TEST(HostileGltf, AnImageViewPastItsBufferIsRefused) {
+  const std::string dir = temp_dir("hostile_glb_image_view");
+  // The image's buffer view starts inside the buffer and ends past it, or starts past it: the
+  // image is never read out of its buffer.
+  const std::string png = png_header_only(4, 4);
+  const std::string bin = tetra_buffer() + png;
+  for (const std::size_t view_bytes : {png.size() + 4096, std::size_t(1) << 31, png.size()}) {
+    GltfParts g;
+    g.buffer_uri = "";
+    g.buffer_length = std::to_string(bin.size());
+    g.images = "[{\"bufferView\":3,\"mimeType\":\"image/png\"}]";
+    g.image_view_bytes = view_bytes;
+    const std::string name = "view" + std::to_string(view_bytes) + ".glb";
+    const std::string p = write_file(dir, name, glb(tetra_gltf(g), bin));
+    if (view_bytes == png.size()) {
+      // The same file with a view that fits is read.
+      EXPECT_EQ(run_bounded("info " + p).exit_code, 0) << p;
+    } else {
+      expect_refusal("info " + p, "reaches past the end of its buffer");
+    }
+  }
+}
+
 // --- PLY: header checks are linear ---------------------------------------------------------
 
 TEST(HostilePly, TwoHundredThousandElementsAreCheckedQuickly) {

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 
 #include <map>
 
@@ -160,6 +161,9 @@ struct LoadContext {
     int width = 0, height = 0, channels = 0;  // from the header; 0 when stb cannot read it
   };
   std::map<int, EncodedImage> images;
+  // The model being loaded: its buffers and buffer views are parsed before its images, so the
+  // image callback can check the span tinygltf hands it (tinygltf 2.7 does not).
+  const tinygltf::Model* model = nullptr;
 };
 
 bool file_exists_cb(const std::string& abs_filename, void*) { return path_exists(abs_filename); }
@@ -197,6 +201,23 @@ bool write_whole_file_cb(std::string* err, const std::string&, const std::vector
 bool load_image_cb(tinygltf::Image* image, const int image_idx, std::string*, std::string*, int, int,
                    const unsigned char* bytes, int size, void* user) {
   auto* ctx = static_cast<LoadContext*>(user);
+  if (image->bufferView >= 0 && ctx->model) {
+    // An embedded image: tinygltf passes &buffer[byteOffset] and byteLength unchecked, so a view
+    // past its buffer's end would be read out of bounds here.
+    const auto& views = ctx->model->bufferViews;
+    const auto v = static_cast<std::size_t>(image->bufferView);
+    const tinygltf::BufferView* view = v < views.size() ? &views[v] : nullptr;
+    const auto b = view ? static_cast<std::size_t>(view->buffer) : 0;
+    const std::size_t have = view && b < ctx->model->buffers.size() ? ctx->model->buffers[b].data.size() : 0;
+    if (!view || view->byteOffset > have || view->byteLength > have - view->byteOffset ||
+        view->byteLength > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+      if (ctx->refusal.empty())
+        ctx->refusal = ctx->path + ": image " + std::to_string(image_idx) + "'s buffer view " +
+                       std::to_string(image->bufferView) + " reaches past the end of its buffer (" +
+                       std::to_string(have) + " bytes)";
+      return false;
+    }
+  }
   if (!bytes || size <= 0) return true;
   LoadContext::EncodedImage& e = ctx->images[image_idx];
   e.bytes.assign(bytes, bytes + size);
@@ -471,6 +492,19 @@ RawMesh read_gltf_bytes(const std::string& path, const std::string& bytes, bool 
         json = bytes.data() + 20;
         json_size = chunk;
       }
+      // tinygltf 2.7 checks the BIN chunk's payload against the GLB's length without the
+      // chunk's own 8-byte header, so a payload that runs up to 8 bytes past the end is read
+      // out of bounds. The whole chunk must lie inside both the declared length and the file.
+      const std::uint64_t length = std::min<std::uint64_t>(load_u32(u + 8, false), bytes.size());
+      const std::uint64_t bin_at = 20 + std::uint64_t(chunk);
+      if (bin_at < length) {
+        if (length - bin_at < 8)
+          throw InputError(path + ": the GLB's second chunk header runs past the end of the file");
+        const std::uint64_t payload = load_u32(u + bin_at, false);
+        if (payload > length - bin_at - 8)
+          throw InputError(path + ": the GLB's binary chunk declares " + std::to_string(payload) +
+                           " bytes but " + std::to_string(length - bin_at - 8) + " follow it");
+      }
     }
   }
   if (json_nesting(json, json_size, kMaxJsonNesting) > kMaxJsonNesting)
@@ -488,6 +522,7 @@ RawMesh read_gltf_bytes(const std::string& path, const std::string& bytes, bool 
   loader.SetFsCallbacks(fs);
   loader.SetImageLoader(load_image_cb, &ctx);
   tinygltf::Model model;
+  ctx.model = &model;
   std::string err, warn;
   const bool ok =
       binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
