@@ -12,8 +12,14 @@
 //      glTF's normal textures have "+X right, +Y up" in the image as viewed, and its uv has v
 //      growing downward (the convention Blender's exporter and the Khronos test models follow).
 // Texel (x, y, z) = (n·T, n·B, n·N). A viewer that uses TANGENT reconstructs n exactly
-// whatever w is; choosing w this way also agrees with a viewer that derives "+Y up" tangents
-// from the uv itself.
+// whatever w is. This frame is MikkTSpace's for one triangle (T = dP/du orthogonalised, w the
+// side dP/dv' falls on, v' = 1 − v), which is what a tool that computes MikkTSpace tangents
+// finds on these unshared corners. A viewer that ignores TANGENT and derives a frame from the uv
+// itself (three.js: T' ∝ ∇u, B' ∝ ∇v along the face, not orthogonalised, y negated for glTF)
+// agrees with this one in handedness only: it reconstructs n exactly where the tile is similar
+// to the face (a rotation and uniform scale of it, mirrored or not), and elsewhere turns it by
+// up to tens of degrees on the skewed tiles of an ordinary hull (tests/test_tangent_frames.cpp;
+// in three.js itself, scripts/export-table.sh): keep TANGENT.
 #pragma once
 #include <cstdint>
 #include <vector>
