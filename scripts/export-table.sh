@@ -11,17 +11,19 @@
 #                   2048 px reference by more than 16/255 in some channel, the mean difference
 #   tangent table   model, median and 95th percentile angle (degrees) between the normal
 #                   three.js shades with and the original's, with TANGENT, without it, flat
-# Needs chromium (Debian package; CHROMIUM=PATH for another), npm (three, gltf-validator and
+# WebGL is SwiftShader through ANGLE (--use-angle=swiftshader; Chromium 156 no longer accepts
+# --use-gl=swiftshader). Needs chromium (Debian package; CHROMIUM=PATH for another), npm (three, gltf-validator and
 # playwright-core, which drives the browser, are fetched into a temporary folder), node, python3
 # and ImageMagick. About 30 s on two cores.
 # Usage: SILCLIP_DATA_DIR=../shared/models scripts/export-table.sh BUILD OUTPREFIX
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: scripts/export-table.sh BUILD OUTPREFIX" >&2; exit 2; }
-bin="$(cd "$1" && pwd)/bin/silclip"
-[ -x "$bin" ] || { echo "export-table: no $bin" >&2; exit 2; }
+bin="$(cd "$1" 2>/dev/null && pwd)/bin/silclip" && [ -x "$bin" ] ||
+  { echo "export-table: no $1/bin/silclip (BUILD is a build folder)" >&2; exit 2; }
 mkdir -p "$(dirname "$2")"
 prefix="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"
-data="$(cd "${SILCLIP_DATA_DIR:-../shared/models}" && pwd)"
+data="$(cd "${SILCLIP_DATA_DIR:-../shared/models}" 2>/dev/null && pwd)" ||
+  { echo "export-table: no folder ${SILCLIP_DATA_DIR:-../shared/models} (set SILCLIP_DATA_DIR to the models' folder)" >&2; exit 2; }
 here="$(cd "$(dirname "$0")" && pwd)"
 work="$(mktemp -d)"
 server=
@@ -32,6 +34,9 @@ npm install --silent --prefix "$work/npm" three@0.160.0 gltf-validator@2.0.0-dev
 ln -s "$work/npm/node_modules/three" three
 cp "$here/threejs/measure.html" .
 bunny="$data/stanford-bunny.obj" spot="$data/spot/spot_triangulated.obj"
+for f in "$bunny" "$spot" "$data/spot/spot_texture.png"; do
+  [ -f "$f" ] || { echo "export-table: no $f (set SILCLIP_DATA_DIR to the models' folder)" >&2; exit 2; }
+done
 "$bin" export "$bunny" --close-holes --faces 500 -o bunny.glb 2>/dev/null
 "$bin" export "$spot" --texture "$data/spot/spot_texture.png" --faces 1000 -o spot.glb 2>/dev/null
 # The originals as the export read them (the bunny with its holes closed): every face kept.
@@ -77,6 +82,7 @@ for page in pages:
     r = got['result']
     if 'error' in r: sys.exit(f"export-table: three.js: {r['error']}")
     model = r['file'].replace('.glb', '')
+    if r['meshes'] != 1: print(f"export-table: {r['file']} has {r['meshes']} meshes; the first is measured", file=sys.stderr)
     for row in r['mips']:
         mips.append(f"| {model} | {row['size']} | {'on' if row['mips'] else 'off'} | {'on' if row['msaa'] else 'off'} "
                     f"| {row['fraction']:.4f} | {row['mean']:.2f} | {row['pixels']} |")
