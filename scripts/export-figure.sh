@@ -23,7 +23,7 @@ server=$!
 sleep 1
 shoot() {  # FILE EYE OUT: retried, since a headless screenshot sometimes comes before the first frame
   for _ in 1 2 3 4 5 6; do
-    timeout 60 chromium --headless=new --no-sandbox --use-gl=swiftshader --enable-unsafe-swiftshader \
+    timeout 60 chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
       --window-size=1200,600 --virtual-time-budget=30000 --screenshot="$3" \
       "http://127.0.0.1:8765/view.html?f=$1&eye=$2" >/dev/null 2>&1 || true
     [ "$(stat -c %s "$3" 2>/dev/null || echo 0)" -gt 20000 ] && return 0
