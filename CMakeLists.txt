@@ -45,6 +45,10 @@ target_link_libraries(silclip_core
   PUBLIC OpenMeshCore glm::glm
   PRIVATE OpenMeshTools tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
           embree CGAL::CGAL Threads::Threads PkgConfig::STB ${CMAKE_DL_LIBS})
+# libpng encodes every PNG the project writes (lib/io/png_encode.h).
+target_link_libraries(silclip_core PRIVATE PNG::PNG)
+# The version a glTF export records in its asset (lib/io/baked_hull_gltf.cpp).
+set_source_files_properties(lib/io/baked_hull_gltf.cpp PROPERTIES COMPILE_DEFINITIONS SILCLIP_VERSION="${PROJECT_VERSION}")
 set_target_properties(silclip_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # OpenImageIO is loaded on demand (lib/io/image_io.cpp): linked directly, its ~260 shared

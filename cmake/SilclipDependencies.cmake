@@ -35,6 +35,8 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 silclip_require_package(CGAL libcgal-dev)
 silclip_require_pkgconfig(EPOXY epoxy libepoxy-dev)
 silclip_require_pkgconfig(STB stb libstb-dev)
+# libpng: the project's PNG files at zlib's best compression (lib/io/png_encode.h).
+silclip_require_package(PNG libpng-dev)
 if(SILCLIP_TESTS)
   silclip_require_package(GTest libgtest-dev)
 endif()

@@ -1,72 +1,48 @@
-// silclip — binary glTF of the baked coarse hull, through tinygltf (see baked_hull_gltf.h).
+// silclip — glTF 2.0 of the baked coarse hull, written directly as JSON (nlohmann) and, for
+// .glb, its binary container (see baked_hull_gltf.h).
 #include "io/baked_hull_gltf.h"
 
-#include <stb_image_write.h>
-#include <tiny_gltf.h>
-
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
-#include <sstream>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "bake/tangent_space_map.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
+#include "geom/parallel_for.h"
+#include "io/png_encode.h"
+
+#ifndef SILCLIP_VERSION
+#define SILCLIP_VERSION "unknown"
+#endif
 
 namespace silclip {
 
 namespace {
 
-// PNG in memory: stb_image_write (libstb-dev) already serves the UI's font; OpenImageIO, which
-// writes the project's image files, only writes to files.
-std::string encode_png(int w, int h, const std::vector<std::uint8_t>& rgba) {
-  std::string png;
-  auto sink = [](void* ctx, void* data, int size) {
-    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
-  };
-  if (!stbi_write_png_to_func(sink, &png, w, h, 4, rgba.data(), 4 * w) || png.empty())
-    throw InputError("export: could not encode a " + std::to_string(w) + "x" + std::to_string(h) + " PNG");
-  return png;
-}
+using Json = nlohmann::ordered_json;
 
-struct BinaryChunk {
-  tinygltf::Model& model;
-  std::vector<unsigned char> bytes;
+constexpr int kArrayBuffer = 34962;
+constexpr int kFloat = 5126;
+constexpr int kLinear = 9729, kLinearMipmapLinear = 9987, kClampToEdge = 33071;
+constexpr double kReferenceScreenHeightPx = 1080;
 
-  // A buffer view of `data` (4-byte aligned, as float accessors need); returns its index.
-  int view(const void* data, std::size_t size, int target) {
-    while (bytes.size() % 4) bytes.push_back(0);
-    tinygltf::BufferView v;
-    v.buffer = 0;
-    v.byteOffset = bytes.size();
-    v.byteLength = size;
-    v.target = target;
-    const auto* p = static_cast<const unsigned char*>(data);
-    bytes.insert(bytes.end(), p, p + size);
-    model.bufferViews.push_back(v);
-    return static_cast<int>(model.bufferViews.size() - 1);
-  }
+// The binary buffer: every view 4-byte aligned, as float accessors need.
+struct Buffer {
+  std::string bytes;
+  Json views = Json::array();
 
-  int float_accessor(const std::vector<float>& data, int components, int type) {
-    tinygltf::Accessor a;
-    a.bufferView = view(data.data(), data.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.count = data.size() / static_cast<std::size_t>(components);
-    a.type = type;
-    model.accessors.push_back(a);
-    return static_cast<int>(model.accessors.size() - 1);
-  }
-
-  int png_texture(const std::string& png, const std::string& name, int sampler) {
-    tinygltf::Image img;
-    img.name = name;
-    img.mimeType = "image/png";
-    img.bufferView = view(png.data(), png.size(), 0);
-    model.images.push_back(img);
-    tinygltf::Texture t;
-    t.source = static_cast<int>(model.images.size() - 1);
-    t.sampler = sampler;
-    model.textures.push_back(t);
-    return static_cast<int>(model.textures.size() - 1);
+  int view(const void* data, std::size_t size, bool vertex_data) {
+    while (bytes.size() % 4) bytes.push_back('\0');
+    Json v = {{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
+    if (vertex_data) v["target"] = kArrayBuffer;
+    bytes.append(static_cast<const char*>(data), size);
+    views.push_back(v);
+    return static_cast<int>(views.size() - 1);
   }
 };
 
@@ -79,97 +55,326 @@ std::string ascii_name(const std::string& name) {
   return out;
 }
 
-}  // namespace
+// A relative URI for a file name: RFC 3986's unreserved characters as they are, every other
+// byte percent-encoded (tinygltf and the validator decode it).
+std::string uri_of_file_name(const std::string& file) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : file) {
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~')
+      out.push_back(static_cast<char>(c));
+    else
+      out += std::string("%") + hex[c >> 4] + hex[c & 15];
+  }
+  return out;
+}
 
-std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const std::string& given_name) {
-  const std::string name = ascii_name(given_name);
-  const AtlasLayout& L = bake.layout;
-  const std::size_t nf = coarse.face_count();
+void check_level(const BakedHullLevel& level) {
+  if (!level.hull || !level.bake) throw InputError("export: a level without its hull or bake");
+  const AtlasLayout& L = level.bake->layout;
+  const std::size_t nf = level.hull->face_count();
   if (L.face_count() != nf || nf == 0)
     throw InputError("export: the bake is for " + std::to_string(L.face_count()) + " faces, the hull has " +
                      std::to_string(nf));
   const std::size_t texels = static_cast<std::size_t>(L.width) * static_cast<std::size_t>(L.height);
-  if (bake.normals.size() != 3 * texels || (!bake.color_map.empty() && bake.color_map.size() != 4 * texels))
+  if (level.bake->normals.size() != 3 * texels ||
+      (!level.bake->color_map.empty() && level.bake->color_map.size() != 4 * texels))
     throw InputError("export: the bake's maps are not the size of its atlas");
-  const FaceTangentFrames frames = face_tangent_frames(coarse, L);
-  const std::vector<std::uint8_t> normal_map = tangent_space_normal_map(L, bake.normals, frames);
-
-  double lo[3], hi[3], centre[3];
-  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = coarse.positions[k];
-  for (std::size_t v = 0; v < coarse.vertex_count(); ++v)
-    for (int k = 0; k < 3; ++k)
-      lo[k] = std::min(lo[k], coarse.positions[3 * v + k]), hi[k] = std::max(hi[k], coarse.positions[3 * v + k]);
-  for (int k = 0; k < 3; ++k) centre[k] = 0.5 * (lo[k] + hi[k]);
-
-  std::vector<float> pos(9 * nf), nrm(9 * nf), tan(12 * nf), uv(6 * nf);
-  std::vector<double> pmin(3, 1e300), pmax(3, -1e300);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (int c = 0; c < 3; ++c) {
-      const std::size_t corner = 3 * f + c, v = coarse.triangles[corner];
-      for (int k = 0; k < 3; ++k) {
-        const float p = static_cast<float>(coarse.positions[3 * v + k] - centre[k]);
-        pos[3 * corner + k] = p;
-        pmin[k] = std::min<double>(pmin[k], p), pmax[k] = std::max<double>(pmax[k], p);
-        nrm[3 * corner + k] = frames.normal[3 * f + k];
-      }
-      for (int k = 0; k < 4; ++k) tan[4 * corner + k] = frames.tangent[4 * f + k];
-      for (int k = 0; k < 2; ++k) uv[2 * corner + k] = L.corners_uv[6 * f + 2 * c + k];
-    }
-
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "silclip (silhouette clipping, Sander et al. 2000): coarse hull with baked maps";
-  BinaryChunk bin{model, {}};
-  tinygltf::Primitive prim;
-  prim.mode = TINYGLTF_MODE_TRIANGLES;
-  prim.attributes["POSITION"] = bin.float_accessor(pos, 3, TINYGLTF_TYPE_VEC3);
-  model.accessors[prim.attributes["POSITION"]].minValues = pmin;
-  model.accessors[prim.attributes["POSITION"]].maxValues = pmax;
-  prim.attributes["NORMAL"] = bin.float_accessor(nrm, 3, TINYGLTF_TYPE_VEC3);
-  prim.attributes["TANGENT"] = bin.float_accessor(tan, 4, TINYGLTF_TYPE_VEC4);
-  prim.attributes["TEXCOORD_0"] = bin.float_accessor(uv, 2, TINYGLTF_TYPE_VEC2);
-
-  tinygltf::Sampler sampler;
-  sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
-  sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
-  sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
-  model.samplers.push_back(sampler);
-
-  tinygltf::Material mat;
-  mat.name = name + " (baked)";
-  mat.pbrMetallicRoughness.metallicFactor = 0.0;
-  mat.pbrMetallicRoughness.roughnessFactor = 0.7;
-  mat.normalTexture.index = bin.png_texture(encode_png(L.width, L.height, normal_map), "normal (tangent space)", 0);
-  if (!bake.color_map.empty())
-    mat.pbrMetallicRoughness.baseColorTexture.index = bin.png_texture(encode_png(L.width, L.height, bake.color_map), "color", 0);
-  model.materials.push_back(mat);
-  prim.material = 0;
-
-  tinygltf::Mesh mesh;
-  mesh.name = name;
-  mesh.primitives.push_back(prim);
-  model.meshes.push_back(mesh);
-  tinygltf::Node node;
-  node.name = name;
-  node.mesh = 0;
-  node.translation = {centre[0], centre[1], centre[2]};
-  model.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes = {0};
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-  tinygltf::Buffer buffer;
-  buffer.data = std::move(bin.bytes);
-  model.buffers.push_back(std::move(buffer));
-
-  std::ostringstream out;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw InputError("export: tinygltf could not write the GLB");
-  return out.str();
 }
 
-void write_baked_hull_glb(const std::string& path, const RawMesh& coarse, const BakeResult& bake, const std::string& name) {
-  write_text_atomically(path, baked_hull_glb(coarse, bake, name));
+// The colour map with alpha 255 on every texel when every texel the bake wrote (a non-zero
+// normal) is opaque: the texels no tile owns carry no colour, only the bake's initial alpha 0,
+// so the PNG can be RGB (io/png_encode.h). Empty when a written texel is translucent.
+std::vector<std::uint8_t> opaque_color_map(const BakeResult& bake) {
+  const std::size_t n = bake.color_map.size() / 4;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool written = bake.normals[3 * i] != 0 || bake.normals[3 * i + 1] != 0 || bake.normals[3 * i + 2] != 0;
+    if (written && bake.color_map[4 * i + 3] != 255) return {};
+  }
+  std::vector<std::uint8_t> out = bake.color_map;
+  for (std::size_t i = 0; i < n; ++i) out[4 * i + 3] = 255;
+  return out;
+}
+
+struct Box {
+  double lo[3], hi[3];
+  double centre(int k) const { return 0.5 * (lo[k] + hi[k]); }
+  double half_diagonal() const {
+    double s = 0;
+    for (int k = 0; k < 3; ++k) s += (hi[k] - lo[k]) * (hi[k] - lo[k]);
+    return 0.5 * std::sqrt(s);
+  }
+};
+
+Box bounding_box(const RawMesh& m) {
+  Box b;
+  for (int k = 0; k < 3; ++k) b.lo[k] = b.hi[k] = m.positions[k];
+  for (std::size_t v = 0; v < m.vertex_count(); ++v)
+    for (int k = 0; k < 3; ++k)
+      b.lo[k] = std::min(b.lo[k], m.positions[3 * v + k]), b.hi[k] = std::max(b.hi[k], m.positions[3 * v + k]);
+  return b;
+}
+
+struct Writer {
+  Json gltf;
+  Buffer bin;
+  bool binary = true;
+  std::string stem;               // the .gltf's file stem, for the image files' names
+  std::string folder;             // where they go
+  std::vector<GltfFile> images;   // the image files of a .gltf
+
+  // A map waiting to be encoded: all of them are encoded at once, in parallel (encoding at
+  // zlib's level 9 costs more than the rest of the file).
+  struct PendingPng {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> own;        // the tangent-space normal map (made here)
+    const std::uint8_t* rgba = nullptr;   // own.data() or the bake's colour map
+    std::string file_suffix;
+    std::size_t image = 0;                // its index in "images"
+    std::string png;
+  };
+  std::vector<PendingPng> pending;
+
+  int accessor(const std::vector<float>& data, int components, const char* type) {
+    Json a = {{"bufferView", bin.view(data.data(), data.size() * sizeof(float), true)},
+              {"componentType", kFloat},
+              {"count", data.size() / static_cast<std::size_t>(components)},
+              {"type", type}};
+    gltf["accessors"].push_back(a);
+    return static_cast<int>(gltf["accessors"].size() - 1);
+  }
+
+  // The image (encoded later: encode_images) and its texture; returns the texture's index.
+  int png_texture(PendingPng p, const std::string& name) {
+    gltf["images"].push_back({{"name", name}});
+    p.image = gltf["images"].size() - 1;
+    if (!p.own.empty()) p.rgba = p.own.data();
+    pending.push_back(std::move(p));
+    gltf["textures"].push_back({{"sampler", 0}, {"source", gltf["images"].size() - 1}});
+    return static_cast<int>(gltf["textures"].size() - 1);
+  }
+
+  // Every pending map as PNG, one map per worker; then into the buffer (.glb) or a file beside
+  // the .gltf, in the order the maps were made.
+  void encode_images() {
+    ParallelOptions po;
+    po.chunk = 1;
+    parallel_for(pending.size(), po, [&](std::size_t i) {
+      PendingPng& p = pending[i];
+      p.png = encode_png_rgba8(p.width, p.height, p.rgba);
+    });
+    for (PendingPng& p : pending) {
+      Json& img = gltf["images"][p.image];
+      if (binary) {
+        img["mimeType"] = "image/png";
+        img["bufferView"] = bin.view(p.png.data(), p.png.size(), false);
+      } else {
+        const std::string file = stem + p.file_suffix + ".png";
+        img["uri"] = uri_of_file_name(file);
+        images.push_back({(std::filesystem::path(folder) / file).string(), std::move(p.png)});
+      }
+    }
+    pending.clear();
+  }
+
+  // Mesh, material, maps and node of one level; returns the node's index.
+  int level(const BakedHullLevel& level, const std::string& name, const std::string& file_suffix) {
+    const RawMesh& coarse = *level.hull;
+    const BakeResult& bake = *level.bake;
+    const AtlasLayout& L = bake.layout;
+    const std::size_t nf = coarse.face_count();
+    const FaceTangentFrames frames = face_tangent_frames(coarse, L);
+    std::vector<std::uint8_t> normal_map = tangent_space_normal_map(L, bake.normals, frames);
+    // [atlas dilation] dilate_atlas(L, normal_map.data());  — the mip-safe fill, bake/atlas_dilation.h
+
+    const Box box = bounding_box(coarse);
+    std::vector<float> pos(9 * nf), nrm(9 * nf), tan(12 * nf), uv(6 * nf);
+    std::vector<double> pmin(3, 1e300), pmax(3, -1e300);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t corner = 3 * f + c, v = coarse.triangles[corner];
+        for (int k = 0; k < 3; ++k) {
+          const float p = static_cast<float>(coarse.positions[3 * v + k] - box.centre(k));
+          pos[3 * corner + k] = p;
+          pmin[k] = std::min<double>(pmin[k], p), pmax[k] = std::max<double>(pmax[k], p);
+          nrm[3 * corner + k] = frames.normal[3 * f + k];
+        }
+        for (int k = 0; k < 4; ++k) tan[4 * corner + k] = frames.tangent[4 * f + k];
+        for (int k = 0; k < 2; ++k) uv[2 * corner + k] = L.corners_uv[6 * f + 2 * c + k];
+      }
+    Json attributes;
+    attributes["POSITION"] = accessor(pos, 3, "VEC3");
+    gltf["accessors"].back()["min"] = pmin;
+    gltf["accessors"].back()["max"] = pmax;
+    attributes["NORMAL"] = accessor(nrm, 3, "VEC3");
+    attributes["TANGENT"] = accessor(tan, 4, "VEC4");
+    attributes["TEXCOORD_0"] = accessor(uv, 2, "VEC2");
+
+    Json pbr = {{"metallicFactor", 0.0}, {"roughnessFactor", 0.7}};
+    Json mat = {{"name", name + " (baked)"}};
+    PendingPng normal;
+    normal.width = L.width, normal.height = L.height, normal.own = std::move(normal_map);
+    normal.file_suffix = file_suffix + "_normal";
+    const int normal_tex = png_texture(std::move(normal), name + " normal (tangent space)");
+    if (!bake.color_map.empty()) {
+      PendingPng color;
+      color.width = L.width, color.height = L.height, color.rgba = bake.color_map.data();
+      color.own = opaque_color_map(bake);
+      color.file_suffix = file_suffix + "_color";
+      pbr["baseColorTexture"] = {{"index", png_texture(std::move(color), name + " color")}};
+    }
+    mat["pbrMetallicRoughness"] = pbr;
+    mat["normalTexture"] = {{"index", normal_tex}};
+    gltf["materials"].push_back(mat);
+
+    Json prim = {{"attributes", attributes}, {"material", gltf["materials"].size() - 1}, {"mode", 4}};
+    gltf["meshes"].push_back({{"name", name}, {"primitives", Json::array({prim})}});
+    Json node = {{"name", name},
+                 {"mesh", gltf["meshes"].size() - 1},
+                 {"translation", {box.centre(0), box.centre(1), box.centre(2)}}};
+    gltf["nodes"].push_back(node);
+    return static_cast<int>(gltf["nodes"].size() - 1);
+  }
+};
+
+std::string padded(std::string s, char pad) {
+  while (s.size() % 4) s.push_back(pad);
+  return s;
+}
+
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
+}
+
+// GLB: the 12-byte header, the JSON chunk (padded with spaces), the BIN chunk (with zeros).
+std::string glb_container(const std::string& json, const std::string& bin) {
+  const std::string j = padded(json, ' '), b = padded(bin, '\0');
+  std::string out;
+  out.reserve(12 + 8 + j.size() + 8 + b.size());
+  out += "glTF";
+  put_u32(out, 2);
+  put_u32(out, static_cast<std::uint32_t>(12 + 8 + j.size() + (b.empty() ? 0 : 8 + b.size())));
+  put_u32(out, static_cast<std::uint32_t>(j.size()));
+  put_u32(out, 0x4E4F534A);  // "JSON"
+  out += j;
+  if (!b.empty()) {
+    put_u32(out, static_cast<std::uint32_t>(b.size()));
+    put_u32(out, 0x004E4942);  // "BIN\0"
+    out += b;
+  }
+  return out;
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+double lod_screen_coverage(double bounding_radius, double deviation) {
+  if (!(deviation > 0)) return 1.0;
+  return std::min(1.0, bounding_radius / (deviation * kReferenceScreenHeightPx));
+}
+
+std::vector<GltfFile> baked_hull_gltf_files(const BakedHullExport& e, const std::string& path) {
+  if (e.levels.empty()) throw InputError("export: no level to write");
+  for (const BakedHullLevel& l : e.levels) check_level(l);
+  const std::string ext = lower_extension(path);
+  if (ext != ".glb" && ext != ".gltf") throw InputError("export writes .glb or .gltf, not " + path);
+  const std::string name = ascii_name(e.name);
+  const bool several = e.levels.size() > 1;
+
+  Writer w;
+  w.binary = ext == ".glb";
+  w.stem = std::filesystem::path(path).stem().string();
+  w.folder = std::filesystem::path(path).parent_path().string();
+  Json& g = w.gltf;
+  g["asset"] = {{"version", "2.0"},
+                {"generator", "silclip " SILCLIP_VERSION
+                              " (silhouette clipping, Sander et al. 2000): coarse hull with baked maps"}};
+  Json extras;
+  if (!e.source.empty()) extras["source"] = ascii_name(e.source);
+  Json levels = Json::array();
+  const double radius = bounding_box(*e.levels.front().hull).half_diagonal();
+  Json coverage = Json::array();
+  for (const BakedHullLevel& l : e.levels) {
+    Json lj = {{"faces_requested", l.faces_requested ? l.faces_requested : l.hull->face_count()},
+               {"faces", l.hull->face_count()}};
+    if (l.deviation >= 0) lj["deviation"] = l.deviation;
+    levels.push_back(lj);
+    coverage.push_back(lod_screen_coverage(radius, l.deviation));
+  }
+  extras["levels"] = levels;
+  if (e.texels_per_face > 0) extras["texels_per_face"] = e.texels_per_face;
+  if (e.gutter >= 0) extras["gutter"] = e.gutter;
+  if (!e.sampler.empty()) extras["sampler"] = e.sampler;
+  extras["silclip_version"] = SILCLIP_VERSION;
+  g["asset"]["extras"] = extras;
+  if (several && e.lod == GltfLodLayout::MsftLod) g["extensionsUsed"] = {"MSFT_lod"};
+  g["scene"] = 0;
+  g["scenes"] = Json::array();
+  g["nodes"] = Json::array();
+  g["meshes"] = Json::array();
+  g["materials"] = Json::array();
+  g["textures"] = Json::array();
+  g["images"] = Json::array();
+  g["samplers"] = {{{"magFilter", kLinear}, {"minFilter", kLinearMipmapLinear}, {"wrapS", kClampToEdge},
+                    {"wrapT", kClampToEdge}}};
+  g["accessors"] = Json::array();
+
+  std::vector<int> nodes;
+  for (const BakedHullLevel& l : e.levels) {
+    const std::size_t nf = l.hull->face_count();
+    const std::string level_name = several ? name + " " + std::to_string(nf) + " faces" : name;
+    nodes.push_back(w.level(l, level_name, several ? "_" + std::to_string(nf) : ""));
+  }
+  if (!several) {
+    g["scenes"].push_back({{"nodes", {nodes[0]}}});
+  } else if (e.lod == GltfLodLayout::MsftLod) {
+    Json& finest = g["nodes"][nodes[0]];
+    finest["extensions"] = {{"MSFT_lod", {{"ids", std::vector<int>(nodes.begin() + 1, nodes.end())}}}};
+    finest["extras"] = {{"MSFT_screencoverage", coverage}};
+    g["scenes"].push_back({{"name", name}, {"nodes", {nodes[0]}}});
+  } else {
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      g["scenes"].push_back({{"name", g["nodes"][nodes[i]]["name"]}, {"nodes", {nodes[i]}}});
+  }
+
+  w.encode_images();
+  g["bufferViews"] = w.bin.views;
+  Json buffer = {{"byteLength", w.bin.bytes.size()}};
+  std::vector<GltfFile> files;
+  if (w.binary) {
+    g["buffers"] = {buffer};
+    files.push_back({path, glb_container(g.dump(), w.bin.bytes)});
+  } else {
+    const std::string bin_file = w.stem + ".bin";
+    buffer["uri"] = uri_of_file_name(bin_file);
+    g["buffers"] = {buffer};
+    files.push_back({path, g.dump(1) + "\n"});
+    files.push_back({(std::filesystem::path(w.folder) / bin_file).string(), std::move(w.bin.bytes)});
+    for (GltfFile& f : w.images) files.push_back(std::move(f));
+  }
+  return files;
+}
+
+std::vector<GltfFile> write_baked_hull_gltf(const BakedHullExport& e, const std::string& path) {
+  std::vector<GltfFile> files = baked_hull_gltf_files(e, path);
+  AtomicFileSet set;
+  for (const GltfFile& f : files) set.stage_text(f.path, f.bytes);
+  set.commit();
+  return files;
+}
+
+std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const std::string& name) {
+  BakedHullExport e;
+  e.name = name;
+  e.levels.push_back({&coarse, &bake, coarse.face_count(), -1});
+  e.texels_per_face = -1;
+  e.gutter = bake.layout.gutter;
+  return baked_hull_gltf_files(e, "model.glb").front().bytes;
 }
 
 }  // namespace silclip

@@ -1,30 +1,84 @@
-// silclip — the coarse hull with its baked maps as binary glTF 2.0 (`silclip export`).
+// silclip — the coarse hull with its baked maps as glTF 2.0 (`silclip export`): one binary
+// .glb, or a .gltf with its .bin and PNG files beside it; one level or several levels of detail.
 //
-// One mesh, one primitive, one material: every face has its own three corners (flat frames, so
-// the tangent-space normal map converts the bake exactly: bake/tangent_space_map.h), with
-// POSITION, NORMAL, TANGENT and TEXCOORD_0 (the atlas's uv, origin top left as glTF has it); the
-// normal map as the material's normalTexture and, when the bake has one, the colour map as its
-// baseColorTexture (metallic 0, roughness 0.7: a matte surface); both PNG inside the GLB's
-// binary chunk, sampled linearly and clamped, without mipmaps (the atlas pads its tiles for
-// bilinear filtering of the full-size image only: bake/atlas_layout.h). Positions are stored
-// relative to the hull's bounding-box centre, which becomes the node's translation (in double),
-// so a model far from the origin keeps float precision.
+// Each level is one mesh with one primitive and one material: every face has its own three
+// corners (flat frames, so the tangent-space normal map converts the bake exactly:
+// bake/tangent_space_map.h), with POSITION, NORMAL, TANGENT and TEXCOORD_0 (the atlas's uv,
+// origin top left as glTF has it); the normal map as the material's normalTexture and, when the
+// bake has one, the colour map as its baseColorTexture (metallic 0, roughness 0.7: a matte
+// surface). Both maps are PNG at zlib's best compression, RGB when opaque (io/png_encode.h):
+// inside the GLB's binary chunk, or files beside the .gltf (URIs relative, percent-encoded).
+// Positions are stored relative to the level's bounding-box centre, which becomes its node's
+// translation (in double), so a model far from the origin keeps float precision.
+//
+// Sampler: minFilter LINEAR_MIPMAP_LINEAR, magFilter LINEAR, clamped. Mipmaps are safe because
+// the atlas is dilated before it is written: every texel no tile owns takes the value of its
+// nearest tile (bake/atlas_dilation.h), so a coarser mip level averages a tile with copies of
+// its own border, never with the background between tiles.
+//
+// Levels of detail (finest first). MsftLod: one scene holding the finest level's node, whose
+// "extensions": {"MSFT_lod": {"ids": [the coarser levels' nodes, finer to coarser]}} and
+// "extras": {"MSFT_screencoverage": [c_0, c_1, ...]}; the coarser nodes are in no scene, as the
+// extension wants; extensionsUsed lists MSFT_lod (not required: an engine without it draws the
+// finest level). c_i is the fraction of the screen's height that the finest level's bounding
+// sphere (radius R: half its box's diagonal) covers when level i's one-sided deviation d_i
+// from the original (the largest distance from the level's surface to the original's) spans
+// 0.5 px on a 1080-px-high screen: c_i = R / (d_i · 1080), capped at 1 (d_i = 0: 1). Level i is
+// meant for coverages at or below c_i. Nodes: one node per level, each the only node of its
+// own scene (scene i = level i, the default scene the finest), for engines without the
+// extension. asset.extras records the provenance: the source model's file name, per level the
+// faces asked for and built and the deviation, texels per face, gutter, sampler, silclip's
+// version.
 #pragma once
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "bake/bake_maps.h"
 #include "mesh/raw_mesh.h"
 
 namespace silclip {
 
-// The GLB file's bytes. name: the mesh's and node's name (bytes outside printable ASCII become
-// '_', so any file name will do). Throws InputError when the
-// bake does not belong to this hull (another face count, maps of another size) or a PNG cannot
-// be encoded.
+struct BakedHullLevel {
+  const RawMesh* hull = nullptr;      // the coarse hull of this level
+  const BakeResult* bake = nullptr;   // its bake
+  std::size_t faces_requested = 0;    // what was asked for (0: the hull's own count)
+  double deviation = -1;              // one-sided distance hull -> original (< 0: unknown)
+};
+
+enum class GltfLodLayout { MsftLod, Nodes };
+
+struct BakedHullExport {
+  std::string name;                   // the meshes' and nodes' name (non-printable bytes become '_')
+  std::vector<BakedHullLevel> levels; // finest first; at least one
+  GltfLodLayout lod = GltfLodLayout::MsftLod;
+  // Provenance, for asset.extras (empty or negative: left out).
+  std::string source;                 // the source model's file name
+  int texels_per_face = -1, gutter = -1;
+  std::string sampler;                // "normal" or "closest"
+};
+
+// One file of the export: where it goes and its bytes.
+struct GltfFile {
+  std::string path;
+  std::string bytes;
+};
+
+// The files for `path`: .glb gives [path]; .gltf gives [path, STEM.bin, STEM_normal.png,
+// STEM_color.png when the bake has one], with STEM_<faces>_normal.png ... per level when there
+// are several. Throws InputError when a bake does not belong to its hull (another face count,
+// maps of another size), the levels are empty, the extension is neither, or a PNG cannot be
+// encoded.
+std::vector<GltfFile> baked_hull_gltf_files(const BakedHullExport& e, const std::string& path);
+
+// The same, written as one set (core/atomic_file.h AtomicFileSet): all files or none.
+// Returns them (with their bytes) for the caller's report.
+std::vector<GltfFile> write_baked_hull_gltf(const BakedHullExport& e, const std::string& path);
+
+// One level as the GLB file's bytes (what the window's export writes). name as above.
 std::string baked_hull_glb(const RawMesh& coarse, const BakeResult& bake, const std::string& name);
 
-// The same, written atomically to path (core/atomic_file.h).
-void write_baked_hull_glb(const std::string& path, const RawMesh& coarse, const BakeResult& bake,
-                          const std::string& name);
+// The coverage hint above: R / (d · 1080) capped at 1, and 1 when d <= 0.
+double lod_screen_coverage(double bounding_radius, double deviation);
 
 }  // namespace silclip

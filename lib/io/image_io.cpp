@@ -3,6 +3,8 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <mutex>
@@ -11,6 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/bounded_file.h"
 #include "core/input_error.h"
+#include "io/png_encode.h"
 
 namespace silclip {
 namespace {
@@ -66,6 +69,19 @@ std::function<bool(const std::string&)> image_writer(const std::string& path, in
   if (w <= 0 || h <= 0 || !rgba)
     throw InputError("cannot write " + path + ": the image is empty (" + std::to_string(w) + "x" +
                      std::to_string(h) + ")");
+  // PNG through libpng at its best compression (io/png_encode.h), RGB when opaque; the plugin
+  // is not even loaded for it.
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png")
+    return [w, h, rgba](const std::string& tmp) {
+      const std::string png = encode_png_rgba8(w, h, rgba);
+      std::FILE* f = std::fopen(tmp.c_str(), "wb");
+      if (!f) throw std::runtime_error("cannot create the file");
+      const bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
+      if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write the file");
+      return true;
+    };
   const OiioPlugin& p = plugin();
   // Ask for a writer before any file is made, so an unknown extension is a clean error.
   if (!p.can_write(path.c_str()))

@@ -12,7 +12,8 @@ namespace silclip {
 
 // Writes a w x h RGBA image, 8 bits per channel, rows top first (flip glReadPixels output
 // before calling). The format follows the extension (.png, .jpg, .tif, .exr, ... — anything
-// OpenImageIO writes; formats without alpha get RGB). Written atomically
+// OpenImageIO writes; formats without alpha get RGB). PNG goes through libpng at zlib level 9
+// with adaptive filtering, RGB when every alpha is 255 (io/png_encode.h). Written atomically
 // (core/atomic_file.h): a failure leaves no partial file. Throws InputError with one line.
 void write_image_rgba8(const std::string& path, int w, int h, const std::uint8_t* rgba_top_row_first);
 // The same, staged in `set` (renamed into place by set.commit(), with the set's other files).
