@@ -16,6 +16,20 @@ PACKAGES=(
 # --hostile: also clang and libFuzzer's runtime, for the sanitizer and fuzz job (scripts/ci-hostile.sh).
 if [ "${1:-}" = "--hostile" ]; then PACKAGES+=(clang libclang-rt-14-dev); fi
 
+# The Khronos glTF validator, for test_export's check of the exported files (skipped without
+# it): when npm is there and the validator is not, into ~/.cache/silclip/gltf-validator
+# (SILCLIP_GLTF_VALIDATOR names another node_modules folder to the test). Quiet, and never a
+# failure of the install: without the registry the test is skipped.
+validator_dir="${XDG_CACHE_HOME:-$HOME/.cache}/silclip/gltf-validator"
+if command -v npm >/dev/null 2>&1 && [ ! -f "$validator_dir/node_modules/gltf-validator/package.json" ]; then
+  if mkdir -p "$validator_dir" && timeout 180 npm install --silent --no-audit --no-fund --prefix "$validator_dir" \
+       gltf-validator@2.0.0-dev.3.10 >/dev/null 2>&1; then
+    echo "install-deps: glTF validator in $validator_dir" >&2
+  else
+    echo "install-deps: note: npm could not install gltf-validator; test_export skips its check" >&2
+  fi
+fi
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then

@@ -25,6 +25,21 @@ TEST(ImageIo, PngRoundTripKeepsEveryChannel) {
   EXPECT_EQ(back.pixels, px);
 }
 
+TEST(ImageIo, AnOpaquePngIsWrittenAsRgb) {
+  // Alpha 255 everywhere: three channels in the file (any case of the extension), the same
+  // pixels read back.
+  const std::string dir = silclip_test::temp_dir("image_png_rgb");
+  const int w = 9, h = 4;
+  std::vector<std::uint8_t> px(w * h * 4);
+  for (std::size_t i = 0; i < px.size(); ++i) px[i] = i % 4 == 3 ? 255 : static_cast<std::uint8_t>(i * 53 + 7);
+  for (const char* name : {"/o.png", "/o.PNG"}) {
+    write_image_rgba8(dir + name, w, h, px.data());
+    const ImageRGBA8 back = read_image_rgba8(dir + name);
+    EXPECT_EQ(back.file_channels, 3) << name;
+    EXPECT_EQ(back.pixels, px) << name;
+  }
+}
+
 TEST(ImageIo, ErrorsAreInputErrorsAndLeaveNoFile) {
   const std::string dir = silclip_test::temp_dir("image_bad");
   std::vector<std::uint8_t> px(16, 255);
