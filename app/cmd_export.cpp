@@ -45,7 +45,7 @@ const char* const kExportHelp =
     "                     alternatives of the finest level's node, with MSFT_screencoverage hints:\n"
     "                     c = R / (d x 1080), the fraction of a 1080-px-high screen the bounding\n"
     "                     sphere (radius R) covers when the level's deviation d from the original\n"
-    "                     is 0.5 px\n"
+    "                     is 0.5 px; as .gltf, each level's maps are OUT_<faces>_normal.png ...\n"
     "  --lod-nodes        with --lod: one node per level, each in its own scene, instead of MSFT_lod\n"
     "  --texels T         texels per face (default 512)\n"
     "  --sampler S        normal (default, the paper's) or closest, as silclip bake\n"

@@ -12,9 +12,9 @@
 // translation (in double), so a model far from the origin keeps float precision.
 //
 // Sampler: minFilter LINEAR_MIPMAP_LINEAR, magFilter LINEAR, clamped. Mipmaps are safe because
-// the atlas is dilated before it is written: every texel no tile owns takes the value of its
-// nearest tile (bake/atlas_dilation.h), so a coarser mip level averages a tile with copies of
-// its own border, never with the background between tiles.
+// the tangent-space normal map's atlas is dilated before it is encoded: every texel no tile
+// owns takes the value of its nearest tile (bake/atlas_dilation.h), so a coarser mip level
+// averages a tile with copies of its own border, never with the background between tiles.
 //
 // Levels of detail (finest first). MsftLod: one scene holding the finest level's node, whose
 // "extensions": {"MSFT_lod": {"ids": [the coarser levels' nodes, finer to coarser]}} and
