@@ -13,7 +13,8 @@ namespace silclip {
 std::vector<OptionSpec> bake_option_specs(std::vector<OptionSpec> more) {
   std::vector<OptionSpec> s = {{"--faces", true},       {"--texels", true},         {"--sampler", true},
                                {"--close-holes", false}, {"--split-vertices", false}, {"--texture", true},
-                               {"--max-distance", true}, {"--output", true},          {"--json", false}};
+                               {"--max-distance", true}, {"--output", true},          {"--json", false},
+                               {"--gutter", true}};
   s.insert(s.end(), more.begin(), more.end());
   return s;
 }
@@ -33,6 +34,11 @@ void parse_bake_options(const CliArgs& a, BakeInputs* in) {
     throw InputError("--max-distance is normal shooting's reach; --sampler closest has none");
   bo.texels_per_face = static_cast<int>(a.integer("--texels", 512, 8, 1 << 20));
   bo.max_distance = a.number("--max-distance", 0.05, 1e-9, 10.0);
+  // --gutter N texels around each tile, or auto (the default: from the tile's size).
+  if (a.has("--gutter") && a.value("--gutter") != "auto")
+    bo.gutter = static_cast<int>(a.integer("--gutter", 2, 0, kMaxAtlasSide));
+  else
+    bo.gutter = kAutoGutter;
   a.integer("--faces", 0, 4, std::numeric_limits<std::uint32_t>::max());  // its form; the model bounds it later
 }
 
@@ -83,17 +89,16 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
     if (why.rfind(self, 0) == 0) why.erase(0, self.size());
     throw InputError("the atlas: " + why);
   }
-  // What the bake holds per texel: three RGBA8 maps and the exact normal and position (float3).
-  constexpr double kBytesPerTexel = 3 * 4 + 2 * 12;
-  constexpr double kMaxTexels = 8192.0 * 8192.0;
-  const double texels = static_cast<double>(layout.width) * static_cast<double>(layout.height);
-  if (texels > kMaxTexels) {
-    char buf[320];
+  // The bake's peak memory, from its allocations (bake_maps.h), against the one limit.
+  const bool color = mesh.has_colors() || (mesh.has_texcoords() && !texture.pixels.empty());
+  const std::uint64_t peak = bake_peak_bytes(layout, color, mesh.face_count());
+  if (peak > kMaxBakeBytes) {
+    char buf[400];
     std::snprintf(buf, sizeof buf,
-                  "the atlas: %zu faces of %d texels make a %d x %d atlas (%.0f megatexels, about %.1f GB while baking); "
-                  "at most 8192 x 8192: use fewer --texels or --faces",
-                  in->faces, bo.texels_per_face, layout.width, layout.height, texels / 1e6,
-                  texels * kBytesPerTexel / 1e9);
+                  "the atlas: %zu faces of %d texels (gutter %d) make a %d x %d atlas; baking it needs about %.1f GiB, "
+                  "over the limit of %.0f GiB (kMaxBakeBytes; the largest side is %d): use fewer --texels or --faces",
+                  in->faces, bo.texels_per_face, layout.gutter, layout.width, layout.height,
+                  static_cast<double>(peak) / (1u << 30), static_cast<double>(kMaxBakeBytes) / (1u << 30), kMaxAtlasSide);
     throw InputError(buf);
   }
 }

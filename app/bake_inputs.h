@@ -30,7 +30,8 @@ struct BakeInputs {
 // InputError.
 void check_bake_usage(const CliArgs& a, const std::string& command);
 
-// --sampler, --texels, --max-distance and the form of --faces, without reading anything.
+// --sampler, --texels, --max-distance, --gutter (N or auto) and the form of --faces, without
+// reading anything.
 // Throws InputError.
 void parse_bake_options(const CliArgs& a, BakeInputs* in);
 
@@ -42,7 +43,8 @@ ImageRGBA8 texture_of_model(const RawMesh& mesh);
 // the bake.
 void use_texture(const ImageRGBA8& texture, BakeOptions* bo);
 
-// Then the texture and MODEL, --faces against the model's size, and the atlas's size, all
+// Then the texture and MODEL, --faces against the model's size, the atlas's size (at most
+// kMaxAtlasSide a side) and the bake's peak memory (bake_peak_bytes, at most kMaxBakeBytes), all
 // before the hull is built. Throws InputError.
 void load_bake_inputs(const CliArgs& a, BakeInputs* in);
 

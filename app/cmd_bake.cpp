@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "bake/atlas_dilation.h"
 #include "bake/bake_maps.h"
 #include "bake_inputs.h"
 #include "cli_args.h"
@@ -19,7 +20,8 @@ namespace silclip {
 
 const char* const kBakeHelp =
     "usage: silclip bake MODEL --faces N [--texels T] [--sampler normal|closest] [--texture FILE]\n"
-    "                    [--max-distance F] [--close-holes] [--split-vertices] -o DIR [--json]\n"
+    "                    [--max-distance F] [--gutter N|auto] [--close-holes] [--split-vertices]\n"
+    "                    -o DIR [--json]\n"
     "\n"
     "Bakes the original's look onto its outer progressive hull with N faces (paper section 4):\n"
     "one right-triangle tile per coarse face in one atlas, each texel sampled by shooting along\n"
@@ -32,12 +34,17 @@ const char* const kBakeHelp =
     "bake has no colour map for is removed).\n"
     "\n"
     "  --texels T         texels per face (default 512: tiles with legs of 32 texels)\n"
+    "  --gutter N|auto    texels around each tile (default auto: 2 for legs under 64 texels, 4, 8,\n"
+    "                     17 up to 511, 34 beyond, so that mip levels stay exact down to tiles of\n"
+    "                     32 texels); the texels no tile owns take their nearest tile's values\n"
     "  --sampler S        normal (default: shoot along the interpolated normal, the paper's) or\n"
     "                     closest (the closest point of the original, for comparison)\n"
     "  --texture FILE     the original's texture (read from the model when it names one)\n"
     "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
     "                     with --sampler closest)\n"
-    "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height\n";
+    "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height,\n"
+    "                     gutter, mip_exact_levels, mip_mixed_fraction (per mip level: the share of\n"
+    "                     the tiles' area whose bilinear lookup reads another tile), peak_estimate_mb\n";
 
 int cmd_bake(const Args& argv) {
   const CliArgs a = parse_model_args("bake", argv, bake_option_specs({}));
@@ -118,6 +125,9 @@ int cmd_bake(const Args& argv) {
   j["texels_per_face"] = bo.texels_per_face;
   j["width"] = W;
   j["height"] = H;
+  j["gutter"] = r.layout.gutter;
+  j["mip_exact_levels"] = r.layout.mip_exact_levels;
+  if (a.flag("--json")) j["mip_mixed_fraction"] = atlas_mip_safety(r.layout).mixed_fraction;
   j["texels"] = r.texels;
   j["time_s"] = r.time_s;
   j["sample_s"] = r.sample_s;
@@ -129,6 +139,8 @@ int cmd_bake(const Args& argv) {
   j["hull_s"] = hull_s;
   j["output"] = dir.string();
   j["peak_rss_mb"] = peak_rss_mb();
+  j["peak_estimate_mb"] =
+      static_cast<double>(bake_peak_bytes(r.layout, !r.color_map.empty(), lm.mesh.face_count())) / (1024.0 * 1024.0);
   if (a.flag("--json"))
     print_json(j);
   else

@@ -109,8 +109,14 @@ TEST(AtlasLayout, CellsHalvesAndCorners) {
     ASSERT_EQ(a.face_count(), cfg.faces);
     const int L = a.leg, g = a.gutter, d = a.diagonal_offset, P = L + d + 2 * g;
     EXPECT_GT(d * std::sqrt(2.0), 2.0 * g) << "the diagonal gap must exceed two gutters";
-    EXPECT_EQ(a.width, a.columns * P);
-    EXPECT_EQ(a.height, a.rows * P);
+    EXPECT_EQ(a.grid_width(), a.columns * P);
+    EXPECT_EQ(a.grid_height(), a.rows * P);
+    // Padded for mipmaps to a multiple of 2^(K-1), by less than that.
+    const int align = 1 << std::max(a.mip_exact_levels - 1, 0);
+    EXPECT_EQ(a.width % align, 0);
+    EXPECT_EQ(a.height % align, 0);
+    EXPECT_LT(a.width - a.columns * P, align);
+    EXPECT_LT(a.height - a.rows * P, align);
     EXPECT_GE(a.columns * a.rows * 2, int(cfg.faces));
     EXPECT_LT((a.columns * a.rows - a.columns) * 2, int(cfg.faces)) << "a whole row of cells is empty";
     for (std::size_t f = 0; f < cfg.faces; ++f) {
@@ -302,6 +308,38 @@ TEST(AtlasLayout, JsonParsesAndHasEveryFace) {
   }
 }
 
+// The default gutter rule (header): the smallest g for which (*) makes K = max(1, floor(log2(L/16)))
+// levels exact; (*) itself, 1.5·2^k < g/√2 + 0.5, checked against its closed-form thresholds.
+TEST(AtlasLayout, DefaultGutterFollowsTheLeg) {
+  EXPECT_EQ(exact_mip_levels_for_gutter(0), 0);
+  EXPECT_EQ(exact_mip_levels_for_gutter(1), 0);
+  const int first_gutter[] = {2, 4, 8, 17, 34, 68};  // ceil-ish of √2·(1.5·2^(K−1) − 0.5)
+  for (int K = 1; K <= 6; ++K) {
+    EXPECT_EQ(exact_mip_levels_for_gutter(first_gutter[K - 1]), K);
+    EXPECT_EQ(exact_mip_levels_for_gutter(first_gutter[K - 1] - 1), K - 1);
+    EXPECT_LT(std::sqrt(2.0) * (1.5 * (1 << (K - 1)) - 0.5), first_gutter[K - 1]);
+    EXPECT_GT(std::sqrt(2.0) * (1.5 * (1 << (K - 1)) - 0.5), first_gutter[K - 1] - 1);
+  }
+  EXPECT_EQ(auto_gutter(16), 2);
+  EXPECT_EQ(auto_gutter(63), 2);
+  EXPECT_EQ(auto_gutter(64), 4);
+  EXPECT_EQ(auto_gutter(128), 8);
+  EXPECT_EQ(auto_gutter(255), 8);
+  EXPECT_EQ(auto_gutter(256), 17);
+  EXPECT_EQ(auto_gutter(512), 34);
+  // The default is that rule; an explicit gutter is kept.
+  EXPECT_EQ(build_atlas_layout(10, 512).gutter, 2);
+  EXPECT_EQ(build_atlas_layout(10, 8192).gutter, 8);
+  EXPECT_EQ(build_atlas_layout(10, 8192).mip_exact_levels, 3);
+  EXPECT_EQ(build_atlas_layout(10, 8192, 2).gutter, 2);
+  EXPECT_EQ(build_atlas_layout(10, 8192, 2).mip_exact_levels, 1);
+  // Never more exact levels than the pyramid has (one tile of legs 4 with a gutter of 68).
+  const AtlasLayout tiny = build_atlas_layout(1, 8, 68);
+  int levels = 1;
+  while ((std::max(tiny.width, tiny.height) >> levels) > 0) ++levels;
+  EXPECT_EQ(tiny.mip_exact_levels, std::min(6, levels));
+}
+
 TEST(AtlasLayout, BadInputThrows) {
   auto one_line = [](auto&& call) {
     try {
@@ -317,7 +355,7 @@ TEST(AtlasLayout, BadInputThrows) {
   EXPECT_TRUE(one_line([] { build_atlas_layout(0, 512); }));
   EXPECT_TRUE(one_line([] { build_atlas_layout(10, 7); }));
   EXPECT_TRUE(one_line([] { build_atlas_layout(10, -512); }));
-  EXPECT_TRUE(one_line([] { build_atlas_layout(10, 512, -1); }));
+  EXPECT_TRUE(one_line([] { build_atlas_layout(10, 512, -2); }));
   EXPECT_TRUE(one_line([] { build_atlas_layout(10, 1 << 30); }));             // one tile too wide
   EXPECT_TRUE(one_line([] { build_atlas_layout(std::size_t(1) << 40, 8); }));  // far too many faces
   EXPECT_TRUE(one_line([] { build_atlas_layout(400000, 512); }));           // 200000 cells of 39

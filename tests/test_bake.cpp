@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 
+#include "bake/atlas_dilation.h"
 #include "bake/bake_maps.h"
 #include "hull/progressive_hull.h"
 #include "io/image_io.h"
@@ -80,9 +82,54 @@ TEST(BakeMaps, BilinearLookupsInsideATileReadWrittenTexelsOnly) {
       for (int dy = 0; dy < 2; ++dy)
         for (int dx = 0; dx < 2; ++dx) {
           const int x = std::clamp(x0 + dx, 0, W - 1), y = std::clamp(y0 + dy, 0, H - 1);
-          ASSERT_EQ(r.normal_map[4 * (static_cast<std::size_t>(y) * W + x) + 3], 255) << "face " << f;
+          // The debug map is not dilated: alpha 255 exactly where the bake wrote.
+          ASSERT_EQ(r.debug_map[4 * (static_cast<std::size_t>(y) * W + x) + 3], 255) << "face " << f;
         }
     }
+}
+
+// The normal and colour maps are dilated: no texel is left unwritten, owned texels keep the
+// normal the bake found, and every other texel holds a value of an owned texel of its nearest tile.
+TEST(BakeMaps, DilatedMapsHaveNoUnwrittenTexel) {
+  const RawMesh fine = make_icosphere(3);
+  RawMesh coloured = fine;
+  coloured.colors.resize(4 * fine.vertex_count());
+  for (std::size_t v = 0; v < fine.vertex_count(); ++v)
+    for (int k = 0; k < 4; ++k) coloured.colors[4 * v + k] = k == 3 ? 1.0f : 0.5f + 0.5f * float(fine.positions[3 * v + k]);
+  const RawMesh coarse = outer_hull_mesh(fine, 41);  // odd: the last cell has one tile
+  BakeOptions o;
+  o.texels_per_face = 200;
+  o.gutter = 3;
+  const BakeResult r = bake_maps(coloured, coarse, o);
+  ASSERT_FALSE(r.color_map.empty());
+  const AtlasLayout& a = r.layout;
+  const std::size_t A = static_cast<std::size_t>(a.width) * a.height;
+  std::vector<std::set<std::uint64_t>> values(a.face_count());  // rgb of normal and colour, per face
+  auto key = [&](std::size_t p) {
+    std::uint64_t k = 0;
+    for (int c = 0; c < 3; ++c) k = k << 8 | r.normal_map[4 * p + c];
+    for (int c = 0; c < 3; ++c) k = k << 8 | r.color_map[4 * p + c];
+    return k;
+  };
+  std::vector<std::uint8_t> owned(A, 0);
+  for (const TexelSample& s : texel_samples(a)) {
+    const std::size_t p = std::size_t(s.y) * a.width + s.x;
+    owned[p] = 1;
+    values[s.face].insert(key(p));
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(r.normal_map[4 * p + k], std::lround(std::clamp(0.5 * r.normals[3 * p + k] + 0.5, 0.0, 1.0) * 255.0));
+  }
+  std::size_t unwritten = 0, foreign = 0, filled = 0;
+  for (std::size_t p = 0; p < A; ++p) {
+    unwritten += r.normal_map[4 * p + 3] != 255 || r.color_map[4 * p + 3] != 255;
+    if (owned[p]) continue;
+    ++filled;
+    const std::uint32_t f = atlas_nearest_tile(a, int(p % a.width), int(p / a.width));
+    foreign += values[f].count(key(p)) == 0;
+  }
+  EXPECT_GT(filled, A / 20);
+  EXPECT_EQ(unwritten, 0u);
+  EXPECT_EQ(foreign, 0u);
 }
 
 // The paper's claim (§4, Figures 4 and 5): in concave regions the closest point jumps where
@@ -157,8 +204,20 @@ TEST(CliBake, WritesTheMapsAndLayout) {
   const auto r = silclip_test::run_silclip("bake builtin:sphere --faces 100 --texels 64 -o " + dir + "/maps --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* k : {"time_s", "rays", "rays_per_s", "fallback_fraction", "discontinuities", "width", "height"})
+  for (const char* k : {"time_s", "rays", "rays_per_s", "fallback_fraction", "discontinuities", "width", "height",
+                        "gutter", "mip_exact_levels", "mip_mixed_fraction", "peak_estimate_mb"})
     EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["gutter"].get<int>(), 2);  // the default for legs of 11 texels
+  EXPECT_EQ(j["mip_exact_levels"].get<int>(), 1);
+  EXPECT_EQ(j["mip_mixed_fraction"][0].get<double>(), 0.0);
+  // The estimate is an upper bound of what the bake holds, and not far above it.
+  EXPECT_GT(j["peak_estimate_mb"].get<double>(), 0.0);
+  const auto g8 = silclip_test::run_silclip("bake builtin:sphere --faces 100 --texels 64 --gutter 8 -o " + dir + "/g8 --json");
+  ASSERT_EQ(g8.exit_code, 0) << g8.err;
+  const auto j8 = nlohmann::json::parse(g8.out);
+  EXPECT_EQ(j8["gutter"].get<int>(), 8);
+  EXPECT_EQ(j8["mip_exact_levels"].get<int>(), 3);
+  EXPECT_GT(j8["width"].get<int>(), j["width"].get<int>());
   for (const char* f : {"normal.png", "debug.png", "layout.json", "coarse.obj"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/maps/" + f)) << f;
   const ImageRGBA8 n = read_image_rgba8(dir + "/maps/normal.png");
@@ -185,8 +244,12 @@ TEST(CliBake, BadUsage) {
       {"bake builtin:sphere --faces 100 -o " + dir + "/afile/m", "is a file, not a folder"},
       // A folder that cannot be made (/sys refuses, whoever runs the test).
       {"bake builtin:sphere --faces 100 -o /sys/silclip-test-m", "/sys"},
-      // Refused before the hull: the bake would hold 4.3 GB.
-      {"bake builtin:sphere --faces 100 --texels 1048576 -o " + dir + "/m", "at most 8192 x 8192"},
+      // Refused before the hull: a 12528 x 10960 atlas, whose bake would hold about 12 GiB.
+      {"bake builtin:sphere --faces 100 --texels 1048576 -o " + dir + "/m", "over the limit of 8 GiB"},
+      // Wider than the largest atlas: the one size limit, named.
+      {"bake builtin:sphere --faces 5000 --texels 120000 -o " + dir + "/m", "over the largest side of 16384 texels"},
+      {"bake builtin:sphere --faces 100 --gutter -3 -o " + dir + "/m", "--gutter"},
+      {"bake builtin:sphere --faces 100 --gutter wide -o " + dir + "/m", "--gutter"},
       // A texture for a model without texture coordinates cannot be used: said, not ignored.
       {"bake builtin:sphere --faces 100 --texture " + dir + "/grey.png -o " + dir + "/m", "no texture coordinates"},
       // Two bad inputs: the options are reported before the folder, as they always were.

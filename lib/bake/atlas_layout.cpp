@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -10,8 +11,6 @@
 namespace silclip {
 
 namespace {
-
-constexpr std::int64_t kMaxImageSide = 16384;
 
 // Distance from a point to the tile {s >= 0, t >= 0, s + t <= L}, the point given in leg
 // coordinates (s along the leg from corner 0 to corner 1, t from corner 0 to corner 2).
@@ -30,7 +29,64 @@ inline double tile_distance(double s, double t, double L) {
   return std::sqrt(ds * ds + dt * dt);
 }
 
+// Leg coordinates (s, t) of (x, y) in face f's tile: s along the leg from corner 0 to corner 1,
+// t from corner 0 to corner 2 (both axis-aligned, so exact for half-integer points).
+inline void leg_coordinates(const AtlasLayout& layout, std::size_t f, double x, double y, double* s, double* t) {
+  const float* c = &layout.corners_texel[6 * f];
+  const double L = layout.leg;
+  const double sx = (c[2] - c[0]) / L, sy = (c[3] - c[1]) / L, tx = (c[4] - c[0]) / L, ty = (c[5] - c[1]) / L;
+  *s = (x - c[0]) * sx + (y - c[1]) * sy;
+  *t = (x - c[0]) * tx + (y - c[1]) * ty;
+}
+
 }  // namespace
+
+int atlas_leg(int texels_per_face) {
+  return static_cast<int>(std::llround(std::sqrt(2.0 * static_cast<double>(texels_per_face))));
+}
+
+int exact_mip_levels_for_gutter(int gutter) {
+  // Level k is exact when 1.5·2^k < g/√2 + 0.5 (header, (*)).
+  const double reach = static_cast<double>(gutter) / std::sqrt(2.0) + 0.5;
+  int k = 0;
+  while (k < 30 && 1.5 * std::ldexp(1.0, k) < reach) ++k;
+  return k;
+}
+
+int auto_gutter(int leg) {
+  int want = 1;  // K = max(1, floor(log2(L / 16)))
+  while (leg >= 16 * (1 << (want + 1)) && want < 20) ++want;
+  int g = 2;
+  while (exact_mip_levels_for_gutter(g) < want) ++g;
+  return g;
+}
+
+double atlas_tile_distance(const AtlasLayout& layout, std::size_t f, double x, double y) {
+  double s, t;
+  leg_coordinates(layout, f, x, y, &s, &t);
+  const double L = layout.leg;
+  if (s >= 0.0 && t >= 0.0 && s + t <= L) return 0.0;
+  return tile_distance(s, t, L);
+}
+
+void atlas_tile_closest_point(const AtlasLayout& layout, std::size_t f, double x, double y, double q[2]) {
+  double s, t;
+  leg_coordinates(layout, f, x, y, &s, &t);
+  const double L = layout.leg;
+  // Clamp to the tile in leg coordinates: beyond the hypotenuse project onto it (clamped to its
+  // ends), else clamp to [0, L]² (the nearest point is then in the tile: header of tile_distance).
+  if (s + t > L) {
+    const double w = std::clamp(s - t, -L, L);  // along the hypotenuse
+    s = 0.5 * (L + w);
+    t = 0.5 * (L - w);
+  } else {
+    s = std::clamp(s, 0.0, L);
+    t = std::clamp(t, 0.0, L);
+  }
+  const float* c = &layout.corners_texel[6 * f];
+  q[0] = c[0] + s / L * (c[2] - c[0]) + t / L * (c[4] - c[0]);
+  q[1] = c[1] + s / L * (c[3] - c[1]) + t / L * (c[5] - c[1]);
+}
 
 AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int gutter) {
   if (face_count == 0)
@@ -38,12 +94,16 @@ AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int 
   if (texels_per_face < 8)
     throw std::invalid_argument("build_atlas_layout: texels_per_face " + std::to_string(texels_per_face) +
                                 " is below 8 (legs of at least 4 texels); pass 8 or more");
-  if (gutter < 0)
+  if (gutter < 0 && gutter != kAutoGutter)
     throw std::invalid_argument("build_atlas_layout: gutter " + std::to_string(gutter) +
                                 " is negative; pass 0 or more (2 keeps bilinear lookups inside a tile)");
+  if (gutter > kMaxAtlasSide)
+    throw std::invalid_argument("build_atlas_layout: gutter " + std::to_string(gutter) + " is wider than the largest atlas (" +
+                                std::to_string(kMaxAtlasSide) + " texels); pass a smaller one");
 
   // §4: a right-isosceles tile of legs L covers about L²/2 texels.
-  const std::int64_t leg = std::llround(std::sqrt(2.0 * static_cast<double>(texels_per_face)));
+  const std::int64_t leg = atlas_leg(texels_per_face);
+  if (gutter == kAutoGutter) gutter = auto_gutter(static_cast<int>(leg));
   // Smallest whole d with d·√2 > 2g: the two hypotenuses of a cell are farther apart than two gutters.
   const std::int64_t diag = static_cast<std::int64_t>(std::floor(static_cast<double>(gutter) * std::sqrt(2.0))) + 1;
   const std::int64_t pitch = leg + diag + 2 * static_cast<std::int64_t>(gutter);
@@ -55,14 +115,23 @@ AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int 
   while (columns > 1 && (columns - 1) * (columns - 1) >= cells) --columns;
   const std::uint64_t rows = (cells + columns - 1) / columns;
 
-  const std::uint64_t limit = static_cast<std::uint64_t>(kMaxImageSide);
-  if (static_cast<std::uint64_t>(pitch) > limit || columns > limit / static_cast<std::uint64_t>(pitch) ||
-      rows > limit / static_cast<std::uint64_t>(pitch)) {
-    const double side = static_cast<double>(columns) * static_cast<double>(pitch);
+  // Padding for mipmaps: sides multiples of 2^(K-1), K the exact levels of (*) (header).
+  const int exact = exact_mip_levels_for_gutter(gutter);
+  const std::uint64_t align = std::uint64_t{1} << std::min(std::max(exact - 1, 0), 20);
+  auto padded = [align](std::uint64_t side) { return (side + align - 1) / align * align; };
+  const double grid_w = static_cast<double>(columns) * static_cast<double>(pitch);
+  const double grid_h = static_cast<double>(rows) * static_cast<double>(pitch);
+  const double max_side = static_cast<double>(kMaxAtlasSide);
+  if (grid_w > max_side || grid_h > max_side ||
+      static_cast<double>(padded(static_cast<std::uint64_t>(grid_w))) > max_side ||
+      static_cast<double>(padded(static_cast<std::uint64_t>(grid_h))) > max_side) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f x %.0f", static_cast<double>(padded(static_cast<std::uint64_t>(grid_w))),
+                  static_cast<double>(padded(static_cast<std::uint64_t>(grid_h))));
     throw std::invalid_argument("build_atlas_layout: " + std::to_string(face_count) + " faces of " +
-                                std::to_string(texels_per_face) + " texels need an image about " +
-                                std::to_string(static_cast<long long>(side)) +
-                                " texels wide, over the limit of 16384; use fewer faces or fewer texels per face");
+                                std::to_string(texels_per_face) + " texels (gutter " + std::to_string(gutter) +
+                                ") need a " + buf + " atlas, over the largest side of " +
+                                std::to_string(kMaxAtlasSide) + " texels; use fewer faces or fewer texels per face");
   }
 
   AtlasLayout out;
@@ -71,8 +140,13 @@ AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int 
   out.diagonal_offset = static_cast<int>(diag);
   out.columns = static_cast<int>(columns);
   out.rows = static_cast<int>(rows);
-  out.width = static_cast<int>(columns * static_cast<std::uint64_t>(pitch));
-  out.height = static_cast<int>(rows * static_cast<std::uint64_t>(pitch));
+  out.width = static_cast<int>(padded(columns * static_cast<std::uint64_t>(pitch)));
+  out.height = static_cast<int>(padded(rows * static_cast<std::uint64_t>(pitch)));
+  {
+    int levels = 1;  // the pyramid's depth: floor(log2(max side)) + 1
+    while ((std::max(out.width, out.height) >> levels) > 0) ++levels;
+    out.mip_exact_levels = std::min(exact, levels);
+  }
   out.corners_texel.resize(6 * face_count);
   out.corners_uv.resize(6 * face_count);
   out.cell.resize(2 * face_count);
@@ -124,8 +198,7 @@ std::vector<TexelSample> texel_samples(const AtlasLayout& layout) {
   int e = 0;
   std::frexp(1.0 + 2.0 * (g + 1.0) / L, &e);
   const double to_grid = std::ldexp(1.0, 24 - e), from_grid = std::ldexp(1.0, e - 24);
-  const double per_face = 0.5 * L * L + (2.0 + std::sqrt(2.0)) * L * (g + 1.0) + 3.2 * (g + 1.0) * (g + 1.0);
-  out.reserve(static_cast<std::size_t>(per_face * static_cast<double>(n)));
+  out.reserve(texel_sample_capacity(layout));
 
   for (std::size_t f = 0; f < n; ++f) {
     const float* c = &layout.corners_texel[6 * f];
@@ -168,6 +241,12 @@ std::vector<TexelSample> texel_samples(const AtlasLayout& layout) {
   return out;
 }
 
+std::size_t texel_sample_capacity(const AtlasLayout& layout) {
+  const double L = layout.leg, g = std::max(layout.gutter, 0);
+  const double per_face = 0.5 * L * L + (2.0 + std::sqrt(2.0)) * L * (g + 1.0) + 3.2 * (g + 1.0) * (g + 1.0);
+  return static_cast<std::size_t>(per_face * static_cast<double>(layout.face_count()));
+}
+
 std::string atlas_layout_json(const AtlasLayout& layout) {
   const std::size_t n = layout.face_count();
   nlohmann::json j;
@@ -179,6 +258,7 @@ std::string atlas_layout_json(const AtlasLayout& layout) {
   j["columns"] = layout.columns;
   j["rows"] = layout.rows;
   j["face_count"] = n;
+  j["mip_exact_levels"] = layout.mip_exact_levels;
   j["uv_origin"] = "top_left";
   nlohmann::json faces = nlohmann::json::array();
   const double W = layout.width > 0 ? layout.width : 1, H = layout.height > 0 ? layout.height : 1;

@@ -19,7 +19,8 @@
 //   cell      a square of L + d texels with a gutter of g on each side: cells are P = L + d + 2g apart.
 //   grid      cell k = f / 2 holds face f in half f % 2, at column k % columns, row k / columns;
 //             columns = ceil(sqrt(cells)), rows = ceil(cells / columns), cells = ceil(faces / 2), so
-//             the image of columns·P × rows·P texels is square or at most one row of cells short.
+//             the grid of columns·P × rows·P texels is square or at most one row of cells short
+//             (the image is the grid padded for mipmaps, below).
 //   tiles     in cell (c, r), with o = (c·P + g, r·P + g) the top-left corner of its square:
 //               half 0 (lower-left in u, v):  corner 0 = o,               1 = o + (L, 0),   2 = o + (0, L)
 //               half 1 (upper-right):         corner 0 = o + (L+d, L+d),  1 = o + (d, L+d), 2 = o + (L+d, d)
@@ -39,8 +40,33 @@
 //
 // Bilinear safety. A lookup at a point p reads four texels whose centres lie in p + (−1, 1]², all
 // within √2 of p. For p anywhere in the closed tile they are therefore owned by that face when
-// g ≥ 2 (the default; 0.59 texel to spare for the GPU's subtexel rounding). g = 0 or 1 is
-// accepted, but lookups near a tile's edges then read texels nobody owns. Mipmaps are not padded for.
+// g ≥ 2 (0.59 texel to spare for the GPU's subtexel rounding). g = 0 or 1 is accepted, but
+// lookups near a tile's edges then read texels nobody owns.
+//
+// Mipmaps (levels k = 1, 2, … of a box-filtered pyramid: each texel the mean of 2 × 2, sizes
+// halved and rounded down, as glGenerateMipmap and three.js do). The texels no face owns are
+// filled by bake/atlas_dilation.h from the tile nearest to them, so every texel belongs to the
+// Voronoi region of one tile. Level k is exact — a bilinear lookup at level k anywhere in a tile
+// averages only texels of that tile's region — when
+//     1.5 · 2^k < g / √2 + 0.5                                                     (*)
+// and the image's sides are multiples of 2^k. Proof: with sides divisible by 2^k, level-k texel j
+// is the mean of base texels [j·2^k, (j+1)·2^k) per axis, and a lookup at base point p reads
+// level-k texels floor(p/2^k − 0.5) + {0, 1}: base texels whose centres c satisfy
+// |c − p|∞ ≤ h − 0.5 with h = 1.5·2^k, so |c − p| ≤ √2(h − 0.5) =: r. Two distinct tiles are at
+// least 2g apart (the cells' parallel legs exactly 2g, the diagonal d·√2 > 2g, all else farther).
+// For p in tile f, dist(c, f) ≤ r and dist(c, f') ≥ 2g − r for every other tile f'; (*) is
+// r < g, so f is strictly the nearest tile of c. The footprint stays within r < g of the tile,
+// so inside the image (the outer cells keep g to the border): clamp and repeat alike.
+// (*) gives g ≥ 2 for level 0, 4 for levels 0–1, 8 for 0–2, 17 for 0–3, 34 for 0–4, 68 for 0–5:
+// g ≈ 2^K for K exact levels. So that the sides divide, the image is padded on the right and at
+// the bottom to a multiple of 2^(K−1) (fewer than 2^(K−1) texels, owned by no face).
+//
+// Default gutter (kAutoGutter): the smallest g that makes K = max(1, floor(log2(L / 16))) levels
+// exact, so mipmaps stay exact until the tile is 32 to 64 texels wide (leg at level K−1); g = 2
+// for L < 64 (T up to 2016), 4 for L = 64…127, 8 for 128…255, 17 for 256…511. Chosen by measuring
+// the image's growth against the levels gained (docs/benchmarks.md, "The atlas's gutter"):
+// every further level doubles g and costs about 3.4·g/L more pitch, a level that only helps once
+// the hull is drawn with its tiles under 32 texels wide, where a tile holds little detail anyway.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -50,23 +76,46 @@
 namespace silclip {
 
 struct AtlasLayout {
-  int width = 0, height = 0;         // image size, texels (columns·pitch × rows·pitch)
+  int width = 0, height = 0;         // image size, texels: columns·pitch × rows·pitch, padded (above)
   int leg = 0, gutter = 2, columns = 0, rows = 0;
   int diagonal_offset = 0;           // d above: the shift between the two tiles of a cell
   std::vector<float> corners_texel;  // 6 per face: (x, y) of corners 0, 1, 2 in texel units
   std::vector<float> corners_uv;     // 6 per face: (u, v) = (x / width, y / height), in [0, 1]
   std::vector<std::uint32_t> cell;   // 2 per face: column, row (row 0 at the image's top)
   std::vector<std::uint8_t> half;    // per face: 0 = lower-left tile of its cell, 1 = upper-right
+  int mip_exact_levels = 1;          // K above: levels 0..K−1 exact (never more than the pyramid has)
 
   std::size_t face_count() const { return half.size(); }
+  // The image's size without the padding: columns·pitch × rows·pitch.
+  int grid_width() const { return columns * pitch(); }
+  int grid_height() const { return rows * pitch(); }
   int pitch() const { return leg + diagonal_offset + 2 * gutter; }  // cells are this far apart
 };
 
-// The layout above for `face_count` faces of `texels_per_face` texels each (T in the rule above).
-// Throws std::invalid_argument, with one line saying what to change, when face_count is 0,
-// texels_per_face < 8 (legs shorter than 4 texels), gutter < 0, or the image would be wider or
-// taller than 16384 texels.
-AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int gutter = 2);
+// The largest side of an atlas, in texels: every message about the atlas's size names this one.
+constexpr int kMaxAtlasSide = 16384;
+// `gutter` value meaning "choose it from the leg" (the default gutter rule above).
+constexpr int kAutoGutter = -1;
+
+// The tile's leg for T texels per face: round(√(2T)).
+int atlas_leg(int texels_per_face);
+// The default gutter for a leg L (rule above).
+int auto_gutter(int leg);
+// The number of leading mip levels (*) makes exact for gutter g (1 for g = 2, 0 for g < 2),
+// before the cap at the pyramid's depth.
+int exact_mip_levels_for_gutter(int gutter);
+
+// The layout above for `face_count` faces of `texels_per_face` texels each (T in the rule above),
+// gutter kAutoGutter or an explicit g ≥ 0. Throws std::invalid_argument, with one line saying
+// what to change, when face_count is 0, texels_per_face < 8 (legs shorter than 4 texels), gutter
+// is negative (other than kAutoGutter), or the image would be wider or taller than kMaxAtlasSide.
+AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int gutter = kAutoGutter);
+
+// Euclidean distance from the point (x, y), texel units, to face f's closed tile (0 inside).
+// The same computation texel_samples uses to decide ownership. f < face_count().
+double atlas_tile_distance(const AtlasLayout& layout, std::size_t f, double x, double y);
+// The point of face f's closed tile nearest to (x, y), written to q[0], q[1].
+void atlas_tile_closest_point(const AtlasLayout& layout, std::size_t f, double x, double y, double q[2]);
 
 // One texel owned by one face. b: barycentric coordinates of the texel centre with respect to the
 // tile's corners 0, 1, 2 (so of the face's corners): Σ b = 1, Σ b_k · corner_k = (x+0.5, y+0.5);
@@ -83,12 +132,17 @@ struct TexelSample {
 };
 
 // Every texel owned by some face (rule above), face by face, each face's texels row by row (y, then
-// x). About (L²/2 + (2 + √2)·L·g + π·g²) texels per face (732 for 512 texels, gutter 2). Throws
+// x). About (L²/2 + (2 + √2)·L·g + π·g²) texels per face (732 for 512 texels, gutter 2); the
+// vector's capacity is texel_sample_capacity(layout), allocated once up front. Throws
 // std::invalid_argument when the layout's arrays do not agree in size, or leg < 1 or gutter < 0.
 std::vector<TexelSample> texel_samples(const AtlasLayout& layout);
+// The capacity texel_samples reserves: an upper bound of its size (the per-face count above with
+// g + 1 for g and 3.2 for π), so that the vector is allocated once; for memory estimates.
+std::size_t texel_sample_capacity(const AtlasLayout& layout);
 
 // The layout as one JSON object:
 //   {"width", "height", "leg", "gutter", "diagonal_offset", "columns", "rows", "face_count",
+//    "mip_exact_levels",
 //    "uv_origin": "top_left",
 //    "faces": [{"cell": [column, row], "half": 0|1,
 //               "corners_texel": [[x, y] × 3], "corners_uv": [[u, v] × 3]}, ...]}

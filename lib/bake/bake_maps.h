@@ -11,6 +11,20 @@
 //    tile, whose samples on the original are farther apart than 4 × the expected spacing, that
 //    is 4 × the distance between the two texels' points on the coarse surface (the tile step
 //    mapped to the original). A parametric discontinuity of the paper's Figures 4 and 5.
+//
+// The normal and colour maps are dilated (bake/atlas_dilation.h): the texels no face owns hold
+// their nearest tile's values, so mipmaps and MSAA read no black or flat normal; the debug map
+// and `normals`, `positions` are not (zero where no face owns the texel).
+//
+// Memory. In texels n (texel_sample_capacity, an upper bound of the owned texels) and A =
+// width·height (the image), the bake holds in turn: the texels (28n) with their coarse points and
+// directions (24n) and a compact copy of where each texel is (4n); then, the texels freed, the
+// points, directions, copy, the sampler's Embree scene (about kSamplerBytesPerFace per original
+// face) and the hits (32n); then, the points, directions and scene freed, the copy and hits with
+// the maps (4A each for normal, debug, colour; 12A each for normals and positions; 4A for the
+// owner of each texel), until copy and hits are freed too. bake_peak_bytes is the largest of the
+// three plus kBakeBaseBytes; the export adds its tangent-space map and PNGs (8A) after the bake
+// has freed its 36n, so never more than the peak.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -27,7 +41,7 @@ enum class BakeSampler { NormalShooting, ClosestPoint };
 
 struct BakeOptions {
   int texels_per_face = 512;
-  int gutter = 2;
+  int gutter = kAutoGutter;  // texels around each tile; kAutoGutter: from the leg (atlas_layout.h)
   BakeSampler sampler = BakeSampler::NormalShooting;
   double max_distance = 0.05;  // normal shooting's reach, × the original's bounding-box diagonal
   const std::vector<std::uint8_t>* texture = nullptr;  // RGBA8 rows top first, for the colour map
@@ -51,6 +65,21 @@ struct BakeResult {
   std::size_t texels = 0, rays = 0, fallback_texels = 0, inside_texels = 0, discontinuities = 0;
   double fallback_fraction = 0, time_s = 0, sample_s = 0;
 };
+
+// The Embree scene of the original, its relative copy and its buffers, per face (measured on
+// builtin:knot and the bunny; docs/benchmarks.md, "The bake's memory").
+constexpr std::uint64_t kSamplerBytesPerFace = 160;
+// What the process holds besides the bake: the program, the models, the hull (measured).
+constexpr std::uint64_t kBakeBaseBytes = std::uint64_t{60} << 20;
+
+// The bake's peak memory in bytes for this layout (Memory above), with a colour map or not, for
+// an original of original_faces faces.
+std::uint64_t bake_peak_bytes(const AtlasLayout& layout, bool color, std::size_t original_faces);
+
+// The largest peak a bake may have: bake_peak_bytes above it is refused before any work.
+// A fixed 8 GiB (a 16384 × 16384 atlas needs about 25 GB; 8 GiB allows about 9700² texels with
+// a colour map): raise it here for a machine with more memory.
+constexpr std::uint64_t kMaxBakeBytes = std::uint64_t{8} << 30;
 
 // original: the dense mesh (positions, triangles; optional per-vertex colours and per-corner
 // texture coordinates); coarse: the hull to bake onto. Throws InputError on bad options,
