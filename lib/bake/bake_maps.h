@@ -69,7 +69,8 @@ struct BakeResult {
 // The Embree scene of the original, its relative copy and its buffers, per face (measured on
 // builtin:knot and the bunny; docs/benchmarks.md, "The bake's memory").
 constexpr std::uint64_t kSamplerBytesPerFace = 160;
-// What the process holds besides the bake: the program, the models, the hull (measured).
+// What the process holds besides the bake while it runs: the program, the models, the hull
+// (measured on builtin:knot; the hull's build, before the bake, may peak higher).
 constexpr std::uint64_t kBakeBaseBytes = std::uint64_t{60} << 20;
 
 // The bake's peak memory in bytes for this layout (Memory above), with a colour map or not, for
@@ -77,8 +78,8 @@ constexpr std::uint64_t kBakeBaseBytes = std::uint64_t{60} << 20;
 std::uint64_t bake_peak_bytes(const AtlasLayout& layout, bool color, std::size_t original_faces);
 
 // The largest peak a bake may have: bake_peak_bytes above it is refused before any work.
-// A fixed 8 GiB (a 16384 × 16384 atlas needs about 25 GB; 8 GiB allows about 9700² texels with
-// a colour map): raise it here for a machine with more memory.
+// A fixed 8 GiB (about 75 bytes an image texel: 8 GiB allows about 10500² texels with a colour
+// map, a 16384² atlas would need 20 GB): raise it here for a machine with more memory.
 constexpr std::uint64_t kMaxBakeBytes = std::uint64_t{8} << 30;
 
 // original: the dense mesh (positions, triangles; optional per-vertex colours and per-corner
