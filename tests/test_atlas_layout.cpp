@@ -170,6 +170,21 @@ TEST(AtlasLayout, InsideTexelsNumberAboutHalfLegSquared) {
   EXPECT_EQ(inside, 32 * 33 / 2);
 }
 
+// The capacity reserved up front holds every texel: the vector never grows (a doubling would
+// be the bake's largest allocation).
+TEST(AtlasLayout, ReservedCapacityHoldsEveryTexel) {
+  for (const Config& cfg : kConfigs) {
+    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+    const std::vector<TexelSample> s = texel_samples(a);
+    EXPECT_LE(s.size(), texel_sample_capacity(a)) << cfg.faces << " faces, T " << cfg.texels;
+    EXPECT_EQ(s.capacity(), texel_sample_capacity(a)) << cfg.faces << " faces, T " << cfg.texels;
+  }
+  for (const int texels : {2048, 8192, 120000}) {
+    const AtlasLayout a = build_atlas_layout(3, texels);
+    EXPECT_LE(texel_samples(a).size(), texel_sample_capacity(a)) << texels;
+  }
+}
+
 TEST(AtlasLayout, NoTexelClaimedTwice) {
   for (const Config& cfg : kConfigs) {
     const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);

@@ -199,6 +199,26 @@ TEST(BakeMaps, SpotColourMapReproducesItsTexture) {
   EXPECT_GT(map_hi - map_lo, (tex_hi - tex_lo) / 2);
 }
 
+// The estimate follows the allocations (bake_maps.h, Memory): more texels, a colour map, a larger
+// original all cost more; the maps' stage dominates large atlases (36 bytes an image texel
+// without colour, 40 with, plus 36 a texel owned).
+TEST(BakePeakBytes, GrowsWithTheAtlasTheColourMapAndTheOriginal) {
+  std::uint64_t last = 0;
+  for (const int texels : {128, 512, 2048, 8192, 32768}) {
+    const AtlasLayout a = build_atlas_layout(500, texels);
+    const std::uint64_t b = bake_peak_bytes(a, false, 100000);
+    EXPECT_GT(b, last) << texels;
+    last = b;
+    EXPECT_GT(bake_peak_bytes(a, true, 0), bake_peak_bytes(a, false, 0));  // the maps' stage
+    EXPECT_GT(bake_peak_bytes(a, false, 10000000), b);
+    const double A = double(a.width) * a.height, n = double(texel_sample_capacity(a));
+    EXPECT_GE(double(bake_peak_bytes(a, true, 0)), 40.0 * A + 36.0 * n);
+    EXPECT_LE(double(bake_peak_bytes(a, true, 0)), 40.0 * A + 36.0 * n + double(kBakeBaseBytes) + 1.0);
+  }
+  // The limit refuses what the side limit allows: a 16384-wide atlas would need far more.
+  EXPECT_GT(bake_peak_bytes(build_atlas_layout(2 * 420 * 420, 512), true, 0), kMaxBakeBytes);
+}
+
 TEST(CliBake, WritesTheMapsAndLayout) {
   const std::string dir = silclip_test::temp_dir("cli_bake");
   const auto r = silclip_test::run_silclip("bake builtin:sphere --faces 100 --texels 64 -o " + dir + "/maps --json");

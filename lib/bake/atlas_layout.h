@@ -63,10 +63,11 @@
 //
 // Default gutter (kAutoGutter): the smallest g that makes K = max(1, floor(log2(L / 16))) levels
 // exact, so mipmaps stay exact until the tile is 32 to 64 texels wide (leg at level K−1); g = 2
-// for L < 64 (T up to 2016), 4 for L = 64…127, 8 for 128…255, 17 for 256…511. Chosen by measuring
-// the image's growth against the levels gained (docs/benchmarks.md, "The atlas's gutter"):
-// every further level doubles g and costs about 3.4·g/L more pitch, a level that only helps once
-// the hull is drawn with its tiles under 32 texels wide, where a tile holds little detail anyway.
+// for L < 64 (T up to 2016), 4 for L = 64…127, 8 for 128…255, 17 for 256…511, 34 for 512…1023.
+// Chosen by measuring the image's growth against the levels gained (docs/benchmarks.md, "The
+// atlas's gutter and its mip levels"): the image stays within about a third of gutter 2's, while
+// every further level doubles g and costs about 3.4·g/L more pitch, for a level that only helps
+// once the hull is drawn with its tiles under 32 texels wide, where a tile holds little detail.
 #pragma once
 #include <cstddef>
 #include <cstdint>

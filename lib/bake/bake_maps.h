@@ -23,8 +23,8 @@
 // face) and the hits (32n); then, the points, directions and scene freed, the copy and hits with
 // the maps (4A each for normal, debug, colour; 12A each for normals and positions; 4A for the
 // owner of each texel), until copy and hits are freed too. bake_peak_bytes is the largest of the
-// three plus kBakeBaseBytes; the export adds its tangent-space map and PNGs (8A) after the bake
-// has freed its 36n, so never more than the peak.
+// three plus kBakeBaseBytes; the export's tangent-space map (4A) and its encoded PNGs and GLB
+// come after the bake has freed its 36n (measured: no higher than the bake's peak).
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -66,8 +66,9 @@ struct BakeResult {
   double fallback_fraction = 0, time_s = 0, sample_s = 0;
 };
 
-// The Embree scene of the original, its relative copy and its buffers, per face (measured on
-// builtin:knot and the bunny; docs/benchmarks.md, "The bake's memory").
+// The Embree scene of the original, its relative copy and its buffers, per face: an allowance
+// above what the resident set grows by from a 500-face to a 185856-face original (builtin:knot
+// baked at 8 texels: +6.8 MB, 37 bytes a face, Embree drawing on memory it reserved up front).
 constexpr std::uint64_t kSamplerBytesPerFace = 160;
 // What the process holds besides the bake while it runs: the program, the models, the hull
 // (measured on builtin:knot; the hull's build, before the bake, may peak higher).
