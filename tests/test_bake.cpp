@@ -264,7 +264,7 @@ TEST(CliBake, BadUsage) {
       {"bake builtin:sphere --faces 100 -o " + dir + "/afile/m", "is a file, not a folder"},
       // A folder that cannot be made (/sys refuses, whoever runs the test).
       {"bake builtin:sphere --faces 100 -o /sys/silclip-test-m", "/sys"},
-      // Refused before the hull: a 12528 x 10960 atlas, whose bake would hold about 12 GiB.
+      // Refused before the hull: a 13472 x 11776 atlas (gutter 68), whose bake would hold about 10 GiB.
       {"bake builtin:sphere --faces 100 --texels 1048576 -o " + dir + "/m", "over the limit of 8 GiB"},
       // Wider than the largest atlas: the one size limit, named.
       {"bake builtin:sphere --faces 5000 --texels 120000 -o " + dir + "/m", "over the largest side of 16384 texels"},
