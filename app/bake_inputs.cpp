@@ -78,29 +78,11 @@ void load_bake_inputs(const CliArgs& a, BakeInputs* in) {
                  " has texture coordinates but no texture; pass --texture FILE for the colour map");
   use_texture(texture, &bo);
   in->faces = static_cast<std::size_t>(a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count())));
-  // The atlas's size is known from the face count: a too large one fails now, not after the hull.
-  AtlasLayout layout;
-  try {
-    layout = build_atlas_layout(in->faces, bo.texels_per_face, bo.gutter);
-  } catch (const std::invalid_argument& e) {
-    // The library names itself; the user needs only the reason (bake and export alike).
-    std::string why = e.what();
-    const std::string self = "build_atlas_layout: ";
-    if (why.rfind(self, 0) == 0) why.erase(0, self.size());
-    throw InputError("the atlas: " + why);
-  }
-  // The bake's peak memory, from its allocations (bake_maps.h), against the one limit.
+  // The atlas's size and the bake's peak memory are known from the face count (bake_maps.h): a
+  // bake too large fails now, not after the hull, against the one limit.
   const bool color = mesh.has_colors() || (mesh.has_texcoords() && !texture.pixels.empty());
-  const std::uint64_t peak = bake_peak_bytes(layout, color, mesh.face_count());
-  if (peak > kMaxBakeBytes) {
-    char buf[400];
-    std::snprintf(buf, sizeof buf,
-                  "the atlas: %zu faces of %d texels (gutter %d) make a %d x %d atlas; baking it needs about %.1f GiB, "
-                  "over the limit of %.0f GiB (kMaxBakeBytes; the largest side is %d): use fewer --texels or --faces",
-                  in->faces, bo.texels_per_face, layout.gutter, layout.width, layout.height,
-                  static_cast<double>(peak) / (1u << 30), static_cast<double>(kMaxBakeBytes) / (1u << 30), kMaxAtlasSide);
-    throw InputError(buf);
-  }
+  const std::string refusal = bake_size_refusal(in->faces, bo.texels_per_face, bo.gutter, color, mesh.face_count());
+  if (!refusal.empty()) throw InputError("the atlas: " + refusal + ": use fewer --texels or --faces");
 }
 
 }  // namespace silclip

@@ -90,24 +90,6 @@ std::vector<std::size_t> parse_lod_list(const std::string& text) {
   return out;
 }
 
-// The largest level's atlas, checked as load_bake_inputs checks --faces's, before the hull.
-void check_lod_atlas(std::size_t faces, const BakeOptions& bo) {
-  AtlasLayout layout;
-  try {
-    layout = build_atlas_layout(faces, bo.texels_per_face, bo.gutter);
-  } catch (const std::invalid_argument& e) {
-    std::string why = e.what();
-    const std::string self = "build_atlas_layout: ";
-    if (why.rfind(self, 0) == 0) why.erase(0, self.size());
-    throw InputError("--lod " + std::to_string(faces) + ": the atlas: " + why);
-  }
-  const double texels = static_cast<double>(layout.width) * static_cast<double>(layout.height);
-  if (texels > 8192.0 * 8192.0)
-    throw InputError("--lod " + std::to_string(faces) + ": " + std::to_string(faces) + " faces of " +
-                     std::to_string(bo.texels_per_face) + " texels make a " + std::to_string(layout.width) + " x " +
-                     std::to_string(layout.height) + " atlas, more than 8192 x 8192: use fewer --texels or faces");
-}
-
 }  // namespace
 
 int cmd_export(const Args& argv) {
@@ -128,7 +110,6 @@ int cmd_export(const Args& argv) {
   BakeInputs in;
   parse_bake_options(a, &in);
   const std::string out = output_file_option(a, "--output", {".glb", ".gltf"}, "export writes .glb or .gltf");
-  if (!lod.empty()) check_lod_atlas(lod.back(), in.options);
   try {
     load_bake_inputs(a, &in);
   } catch (const InputError& e) {
@@ -142,6 +123,14 @@ int cmd_export(const Args& argv) {
   if (!lod.empty() && lod.back() > lm.mesh.face_count())
     throw InputError("--lod " + a.value("--lod") + ": " + std::to_string(lod.back()) + " is above the " +
                      std::to_string(lm.mesh.face_count()) + " faces of " + lm.report.source);
+  if (!lod.empty()) {
+    // The finest level's atlas, against the one limit, as load_bake_inputs checked the coarsest.
+    const bool color = lm.mesh.has_colors() || (in.options.texture && lm.mesh.has_texcoords());
+    const std::string refusal =
+        bake_size_refusal(lod.back(), in.options.texels_per_face, in.options.gutter, color, lm.mesh.face_count());
+    if (!refusal.empty())
+      throw InputError("--lod " + std::to_string(lod.back()) + ": the atlas: " + refusal + ": use fewer --texels or faces");
+  }
 
   // The hulls, finest first: one sequence gives every level.
   const auto t_hull = std::chrono::steady_clock::now();

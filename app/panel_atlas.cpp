@@ -132,7 +132,7 @@ void AtlasPanel::ui(ui::Context& ctx, Session& s, SharedView& /*v*/) {
                     static_cast<double>(b->normals[3 * i]), static_cast<double>(b->normals[3 * i + 1]),
                     static_cast<double>(b->normals[3 * i + 2]));
     else
-      std::snprintf(buf, sizeof buf, "texel (%d, %d): gutter (not written)", px.x, px.y);
+      std::snprintf(buf, sizeof buf, "texel (%d, %d): between the tiles (the nearest tile's value, for mipmaps)", px.x, px.y);
   } else {
     std::snprintf(buf, sizeof buf, "wheel zooms, drag pans, double-click fits");
   }

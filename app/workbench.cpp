@@ -281,8 +281,10 @@ struct App {
       if (export_job.running()) {
         ui::progress_bar(ctx, static_cast<float>(export_job.fraction()), {-1.0f, 0.0f}, export_job.phase());
         if (ui::button(ctx, "Cancel##exportjob")) export_job.cancel();
-      } else if (atlas > 32.0 * 1024 * 1024) {
-        ui::text_wrapped(ctx, "too large to bake here (over 32 megatexels): fewer faces or texels");
+      } else if (const std::string too_large = bake_size_refusal(h.faces_at_level(level), export_texels, kAutoGutter,
+                                                                  true, session->original().face_count());
+                 !too_large.empty()) {
+        ui::text_wrapped(ctx, "too large to bake: " + too_large + "; fewer faces or texels");
       } else if (ui::button(ctx, "Export##dialog")) {
         start_export_job(level, export_texels);
       }

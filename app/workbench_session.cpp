@@ -481,13 +481,15 @@ void Session::request_bake(bool again) {
   // A finished bake not yet collected by poll() still owns the job: wait for poll().
   if (!ready() || bake() != nullptr || bake_job_.running() || bake_failed_level_ == view_key()) return;
   // The atlas grows with the faces (512 texels each by default): the original's or a fine
-  // level's would take gigabytes. Such levels are not baked.
-  const double atlas_texels = static_cast<double>(coarse_.face_count()) * options_.bake_texels;
-  if (atlas_texels > 32.0 * 1024 * 1024) {
+  // level's would take gigabytes. Such levels are not baked: the one limit the commands apply.
+  const RawMesh& orig = prep_->original;
+  const bool color = orig.has_colors() || (orig.has_texcoords() && !prep_->texture.pixels.empty());
+  const std::string refusal =
+      bake_size_refusal(coarse_.face_count(), options_.bake_texels, kAutoGutter, color, orig.face_count());
+  if (!refusal.empty()) {
     bake_failed_level_ = view_key();
     bake_cancelled_ = false;
-    set_status("not baked: " + std::to_string(coarse_.face_count()) + " faces would make a " +
-               std::to_string(static_cast<long long>(atlas_texels / 1e6)) + "-megatexel atlas; bake a coarser level");
+    set_status("not baked: " + refusal + "; bake a coarser level");
     return;
   }
   bake_level_ = view_key();

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "bake/atlas_dilation.h"
 #include "bake/original_sampler.h"
@@ -42,6 +44,28 @@ std::uint64_t bake_peak_bytes(const AtlasLayout& layout, bool color, std::size_t
   const std::uint64_t sampling = where + points + hits + kSamplerBytesPerFace * original_faces;
   const std::uint64_t maps = (color ? 3 : 2) * 4 * A + 2 * 12 * A + 4 * A;  // RGBA8 maps, normals, positions, owner
   return kBakeBaseBytes + std::max({coarse_points, sampling, where + hits + maps});
+}
+
+std::string bake_size_refusal(std::size_t faces, int texels_per_face, int gutter, bool color, std::size_t original_faces) {
+  AtlasLayout layout;
+  try {
+    layout = build_atlas_layout(faces, texels_per_face, gutter);
+  } catch (const std::invalid_argument& e) {
+    // The library names itself; the user needs only the reason.
+    std::string why = e.what();
+    const std::string self = "build_atlas_layout: ";
+    if (why.rfind(self, 0) == 0) why.erase(0, self.size());
+    return why;
+  }
+  const std::uint64_t peak = bake_peak_bytes(layout, color, original_faces);
+  if (peak <= kMaxBakeBytes) return {};
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "%zu faces of %d texels (gutter %d) make a %d x %d atlas; baking it needs about %.1f GiB, over the "
+                "limit of %.0f GiB (kMaxBakeBytes; the largest side is %d)",
+                faces, texels_per_face, layout.gutter, layout.width, layout.height,
+                static_cast<double>(peak) / (1u << 30), static_cast<double>(kMaxBakeBytes) / (1u << 30), kMaxAtlasSide);
+  return buf;
 }
 
 BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeOptions& opt) {

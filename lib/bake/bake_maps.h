@@ -83,6 +83,12 @@ std::uint64_t bake_peak_bytes(const AtlasLayout& layout, bool color, std::size_t
 // map, a 16384² atlas would need 20 GB): raise it here for a machine with more memory.
 constexpr std::uint64_t kMaxBakeBytes = std::uint64_t{8} << 30;
 
+// Whether a bake of `faces` faces at `texels_per_face` (gutter as BakeOptions::gutter, kAutoGutter
+// for the rule) can run: an empty string, or one line saying why not — the atlas's side over
+// kMaxAtlasSide, or its peak (bake_peak_bytes) over kMaxBakeBytes, with the real figures. Every
+// caller (the commands, the window's bake and its export dialog) asks this, so one limit holds.
+std::string bake_size_refusal(std::size_t faces, int texels_per_face, int gutter, bool color, std::size_t original_faces);
+
 // original: the dense mesh (positions, triangles; optional per-vertex colours and per-corner
 // texture coordinates); coarse: the hull to bake onto. Throws InputError on bad options,
 // Cancelled when options.cancel is set.

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "bake/atlas_dilation.h"
 #include "bake/tangent_space_map.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
@@ -185,7 +186,9 @@ struct Writer {
     const std::size_t nf = coarse.face_count();
     const FaceTangentFrames frames = face_tangent_frames(coarse, L);
     std::vector<std::uint8_t> normal_map = tangent_space_normal_map(L, bake.normals, frames);
-    // [atlas dilation] dilate_atlas(L, normal_map.data());  — the mip-safe fill, bake/atlas_dilation.h
+    // Mip- and MSAA-safe: every texel no tile owns takes its nearest tile's value (the bake
+    // already dilated the colour map).
+    dilate_atlas(L, normal_map.data());
 
     const Box box = bounding_box(coarse);
     std::vector<float> pos(9 * nf), nrm(9 * nf), tan(12 * nf), uv(6 * nf);

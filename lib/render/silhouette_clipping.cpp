@@ -137,7 +137,8 @@ GLuint upload_map(const std::uint8_t* rgba, int width, int height, GLint wrap) {
   glBindTexture(GL_TEXTURE_2D, t);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-  // Bilinear, no mipmaps: an atlas's gutters are two texels wide (atlas_layout.h), enough for one level.
+  // Bilinear, no mipmaps: the viewer draws the atlas's full-size level, which the gutters keep exact
+  // (atlas_layout.h); the dilated texels between tiles (atlas_dilation.h) cover the rest.
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
