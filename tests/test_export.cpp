@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bake/bake_maps.h"
+#include "bake/atlas_dilation.h"
 #include "bake/tangent_space_map.h"
 #include "hull/progressive_hull.h"
 #include "io/baked_hull_gltf.h"
@@ -200,7 +201,8 @@ TEST(BakedHullGltf, TheGlbReadsBackWithItsAttributesMaterialAndMaps) {
   ASSERT_GE(mat.normalTexture.index, 0);
   ASSERT_GE(mat.pbrMetallicRoughness.baseColorTexture.index, 0);
   const FaceTangentFrames fr = face_tangent_frames(coarse, r.layout);
-  const std::vector<std::uint8_t> expect_normal = tangent_space_normal_map(r.layout, r.normals, fr);
+  std::vector<std::uint8_t> expect_normal = tangent_space_normal_map(r.layout, r.normals, fr);
+  dilate_atlas(r.layout, expect_normal.data());  // the file's map is dilated for mipmaps
   const auto check_image = [&](int texture, const std::vector<std::uint8_t>& expect) {
     const tinygltf::Image& img = m.images.at(m.textures.at(texture).source);
     EXPECT_EQ(img.mimeType, "image/png");
@@ -565,7 +567,8 @@ TEST(CliExport, BadLodListsAreOneLineErrors) {
       {"export builtin:sphere --lod 2,200" + o, "below 4"},
       {"export builtin:sphere?level=3 --lod 200,2000" + o, "2000 is above the 1280 faces"},
       {"export builtin:sphere?level=3 --lod 2000,3000" + o, "2000 is above the 1280 faces"},
-      {"export builtin:sphere --lod 200,99999" + o, "8736 x 8736 atlas"},
+      {"export builtin:sphere --lod 200,99999" + o, "99999 is above the 5120 faces"},
+      {"export builtin:sphere --lod 200,5000 --texels 65536" + o, "21056 x 21056 atlas, over the largest side of 16384"},
       {"export builtin:sphere --faces 200 --lod 200,400" + o, "give one"},
       {"export builtin:sphere --faces 200 --lod-nodes" + o, "goes with --lod"},
       {"export builtin:sphere --lod 200,201" + o, "the same"},

@@ -55,7 +55,8 @@ std::string bake_size_refusal(std::size_t faces, int texels_per_face, int gutter
     std::string why = e.what();
     const std::string self = "build_atlas_layout: ";
     if (why.rfind(self, 0) == 0) why.erase(0, self.size());
-    return why;
+    const std::size_t advice = why.find("; use fewer");  // each caller says what to change
+    return advice == std::string::npos ? why : why.substr(0, advice);
   }
   const std::uint64_t peak = bake_peak_bytes(layout, color, original_faces);
   if (peak <= kMaxBakeBytes) return {};
