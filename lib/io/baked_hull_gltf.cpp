@@ -350,12 +350,12 @@ std::vector<GltfFile> baked_hull_gltf_files(const BakedHullExport& e, const std:
   Json buffer = {{"byteLength", w.bin.bytes.size()}};
   std::vector<GltfFile> files;
   if (w.binary) {
-    g["buffers"] = {buffer};
+    g["buffers"] = Json::array({buffer});  // not {buffer}: clang reads that as a copy of the object
     files.push_back({path, glb_container(g.dump(), w.bin.bytes)});
   } else {
     const std::string bin_file = w.stem + ".bin";
     buffer["uri"] = uri_of_file_name(bin_file);
-    g["buffers"] = {buffer};
+    g["buffers"] = Json::array({buffer});  // not {buffer}: clang reads that as a copy of the object
     files.push_back({path, g.dump(1) + "\n"});
     files.push_back({(std::filesystem::path(w.folder) / bin_file).string(), std::move(w.bin.bytes)});
     for (GltfFile& f : w.images) files.push_back(std::move(f));
