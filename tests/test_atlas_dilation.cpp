@@ -4,6 +4,7 @@
 // the region pyramid that atlas_dilation.cpp uses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -24,9 +25,21 @@ struct Config {
 };
 
 // Odd face counts (a last cell with one tile, an incomplete last row), one face, several gutters
-// (0, 1, 2, 5, 9 and the default), legs from 4 to 32.
-const Config kConfigs[] = {{7, 128, 2}, {13, 200, 5}, {1, 512, 2}, {5, 8, 1},        {11, 72, 0},
-                           {9, 50, 9},  {6, 128, 4},  {17, 98, kAutoGutter}, {3, 2100, kAutoGutter}};
+// (0, 1, 2, 5, 9 and the default), legs from 4 to 32; 113 and 41 faces leave 7 and 4 grid
+// positions empty (57 cells on 8 × 8, 21 on 5 × 5), a clump at the Hilbert curve's tail that
+// is more than one cell across, so the nearest tile lies beyond the 5 × 5 cells around a texel.
+const Config kConfigs[] = {{7, 128, 2}, {13, 200, 5}, {1, 512, 2},  {5, 8, 1},        {11, 72, 0},
+                           {9, 50, 9},  {6, 128, 4},  {17, 98, kAutoGutter}, {3, 2100, kAutoGutter},
+                           {113, 8, 2}, {113, 18, 0}, {41, 32, 1}};
+
+// The layout with faces in index order, and with the faces shuffled (a seeded permutation): the
+// dilation and its proofs hold whichever face sits in which cell.
+std::vector<AtlasLayout> layouts_of(const Config& cfg) {
+  std::vector<std::uint32_t> order(cfg.faces);
+  for (std::size_t i = 0; i < cfg.faces; ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::shuffle(order.begin(), order.end(), std::mt19937(static_cast<unsigned>(cfg.faces)));
+  return {build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter), build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter, &order)};
+}
 
 // Nearest tile of the texel centre over all faces, ties to the lowest face.
 std::uint32_t brute_nearest(const AtlasLayout& a, int x, int y, double* dist) {
@@ -73,8 +86,8 @@ TEST(AtlasDilation, TileDistanceAgreesWithPointTriangleDistance) {
 }
 
 TEST(AtlasDilation, NearestTileMatchesBruteForce) {
-  for (const Config& cfg : kConfigs) {
-    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+  for (const Config& cfg : kConfigs)
+    for (const AtlasLayout& a : layouts_of(cfg)) {
     std::size_t wrong = 0;
     for (int y = 0; y < a.height; ++y)
       for (int x = 0; x < a.width; ++x) {
@@ -88,8 +101,8 @@ TEST(AtlasDilation, NearestTileMatchesBruteForce) {
 // Owned texels hold their own index; after dilation every other texel holds the index of a texel
 // owned by its nearest tile (brute force), the one nearest to the texel's closest point on that tile.
 TEST(AtlasDilation, EveryTexelTakesAnOwnedTexelOfItsNearestTile) {
-  for (const Config& cfg : kConfigs) {
-    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+  for (const Config& cfg : kConfigs)
+    for (const AtlasLayout& a : layouts_of(cfg)) {
     const std::size_t A = static_cast<std::size_t>(a.width) * a.height;
     std::vector<std::int64_t> owner(A, -1);
     for (const TexelSample& s : texel_samples(a)) owner[std::size_t(s.y) * a.width + s.x] = s.face;
@@ -139,8 +152,8 @@ TEST(AtlasDilation, EveryTexelTakesAnOwnedTexelOfItsNearestTile) {
 TEST(AtlasDilation, MipSafetyMatchesBoxFilteredLookups) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  for (const Config& cfg : kConfigs) {
-    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+  for (const Config& cfg : kConfigs)
+    for (const AtlasLayout& a : layouts_of(cfg)) {
     if (a.gutter < 1) continue;
     const std::size_t A = static_cast<std::size_t>(a.width) * a.height;
     std::vector<double> colour(3 * a.face_count());

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -119,10 +120,15 @@ TEST(AtlasLayout, CellsHalvesAndCorners) {
     EXPECT_LT(a.height - a.rows * P, align);
     EXPECT_GE(a.columns * a.rows * 2, int(cfg.faces));
     EXPECT_LT((a.columns * a.rows - a.columns) * 2, int(cfg.faces)) << "a whole row of cells is empty";
+    ASSERT_EQ(a.cell_faces.size(), 2u * a.columns * a.rows);
     for (std::size_t f = 0; f < cfg.faces; ++f) {
       const std::uint32_t c = a.cell[2 * f], r = a.cell[2 * f + 1];
-      EXPECT_EQ(a.half[f], f % 2);
-      EXPECT_EQ(c + r * std::uint32_t(a.columns), f / 2);
+      EXPECT_EQ(a.half[f], f % 2);  // no order given: face f in slot f
+      std::uint32_t hc = 0, hr = 0;
+      atlas_hilbert_cell(f / 2, a.columns, a.rows, &hc, &hr);
+      EXPECT_EQ(c, hc);
+      EXPECT_EQ(r, hr);
+      EXPECT_EQ(a.cell_faces[2 * (r * std::uint32_t(a.columns) + c) + a.half[f]], f);
       const Tri t = tile(a, f);
       // Right angle at corner 0, legs of L along the axes, counter-clockwise in (x, y).
       const double e1x = t.x[1] - t.x[0], e1y = t.y[1] - t.y[0], e2x = t.x[2] - t.x[0], e2y = t.y[2] - t.y[0];
@@ -150,6 +156,96 @@ TEST(AtlasLayout, CellsHalvesAndCorners) {
       }
     }
   }
+}
+
+// Cells along the Hilbert curve: every cell index a distinct grid position; consecutive cells
+// 4-neighbours on power-of-two grids and mostly otherwise; not row-major.
+TEST(AtlasLayout, HilbertCellsAreDistinctAndMostlyNeighbours) {
+  struct Grid {
+    std::uint32_t columns, rows;
+    double min_adjacent;  // the fraction of consecutive pairs that must be 4-neighbours
+  };
+  for (const Grid& g : {Grid{1, 1, 1.0}, Grid{2, 2, 1.0}, Grid{4, 4, 1.0}, Grid{8, 8, 1.0}, Grid{16, 16, 1.0},
+                        Grid{5, 4, 0.8}, Grid{7, 7, 0.8}, Grid{12, 11, 0.8}, Grid{23, 22, 0.8}, Grid{3, 2, 0.6}}) {
+    const std::uint32_t n = g.columns * g.rows;
+    std::vector<int> seen(n, 0);
+    std::uint32_t adjacent = 0, row_major = 0, pc = 0, pr = 0;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      std::uint32_t c = 99, r = 99;
+      atlas_hilbert_cell(k, g.columns, g.rows, &c, &r);
+      ASSERT_LT(c, g.columns);
+      ASSERT_LT(r, g.rows);
+      ++seen[r * g.columns + c];
+      row_major += c == k % g.columns && r == k / g.columns;
+      if (k > 0) adjacent += (c > pc ? c - pc : pc - c) + (r > pr ? r - pr : pr - r) == 1;
+      pc = c, pr = r;
+    }
+    for (std::uint32_t p = 0; p < n; ++p) EXPECT_EQ(seen[p], 1) << g.columns << " x " << g.rows << ", position " << p;
+    if (n > 1) {
+      EXPECT_GE(adjacent, g.min_adjacent * (n - 1)) << g.columns << " x " << g.rows;
+    }
+    if (n >= 4) {
+      EXPECT_LT(row_major, n) << g.columns << " x " << g.rows << " is row-major";
+    }
+    if (g.min_adjacent == 1.0) {
+      EXPECT_EQ(adjacent, n - 1) << g.columns << " x " << g.rows;
+    }
+  }
+  std::uint32_t c = 0, r = 0;
+  EXPECT_THROW(atlas_hilbert_cell(12, 4, 3, &c, &r), std::invalid_argument);
+}
+
+// A face order moves faces between slots, not the slots: face order[s] sits where face s sits
+// without one, in the same half, and cell_faces says so.
+TEST(AtlasLayout, FaceOrderPlacesEachFaceInItsSlot) {
+  for (const Config& cfg : kConfigs) {
+    std::vector<std::uint32_t> order(cfg.faces);
+    for (std::size_t i = 0; i < cfg.faces; ++i) order[i] = static_cast<std::uint32_t>(cfg.faces - 1 - i);
+    std::shuffle(order.begin(), order.end(), std::mt19937(static_cast<unsigned>(cfg.faces)));
+    const AtlasLayout plain = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter);
+    const AtlasLayout a = build_atlas_layout(cfg.faces, cfg.texels, cfg.gutter, &order);
+    EXPECT_EQ(a.width, plain.width);
+    EXPECT_EQ(a.height, plain.height);
+    EXPECT_EQ(a.columns, plain.columns);
+    EXPECT_EQ(a.rows, plain.rows);
+    ASSERT_EQ(a.face_count(), cfg.faces);
+    std::size_t moved = 0;
+    for (std::size_t s = 0; s < cfg.faces; ++s) {
+      const std::uint32_t f = order[s];
+      EXPECT_EQ(a.half[f], plain.half[s]);
+      EXPECT_EQ(a.cell[2 * f], plain.cell[2 * s]);
+      EXPECT_EQ(a.cell[2 * f + 1], plain.cell[2 * s + 1]);
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_EQ(a.corners_texel[6 * f + k], plain.corners_texel[6 * s + k]);
+        EXPECT_EQ(a.corners_uv[6 * f + k], plain.corners_uv[6 * s + k]);
+      }
+      EXPECT_EQ(a.cell_faces[2 * (a.cell[2 * f + 1] * std::uint32_t(a.columns) + a.cell[2 * f]) + a.half[f]], f);
+      moved += f != s;
+    }
+    if (cfg.faces > 2) {
+      EXPECT_GT(moved, 0u);
+    }
+    // The grid positions no slot reaches are empty in both halves.
+    std::size_t filled = 0;
+    for (const std::uint32_t f : a.cell_faces) filled += f != kNoAtlasFace;
+    EXPECT_EQ(filled, cfg.faces);
+  }
+}
+
+TEST(AtlasLayout, FaceOrderThatIsNoPermutationIsRefusedInOneLine) {
+  const std::vector<std::uint32_t> short_order{0, 1, 2}, repeated{0, 1, 2, 2}, beyond{0, 1, 2, 4};
+  for (const auto* order : {&short_order, &repeated, &beyond}) {
+    std::string what;
+    try {
+      build_atlas_layout(4, 128, 2, order);
+    } catch (const std::invalid_argument& e) {
+      what = e.what();
+    }
+    EXPECT_NE(what.find("permutation"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  const std::vector<std::uint32_t> fine{3, 0, 2, 1};
+  EXPECT_NO_THROW(build_atlas_layout(4, 128, 2, &fine));
 }
 
 TEST(AtlasLayout, InsideTexelsNumberAboutHalfLegSquared) {
@@ -378,7 +474,7 @@ TEST(AtlasLayout, BadInputThrows) {
   // The largest that fits: 16384 / 39 = 420 columns and rows.
   EXPECT_NO_THROW(build_atlas_layout(2 * 420 * 420, 512));
   EXPECT_FALSE(one_line([] { build_atlas_layout(10, 8, 0); }));
-  EXPECT_TRUE(one_line([] { texel_samples(AtlasLayout{0, 0, 4, 2, 1, 1, 1, {1.0f}, {}, {0, 0}, {0}}); }));
+  EXPECT_TRUE(one_line([] { texel_samples(AtlasLayout{0, 0, 4, 2, 1, 1, 1, {1.0f}, {}, {0, 0}, {0}, 1, {}}); }));
   AtlasLayout no_leg = build_atlas_layout(2, 8);
   no_leg.leg = 0;
   EXPECT_TRUE(one_line([&] { texel_samples(no_leg); }));

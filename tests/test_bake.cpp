@@ -11,6 +11,7 @@
 #include <set>
 
 #include "bake/atlas_dilation.h"
+#include "bake/atlas_face_order.h"
 #include "bake/bake_maps.h"
 #include "hull/progressive_hull.h"
 #include "io/image_io.h"
@@ -39,6 +40,19 @@ SphereBake bake_sphere(int level, std::size_t faces, int texels) {
 }
 
 }  // namespace
+
+// The bake's atlas places the hull's faces in atlas_face_order, the same for every caller of
+// BakeResult::layout (the commands, the export, the window).
+TEST(BakeMaps, TheAtlasPlacesTheHullsFacesAlongTheHilbertOrder) {
+  const SphereBake b = bake_sphere(3, 120, 32);
+  const std::vector<std::uint32_t> order = atlas_face_order(b.coarse);
+  const AtlasLayout expect = build_atlas_layout(b.coarse.face_count(), 32, kAutoGutter, &order);
+  EXPECT_EQ(b.r.layout.cell, expect.cell);
+  EXPECT_EQ(b.r.layout.half, expect.half);
+  EXPECT_EQ(b.r.layout.corners_texel, expect.corners_texel);
+  EXPECT_EQ(b.r.layout.cell_faces, expect.cell_faces);
+  EXPECT_NE(b.r.layout.cell, build_atlas_layout(b.coarse.face_count(), 32).cell) << "the order changed nothing";
+}
 
 TEST(BakeMaps, SphereNormalsWithinTwoDegreesOfTheAnalyticOnes) {
   const SphereBake b = bake_sphere(5, 200, 128);

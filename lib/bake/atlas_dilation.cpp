@@ -15,23 +15,18 @@ namespace {
 
 constexpr std::uint32_t kMixed = 0xffffffffu;
 
-// Faces of cells (c0..c1, r0..r1), in increasing face order, nearest to (px, py); ties keep the
-// first (lowest) face.
-inline std::uint32_t nearest_in_cells(const AtlasLayout& a, int c0, int c1, int r0, int r1, double px, double py,
-                                      double* best_d) {
-  const std::size_t n = a.face_count();
-  std::uint32_t best = 0;
-  double bd = HUGE_VAL;
+// The faces of cells (c0..c1, r0..r1) (layout.cell_faces: any order of faces in the grid),
+// nearest to (px, py); ties go to the lowest face. best / best_d carry the best so far.
+inline void nearest_in_cells(const AtlasLayout& a, int c0, int c1, int r0, int r1, double px, double py,
+                             std::uint32_t* best, double* best_d) {
   for (int r = std::max(r0, 0); r <= std::min(r1, a.rows - 1); ++r)
     for (int c = std::max(c0, 0); c <= std::min(c1, a.columns - 1); ++c)
       for (int h = 0; h < 2; ++h) {
-        const std::size_t f = 2 * (static_cast<std::size_t>(r) * a.columns + c) + h;
-        if (f >= n) continue;
+        const std::uint32_t f = a.cell_faces[2 * (static_cast<std::size_t>(r) * a.columns + c) + h];
+        if (f == kNoAtlasFace) continue;
         const double dist = atlas_tile_distance(a, f, px, py);
-        if (dist < bd) bd = dist, best = static_cast<std::uint32_t>(f);
+        if (dist < *best_d || (dist == *best_d && f < *best)) *best_d = dist, *best = f;
       }
-  *best_d = bd;
-  return best;
 }
 
 }  // namespace
@@ -39,14 +34,27 @@ inline std::uint32_t nearest_in_cells(const AtlasLayout& a, int c0, int c1, int 
 std::uint32_t atlas_nearest_tile(const AtlasLayout& a, int x, int y, double* distance) {
   const int P = a.pitch();
   const double px = x + 0.5, py = y + 0.5;
-  const bool outside = x >= a.grid_width() || y >= a.grid_height();
   const int c = std::min(x / P, a.columns - 1), r = std::min(y / P, a.rows - 1);
-  const bool full = 2 * (static_cast<std::size_t>(r) * a.columns + c) + 1 < a.face_count();
-  const int reach = (full && !outside) ? 1 : 2;  // header: 3 × 3 cells, or 5 × 5
-  double d = 0;
-  const std::uint32_t f = nearest_in_cells(a, c - reach, c + reach, r - reach, r + reach, px, py, &d);
-  if (distance) *distance = d;
-  return f;
+  // Rings of cells around (c, r), m = 0, 1, 2, ...: a tile of ring m + 1 or beyond is farther
+  // than m·P + g (header), so the search stops once the best is nearer than that. A point of
+  // the padding (its cell clamped to the grid) is farther still from every ring but its own.
+  std::uint32_t best = kNoAtlasFace;
+  double bd = HUGE_VAL;
+  const int most = std::max(a.columns, a.rows);
+  for (int m = 0; m <= most; ++m) {
+    if (m == 0) {
+      nearest_in_cells(a, c, c, r, r, px, py, &best, &bd);
+    } else {
+      nearest_in_cells(a, c - m, c + m, r - m, r - m, px, py, &best, &bd);  // top and bottom rows of the ring
+      nearest_in_cells(a, c - m, c + m, r + m, r + m, px, py, &best, &bd);
+      nearest_in_cells(a, c - m, c - m, r - m + 1, r + m - 1, px, py, &best, &bd);  // its sides
+      nearest_in_cells(a, c + m, c + m, r - m + 1, r + m - 1, px, py, &best, &bd);
+    }
+    const double bound = static_cast<double>(m) * P + a.gutter;
+    if (best != kNoAtlasFace && bd < bound) break;
+  }
+  if (distance) *distance = bd;
+  return best;
 }
 
 void dilate_atlas(const AtlasLayout& a, std::uint8_t* rgba) {
@@ -63,8 +71,10 @@ void dilate_atlas(const AtlasLayout& a, std::uint8_t* rgba) {
       if (x < a.grid_width() && y < a.grid_height()) {
         const std::size_t k = static_cast<std::size_t>(y / P) * a.columns + static_cast<std::size_t>(x / P);
         bool owned = false;
-        for (std::size_t f = 2 * k; f < std::min(2 * k + 2, a.face_count()) && !owned; ++f)
-          owned = atlas_tile_distance(a, f, x + 0.5, y + 0.5) <= g;
+        for (std::size_t h = 0; h < 2 && !owned; ++h) {
+          const std::uint32_t f = a.cell_faces[2 * k + h];
+          owned = f != kNoAtlasFace && atlas_tile_distance(a, f, x + 0.5, y + 0.5) <= g;
+        }
         if (owned) continue;
       }
       double dist = 0;

@@ -8,10 +8,12 @@
 // extrapolating its own tile; atlas_mip_safety states which mip levels then stay exact.
 //
 // Nearest tile. The layout is a regular grid of cells two tiles each, so the nearest tile of a
-// texel is found analytically among the tiles of its own cell and the 8 cells around it (5 × 5
-// cells where its cell lacks a tile: the last row, the padding), without jump flooding: every
-// point of a full cell is nearer to one of its own tiles than P + g, and a tile outside the 3 × 3
-// block is at least P + g away (one whole cell between, and the far tile's own gutter).
+// texel is found analytically in rings of cells around its own (layout.cell_faces: whichever
+// faces the grid holds where), without jump flooding: a tile m + 1 rings away or more is
+// farther than m·P + g (m whole cells between, and the far tile's own gutter), so the search
+// stops at the first ring m whose best tile is nearer than that. Every point of a full cell is
+// nearer to one of its own tiles than P + g: the 3 × 3 cells around it suffice; further rings
+// only where cells lack tiles (the grid's empty tail, the padding).
 // Distances are Euclidean from the texel centre to the closed tile (atlas_tile_distance, the
 // ownership test's own), ties go to the lowest face.
 #pragma once

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -39,7 +40,50 @@ inline void leg_coordinates(const AtlasLayout& layout, std::size_t f, double x, 
   *t = (x - c[0]) * tx + (y - c[1]) * ty;
 }
 
+// Position d along the 2D Hilbert curve over an n × n square (n a power of two) to (x, y): two
+// bits of d per level, from the finest level up, each quadrant rotated or reflected so that the
+// curve enters it where the previous quadrant left off. Consecutive d are 4-neighbours.
+inline void hilbert_d2xy(std::uint64_t n, std::uint64_t d, std::uint64_t* x, std::uint64_t* y) {
+  std::uint64_t px = 0, py = 0;
+  for (std::uint64_t s = 1; s < n; s *= 2) {
+    const std::uint64_t rx = 1 & (d / 2), ry = 1 & (d ^ rx);
+    if (ry == 0) {  // the quadrant is traversed transposed (and reflected when rx = 1)
+      if (rx == 1) px = s - 1 - px, py = s - 1 - py;
+      std::swap(px, py);
+    }
+    px += s * rx;
+    py += s * ry;
+    d /= 4;
+  }
+  *x = px;
+  *y = py;
+}
+
+inline std::uint64_t hilbert_side(std::uint64_t columns, std::uint64_t rows) {
+  std::uint64_t n = 1;
+  while (n < columns || n < rows) n *= 2;
+  return n;
+}
+
 }  // namespace
+
+void atlas_hilbert_cell(std::uint64_t k, std::uint32_t columns, std::uint32_t rows, std::uint32_t* column,
+                        std::uint32_t* row) {
+  const std::uint64_t n = hilbert_side(columns, rows);
+  std::uint64_t seen = 0;
+  for (std::uint64_t d = 0; d < n * n; ++d) {
+    std::uint64_t x, y;
+    hilbert_d2xy(n, d, &x, &y);
+    if (x >= columns || y >= rows) continue;
+    if (seen++ == k) {
+      *column = static_cast<std::uint32_t>(x);
+      *row = static_cast<std::uint32_t>(y);
+      return;
+    }
+  }
+  throw std::invalid_argument("atlas_hilbert_cell: cell " + std::to_string(k) + " is beyond the " +
+                              std::to_string(columns) + " x " + std::to_string(rows) + " grid");
+}
 
 int atlas_leg(int texels_per_face) {
   return static_cast<int>(std::llround(std::sqrt(2.0 * static_cast<double>(texels_per_face))));
@@ -88,9 +132,22 @@ void atlas_tile_closest_point(const AtlasLayout& layout, std::size_t f, double x
   q[1] = c[1] + s / L * (c[3] - c[1]) + t / L * (c[5] - c[1]);
 }
 
-AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int gutter) {
+AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int gutter,
+                               const std::vector<std::uint32_t>* order) {
   if (face_count == 0)
     throw std::invalid_argument("build_atlas_layout: face_count is 0; the atlas needs at least one face");
+  if (order) {
+    bool ok = order->size() == face_count;
+    std::vector<std::uint8_t> seen(ok ? face_count : 0, 0);
+    for (std::size_t s = 0; ok && s < face_count; ++s) {
+      const std::uint32_t f = (*order)[s];
+      ok = f < face_count && !seen[f];
+      if (ok) seen[f] = 1;
+    }
+    if (!ok)
+      throw std::invalid_argument("build_atlas_layout: the face order is not a permutation of the " +
+                                  std::to_string(face_count) + " faces; pass each face exactly once, or no order");
+  }
   if (texels_per_face < 8)
     throw std::invalid_argument("build_atlas_layout: texels_per_face " + std::to_string(texels_per_face) +
                                 " is below 8 (legs of at least 4 texels); pass 8 or more");
@@ -151,13 +208,31 @@ AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int 
   out.corners_uv.resize(6 * face_count);
   out.cell.resize(2 * face_count);
   out.half.resize(face_count);
+  out.cell_faces.assign(2 * columns * rows, kNoAtlasFace);
+
+  // Cell k at the k-th grid position along the Hilbert curve (header, "slots"): one walk.
+  std::vector<std::uint32_t> cell_position(2 * cells);
+  {
+    const std::uint64_t n = hilbert_side(columns, rows);
+    std::uint64_t k = 0;
+    for (std::uint64_t dd = 0; dd < n * n && k < cells; ++dd) {
+      std::uint64_t x, y;
+      hilbert_d2xy(n, dd, &x, &y);
+      if (x >= columns || y >= rows) continue;
+      cell_position[2 * k] = static_cast<std::uint32_t>(x);
+      cell_position[2 * k + 1] = static_cast<std::uint32_t>(y);
+      ++k;
+    }
+  }
 
   const double L = static_cast<double>(leg), d = static_cast<double>(diag);
   const double W = out.width, H = out.height;
-  for (std::size_t f = 0; f < face_count; ++f) {
-    const std::uint64_t k = f / 2;
-    const std::uint32_t c = static_cast<std::uint32_t>(k % columns), r = static_cast<std::uint32_t>(k / columns);
-    const std::uint8_t h = static_cast<std::uint8_t>(f % 2);
+  for (std::size_t slot = 0; slot < face_count; ++slot) {
+    const std::size_t f = order ? (*order)[slot] : slot;
+    const std::uint64_t k = slot / 2;
+    const std::uint32_t c = cell_position[2 * k], r = cell_position[2 * k + 1];
+    const std::uint8_t h = static_cast<std::uint8_t>(slot % 2);
+    out.cell_faces[2 * (static_cast<std::uint64_t>(r) * columns + c) + h] = static_cast<std::uint32_t>(f);
     const double ox = static_cast<double>(c) * static_cast<double>(pitch) + gutter;
     const double oy = static_cast<double>(r) * static_cast<double>(pitch) + gutter;
     // Corner 0 at the right angle; both halves counter-clockwise in (u, v) (header).

@@ -17,10 +17,19 @@
 //   diagonal  d = floor(g·√2) + 1 (g = 2 → 3): the two tiles of a cell are pushed d texels apart
 //             along both axes, so their hypotenuses are d·√2 > 2g apart (the gap along the diagonal).
 //   cell      a square of L + d texels with a gutter of g on each side: cells are P = L + d + 2g apart.
-//   grid      cell k = f / 2 holds face f in half f % 2, at column k % columns, row k / columns;
-//             columns = ceil(sqrt(cells)), rows = ceil(cells / columns), cells = ceil(faces / 2), so
+//   grid      columns = ceil(sqrt(cells)), rows = ceil(cells / columns), cells = ceil(faces / 2), so
 //             the grid of columns·P × rows·P texels is square or at most one row of cells short
 //             (the image is the grid padded for mipmaps, below).
+//   slots     face order[s] takes slot s (order: a permutation of the faces, by default the
+//             identity); cell k holds slots 2k (half 0) and 2k + 1 (half 1), and cell k stands at
+//             the k-th grid position (column c < columns, row r < rows) met along the 2D Hilbert
+//             curve over the smallest power-of-two square covering the grid, positions outside
+//             the grid skipped (atlas_hilbert_cell). Consecutive cells are then mostly
+//             4-neighbours in the image, so with a spatially coherent order (bake/atlas_face_order.h)
+//             a tile's neighbours in the atlas are mostly its neighbours on the surface, and the
+//             coarse mip levels that mix neighbouring tiles (beyond the exact ones, below) mix
+//             related colours. The grid positions after the last cell are empty: the Hilbert
+//             curve's tail, wherever it lies in the grid.
 //   tiles     in cell (c, r), with o = (c·P + g, r·P + g) the top-left corner of its square:
 //               half 0 (lower-left in u, v):  corner 0 = o,               1 = o + (L, 0),   2 = o + (0, L)
 //               half 1 (upper-right):         corner 0 = o + (L+d, L+d),  1 = o + (d, L+d), 2 = o + (L+d, d)
@@ -85,6 +94,9 @@ struct AtlasLayout {
   std::vector<std::uint32_t> cell;   // 2 per face: column, row (row 0 at the image's top)
   std::vector<std::uint8_t> half;    // per face: 0 = lower-left tile of its cell, 1 = upper-right
   int mip_exact_levels = 1;          // K above: levels 0..K−1 exact (never more than the pyramid has)
+  // 2 per grid position (c + r·columns): the faces in halves 0 and 1 there, kNoAtlasFace where
+  // none (the grid's empty tail, the second half of the last cell for an odd face count).
+  std::vector<std::uint32_t> cell_faces;
 
   std::size_t face_count() const { return half.size(); }
   // The image's size without the padding: columns·pitch × rows·pitch.
@@ -97,6 +109,15 @@ struct AtlasLayout {
 constexpr int kMaxAtlasSide = 16384;
 // `gutter` value meaning "choose it from the leg" (the default gutter rule above).
 constexpr int kAutoGutter = -1;
+// AtlasLayout::cell_faces where a grid position's half holds no face.
+constexpr std::uint32_t kNoAtlasFace = 0xffffffffu;
+
+// The grid position (column, row) of cell k on a columns × rows grid (k < columns·rows): the k-th
+// position inside the grid along the 2D Hilbert curve over the smallest power-of-two square
+// covering it (the layout rule's "slots"). O(columns·rows) per call: build_atlas_layout walks the
+// curve once instead.
+void atlas_hilbert_cell(std::uint64_t k, std::uint32_t columns, std::uint32_t rows, std::uint32_t* column,
+                        std::uint32_t* row);
 
 // The tile's leg for T texels per face: round(√(2T)).
 int atlas_leg(int texels_per_face);
@@ -107,10 +128,14 @@ int auto_gutter(int leg);
 int exact_mip_levels_for_gutter(int gutter);
 
 // The layout above for `face_count` faces of `texels_per_face` texels each (T in the rule above),
-// gutter kAutoGutter or an explicit g ≥ 0. Throws std::invalid_argument, with one line saying
+// gutter kAutoGutter or an explicit g ≥ 0, faces in slots by `order` (order[s] = the face in slot
+// s; null: the identity). corners_texel, corners_uv, cell and half stay indexed by face: the order
+// changes only where each face's tile lies. Throws std::invalid_argument, with one line saying
 // what to change, when face_count is 0, texels_per_face < 8 (legs shorter than 4 texels), gutter
-// is negative (other than kAutoGutter), or the image would be wider or taller than kMaxAtlasSide.
-AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int gutter = kAutoGutter);
+// is negative (other than kAutoGutter), the image would be wider or taller than kMaxAtlasSide, or
+// order is not a permutation of 0..face_count−1.
+AtlasLayout build_atlas_layout(std::size_t face_count, int texels_per_face, int gutter = kAutoGutter,
+                               const std::vector<std::uint32_t>* order = nullptr);
 
 // Euclidean distance from the point (x, y), texel units, to face f's closed tile (0 inside).
 // The same computation texel_samples uses to decide ownership. f < face_count().
@@ -145,7 +170,8 @@ std::size_t texel_sample_capacity(const AtlasLayout& layout);
 //   {"width", "height", "leg", "gutter", "diagonal_offset", "columns", "rows", "face_count",
 //    "mip_exact_levels",
 //    "uv_origin": "top_left",
-//    "faces": [{"cell": [column, row], "half": 0|1,
+//    "faces": [{"cell": [column, row], "half": 0|1,   (per face, in face order: cells along the
+//                                                       Hilbert curve, not row-major)
 //               "corners_texel": [[x, y] × 3], "corners_uv": [[u, v] × 3]}, ...]}
 // uv written as x / width in double: read as float, it is exactly corners_uv.
 std::string atlas_layout_json(const AtlasLayout& layout);

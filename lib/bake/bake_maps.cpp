@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "bake/atlas_dilation.h"
+#include "bake/atlas_face_order.h"
 #include "bake/original_sampler.h"
 #include "core/input_error.h"
 #include "mesh/vertex_normals.h"
@@ -74,7 +75,10 @@ BakeResult bake_maps(const RawMesh& original, const RawMesh& coarse, const BakeO
     throw InputError("bake: the distance limit must be a positive number");
   BakeResult r;
   try {
-    r.layout = build_atlas_layout(coarse.face_count(), opt.texels_per_face, opt.gutter);
+    // Faces along a 3D Hilbert curve, cells along a 2D one: neighbours in the atlas are mostly
+    // neighbours on the hull, so the mip levels that mix tiles mix related ones.
+    const std::vector<std::uint32_t> order = atlas_face_order(coarse);
+    r.layout = build_atlas_layout(coarse.face_count(), opt.texels_per_face, opt.gutter, &order);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("bake: ") + e.what());
   }

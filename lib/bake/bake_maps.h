@@ -12,6 +12,9 @@
 //    is 4 × the distance between the two texels' points on the coarse surface (the tile step
 //    mapped to the original). A parametric discontinuity of the paper's Figures 4 and 5.
 //
+// The atlas places the coarse faces in the order of bake/atlas_face_order.h (along a 3D Hilbert
+// curve of their centroids), so neighbouring tiles in the image are mostly neighbouring faces.
+//
 // The normal and colour maps are dilated (bake/atlas_dilation.h): the texels no face owns hold
 // their nearest tile's values, so mipmaps and MSAA read no black or flat normal; the debug map
 // and `normals`, `positions` are not (zero where no face owns the texel).
