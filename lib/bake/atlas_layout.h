@@ -29,7 +29,9 @@
 //             a tile's neighbours in the atlas are mostly its neighbours on the surface, and the
 //             coarse mip levels that mix neighbouring tiles (beyond the exact ones, below) mix
 //             related colours. The grid positions after the last cell are empty: the Hilbert
-//             curve's tail, wherever it lies in the grid.
+//             curve's tail, wherever it lies in the grid. The proofs below (ownership, bilinear
+//             safety, exact mip levels) concern only where tiles lie, not which face a tile
+//             holds, so they hold for every order and every placement of the cells.
 //   tiles     in cell (c, r), with o = (c·P + g, r·P + g) the top-left corner of its square:
 //               half 0 (lower-left in u, v):  corner 0 = o,               1 = o + (L, 0),   2 = o + (0, L)
 //               half 1 (upper-right):         corner 0 = o + (L+d, L+d),  1 = o + (d, L+d), 2 = o + (L+d, d)
