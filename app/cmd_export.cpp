@@ -27,14 +27,15 @@ namespace silclip {
 const char* const kExportHelp =
     "usage: silclip export MODEL (--faces N | --lod N1,N2,... [--lod-nodes]) [--texels T]\n"
     "                      [--sampler normal|closest] [--texture FILE] [--max-distance F]\n"
-    "                      [--close-holes] [--split-vertices] -o OUT.glb|OUT.gltf [--json]\n"
+    "                      [--gutter G|auto] [--mipmaps] [--close-holes] [--split-vertices]\n"
+    "                      -o OUT.glb|OUT.gltf [--json]\n"
     "\n"
     "The outer progressive hull with N faces and the maps baked from the original (as silclip\n"
     "bake makes them) as glTF 2.0, for any glTF viewer or engine: the normal map in tangent space\n"
     "(each face has its own corners, NORMAL and TANGENT, so the conversion from the bake's object\n"
     "space is exact) as the material's normalTexture, the colour map (when the model has vertex\n"
     "colours or a texture) as its baseColorTexture; both PNG at zlib's best compression, RGB when\n"
-    "opaque, sampled with mipmaps (LINEAR_MIPMAP_LINEAR). OUT.glb is one binary file; OUT.gltf\n"
+    "opaque, sampled linearly. OUT.glb is one binary file; OUT.gltf\n"
     "writes OUT.gltf, OUT.bin, OUT_normal.png (and OUT_color.png) with relative URIs. The\n"
     "silhouette is not clipped: that needs the original at draw time (silclip render). All files\n"
     "are written as one set: all of them or, on failure, none.\n"
@@ -48,6 +49,11 @@ const char* const kExportHelp =
     "                     is 0.5 px; as .gltf, each level's maps are OUT_<faces>_normal.png ...\n"
     "  --lod-nodes        with --lod: one node per level, each in its own scene, instead of MSFT_lod\n"
     "  --texels T         texels per face (default 512)\n"
+    "  --gutter G         texels around each tile (default auto: grows with the tile so that the\n"
+    "                     first mip levels stay exact; larger costs texels, mixes less)\n"
+    "  --mipmaps          the sampler asks for mipmaps (LINEAR_MIPMAP_LINEAR). The maps are\n"
+    "                     dilated and ordered for mipmaps either way, for engines that build them\n"
+    "                     anyway; coarse levels still mix tiles (see docs/benchmarks.md)\n"
     "  --sampler S        normal (default, the paper's) or closest, as silclip bake\n"
     "  --texture FILE     the original's texture (read from the model when it names one)\n"
     "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
@@ -94,7 +100,7 @@ std::vector<std::size_t> parse_lod_list(const std::string& text) {
 
 int cmd_export(const Args& argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  CliArgs a = parse_model_args("export", argv, bake_option_specs({{"--lod", true}, {"--lod-nodes", false}}));
+  CliArgs a = parse_model_args("export", argv, bake_option_specs({{"--lod", true}, {"--lod-nodes", false}, {"--mipmaps", false}}));
   std::vector<std::size_t> lod;  // coarse to fine, as given
   if (a.has("--lod")) {
     if (a.has("--faces")) throw InputError("--faces and --lod: give one (--lod N1,N2,... holds every face count)");
@@ -182,6 +188,7 @@ int cmd_export(const Args& argv) {
   e.gutter = bakes.front().layout.gutter;
   e.sampler = in.sampler;
   e.lod = a.flag("--lod-nodes") ? GltfLodLayout::Nodes : GltfLodLayout::MsftLod;
+  e.mipmaps = a.flag("--mipmaps");
   for (std::size_t i = 0; i < hulls.size(); ++i) e.levels.push_back({&hulls[i], &bakes[i], requested[i], deviation[i]});
   const std::vector<GltfFile> files = write_baked_hull_gltf(e, out);
   const double write_s = seconds_since(t_write);

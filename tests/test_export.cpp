@@ -223,7 +223,7 @@ TEST(BakedHullGltf, TheGlbReadsBackWithItsAttributesMaterialAndMaps) {
   check_image(mat.normalTexture.index, expect_normal);
   check_image(mat.pbrMetallicRoughness.baseColorTexture.index, r.color_map);
   const tinygltf::Sampler& s = m.samplers.at(m.textures.at(mat.normalTexture.index).sampler);
-  EXPECT_EQ(s.minFilter, TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR);  // mip-safe: the atlas is dilated
+  EXPECT_EQ(s.minFilter, TINYGLTF_TEXTURE_FILTER_LINEAR);  // no mipmaps unless asked for (--mipmaps)
   EXPECT_EQ(s.magFilter, TINYGLTF_TEXTURE_FILTER_LINEAR);
   EXPECT_EQ(s.wrapS, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE);
 }
@@ -495,7 +495,7 @@ TEST(CliExport, LodFileHoldsEveryLevelAsMsftLodAlternatives) {
 TEST(CliExport, GltfSetIsReadBackBySilclipAndTinygltf) {
   const std::string dir = silclip_test::temp_dir("cli_export_gltf");
   // A name with a space: the URIs are percent-encoded, the files keep the name.
-  const auto r = silclip_test::run_silclip("export builtin:sphere --faces 100 --texels 64 -o '" + dir + "/a b.gltf' --json");
+  const auto r = silclip_test::run_silclip("export builtin:sphere --faces 100 --texels 64 --mipmaps -o '" + dir + "/a b.gltf' --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(file_names(dir), (std::vector<std::string>{"a b.bin", "a b.gltf", "a b_normal.png"}));
   const auto j = nlohmann::json::parse(r.out);
@@ -518,7 +518,7 @@ TEST(CliExport, GltfSetIsReadBackBySilclipAndTinygltf) {
   EXPECT_EQ(m.images[0].width, j["width"].get<int>());
   EXPECT_EQ(m.images[0].height, j["height"].get<int>());
   EXPECT_EQ(node_faces(m, 0), 100u);
-  EXPECT_EQ(m.samplers.at(0).minFilter, TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR);
+  EXPECT_EQ(m.samplers.at(0).minFilter, TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR);  // --mipmaps
   const auto info = silclip_test::run_silclip("info '" + dir + "/a b.gltf' --json");
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_EQ(nlohmann::json::parse(info.out)["faces"].get<int>(), 100);

@@ -323,8 +323,9 @@ std::vector<GltfFile> baked_hull_gltf_files(const BakedHullExport& e, const std:
   g["materials"] = Json::array();
   g["textures"] = Json::array();
   g["images"] = Json::array();
-  g["samplers"] = {{{"magFilter", kLinear}, {"minFilter", kLinearMipmapLinear}, {"wrapS", kClampToEdge},
-                    {"wrapT", kClampToEdge}}};
+  Json sampler = {{"magFilter", kLinear}, {"minFilter", e.mipmaps ? kLinearMipmapLinear : kLinear},
+                  {"wrapS", kClampToEdge}, {"wrapT", kClampToEdge}};
+  g["samplers"] = Json::array({sampler});
   g["accessors"] = Json::array();
 
   std::vector<int> nodes;

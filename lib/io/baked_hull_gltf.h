@@ -11,10 +11,14 @@
 // Positions are stored relative to the level's bounding-box centre, which becomes its node's
 // translation (in double), so a model far from the origin keeps float precision.
 //
-// Sampler: minFilter LINEAR_MIPMAP_LINEAR, magFilter LINEAR, clamped. Mipmaps are safe because
-// the tangent-space normal map's atlas is dilated before it is encoded: every texel no tile
-// owns takes the value of its nearest tile (bake/atlas_dilation.h), so a coarser mip level
-// averages a tile with copies of its own border, never with the background between tiles.
+// Sampler: magFilter LINEAR, clamped; minFilter LINEAR, or LINEAR_MIPMAP_LINEAR when the export
+// asks for mipmaps (BakedHullExport::mipmaps). Both maps are mip-ready whichever it says, for
+// engines that build mipmaps anyway: every texel no tile owns holds its nearest tile's value
+// (bake/atlas_dilation.h), the gutters keep the first AtlasLayout::mip_exact_levels levels
+// exact (bake/atlas_layout.h), and neighbouring tiles hold neighbouring faces (Hilbert order),
+// so the coarser levels mix related texels. They still mix tiles there, and measured in
+// three.js against a supersampled close-up (docs/benchmarks.md, "Exports in a real engine") a
+// view without mipmaps is closer at every size; so LINEAR is the default.
 //
 // Levels of detail (finest first). MsftLod: one scene holding the finest level's node, whose
 // "extensions": {"MSFT_lod": {"ids": [the coarser levels' nodes, finer to coarser]}} and
@@ -56,6 +60,7 @@ struct BakedHullExport {
   std::string source;                 // the source model's file name
   int texels_per_face = -1, gutter = -1;
   std::string sampler;                // "normal" or "closest"
+  bool mipmaps = false;               // minFilter LINEAR_MIPMAP_LINEAR instead of LINEAR
 };
 
 // One file of the export: where it goes and its bytes.
