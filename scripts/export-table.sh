@@ -6,6 +6,7 @@
 #   OUTPREFIX.md            the two tables
 #   OUTPREFIX_spot128.png   spot at 128 px, mipmaps and MSAA on: the reference, three.js's frame,
 #                           and in red the pixels more than the threshold off (each 2x, unfiltered)
+# EXPORT_OPTIONS: more export options for both models (e.g. "--gutter 4").
 # Then the Khronos glTF validator's verdict on both files (errors and warnings fail the script).
 #   mip/MSAA table  model, size, mipmaps, MSAA, the fraction of the model's pixels off the
 #                   2048 px reference by more than 16/255 in some channel, the mean difference
