@@ -36,14 +36,4 @@ shoot spot.glb 1.6,0.5,-2.2 spot.png
 out="$here/../docs/figures/export_threejs.png"
 convert bunny.png spot.png -append -resize 900x "$out.tmp.png" && mv "$out.tmp.png" "$out"
 echo "wrote $out"
-cat > validate.js <<'JS'
-const v = require(process.argv[2]); const fs = require('fs');
-(async () => {
-  for (const f of process.argv.slice(3)) {
-    const r = await v.validateBytes(new Uint8Array(fs.readFileSync(f)));
-    console.log(`${f}: ${r.issues.numErrors} errors, ${r.issues.numWarnings} warnings, ${r.issues.numInfos} infos`);
-    if (r.issues.numErrors + r.issues.numWarnings) process.exitCode = 1;
-  }
-})();
-JS
-node validate.js "$work/npm/node_modules/gltf-validator" bunny.glb spot.glb
+node "$here/validate-gltf.js" "$work/npm/node_modules/gltf-validator" bunny.glb spot.glb

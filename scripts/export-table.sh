@@ -113,14 +113,4 @@ convert fig-ref.png fig-render.png fig-over.png +append -gravity north -backgrou
   -font DejaVu-Sans-Bold -pointsize 16 -annotate +0+4 "$(basename "$prefix"): spot at 128 px" \
   "$prefix"_spot128.png.tmp.png && mv "$prefix"_spot128.png.tmp.png "$prefix"_spot128.png
 echo "wrote $prefix.md and ${prefix}_spot128.png"
-cat > validate.js <<'JS'
-const v = require(process.argv[2]); const fs = require('fs');
-(async () => {
-  for (const f of process.argv.slice(3)) {
-    const r = await v.validateBytes(new Uint8Array(fs.readFileSync(f)));
-    console.log(`${f}: ${r.issues.numErrors} errors, ${r.issues.numWarnings} warnings, ${r.issues.numInfos} infos`);
-    if (r.issues.numErrors + r.issues.numWarnings) process.exitCode = 1;
-  }
-})();
-JS
-node validate.js "$work/npm/node_modules/gltf-validator" bunny.glb spot.glb
+node "$here/validate-gltf.js" "$work/npm/node_modules/gltf-validator" bunny.glb spot.glb

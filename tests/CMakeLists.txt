@@ -8,7 +8,8 @@ target_include_directories(silclip_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(silclip_tests PRIVATE silclip_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(silclip_tests PRIVATE
   SILCLIP_BINARY="$<TARGET_FILE:silclip>"
-  SILCLIP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  SILCLIP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  SILCLIP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 add_dependencies(silclip_tests silclip)
 gtest_discover_tests(silclip_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 

@@ -626,22 +626,6 @@ std::string gltf_validator_package() {
   return "";
 }
 
-// One JSON line per file: {"file", "errors", "warnings", "messages"}; external resources of a
-// .gltf are read from its folder.
-const char* const kValidateJs = R"JS(
-const v = require(process.argv[2]); const fs = require('fs'); const path = require('path');
-(async () => {
-  for (const f of process.argv.slice(3)) {
-    const dir = path.dirname(f);
-    const read = (u) => new Promise((ok, no) => {
-      try { ok(new Uint8Array(fs.readFileSync(path.join(dir, decodeURIComponent(u))))); } catch (e) { no(e.message); }
-    });
-    const r = await v.validateBytes(new Uint8Array(fs.readFileSync(f)), {uri: path.basename(f), externalResourceFunction: read});
-    const said = r.issues.messages.filter(m => m.severity <= 1).map(m => m.code + ' ' + (m.pointer || '') + ' ' + m.message);
-    console.log(JSON.stringify({file: f, errors: r.issues.numErrors, warnings: r.issues.numWarnings, messages: said}));
-  }
-})().catch(e => { console.error(String(e)); process.exit(1); });
-)JS";
 
 }  // namespace
 
@@ -660,8 +644,8 @@ TEST(GltfValidator, ExportsHaveNoErrorsNorWarnings) {
     const auto r = silclip_test::run_silclip(e);
     ASSERT_EQ(r.exit_code, 0) << e << ": " << r.err;
   }
-  silclip_test::write_file(dir, "validate.js", kValidateJs);
-  const std::string cmd = "node " + dir + "/validate.js " + validator + " " + dir + "/s.glb " + dir + "/s.gltf " + dir +
+  // scripts/validate-gltf.js: one JSON line per file; external resources read from its folder.
+  const std::string cmd = std::string("node ") + SILCLIP_SCRIPTS_DIR + "/validate-gltf.js " + validator + " " + dir + "/s.glb " + dir + "/s.gltf " + dir +
                           "/l.glb " + dir + "/n.gltf 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
