@@ -27,8 +27,9 @@ namespace silclip {
 const char* const kExportHelp =
     "usage: silclip export MODEL (--faces N | --lod N1,N2,... [--lod-nodes]) [--texels T]\n"
     "                      [--sampler normal|closest] [--texture FILE] [--max-distance F]\n"
-    "                      [--gutter G|auto] [--mipmaps] [--close-holes] [--split-vertices]\n"
-    "                      -o OUT.glb|OUT.gltf [--json]\n"
+    "                      [--gutter G|auto] [--mipmaps] [--png-level L] [--close-holes]\n"
+    "                      [--split-vertices]"
+    " -o OUT.glb|OUT.gltf [--json]\n"
     "\n"
     "The outer progressive hull with N faces and the maps baked from the original (as silclip\n"
     "bake makes them) as glTF 2.0, for any glTF viewer or engine: the normal map in tangent space\n"
@@ -54,6 +55,8 @@ const char* const kExportHelp =
     "  --mipmaps          the sampler asks for mipmaps (LINEAR_MIPMAP_LINEAR). The maps are\n"
     "                     dilated and ordered for mipmaps either way, for engines that build them\n"
     "                     anyway; coarse levels still mix tiles (see docs/benchmarks.md)\n"
+    "  --png-level L      zlib's level for the maps, 0 to 9 (default 9: the smallest files; 6\n"
+    "                     writes them 6-8 % larger in about a tenth of the time)\n"
     "  --sampler S        normal (default, the paper's) or closest, as silclip bake\n"
     "  --texture FILE     the original's texture (read from the model when it names one)\n"
     "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
@@ -100,7 +103,7 @@ std::vector<std::size_t> parse_lod_list(const std::string& text) {
 
 int cmd_export(const Args& argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  CliArgs a = parse_model_args("export", argv, bake_option_specs({{"--lod", true}, {"--lod-nodes", false}, {"--mipmaps", false}}));
+  CliArgs a = parse_model_args("export", argv, bake_option_specs({{"--lod", true}, {"--lod-nodes", false}, {"--mipmaps", false}, {"--png-level", true}}));
   std::vector<std::size_t> lod;  // coarse to fine, as given
   if (a.has("--lod")) {
     if (a.has("--faces")) throw InputError("--faces and --lod: give one (--lod N1,N2,... holds every face count)");
@@ -115,6 +118,7 @@ int cmd_export(const Args& argv) {
   if (!a.has("--output")) throw InputError("export needs -o OUT.glb or OUT.gltf (the glTF file to write)");
   BakeInputs in;
   parse_bake_options(a, &in);
+  const int png_level = static_cast<int>(a.integer("--png-level", 9, 0, 9));
   const std::string out = output_file_option(a, "--output", {".glb", ".gltf"}, "export writes .glb or .gltf");
   try {
     load_bake_inputs(a, &in);
@@ -189,6 +193,7 @@ int cmd_export(const Args& argv) {
   e.sampler = in.sampler;
   e.lod = a.flag("--lod-nodes") ? GltfLodLayout::Nodes : GltfLodLayout::MsftLod;
   e.mipmaps = a.flag("--mipmaps");
+  e.png_level = png_level;
   for (std::size_t i = 0; i < hulls.size(); ++i) e.levels.push_back({&hulls[i], &bakes[i], requested[i], deviation[i]});
   const std::vector<GltfFile> files = write_baked_hull_gltf(e, out);
   const double write_s = seconds_since(t_write);

@@ -529,6 +529,31 @@ TEST(CliExport, GltfSetIsReadBackBySilclipAndTinygltf) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
 }
 
+TEST(CliExport, ThePngLevelTradesBytesForTimeWithTheSamePixels) {
+  const std::string dir = silclip_test::temp_dir("cli_export_png_level");
+  const std::string base = "export builtin:sphere --faces 200 --texels 512 -o " + dir;
+  for (const std::string level : {"0", "6", "9"}) {
+    const auto r = silclip_test::run_silclip(base + "/l" + level + ".gltf --png-level " + level);
+    ASSERT_EQ(r.exit_code, 0) << level << ": " << r.err;
+  }
+  // Level 0 stores the maps, 6 and 9 compress them (9 the most); the pixels are the same.
+  const std::uintmax_t stored = std::filesystem::file_size(dir + "/l0_normal.png");
+  const std::uintmax_t six = std::filesystem::file_size(dir + "/l6_normal.png");
+  const std::uintmax_t nine = std::filesystem::file_size(dir + "/l9_normal.png");
+  EXPECT_GT(stored, 2 * six);
+  EXPECT_GE(six, nine);
+  const ImageRGBA8 a = read_image_rgba8(dir + "/l0_normal.png"), b = read_image_rgba8(dir + "/l6_normal.png"),
+                   c = read_image_rgba8(dir + "/l9_normal.png");
+  EXPECT_EQ(a.pixels, c.pixels);
+  EXPECT_EQ(b.pixels, c.pixels);
+  const std::vector<silclip_test::UsageCase> cases = {
+      {base + "/bad.glb --png-level 10", "--png-level"},
+      {base + "/bad.glb --png-level -1", "--png-level"},
+      {base + "/bad.glb --png-level fast", "--png-level"},
+  };
+  silclip_test::expect_one_line_errors(cases);
+}
+
 TEST(CliExport, AssetExtrasRecordWhereTheFileCameFrom) {
   const std::string dir = silclip_test::temp_dir("cli_export_extras");
   const auto r = silclip_test::run_silclip(std::string("export ") + kLodModel +

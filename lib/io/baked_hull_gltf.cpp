@@ -120,6 +120,7 @@ struct Writer {
   Json gltf;
   Buffer bin;
   bool binary = true;
+  int png_level = 9;              // zlib's level for the maps
   std::string stem;               // the .gltf's file stem, for the image files' names
   std::string folder;             // where they go
   std::vector<GltfFile> images;   // the image files of a .gltf
@@ -162,7 +163,7 @@ struct Writer {
     po.chunk = 1;
     parallel_for(pending.size(), po, [&](std::size_t i) {
       PendingPng& p = pending[i];
-      p.png = encode_png_rgba8(p.width, p.height, p.rgba);
+      p.png = encode_png_rgba8(p.width, p.height, p.rgba, png_level);
     });
     for (PendingPng& p : pending) {
       Json& img = gltf["images"][p.image];
@@ -291,6 +292,7 @@ std::vector<GltfFile> baked_hull_gltf_files(const BakedHullExport& e, const std:
 
   Writer w;
   w.binary = ext == ".glb";
+  w.png_level = e.png_level;
   w.stem = std::filesystem::path(path).stem().string();
   w.folder = std::filesystem::path(path).parent_path().string();
   Json& g = w.gltf;

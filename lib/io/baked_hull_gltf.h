@@ -61,6 +61,7 @@ struct BakedHullExport {
   int texels_per_face = -1, gutter = -1;
   std::string sampler;                // "normal" or "closest"
   bool mipmaps = false;               // minFilter LINEAR_MIPMAP_LINEAR instead of LINEAR
+  int png_level = 9;                  // zlib's level for the maps (io/png_encode.h)
 };
 
 // One file of the export: where it goes and its bytes.

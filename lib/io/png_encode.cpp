@@ -36,7 +36,7 @@ void on_warning(png_structp, png_const_charp) {}
 
 // Everything that setjmp may unwind past lives in the caller: no C++ object with a destructor
 // is created between setjmp and the end of this function.
-bool encode(PngSink& sink, int w, int h, bool rgb, std::vector<png_bytep>& rows) {
+bool encode(PngSink& sink, int w, int h, bool rgb, int level, std::vector<png_bytep>& rows) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
   if (!png) return sink.error = "cannot create the encoder", false;
   png_infop info = png_create_info_struct(png);
@@ -49,7 +49,7 @@ bool encode(PngSink& sink, int w, int h, bool rgb, std::vector<png_bytep>& rows)
     return false;
   }
   png_set_write_fn(png, &sink, append_bytes, no_flush);
-  png_set_compression_level(png, 9);
+  png_set_compression_level(png, level);
   png_set_compression_mem_level(png, 9);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
   png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
@@ -64,9 +64,11 @@ bool encode(PngSink& sink, int w, int h, bool rgb, std::vector<png_bytep>& rows)
 
 }  // namespace
 
-std::string encode_png_rgba8(int w, int h, const std::uint8_t* rgba) {
+std::string encode_png_rgba8(int w, int h, const std::uint8_t* rgba, int level) {
   if (w <= 0 || h <= 0 || !rgba)
     throw InputError("cannot encode an empty " + std::to_string(w) + "x" + std::to_string(h) + " PNG");
+  if (level < 0 || level > 9)
+    throw InputError("the PNG compression level is 0 to 9, got " + std::to_string(level));
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   const bool rgb = rgba8_is_opaque(n, rgba);
   std::vector<std::uint8_t> packed;
@@ -81,7 +83,7 @@ std::string encode_png_rgba8(int w, int h, const std::uint8_t* rgba) {
       rows[y] = const_cast<png_bytep>(rgba) + 4 * static_cast<std::size_t>(w) * y;  // libpng only reads them
   }
   PngSink sink;
-  if (!encode(sink, w, h, rgb, rows))
+  if (!encode(sink, w, h, rgb, level, rows))
     throw InputError("cannot encode a " + std::to_string(w) + "x" + std::to_string(h) + " PNG (libpng: " +
                      sink.error + ")");
   return sink.bytes;

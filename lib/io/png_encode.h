@@ -12,8 +12,11 @@
 namespace silclip {
 
 // The PNG file's bytes for a w x h RGBA8 image, rows top first; RGB when every alpha is 255.
-// Throws InputError (one line) when the size is not positive or libpng fails.
-std::string encode_png_rgba8(int w, int h, const std::uint8_t* rgba_top_row_first);
+// level: zlib's compression level, 0 (none) to 9 (the default: smallest, slowest; level 6 writes
+// the export's maps 6-8 % larger in about a tenth of the time, docs/benchmarks.md).
+// Throws InputError (one line) when the size is not positive, the level is outside 0..9 or
+// libpng fails.
+std::string encode_png_rgba8(int w, int h, const std::uint8_t* rgba_top_row_first, int level = 9);
 
 // True when every pixel's alpha is 255 (the image encode_png_rgba8 writes as RGB).
 bool rgba8_is_opaque(std::size_t pixels, const std::uint8_t* rgba);
