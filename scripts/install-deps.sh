@@ -21,11 +21,18 @@ if [ "${1:-}" = "--hostile" ]; then PACKAGES+=(clang libclang-rt-14-dev); fi
 # (SILCLIP_GLTF_VALIDATOR names another node_modules folder to the test). Quiet, and never a
 # failure of the install: without the registry the test is skipped.
 validator_dir="${XDG_CACHE_HOME:-$HOME/.cache}/silclip/gltf-validator"
+# Installed into a fresh folder and moved into place whole, so an install cut short (no registry,
+# the timeout) never leaves a half package for the test to find.
 if command -v npm >/dev/null 2>&1 && [ ! -f "$validator_dir/node_modules/gltf-validator/package.json" ]; then
-  if mkdir -p "$validator_dir" && timeout 180 npm install --silent --no-audit --no-fund --prefix "$validator_dir" \
-       gltf-validator@2.0.0-dev.3.10 >/dev/null 2>&1; then
+  staging="$validator_dir.staging.$$"
+  rm -rf "$staging"
+  if mkdir -p "$staging" && timeout 180 npm install --silent --no-audit --no-fund --prefix "$staging" \
+       gltf-validator@2.0.0-dev.3.10 >/dev/null 2>&1 &&
+     [ -f "$staging/node_modules/gltf-validator/package.json" ] &&
+     rm -rf "$validator_dir" && mv "$staging" "$validator_dir"; then
     echo "install-deps: glTF validator in $validator_dir" >&2
   else
+    rm -rf "$staging"
     echo "install-deps: note: npm could not install gltf-validator; test_export skips its check" >&2
   fi
 fi
