@@ -20,6 +20,7 @@
 #include "hull/one_sided_distance.h"
 #include "hull/progressive_hull.h"
 #include "io/baked_hull_gltf.h"
+#include "mesh/mesh_measures.h"
 #include "json_output.h"
 
 namespace silclip {
@@ -198,15 +199,7 @@ int cmd_export(const Args& argv) {
   const std::vector<GltfFile> files = write_baked_hull_gltf(e, out);
   const double write_s = seconds_since(t_write);
 
-  const double radius = [&] {
-    double lo[3], hi[3], s = 0;
-    const RawMesh& m = hulls.front();
-    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = m.positions[k];
-    for (std::size_t v = 0; v < m.vertex_count(); ++v)
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], m.positions[3 * v + k]), hi[k] = std::max(hi[k], m.positions[3 * v + k]);
-    for (int k = 0; k < 3; ++k) s += (hi[k] - lo[k]) * (hi[k] - lo[k]);
-    return 0.5 * std::sqrt(s);
-  }();
+  const double radius = 0.5 * bounding_box(hulls.front()).diagonal();  // as the file's coverage hints
   std::size_t total_bytes = 0;
   nlohmann::ordered_json jfiles = nlohmann::ordered_json::array();
   for (const GltfFile& f : files) {

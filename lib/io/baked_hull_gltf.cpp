@@ -3,6 +3,7 @@
 #include "io/baked_hull_gltf.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -16,6 +17,7 @@
 #include "core/input_error.h"
 #include "geom/parallel_for.h"
 #include "io/png_encode.h"
+#include "mesh/mesh_measures.h"
 
 #ifndef SILCLIP_VERSION
 #define SILCLIP_VERSION "unknown"
@@ -84,8 +86,9 @@ void check_level(const BakedHullLevel& level) {
 }
 
 // The colour map with alpha 255 on every texel when every texel the bake wrote (a non-zero
-// normal) is opaque: the texels no tile owns carry no colour, only the bake's initial alpha 0,
-// so the PNG can be RGB (io/png_encode.h). Empty when a written texel is translucent.
+// normal) is opaque: the texels its rays missed keep the bake's initial alpha 0, and so do the
+// texels dilation filled from them (bake/atlas_dilation.h), so the PNG can be RGB
+// (io/png_encode.h). Empty when a written texel is translucent.
 std::vector<std::uint8_t> opaque_color_map(const BakeResult& bake) {
   const std::size_t n = bake.color_map.size() / 4;
   for (std::size_t i = 0; i < n; ++i) {
@@ -95,25 +98,6 @@ std::vector<std::uint8_t> opaque_color_map(const BakeResult& bake) {
   std::vector<std::uint8_t> out = bake.color_map;
   for (std::size_t i = 0; i < n; ++i) out[4 * i + 3] = 255;
   return out;
-}
-
-struct Box {
-  double lo[3], hi[3];
-  double centre(int k) const { return 0.5 * (lo[k] + hi[k]); }
-  double half_diagonal() const {
-    double s = 0;
-    for (int k = 0; k < 3; ++k) s += (hi[k] - lo[k]) * (hi[k] - lo[k]);
-    return 0.5 * std::sqrt(s);
-  }
-};
-
-Box bounding_box(const RawMesh& m) {
-  Box b;
-  for (int k = 0; k < 3; ++k) b.lo[k] = b.hi[k] = m.positions[k];
-  for (std::size_t v = 0; v < m.vertex_count(); ++v)
-    for (int k = 0; k < 3; ++k)
-      b.lo[k] = std::min(b.lo[k], m.positions[3 * v + k]), b.hi[k] = std::max(b.hi[k], m.positions[3 * v + k]);
-  return b;
 }
 
 struct Writer {
@@ -191,14 +175,14 @@ struct Writer {
     // already dilated the colour map).
     dilate_atlas(L, normal_map.data());
 
-    const Box box = bounding_box(coarse);
+    const std::array<double, 3> centre = bounding_box(coarse).centre();
     std::vector<float> pos(9 * nf), nrm(9 * nf), tan(12 * nf), uv(6 * nf);
     std::vector<double> pmin(3, 1e300), pmax(3, -1e300);
     for (std::size_t f = 0; f < nf; ++f)
       for (int c = 0; c < 3; ++c) {
         const std::size_t corner = 3 * f + c, v = coarse.triangles[corner];
         for (int k = 0; k < 3; ++k) {
-          const float p = static_cast<float>(coarse.positions[3 * v + k] - box.centre(k));
+          const float p = static_cast<float>(coarse.positions[3 * v + k] - centre[k]);
           pos[3 * corner + k] = p;
           pmin[k] = std::min<double>(pmin[k], p), pmax[k] = std::max<double>(pmax[k], p);
           nrm[3 * corner + k] = frames.normal[3 * f + k];
@@ -235,7 +219,7 @@ struct Writer {
     gltf["meshes"].push_back({{"name", name}, {"primitives", Json::array({prim})}});
     Json node = {{"name", name},
                  {"mesh", gltf["meshes"].size() - 1},
-                 {"translation", {box.centre(0), box.centre(1), box.centre(2)}}};
+                 {"translation", {centre[0], centre[1], centre[2]}}};
     gltf["nodes"].push_back(node);
     return static_cast<int>(gltf["nodes"].size() - 1);
   }
@@ -302,7 +286,7 @@ std::vector<GltfFile> baked_hull_gltf_files(const BakedHullExport& e, const std:
   Json extras;
   if (!e.source.empty()) extras["source"] = ascii_name(e.source);
   Json levels = Json::array();
-  const double radius = bounding_box(*e.levels.front().hull).half_diagonal();
+  const double radius = 0.5 * bounding_box(*e.levels.front().hull).diagonal();
   Json coverage = Json::array();
   for (const BakedHullLevel& l : e.levels) {
     Json lj = {{"faces_requested", l.faces_requested ? l.faces_requested : l.hull->face_count()},
