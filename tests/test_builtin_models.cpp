@@ -552,17 +552,41 @@ TEST(BuiltinModels, NamesSelectModels) {
   EXPECT_EQ(silclip::make_builtin_model("builtin:holes3").positions, holes3().mesh.positions);
 }
 
+TEST(BuiltinModels, SizesAreParameters) {
+  EXPECT_EQ(silclip::make_builtin_model("builtin:holes3?level=2").face_count(), 2u * 92 * 16);
+  EXPECT_EQ(silclip::make_builtin_model("builtin:holes3?level=5").positions, holes3().mesh.positions);
+  const silclip::RawMesh k = silclip::make_builtin_model("builtin:knot?along=40&around=8");
+  EXPECT_EQ(k.face_count(), 2u * 40 * 8);
+  EXPECT_EQ(k.triangles, silclip::make_torus_knot(40, 8).triangles);
+  // Any order; a parameter left out keeps its default.
+  EXPECT_EQ(silclip::make_builtin_model("builtin:knot?around=8&along=40").positions, k.positions);
+  EXPECT_EQ(silclip::make_builtin_model("builtin:knot?around=3").face_count(), 2u * 1452 * 3);
+  EXPECT_EQ(silclip::make_builtin_model("builtin:sphere?level=8").face_count(), 1310720u);
+  EXPECT_EQ(closed_manifold_problem(silclip::make_builtin_model("builtin:knot?along=16&around=3")), "");
+  // Each size in range, the product not: refused before anything is allocated.
+  try {
+    silclip::make_builtin_model("builtin:knot?along=16384&around=1024");
+    ADD_FAILURE() << "no error for 33,554,432 faces";
+  } catch (const silclip::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("33554432 faces"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BuiltinModels, BadNamesThrowOneLineListingValidNames) {
   for (const char* name : {"builtin:cube", "builtin:", "builtin:Knot", "builtin:knot?level=2", "builtin:sphere?",
-                           "builtin:sphere?level=", "builtin:sphere?level=8", "builtin:sphere?level=-1",
+                           "builtin:sphere?level=", "builtin:sphere?level=9", "builtin:sphere?level=-1",
                            "builtin:sphere?level=1x", "builtin:sphere?level=04", "builtin:sphere?lvl=3",
-                           "builtin:sphere\n?level=3", "knot"}) {
+                           "builtin:sphere\n?level=3", "knot", "builtin:holes3?level=7", "builtin:holes3?level=2&level=2",
+                           "builtin:knot?along=15", "builtin:knot?around=2", "builtin:knot?along=40&",
+                           "builtin:knot?along=40&&around=8", "builtin:knot?along=40&around=8&along=41",
+                           "builtin:knot?level=2", "builtin:knot?along=99999999999", "builtin:holes3?level=+2"}) {
     try {
       silclip::make_builtin_model(name);
       ADD_FAILURE() << "no error for '" << name << "'";
     } catch (const silclip::InputError& e) {
       const std::string what = e.what();
-      EXPECT_NE(what.find("builtin:knot, builtin:holes3 or builtin:sphere[?level=0..7]"), std::string::npos) << what;
+      EXPECT_NE(what.find("builtin:knot"), std::string::npos) << what;
+      EXPECT_NE(what.find("builtin:sphere"), std::string::npos) << what;
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     }
   }
@@ -570,7 +594,7 @@ TEST(BuiltinModels, BadNamesThrowOneLineListingValidNames) {
 
 TEST(BuiltinModels, BadParametersThrow) {
   EXPECT_THROW(silclip::make_icosphere(-1), silclip::InputError);
-  EXPECT_THROW(silclip::make_icosphere(8), silclip::InputError);
+  EXPECT_THROW(silclip::make_icosphere(9), silclip::InputError);
   EXPECT_THROW(silclip::make_holes3(-1), silclip::InputError);
   EXPECT_THROW(silclip::make_holes3(7), silclip::InputError);
   EXPECT_THROW(silclip::make_torus_knot(15, 64), silclip::InputError);

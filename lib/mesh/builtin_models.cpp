@@ -20,7 +20,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-const char* const kValidNames = "builtin:knot, builtin:holes3 or builtin:sphere[?level=0..7]";
+const char* const kValidNames =
+    "builtin:knot[?along=16..16384&around=3..1024], builtin:holes3[?level=0..6] or builtin:sphere[?level=0..8]";
 
 // The name as it may be echoed in a one-line message.
 std::string printable(std::string s) {
@@ -287,8 +288,8 @@ RawMesh make_holes3(int levels) {
 // Icosphere.
 
 RawMesh make_icosphere(int level) {
-  if (level < 0 || level > 7)
-    throw InputError("icosphere takes level 0..7 (asked for " + std::to_string(level) + ")");
+  if (level < 0 || level > 8)
+    throw InputError("icosphere takes level 0..8 (asked for " + std::to_string(level) + ")");
   // The icosahedron: the 12 cyclic permutations of (0, +-1, +-phi), counter-clockwise from outside.
   const double phi = (1 + std::sqrt(5.0)) / 2;
   const double base[12][3] = {{-1, phi, 0}, {1, phi, 0}, {-1, -phi, 0}, {1, -phi, 0},
@@ -326,18 +327,73 @@ RawMesh make_icosphere(int level) {
 
 bool is_builtin_model(const std::string& name) { return name.rfind("builtin:", 0) == 0; }
 
-RawMesh make_builtin_model(const std::string& name) {
-  if (name == "builtin:knot") return make_torus_knot();
-  if (name == "builtin:holes3") return make_holes3();
-  if (name == "builtin:sphere") return make_icosphere();
-  const std::string prefix = "builtin:sphere?level=";
-  if (name.rfind(prefix, 0) == 0) {
-    const std::string n = name.substr(prefix.size());
-    if (n.size() == 1 && n[0] >= '0' && n[0] <= '7') return make_icosphere(n[0] - '0');
-    throw InputError("bad level '" + printable(n) + "' in built-in model '" + printable(name) +
-                     "': use " + kValidNames);
+namespace {
+
+// One "key=value" of a built-in's parameters: a decimal integer without sign or leading zero
+// (so that one model has one name), within [lo, hi].
+// The knot's two sizes multiply: 2^24 faces (about 0.8 GB as a RawMesh) at most.
+constexpr long kMaxKnotFaces = 1L << 24;
+
+bool parse_parameter_value(const std::string& text, int lo, int hi, int* out) {
+  if (text.empty() || text.size() > 9 || (text.size() > 1 && text[0] == '0')) return false;
+  long v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+    v = 10 * v + (c - '0');
   }
-  throw InputError("unknown built-in model '" + printable(name) + "': use " + kValidNames);
+  if (v < lo || v > hi) return false;
+  *out = static_cast<int>(v);
+  return true;
+}
+
+}  // namespace
+
+RawMesh make_builtin_model(const std::string& name) {
+  const std::size_t q = name.find('?');
+  const std::string base = name.substr(0, q);
+  struct Parameter {
+    const char* key;
+    int lo, hi, value;
+    bool given;
+  };
+  std::array<Parameter, 2> params{};
+  std::size_t count = 0;
+  if (base == "builtin:knot")
+    params = {{{"along", 16, 16384, 1452, false}, {"around", 3, 1024, 64, false}}}, count = 2;
+  else if (base == "builtin:holes3")
+    params[0] = {"level", 0, 6, 5, false}, count = 1;
+  else if (base == "builtin:sphere")
+    params[0] = {"level", 0, 8, 4, false}, count = 1;
+  else
+    throw InputError("unknown built-in model '" + printable(name) + "': use " + kValidNames);
+  if (q != std::string::npos) {
+    const std::string query = name.substr(q + 1);
+    std::size_t at = 0;
+    do {
+      const std::size_t amp = query.find('&', at);
+      const std::string item = query.substr(at, amp == std::string::npos ? std::string::npos : amp - at);
+      const std::size_t eq = item.find('=');
+      const std::string key = item.substr(0, eq);
+      Parameter* p = nullptr;
+      for (std::size_t i = 0; i < count; ++i)
+        if (key == params[i].key) p = &params[i];
+      if (eq == std::string::npos || p == nullptr || p->given ||
+          !parse_parameter_value(item.substr(eq + 1), p->lo, p->hi, &p->value))
+        throw InputError("bad parameter '" + printable(item) + "' in built-in model '" + printable(name) +
+                         "': use " + kValidNames);
+      p->given = true;
+      at = amp == std::string::npos ? std::string::npos : amp + 1;
+    } while (at != std::string::npos);
+  }
+  if (base == "builtin:knot") {
+    const long faces = 2L * params[0].value * params[1].value;
+    if (faces > kMaxKnotFaces)
+      throw InputError("built-in model '" + printable(name) + "' would have " + std::to_string(faces) +
+                       " faces; at most " + std::to_string(kMaxKnotFaces) + " (2 x along x around)");
+    return make_torus_knot(params[0].value, params[1].value);
+  }
+  if (base == "builtin:holes3") return make_holes3(params[0].value);
+  return make_icosphere(params[0].value);
 }
 
 }  // namespace silclip

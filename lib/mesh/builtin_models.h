@@ -17,11 +17,14 @@ namespace silclip {
 bool is_builtin_model(const std::string& name);
 
 // The model a MODEL argument names:
-//   builtin:knot              make_torus_knot()
-//   builtin:holes3            make_holes3()
-//   builtin:sphere            make_icosphere()
-//   builtin:sphere?level=N    make_icosphere(N), N in 0..7
-// Anything else (unknown name, malformed or out-of-range parameter) throws InputError whose one
+//   builtin:knot[?along=A&around=B]   make_torus_knot(A, B): A in 16..16384, B in 3..1024,
+//                                     2·A·B ≤ 2^24 faces
+//   builtin:holes3[?level=L]          make_holes3(L), L in 0..6 (6: 753,664 faces)
+//   builtin:sphere[?level=N]          make_icosphere(N), N in 0..8 (8: 1,310,720 faces)
+// Parameters are optional, each at most once, in any order, joined by '&'; values are decimal
+// integers without sign or leading zero, so a model has one spelling per parameter set. So a
+// million-face model needs no file (builtin:holes3?level=6, builtin:knot?along=4096&around=128).
+// Anything else (unknown name, key or value, a value out of range) throws InputError whose one
 // line lists the valid names.
 RawMesh make_builtin_model(const std::string& name);
 
@@ -50,7 +53,7 @@ RawMesh make_holes3(int levels = 5);
 // The icosahedron subdivided `level` times (each triangle into four, the new vertices, shared
 // between the two faces of their edge, pushed out onto the unit sphere): 20*4^level faces,
 // 10*4^level + 2 vertices, all at distance 1 from the origin. Throws InputError unless level in
-// 0..7.
+// 0..8.
 RawMesh make_icosphere(int level = 4);
 
 }  // namespace silclip
