@@ -1,0 +1,354 @@
+// Tests of lib/silhouette/frustum_culling: the view frustum's planes, the per-node spheres, and
+// the culled traversal returning exactly brute force's silhouette edges that meet the frustum
+// (the same segment test on the same doubles) on close-ups, wide views, views looking away and
+// the hard cases (an eye on a face plane, planes through vertices, tiny fields of view, a model
+// far from the origin and a tiny one).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "core/input_error.h"
+#include "mesh/builtin_models.h"
+#include "mesh/load_mesh.h"
+#include "silhouette/brute_force.h"
+#include "silhouette/flat_forest.h"
+#include "silhouette/forest_builder.h"
+#include "silhouette/frustum_culling.h"
+#include "test_support.h"
+
+using namespace silclip;
+
+namespace {
+
+// A model with its forest, the forest's bounds and brute force.
+struct Culled {
+  RawMesh raw;
+  SilhouetteMesh sm;
+  FlatForest forest;
+  FrustumBounds bounds;
+  std::unique_ptr<BruteForceSilhouette> brute;
+  std::vector<std::uint64_t> a, b;
+
+  explicit Culled(RawMesh m) : raw(std::move(m)), sm(make_silhouette_mesh(raw)) {
+    forest = flatten_forest(sm, build_silhouette_forest(sm));
+    bounds = build_frustum_bounds(forest, raw, sm.centre);
+    brute = std::make_unique<BruteForceSilhouette>(sm);
+    a.resize(sm.edge_count() + 1);
+    b.resize(sm.edge_count() + 1);
+  }
+
+  // The culled set, sorted.
+  std::vector<std::uint64_t> culled(const ViewFrustum& f, const double eye[3], ExtractionStats* st = nullptr,
+                                    FrustumCullStats* cs = nullptr) {
+    float e[3];
+    eye_to_local(sm, eye, e);
+    const std::size_t n = extract_silhouette_in_frustum(forest, bounds, f, raw, sm.centre, e, a.data(), st, cs);
+    std::vector<std::uint64_t> s(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(n));
+    std::sort(s.begin(), s.end());
+    return s;
+  }
+  // Brute force's set filtered by the segment test, sorted; *whole: how many before the filter.
+  std::vector<std::uint64_t> reference(const ViewFrustum& f, const double eye[3], std::size_t* whole = nullptr) {
+    float e[3];
+    eye_to_local(sm, eye, e);
+    const std::size_t n = brute->extract(e, b.data());
+    if (whole) *whole = n;
+    std::vector<std::uint64_t> s;
+    for (std::size_t i = 0; i < n; ++i) {
+      double p[3], q[3];
+      local_point(raw, sm.centre, directed_source(b[i]), p);
+      local_point(raw, sm.centre, directed_target(b[i]), q);
+      if (segment_in_frustum(f, p, q)) s.push_back(b[i]);
+    }
+    std::sort(s.begin(), s.end());
+    return s;
+  }
+  // The whole silhouette by the unculled forest, sorted.
+  std::vector<std::uint64_t> whole(const double eye[3]) {
+    float e[3];
+    eye_to_local(sm, eye, e);
+    const std::size_t n = extract_silhouette(forest, e, a.data());
+    std::vector<std::uint64_t> s(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(n));
+    std::sort(s.begin(), s.end());
+    return s;
+  }
+};
+
+void random_unit(std::mt19937_64& rng, double out[3]) {
+  std::normal_distribution<double> g;
+  double l = 0;
+  do {
+    for (int k = 0; k < 3; ++k) out[k] = g(rng);
+    l = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+  } while (!(l > 1e-6));
+  for (int k = 0; k < 3; ++k) out[k] /= l;
+}
+
+// A random up that is not along the view direction f (unit).
+void random_up(std::mt19937_64& rng, const double f[3], double up[3]) {
+  do random_unit(rng, up);
+  while (std::fabs(f[0] * up[0] + f[1] * up[1] + f[2] * up[2]) > 0.99);
+}
+
+struct CloseUpTally {
+  std::size_t views = 0, mismatches = 0, found = 0, whole = 0, tested_edges = 0, culled_nodes = 0;
+};
+
+// `views` close-ups: the eye at 1.5–4 R from the centre in a random direction, looking at a
+// random vertex, vertical field of view 5–30°, aspect 0.5–2.5, random up.
+CloseUpTally close_ups(Culled& c, std::size_t views, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> dist(1.5, 4.0), fov(5.0, 30.0), aspect(0.5, 2.5);
+  std::uniform_int_distribution<std::size_t> vertex(0, c.raw.vertex_count() - 1);
+  CloseUpTally t;
+  for (std::size_t i = 0; i < views; ++i) {
+    double u[3], eye[3], target[3], f[3], up[3];
+    random_unit(rng, u);
+    const double d = dist(rng) * c.sm.radius;
+    const std::size_t v = vertex(rng);
+    for (int k = 0; k < 3; ++k) {
+      eye[k] = c.sm.centre[k] + d * u[k];
+      target[k] = c.raw.positions[3 * v + k];
+      f[k] = target[k] - eye[k];
+    }
+    const double fl = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    for (double& x : f) x /= fl;
+    random_up(rng, f, up);
+    const ViewFrustum fr = make_view_frustum(c.sm.centre, eye, target, up, fov(rng), aspect(rng));
+    ExtractionStats st;
+    FrustumCullStats cs;
+    std::size_t whole = 0;
+    const auto got = c.culled(fr, eye, &st, &cs);
+    const auto ref = c.reference(fr, eye, &whole);
+    if (got != ref) {
+      ++t.mismatches;
+      ADD_FAILURE() << "view " << i << ": culled " << got.size() << " edges, brute force in the frustum " << ref.size();
+    }
+    t.views++, t.found += got.size(), t.whole += whole, t.tested_edges += st.tested_edges, t.culled_nodes += cs.culled_nodes;
+  }
+  return t;
+}
+
+// Every close-up is exact, and culling does something: fewer silhouette edges in the frustum
+// than in the whole silhouette, subtrees culled.
+void expect_exact_close_ups(Culled& c, std::size_t views, std::uint64_t seed) {
+  const CloseUpTally t = close_ups(c, views, seed);
+  EXPECT_EQ(t.mismatches, 0u);
+  EXPECT_GT(t.found, 0u) << "some close-up must see silhouette edges";
+  EXPECT_LT(t.found, t.whole) << "a close-up sees part of the silhouette";
+  EXPECT_GT(t.culled_nodes, 0u) << "close-ups must cull subtrees";
+}
+
+TEST(ViewFrustum, PlanesBoundTheFieldOfView) {
+  const double centre[3] = {1, 2, 3}, eye[3] = {1, 2, 13}, target[3] = {1, 2, 3}, up[3] = {0, 1, 0};
+  const ViewFrustum f = make_view_frustum(centre, eye, target, up, 20.0, 2.0);
+  for (const auto& pl : f.plane)
+    EXPECT_NEAR(pl[0] * pl[0] + pl[1] * pl[1] + pl[2] * pl[2], 1.0, 1e-12) << "unit normals";
+  auto inside = [&](double x, double y, double z) {  // local frame: relative to centre
+    for (const auto& pl : f.plane)
+      if (pl[0] * x + pl[1] * y + pl[2] * z + pl[3] < 0) return false;
+    return true;
+  };
+  const double ty = std::tan(10.0 * M_PI / 180.0) * 10.0, tx = 2.0 * ty;  // half extents at the target, 10 away
+  EXPECT_TRUE(inside(0, 0, 0));
+  EXPECT_TRUE(inside(0.99 * tx, 0.99 * ty, 0));
+  EXPECT_FALSE(inside(1.01 * tx, 0, 0));
+  EXPECT_FALSE(inside(-1.01 * tx, 0, 0));
+  EXPECT_FALSE(inside(0, 1.01 * ty, 0));
+  EXPECT_FALSE(inside(0, -1.01 * ty, 0));
+  EXPECT_TRUE(inside(0, 0, 9.999)) << "just in front of the eye";
+  EXPECT_FALSE(inside(0, 0, 10.001)) << "behind the eye";
+  EXPECT_TRUE(inside(0, 0, -1e6)) << "no far plane";
+}
+
+TEST(ViewFrustum, SegmentTestFindsCrossingsAndRejectsMisses) {
+  const double centre[3] = {0, 0, 0}, eye[3] = {0, 0, 10}, target[3] = {0, 0, 0}, up[3] = {0, 1, 0};
+  const ViewFrustum f = make_view_frustum(centre, eye, target, up, 20.0, 1.0);
+  const double l[3] = {-5, 0, 0}, r[3] = {5, 0, 0}, in[3] = {0.1, 0, 0};
+  EXPECT_TRUE(segment_in_frustum(f, l, r)) << "both endpoints outside, on opposite sides: it crosses";
+  EXPECT_TRUE(segment_in_frustum(f, in, r));
+  EXPECT_TRUE(segment_in_frustum(f, in, in));
+  const double a[3] = {-5, 0, 0}, b[3] = {-5, 3, 0};
+  EXPECT_FALSE(segment_in_frustum(f, a, b)) << "both outside the left plane";
+  // Outside the left plane at one end and the top plane at the other, passing beside the
+  // frustum's corner: no single plane rejects it, the clipped interval is empty.
+  const double c[3] = {-3.0, 1.5, 0}, d[3] = {-1.5, 3.0, 0};
+  EXPECT_FALSE(segment_in_frustum(f, c, d));
+  const double back1[3] = {0, 0, 11}, back2[3] = {0.1, 0, 12};
+  EXPECT_FALSE(segment_in_frustum(f, back1, back2)) << "behind the eye";
+}
+
+TEST(ViewFrustum, BadCamerasAreRefused) {
+  const double c[3] = {0, 0, 0}, eye[3] = {0, 0, 5}, up[3] = {0, 1, 0}, along[3] = {0, 0, 2};
+  EXPECT_THROW(make_view_frustum(c, eye, eye, up, 30, 1), InputError);
+  EXPECT_THROW(make_view_frustum(c, eye, c, along, 30, 1), InputError);
+  EXPECT_THROW(make_view_frustum(c, eye, c, up, 0, 1), InputError);
+  EXPECT_THROW(make_view_frustum(c, eye, c, up, 180, 1), InputError);
+  EXPECT_THROW(make_view_frustum(c, eye, c, up, std::nan(""), 1), InputError);
+  EXPECT_THROW(make_view_frustum(c, eye, c, up, 30, 0), InputError);
+  EXPECT_THROW(make_view_frustum(c, eye, c, up, 30, -1), InputError);
+  EXPECT_THROW(make_view_frustum(c, eye, c, up, 30, INFINITY), InputError);
+  const double bad[3] = {0, NAN, 5};
+  EXPECT_THROW(make_view_frustum(c, bad, c, up, 30, 1), InputError);
+}
+
+TEST(FrustumBounds, EverySubtreeEndpointLiesInItsNodesSphere) {
+  Culled c(make_icosphere(4));
+  const FlatForest& f = c.forest;
+  ASSERT_EQ(c.bounds.subtree_nodes.size(), f.nodes);
+  // Walk the stream: node ordinal i at unit u; its subtree's records end at its skip.
+  std::vector<std::size_t> unit;
+  for (std::size_t u = 0; u < f.stream.size(); u = f.next_record(u)) unit.push_back(u);
+  ASSERT_EQ(unit.size(), f.nodes);
+  std::size_t roots = 0;
+  for (std::size_t i = 0; i < f.nodes; i += c.bounds.subtree_nodes[i]) ++roots;
+  EXPECT_EQ(roots, f.roots) << "the roots' subtrees cover the stream";
+  for (std::size_t i = 0; i < f.nodes; ++i) {
+    const std::size_t end = i + c.bounds.subtree_nodes[i];
+    ASSERT_LE(end, f.nodes);
+    EXPECT_EQ(end < f.nodes ? unit[end] : f.stream.size(), f.node_at(unit[i]).skip) << "node " << i;
+    const float* s = &c.bounds.spheres[4 * i];
+    double far = 0;
+    for (std::size_t j = i; j < end; ++j) {
+      const StreamNode& n = f.node_at(unit[j]);
+      for (std::uint32_t l = n.first_edge; l < n.first_edge + n.edge_count; ++l)
+        for (int e = 0; e < 2; ++e) {
+          double p[3];
+          local_point(c.raw, c.sm.centre, f.edge_vertices[2 * l + e], p);
+          const double d = std::sqrt((p[0] - s[0]) * (p[0] - s[0]) + (p[1] - s[1]) * (p[1] - s[1]) + (p[2] - s[2]) * (p[2] - s[2]));
+          far = std::max(far, d);
+          EXPECT_LE(d, s[3]) << "node " << i;
+        }
+    }
+    EXPECT_LE(s[3], far * 1.001 + 1e-12) << "the sphere is tight: node " << i;
+    EXPECT_LE(std::sqrt(double{s[0]} * s[0] + double{s[1]} * s[1] + double{s[2]} * s[2]) + s[3], c.bounds.extent * (1 + 1e-12));
+  }
+}
+
+TEST(FrustumCulling, CloseUpsOfTheSphereAreExact) {
+  Culled c(make_icosphere(5));
+  expect_exact_close_ups(c, 1500, 1);
+}
+
+TEST(FrustumCulling, CloseUpsOfTheKnotAreExact) {
+  Culled c(make_builtin_model("builtin:knot"));
+  expect_exact_close_ups(c, 1000, 2);
+}
+
+TEST(FrustumCulling, CloseUpsOfHoles3AreExact) {
+  Culled c(make_builtin_model("builtin:holes3"));
+  expect_exact_close_ups(c, 1000, 3);
+}
+
+TEST(FrustumCulling, CloseUpsOfTheClosedBunnyAreExact) {
+  SILCLIP_REQUIRE_SHARED(bunny, "stanford-bunny.obj");
+  LoadOptions lo;
+  lo.close_holes = true;
+  lo.require_closed = true;
+  Culled c(load_mesh(bunny, lo).mesh);
+  expect_exact_close_ups(c, 1000, 4);
+}
+
+// The whole bounding sphere in view (eye at 3R, 60° vertical, aspect >= 1: the sphere subtends
+// 2·asin(1/3) = 39°): the culled set is the whole silhouette; looking away gives nothing.
+TEST(FrustumCulling, WideViewsGiveTheWholeSilhouetteAndLookingAwayNothing) {
+  Culled c(make_builtin_model("builtin:knot"));
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> aspect(1.0, 2.0);
+  for (int i = 0; i < 200; ++i) {
+    double u[3], eye[3], away[3], up[3], f[3];
+    random_unit(rng, u);
+    for (int k = 0; k < 3; ++k) {
+      eye[k] = c.sm.centre[k] + 3 * c.sm.radius * u[k];
+      away[k] = eye[k] + u[k];
+      f[k] = -u[k];
+    }
+    random_up(rng, f, up);
+    const ViewFrustum wide = make_view_frustum(c.sm.centre, eye, c.sm.centre, up, 60.0, aspect(rng));
+    ExtractionStats st;
+    const auto got = c.culled(wide, eye, &st);
+    ASSERT_EQ(got, c.whole(eye)) << "view " << i;
+    ASSERT_EQ(got, c.reference(wide, eye)) << "view " << i;
+    // Looking away: every root's sphere is behind the near plane, so nothing is tested.
+    const ViewFrustum back = make_view_frustum(c.sm.centre, eye, away, up, 60.0, aspect(rng));
+    FrustumCullStats cs;
+    const auto none = c.culled(back, eye, &st, &cs);
+    EXPECT_TRUE(none.empty()) << "view " << i;
+    EXPECT_EQ(st.tested_edges, 0u);
+    EXPECT_EQ(cs.culled_nodes, c.forest.nodes);
+    EXPECT_EQ(cs.culled_subtrees, c.forest.roots);
+  }
+}
+
+// The eye exactly on the planes of a cube's faces (the face test at exactly 0), looking at
+// vertices of those faces; frustum planes moved to pass through vertices; tiny fields of view
+// aimed at a vertex.
+TEST(FrustumCulling, HardCasesAreExact) {
+  Culled c(silclip_test::gridded_cube(16));  // [0, 1]³, centre 0.5: exact in the local frame
+  std::mt19937_64 rng(12);
+  std::uniform_int_distribution<std::size_t> vertex(0, c.raw.vertex_count() - 1);
+  std::uniform_real_distribution<double> fov(0.001, 40.0), fine(1e-4, 1e-2), aspect(0.5, 2.0);
+  std::size_t views = 0, found = 0;
+  auto check = [&](const ViewFrustum& f, const double eye[3], const char* what) {
+    const auto got = c.culled(f, eye);
+    EXPECT_EQ(got, c.reference(f, eye)) << what << ", view " << views;
+    ++views, found += got.size();
+  };
+  for (int i = 0; i < 400; ++i) {
+    // An eye on the plane z = 1 (the top face's), outside the cube, looking at a top vertex.
+    const double eye[3] = {-0.5 - (i % 7) * 0.25, 0.125 * (i % 9), 1.0};
+    std::size_t v = vertex(rng);
+    while (c.raw.positions[3 * v + 2] != 1.0) v = vertex(rng);
+    const double* t = &c.raw.positions[3 * v];
+    const double up[3] = {0, 0, 1};
+    check(make_view_frustum(c.sm.centre, eye, t, up, fov(rng), aspect(rng)), eye, "eye on a face plane");
+    check(make_view_frustum(c.sm.centre, eye, t, up, fine(rng), aspect(rng)), eye, "eye on a face plane, tiny fov");
+    // Each side plane moved to pass through a vertex: its value there rounds to about 0.
+    ViewFrustum f = make_view_frustum(c.sm.centre, eye, t, up, fov(rng), aspect(rng));
+    for (int k = 0; k < 4; ++k) {
+      double p[3];
+      local_point(c.raw, c.sm.centre, static_cast<std::uint32_t>(vertex(rng)), p);
+      f.plane[k][3] = -(f.plane[k][0] * p[0] + f.plane[k][1] * p[1] + f.plane[k][2] * p[2]);
+    }
+    check(f, eye, "planes through vertices");
+  }
+  EXPECT_GT(found, 0u);
+}
+
+// Pinholes (fields of view down to 1e-5°) aimed at vertices of a fine sphere: the frustum's
+// planes pass within rounding of the vertex and its edges.
+TEST(FrustumCulling, PinholesAimedAtVerticesAreExact) {
+  Culled c(make_icosphere(6));
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::size_t> vertex(0, c.raw.vertex_count() - 1);
+  std::uniform_real_distribution<double> fov(1e-5, 0.05);
+  std::size_t found = 0;
+  for (int i = 0; i < 1000; ++i) {
+    double u[3], eye[3], up[3], f[3];
+    random_unit(rng, u);
+    const std::size_t v = vertex(rng);
+    const double* t = &c.raw.positions[3 * v];
+    for (int k = 0; k < 3; ++k) eye[k] = c.sm.centre[k] + 2 * c.sm.radius * u[k], f[k] = t[k] - eye[k];
+    random_up(rng, f, up);
+    const ViewFrustum fr = make_view_frustum(c.sm.centre, eye, t, up, fov(rng), 1.0);
+    const auto got = c.culled(fr, eye);
+    ASSERT_EQ(got, c.reference(fr, eye)) << "view " << i;
+    found += got.size();
+  }
+  EXPECT_GT(found, 0u) << "some pinhole must see a silhouette edge (near the vertex or behind it on the ray)";
+}
+
+TEST(FrustumCulling, FarFromTheOriginAndTinyModelsAreExact) {
+  RawMesh far = make_icosphere(4), tiny = make_icosphere(4);
+  for (std::size_t i = 0; i < far.positions.size(); ++i) far.positions[i] += (i % 3 == 1 ? 1e6 : 0.5e6);
+  for (double& x : tiny.positions) x *= 1e-6;
+  for (RawMesh* m : {&far, &tiny}) {
+    Culled c(*m);
+    expect_exact_close_ups(c, 1000, 7);
+  }
+}
+
+}  // namespace
