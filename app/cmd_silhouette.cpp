@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <random>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -21,6 +22,7 @@
 #include "silhouette/flat_clusters.h"
 #include "silhouette/flat_forest.h"
 #include "silhouette/forest_builder.h"
+#include "silhouette/frustum_culling.h"
 #include "silhouette/random_views.h"
 
 namespace silclip {
@@ -31,6 +33,136 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// The close-ups' aspect: a 1600 x 1000 viewport.
+constexpr double kCloseUpAspect = 1.6;
+
+// One close-up: the eye (model coordinates) and its frustum.
+struct CloseUp {
+  double eye[3];
+  ViewFrustum frustum;
+  double fov_y_deg;
+};
+
+// K close-ups in which the frustum's cross-section at the target holds the fraction F of the
+// bounding sphere's cross-section: the eye uniform on the sphere of 3R (random_view_eyes, seeded),
+// looking at a vertex drawn from the same seed, at kCloseUpAspect; the vertical field of view
+// from 4·D²·tan_x·tan_y = F·π·R² at the target's distance D.
+std::vector<CloseUp> close_up_views(const SilhouetteMesh& sm, const RawMesh& mesh, double fraction, std::size_t count,
+                                    std::uint64_t seed) {
+  const std::vector<double> eyes = random_view_eyes(sm.centre, sm.radius, count, seed);
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
+  std::vector<CloseUp> views(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    CloseUp& v = views[i];
+    const double* target = &mesh.positions[3 * static_cast<std::size_t>(rng() % mesh.vertex_count())];
+    double f[3], d2 = 0;
+    for (int k = 0; k < 3; ++k) v.eye[k] = eyes[3 * i + k], f[k] = target[k] - v.eye[k], d2 += f[k] * f[k];
+    const double dist = std::sqrt(d2);
+    const double tan_y = sm.radius / dist * std::sqrt(fraction * 3.14159265358979323846 / (4.0 * kCloseUpAspect));
+    v.fov_y_deg = 2.0 * std::atan(tan_y) * 180.0 / 3.14159265358979323846;
+    const double y_up[3] = {0, 1, 0}, x_up[3] = {1, 0, 0};
+    const double* up = std::fabs(f[1]) > 0.99 * dist ? x_up : y_up;
+    v.frustum = make_view_frustum(sm.centre, v.eye, target, up, v.fov_y_deg, kCloseUpAspect);
+  }
+  return views;
+}
+
+// `silhouette --close-up F`: the culled extraction against the whole silhouette on the same
+// close-ups, timed in turns of 64 views (as time_views does), and checked against brute force
+// in the frustum. Fills j; returns the exit status.
+int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& sm, const FlatForest& flat,
+                  BruteForceSilhouette& brute, double fraction, std::size_t count, std::uint64_t seed,
+                  nlohmann::ordered_json& j) {
+  const auto t_bounds = Clock::now();
+  const FrustumBounds bounds = build_frustum_bounds(flat, mesh, sm.centre);
+  const double bounds_s = seconds_since(t_bounds);
+  const std::vector<CloseUp> views = close_up_views(sm, mesh, fraction, count, seed);
+  std::vector<std::uint64_t> buffer(sm.edge_count() + 1), ref(sm.edge_count() + 1);
+  std::vector<double> culled_ns, whole_ns, fovs;
+  double found = 0, found_whole = 0, tested = 0, tested_whole = 0, nodes = 0, nodes_whole = 0, culled_nodes = 0,
+         culled_subtrees = 0, segment_tests = 0;
+  std::vector<float> local(3 * count);
+  for (std::size_t i = 0; i < count; ++i) eye_to_local(sm, views[i].eye, &local[3 * i]), fovs.push_back(views[i].fov_y_deg);
+  constexpr std::size_t kTurn = 64;
+  for (std::size_t begin = 0; begin < count; begin += kTurn) {
+    const std::size_t end = std::min(count, begin + kTurn);
+    for (std::size_t i = begin; i < end; ++i) {
+      ExtractionStats st;
+      FrustumCullStats cs;
+      const auto t = Clock::now();
+      extract_silhouette_in_frustum(flat, bounds, views[i].frustum, mesh, sm.centre, &local[3 * i], buffer.data(), &st, &cs);
+      culled_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
+      found += static_cast<double>(st.silhouette_edges), tested += static_cast<double>(st.tested_edges);
+      nodes += static_cast<double>(st.tested_nodes), culled_nodes += static_cast<double>(cs.culled_nodes);
+      culled_subtrees += static_cast<double>(cs.culled_subtrees), segment_tests += static_cast<double>(cs.segment_tests);
+    }
+    for (std::size_t i = begin; i < end; ++i) {
+      ExtractionStats st;
+      const auto t = Clock::now();
+      extract_silhouette(flat, &local[3 * i], buffer.data(), &st);
+      whole_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
+      found_whole += static_cast<double>(st.silhouette_edges), tested_whole += static_cast<double>(st.tested_edges);
+      nodes_whole += static_cast<double>(st.tested_nodes);
+    }
+  }
+  // Brute force in the frustum: its edges that pass the same segment test.
+  std::size_t mismatched = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t n = extract_silhouette_in_frustum(flat, bounds, views[i].frustum, mesh, sm.centre, &local[3 * i],
+                                                        buffer.data());
+    const std::size_t nb = brute.extract(&local[3 * i], ref.data());
+    std::size_t kept = 0;
+    for (std::size_t e = 0; e < nb; ++e) {
+      double p[3], q[3];
+      local_point(mesh, sm.centre, directed_source(ref[e]), p);
+      local_point(mesh, sm.centre, directed_target(ref[e]), q);
+      if (segment_in_frustum(views[i].frustum, p, q)) ref[kept++] = ref[e];
+    }
+    std::sort(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(n));
+    std::sort(ref.begin(), ref.begin() + static_cast<std::ptrdiff_t>(kept));
+    mismatched += n != kept || !std::equal(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(n), ref.begin());
+  }
+  const double k = static_cast<double>(count), culled_med = median(culled_ns), whole_med = median(whole_ns);
+  const double ratio = culled_med > 0 ? whole_med / culled_med : 0.0;
+  j["views"] = count;
+  j["seed"] = seed;
+  j["close_up"] = {{"fraction", fraction},
+                   {"aspect", kCloseUpAspect},
+                   {"eye_distance_radii", 3.0},
+                   {"fov_y_deg_median", median(fovs)},
+                   {"bounds_build_s", bounds_s},
+                   {"bounds_mb", static_cast<double>(bounds.bytes()) / (1024.0 * 1024.0)},
+                   {"culled_ns_per_view", culled_med},
+                   {"whole_ns_per_view", whole_med},
+                   {"time_ratio", ratio},
+                   {"silhouette_edges_avg", found / k},
+                   {"whole_silhouette_edges_avg", found_whole / k},
+                   {"tested_edges_avg", tested / k},
+                   {"whole_tested_edges_avg", tested_whole / k},
+                   {"tested_nodes_avg", nodes / k},
+                   {"whole_tested_nodes_avg", nodes_whole / k},
+                   {"culled_subtrees_avg", culled_subtrees / k},
+                   {"culled_nodes_avg", culled_nodes / k},
+                   {"segment_tests_avg", segment_tests / k},
+                   {"mismatched_views", mismatched}};
+  j["peak_rss_mb"] = peak_rss_mb();
+  if (a.flag("--json")) {
+    print_json(j);
+  } else {
+    std::printf("%s: %zu faces, %zu edges; forest of %zu nodes; node spheres in %.3f s\n", j["model"].get<std::string>().c_str(),
+                sm.face_count(), sm.edge_count(), flat.nodes, bounds_s);
+    std::printf("%zu close-ups holding %g of the bounding sphere's cross-section (eye at 3R, vertical fov %.1f deg median, aspect %g):\n",
+                count, fraction, median(fovs), kCloseUpAspect);
+    std::printf("  culled  %.1f us per view (median): %.0f silhouette edges in the frustum, %.0f edges and %.0f nodes tested, %.0f nodes culled\n",
+                culled_med / 1e3, found / k, tested / k, nodes / k, culled_nodes / k);
+    std::printf("  whole   %.1f us per view (median): %.0f silhouette edges, %.0f edges and %.0f nodes tested\n",
+                whole_med / 1e3, found_whole / k, tested_whole / k, nodes_whole / k);
+    std::printf("  %.2fx less extraction time; views where the culled set differs from brute force in the frustum: %zu of %zu\n",
+                ratio, mismatched, count);
+  }
+  return mismatched == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 const char* const kSilhouetteHelp =
@@ -39,13 +171,15 @@ const char* const kSilhouetteHelp =
     "                          [--cone-estimate E] [--probability P] [--edge-cost K]\n"
     "                          [--compare-edge-cost K2] [--threads T] [--json]\n"
     "       silclip silhouette MODEL --eye x,y,z -o EDGES.obj [--faces N] [--close-holes] [--json]\n"
+    "       silclip silhouette MODEL --close-up F [--views K] [--seed S] [--faces N] [--close-holes] [--json]\n"
     "\n"
     "Builds the search forest of anchored cones over MODEL's edges (paper section 5) and\n"
     "extracts the silhouette for K random views (eye uniform on the sphere of 3 bounding\n"
     "radii, seeded), against brute force and against flat clusters of C faces. Reports the\n"
     "forest build, silhouette edges, tested edges and nodes, time per view and speed-up, and\n"
     "the views on which the forest's set differs from brute force (exit status 1 if any).\n"
-    "With --eye, writes the silhouette of one view as OBJ polylines instead.\n"
+    "With --eye, writes the silhouette of one view as OBJ polylines instead. With --close-up,\n"
+    "measures view-frustum culling on close-ups instead (below).\n"
     "\n"
     "  --views K          random views (default 1000)\n"
     "  --seed S           the views' seed (default 1)\n"
@@ -68,6 +202,13 @@ const char* const kSilhouetteHelp =
     "                     tested_nodes_avg, ns_per_view, speedup, mismatched_views, ...}\n"
     "  --threads T        threads for the cones (default 0: all cores)\n"
     "  --eye x,y,z        one view: the eye point, in the model's coordinates\n"
+    "  --close-up F       K close-ups whose frustum holds the fraction F (0 < F <= 1) of the\n"
+    "                     bounding sphere's cross-section at the target (eye at 3R looking at a\n"
+    "                     random vertex, aspect 1.6): the culled extraction's median time per\n"
+    "                     view against the whole silhouette's in the same run, edges found and\n"
+    "                     tested by both, nodes culled, and the views where the culled set\n"
+    "                     differs from brute force's edges in the frustum (exit status 1 if any);\n"
+    "                     JSON close_up{culled_ns_per_view, whole_ns_per_view, time_ratio, ...}\n"
     "  -o EDGES.obj       with --eye: 'v' records, one 'l source target' per directed edge\n"
     "                     (left face front-facing), written atomically\n"
     "  --json             print one JSON object: build_s, forest{nodes, memory_mb, ...},\n"
@@ -82,7 +223,7 @@ int cmd_silhouette(const Args& argv) {
                                       {"--eye", true}, {"--output", true}, {"--adversarial", true},
                                       {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true},
                                       {"--edge-cost", true}, {"--compare-edge-cost", true},
-                                      {"--orbit", false}});
+                                      {"--orbit", false}, {"--close-up", true}});
   const bool one_view = a.has("--eye");
   if (one_view && !a.has("--output")) throw InputError("silhouette --eye needs -o EDGES.obj; see silclip silhouette --help");
   if (!one_view && a.has("--output")) throw InputError("silhouette -o needs --eye x,y,z (one view); see silclip silhouette --help");
@@ -91,6 +232,15 @@ int cmd_silhouette(const Args& argv) {
   // The options of the statistics over many views have nothing to act on in one view.
   for (const char* o : {"--seed", "--adversarial", "--cluster-faces"})
     if (one_view && a.has(o)) throw InputError(std::string("silhouette ") + o + " is for --views K, not --eye");
+  // Close-ups: F in (0, 1], checked before anything is built.
+  const bool close_up = a.has("--close-up");
+  const double fraction = a.number("--close-up", 0.1, -1e300, 1e300);
+  if (close_up && !(fraction > 0 && fraction <= 1))
+    throw InputError("--close-up F is the fraction of the bounding sphere's cross-section in the frustum, above 0 and at most 1; got " +
+                     a.value("--close-up"));
+  if (close_up)
+    for (const char* o : {"--eye", "--orbit", "--adversarial", "--cluster-faces", "--compare-edge-cost"})
+      if (a.has(o) || a.flag(o)) throw InputError(std::string("silhouette ") + o + " is not for --close-up F");
   double eye[3] = {0, 0, 0};
   if (one_view) parse_xyz("--eye", a.value("--eye"), eye);
   const std::string out =
@@ -160,6 +310,10 @@ int cmd_silhouette(const Args& argv) {
                  {"predicted_cost", bs.predicted_cost},
                  {"predicted_cost_brute", bs.predicted_cost_leaves},
                  {"memory_mb", static_cast<double>(flat.bytes()) / (1024.0 * 1024.0)}};
+
+  if (close_up)
+    return run_close_ups(a, mesh, sm, flat, brute, fraction, static_cast<std::size_t>(views),
+                         static_cast<std::uint64_t>(seed), j);
 
   if (one_view) {
     float e[3];

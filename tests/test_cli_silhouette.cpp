@@ -136,3 +136,45 @@ TEST(CliSilhouette, BadUsageWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.obj"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/a.ply"));
 }
+
+// --close-up F: random close-ups measured culled against the whole silhouette in one run, the
+// culled set checked against brute force's edges in the frustum on every view.
+TEST(CliSilhouette, CloseUpsAreExactAndSeeAPartOfTheSilhouette) {
+  const auto r = run_silclip("silhouette builtin:sphere --close-up 0.1 --views 300 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("close_up")) << r.out;
+  const auto& c = j["close_up"];
+  for (const char* k : {"fraction", "fov_y_deg_median", "culled_ns_per_view", "whole_ns_per_view", "time_ratio",
+                        "silhouette_edges_avg", "whole_silhouette_edges_avg", "tested_edges_avg", "whole_tested_edges_avg",
+                        "tested_nodes_avg", "whole_tested_nodes_avg", "culled_nodes_avg", "mismatched_views"})
+    EXPECT_TRUE(c.contains(k)) << k;
+  EXPECT_EQ(j["views"], 300);
+  EXPECT_EQ(c["mismatched_views"], 0);
+  EXPECT_DOUBLE_EQ(c["fraction"].get<double>(), 0.1);
+  EXPECT_GT(c["silhouette_edges_avg"].get<double>(), 0);
+  EXPECT_LT(c["silhouette_edges_avg"].get<double>(), c["whole_silhouette_edges_avg"].get<double>());
+  EXPECT_LT(c["tested_edges_avg"].get<double>(), c["whole_tested_edges_avg"].get<double>());
+  EXPECT_GT(c["culled_nodes_avg"].get<double>(), 0);
+  // At 3R the fov for a tenth of the sphere's cross-section at the target is narrow.
+  EXPECT_GT(c["fov_y_deg_median"].get<double>(), 3);
+  EXPECT_LT(c["fov_y_deg_median"].get<double>(), 15);
+  // A frustum holding the whole cross-section sees more of the silhouette than a tenth does.
+  const auto all = nlohmann::json::parse(run_silclip("silhouette builtin:sphere --close-up 1 --views 300 --json").out);
+  EXPECT_EQ(all["close_up"]["mismatched_views"], 0);
+  EXPECT_GT(all["close_up"]["silhouette_edges_avg"].get<double>(), c["silhouette_edges_avg"].get<double>());
+}
+
+TEST(CliSilhouette, BadCloseUpsAreRefusedWithOneLine) {
+  const std::vector<silclip_test::UsageCase> cases = {
+      {"silhouette builtin:sphere --close-up 0", "--close-up F is the fraction"},
+      {"silhouette builtin:sphere --close-up -0.25", "--close-up F is the fraction"},
+      {"silhouette builtin:sphere --close-up 1.5", "--close-up F is the fraction"},
+      {"silhouette builtin:sphere --close-up nan", "--close-up expects a number"},
+      {"silhouette builtin:sphere --close-up inf", "--close-up expects a number"},
+      {"silhouette builtin:sphere --close-up tenth", "--close-up expects a number"},
+      {"silhouette builtin:sphere --close-up 0.1 --orbit", "--orbit is not for --close-up"},
+      {"silhouette builtin:sphere --close-up 0.1 --adversarial 5", "--adversarial is not for --close-up"},
+  };
+  silclip_test::expect_one_line_errors(cases);
+}

@@ -198,19 +198,19 @@ TEST(ViewFrustum, BadCamerasAreRefused) {
 TEST(FrustumBounds, EverySubtreeEndpointLiesInItsNodesSphere) {
   Culled c(make_icosphere(4));
   const FlatForest& f = c.forest;
-  ASSERT_EQ(c.bounds.subtree_nodes.size(), f.nodes);
+  ASSERT_EQ(c.bounds.nodes.size(), f.nodes);
   // Walk the stream: node ordinal i at unit u; its subtree's records end at its skip.
   std::vector<std::size_t> unit;
   for (std::size_t u = 0; u < f.stream.size(); u = f.next_record(u)) unit.push_back(u);
   ASSERT_EQ(unit.size(), f.nodes);
   std::size_t roots = 0;
-  for (std::size_t i = 0; i < f.nodes; i += c.bounds.subtree_nodes[i]) ++roots;
+  for (std::size_t i = 0; i < f.nodes; i += c.bounds.nodes[i].subtree_nodes) ++roots;
   EXPECT_EQ(roots, f.roots) << "the roots' subtrees cover the stream";
   for (std::size_t i = 0; i < f.nodes; ++i) {
-    const std::size_t end = i + c.bounds.subtree_nodes[i];
+    const std::size_t end = i + c.bounds.nodes[i].subtree_nodes;
     ASSERT_LE(end, f.nodes);
     EXPECT_EQ(end < f.nodes ? unit[end] : f.stream.size(), f.node_at(unit[i]).skip) << "node " << i;
-    const float* s = &c.bounds.spheres[4 * i];
+    const float* s = c.bounds.nodes[i].sphere;
     double far = 0;
     for (std::size_t j = i; j < end; ++j) {
       const StreamNode& n = f.node_at(unit[j]);
@@ -224,6 +224,20 @@ TEST(FrustumBounds, EverySubtreeEndpointLiesInItsNodesSphere) {
         }
     }
     EXPECT_LE(s[3], far * 1.001 + 1e-12) << "the sphere is tight: node " << i;
+    // Its own edges' sphere, and each group's.
+    const StreamNode& n = f.node_at(unit[i]);
+    auto within = [&](const float* sp, std::uint32_t lane) {
+      for (int e = 0; e < 2; ++e) {
+        double p[3];
+        local_point(c.raw, c.sm.centre, f.edge_vertices[2 * lane + e], p);
+        const double d = std::sqrt((p[0] - sp[0]) * (p[0] - sp[0]) + (p[1] - sp[1]) * (p[1] - sp[1]) + (p[2] - sp[2]) * (p[2] - sp[2]));
+        EXPECT_LE(d, sp[3]) << "node " << i << ", lane " << lane;
+      }
+    };
+    for (std::uint32_t l = n.first_edge; l < n.first_edge + n.edge_count; ++l) {
+      within(c.bounds.nodes[i].own_sphere, l);
+      within(&c.bounds.group_spheres[l / 4 * 4], l);
+    }
     EXPECT_LE(std::sqrt(double{s[0]} * s[0] + double{s[1]} * s[1] + double{s[2]} * s[2]) + s[3], c.bounds.extent * (1 + 1e-12));
   }
 }
@@ -255,7 +269,7 @@ TEST(FrustumCulling, CloseUpsOfTheClosedBunnyAreExact) {
 // The whole bounding sphere in view (eye at 3R, 60° vertical, aspect >= 1: the sphere subtends
 // 2·asin(1/3) = 39°): the culled set is the whole silhouette; looking away gives nothing.
 TEST(FrustumCulling, WideViewsGiveTheWholeSilhouetteAndLookingAwayNothing) {
-  Culled c(make_builtin_model("builtin:knot"));
+  Culled c(make_icosphere(5));
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> aspect(1.0, 2.0);
   for (int i = 0; i < 200; ++i) {

@@ -37,10 +37,69 @@ void set_plane(double* pl, const double n[3], const double eye[3]) {
   pl[3] = -dot3(pl, eye);
 }
 
-// The relative slack of the sphere test (docs/correctness.md, "Frustum culling is exact"): the
-// rounding of a plane's value at a point of magnitude <= extent is below 4·2⁻⁵³·(√3·extent +
-// |d|) < 1e-15·(extent + |d|); the test leaves a thousand times that.
-constexpr double kSlack = 4e-12;
+constexpr unsigned kAllPlanes = 0x1f;
+
+// The sphere test runs in float, five planes at once. Its slack per plane is kSlack·(extent +
+// |d|): the float rounding of the plane's coefficients and of its evaluation at a centre of
+// magnitude <= extent, and the double rounding of the segment test's evaluation at an endpoint,
+// stay below 1e-6·(extent + |d|) (docs/correctness.md, "Frustum culling is exact"); ten times
+// that is left. Outside [kSmallest, kLargest] (extent and |d| together) floats would lose the
+// argument to underflow or overflow, and the traversal culls nothing (every sphere crosses).
+constexpr double kSlack = 1e-5;
+constexpr double kSmallest = 1e-15, kLargest = 1e15;
+
+// The frustum's planes as the sphere test reads them: lane k of the two halves is plane k
+// (lanes 5–7 repeat plane 4 and are masked off).
+struct FloatPlanes {
+  alignas(16) float x[8], y[8], z[8], d[8], slack[8];
+  bool usable = true;
+};
+
+FloatPlanes float_planes(const ViewFrustum& f, double extent) {
+  FloatPlanes p{};
+  for (int k = 0; k < 8; ++k) {
+    const double* pl = f.plane[k < 5 ? k : 4];
+    p.x[k] = static_cast<float>(pl[0]);
+    p.y[k] = static_cast<float>(pl[1]);
+    p.z[k] = static_cast<float>(pl[2]);
+    p.d[k] = static_cast<float>(pl[3]);
+    const double scale = extent + std::fabs(pl[3]);
+    p.usable &= scale >= kSmallest && scale <= kLargest;
+    p.slack[k] = static_cast<float>(kSlack * scale);
+  }
+  return p;
+}
+
+// A sphere (x, y, z, r) against the five planes: returns the planes it lies wholly outside of
+// (bit k: plane k; any bit culls); *crossing gets the planes it may cross (bit k clear: every
+// point of the sphere is inside plane k by more than the slack, so every endpoint in it has a
+// segment-test value > 0 there). An empty sphere (r < 0) is outside.
+inline unsigned sphere_outside(const FloatPlanes& p, const float* sp, unsigned* crossing) {
+#if defined(__SSE2__)
+  const __m128 cx = _mm_set1_ps(sp[0]), cy = _mm_set1_ps(sp[1]), cz = _mm_set1_ps(sp[2]), r = _mm_set1_ps(sp[3]);
+  unsigned out = 0, cross = 0;
+  for (int h = 0; h < 2; ++h) {
+    __m128 v = _mm_mul_ps(_mm_load_ps(p.x + 4 * h), cx);
+    v = _mm_add_ps(v, _mm_mul_ps(_mm_load_ps(p.y + 4 * h), cy));
+    v = _mm_add_ps(v, _mm_mul_ps(_mm_load_ps(p.z + 4 * h), cz));
+    v = _mm_add_ps(v, _mm_load_ps(p.d + 4 * h));
+    const __m128 reach = _mm_add_ps(r, _mm_load_ps(p.slack + 4 * h));
+    out |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(v, _mm_sub_ps(_mm_setzero_ps(), reach)))) << (4 * h);
+    cross |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmpngt_ps(v, reach))) << (4 * h);
+  }
+  *crossing = cross & kAllPlanes;
+  return (out & kAllPlanes) | static_cast<unsigned>(sp[3] < 0.0f);
+#else
+  unsigned out = 0, cross = 0;
+  for (int k = 0; k < 5; ++k) {
+    const float v = ((p.x[k] * sp[0] + p.y[k] * sp[1]) + p.z[k] * sp[2]) + p.d[k], reach = sp[3] + p.slack[k];
+    out |= static_cast<unsigned>(v < -reach) << k;
+    cross |= static_cast<unsigned>(!(v > reach)) << k;
+  }
+  *crossing = cross;
+  return out | static_cast<unsigned>(sp[3] < 0.0f);
+#endif
+}
 
 // Bits q of (left, right): lane q's left / right face is front-facing, each lane evaluated as
 // face_front() evaluates it (((a·x + b·y) + c·z) + d > 0 in float, no FMA: the library is built
@@ -68,11 +127,101 @@ inline void classify_lanes(const StreamEdgeGroup& g, const float eye[3], unsigne
 #endif
 }
 
+// segment_in_frustum over the planes of `planes` (bit k: plane k) alone. A plane left out at
+// whose value both endpoints are >= 0 changes nothing in the full test (it neither rejects nor
+// clips, and the interval's ends are a max and a min, which do not depend on the order), so
+// for such planes this is segment_in_frustum bit for bit.
+inline bool segment_in_planes(const ViewFrustum& f, unsigned planes, const double a[3], const double b[3]) {
+  double t0 = 0, t1 = 1;
+  for (unsigned m = planes; m; m &= m - 1) {
+    const double* pl = f.plane[__builtin_ctz(m)];
+    const double va = plane_value(pl, a), vb = plane_value(pl, b);
+    if (va < 0 && vb < 0) return false;  // the rejection the sphere test implies
+    // Liang–Barsky: a plane with one endpoint outside cuts [0, 1] at t = va / (va − vb).
+    if (va < 0)
+      t0 = std::max(t0, va / (va - vb));
+    else if (vb < 0)
+      t1 = std::min(t1, va / (va - vb));
+  }
+  return t0 <= t1;
+}
+
+// Writes a group's four directed edges at out[count…] and advances count past the silhouette
+// ones (bits of sil): lane q's vertex pair (v[2q], v[2q+1]) as it is when its left face is the
+// front one (bit q of left), swapped otherwise. Every lane is written, so there is no branch on
+// the classification; out has room for a whole group past any count reached.
+inline void emit_lanes(const std::uint32_t* v, unsigned left, unsigned sil, std::uint64_t* out, std::size_t& count) {
+#if defined(__SSE2__)
+  // Two lanes per 128 bits: a (src, dst) pair read as one 64-bit word is the packed edge
+  // src -> dst (source in the low half, little-endian x86), its halves swapped dst -> src.
+  alignas(16) static const std::uint32_t select[4][4] = {
+      {0, 0, 0, 0}, {~0u, ~0u, 0, 0}, {0, 0, ~0u, ~0u}, {~0u, ~0u, ~0u, ~0u}};
+  for (unsigned h = 0; h < 2; ++h) {
+    const __m128i as_is = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + 4 * h));
+    const __m128i reversed = _mm_shuffle_epi32(as_is, _MM_SHUFFLE(2, 3, 0, 1));
+    const __m128i m = _mm_load_si128(reinterpret_cast<const __m128i*>(select[(left >> (2 * h)) & 3u]));
+    const __m128i e = _mm_or_si128(_mm_and_si128(m, as_is), _mm_andnot_si128(m, reversed));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + count), e);
+    count += (sil >> (2 * h)) & 1u;
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + count), _mm_unpackhi_epi64(e, e));
+    count += (sil >> (2 * h + 1)) & 1u;
+  }
+#else
+  for (unsigned q = 0; q < kGroupLanes; ++q) {
+    const unsigned l = (left >> q) & 1u;
+    out[count] = pack_directed_edge(v[2 * q + 1 - l], v[2 * q + l]);
+    count += (sil >> q) & 1u;
+  }
+#endif
+}
+
 // The stream's nodes in order: unit offset, own lanes.
 struct NodeRecord {
   std::size_t unit;
   std::uint32_t first_edge, edge_count;
 };
+
+// The sphere (x, y, z, r) about the box centre, rounded to float, of the endpoints of the lanes
+// that each_lane(fn) hands to fn: every endpoint within r of the stored centre. No lane: r = −1.
+template <class EachLane>
+void bounding_sphere(const FlatForest& forest, const RawMesh& mesh, const double centre[3], EachLane&& each_lane,
+                     float* sp) {
+  auto each_point = [&](auto&& fn) {
+    each_lane([&](std::size_t l) {
+      for (int s = 0; s < 2; ++s) {
+        double p[3];
+        local_point(mesh, centre, forest.edge_vertices[2 * l + s], p);
+        fn(p);
+      }
+    });
+  };
+  double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                  std::numeric_limits<double>::infinity()};
+  double hi[3] = {-lo[0], -lo[1], -lo[2]};
+  bool any = false;
+  each_point([&](const double* p) {
+    any = true;
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  });
+  if (!any) {
+    sp[0] = sp[1] = sp[2] = 0.0f;
+    sp[3] = -1.0f;
+    return;
+  }
+  double c[3];
+  for (int k = 0; k < 3; ++k) {
+    sp[k] = static_cast<float>(0.5 * (lo[k] + hi[k]));
+    c[k] = sp[k];  // the centre as stored
+  }
+  double d2 = 0;
+  each_point([&](const double* p) {
+    const double dx = p[0] - c[0], dy = p[1] - c[1], dz = p[2] - c[2];
+    d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
+  });
+  // The computed distance is within a few ulps of the true one; 1e-6 relative, then rounded up
+  // to the next float, covers it with room to spare.
+  sp[3] = std::nextafter(static_cast<float>(std::sqrt(d2) * (1.0 + 1e-6)), std::numeric_limits<float>::infinity());
+}
 
 }  // namespace
 
@@ -117,22 +266,7 @@ ViewFrustum make_view_frustum(const double centre[3], const double eye[3], const
 }
 
 bool segment_in_frustum(const ViewFrustum& f, const double a[3], const double b[3]) {
-  double va[5], vb[5];
-  for (int k = 0; k < 5; ++k) {
-    va[k] = plane_value(f.plane[k], a);
-    vb[k] = plane_value(f.plane[k], b);
-    if (va[k] < 0 && vb[k] < 0) return false;  // the rejection the sphere test implies
-  }
-  // Liang–Barsky: the part of [0, 1] inside every half-space; a plane with one endpoint
-  // outside cuts the interval at t = va / (va − vb), which lies in [0, 1].
-  double t0 = 0, t1 = 1;
-  for (int k = 0; k < 5; ++k) {
-    if (va[k] < 0)
-      t0 = std::max(t0, va[k] / (va[k] - vb[k]));
-    else if (vb[k] < 0)
-      t1 = std::min(t1, va[k] / (va[k] - vb[k]));
-  }
-  return t0 <= t1;
+  return segment_in_planes(f, kAllPlanes, a, b);
 }
 
 FrustumBounds build_frustum_bounds(const FlatForest& forest, const RawMesh& mesh, const double centre[3],
@@ -147,56 +281,42 @@ FrustumBounds build_frustum_bounds(const FlatForest& forest, const RawMesh& mesh
   for (std::uint32_t v : forest.edge_vertices)
     if (v >= nv) throw std::invalid_argument("build_frustum_bounds: the mesh is not the forest's (vertex index out of range)");
   FrustumBounds out;
-  out.spheres.assign(4 * nn, 0.0f);
-  out.subtree_nodes.assign(nn, 1);
+  out.nodes.assign(nn, FrustumNodeBounds{});
   // The subtree of ordinal i ends at the ordinal whose unit offset is its skip.
   for (std::size_t i = 0; i < nn; ++i) {
     const std::size_t skip = forest.node_at(nodes[i].unit).skip;
     const auto end = std::lower_bound(nodes.begin() + static_cast<std::ptrdiff_t>(i), nodes.end(), skip,
                                       [](const NodeRecord& r, std::size_t s) { return r.unit < s; });
-    out.subtree_nodes[i] = static_cast<std::uint32_t>(end - nodes.begin() - static_cast<std::ptrdiff_t>(i));
+    out.nodes[i].subtree_nodes = static_cast<std::uint32_t>(end - nodes.begin() - static_cast<std::ptrdiff_t>(i));
+    out.nodes[i].unit = static_cast<std::uint32_t>(nodes[i].unit);
   }
+  out.group_spheres.assign(forest.edge_vertices.size() / 2, 0.0f);  // 4 floats per group of 4 lanes
   std::vector<double> reach(nn, 0.0);
   parallel_for(nn, chunked_options(threads, nullptr, 64), [&](std::size_t i) {
-    const std::size_t end = i + out.subtree_nodes[i];
-    // The subtree's endpoints: each node's own lanes (its padding lanes hold no edge).
-    auto each_point = [&](auto&& fn) {
-      for (std::size_t j = i; j < end; ++j)
-        for (std::uint32_t l = nodes[j].first_edge; l < nodes[j].first_edge + nodes[j].edge_count; ++l)
-          for (int s = 0; s < 2; ++s) {
-            double p[3];
-            local_point(mesh, centre, forest.edge_vertices[2 * std::size_t{l} + s], p);
-            fn(p);
-          }
+    // Own lanes only: a node's padding lanes hold no edge.
+    auto own_lanes = [&](std::size_t begin, std::size_t end) {
+      return [&nodes, begin, end](auto&& fn) {
+        for (std::size_t j = begin; j < end; ++j)
+          for (std::size_t l = nodes[j].first_edge; l < std::size_t{nodes[j].first_edge} + nodes[j].edge_count; ++l) fn(l);
+      };
     };
-    double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                    std::numeric_limits<double>::infinity()};
-    double hi[3] = {-lo[0], -lo[1], -lo[2]};
-    bool any = false;
-    each_point([&](const double* p) {
-      any = true;
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-    });
-    float* sp = &out.spheres[4 * i];
-    if (!any) {
-      sp[3] = -1.0f;
-      return;
+    FrustumNodeBounds& b = out.nodes[i];
+    bounding_sphere(forest, mesh, centre, own_lanes(i, i + b.subtree_nodes), b.sphere);
+    bounding_sphere(forest, mesh, centre, own_lanes(i, i + 1), b.own_sphere);
+    const std::size_t g0 = nodes[i].first_edge / kGroupLanes;
+    for (std::uint32_t j = 0; j < edge_groups(nodes[i].edge_count); ++j) {
+      const std::size_t begin = nodes[i].first_edge + std::size_t{kGroupLanes} * j;
+      const std::size_t end = std::min<std::size_t>(begin + kGroupLanes, std::size_t{nodes[i].first_edge} + nodes[i].edge_count);
+      bounding_sphere(forest, mesh, centre, [begin, end](auto&& fn) { for (std::size_t l = begin; l < end; ++l) fn(l); },
+                      &out.group_spheres[4 * (g0 + j)]);
     }
-    double c[3];
-    for (int k = 0; k < 3; ++k) {
-      sp[k] = static_cast<float>(0.5 * (lo[k] + hi[k]));
-      c[k] = sp[k];  // the centre as stored
-    }
-    double d2 = 0;
-    each_point([&](const double* p) {
-      const double dx = p[0] - c[0], dy = p[1] - c[1], dz = p[2] - c[2];
-      d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
-    });
-    // The computed distance is within a few ulps of the true one; 1e-6 relative, then rounded
-    // up to the next float, covers it with room to spare.
-    const float r = static_cast<float>(std::sqrt(d2) * (1.0 + 1e-6));
-    sp[3] = std::nextafter(r, std::numeric_limits<float>::infinity());
-    reach[i] = std::sqrt(dot3(c, c)) + sp[3];
+    auto reach_of = [](const float* sp) {
+      const double c[3] = {sp[0], sp[1], sp[2]};
+      return sp[3] < 0 ? 0.0 : std::sqrt(dot3(c, c)) + sp[3];
+    };
+    reach[i] = std::max(reach_of(b.sphere), reach_of(b.own_sphere));
+    for (std::uint32_t j = 0; j < edge_groups(nodes[i].edge_count); ++j)
+      reach[i] = std::max(reach[i], reach_of(&out.group_spheres[4 * (g0 + j)]));
   });
   for (double x : reach) out.extent = std::max(out.extent, x);
   return out;
@@ -206,59 +326,83 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
                                           const ViewFrustum& frustum, const RawMesh& mesh, const double centre[3],
                                           const float eye[3], std::uint64_t* out, ExtractionStats* stats,
                                           FrustumCullStats* cull) {
-  if (bounds.subtree_nodes.size() != forest.nodes || bounds.spheres.size() != 4 * forest.nodes)
+  if (bounds.nodes.size() != forest.nodes || bounds.group_spheres.size() != forest.edge_vertices.size() / 2)
     throw std::invalid_argument("extract_silhouette_in_frustum: the bounds are not this forest's");
-  // Per plane, the sphere test's threshold beyond the radius (kSlack above).
-  double slack[5];
-  for (int k = 0; k < 5; ++k) slack[k] = kSlack * (bounds.extent + std::fabs(frustum.plane[k][3]));
+  const FloatPlanes planes = float_planes(frustum, bounds.extent);
   const StreamUnit* s = forest.stream.data();
   const std::uint32_t* ev = forest.edge_vertices.data();
-  const float* spheres = bounds.spheres.data();
-  const std::uint32_t* subtree = bounds.subtree_nodes.data();
-  const std::size_t size = forest.stream.size();
+  const FrustumNodeBounds* nb = bounds.nodes.data();
+  const float* group_spheres = bounds.group_spheres.data();
+  const std::size_t nn = forest.nodes;
   std::size_t count = 0, tested_nodes = 0, tested_edges = 0, culled_subtrees = 0, culled_nodes = 0, segment_tests = 0;
-  std::size_t u = 0, i = 0;
-  while (u < size) {
-    const StreamNode& n = *std::launder(reinterpret_cast<const StreamNode*>(s + u));
-    __builtin_prefetch(s + n.skip);
+  // By ordinal: a node's sphere is tested from the side arrays, so a culled subtree's records
+  // are never read.
+  std::size_t i = 0;
+  while (i < nn) {
     ++tested_nodes;
-    const float* sp = spheres + 4 * i;
-    const double c[3] = {sp[0], sp[1], sp[2]}, r = sp[3];
-    bool outside = r < 0;
-    for (int k = 0; k < 5; ++k) outside |= plane_value(frustum.plane[k], c) < -r - slack[k];
-    if (outside) {
+    const FrustumNodeBounds& b = nb[i];
+    const std::size_t after = i + b.subtree_nodes;
+    unsigned crossing = kAllPlanes;
+    if (planes.usable && sphere_outside(planes, b.sphere, &crossing)) {
       ++culled_subtrees;
-      culled_nodes += subtree[i];
-      i += subtree[i];
-      u = n.skip;
+      culled_nodes += b.subtree_nodes;
+      i = after;
       continue;
     }
+    const std::size_t u = b.unit;
+    const StreamNode& n = *std::launder(reinterpret_cast<const StreamNode*>(s + u));
     const bool in_front = in_anchored_cone(n.front_apex, n.scaled_axis, eye, 1.0f);
     const bool in_back = in_anchored_cone(n.back_apex, n.scaled_axis, eye, -1.0f);
     if (in_front | in_back) {
-      i += subtree[i];
-      u = n.skip;
+      i = after;
+      continue;
+    }
+    // The node's own edges: their own sphere may be outside where the subtree's is not.
+    unsigned own = crossing;
+    if (crossing && planes.usable && sphere_outside(planes, b.own_sphere, &own)) {
+      ++i;
       continue;
     }
     const std::uint32_t groups = edge_groups(n.edge_count);
     const std::uint32_t* v = ev + 2 * static_cast<std::size_t>(n.first_edge);
+    const StreamUnit* g = s + u + 3;
     tested_edges += n.edge_count;
-    for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes) {
+    if (!own) {
+      // Inside the frustum: the node's edges as extract_silhouette takes them.
+      for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
+        unsigned left, right;
+        classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye, &left, &right);
+        emit_lanes(v, left, left ^ right, out, count);
+      }
+      ++i;
+      continue;
+    }
+    // Crossing the frustum's boundary: group by group, a group's sphere may be outside; the
+    // edges found where it crosses a plane are kept when they meet the frustum (the planes the
+    // sphere crosses suffice: segment_in_planes).
+    const float* gs = group_spheres + n.first_edge;  // 4 floats per group, groups at lane / 4
+    for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
+      unsigned crossing_group = own;
+      if (planes.usable && sphere_outside(planes, gs + 4 * j, &crossing_group)) {
+        tested_edges -= std::min<std::size_t>(kGroupLanes, n.edge_count - kGroupLanes * j);
+        continue;
+      }
       unsigned left, right;
-      classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(s + u + 3 + 8 * std::size_t{j})), eye, &left,
-                     &right);
-      for (unsigned sil = left ^ right; sil; sil &= sil - 1) {
-        const unsigned q = static_cast<unsigned>(__builtin_ctz(sil));
-        const bool forward = (left >> q) & 1u;  // left face front-facing: src -> dst
-        const std::uint32_t src = v[2 * q + (forward ? 0 : 1)], dst = v[2 * q + (forward ? 1 : 0)];
-        double a[3], b[3];
-        local_point(mesh, centre, src, a);
-        local_point(mesh, centre, dst, b);
-        ++segment_tests;
-        if (segment_in_frustum(frustum, a, b)) out[count++] = pack_directed_edge(src, dst);
+      classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye, &left, &right);
+      const std::size_t from = count;
+      emit_lanes(v, left, left ^ right, out, count);
+      if (crossing_group && from < count) {
+        std::size_t kept = from;
+        for (std::size_t e = from; e < count; ++e) {
+          double a[3], b[3];
+          local_point(mesh, centre, directed_source(out[e]), a);
+          local_point(mesh, centre, directed_target(out[e]), b);
+          if (segment_in_planes(frustum, crossing_group, a, b)) out[kept++] = out[e];
+        }
+        segment_tests += count - from;
+        count = kept;
       }
     }
-    u += 3 + 8 * static_cast<std::size_t>(groups);
     ++i;
   }
   if (stats) {

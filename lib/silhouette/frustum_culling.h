@@ -41,18 +41,33 @@ struct ViewFrustum {
 ViewFrustum make_view_frustum(const double centre[3], const double eye[3], const double target[3], const double up[3],
                               double fov_y_deg, double aspect);
 
-// Per node, in the stream's depth-first order (node ordinal i, the i-th record of the stream):
-// spheres[4i..4i+3] the centre relative to the local frame (x, y, z) and the radius, floats,
-// such that every endpoint of every edge of node i's subtree lies in the sphere (the distance
-// padded outward for the float rounding of centre and radius); subtree_nodes[i] the number of
-// nodes in node i's subtree, itself included (a skipped subtree advances the ordinal by it as
-// `skip` advances the unit offset). extent: the largest |centre| + radius over the nodes, which
-// scales the run-time test's rounding slack. A node whose subtree holds no edge gets radius −1
-// and is always culled.
+// Per node, in the stream's depth-first order (node ordinal i, the i-th record of the stream),
+// one 48-byte record, so that a node's test reads one cache line or two: `sphere` the centre
+// relative to the local frame (x, y, z) and the radius, floats, such that every endpoint of
+// every edge of node i's subtree lies in it (the distance padded outward for the float rounding
+// of centre and radius); `own_sphere` the same for node i's own edges alone (a parent's own
+// edges may lie in a corner of its subtree's sphere); `subtree_nodes` the number of nodes in
+// node i's subtree, itself included (a skipped subtree advances the ordinal by it as `skip`
+// advances the unit offset); `unit` its record's unit offset in the stream. A sphere that holds
+// no endpoint has radius −1 and is always culled.
+struct alignas(16) FrustumNodeBounds {
+  float sphere[4];
+  float own_sphere[4];
+  std::uint32_t subtree_nodes = 1;
+  std::uint32_t unit = 0;
+  std::uint32_t unused[2] = {0, 0};
+};
+
+// nodes: per ordinal, as above; group_spheres: 4 floats per edge group of the stream (group g
+// holds lanes 4g … 4g + 3), the sphere of its edges' endpoints, so a node that crosses the
+// frustum's boundary tests its groups one by one. extent: the largest |centre| + radius over
+// every sphere, which scales the run-time test's rounding slack. About 48 bytes a node and 4 a
+// lane: 0.45 MB beside the bunny's 4.2 MB forest.
 struct FrustumBounds {
-  std::vector<float> spheres;
-  std::vector<std::uint32_t> subtree_nodes;
+  std::vector<FrustumNodeBounds> nodes;
+  std::vector<float> group_spheres;
   double extent = 0;
+  std::size_t bytes() const { return nodes.size() * sizeof(FrustumNodeBounds) + group_spheres.size() * sizeof(float); }
 };
 
 // The bounds of `forest`, built from `mesh` (the RawMesh the forest's SilhouetteMesh was made
@@ -77,15 +92,22 @@ bool segment_in_frustum(const ViewFrustum& f, const double a[3], const double b[
 struct FrustumCullStats {
   std::size_t culled_subtrees = 0;   // nodes whose sphere was outside a plane (each with its subtree)
   std::size_t culled_nodes = 0;      // nodes inside those subtrees, the roots included
-  std::size_t segment_tests = 0;     // silhouette edges given to segment_in_frustum
+  std::size_t segment_tests = 0;     // silhouette edges given to the segment test
 };
 
 // The directed silhouette edges for a local float eye (eye_to_local) that meet the frustum,
-// packed as in silhouette_mesh.h, written to out (room for every edge); returns how many. The
-// order is the forest's, as extract_silhouette's. mesh, centre: as given to
-// build_frustum_bounds. ExtractionStats: silhouette_edges (those returned), tested_edges and
-// tested_nodes (those whose planes or cones were evaluated); stats and cull optional. eye should
-// be the frustum's eye rounded by eye_to_local, but need not be: the result is defined for any.
+// packed as in silhouette_mesh.h, written to out (room for every edge and one more, as for
+// extract_silhouette); returns how many, in the forest's order. The set is exactly brute
+// force's edges for that eye whose segment (source, target, by local_point) segment_in_frustum
+// accepts. mesh, centre: as given to build_frustum_bounds. The traversal: by node ordinal, a
+// node's subtree sphere outside a plane skips the subtree unread; then its cones as
+// extract_silhouette; then its own edges' sphere, and where that crosses the boundary each edge
+// group's, and the segment test on the silhouette edges of groups whose sphere crosses a
+// plane (only on the planes it crosses, which gives the full test's answer). ExtractionStats:
+// silhouette_edges (those returned), tested_edges (those classified), tested_nodes (those whose
+// sphere was tested); stats and cull optional. eye should be the frustum's eye rounded by
+// eye_to_local, but need not be: the result is defined for any. Throws std::invalid_argument
+// when the bounds are not the forest's.
 std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const FrustumBounds& bounds,
                                           const ViewFrustum& frustum, const RawMesh& mesh, const double centre[3],
                                           const float eye[3], std::uint64_t* out, ExtractionStats* stats = nullptr,
