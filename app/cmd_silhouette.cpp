@@ -105,6 +105,24 @@ int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& s
       nodes_whole += static_cast<double>(st.tested_nodes);
     }
   }
+  // The same close-ups as consecutive frames of one view see them: each extracted twice in a
+  // row, the second timed, so what it reads is in the caches (turns as above).
+  std::vector<double> culled_warm_ns, whole_warm_ns;
+  for (std::size_t begin = 0; begin < count; begin += kTurn) {
+    const std::size_t end = std::min(count, begin + kTurn);
+    for (std::size_t i = begin; i < end; ++i) {
+      extract_silhouette_in_frustum(flat, bounds, views[i].frustum, mesh, sm.centre, &local[3 * i], buffer.data());
+      const auto t = Clock::now();
+      extract_silhouette_in_frustum(flat, bounds, views[i].frustum, mesh, sm.centre, &local[3 * i], buffer.data());
+      culled_warm_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
+    }
+    for (std::size_t i = begin; i < end; ++i) {
+      extract_silhouette(flat, &local[3 * i], buffer.data());
+      const auto t = Clock::now();
+      extract_silhouette(flat, &local[3 * i], buffer.data());
+      whole_warm_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
+    }
+  }
   // Brute force in the frustum: its edges that pass the same segment test.
   std::size_t mismatched = 0;
   for (std::size_t i = 0; i < count; ++i) {
@@ -124,6 +142,8 @@ int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& s
   }
   const double k = static_cast<double>(count), culled_med = median(culled_ns), whole_med = median(whole_ns);
   const double ratio = culled_med > 0 ? whole_med / culled_med : 0.0;
+  const double culled_warm = median(culled_warm_ns), whole_warm = median(whole_warm_ns);
+  const double warm_ratio = culled_warm > 0 ? whole_warm / culled_warm : 0.0;
   j["views"] = count;
   j["seed"] = seed;
   j["close_up"] = {{"fraction", fraction},
@@ -135,6 +155,9 @@ int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& s
                    {"culled_ns_per_view", culled_med},
                    {"whole_ns_per_view", whole_med},
                    {"time_ratio", ratio},
+                   {"culled_repeat_ns_per_view", culled_warm},
+                   {"whole_repeat_ns_per_view", whole_warm},
+                   {"repeat_time_ratio", warm_ratio},
                    {"silhouette_edges_avg", found / k},
                    {"whole_silhouette_edges_avg", found_whole / k},
                    {"tested_edges_avg", tested / k},
@@ -159,6 +182,8 @@ int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& s
                 whole_med / 1e3, found_whole / k, tested_whole / k, nodes_whole / k);
     std::printf("  %.2fx less extraction time; views where the culled set differs from brute force in the frustum: %zu of %zu\n",
                 ratio, mismatched, count);
+    std::printf("  each view again at once (its data in the caches, as the next frame of a close-up): culled %.1f us, whole %.1f us, %.2fx\n",
+                culled_warm / 1e3, whole_warm / 1e3, warm_ratio);
   }
   return mismatched == 0 ? 0 : 1;
 }
@@ -208,7 +233,9 @@ const char* const kSilhouetteHelp =
     "                     view against the whole silhouette's in the same run, edges found and\n"
     "                     tested by both, nodes culled, and the views where the culled set\n"
     "                     differs from brute force's edges in the frustum (exit status 1 if any);\n"
-    "                     JSON close_up{culled_ns_per_view, whole_ns_per_view, time_ratio, ...}\n"
+    "                     JSON close_up{culled_ns_per_view, whole_ns_per_view, time_ratio, ...};\n"
+    "                     also each view extracted again at once, the second timed (its data\n"
+    "                     in the caches, as the next frame of a close-up): repeat_time_ratio\n"
     "  -o EDGES.obj       with --eye: 'v' records, one 'l source target' per directed edge\n"
     "                     (left face front-facing), written atomically\n"
     "  --json             print one JSON object: build_s, forest{nodes, memory_mb, ...},\n"

@@ -195,7 +195,7 @@ TEST(ViewFrustum, BadCamerasAreRefused) {
   EXPECT_THROW(make_view_frustum(c, bad, c, up, 30, 1), InputError);
 }
 
-TEST(FrustumBounds, EverySubtreeEndpointLiesInItsNodesSphere) {
+TEST(FrustumBounds, EveryEndpointLiesInItsSpheresAndTheRecordsAreCopied) {
   Culled c(make_icosphere(4));
   const FlatForest& f = c.forest;
   ASSERT_EQ(c.bounds.nodes.size(), f.nodes);
@@ -224,8 +224,18 @@ TEST(FrustumBounds, EverySubtreeEndpointLiesInItsNodesSphere) {
         }
     }
     EXPECT_LE(s[3], far * 1.001 + 1e-12) << "the sphere is tight: node " << i;
-    // Its own edges' sphere, and each group's.
+    // The record's copy: its place, lanes and cones.
     const StreamNode& n = f.node_at(unit[i]);
+    const FrustumNodeBounds& b = c.bounds.nodes[i];
+    EXPECT_EQ(b.unit, unit[i]);
+    EXPECT_EQ(b.first_edge, n.first_edge);
+    EXPECT_EQ(b.edge_count, n.edge_count);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(b.front_apex[k], n.front_apex[k]);
+      EXPECT_EQ(b.back_apex[k], n.back_apex[k]);
+      EXPECT_EQ(b.scaled_axis[k], n.scaled_axis[k]);
+    }
+    // Its own edges' sphere, and each group's.
     auto within = [&](const float* sp, std::uint32_t lane) {
       for (int e = 0; e < 2; ++e) {
         double p[3];

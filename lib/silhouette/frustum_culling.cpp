@@ -288,7 +288,16 @@ FrustumBounds build_frustum_bounds(const FlatForest& forest, const RawMesh& mesh
     const auto end = std::lower_bound(nodes.begin() + static_cast<std::ptrdiff_t>(i), nodes.end(), skip,
                                       [](const NodeRecord& r, std::size_t s) { return r.unit < s; });
     out.nodes[i].subtree_nodes = static_cast<std::uint32_t>(end - nodes.begin() - static_cast<std::ptrdiff_t>(i));
-    out.nodes[i].unit = static_cast<std::uint32_t>(nodes[i].unit);
+    FrustumNodeBounds& b = out.nodes[i];
+    const StreamNode& n = forest.node_at(nodes[i].unit);
+    b.unit = static_cast<std::uint32_t>(nodes[i].unit);
+    b.first_edge = n.first_edge;
+    b.edge_count = n.edge_count;
+    for (int k = 0; k < 3; ++k) {
+      b.front_apex[k] = n.front_apex[k];
+      b.back_apex[k] = n.back_apex[k];
+      b.scaled_axis[k] = n.scaled_axis[k];
+    }
   }
   out.group_spheres.assign(forest.edge_vertices.size() / 2, 0.0f);  // 4 floats per group of 4 lanes
   std::vector<double> reach(nn, 0.0);
@@ -335,8 +344,7 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
   const float* group_spheres = bounds.group_spheres.data();
   const std::size_t nn = forest.nodes;
   std::size_t count = 0, tested_nodes = 0, tested_edges = 0, culled_subtrees = 0, culled_nodes = 0, segment_tests = 0;
-  // By ordinal: a node's sphere is tested from the side arrays, so a culled subtree's records
-  // are never read.
+  // By ordinal, over the side records: the stream is read only for the groups classified.
   std::size_t i = 0;
   while (i < nn) {
     ++tested_nodes;
@@ -349,10 +357,9 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
       i = after;
       continue;
     }
-    const std::size_t u = b.unit;
-    const StreamNode& n = *std::launder(reinterpret_cast<const StreamNode*>(s + u));
-    const bool in_front = in_anchored_cone(n.front_apex, n.scaled_axis, eye, 1.0f);
-    const bool in_back = in_anchored_cone(n.back_apex, n.scaled_axis, eye, -1.0f);
+    // The cones (the record's own floats, copied): inside either, no silhouette edge below.
+    const bool in_front = in_anchored_cone(b.front_apex, b.scaled_axis, eye, 1.0f);
+    const bool in_back = in_anchored_cone(b.back_apex, b.scaled_axis, eye, -1.0f);
     if (in_front | in_back) {
       i = after;
       continue;
@@ -363,10 +370,10 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
       ++i;
       continue;
     }
-    const std::uint32_t groups = edge_groups(n.edge_count);
-    const std::uint32_t* v = ev + 2 * static_cast<std::size_t>(n.first_edge);
-    const StreamUnit* g = s + u + 3;
-    tested_edges += n.edge_count;
+    const std::uint32_t groups = edge_groups(b.edge_count);
+    const std::uint32_t* v = ev + 2 * static_cast<std::size_t>(b.first_edge);
+    const StreamUnit* g = s + b.unit + 3;  // the groups after the node's record
+    tested_edges += b.edge_count;
     if (!own) {
       // Inside the frustum: the node's edges as extract_silhouette takes them.
       for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
@@ -380,11 +387,11 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
     // Crossing the frustum's boundary: group by group, a group's sphere may be outside; the
     // edges found where it crosses a plane are kept when they meet the frustum (the planes the
     // sphere crosses suffice: segment_in_planes).
-    const float* gs = group_spheres + n.first_edge;  // 4 floats per group, groups at lane / 4
+    const float* gs = group_spheres + b.first_edge;  // 4 floats per group, groups at lane / 4
     for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
       unsigned crossing_group = own;
       if (planes.usable && sphere_outside(planes, gs + 4 * j, &crossing_group)) {
-        tested_edges -= std::min<std::size_t>(kGroupLanes, n.edge_count - kGroupLanes * j);
+        tested_edges -= std::min<std::size_t>(kGroupLanes, b.edge_count - kGroupLanes * j);
         continue;
       }
       unsigned left, right;

@@ -42,27 +42,31 @@ ViewFrustum make_view_frustum(const double centre[3], const double eye[3], const
                               double fov_y_deg, double aspect);
 
 // Per node, in the stream's depth-first order (node ordinal i, the i-th record of the stream),
-// one 48-byte record, so that a node's test reads one cache line or two: `sphere` the centre
-// relative to the local frame (x, y, z) and the radius, floats, such that every endpoint of
-// every edge of node i's subtree lies in it (the distance padded outward for the float rounding
-// of centre and radius); `own_sphere` the same for node i's own edges alone (a parent's own
-// edges may lie in a corner of its subtree's sphere); `subtree_nodes` the number of nodes in
-// node i's subtree, itself included (a skipped subtree advances the ordinal by it as `skip`
-// advances the unit offset); `unit` its record's unit offset in the stream. A sphere that holds
-// no endpoint has radius −1 and is always culled.
-struct alignas(16) FrustumNodeBounds {
+// one 96-byte record holding everything the traversal needs of the node, so that it reads the
+// stream only for the edge groups it classifies: `sphere` the centre relative to the local
+// frame (x, y, z) and the radius, floats, such that every endpoint of every edge of node i's
+// subtree lies in it (the distance padded outward for the float rounding of centre and radius);
+// `own_sphere` the same for node i's own edges alone (a parent's own edges may lie in a corner
+// of its subtree's sphere); `subtree_nodes` the number of nodes in node i's subtree, itself
+// included (a skipped subtree advances the ordinal by it as `skip` advances the unit offset);
+// `unit` its record's unit offset in the stream; a copy of the record's cones, first edge lane
+// and edge count. A sphere that holds no endpoint has radius −1 and is always culled.
+struct alignas(32) FrustumNodeBounds {
   float sphere[4];
   float own_sphere[4];
+  float front_apex[3], back_apex[3], scaled_axis[3];
   std::uint32_t subtree_nodes = 1;
   std::uint32_t unit = 0;
-  std::uint32_t unused[2] = {0, 0};
+  std::uint32_t first_edge = 0, edge_count = 0;
+  std::uint32_t unused[3] = {0, 0, 0};
 };
+static_assert(sizeof(FrustumNodeBounds) == 96, "one node's bounds: 96 bytes");
 
 // nodes: per ordinal, as above; group_spheres: 4 floats per edge group of the stream (group g
 // holds lanes 4g … 4g + 3), the sphere of its edges' endpoints, so a node that crosses the
 // frustum's boundary tests its groups one by one. extent: the largest |centre| + radius over
-// every sphere, which scales the run-time test's rounding slack. About 48 bytes a node and 4 a
-// lane: 0.45 MB beside the bunny's 4.2 MB forest.
+// every sphere, which scales the run-time test's rounding slack. 96 bytes a node and 4 a lane:
+// 0.57 MB beside the bunny's 4.2 MB forest.
 struct FrustumBounds {
   std::vector<FrustumNodeBounds> nodes;
   std::vector<float> group_spheres;
