@@ -373,6 +373,24 @@ TEST(FrustumCulling, FarFromTheOriginAndTinyModelsAreExact) {
     Culled c(*m);
     expect_exact_close_ups(c, 1000, 7);
   }
+  // An eye 1e17 radii away (planes' offsets beyond what the float sphere test takes): nothing
+  // is culled by a sphere, every edge found is segment-tested, and the set is still exact.
+  Culled c(make_icosphere(4));
+  std::mt19937_64 rng(8);
+  std::size_t found = 0;
+  for (int i = 0; i < 50; ++i) {
+    double u[3], eye[3], up[3];
+    random_unit(rng, u);
+    for (int k = 0; k < 3; ++k) eye[k] = c.sm.centre[k] + 1e17 * c.sm.radius * u[k];
+    random_up(rng, u, up);
+    const ViewFrustum f = make_view_frustum(c.sm.centre, eye, c.sm.centre, up, 3e-15, 1.0);
+    FrustumCullStats cs;
+    const auto got = c.culled(f, eye, nullptr, &cs);
+    ASSERT_EQ(got, c.reference(f, eye)) << "view " << i;
+    EXPECT_EQ(cs.culled_nodes, 0u);
+    found += got.size();
+  }
+  EXPECT_GT(found, 0u);
 }
 
 }  // namespace

@@ -39,6 +39,14 @@ void set_plane(double* pl, const double n[3], const double eye[3]) {
 
 constexpr unsigned kAllPlanes = 0x1f;
 
+// A double as float, clamped to the finite floats (a cast of a larger value is undefined). Only
+// a model or an eye beyond 1e15 of the local frame reaches the clamp, and there the sphere test
+// is off (kLargest below).
+inline float narrow(double x) {
+  constexpr double big = std::numeric_limits<float>::max();
+  return static_cast<float>(std::min(big, std::max(-big, x)));
+}
+
 // The sphere test runs in float, five planes at once. Its slack per plane is kSlack·(extent +
 // |d|): the float rounding of the plane's coefficients and of its evaluation at a centre of
 // magnitude <= extent, and the double rounding of the segment test's evaluation at an endpoint,
@@ -59,13 +67,13 @@ FloatPlanes float_planes(const ViewFrustum& f, double extent) {
   FloatPlanes p{};
   for (int k = 0; k < 8; ++k) {
     const double* pl = f.plane[k < 5 ? k : 4];
-    p.x[k] = static_cast<float>(pl[0]);
-    p.y[k] = static_cast<float>(pl[1]);
-    p.z[k] = static_cast<float>(pl[2]);
-    p.d[k] = static_cast<float>(pl[3]);
+    p.x[k] = narrow(pl[0]);
+    p.y[k] = narrow(pl[1]);
+    p.z[k] = narrow(pl[2]);
+    p.d[k] = narrow(pl[3]);
     const double scale = extent + std::fabs(pl[3]);
     p.usable &= scale >= kSmallest && scale <= kLargest;
-    p.slack[k] = static_cast<float>(kSlack * scale);
+    p.slack[k] = narrow(kSlack * scale);
   }
   return p;
 }
@@ -210,7 +218,7 @@ void bounding_sphere(const FlatForest& forest, const RawMesh& mesh, const double
   }
   double c[3];
   for (int k = 0; k < 3; ++k) {
-    sp[k] = static_cast<float>(0.5 * (lo[k] + hi[k]));
+    sp[k] = narrow(0.5 * lo[k] + 0.5 * hi[k]);
     c[k] = sp[k];  // the centre as stored
   }
   double d2 = 0;
@@ -220,7 +228,7 @@ void bounding_sphere(const FlatForest& forest, const RawMesh& mesh, const double
   });
   // The computed distance is within a few ulps of the true one; 1e-6 relative, then rounded up
   // to the next float, covers it with room to spare.
-  sp[3] = std::nextafter(static_cast<float>(std::sqrt(d2) * (1.0 + 1e-6)), std::numeric_limits<float>::infinity());
+  sp[3] = std::nextafter(narrow(std::sqrt(d2) * (1.0 + 1e-6)), std::numeric_limits<float>::infinity());
 }
 
 }  // namespace
