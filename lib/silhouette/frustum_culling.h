@@ -66,7 +66,7 @@ static_assert(sizeof(FrustumNodeBounds) == 96, "one node's bounds: 96 bytes");
 // holds lanes 4g … 4g + 3), the sphere of its edges' endpoints, so a node that crosses the
 // frustum's boundary tests its groups one by one. extent: the largest |centre| + radius over
 // every sphere, which scales the run-time test's rounding slack. 96 bytes a node and 4 a lane:
-// 0.57 MB beside the bunny's 4.2 MB forest.
+// 0.56 MB beside the bunny's 4.2 MB forest.
 struct FrustumBounds {
   std::vector<FrustumNodeBounds> nodes;
   std::vector<float> group_spheres;
