@@ -1,9 +1,11 @@
 // silclip — view-frustum culling in the anchored-cone forest: the silhouette edges that a
 // close-up can show, without visiting the parts of the model that lie off screen.
 //
-// Every forest node gets a bounding sphere of its subtree's edges (side arrays beside the
-// stream of flat_forest.h, which stays as it is); a node whose sphere lies wholly outside one
-// plane of the view frustum is skipped with its subtree, as a node whose cone holds the eye is.
+// Every forest node gets a bounding sphere of its subtree's edges, and one of its own edges, and
+// every edge group one of its four edges (side arrays beside the stream of flat_forest.h, which
+// stays as it is); a node whose sphere lies wholly outside one plane of the view frustum is
+// skipped with its subtree, as a node whose cone holds the eye is, and a node that crosses the
+// frustum's boundary skips its groups that lie outside.
 //
 // Exactness, restated for a frustum: extract_silhouette_in_frustum() returns exactly the
 // directed edges that brute force (brute_force.h) finds and segment_in_frustum() accepts — the
