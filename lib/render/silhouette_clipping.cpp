@@ -302,32 +302,83 @@ void destroy_scene(SilhouetteClippingScene& s) {
   s = SilhouetteClippingScene{};  // ready for create_original_scene of another model
 }
 
+namespace {
+
+// The largest distance from `centre` to a corner of the buffers' box: a radius that holds them.
+double box_reach(const MeshBuffers& b, const glm::dvec3& centre) {
+  double r2 = 0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 p((corner & 1) ? b.bbox_max.x : b.bbox_min.x, (corner & 2) ? b.bbox_max.y : b.bbox_min.y,
+                       (corner & 4) ? b.bbox_max.z : b.bbox_min.z);
+    r2 = std::max(r2, glm::dot(p - centre, p - centre));
+  }
+  return std::sqrt(r2);
+}
+
+}  // namespace
+
+RenderCamera instance_camera(const RenderCamera& c, const glm::dvec3& offset) {
+  RenderCamera out = c;
+  out.eye -= offset;
+  out.target -= offset;
+  return out;
+}
+
 FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const RenderCamera& cam) {
+  return render_frame(s, mode, cam, FrameOptions{});
+}
+
+FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const RenderCamera& cam, const FrameOptions& opt) {
   FrameStats st;
   const glm::dvec3 centre(s.silhouette_mesh.centre[0], s.silhouette_mesh.centre[1], s.silhouette_mesh.centre[2]);
-  const glm::mat4 proj = camera_projection(cam, centre, s.view_radius);
+  const MeshBuffers& coarse_buffers = opt.coarse_override ? *opt.coarse_override : s.coarse_buffers;
+  const bool has_source = !opt.source.empty() && scene_is_complete(s);
+  // The depth range holds the source and the hull drawn, which may reach beyond the scene's.
+  double depth_radius = s.view_radius;
+  if (has_source) {
+    const SilhouetteMesh& m = *opt.source.mesh;
+    depth_radius = std::max(depth_radius, glm::length(glm::dvec3(m.centre[0], m.centre[1], m.centre[2]) - centre) + m.radius);
+  }
+  if (opt.coarse_override) depth_radius = std::max(depth_radius, box_reach(*opt.coarse_override, centre));
+  const glm::mat4 proj = camera_projection(cam, centre, depth_radius);
   const glm::mat4 mv_original = camera_model_view(cam, s.original_buffers.origin);
-  const glm::mat4 mv_coarse = camera_model_view(cam, s.coarse_buffers.origin);
+  const glm::mat4 mv_coarse = camera_model_view(cam, coarse_buffers.origin);
   OriginalStyle style;         // the original: its texture when it has one
   style.color_map = s.original_color_map;
   OriginalStyle coarse_style;  // the coarse hull: its normal and colour maps when it has them
-  coarse_style.normal_map = s.coarse_normal_map;
-  coarse_style.color_map = s.coarse_color_map;
+  coarse_style.normal_map = opt.coarse_override ? opt.coarse_override_normal_map : s.coarse_normal_map;
+  coarse_style.color_map = opt.coarse_override ? opt.coarse_override_color_map : s.coarse_color_map;
 
   glClearColor(0, 0, 0, 0);
   glClearDepth(1.0);
   glClearStencil(0);
   glStencilMask(0xFF);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glClear((opt.clear_colour ? GL_COLOR_BUFFER_BIT : 0) | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
   // Only the original so far (create_original_scene): it is the picture, whatever the mode.
   st.original_only = !scene_is_complete(s);
+  // The silhouette's mesh for this frame: the source's, unless the eye is inside its convex hull.
+  const SilhouetteMesh* sil_mesh = &s.silhouette_mesh;
+  const FlatForest* forest = &s.forest;
+  const RawMesh* sil_positions = s.original;
   if (mode != RenderMode::Original && mode != RenderMode::Coarse && !st.original_only) {
     const auto t = Clock::now();
     // Outside the bounding sphere (which holds every vertex, so the convex hull) needs no
     // Gilbert iteration: the usual case, and exact.
-    const double to_centre = glm::length(cam.eye - centre);
-    st.fallback = !(to_centre > s.silhouette_mesh.radius) && eye_inside_convex_hull(*s.original, cam.eye);
+    auto inside_hull = [&](const SilhouetteMesh& m, const RawMesh& positions) {
+      const glm::dvec3 c(m.centre[0], m.centre[1], m.centre[2]);
+      return !(glm::length(cam.eye - c) > m.radius) && eye_inside_convex_hull(positions, cam.eye);
+    };
+    if (has_source) {
+      // The source encloses the original, and so does its convex hull: outside it is outside both.
+      st.adaptive_fallback = inside_hull(*opt.source.mesh, *opt.source.positions);
+      if (!st.adaptive_fallback) {
+        sil_mesh = opt.source.mesh;
+        forest = opt.source.forest;
+        sil_positions = opt.source.positions;
+      }
+    }
+    if (!has_source || st.adaptive_fallback) st.fallback = inside_hull(s.silhouette_mesh, *s.original);
     st.cpu_hull_test_ms = ms_since(t);
   }
   // One mesh drawn whole and shaded, its GPU time into *gpu_ms: the original, or the coarse hull.
@@ -341,16 +392,22 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   };
   if (mode == RenderMode::Original || st.fallback || st.original_only)
     return draw_whole(s.original_buffers, mv_original, style, &st.gpu_original_ms);
-  if (mode == RenderMode::Coarse) return draw_whole(s.coarse_buffers, mv_coarse, coarse_style, &st.gpu_coarse_ms);
+  st.hull_faces = static_cast<std::size_t>(coarse_buffers.index_count) / 3;
+  if (mode == RenderMode::Coarse) return draw_whole(coarse_buffers, mv_coarse, coarse_style, &st.gpu_coarse_ms);
 
   // Per view on the CPU (paper §5, §6): silhouette, contours, loops, fans.
+  if (s.edge_buffer.size() < sil_mesh->edge_count() + 1) s.edge_buffer.resize(sil_mesh->edge_count() + 1);
   auto t = Clock::now();
   const double eye_d[3] = {cam.eye.x, cam.eye.y, cam.eye.z};
   float eye[3];
-  eye_to_local(s.silhouette_mesh, eye_d, eye);
-  const std::size_t n = extract_silhouette(s.forest, eye, s.edge_buffer.data());
+  eye_to_local(*sil_mesh, eye_d, eye);
+  ExtractionStats es;
+  const std::size_t n = extract_silhouette(*forest, eye, s.edge_buffer.data(), &es);
   st.silhouette_edges = n;
   st.cpu_extract_ms = ms_since(t);
+  st.tested_edges = es.tested_edges;
+  st.tested_nodes = es.tested_nodes;
+  st.silhouette_faces = sil_mesh->face_count();
   t = Clock::now();
   const Contours contours = build_contours(s.edge_buffer.data(), n);
   const Contours loops = s.max_loop_length >= 3 ? decompose_loops(contours, s.max_loop_length) : contours;
@@ -358,18 +415,21 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   st.loops = loops.loops();
   st.cpu_contours_ms = ms_since(t);
   t = Clock::now();
+  // The fans and lines are drawn with the original's buffers' origin and model-view, whatever
+  // mesh their vertices come from.
   const double origin[3] = {s.original_buffers.origin.x, s.original_buffers.origin.y, s.original_buffers.origin.z};
-  const Fans fans = build_fans(loops, s.original->positions.data(), origin);
+  const Fans fans = build_fans(loops, sil_positions->positions.data(), origin);
   st.fan_triangles = fans.triangle_count();
   st.cpu_fans_ms = ms_since(t);
 
-  const double* P = s.original->positions.data();
+  const double* P = sil_positions->positions.data();
   auto segment = [&](std::uint32_t a, std::uint32_t b, std::vector<float>& out) {
     for (std::uint32_t v : {a, b})
       for (int k = 0; k < 3; ++k) out.push_back(static_cast<float>(P[3 * v + k] - origin[k]));
   };
 
   if (mode == RenderMode::Contours) {
+    st.hull_faces = 0;
     std::vector<float> seg, col;
     for (std::size_t k = 0; k < contours.loops(); ++k) {
       float c[4];
@@ -395,7 +455,10 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   draw_fans(s.stencil, proj * mv_original);
   g_stencil.end();
   st.gpu_stencil_ms = g_stencil.ms();
-  if (mode == RenderMode::Stencil) return st;
+  if (mode == RenderMode::Stencil) {
+    st.hull_faces = 0;
+    return st;
+  }
 
   GpuTimer g_aa, g_coarse;
   if (mode == RenderMode::ClippedAA) {
@@ -409,6 +472,12 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
     // outside the outline by MAX over alpha 0, then 1 wherever the stencil is non-zero, then
     // the ramp inside the outline by MIN (silhouette_lines_pass.h, aa_line.frag).
     const GLboolean alpha_only[4] = {GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE};
+    if (!opt.clear_colour) {
+      // The colour of what was drawn before stays; the alpha restarts at 0 for this instance.
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+      glClear(GL_COLOR_BUFFER_BIT);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
     if (make_stencil_mask(s, cam.width, cam.height)) {
       draw_segments(s.lines, proj * mv_original, cam.width, cam.height, 0.0f, LineBlend::SilhouetteOutside,
                     s.mask_texture);
@@ -427,10 +496,10 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
     // front-most fragment of each pixel blends.
     g_coarse.begin();
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, coarse_style);
+    draw_original(s.shading, coarse_buffers, mv_coarse, proj, coarse_style);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
     coarse_style.blend_by_destination_alpha = true;
-    draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, coarse_style);
+    draw_original(s.shading, coarse_buffers, mv_coarse, proj, coarse_style);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     g_coarse.end();
     st.gpu_coarse_ms = g_coarse.ms();
@@ -439,7 +508,7 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   // Clipped: the coarse hull where the stencil is non-zero.
   g_coarse.begin();
   clip_to_stencil();
-  draw_original(s.shading, s.coarse_buffers, mv_coarse, proj, coarse_style);
+  draw_original(s.shading, coarse_buffers, mv_coarse, proj, coarse_style);
   stop_clipping();
   g_coarse.end();
   st.gpu_coarse_ms = g_coarse.ms();

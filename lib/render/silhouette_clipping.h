@@ -46,7 +46,15 @@ struct RenderCamera {
 struct FrameStats {
   bool fallback = false;             // eye inside the original's convex hull: original drawn
   bool original_only = false;        // the scene has no forest and hull yet: the original drawn
+  // A SilhouetteSource was given but the eye is inside the convex hull of its mesh (which is
+  // larger than the original's): the original's forest was used for this frame.
+  bool adaptive_fallback = false;
   std::size_t silhouette_edges = 0, contours = 0, loops = 0, fan_triangles = 0;
+  // The extraction's work: edges whose two planes were evaluated, forest nodes visited.
+  std::size_t tested_edges = 0, tested_nodes = 0;
+  // Faces of the mesh whose silhouette was extracted (0 when none was: original, coarse,
+  // fallback) and of the coarse hull drawn (0 when none was).
+  std::size_t silhouette_faces = 0, hull_faces = 0;
   double cpu_extract_ms = 0, cpu_contours_ms = 0, cpu_fans_ms = 0, cpu_hull_test_ms = 0;
   // GPU time per pass (GL_TIME_ELAPSED), ms; 0 for passes the mode does not draw.
   double gpu_original_ms = 0, gpu_stencil_ms = 0, gpu_coarse_ms = 0, gpu_antialias_ms = 0;
@@ -119,10 +127,49 @@ void create_scene(SilhouetteClippingScene& scene, const RawMesh& original, Scene
 void set_scene_coarse(SilhouetteClippingScene& scene, const RawMesh& coarse, const BakeResult* bake = nullptr);
 void destroy_scene(SilhouetteClippingScene& scene);
 
+// View-adaptive silhouette clipping (beyond the paper's §8): the silhouette taken from a mesh
+// other than the original — an outer level M^j of the progressive hull, which encloses the
+// original and lies within its deviation δ_j of it, so that its outline is within δ_j's
+// projection of the original's. Extraction, contours, loops, fans and the antialiasing lines
+// then use it; the coarse hull drawn must enclose it (a coarser level M^i, i ≥ j). All three
+// null (the default): the original's, as without a source.
+struct SilhouetteSource {
+  const SilhouetteMesh* mesh = nullptr;  // its face planes and edges (make_silhouette_mesh)
+  const FlatForest* forest = nullptr;    // flatten_forest of `mesh`
+  const RawMesh* positions = nullptr;    // the same mesh's vertices: fans, lines, the convex-hull test
+  bool empty() const { return mesh == nullptr || forest == nullptr || positions == nullptr; }
+};
+
+// How render_frame draws, beyond its mode and camera. The default is the frame as without
+// options, bit for bit.
+struct FrameOptions {
+  // false: only depth and stencil are cleared, so several instances drawn far to near
+  // composite in painter's order (each instance's depth range is its own). The colour is
+  // composited over what is there in every mode; in ClippedAA the alpha channel is left holding
+  // this instance's coverage (it is the antialiasing pass's working buffer), so a composite of
+  // several instances is drawn over an opaque background whose alpha the caller restores.
+  bool clear_colour = true;
+  SilhouetteSource source;  // empty: the original's silhouette
+  // Drawn as the coarse hull instead of the scene's (upload_mesh; the original's own buffers
+  // are allowed): per-instance hull levels without re-uploading. It must enclose the source.
+  // Its maps, when its buffers carry their atlas uvs; 0: vertex normals and the base colour.
+  const MeshBuffers* coarse_override = nullptr;
+  GLuint coarse_override_normal_map = 0, coarse_override_color_map = 0;
+};
+
 // Draws one frame into the bound framebuffer of camera.width x camera.height (cleared to
 // transparent: alpha is coverage). Stencil mode leaves the winding numbers in the stencil for
 // the caller to read (and colours nothing); Contours draws each contour loop in its own colour.
+// With options.source: the eye inside the convex hull of the source's mesh → the original's
+// forest for this frame (adaptive_fallback); inside the original's → the original drawn
+// (fallback), as without a source.
+FrameStats render_frame(SilhouetteClippingScene& scene, RenderMode mode, const RenderCamera& camera,
+                        const FrameOptions& options);
 FrameStats render_frame(SilhouetteClippingScene& scene, RenderMode mode, const RenderCamera& camera);
+
+// The camera that draws an instance of the scene translated by `offset` as the scene itself:
+// eye and target moved by −offset (instances are translated copies of one model).
+RenderCamera instance_camera(const RenderCamera& camera, const glm::dvec3& offset);
 // Copies "stencil non-zero" of the bound framebuffer (width x height) into scene.mask_texture,
 // the antialiasing pass's mask; false when that stencil cannot be shared (the default framebuffer).
 bool make_stencil_mask(SilhouetteClippingScene& scene, int width, int height);
