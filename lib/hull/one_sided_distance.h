@@ -37,6 +37,8 @@ class SurfaceDistance {
   // out[i] = distance(points + 3i) for i < n, on `threads` workers.
   void distances(const double* points, std::size_t n, double* out, unsigned threads,
                  const CancelFlag* cancel) const;
+  // The mesh distances are measured to (hull/deviation_bound.h bounds by its faces).
+  const RawMesh& mesh() const { return to_; }
 
  private:
   const RawMesh& to_;

@@ -1,0 +1,252 @@
+#include "hull/deviation_bound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <vector>
+
+#include "geom/parallel_for.h"
+#include "geom/point_triangle.h"
+
+namespace silclip {
+
+namespace {
+
+constexpr std::size_t kFirstBudget = 64;     // cells per face in the first round
+constexpr std::size_t kBudgetGrowth = 8;     // each later round: this many times the last
+constexpr std::size_t kCellsPerFace = 1024;      // the whole call: at most this many cells per face
+constexpr std::size_t kMinTotalCells = 65536;
+constexpr double kFloorRelative = 1e-6;      // of the diagonal of `from`'s box
+constexpr double kMarginUlps = 64;
+
+// One evaluated point: where it is on the face (barycentrics u, v), its coordinates, its
+// distance to `to` and the face of `to` nearest to it.
+struct Sample {
+  double u = 0, v = 0;
+  double p[3] = {0, 0, 0};
+  double d = 0;
+  std::uint32_t face = std::numeric_limits<std::uint32_t>::max();
+};
+
+struct Cell {
+  std::uint32_t corner[3];  // indices into the face's samples
+  double bound = 0;
+  std::uint32_t order = 0;  // creation order: breaks ties, so the heap's pops are reproducible
+};
+
+struct CellLess {
+  bool operator()(const Cell& a, const Cell& b) const {
+    if (a.bound != b.bound) return a.bound < b.bound;
+    return a.order > b.order;
+  }
+};
+
+double distance3(const double* a, const double* b) {
+  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return std::sqrt(x * x + y * y + z * z);
+}
+
+struct FaceResult {
+  double upper = 0, lower = 0;
+  std::size_t cells = 0;
+  bool exhausted = false;  // the budget ran out with cells above the threshold
+};
+
+class FaceRefiner {
+ public:
+  FaceRefiner(const RawMesh& from, const SurfaceDistance& to, const std::vector<Sample>& vertex_samples,
+              double rel_tolerance, double floor)
+      : from_(from), to_(to), vertex_samples_(vertex_samples), tolerance_(rel_tolerance), floor_(floor) {}
+
+  FaceResult refine(std::size_t f, double global_lower, std::size_t budget) {
+    samples_.clear();
+    heap_ = {};
+    order_ = 0;
+    for (int c = 0; c < 3; ++c) corner_[c] = &from_.positions[3 * std::size_t{from_.triangles[3 * f + c]}];
+    static const double kCornerUv[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+    for (int c = 0; c < 3; ++c) {
+      Sample s = vertex_samples_[from_.triangles[3 * f + c]];
+      s.u = kCornerUv[c][0];
+      s.v = kCornerUv[c][1];
+      samples_.push_back(s);
+    }
+    FaceResult r;
+    local_lower_ = std::max({samples_[0].d, samples_[1].d, samples_[2].d});
+    push_cell(0, 1, 2, r);
+    while (!heap_.empty()) {
+      const Cell top = heap_.top();
+      const double threshold = std::max(global_lower, local_lower_) * (1 + tolerance_) + floor_;
+      if (top.bound <= threshold) break;
+      if (r.cells + 4 > budget) {
+        r.exhausted = true;
+        break;
+      }
+      heap_.pop();
+      const std::uint32_t a = top.corner[0], b = top.corner[1], c = top.corner[2];
+      const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+      push_cell(a, ab, ca, r);
+      push_cell(ab, b, bc, r);
+      push_cell(ca, bc, c, r);
+      push_cell(ab, bc, ca, r);
+    }
+    r.upper = heap_.empty() ? local_lower_ : heap_.top().bound;
+    r.lower = local_lower_;
+    return r;
+  }
+
+ private:
+  std::uint32_t add_sample(double u, double v) {
+    Sample s;
+    s.u = u;
+    s.v = v;
+    const double *A = corner_[0], *B = corner_[1], *C = corner_[2];
+    for (int k = 0; k < 3; ++k) s.p[k] = A[k] + (u * (B[k] - A[k]) + v * (C[k] - A[k]));
+    s.d = to_.distance(s.p, nullptr, &s.face);
+    local_lower_ = std::max(local_lower_, s.d);
+    samples_.push_back(s);
+    return static_cast<std::uint32_t>(samples_.size() - 1);
+  }
+
+  // Halves of dyadic barycentrics are exact.
+  std::uint32_t midpoint(std::uint32_t a, std::uint32_t b) {
+    return add_sample(0.5 * (samples_[a].u + samples_[b].u), 0.5 * (samples_[a].v + samples_[b].v));
+  }
+
+  void push_cell(std::uint32_t a, std::uint32_t b, std::uint32_t c, FaceResult& r) {
+    // The centroid: thirds are not dyadic, but the centre is only a point of the cell whose
+    // distance is evaluated; the corners (exact) are what the bounds range over.
+    const Sample& sa = samples_[a];
+    const Sample& sb = samples_[b];
+    const Sample& sc = samples_[c];
+    const std::uint32_t centre = add_sample((sa.u + sb.u + sc.u) / 3, (sa.v + sb.v + sc.v) / 3);
+    const Sample* corners[3] = {&samples_[a], &samples_[b], &samples_[c]};
+    const Sample& m = samples_[centre];
+    // Lipschitz: d(c) + the largest corner distance to c.
+    double radius = 0;
+    for (const Sample* s : corners) radius = std::max(radius, distance3(s->p, m.p));
+    double bound = m.d + radius;
+    // Convex: for each nearest face t found (of the centre and the corners), the largest
+    // corner distance to t.
+    const RawMesh& target = to_.mesh();
+    std::uint32_t tried[4];
+    int n_tried = 0;
+    const Sample* candidates[4] = {&m, corners[0], corners[1], corners[2]};
+    for (const Sample* q : candidates) {
+      const std::uint32_t t = q->face;
+      if (t >= target.face_count() || std::find(tried, tried + n_tried, t) != tried + n_tried) continue;
+      tried[n_tried++] = t;
+      const double* T[3];
+      for (int j = 0; j < 3; ++j) T[j] = &target.positions[3 * std::size_t{target.triangles[3 * std::size_t{t} + std::size_t(j)]}];
+      double worst2 = 0;
+      for (const Sample* s : corners) worst2 = std::max(worst2, point_triangle_distance2(T[0], T[1], T[2], s->p));
+      bound = std::min(bound, std::sqrt(worst2));
+    }
+    ++r.cells;
+    heap_.push(Cell{{a, b, c}, bound, order_++});
+  }
+
+  const RawMesh& from_;
+  const SurfaceDistance& to_;
+  const std::vector<Sample>& vertex_samples_;
+  const double tolerance_, floor_;
+  const double* corner_[3] = {nullptr, nullptr, nullptr};
+  std::vector<Sample> samples_;
+  std::priority_queue<Cell, std::vector<Cell>, CellLess> heap_;
+  std::uint32_t order_ = 0;
+  double local_lower_ = 0;
+};
+
+}  // namespace
+
+DeviationBound deviation_bound(const RawMesh& from, const SurfaceDistance& to, double rel_tolerance,
+                               unsigned threads, const CancelFlag* cancel) {
+  DeviationBound out;
+  const std::size_t nf = from.face_count(), nv = from.vertex_count();
+  if (nf == 0) return out;
+  const double tolerance = rel_tolerance > 0 && std::isfinite(rel_tolerance) ? rel_tolerance : 0.0;
+  double lo[3], hi[3], max_abs = 0;
+  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = from.positions[std::size_t(k)];
+  for (std::size_t i = 0; i < nv; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double x = from.positions[3 * i + std::size_t(k)];
+      lo[k] = std::min(lo[k], x);
+      hi[k] = std::max(hi[k], x);
+      max_abs = std::max(max_abs, std::fabs(x));
+    }
+  const double diagonal = distance3(lo, hi);
+  const double floor = kFloorRelative * diagonal;
+
+  // Every vertex once: its distance and nearest point, shared by the faces around it.
+  std::vector<Sample> vertex_samples(nv);
+  parallel_for(nv, chunked_options(threads, cancel, 1024), [&](std::size_t i) {
+    Sample& s = vertex_samples[i];
+    std::copy(&from.positions[3 * i], &from.positions[3 * i] + 3, s.p);
+    s.d = to.distance(s.p, nullptr, &s.face);
+  });
+  double lower = 0;
+  for (const Sample& s : vertex_samples) lower = std::max(lower, s.d);
+  if (!std::isfinite(lower)) {
+    out.upper = out.lower = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  // The centroids raise the lower bound before any face is refined.
+  std::vector<double> centroid_d(nf);
+  parallel_for(nf, chunked_options(threads, cancel, 1024), [&](std::size_t f) {
+    double c[3] = {0, 0, 0};
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) c[k] += from.positions[3 * std::size_t{from.triangles[3 * f + std::size_t(j)]} + std::size_t(k)];
+    for (double& x : c) x /= 3;
+    centroid_d[f] = to.distance(c);
+  });
+  for (double d : centroid_d) lower = std::max(lower, d);
+
+  std::vector<FaceResult> results(nf);
+  ParallelOptions po;
+  po.threads = threads;
+  po.chunk = 16;
+  po.min_per_worker = 16;
+  po.cancel = cancel;
+  std::vector<FaceRefiner> refiners;
+  const unsigned workers = parallel_workers(nf, po);
+  for (unsigned w = 0; w < workers; ++w) refiners.emplace_back(from, to, vertex_samples, tolerance, floor);
+
+  // Round 1: every face; later rounds: the faces that used their budget up, worst first, with
+  // a larger budget, while the whole call's cells allow.
+  std::vector<std::uint32_t> todo(nf);
+  std::iota(todo.begin(), todo.end(), 0u);
+  const std::size_t total_budget = std::max(kMinTotalCells, kCellsPerFace * nf);
+  std::size_t spent = 0, budget = kFirstBudget;
+  while (!todo.empty()) {
+    const double round_lower = lower;
+    parallel_for_workers(todo.size(), po, [&](std::size_t i, unsigned w) {
+      results[todo[i]] = refiners[w].refine(todo[i], round_lower, budget);
+    });
+    for (std::uint32_t f : todo) {
+      spent += results[f].cells;
+      out.cells += results[f].cells;
+      lower = std::max(lower, results[f].lower);
+    }
+    std::vector<std::uint32_t> again;
+    for (std::uint32_t f : todo)
+      if (results[f].exhausted) again.push_back(f);
+    std::sort(again.begin(), again.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return results[a].upper != results[b].upper ? results[a].upper > results[b].upper : a < b;
+    });
+    budget *= kBudgetGrowth;
+    std::size_t fit = 0;
+    while (fit < again.size() && spent + (fit + 1) * budget <= total_budget) ++fit;
+    again.resize(fit);
+    todo.swap(again);
+  }
+
+  double upper = lower;
+  for (const FaceResult& r : results) upper = std::max(upper, r.upper);
+  out.lower = lower;
+  out.upper = upper + kMarginUlps * std::numeric_limits<double>::epsilon() * (max_abs + diagonal + upper);
+  return out;
+}
+
+}  // namespace silclip
