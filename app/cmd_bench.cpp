@@ -20,6 +20,7 @@
 
 #include "bake/atlas_layout.h"
 #include "bake/bake_maps.h"
+#include "bench_scene.h"
 #include "cli_args.h"
 #include "commands.h"
 #include "json_output.h"
@@ -321,9 +322,31 @@ const char* const kBenchHelp =
     "                  not below the model's face count are left out)\n"
     "  --size WxH      image size (default 512x512); --frames F frames per eye, median (default 10)\n"
     "  --no-render     Table 2 alone, no GL\n"
-    "  --close-holes   for models with holes (the Stanford bunny), applied to every MODEL\n";
+    "  --close-holes   for models with holes (the Stanford bunny), applied to every MODEL\n"
+    "\n"
+    "       silclip bench --scene [MODEL] [--instances N] [--path dolly|orbit|fly] [--path-frames F]\n"
+    "                     [--tau T] [--tau-interior T] [--size WxH] [--height-fraction H]\n"
+    "                     [--hull-faces N] [--deviation-tolerance D] [--reps K]\n"
+    "                     [--figure OUT.png [--figure-frame K]] [--close-holes] [--json]\n"
+    "\n"
+    "View-adaptive silhouette clipping over a scene (default MODEL builtin:knot): N translated\n"
+    "copies (default 64), instance 0 filling the window (its bounding sphere spans H of the height,\n"
+    "default 1) and the others in rows of about sqrt(N) receding to 100 times its distance; a camera\n"
+    "path of F frames (default 24): dolly (backing away to 10 times the distance), orbit (a circle\n"
+    "about instance 0) or fly (forward through the rows). One outer progressive hull (to N faces,\n"
+    "default 300) gives the silhouette ladder (D: its deviation bounds' tolerance, default 0.05);\n"
+    "per instance LevelChooser picks the silhouette level (projected deviation <= T px, default\n"
+    "0.5) and the hull level (<= the interior tau, default 4). Per frame: the levels used, edges\n"
+    "extracted and tested, extraction time (median of K runs, default 5) and frame time, adaptive\n"
+    "and at full resolution (the original's silhouette, the same hull), and the coverage error of\n"
+    "the adaptive picture against full resolution, each instance drawn alone (its maximum over\n"
+    "outlines of 64 px or more; shorter ones apart); sums and ratios over the path. --figure\n"
+    "writes frame K (default the middle) as one picture, every instance antialiased far to near,\n"
+    "and OUT.labels.txt beside it with each instance's projected centre and levels. Needs a\n"
+    "display (xvfb-run -a).\n";
 
 int cmd_bench(const Args& argv) {
+  if (std::find(argv.begin(), argv.end(), "--scene") != argv.end()) return bench_scene(argv);
   const auto t0 = Clock::now();
   const CliArgs a = parse_cli_args("bench", argv,
                                    {{"--views", true}, {"--seed", true}, {"--adversarial", true}, {"--faces", true},

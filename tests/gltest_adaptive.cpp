@@ -9,9 +9,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "geom/splitmix64.h"
 #include "gl_test_context.h"
 #include "hull/progressive_hull.h"
+#include "io/image_io.h"
+#include "mesh/load_mesh.h"
 #include "mesh/builtin_models.h"
 #include "mesh/mesh_measures.h"
 #include "render/coverage_error.h"
@@ -19,6 +25,8 @@
 #include "render/silhouette_clipping.h"
 #include "silhouette/flat_forest.h"
 #include "silhouette/forest_builder.h"
+#include "silhouette/level_choice.h"
+#include "silhouette/silhouette_levels.h"
 #include "test_support.h"
 
 using namespace silclip;
@@ -67,6 +75,70 @@ std::size_t covered(const std::vector<std::uint8_t>& rgba) {
   std::size_t n = 0;
   for (std::size_t i = 3; i < rgba.size(); i += 4) n += rgba[i] > 0;
   return n;
+}
+
+// A model with its silhouette ladder (one outer progressive hull to a few hundred faces) and
+// the scene that draws it; every level ≥ 1 uploaded once as a hull.
+struct LadderScene {
+  RawMesh original;
+  SilhouetteLadder ladder;
+  std::vector<double> deviations;
+  SilhouetteClippingScene scene;
+  std::vector<MeshBuffers> hulls;  // [0] unused: level 0 is the original's own buffers
+  explicit LadderScene(RawMesh m) : original(std::move(m)) {
+    HullOptions ho;
+    ho.target_faces = 300;
+    ProgressiveHull ph = ProgressiveHull::build(original, ho);
+    ladder = build_silhouette_ladder(original, ph, SilhouetteLadderOptions{});
+    deviations = ladder.deviations();
+    const std::size_t coarsest = ladder.levels.size() - 1;
+    create_scene(scene, original, coarsest ? ladder.levels[coarsest].mesh : original);
+    hulls.resize(ladder.levels.size());
+    for (std::size_t k = 1; k < ladder.levels.size(); ++k) {
+      const RawMesh& h = ladder.levels[k].mesh;
+      hulls[k] = upload_mesh(h.positions.data(), h.vertex_count(), h.triangles.data(), h.face_count());
+    }
+  }
+  ~LadderScene() {
+    for (MeshBuffers& b : hulls) destroy_mesh(b);
+    destroy_scene(scene);
+  }
+  LadderScene(const LadderScene&) = delete;
+  LadderScene& operator=(const LadderScene&) = delete;
+  const MeshBuffers* hull(std::size_t k) const { return k == 0 ? &scene.original_buffers : &hulls[k]; }
+  // The frame options of a choice: its silhouette level as the source, its hull level drawn.
+  FrameOptions options(const LevelChoice& c) const {
+    FrameOptions o;
+    o.source = silhouette_source(ladder.levels[c.silhouette]);
+    o.coarse_override = hull(c.hull);
+    return o;
+  }
+};
+
+// `count` eyes about the model's bounding sphere, directions uniform, distances log-uniform
+// in [2R, 200R], each looking at the centre.
+std::vector<RenderCamera> random_far_eyes(const SilhouetteLadder& l, std::size_t count, int size, std::uint64_t seed) {
+  std::vector<RenderCamera> out;
+  const glm::dvec3 c(l.centre[0], l.centre[1], l.centre[2]);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double z = 2.0 * splitmix64_uniform01(seed) - 1.0, phi = 6.283185307179586 * splitmix64_uniform01(seed);
+    const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double dist = 2.0 * l.radius * std::pow(100.0, splitmix64_uniform01(seed));
+    RenderCamera cam;
+    cam.eye = c + dist * glm::dvec3(rho * std::cos(phi), rho * std::sin(phi), z);
+    cam.target = c;
+    cam.width = cam.height = size;
+    out.push_back(cam);
+  }
+  return out;
+}
+
+ViewForLevels view_of(const RenderCamera& cam) {
+  ViewForLevels v;
+  v.eye[0] = cam.eye.x, v.eye[1] = cam.eye.y, v.eye[2] = cam.eye.z;
+  v.fov_y_deg = cam.fov_y_deg;
+  v.width = cam.width, v.height = cam.height;
+  return v;
 }
 
 }  // namespace
@@ -274,4 +346,195 @@ TEST(AdaptiveGl, AntialiasedInstancesCompositeOverAnOpaqueBackground) {
   EXPECT_GT(near_full, 2000u);
   EXPECT_GT(far_full, 500u);
   EXPECT_GT(empty, 2000u);
+}
+
+// τ → 0: every view, however far, gets level 0 for silhouette and hull, and the frame drawn
+// with that choice is today's frame pixel for pixel (while τ = 0.5 px does pick coarser levels
+// for the same far views, so the choice is not level 0 by construction).
+TEST(AdaptiveGl, TauTowardsZeroChoosesTheOriginalAndDrawsTodaysFrame) {
+  if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
+  LadderScene ls(make_icosphere(4));
+  ASSERT_GE(ls.ladder.levels.size(), 3u) << ls.ladder.note;
+  LevelChooser exact(1e-9, 1e-9), half_px(0.5, 4.0);
+  std::size_t coarse_at_half_px = 0;
+  for (const RenderCamera& cam : random_far_eyes(ls.ladder, 12, 256, 7)) {
+    exact.reset(), half_px.reset();
+    const LevelChoice c = exact.choose(view_of(cam), ls.ladder.centre, ls.ladder.radius, ls.deviations);
+    EXPECT_EQ(c.silhouette, 0u);
+    EXPECT_EQ(c.hull, 0u);
+    coarse_at_half_px += half_px.choose(view_of(cam), ls.ladder.centre, ls.ladder.radius, ls.deviations).silhouette > 0;
+    FrameOptions o;
+    o.source = silhouette_source(ls.ladder.levels[c.silhouette]);
+    EXPECT_TRUE(o.source.empty());
+    for (RenderMode mode : {RenderMode::Clipped, RenderMode::ClippedAA}) {
+      const Frame today = render(ls.scene, mode, cam);
+      const Frame chosen = render(ls.scene, mode, cam, o);
+      EXPECT_EQ(chosen.rgba, today.rgba) << render_mode_name(mode);
+      EXPECT_EQ(chosen.stats.silhouette_faces, ls.original.face_count());
+    }
+  }
+  EXPECT_GE(coarse_at_half_px, 6u);
+}
+
+namespace {
+
+// τ = 0.5 px over random far eyes: the adaptive clipped coverage against full-resolution
+// clipping (the original's silhouette, the same hull) differs by at most half a pixel per
+// pixel of outline, and enough views really draw a coarser silhouette level.
+constexpr std::size_t kShortOutline = 64;  // outline pixels
+
+void expect_half_pixel(const RawMesh& model, const std::string& name, std::size_t views) {
+  LadderScene ls(model);
+  ASSERT_GE(ls.ladder.levels.size(), 2u) << name << ": " << ls.ladder.note;
+  LevelChooser chooser(0.5, 4.0);
+  std::size_t coarse = 0, compared = 0;
+  double worst = 0, sum = 0;
+  for (const RenderCamera& cam : random_far_eyes(ls.ladder, views, 384, 11)) {
+    chooser.reset();
+    const LevelChoice c = chooser.choose(view_of(cam), ls.ladder.centre, ls.ladder.radius, ls.deviations);
+    EXPECT_LE(c.silhouette_error_px, 0.5);
+    FrameOptions full;
+    full.coarse_override = ls.hull(c.hull);
+    const Frame f = render(ls.scene, RenderMode::Clipped, cam, full);
+    const Frame a = render(ls.scene, RenderMode::Clipped, cam, ls.options(c));
+    EXPECT_FALSE(a.stats.adaptive_fallback);
+    coarse += c.silhouette > 0;
+    const std::size_t len = silhouette_length_px(f.rgba, cam.width, cam.height);
+    ASSERT_GT(len, 0u) << name << ": the model should be on screen";
+    const std::size_t mismatch = coverage_mismatch_px(a.rgba, f.rgba);
+    const double err = static_cast<double>(mismatch) / static_cast<double>(len);
+    // A model a few pixels across has an outline of a few dozen pixels, where a handful of
+    // pixel centres decide the ratio (and counting outline pixels shortens a slanted outline by
+    // up to √2): there 4 pixels beyond half a pixel per outline pixel are allowed.
+    const double allowed = len >= kShortOutline ? 0.5 : 0.5 + 4.0 / static_cast<double>(len);
+    EXPECT_LE(err, allowed) << name << ": level " << c.silhouette << " at "
+                            << glm::length(cam.eye - cam.target) / ls.ladder.radius << " R, outline " << len << " px";
+    if (len >= kShortOutline) worst = std::max(worst, err);
+    sum += err, ++compared;
+  }
+  EXPECT_GE(coarse, views / 3) << name << ": too few views drew a coarse silhouette level to prove anything";
+  std::printf("[ figure ] %s: tau 0.5 px, %zu views at 2R-200R, %zu on a coarse level; coverage error vs full "
+              "resolution: worst %.3f (outlines of 64 px or more), mean %.3f px per outline pixel\n",
+              name.c_str(), compared, coarse, worst, sum / static_cast<double>(compared));
+}
+
+}  // namespace
+
+// The knot and holes3 enter as a 6,000-face outer level of their own hull (closed, of the same
+// shape): the ladder of the full 186k-face builtins takes minutes to bound on this machine.
+TEST(AdaptiveGl, HalfAPixelTauKeepsTheOutlineOnBuiltins) {
+  if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
+  expect_half_pixel(make_icosphere(4), "builtin:sphere", 24);
+  expect_half_pixel(outer_hull_mesh(make_builtin_model("builtin:knot"), 6000), "builtin:knot (6000-face level)", 24);
+  expect_half_pixel(outer_hull_mesh(make_builtin_model("builtin:holes3"), 6000), "builtin:holes3 (6000-face level)", 24);
+}
+
+TEST(AdaptiveGl, HalfAPixelTauKeepsTheOutlineOnTheBunny) {
+  if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
+  SILCLIP_REQUIRE_SHARED(bunny, "stanford-bunny.obj");
+  LoadOptions lo;
+  lo.close_holes = lo.require_closed = true;
+  expect_half_pixel(load_mesh(bunny, lo).mesh, "stanford-bunny (closed)", 24);
+}
+
+// A ladder level as the source with the eye inside its convex hull and outside the
+// original's (between the original's surface and the level's): the original's forest is used.
+TEST(AdaptiveGl, ALadderLevelFallsBackWhenTheEyeIsInsideItsConvexHull) {
+  if (!gl_ready()) GTEST_SKIP() << "no GL 3.3 context";
+  LadderScene ls(make_icosphere(4));
+  const std::size_t k = ls.ladder.levels.size() - 1;
+  ASSERT_GE(k, 1u);
+  const RawMesh& lv = ls.ladder.levels[k].mesh;
+  std::size_t far_v = 0;
+  double far_r = 0;
+  for (std::size_t v = 0; v < lv.vertex_count(); ++v) {
+    const double r = glm::length(glm::dvec3(lv.positions[3 * v], lv.positions[3 * v + 1], lv.positions[3 * v + 2]));
+    if (r > far_r) far_r = r, far_v = v;
+  }
+  ASSERT_GT(far_r, 1.01);
+  const glm::dvec3 dir =
+      glm::dvec3(lv.positions[3 * far_v], lv.positions[3 * far_v + 1], lv.positions[3 * far_v + 2]) / far_r;
+  RenderCamera cam;
+  cam.eye = 0.5 * (1.0 + far_r) * dir;
+  cam.target = glm::dvec3(0.0);
+  cam.up = std::fabs(dir.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+  cam.fov_y_deg = 100;
+  cam.width = cam.height = 200;
+  LevelChoice c;
+  c.silhouette = c.hull = k;
+  const Frame f = render(ls.scene, RenderMode::ClippedAA, cam, ls.options(c));
+  EXPECT_TRUE(f.stats.adaptive_fallback);
+  EXPECT_FALSE(f.stats.fallback);
+  EXPECT_EQ(f.stats.silhouette_faces, ls.original.face_count());
+  FrameOptions same_hull;
+  same_hull.coarse_override = ls.hull(k);
+  EXPECT_EQ(f.rgba, render(ls.scene, RenderMode::ClippedAA, cam, same_hull).rgba);
+  // The chooser never asks for that level there: the eye is within its reach.
+  LevelChooser chooser(0.5, 4.0);
+  const LevelChoice asked = chooser.choose(view_of(cam), ls.ladder.centre, ls.ladder.radius, ls.deviations);
+  EXPECT_LT(asked.silhouette, k);
+}
+
+// silclip bench --scene end to end on a small model: the summary fields, per-frame detail for
+// every instance, fewer edges than full resolution at a coverage error within τ, and the
+// figure with its labels.
+TEST(BenchScene, JsonSummaryPerFrameDetailAndFigure) {
+  const std::string dir = silclip_test::temp_dir("bench_scene");
+  const std::string fig = dir + "/scene.png";
+  const auto r = silclip_test::run_silclip("bench --scene 'builtin:sphere?level=4' --instances 10 --path-frames 4 --size 320x240 "
+                                           "--reps 1 --figure " + fig + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["instances"], 10);
+  EXPECT_EQ(j["frames"], 4);
+  EXPECT_EQ(j["tau_px"].get<double>(), 0.5);
+  EXPECT_EQ(j["layout"]["rows"], 3);
+  EXPECT_EQ(j["layout"]["columns"], 3);
+  EXPECT_GE(j["ladder"]["levels"].size(), 3u);
+  const double edges = j["extracted_edges_ratio"].get<double>(), time = j["extraction_time_ratio"].get<double>();
+  EXPECT_GT(edges, 0.0);
+  EXPECT_LT(edges, 0.9) << "the far instances should use coarser silhouette levels";
+  EXPECT_GT(time, 0.0);
+  EXPECT_LT(j["tested_edges_ratio"].get<double>(), 0.9);
+  EXPECT_LE(j["max_coverage_error"].get<double>(), 0.5);
+  ASSERT_EQ(j["per_frame"].size(), 4u);
+  std::size_t coarse = 0;
+  for (const auto& f : j["per_frame"]) {
+    ASSERT_EQ(f["silhouette_levels"].size(), 10u);
+    ASSERT_EQ(f["hull_levels"].size(), 10u);
+    for (std::size_t i = 0; i < 10; ++i) {
+      EXPECT_GE(f["hull_levels"][i].get<int>(), f["silhouette_levels"][i].get<int>());
+      coarse += f["silhouette_levels"][i].get<int>() > 0;
+    }
+    EXPECT_GT(f["instances_on_screen"].get<int>(), 0);
+    EXPECT_LE(f["extracted_edges"]["adaptive"].get<double>(), f["extracted_edges"]["full"].get<double>());
+  }
+  EXPECT_GT(coarse, 10u);
+  // The dolly backs away: the last frame's instance 0 is 10 times as far as the first's.
+  EXPECT_NEAR(j["per_frame"][3]["distance_over_radius"].get<double>() / j["per_frame"][0]["distance_over_radius"].get<double>(),
+              10.0, 1e-6);
+  const ImageRGBA8 img = read_image_rgba8(fig);
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 240);
+  std::ifstream labels(j["figure_labels"].get<std::string>());
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(labels, line))
+    if (!line.empty() && line[0] != '#') ++n;
+  EXPECT_GT(n, 3u);
+  EXPECT_LE(n, 10u);
+}
+
+// A ladder with the original alone (the hull built no further than the model): said on
+// stderr, and the bench still runs, every instance at full resolution.
+TEST(BenchScene, TheOriginalAloneIsSaidAndStillRuns) {
+  const auto r = silclip_test::run_silclip(
+      "bench --scene 'builtin:sphere?level=3' --hull-faces 100000 --instances 4 --path-frames 2 --size 160x120 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["ladder"]["levels"].size(), 1u);
+  EXPECT_FALSE(j["ladder"]["note"].get<std::string>().empty());
+  EXPECT_NE(r.err.find(j["ladder"]["note"].get<std::string>()), std::string::npos) << r.err;
+  EXPECT_EQ(j["extracted_edges_ratio"].get<double>(), 1.0);
+  EXPECT_EQ(j["max_coverage_error"].get<double>(), 0.0);
 }

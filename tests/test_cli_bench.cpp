@@ -57,3 +57,29 @@ TEST(CliBench, BadUsage) {
   };
   silclip_test::expect_one_line_errors(cases);
 }
+
+// bench --scene's bad usage: one line, exit 2, before any window opens (so without a display).
+TEST(CliBench, SceneBadUsage) {
+  const std::string dir = silclip_test::temp_dir("cli_bench_scene_bad");
+  const std::vector<silclip_test::UsageCase> cases = {
+      {"bench --scene builtin:sphere --tau 0", "tau"},
+      {"bench --scene builtin:sphere --tau -1", "tau"},
+      {"bench --scene builtin:sphere --tau nan", "--tau"},
+      {"bench --scene builtin:sphere --tau inf", "--tau"},
+      {"bench --scene builtin:sphere --tau 1e9", "tau"},
+      {"bench --scene builtin:sphere --tau 2 --tau-interior 1", "interior"},
+      {"bench --scene builtin:sphere --instances 0", "--instances"},
+      {"bench --scene builtin:sphere --instances 100000", "--instances"},
+      {"bench --scene builtin:sphere --path spiral", "--path"},
+      {"bench --scene builtin:sphere --path-frames 0", "--path-frames"},
+      {"bench --scene builtin:sphere --height-fraction 0", "--height-fraction"},
+      {"bench --scene builtin:sphere --deviation-tolerance -1", "--deviation-tolerance"},
+      {"bench --scene builtin:sphere --figure " + dir + "/scene.jpg", ".png"},
+      {"bench --scene builtin:sphere --figure-frame 2", "--figure"},
+      {"bench --scene builtin:sphere --path-frames 4 --figure " + dir + "/s.png --figure-frame 4", "--figure-frame"},
+      {"bench --scene builtin:sphere builtin:knot", "one MODEL"},
+      {"bench --scene " + dir + "/none.obj", "none.obj"},
+      {"bench --scene builtin:sphere --views 10", "--views"},
+  };
+  silclip_test::expect_one_line_errors(cases);
+}

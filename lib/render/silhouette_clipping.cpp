@@ -317,6 +317,11 @@ double box_reach(const MeshBuffers& b, const glm::dvec3& centre) {
 
 }  // namespace
 
+SilhouetteSource silhouette_source(const SilhouetteLevel& level) {
+  if (level.forest.stream.empty() || level.mesh.face_count() == 0) return {};
+  return {&level.silhouette_mesh, &level.forest, &level.mesh};
+}
+
 RenderCamera instance_camera(const RenderCamera& c, const glm::dvec3& offset) {
   RenderCamera out = c;
   out.eye -= offset;

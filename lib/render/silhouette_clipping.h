@@ -24,6 +24,7 @@
 #include "render/stencil_pass.h"
 #include "silhouette/flat_forest.h"
 #include "silhouette/forest_builder.h"
+#include "silhouette/silhouette_levels.h"
 #include "silhouette/silhouette_mesh.h"
 
 namespace silclip {
@@ -139,6 +140,10 @@ struct SilhouetteSource {
   const RawMesh* positions = nullptr;    // the same mesh's vertices: fans, lines, the convex-hull test
   bool empty() const { return mesh == nullptr || forest == nullptr || positions == nullptr; }
 };
+
+// A ladder level as the source (silhouette/silhouette_levels.h): level 0, which holds no mesh of
+// its own, gives the empty source (the original's silhouette). The level must outlive its use.
+SilhouetteSource silhouette_source(const SilhouetteLevel& level);
 
 // How render_frame draws, beyond its mode and camera. The default is the frame as without
 // options, bit for bit.
