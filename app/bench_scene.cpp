@@ -15,8 +15,8 @@
 // apart (the near rows reach beyond the window).
 // Paths: dolly — the eye backs away along +z until instance 0 is 10 times as far (geometric
 // steps); orbit — a full circle about instance 0 at distance d, 10° above it; fly — from the
-// start eye forward through the rows to 90 % of the last row's depth (a lone
-// instance: to half the start distance).
+// start eye through the rows towards the last row's middle, 90 % of the way (a lone instance:
+// half the way to it).
 //
 // Full resolution means the original's silhouette with the same coarse hull, so the two
 // pictures differ only by the silhouette level; each instance is drawn alone (the camera moved
@@ -76,6 +76,7 @@ struct SceneLayout {
   std::vector<glm::dvec3> offsets;  // per instance; offsets[0] = 0
   glm::dvec3 centre{0.0};           // instance 0's centre (the model's bounding-sphere centre)
   double radius = 0, start_distance = 0, far_depth = 0;
+  glm::dvec3 far_point{0.0};        // the last row's middle (the fly-through's heading)
   std::size_t rows = 0, columns = 0;
 };
 
@@ -87,6 +88,7 @@ SceneLayout make_layout(std::size_t instances, const double centre[3], double ra
   const double t = std::tan(0.5 * fov_y_deg * 3.14159265358979323846 / 180.0);
   L.start_distance = radius / (height_fraction * t);
   L.far_depth = L.start_distance;
+  L.far_point = L.centre;
   L.offsets.push_back(glm::dvec3(0.0));
   const std::size_t others = instances - 1;
   if (others == 0) return L;
@@ -103,7 +105,7 @@ SceneLayout make_layout(std::size_t instances, const double centre[3], double ra
     const double spacing = std::max(2.5 * radius, 0.8 * t * aspect * seen / half_columns);
     const double x = (static_cast<double>(c) - 0.5 * static_cast<double>(L.columns - 1)) * spacing;
     L.offsets.push_back(glm::dvec3(x, v * seen, d - z));
-    L.far_depth = std::max(L.far_depth, z);
+    if (z >= L.far_depth) L.far_depth = z, L.far_point = L.centre + glm::dvec3(0, v * seen, d - z);
   }
   return L;
 }
@@ -128,11 +130,12 @@ RenderCamera path_camera(ScenePath path, std::size_t frame, std::size_t frames, 
       break;
     }
     case ScenePath::Fly: {
-      // Between two columns when a column runs down the middle.
-      const double x = (L.columns % 2 == 1) ? 1.25 * L.radius : 0.0;
-      // Alone, the eye comes to half the start distance.
-      cam.eye = start + glm::dvec3(x, 0, -s * (L.rows ? 0.9 * L.far_depth : 0.5 * d));
-      cam.target = cam.eye - glm::dvec3(0, 0, d);
+      // Towards the last row's middle, beside the middle column when there is one; alone, to
+      // half the start distance.
+      const glm::dvec3 beside((L.columns % 2 == 1) ? 1.25 * L.radius : 0.0, 0, 0);
+      const glm::dvec3 heading = L.rows ? L.far_point - start : L.centre - start;
+      cam.eye = start + beside + s * (L.rows ? 0.9 : 0.5) * heading;
+      cam.target = cam.eye + d * glm::normalize(heading);
       break;
     }
   }
@@ -371,6 +374,8 @@ int bench_scene(const Args& argv) {
     double frame_max_err = 0, frame_sum_err = 0, wall_a = 0, wall_f = 0;
     std::size_t frame_err_count = 0, on_screen = 0;
     std::vector<LevelChoice> choices(instances);
+    // Per instance: its levels, [adaptive, full] counts and times, its outline and error.
+    nlohmann::ordered_json per_instance = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < instances; ++i) {
       const glm::dvec3 c = layout.centre + layout.offsets[i];
       const double ci[3] = {c.x, c.y, c.z};
@@ -399,20 +404,35 @@ int bench_scene(const Args& argv) {
       adaptive_fallbacks += sa.adaptive_fallback;
       ms_a += clipping_ms(sa), ms_f += clipping_ms(sf);
       // The extraction timed alone, on the forest each frame used (none when the original was drawn).
+      ExtractionStats ea, ef;
+      double ia = 0, if_ = 0;
       if (!sf.fallback) {
-        ExtractionStats ea, ef;
         const bool own = !adaptive.source.empty() && !sa.adaptive_fallback;
-        us_f += time_extraction(gl.scene.silhouette_mesh, gl.scene.forest, icam.eye, reps, buffer.data(), &ef);
-        us_a += own ? time_extraction(*adaptive.source.mesh, *adaptive.source.forest, icam.eye, reps, buffer.data(), &ea)
-                    : time_extraction(gl.scene.silhouette_mesh, gl.scene.forest, icam.eye, reps, buffer.data(), &ea);
+        if_ = time_extraction(gl.scene.silhouette_mesh, gl.scene.forest, icam.eye, reps, buffer.data(), &ef);
+        ia = own ? time_extraction(*adaptive.source.mesh, *adaptive.source.forest, icam.eye, reps, buffer.data(), &ea)
+                 : time_extraction(gl.scene.silhouette_mesh, gl.scene.forest, icam.eye, reps, buffer.data(), &ea);
+        us_a += ia, us_f += if_;
         edges_a += static_cast<double>(ea.silhouette_edges), edges_f += static_cast<double>(ef.silhouette_edges);
         tested_a += static_cast<double>(ea.tested_edges), tested_f += static_cast<double>(ef.tested_edges);
       }
+      nlohmann::ordered_json inst;
+      inst["silhouette_level"] = choice.silhouette;
+      inst["hull_level"] = choice.hull;
+      inst["silhouette_error_px"] = choice.silhouette_error_px;
+      inst["extracted_edges"] = {ea.silhouette_edges, ef.silhouette_edges};  // adaptive, full
+      inst["tested_edges"] = {ea.tested_edges, ef.tested_edges};
+      inst["extraction_us"] = {ia, if_};
+      inst["fallback"] = sf.fallback;
+      inst["adaptive_fallback"] = sa.adaptive_fallback;
+      inst["outline_px"] = 0;
+      inst["coverage_error"] = 0.0;
       if (rect.w > 0) {
         const std::size_t len = silhouette_length_px(pf, rect.w, rect.h);
+        inst["outline_px"] = len;
         if (len > 0) {
           ++on_screen;
           const double err = static_cast<double>(coverage_mismatch_px(pa, pf)) / static_cast<double>(len);
+          inst["coverage_error"] = err;
           if (len >= kShortOutline)
             frame_max_err = std::max(frame_max_err, err);
           else
@@ -421,6 +441,7 @@ int bench_scene(const Args& argv) {
           ++frame_err_count;
         }
       }
+      per_instance.push_back(inst);
     }
     if (!figure.empty() && f == figure_frame) {
       // The frame as one picture: every instance antialiased, far to near, over an opaque
@@ -478,6 +499,7 @@ int bench_scene(const Args& argv) {
     fj["instances_on_screen"] = on_screen;
     fj["max_coverage_error"] = frame_max_err;
     fj["mean_coverage_error"] = frame_err_count ? frame_sum_err / static_cast<double>(frame_err_count) : 0.0;
+    fj["per_instance"] = std::move(per_instance);
     per_frame.push_back(fj);
   }
   const GLenum gl_error = glGetError();

@@ -508,6 +508,17 @@ TEST(BenchScene, JsonSummaryPerFrameDetailAndFigure) {
     }
     EXPECT_GT(f["instances_on_screen"].get<int>(), 0);
     EXPECT_LE(f["extracted_edges"]["adaptive"].get<double>(), f["extracted_edges"]["full"].get<double>());
+    // The per-instance detail adds up to the frame's figures.
+    ASSERT_EQ(f["per_instance"].size(), 10u);
+    double edges_a = 0, edges_f = 0;
+    for (std::size_t i = 0; i < 10; ++i) {
+      const auto& inst = f["per_instance"][i];
+      EXPECT_EQ(inst["silhouette_level"], f["silhouette_levels"][i]);
+      EXPECT_LE(inst["silhouette_error_px"].get<double>(), 0.5);
+      edges_a += inst["extracted_edges"][0].get<double>(), edges_f += inst["extracted_edges"][1].get<double>();
+    }
+    EXPECT_EQ(edges_a, f["extracted_edges"]["adaptive"].get<double>());
+    EXPECT_EQ(edges_f, f["extracted_edges"]["full"].get<double>());
   }
   EXPECT_GT(coarse, 10u);
   // The dolly backs away: the last frame's instance 0 is 10 times as far as the first's.
@@ -537,4 +548,27 @@ TEST(BenchScene, TheOriginalAloneIsSaidAndStillRuns) {
   EXPECT_NE(r.err.find(j["ladder"]["note"].get<std::string>()), std::string::npos) << r.err;
   EXPECT_EQ(j["extracted_edges_ratio"].get<double>(), 1.0);
   EXPECT_EQ(j["max_coverage_error"].get<double>(), 0.0);
+}
+
+// The orbit keeps instance 0 at the start distance; the fly-through ends near the last row,
+// so that row's instances draw finer levels at the end than at the start.
+TEST(BenchScene, OrbitAndFlyPaths) {
+  const auto orbit = silclip_test::run_silclip("bench --scene 'builtin:sphere?level=3' --instances 5 --path orbit --path-frames 3 "
+                                               "--size 160x120 --reps 1 --json");
+  ASSERT_EQ(orbit.exit_code, 0) << orbit.err;
+  const auto o = nlohmann::json::parse(orbit.out);
+  for (const auto& f : o["per_frame"])
+    EXPECT_NEAR(f["distance_over_radius"].get<double>(), o["layout"]["start_distance_over_radius"].get<double>(), 1e-9);
+  const auto fly = silclip_test::run_silclip("bench --scene 'builtin:sphere?level=4' --instances 10 --path fly --path-frames 5 "
+                                             "--size 320x240 --reps 1 --json");
+  ASSERT_EQ(fly.exit_code, 0) << fly.err;
+  const auto j = nlohmann::json::parse(fly.out);
+  ASSERT_EQ(j["per_frame"].size(), 5u);
+  ASSERT_EQ(j["layout"]["columns"], 3);
+  auto level_sum = [](const nlohmann::json& f) {  // the last row: instances 7, 8, 9
+    int s = 0;
+    for (std::size_t i = 7; i < 10; ++i) s += f["silhouette_levels"][i].get<int>();
+    return s;
+  };
+  EXPECT_LT(level_sum(j["per_frame"][4]), level_sum(j["per_frame"][0]));
 }
