@@ -247,6 +247,9 @@ int bench_scene(const Args& argv) {
   const auto frames = static_cast<std::size_t>(a.integer("--path-frames", 24, 1, 10000));
   const double tau = a.number("--tau", 0.5, -1e300, 1e300);
   const double tau_interior = a.number("--tau-interior", std::max(4.0, tau), -1e300, 1e300);
+  if (instances * frames > 100000)
+    throw InputError("--instances " + std::to_string(instances) + " × --path-frames " + std::to_string(frames) +
+                     " asks for more than 100000 instance frames; ask for fewer");
   const LevelChooser prototype(tau, tau_interior);  // refuses a bad τ with one line
   const double height_fraction = a.number("--height-fraction", 1.0, 1e-3, 4.0);
   const auto hull_faces = static_cast<std::size_t>(a.integer("--hull-faces", 300, 4, 1LL << 31));

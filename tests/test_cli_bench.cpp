@@ -71,6 +71,7 @@ TEST(CliBench, SceneBadUsage) {
       {"bench --scene builtin:sphere --instances 0", "--instances"},
       {"bench --scene builtin:sphere --instances 100000", "--instances"},
       {"bench --scene builtin:sphere --path spiral", "--path"},
+      {"bench --scene builtin:sphere --instances 1000 --path-frames 1000", "fewer"},
       {"bench --scene builtin:sphere --path-frames 0", "--path-frames"},
       {"bench --scene builtin:sphere --height-fraction 0", "--height-fraction"},
       {"bench --scene builtin:sphere --deviation-tolerance -1", "--deviation-tolerance"},
