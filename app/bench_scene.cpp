@@ -269,7 +269,7 @@ int bench_scene(const Args& argv) {
   const LoadedMesh lm = load_closed_model(a, model);
   const RawMesh& original = lm.mesh;
 
-  GlfwSession session;
+  GlfwSession glfw;
   std::string error;
   GLFWwindow* win = open_gl_window(64, 64, "silclip bench", false, 0, &error);
   if (!win) throw InputError(error + " (bench --scene draws: run it under xvfb-run -a without a display)");
