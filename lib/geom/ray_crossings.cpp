@@ -28,6 +28,8 @@ RayCrossings ray_crossings(const FaceBvh& bvh, const RawMesh& mesh, const double
     const int s0 = orient3d(e, f, a, b), s1 = orient3d(e, f, b, c), s2 = orient3d(e, f, c, a);
     if ((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0)) {
       (se > 0 ? out.front : out.back) += 1;
+      out.faces.push_back(face);
+      out.sides.push_back(se > 0 ? 1 : -1);
     } else if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) {
       out.degenerate = true;  // through an edge or a vertex of the face
       return false;

@@ -17,6 +17,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "geom/face_bvh.h"
 #include "mesh/raw_mesh.h"
@@ -27,6 +28,10 @@ struct RayCrossings {
   int front = 0;        // faces crossed whose front side faces e (orient3d(a, b, c, e) > 0)
   int back = 0;         // faces crossed that e sees from behind
   bool degenerate = false;  // the segment touches an edge or a vertex, or an endpoint lies on a face's plane
+  // The faces crossed, each with +1 (seen from e in front) or −1: for a caller whose facing
+  // predicate is not the exact one (the silhouette's float planes).
+  std::vector<std::uint32_t> faces;
+  std::vector<int> sides;
 };
 
 // `bvh` built over `mesh` (FaceBvh::build of its positions and triangles).

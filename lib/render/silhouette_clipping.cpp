@@ -103,14 +103,20 @@ glm::mat4 camera_model_view(const RenderCamera& c, const glm::dvec3& origin) {
   return glm::mat4(glm::lookAt(c.eye - origin, c.target - origin, up));
 }
 
-glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& centre, double radius) {
+void camera_depth_range(const RenderCamera& c, const glm::dvec3& centre, double radius, double* near_plane,
+                        double* far_plane) {
   // Depth along the view direction, not the distance to the centre: with the target off the
   // centre the sphere's nearest depth is smaller, and the distance would clip its near cap.
   const glm::dvec3 view = c.target - c.eye;
   const double len = glm::length(view);
   const double depth = len > 0.0 ? glm::dot(centre - c.eye, view / len) : glm::length(centre - c.eye);
-  const double far_plane = std::max(depth + 1.02 * radius, 1e-6);
-  const double near_plane = std::max(depth - 1.02 * radius, far_plane * 1e-4);
+  *far_plane = std::max(depth + 1.02 * radius, 1e-6);
+  *near_plane = std::max(depth - 1.02 * radius, *far_plane * 1e-4);
+}
+
+glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& centre, double radius) {
+  double near_plane = 0, far_plane = 0;
+  camera_depth_range(c, centre, radius, &near_plane, &far_plane);
   return glm::mat4(glm::perspective(glm::radians(c.fov_y_deg),
                                     static_cast<double>(c.width) / static_cast<double>(std::max(c.height, 1)),
                                     near_plane, far_plane));
@@ -120,6 +126,8 @@ SceneForest build_scene_forest(const RawMesh& original, const ForestBuildOptions
   SceneForest f;
   f.silhouette_mesh = make_silhouette_mesh(original);
   f.forest = flatten_forest(f.silhouette_mesh, build_silhouette_forest(f.silhouette_mesh, options), 0, options.cancel);
+  throw_if_cancelled(options.cancel);
+  f.culling = build_culling_data(f.forest, original, f.silhouette_mesh);
   return f;
 }
 
@@ -244,6 +252,7 @@ void create_scene(SilhouetteClippingScene& s, const RawMesh& original, SceneFore
                   const BakeResult* bake) {
   s.silhouette_mesh = std::move(forest.silhouette_mesh);
   s.forest = std::move(forest.forest);
+  s.culling = std::move(forest.culling);
   s.edge_buffer.assign(s.silhouette_mesh.edge_count() + 1, 0);
   create_original_scene(s, original);  // uploads only what create_original_scene did not
   set_scene_coarse(s, coarse, bake);
@@ -407,14 +416,43 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   float eye[3];
   eye_to_local(*sil_mesh, eye_d, eye);
   ExtractionStats es;
-  const std::size_t n = extract_silhouette(*forest, eye, s.edge_buffer.data(), &es);
+  // Culled to the view (the original's silhouette only): the edges in the frustum, their
+  // chains closed off screen, the winding they left out as one offset.
+  CulledView culled;
+  double near_plane = 0, far_plane = 0;
+  camera_depth_range(cam, centre, depth_radius, &near_plane, &far_plane);
+  if (opt.frustum_culling && forest == &s.forest) {
+    if (s.culling.empty()) {
+      st.cull_note = "the scene has no culling data";
+    } else {
+      CullingCamera cc;
+      for (int k = 0; k < 3; ++k) cc.eye[k] = cam.eye[k], cc.target[k] = cam.target[k], cc.up[k] = cam.up[k];
+      cc.fov_y_deg = cam.fov_y_deg;
+      cc.aspect = static_cast<double>(cam.width) / static_cast<double>(std::max(cam.height, 1));
+      cc.near_distance = near_plane;
+      cc.height_px = std::max(cam.height, 1);
+      culled = extract_culled_view(s.culling, s.forest, s.silhouette_mesh, *s.original, cc, s.edge_buffer.data());
+      st.frustum_culled = culled.contours.ok;
+      if (!culled.contours.ok) st.cull_note = culled.contours.why;
+    }
+  }
+  std::size_t n = 0;
+  if (st.frustum_culled) {
+    n = culled.edges;
+    es = culled.stats;
+    st.culled_nodes = culled.cull.culled_nodes;
+    st.open_ends = culled.contours.open_ends;
+    st.winding_offset = culled.contours.winding_offset;
+  } else {
+    n = extract_silhouette(*forest, eye, s.edge_buffer.data(), &es);
+  }
   st.silhouette_edges = n;
   st.cpu_extract_ms = ms_since(t);
   st.tested_edges = es.tested_edges;
   st.tested_nodes = es.tested_nodes;
   st.silhouette_faces = sil_mesh->face_count();
   t = Clock::now();
-  const Contours contours = build_contours(s.edge_buffer.data(), n);
+  const Contours contours = st.frustum_culled ? culled.contours.loops : build_contours(s.edge_buffer.data(), n);
   const Contours loops = s.max_loop_length >= 3 ? decompose_loops(contours, s.max_loop_length) : contours;
   st.contours = contours.loops();
   st.loops = loops.loops();
@@ -423,7 +461,14 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   // The fans and lines are drawn with the original's buffers' origin and model-view, whatever
   // mesh their vertices come from.
   const double origin[3] = {s.original_buffers.origin.x, s.original_buffers.origin.y, s.original_buffers.origin.z};
-  const Fans fans = build_fans(loops, sil_positions->positions.data(), origin);
+  Fans fans = build_fans(loops, st.frustum_culled ? culled.contours.positions.data() : sil_positions->positions.data(),
+                         origin);
+  if (st.frustum_culled) {
+    // The offset's screen-covering triangles at the centre's depth, inside the depth range.
+    const glm::dvec3 fwd = glm::normalize(cam.target - cam.eye);
+    const double depth = std::min(std::max(glm::dot(centre - cam.eye, fwd), 1.01 * near_plane), 0.99 * far_plane);
+    append_winding_offset(fans, culled.screen, culled.contours.winding_offset, depth, origin);
+  }
   st.fan_triangles = fans.triangle_count();
   st.cpu_fans_ms = ms_since(t);
 

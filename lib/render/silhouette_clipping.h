@@ -18,6 +18,7 @@
 
 #include "bake/bake_maps.h"
 #include "mesh/raw_mesh.h"
+#include "render/culled_silhouette.h"
 #include "render/mesh_buffers.h"
 #include "render/original_pass.h"
 #include "render/silhouette_lines_pass.h"
@@ -50,6 +51,12 @@ struct FrameStats {
   // A SilhouetteSource was given but the eye is inside the convex hull of its mesh (which is
   // larger than the original's): the original's forest was used for this frame.
   bool adaptive_fallback = false;
+  // FrameOptions::frustum_culling: the frame drew the culled silhouette (its edges, the
+  // closing paths' ends and the winding offset), or why it did not.
+  bool frustum_culled = false;
+  std::size_t culled_nodes = 0, open_ends = 0;
+  int winding_offset = 0;
+  std::string cull_note;
   std::size_t silhouette_edges = 0, contours = 0, loops = 0, fan_triangles = 0;
   // The extraction's work: edges whose two planes were evaluated, forest nodes visited.
   std::size_t tested_edges = 0, tested_nodes = 0;
@@ -67,6 +74,7 @@ struct SilhouetteClippingScene {
   const RawMesh* coarse = nullptr;
   SilhouetteMesh silhouette_mesh;
   FlatForest forest;
+  CullingData culling;  // empty until a SceneForest brings it (create_scene)
   MeshBuffers original_buffers, coarse_buffers;
   GLuint coarse_normal_map = 0;  // the bake's normal map, when one was given (paper §4)
   GLuint coarse_color_map = 0;   // the bake's colour map, when it has one
@@ -89,6 +97,7 @@ struct SilhouetteClippingScene {
 struct SceneForest {
   SilhouetteMesh silhouette_mesh;
   FlatForest forest;
+  CullingData culling;  // frustum bounds and the original's faces: FrameOptions::frustum_culling
 };
 // options: the build's (its cost ratio; cancel throws Cancelled, from the cone computation too).
 SceneForest build_scene_forest(const RawMesh& original, const ForestBuildOptions& options = {});
@@ -160,6 +169,13 @@ struct FrameOptions {
   // Its maps, when its buffers carry their atlas uvs; 0: vertex normals and the base colour.
   const MeshBuffers* coarse_override = nullptr;
   GLuint coarse_override_normal_map = 0, coarse_override_color_map = 0;
+  // Extract only the silhouette edges the view frustum (with a guard band) can show, close the
+  // contours off screen and restore the winding (render/culled_silhouette.h): the same stencil
+  // at every pixel for the cost of what a close-up shows. Applies to the original's silhouette
+  // (no source, or its fallback) once the scene has its culling data; where the closure does
+  // not apply (a silhouette vertex before the near plane) the frame extracts the whole
+  // silhouette and FrameStats::cull_note says why.
+  bool frustum_culling = false;
 };
 
 // Draws one frame into the bound framebuffer of camera.width x camera.height (cleared to
@@ -191,5 +207,9 @@ std::vector<RenderCamera> three_fixed_eyes(const RawMesh& mesh, int width, int h
 // The camera's matrices for positions relative to `origin`.
 glm::mat4 camera_model_view(const RenderCamera& c, const glm::dvec3& origin);
 glm::mat4 camera_projection(const RenderCamera& c, const glm::dvec3& scene_centre, double scene_radius);
+// Its near and far distances: the sphere's depth range along the view, padded by 2 %, the near
+// one at least far / 10^4.
+void camera_depth_range(const RenderCamera& c, const glm::dvec3& scene_centre, double scene_radius, double* near_plane,
+                        double* far_plane);
 
 }  // namespace silclip
