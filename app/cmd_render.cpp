@@ -69,7 +69,7 @@ const char* const kRenderHelp =
     "usage: silclip render MODEL --mode M --eye x,y,z [--faces N] [--target x,y,z] [--fov DEG]\n"
     "                      [--up x,y,z] [--size WxH] [--max-loop L] [--frames K] [--vertex-normals]\n"
     "                      [--texels T] [--close-holes] [--split-vertices] [--fans K]\n"
-    "                      [--background transparent|dark|white] -o OUT.png [--json]\n"
+    "                      [--background transparent|dark|white] [--cull] -o OUT.png [--json]\n"
     "\n"
     "Renders one headless image (paper sections 5 and 6) with a transparent background (alpha =\n"
     "coverage). M is one of\n"
@@ -99,6 +99,10 @@ const char* const kRenderHelp =
     "                 drawing them and reading the buffer back\n"
     "  --background B lines: transparent (default; alpha = the ramp), dark or white (opaque,\n"
     "                 the ramp from the background to white or black)\n"
+    "  --cull         extract only the silhouette edges the view can show (frustum culling), close\n"
+    "                 the contours off screen and restore the winding: the same picture; the\n"
+    "                 JSON adds frustum_culled, open_ends, winding_offset (and cull_note when\n"
+    "                 the whole silhouette had to be extracted: a vertex before the near plane)\n"
     "  --vertex-normals  shade the coarse hull by its vertex normals, not the normal map\n"
     "                 baked from the original (silclip bake); --texels T for that map (512)\n"
     "  -o OUT.png     written atomically\n"
@@ -111,7 +115,7 @@ int cmd_render(const Args& argv) {
                                       {"--fov", true}, {"--up", true}, {"--size", true}, {"--output", true}, {"--json", false},
                                       {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true},
                                       {"--frames", true}, {"--vertex-normals", false}, {"--texels", true},
-                                      {"--fans", true}, {"--background", true}});
+                                      {"--fans", true}, {"--background", true}, {"--cull", false}});
   RenderMode mode = RenderMode::Stencil;
   if (!a.has("--mode"))
     throw InputError("render needs --mode original|coarse|clipped|clipped-aa|stencil|contours|lines");
@@ -249,7 +253,9 @@ int cmd_render(const Args& argv) {
         st.fallback = true;
         runs.push_back(st);
       } else {
-        runs.push_back(render_frame(scene, mode, cam));
+        FrameOptions fo;
+        fo.frustum_culling = a.flag("--cull");
+        runs.push_back(render_frame(scene, mode, cam, fo));
       }
       glFinish();
     }
@@ -337,6 +343,12 @@ int cmd_render(const Args& argv) {
   j["frames"] = frames;
   j["fallback"] = fs.fallback;
   j["silhouette_edges"] = fs.silhouette_edges;
+  if (a.flag("--cull")) {
+    j["frustum_culled"] = fs.frustum_culled;
+    j["open_ends"] = fs.open_ends;
+    j["winding_offset"] = fs.winding_offset;
+    if (!fs.cull_note.empty()) j["cull_note"] = fs.cull_note;
+  }
   j["contours"] = fs.contours;
   j["loops"] = fs.loops;
   j["fans"] = fan_count;

@@ -9,7 +9,10 @@
 #include <cmath>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "gl_test_context.h"
+#include "io/image_io.h"
 #include "mesh/builtin_models.h"
 #include "mesh/load_mesh.h"
 #include "render/offscreen_target.h"
@@ -151,6 +154,26 @@ TEST(CulledFrameGl, WideViewsAndTheFallbackAreUnchanged) {
   const Frame f = render(scene, RenderMode::Clipped, inside, true);
   EXPECT_TRUE(f.stats.fallback);
   EXPECT_FALSE(f.stats.frustum_culled);
+}
+
+// render --cull: the same picture, fewer edges, and the JSON says what the closure did.
+TEST(CulledFrameCli, RenderCullWritesTheSamePicture) {
+  const std::string dir = silclip_test::temp_dir("render_cull");
+  const std::string view = "render builtin:holes3?level=3 --faces 400 --eye 0.3,0.55,0.7 --target 0.35,0.1,0.05 "
+                           "--fov 25 --size 240x180 --json ";
+  for (const char* mode : {"clipped", "clipped-aa", "stencil"}) {
+    SCOPED_TRACE(mode);
+    const auto whole = silclip_test::run_silclip(view + "--mode " + mode + " -o " + dir + "/whole.png");
+    const auto cull = silclip_test::run_silclip(view + "--mode " + mode + " --cull -o " + dir + "/cull.png");
+    ASSERT_EQ(whole.exit_code, 0) << whole.err;
+    ASSERT_EQ(cull.exit_code, 0) << cull.err;
+    const auto jw = nlohmann::json::parse(whole.out), jc = nlohmann::json::parse(cull.out);
+    EXPECT_FALSE(jw.contains("frustum_culled"));
+    EXPECT_EQ(jc["frustum_culled"], true);
+    EXPECT_GT(jc["open_ends"].get<int>(), 0);
+    EXPECT_LT(jc["silhouette_edges"].get<int>(), jw["silhouette_edges"].get<int>());
+    EXPECT_EQ(read_image_rgba8(dir + "/whole.png").pixels, read_image_rgba8(dir + "/cull.png").pixels);
+  }
 }
 
 }  // namespace

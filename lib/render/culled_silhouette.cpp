@@ -1,5 +1,6 @@
 #include "render/culled_silhouette.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "geom/ray_crossings.h"
@@ -25,10 +26,13 @@ CulledView extract_culled_view(const CullingData& data, const FlatForest& forest
   const double fov_culled = 2.0 * std::atan(screen.tan_half_y) * 180.0 / 3.14159265358979323846;
   const double aspect_culled = screen.tan_half_x / screen.tan_half_y;
   const ViewFrustum frustum = make_view_frustum(mesh.centre, c.eye, c.target, c.up, fov_culled, aspect_culled);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   float eye[3];
   eye_to_local(mesh, c.eye, eye);
   v.edges = extract_silhouette_in_frustum(forest, data.bounds, frustum, original, mesh.centre, eye, out, &v.stats,
                                           &v.cull);
+  const auto t1 = Clock::now();
   const double reach = 2.0 * mesh.radius;
   const ReferenceWinding crossings = [&](const double e[3], const double dir[3], int* w) {
     const double n = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
@@ -48,6 +52,8 @@ CulledView extract_culled_view(const CullingData& data, const FlatForest& forest
     return true;
   };
   v.contours = close_culled_contours(out, v.edges, original.positions.data(), screen, crossings);
+  v.extract_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  v.close_ms = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   return v;
 }
 

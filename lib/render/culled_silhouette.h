@@ -38,6 +38,7 @@ struct CulledView {
   ScreenView screen;            // the view the closure used (append_winding_offset takes it)
   ExtractionStats stats;
   FrustumCullStats cull;
+  double extract_ms = 0, close_ms = 0;  // the culled extraction; the closure with its line of sight
 };
 
 // The camera as render_frame takes it: eye, target, up, vertical field of view, aspect, the

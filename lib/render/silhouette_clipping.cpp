@@ -447,7 +447,7 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
     n = extract_silhouette(*forest, eye, s.edge_buffer.data(), &es);
   }
   st.silhouette_edges = n;
-  st.cpu_extract_ms = ms_since(t);
+  st.cpu_extract_ms = st.frustum_culled ? culled.extract_ms : ms_since(t);
   st.tested_edges = es.tested_edges;
   st.tested_nodes = es.tested_nodes;
   st.silhouette_faces = sil_mesh->face_count();
@@ -456,7 +456,7 @@ FrameStats render_frame(SilhouetteClippingScene& s, RenderMode mode, const Rende
   const Contours loops = s.max_loop_length >= 3 ? decompose_loops(contours, s.max_loop_length) : contours;
   st.contours = contours.loops();
   st.loops = loops.loops();
-  st.cpu_contours_ms = ms_since(t);
+  st.cpu_contours_ms = ms_since(t) + (st.frustum_culled ? culled.close_ms : 0.0);  // culled: the closure too
   t = Clock::now();
   // The fans and lines are drawn with the original's buffers' origin and model-view, whatever
   // mesh their vertices come from.
