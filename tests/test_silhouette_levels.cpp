@@ -14,6 +14,7 @@
 
 #include "core/cancellation.h"
 #include "core/input_error.h"
+#include "geom/point_triangle.h"
 #include "hull/deviation_bound.h"
 #include "hull/one_sided_distance.h"
 #include "hull/progressive_hull.h"
@@ -115,6 +116,81 @@ TEST(DeviationBound, IsATightUpperBoundOnBuiltinOuterLevels) {
       const RawMesh level = outer_level(hull, c.mesh.face_count() / div);
       expect_bound_holds(level, c.mesh, 0.05, c.name + " at " + std::to_string(level.face_count()) + " faces");
     }
+  }
+}
+
+TEST(DeviationBound, HoldsWhereTheLargestDistanceIsInsideAFace) {
+  // A coarse polyhedron inscribed in a fine sphere: its corners touch the sphere, its faces
+  // sink inside it, deepest at the face point nearest the centre (off the dyadic grid: the
+  // corners are jittered). Analytically, over face f the largest distance is at least
+  // min |y| over the sphere mesh − min |x| over f, whatever the sampling finds.
+  RawMesh coarse = make_icosphere(1);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> jitter(-0.08, 0.08);
+  for (std::size_t v = 0; v < coarse.vertex_count(); ++v) {
+    double* p = &coarse.positions[3 * v];
+    for (int k = 0; k < 3; ++k) p[k] += jitter(rng);
+    const double l = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (int k = 0; k < 3; ++k) p[k] /= l;
+  }
+  const RawMesh fine = make_icosphere(5);
+  const double origin[3] = {0, 0, 0};
+  auto nearest_to_origin = [&](const RawMesh& m) {
+    double best = 1e300;
+    for (std::size_t f = 0; f < m.face_count(); ++f) {
+      const double* c[3];
+      for (int j = 0; j < 3; ++j) c[j] = &m.positions[3 * std::size_t{m.triangles[3 * f + std::size_t(j)]}];
+      best = std::min(best, std::sqrt(point_triangle_distance2(c[0], c[1], c[2], origin)));
+    }
+    return best;
+  };
+  const double analytic = nearest_to_origin(fine) - nearest_to_origin(coarse);
+  ASSERT_GT(analytic, 0.05);
+  const SurfaceDistance to(fine, 0, nullptr);
+  const double brute = brute_force_max(coarse, to, 256);
+  for (double tolerance : {0.0, 0.05, 0.5, 2.0}) {
+    const DeviationBound b = deviation_bound(coarse, to, tolerance, 0, nullptr);
+    EXPECT_GE(b.upper, analytic) << tolerance;
+    EXPECT_GE(b.upper, brute) << tolerance;
+    EXPECT_LE(b.lower, b.upper) << tolerance;
+    if (tolerance > 0) EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(coarse)) << tolerance;
+  }
+}
+
+TEST(DeviationBound, FindsAHoleFarFromEveryCornerAndCentroid) {
+  // `from` one triangle; `to` the same triangle finely split, without the pieces within 0.1 of
+  // a point x off the dyadic grid: every vertex and the centroid of `from` lie on `to` (distance
+  // 0, the first lower bound), the largest distance, about 0.1, is at x alone.
+  RawMesh from;
+  from.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  from.triangles = {0, 1, 2};
+  const double x[3] = {0.61, 0.23, 0};
+  RawMesh to;
+  const int n = 64;
+  auto vertex = [&](int i, int j) {
+    to.positions.insert(to.positions.end(), {double(i) / n, double(j) / n, 0.0});
+    return static_cast<std::uint32_t>(to.vertex_count() - 1);
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; i + j < n; ++j) {
+      const int tri[2][3][2] = {{{i, j}, {i + 1, j}, {i, j + 1}}, {{i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+      for (int t = 0; t < (i + j + 1 < n ? 2 : 1); ++t) {
+        double c[2] = {0, 0};
+        for (int k = 0; k < 3; ++k) c[0] += tri[t][k][0] / 3.0 / n, c[1] += tri[t][k][1] / 3.0 / n;
+        if (std::hypot(c[0] - x[0], c[1] - x[1]) < 0.1) continue;
+        for (int k = 0; k < 3; ++k) to.triangles.push_back(vertex(tri[t][k][0], tri[t][k][1]));
+      }
+    }
+  const SurfaceDistance distance(to, 0, nullptr);
+  const double at_x = distance.distance(x);
+  ASSERT_GT(at_x, 0.08);
+  const double brute = brute_force_max(from, distance, 5000);
+  for (double tolerance : {0.0, 0.05, 0.5}) {
+    const DeviationBound b = deviation_bound(from, distance, tolerance, 0, nullptr);
+    EXPECT_GE(b.upper, at_x) << tolerance;
+    EXPECT_GE(b.upper, brute) << tolerance;
+    EXPECT_GT(b.lower, 0.9 * at_x) << tolerance << ": the branch and bound missed the hole";
+    if (tolerance > 0) EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
   }
 }
 
