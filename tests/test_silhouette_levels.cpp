@@ -153,7 +153,9 @@ TEST(DeviationBound, HoldsWhereTheLargestDistanceIsInsideAFace) {
     EXPECT_GE(b.upper, analytic) << tolerance;
     EXPECT_GE(b.upper, brute) << tolerance;
     EXPECT_LE(b.lower, b.upper) << tolerance;
-    if (tolerance > 0) EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(coarse)) << tolerance;
+    if (tolerance > 0) {
+      EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(coarse)) << tolerance;
+    }
   }
 }
 
@@ -189,8 +191,10 @@ TEST(DeviationBound, FindsAHoleFarFromEveryCornerAndCentroid) {
     const DeviationBound b = deviation_bound(from, distance, tolerance, 0, nullptr);
     EXPECT_GE(b.upper, at_x) << tolerance;
     EXPECT_GE(b.upper, brute) << tolerance;
-    EXPECT_GT(b.lower, 0.9 * at_x) << tolerance << ": the branch and bound missed the hole";
-    if (tolerance > 0) EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
+    EXPECT_GT(b.lower, at_x / (1 + tolerance) - 1e-5) << tolerance << ": the branch and bound missed the hole";
+    if (tolerance > 0) {
+      EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
+    }
   }
 }
 

@@ -17,17 +17,18 @@ namespace {
 
 constexpr std::size_t kFirstBudget = 64;     // cells per face in the first round
 constexpr std::size_t kBudgetGrowth = 8;     // each later round: this many times the last
-constexpr std::size_t kCellsPerFace = 1024;      // the whole call: at most this many cells per face
+constexpr std::size_t kCellsPerFace = 1024;   // the whole call: at most this many cells per face
 constexpr std::size_t kMinTotalCells = 65536;
 constexpr double kFloorRelative = 1e-6;      // of the diagonal of `from`'s box
 constexpr double kMarginUlps = 64;
 
 // One evaluated point: where it is on the face (barycentrics u, v), its coordinates, its
-// distance to `to` and the face of `to` nearest to it.
+// distance to `to`, the nearest point of `to` and its face.
 struct Sample {
   double u = 0, v = 0;
   double p[3] = {0, 0, 0};
   double d = 0;
+  double n[3] = {0, 0, 0};
   std::uint32_t face = std::numeric_limits<std::uint32_t>::max();
 };
 
@@ -80,17 +81,22 @@ class FaceRefiner {
       const Cell top = heap_.top();
       const double threshold = std::max(global_lower, local_lower_) * (1 + tolerance_) + floor_;
       if (top.bound <= threshold) break;
-      if (r.cells + 4 > budget) {
+      if (r.cells + 2 > budget) {
         r.exhausted = true;
         break;
       }
       heap_.pop();
       const std::uint32_t a = top.corner[0], b = top.corner[1], c = top.corner[2];
-      const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-      push_cell(a, ab, ca, r);
-      push_cell(ab, b, bc, r);
-      push_cell(ca, bc, c, r);
-      push_cell(ab, bc, ca, r);
+      // Longest-edge bisection: a sliver's halves are less thin (a split in 4 would keep its
+      // shape), and the angles of the cells stay bounded below.
+      const double ab2 = distance3(samples_[a].p, samples_[b].p), bc2 = distance3(samples_[b].p, samples_[c].p),
+                   ca2 = distance3(samples_[c].p, samples_[a].p);
+      std::uint32_t p = a, q = b, o = c;  // split edge p q, opposite corner o
+      if (bc2 > ab2 && bc2 >= ca2) p = b, q = c, o = a;
+      else if (ca2 > ab2 && ca2 > bc2) p = c, q = a, o = b;
+      const std::uint32_t mid = midpoint(p, q);
+      push_cell(p, mid, o, r);
+      push_cell(mid, q, o, r);
     }
     r.upper = heap_.empty() ? local_lower_ : heap_.top().bound;
     r.lower = local_lower_;
@@ -104,7 +110,7 @@ class FaceRefiner {
     s.v = v;
     const double *A = corner_[0], *B = corner_[1], *C = corner_[2];
     for (int k = 0; k < 3; ++k) s.p[k] = A[k] + (u * (B[k] - A[k]) + v * (C[k] - A[k]));
-    s.d = to_.distance(s.p, nullptr, &s.face);
+    s.d = to_.distance(s.p, s.n, &s.face);
     local_lower_ = std::max(local_lower_, s.d);
     samples_.push_back(s);
     return static_cast<std::uint32_t>(samples_.size() - 1);
@@ -130,26 +136,79 @@ class FaceRefiner {
     double bound = m.d + radius;
     // Convex: for each nearest face t found (of the centre and the corners), the largest
     // corner distance to t.
-    const RawMesh& target = to_.mesh();
+    const Sample* sites[4] = {&m, corners[0], corners[1], corners[2]};
     std::uint32_t tried[4];
     int n_tried = 0;
-    const Sample* candidates[4] = {&m, corners[0], corners[1], corners[2]};
-    for (const Sample* q : candidates) {
+    for (const Sample* q : sites) {
       const std::uint32_t t = q->face;
-      if (t >= target.face_count() || std::find(tried, tried + n_tried, t) != tried + n_tried) continue;
+      if (t >= target_.face_count() || std::find(tried, tried + n_tried, t) != tried + n_tried) continue;
       tried[n_tried++] = t;
-      const double* T[3];
-      for (int j = 0; j < 3; ++j) T[j] = &target.positions[3 * std::size_t{target.triangles[3 * std::size_t{t} + std::size_t(j)]}];
       double worst2 = 0;
-      for (const Sample* s : corners) worst2 = std::max(worst2, point_triangle_distance2(T[0], T[1], T[2], s->p));
+      for (const Sample* s : corners) worst2 = std::max(worst2, distance2_to_face(t, s->p));
       bound = std::min(bound, std::sqrt(worst2));
     }
+    // Convex, piecewise: where the nearest faces differ, the cell cut into the parts nearer to
+    // each sample's nearest point than to the others', each part against that sample's face.
+    if (n_tried > 1) bound = std::min(bound, partition_bound(sites, corners, m.p));
     ++r.cells;
     heap_.push(Cell{{a, b, c}, bound, order_++});
   }
 
+  double distance2_to_face(std::uint32_t t, const double p[3]) const {
+    const double* T[3];
+    for (int j = 0; j < 3; ++j) T[j] = &target_.positions[3 * std::size_t{target_.triangles[3 * std::size_t{t} + std::size_t(j)]}];
+    return point_triangle_distance2(T[0], T[1], T[2], p);
+  }
+
+  // The regions {x in the cell : |x − n_j| ≤ |x − n_k| for every k} (n the sites' nearest
+  // points) are convex polygons that cover the cell, whatever the sites; over region j,
+  // d ≤ dist(·, face of site j), convex, so its maximum is at the region's vertices. Computed
+  // relative to `origin` (a point of the cell) so it keeps its precision far from the origin.
+  double partition_bound(const Sample* const sites[4], const Sample* const corners[3], const double origin[3]) const {
+    double site[4][3], norm2[4];
+    for (int j = 0; j < 4; ++j) {
+      if (sites[j]->face >= target_.face_count()) return std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) site[j][k] = sites[j]->n[k] - origin[k];
+      norm2[j] = site[j][0] * site[j][0] + site[j][1] * site[j][1] + site[j][2] * site[j][2];
+    }
+    double worst2 = 0;
+    for (int j = 0; j < 4; ++j) {
+      double poly[8][3], next[8][3];
+      int count = 3;
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) poly[c][k] = corners[c]->p[k] - origin[k];
+      for (int o = 0; o < 4 && count > 0; ++o) {
+        if (o == j) continue;
+        // Keep s(y) = 2 y·(n_o − n_j) − (|n_o|² − |n_j|²) ≤ 0 (Sutherland–Hodgman, one plane).
+        const double w[3] = {2 * (site[o][0] - site[j][0]), 2 * (site[o][1] - site[j][1]), 2 * (site[o][2] - site[j][2])};
+        const double rhs = norm2[o] - norm2[j];
+        if (w[0] == 0 && w[1] == 0 && w[2] == 0) continue;  // the same point: no cut
+        double side[8];
+        for (int i = 0; i < count; ++i) side[i] = w[0] * poly[i][0] + w[1] * poly[i][1] + w[2] * poly[i][2] - rhs;
+        int kept = 0;
+        for (int i = 0; i < count; ++i) {
+          const int i1 = (i + 1) % count;
+          if (side[i] <= 0) std::copy(poly[i], poly[i] + 3, next[kept++]);
+          if ((side[i] < 0 && side[i1] > 0) || (side[i] > 0 && side[i1] < 0)) {
+            const double t = side[i] / (side[i] - side[i1]);
+            for (int k = 0; k < 3; ++k) next[kept][k] = poly[i][k] + t * (poly[i1][k] - poly[i][k]);
+            ++kept;
+          }
+        }
+        count = kept;
+        for (int i = 0; i < count; ++i) std::copy(next[i], next[i] + 3, poly[i]);
+      }
+      for (int i = 0; i < count; ++i) {
+        const double q[3] = {poly[i][0] + origin[0], poly[i][1] + origin[1], poly[i][2] + origin[2]};
+        worst2 = std::max(worst2, distance2_to_face(sites[j]->face, q));
+      }
+    }
+    return std::sqrt(worst2);
+  }
+
   const RawMesh& from_;
   const SurfaceDistance& to_;
+  const RawMesh& target_ = to_.mesh();
   const std::vector<Sample>& vertex_samples_;
   const double tolerance_, floor_;
   const double* corner_[3] = {nullptr, nullptr, nullptr};
@@ -184,7 +243,7 @@ DeviationBound deviation_bound(const RawMesh& from, const SurfaceDistance& to, d
   parallel_for(nv, chunked_options(threads, cancel, 1024), [&](std::size_t i) {
     Sample& s = vertex_samples[i];
     std::copy(&from.positions[3 * i], &from.positions[3 * i] + 3, s.p);
-    s.d = to.distance(s.p, nullptr, &s.face);
+    s.d = to.distance(s.p, s.n, &s.face);
   });
   double lower = 0;
   for (const Sample& s : vertex_samples) lower = std::max(lower, s.d);
