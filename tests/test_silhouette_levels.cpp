@@ -198,6 +198,29 @@ TEST(DeviationBound, FindsAHoleFarFromEveryCornerAndCentroid) {
   }
 }
 
+TEST(DeviationBound, HoldsOverAValleyWhereTheMaximumIsAlongItsEdge) {
+  // `to` two faces meeting in a valley along the y axis (z = |x| tan 30°), `from` a triangle
+  // flat above it: the distance is largest, h cos 30°, on the line above the valley's edge,
+  // which no sample need hit exactly, and every cell across it is bounded by the hinge cut.
+  const double slope = std::tan(30 * M_PI / 180), h = 0.5;
+  RawMesh to;
+  to.positions = {0, -3, 0, 0, 3, 0, -3, 0, 3 * slope, 3, 0, 3 * slope};
+  to.triangles = {0, 1, 2, 1, 0, 3};
+  RawMesh from;
+  from.positions = {-0.37, -0.41, h, 0.29, -0.33, h, 0.05, 0.47, h};
+  from.triangles = {0, 1, 2};
+  const SurfaceDistance distance(to, 0, nullptr);
+  const double on_line[3] = {0, 0, h};
+  const double largest = distance.distance(on_line);
+  ASSERT_NEAR(largest, h * std::cos(30 * M_PI / 180), 1e-12);
+  for (double tolerance : {0.0, 0.05, 0.5}) {
+    const DeviationBound b = deviation_bound(from, distance, tolerance, 0, nullptr);
+    EXPECT_GE(b.upper, largest) << tolerance;
+    EXPECT_LE(b.lower, largest * (1 + 1e-12)) << tolerance;
+    EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
+  }
+}
+
 TEST(DeviationBound, ZeroForTheOriginalItselfAndSameForAnyThreadCount) {
   const RawMesh sphere = make_icosphere(3);
   const SurfaceDistance to(sphere, 0, nullptr);

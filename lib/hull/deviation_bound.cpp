@@ -150,6 +150,10 @@ class FaceRefiner {
     // Convex, piecewise: where the nearest faces differ, the cell cut into the parts nearer to
     // each sample's nearest point than to the others', each part against that sample's face.
     if (n_tried > 1) bound = std::min(bound, partition_bound(sites, corners, m.p));
+    // Two nearest faces that share an edge: the cell cut by the plane that bisects their
+    // dihedral angle (the reflection across it swaps the two faces' half-planes, so each side
+    // is where its face's half-plane is the nearer), each side against its face.
+    if (n_tried == 2) bound = std::min(bound, hinge_bound(tried[0], tried[1], corners, m.p));
     ++r.cells;
     heap_.push(Cell{{a, b, c}, bound, order_++});
   }
@@ -173,34 +177,100 @@ class FaceRefiner {
     }
     double worst2 = 0;
     for (int j = 0; j < 4; ++j) {
-      double poly[8][3], next[8][3];
+      double poly[8][3];
       int count = 3;
       for (int c = 0; c < 3; ++c)
         for (int k = 0; k < 3; ++k) poly[c][k] = corners[c]->p[k] - origin[k];
       for (int o = 0; o < 4 && count > 0; ++o) {
         if (o == j) continue;
-        // Keep s(y) = 2 y·(n_o − n_j) − (|n_o|² − |n_j|²) ≤ 0 (Sutherland–Hodgman, one plane).
+        // Keep s(y) = 2 y·(n_o − n_j) − (|n_o|² − |n_j|²) ≤ 0: nearer to n_j than to n_o.
         const double w[3] = {2 * (site[o][0] - site[j][0]), 2 * (site[o][1] - site[j][1]), 2 * (site[o][2] - site[j][2])};
         const double rhs = norm2[o] - norm2[j];
         if (w[0] == 0 && w[1] == 0 && w[2] == 0) continue;  // the same point: no cut
         double side[8];
         for (int i = 0; i < count; ++i) side[i] = w[0] * poly[i][0] + w[1] * poly[i][1] + w[2] * poly[i][2] - rhs;
-        int kept = 0;
-        for (int i = 0; i < count; ++i) {
-          const int i1 = (i + 1) % count;
-          if (side[i] <= 0) std::copy(poly[i], poly[i] + 3, next[kept++]);
-          if ((side[i] < 0 && side[i1] > 0) || (side[i] > 0 && side[i1] < 0)) {
-            const double t = side[i] / (side[i] - side[i1]);
-            for (int k = 0; k < 3; ++k) next[kept][k] = poly[i][k] + t * (poly[i1][k] - poly[i][k]);
-            ++kept;
-          }
-        }
-        count = kept;
-        for (int i = 0; i < count; ++i) std::copy(next[i], next[i] + 3, poly[i]);
+        count = clip(poly, count, side);
       }
       for (int i = 0; i < count; ++i) {
         const double q[3] = {poly[i][0] + origin[0], poly[i][1] + origin[1], poly[i][2] + origin[2]};
         worst2 = std::max(worst2, distance2_to_face(sites[j]->face, q));
+      }
+    }
+    return std::sqrt(worst2);
+  }
+
+  // Keeps the part of polygon `poly` (count vertices) where value ≤ 0, value given per vertex
+  // and linear along the edges (Sutherland–Hodgman, one plane); returns the new count.
+  static int clip(double poly[8][3], int count, const double value[8]) {
+    double next[8][3];
+    int kept = 0;
+    for (int i = 0; i < count; ++i) {
+      const int i1 = (i + 1) % count;
+      if (value[i] <= 0) std::copy(poly[i], poly[i] + 3, next[kept++]);
+      if ((value[i] < 0 && value[i1] > 0) || (value[i] > 0 && value[i1] < 0)) {
+        const double t = value[i] / (value[i] - value[i1]);
+        for (int k = 0; k < 3; ++k) next[kept][k] = poly[i][k] + t * (poly[i1][k] - poly[i][k]);
+        ++kept;
+      }
+    }
+    for (int i = 0; i < kept; ++i) std::copy(next[i], next[i] + 3, poly[i]);
+    return kept;
+  }
+
+  double hinge_bound(std::uint32_t f, std::uint32_t g, const Sample* const corners[3], const double origin[3]) const {
+    const std::uint32_t* F = &target_.triangles[3 * std::size_t{f}];
+    const std::uint32_t* G = &target_.triangles[3 * std::size_t{g}];
+    int shared = 0;
+    std::uint32_t edge[2] = {0, 0}, apex_f = F[0], apex_g = G[0];
+    for (int i = 0; i < 3; ++i) {
+      const bool in_g = F[i] == G[0] || F[i] == G[1] || F[i] == G[2];
+      if (in_g && shared < 2) edge[shared++] = F[i];
+      if (!in_g) apex_f = F[i];
+    }
+    for (int i = 0; i < 3; ++i)
+      if (G[i] != edge[0] && G[i] != edge[1]) apex_g = G[i];
+    if (shared != 2) return std::numeric_limits<double>::infinity();
+    auto rel = [&](std::uint32_t v, double out[3]) {
+      for (int k = 0; k < 3; ++k) out[k] = target_.positions[3 * std::size_t{v} + std::size_t(k)] - origin[k];
+    };
+    double a[3], b[3], pf[3], pg[3];
+    rel(edge[0], a);
+    rel(edge[1], b);
+    rel(apex_f, pf);
+    rel(apex_g, pg);
+    const double e[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    if (!(e2 > 0)) return std::numeric_limits<double>::infinity();
+    // u_f, u_g: unit directions into each face, perpendicular to the edge.
+    double uf[3], ug[3];
+    auto inward = [&](const double* apex, double* u) {
+      const double w[3] = {apex[0] - a[0], apex[1] - a[1], apex[2] - a[2]};
+      const double t = (w[0] * e[0] + w[1] * e[1] + w[2] * e[2]) / e2;
+      for (int k = 0; k < 3; ++k) u[k] = w[k] - t * e[k];
+      const double l = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+      if (!(l > 0)) return false;
+      for (int k = 0; k < 3; ++k) u[k] /= l;
+      return true;
+    };
+    if (!inward(pf, uf) || !inward(pg, ug)) return std::numeric_limits<double>::infinity();
+    const double n[3] = {uf[0] - ug[0], uf[1] - ug[1], uf[2] - ug[2]};
+    double poly[8][3], value[8];
+    for (int c = 0; c < 3; ++c) {
+      for (int k = 0; k < 3; ++k) poly[c][k] = corners[c]->p[k] - origin[k];
+      value[c] = n[0] * (poly[c][0] - a[0]) + n[1] * (poly[c][1] - a[1]) + n[2] * (poly[c][2] - a[2]);
+    }
+    double worst2 = 0;
+    for (int side = 0; side < 2; ++side) {
+      // Face f's side: n·(y − a) ≥ 0; face g's: ≤ 0 — the same values, negated.
+      double part[8][3], v[8];
+      for (int c = 0; c < 3; ++c) {
+        std::copy(poly[c], poly[c] + 3, part[c]);
+        v[c] = side == 0 ? -value[c] : value[c];
+      }
+      const int count = clip(part, 3, v);
+      for (int i = 0; i < count; ++i) {
+        const double q[3] = {part[i][0] + origin[0], part[i][1] + origin[1], part[i][2] + origin[2]};
+        worst2 = std::max(worst2, distance2_to_face(side == 0 ? f : g, q));
       }
     }
     return std::sqrt(worst2);

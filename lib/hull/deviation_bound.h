@@ -4,7 +4,7 @@
 // What: max over every point x of `from` of dist(x, to), bounded above, by branch and bound on
 // the faces of `from`. A cell is a sub-triangle T of a face, with its three corners and its
 // centroid c evaluated through SurfaceDistance (one_sided_distance.h): the distance and the
-// nearest point and face of `to`. Three bounds hold over T, and the smallest is taken:
+// nearest point and face of `to`. These bounds hold over T, and the smallest is taken:
 //   Lipschitz   dist(·, to) is 1-Lipschitz, so max_T d ≤ d(c) + max_corner |corner − c|;
 //   convex      for any face t of `to`, dist(·, to) ≤ dist(·, t), which is convex (the distance
 //               to a convex set), so its maximum over T is at a corner: max_T d ≤ max_corner
@@ -17,8 +17,10 @@
 //               parts nearer to each sample's nearest point than to the others' (planes), and
 //               each part is bounded as above against that sample's face, at its own vertices:
 //               any cover of T by convex parts is valid, and this one follows where the nearest
-//               face changes, so a cell that straddles an edge of `to` is bounded to second
-//               order in its size instead of first.
+//               face changes; when exactly two faces are nearest and they share an edge, T is
+//               cut instead by the plane bisecting their dihedral angle (the reflection across
+//               it swaps the two faces' half-planes, so each side is where its face is the
+//               nearer): a cell across an edge of `to` is then bounded almost exactly.
 // Every distance evaluated is a lower bound of the maximum. First the vertices and centroids
 // of `from` give a lower bound L; then each face is refined on its own: the cell of largest
 // bound is bisected across its longest edge (a split in 4 would keep a sliver's shape: long
