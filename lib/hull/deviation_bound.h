@@ -32,8 +32,10 @@
 // faces that used it up are refined again from the start with 8 times the budget, worst first
 // and with L raised to the best distance found so far, round after round, while the cells of
 // the whole call stay below 1024 × faces (at least 65,536). After that a face's bound is the
-// largest bound of its cells left: still valid, only looser. Measured: 20–110 cells a face on
-// the outer levels of holes3 and the bunny (docs/benchmarks.md, "Silhouette levels").
+// largest bound of its cells left: still valid, only looser. Measured (docs/benchmarks.md,
+// "Silhouette levels"): 2–11 cells a face on the closed bunny's outer levels, 23–320 on
+// holes3's, whose fine levels lie within 10⁻⁴ R of flat stretches tiled by many coplanar faces:
+// around each vertex there the cells must shrink to about the distance itself.
 // Cells are given by barycentric corners that are dyadic fractions of the face (exact), the
 // points computed as A + u(B − A) + v(C − A). The rounding margin added to `upper`,
 // 64 ε (max |coordinate| of `from` + the diagonal of its box + upper), ε the double's machine

@@ -42,7 +42,8 @@ struct SilhouetteLevel {
 struct SilhouetteLadderOptions {
   double face_ratio = 0.5;         // each level has at most this fraction of the previous one's faces
   std::size_t coarsest_faces = 0;  // no level below this (0: as far as the outer sequence goes)
-  ForestBuildOptions forest;       // every level's forest build (k_a/k_e; its cancel is overridden by `cancel`)
+  ForestBuildOptions forest;       // every level's forest build (k_a/k_e; its cancel is overridden by `cancel`,
+                                   // its progress by this build's `progress`)
   double deviation_tolerance = 0.05;
   unsigned threads = 0;            // 0: all cores
   const CancelFlag* cancel = nullptr;        // throws Cancelled
