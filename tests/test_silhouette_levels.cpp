@@ -238,6 +238,15 @@ TEST(DeviationBound, ZeroForTheOriginalItselfAndSameForAnyThreadCount) {
   EXPECT_EQ(one.cells, two.cells);
   EXPECT_EQ(one.upper, all.upper);
   EXPECT_EQ(one.cells, all.cells);
+  // With progress: the same bound, the fractions never decreasing up to 1.
+  std::vector<double> reported;
+  const DeviationBound watched =
+      deviation_bound(level, to, 0.05, 0, nullptr, [&](double x) { reported.push_back(x); });
+  EXPECT_EQ(watched.upper, one.upper);
+  ASSERT_GE(reported.size(), 2u);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_GE(reported.front(), 0);
+  EXPECT_EQ(reported.back(), 1);
 }
 
 TEST(DeviationBound, ScalesWithAMeshFarFromTheOriginAndATinyOne) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -292,6 +294,12 @@ class FaceRefiner {
 
 DeviationBound deviation_bound(const RawMesh& from, const SurfaceDistance& to, double rel_tolerance,
                                unsigned threads, const CancelFlag* cancel) {
+  return deviation_bound(from, to, rel_tolerance, threads, cancel, {});
+}
+
+DeviationBound deviation_bound(const RawMesh& from, const SurfaceDistance& to, double rel_tolerance,
+                               unsigned threads, const CancelFlag* cancel,
+                               const std::function<void(double)>& progress) {
   DeviationBound out;
   const std::size_t nf = from.face_count(), nv = from.vertex_count();
   if (nf == 0) return out;
@@ -348,11 +356,23 @@ DeviationBound deviation_bound(const RawMesh& from, const SurfaceDistance& to, d
   std::iota(todo.begin(), todo.end(), 0u);
   const std::size_t total_budget = std::max(kMinTotalCells, kCellsPerFace * nf);
   std::size_t spent = 0, budget = kFirstBudget;
+  // Progress: the first round over every face to 0.9, each later round's share of the budget
+  // after it; reported by worker 0 (the calling thread) alone, so never decreasing.
+  std::atomic<std::size_t> faces_done{0};
+  double reported = 0;
+  auto report = [&](double x) {
+    if (progress && x > reported) progress(reported = std::min(1.0, x));
+  };
+  report(0);
+  bool first_round = true;
   while (!todo.empty()) {
     const double round_lower = lower;
     parallel_for_workers(todo.size(), po, [&](std::size_t i, unsigned w) {
       results[todo[i]] = refiners[w].refine(todo[i], round_lower, budget);
+      const std::size_t done = faces_done.fetch_add(1, std::memory_order_relaxed) + 1;
+      if (w == 0 && first_round && progress) report(0.9 * static_cast<double>(done) / static_cast<double>(nf));
     });
+    first_round = false;
     for (std::uint32_t f : todo) {
       spent += results[f].cells;
       out.cells += results[f].cells;
@@ -369,7 +389,9 @@ DeviationBound deviation_bound(const RawMesh& from, const SurfaceDistance& to, d
     while (fit < again.size() && spent + (fit + 1) * budget <= total_budget) ++fit;
     again.resize(fit);
     todo.swap(again);
+    report(0.9 + 0.1 * static_cast<double>(spent) / static_cast<double>(total_budget));
   }
+  report(1);
 
   double upper = lower;
   for (const FaceResult& r : results) upper = std::max(upper, r.upper);

@@ -48,6 +48,7 @@
 // cells only, reduced in face order: the result is the same for any thread count.
 #pragma once
 #include <cstddef>
+#include <functional>
 
 #include "core/cancellation.h"
 #include "hull/one_sided_distance.h"
@@ -66,5 +67,11 @@ struct DeviationBound {
 // cores. cancel: throws Cancelled. A mesh without faces gives {0, 0, 0}.
 DeviationBound deviation_bound(const RawMesh& from, const SurfaceDistance& to, double rel_tolerance,
                                unsigned threads, const CancelFlag* cancel);
+// The same, calling `progress` (when not empty) on the calling thread now and then with the
+// fraction done, in [0, 1] and never decreasing: the first round over every face to 0.9, the
+// later rounds by the cells they spent of the budget, 1 at the end.
+DeviationBound deviation_bound(const RawMesh& from, const SurfaceDistance& to, double rel_tolerance,
+                               unsigned threads, const CancelFlag* cancel,
+                               const std::function<void(double)>& progress);
 
 }  // namespace silclip

@@ -149,9 +149,11 @@ SilhouetteLadder build_silhouette_ladder(const RawMesh& original, ProgressiveHul
     hull.set_level(p.first);
     level.mesh = hull.mesh();
     level.faces = level.mesh.face_count();
-    level.deviation =
-        deviation_bound(level.mesh, to_original, options.deviation_tolerance, options.threads, options.cancel).upper;
     const double w = static_cast<double>(p.second);
+    const double bound_start = done;
+    level.deviation = deviation_bound(level.mesh, to_original, options.deviation_tolerance, options.threads,
+                                      options.cancel, [&](double x) { progress((bound_start + w * x) / total); })
+                          .upper;
     done += w;
     progress(done / total);
     level.silhouette_mesh = make_silhouette_mesh(level.mesh);
