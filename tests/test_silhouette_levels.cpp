@@ -541,24 +541,22 @@ TEST(ProjectedLength, IsReachedAtTheNearestPointInTheScreensCorner) {
   const double centre[3] = {0, 0, 0}, reach = 1;
   v.eye[0] = 0, v.eye[1] = 0, v.eye[2] = 4;
   const double t = std::tan(0.5 * v.fov_y_deg * M_PI / 180), aspect = 1600.0 / 900;
-  // Camera axes: forward rotated so that the ray to the ball's nearest point (0, 0, 3) leaves
-  // through the corner (x, y) = (t·aspect, t) in the camera frame.
-  const double corner[3] = {t * aspect, t, 1};  // direction in camera coordinates
-  double c[3] = {corner[0], corner[1], corner[2]};
+  // The camera turned so that the ray to the ball's nearest point (0, 0, 3), world direction
+  // (0, 0, −1), has camera coordinates c ∝ (t·aspect, t, 1): it leaves through the corner.
+  // The rotation maps the orthonormal basis (c, a1, a2) of camera space onto (ray, b1, b2) of
+  // the world, both built the same way (so of the same handedness).
+  double c[3] = {t * aspect, t, 1};
   normalise(c);
-  // Build a frame whose forward f satisfies: ray (0, 0, −1) has camera coordinates c.
-  // Take right = e1 rotated, via Rodrigues from c to the z axis.
   const double ray[3] = {0, 0, -1};
-  // rotation R with R·ray_cam = ray_world where ray_cam = c: pick orthonormal basis.
   double a1[3] = {1, 0, 0}, a2[3];
   cross(c, a1, a2);
   normalise(a2);
-  cross(a2, c, a1);  // a1 ⟂ c, a2 ⟂ c
+  cross(a2, c, a1);
   double b1[3] = {1, 0, 0}, b2[3];
   cross(ray, b1, b2);
   normalise(b2);
   cross(b2, ray, b1);
-  // camera basis vectors (e_x, e_y, e_z) in world: e_j = Σ_i R_ij; R maps c→ray, a1→b1, a2→b2.
+  // Camera axis j in world coordinates: Σ_i from_i[j] · to_i.
   Camera cam;
   for (int k = 0; k < 3; ++k) cam.eye[k] = v.eye[k];
   const double* from[3] = {c, a1, a2};
@@ -573,8 +571,8 @@ TEST(ProjectedLength, IsReachedAtTheNearestPointInTheScreensCorner) {
   cam.focal = 0.5 * v.height / t;
   const double length = 1e-6;
   const double bound = projected_length_px(v, centre, reach, length);
-  // The segment through (0, 0, 1) inside the ball, perpendicular to the ray: the corner moves
-  // along the diagonal when it moves along the camera's (a1 image) direction projected.
+  // Short segments at the nearest point, across the ray in every direction (b1, b2 span the
+  // plane across it): the longest image is the one along the screen's diagonal.
   double best = 0;
   for (int i = 0; i < 360; ++i) {
     const double ang = i * M_PI / 180;
