@@ -14,6 +14,7 @@
 
 #include "core/cancellation.h"
 #include "core/input_error.h"
+#include "geom/point_triangle.h"
 #include "hull/deviation_bound.h"
 #include "hull/one_sided_distance.h"
 #include "hull/progressive_hull.h"
@@ -118,6 +119,108 @@ TEST(DeviationBound, IsATightUpperBoundOnBuiltinOuterLevels) {
   }
 }
 
+TEST(DeviationBound, HoldsWhereTheLargestDistanceIsInsideAFace) {
+  // A coarse polyhedron inscribed in a fine sphere: its corners touch the sphere, its faces
+  // sink inside it, deepest at the face point nearest the centre (off the dyadic grid: the
+  // corners are jittered). Analytically, over face f the largest distance is at least
+  // min |y| over the sphere mesh − min |x| over f, whatever the sampling finds.
+  RawMesh coarse = make_icosphere(1);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> jitter(-0.08, 0.08);
+  for (std::size_t v = 0; v < coarse.vertex_count(); ++v) {
+    double* p = &coarse.positions[3 * v];
+    for (int k = 0; k < 3; ++k) p[k] += jitter(rng);
+    const double l = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (int k = 0; k < 3; ++k) p[k] /= l;
+  }
+  const RawMesh fine = make_icosphere(5);
+  const double origin[3] = {0, 0, 0};
+  auto nearest_to_origin = [&](const RawMesh& m) {
+    double best = 1e300;
+    for (std::size_t f = 0; f < m.face_count(); ++f) {
+      const double* c[3];
+      for (int j = 0; j < 3; ++j) c[j] = &m.positions[3 * std::size_t{m.triangles[3 * f + std::size_t(j)]}];
+      best = std::min(best, std::sqrt(point_triangle_distance2(c[0], c[1], c[2], origin)));
+    }
+    return best;
+  };
+  const double analytic = nearest_to_origin(fine) - nearest_to_origin(coarse);
+  ASSERT_GT(analytic, 0.05);
+  const SurfaceDistance to(fine, 0, nullptr);
+  const double brute = brute_force_max(coarse, to, 256);
+  for (double tolerance : {0.0, 0.05, 0.5, 2.0}) {
+    const DeviationBound b = deviation_bound(coarse, to, tolerance, 0, nullptr);
+    EXPECT_GE(b.upper, analytic) << tolerance;
+    EXPECT_GE(b.upper, brute) << tolerance;
+    EXPECT_LE(b.lower, b.upper) << tolerance;
+    if (tolerance > 0) {
+      EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(coarse)) << tolerance;
+    }
+  }
+}
+
+TEST(DeviationBound, FindsAHoleFarFromEveryCornerAndCentroid) {
+  // `from` one triangle; `to` the same triangle finely split, without the pieces within 0.1 of
+  // a point x off the dyadic grid: every vertex and the centroid of `from` lie on `to` (distance
+  // 0, the first lower bound), the largest distance, about 0.1, is at x alone.
+  RawMesh from;
+  from.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  from.triangles = {0, 1, 2};
+  const double x[3] = {0.61, 0.23, 0};
+  RawMesh to;
+  const int n = 64;
+  auto vertex = [&](int i, int j) {
+    to.positions.insert(to.positions.end(), {double(i) / n, double(j) / n, 0.0});
+    return static_cast<std::uint32_t>(to.vertex_count() - 1);
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; i + j < n; ++j) {
+      const int tri[2][3][2] = {{{i, j}, {i + 1, j}, {i, j + 1}}, {{i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+      for (int t = 0; t < (i + j + 1 < n ? 2 : 1); ++t) {
+        double c[2] = {0, 0};
+        for (int k = 0; k < 3; ++k) c[0] += tri[t][k][0] / 3.0 / n, c[1] += tri[t][k][1] / 3.0 / n;
+        if (std::hypot(c[0] - x[0], c[1] - x[1]) < 0.1) continue;
+        for (int k = 0; k < 3; ++k) to.triangles.push_back(vertex(tri[t][k][0], tri[t][k][1]));
+      }
+    }
+  const SurfaceDistance distance(to, 0, nullptr);
+  const double at_x = distance.distance(x);
+  ASSERT_GT(at_x, 0.08);
+  const double brute = brute_force_max(from, distance, 5000);
+  for (double tolerance : {0.0, 0.05, 0.5}) {
+    const DeviationBound b = deviation_bound(from, distance, tolerance, 0, nullptr);
+    EXPECT_GE(b.upper, at_x) << tolerance;
+    EXPECT_GE(b.upper, brute) << tolerance;
+    EXPECT_GT(b.lower, at_x / (1 + tolerance) - 1e-5) << tolerance << ": the branch and bound missed the hole";
+    if (tolerance > 0) {
+      EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
+    }
+  }
+}
+
+TEST(DeviationBound, HoldsOverAValleyWhereTheMaximumIsAlongItsEdge) {
+  // `to` two faces meeting in a valley along the y axis (z = |x| tan 30°), `from` a triangle
+  // flat above it: the distance is largest, h cos 30°, on the line above the valley's edge,
+  // which no sample need hit exactly, and every cell across it is bounded by the hinge cut.
+  const double slope = std::tan(30 * M_PI / 180), h = 0.5;
+  RawMesh to;
+  to.positions = {0, -3, 0, 0, 3, 0, -3, 0, 3 * slope, 3, 0, 3 * slope};
+  to.triangles = {0, 1, 2, 1, 0, 3};
+  RawMesh from;
+  from.positions = {-0.37, -0.41, h, 0.29, -0.33, h, 0.05, 0.47, h};
+  from.triangles = {0, 1, 2};
+  const SurfaceDistance distance(to, 0, nullptr);
+  const double on_line[3] = {0, 0, h};
+  const double largest = distance.distance(on_line);
+  ASSERT_NEAR(largest, h * std::cos(30 * M_PI / 180), 1e-12);
+  for (double tolerance : {0.0, 0.05, 0.5}) {
+    const DeviationBound b = deviation_bound(from, distance, tolerance, 0, nullptr);
+    EXPECT_GE(b.upper, largest) << tolerance;
+    EXPECT_LE(b.lower, largest * (1 + 1e-12)) << tolerance;
+    EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
+  }
+}
+
 TEST(DeviationBound, ZeroForTheOriginalItselfAndSameForAnyThreadCount) {
   const RawMesh sphere = make_icosphere(3);
   const SurfaceDistance to(sphere, 0, nullptr);
@@ -135,6 +238,15 @@ TEST(DeviationBound, ZeroForTheOriginalItselfAndSameForAnyThreadCount) {
   EXPECT_EQ(one.cells, two.cells);
   EXPECT_EQ(one.upper, all.upper);
   EXPECT_EQ(one.cells, all.cells);
+  // With progress: the same bound, the fractions never decreasing up to 1.
+  std::vector<double> reported;
+  const DeviationBound watched =
+      deviation_bound(level, to, 0.05, 0, nullptr, [&](double x) { reported.push_back(x); });
+  EXPECT_EQ(watched.upper, one.upper);
+  ASSERT_GE(reported.size(), 2u);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_GE(reported.front(), 0);
+  EXPECT_EQ(reported.back(), 1);
 }
 
 TEST(DeviationBound, ScalesWithAMeshFarFromTheOriginAndATinyOne) {
@@ -429,24 +541,22 @@ TEST(ProjectedLength, IsReachedAtTheNearestPointInTheScreensCorner) {
   const double centre[3] = {0, 0, 0}, reach = 1;
   v.eye[0] = 0, v.eye[1] = 0, v.eye[2] = 4;
   const double t = std::tan(0.5 * v.fov_y_deg * M_PI / 180), aspect = 1600.0 / 900;
-  // Camera axes: forward rotated so that the ray to the ball's nearest point (0, 0, 3) leaves
-  // through the corner (x, y) = (t·aspect, t) in the camera frame.
-  const double corner[3] = {t * aspect, t, 1};  // direction in camera coordinates
-  double c[3] = {corner[0], corner[1], corner[2]};
+  // The camera turned so that the ray to the ball's nearest point (0, 0, 3), world direction
+  // (0, 0, −1), has camera coordinates c ∝ (t·aspect, t, 1): it leaves through the corner.
+  // The rotation maps the orthonormal basis (c, a1, a2) of camera space onto (ray, b1, b2) of
+  // the world, both built the same way (so of the same handedness).
+  double c[3] = {t * aspect, t, 1};
   normalise(c);
-  // Build a frame whose forward f satisfies: ray (0, 0, −1) has camera coordinates c.
-  // Take right = e1 rotated, via Rodrigues from c to the z axis.
   const double ray[3] = {0, 0, -1};
-  // rotation R with R·ray_cam = ray_world where ray_cam = c: pick orthonormal basis.
   double a1[3] = {1, 0, 0}, a2[3];
   cross(c, a1, a2);
   normalise(a2);
-  cross(a2, c, a1);  // a1 ⟂ c, a2 ⟂ c
+  cross(a2, c, a1);
   double b1[3] = {1, 0, 0}, b2[3];
   cross(ray, b1, b2);
   normalise(b2);
   cross(b2, ray, b1);
-  // camera basis vectors (e_x, e_y, e_z) in world: e_j = Σ_i R_ij; R maps c→ray, a1→b1, a2→b2.
+  // Camera axis j in world coordinates: Σ_i from_i[j] · to_i.
   Camera cam;
   for (int k = 0; k < 3; ++k) cam.eye[k] = v.eye[k];
   const double* from[3] = {c, a1, a2};
@@ -461,8 +571,8 @@ TEST(ProjectedLength, IsReachedAtTheNearestPointInTheScreensCorner) {
   cam.focal = 0.5 * v.height / t;
   const double length = 1e-6;
   const double bound = projected_length_px(v, centre, reach, length);
-  // The segment through (0, 0, 1) inside the ball, perpendicular to the ray: the corner moves
-  // along the diagonal when it moves along the camera's (a1 image) direction projected.
+  // Short segments at the nearest point, across the ray in every direction (b1, b2 span the
+  // plane across it): the longest image is the one along the screen's diagonal.
   double best = 0;
   for (int i = 0; i < 360; ++i) {
     const double ang = i * M_PI / 180;
