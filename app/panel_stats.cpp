@@ -1,8 +1,12 @@
 // silclip — the Stats panel: where a frame's time goes (CPU per step of paper 5-6, GPU per pass)
 // and the preprocessing, with the time each of the last frames took to make as a plot. Owns the
-// frame-time history (the main loop reports each frame's time in SharedView::last_frame_ms).
+// frame-time history (the main loop reports each frame's time in SharedView::last_frame_ms) and
+// the silhouette history: per viewport frame drawn while the camera moved, the edges extracted
+// and the extraction's CPU time, each frame marked adaptive (a coarser silhouette level of the
+// session's ladder) or full resolution (the original's forest), plotted as two series.
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "panel.h"
@@ -44,10 +48,94 @@ class StatsPanel final : public Panel {
   static constexpr int kHistory = 240;
   float frame_ms_[kHistory] = {};
   int frames_ = 0;
+
+  // The silhouette history: the last kEdgeHistory viewport frames drawn while the camera moved.
+  // A frame's stats arrive in the next frame's ui() (the viewport renders after the panels' UI),
+  // so the camera compared is the one of the frame before.
+  static constexpr int kEdgeHistory = 400;
+  struct EdgeSample {
+    float edges = 0, extract_ms = 0;
+    bool adaptive = false;
+  };
+  EdgeSample edge_samples_[kEdgeHistory] = {};
+  int edge_count_ = 0;
+  RenderCamera seen_[2];  // the camera at the last two ui() calls: [0] the last one
+  int seen_count_ = 0;
+  float plot_x_[kEdgeHistory] = {}, plot_edges_[2][kEdgeHistory] = {}, plot_ms_[2][kEdgeHistory] = {};  // the series as plotted
+  void record_silhouette(const Session& s, const SharedView& v);
+  void silhouette_plots(ui::Context& ctx, float width, float height);
 };
+
+bool same_camera(const RenderCamera& a, const RenderCamera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_y_deg == b.fov_y_deg && a.width == b.width &&
+         a.height == b.height;
+}
+
+void StatsPanel::record_silhouette(const Session& s, const SharedView& v) {
+  const RenderCamera now = view_camera(v, v.viewport_w, v.viewport_h);
+  // v.stats was drawn with seen_[0]'s camera; it moved when that differs from seen_[1]'s.
+  const bool moved = seen_count_ >= 2 && !same_camera(seen_[0], seen_[1]);
+  const FrameStats& st = v.stats;
+  const bool extracted = v.mode != RenderMode::Original && v.mode != RenderMode::Coarse && !st.fallback && !st.original_only;
+  if (moved && extracted && s.ready()) {
+    const AdaptiveFrame& a = s.adaptive_frame();
+    EdgeSample& e = edge_samples_[edge_count_++ % kEdgeHistory];
+    e.edges = static_cast<float>(st.silhouette_edges);
+    e.extract_ms = static_cast<float>(st.cpu_extract_ms);
+    e.adaptive = a.applied && a.level > 0;
+  }
+  seen_[1] = seen_[0];
+  seen_[0] = now;
+  seen_count_ = std::min(seen_count_ + 1, 2);
+}
+
+// Two plots side by side: edges extracted and extraction time, adaptive frames and full-resolution
+// frames as two series (each broken where the other takes over).
+void StatsPanel::silhouette_plots(ui::Context& ctx, float width, float height) {
+  const int n = std::min(edge_count_, kEdgeHistory);
+  if (n < 2) {
+    ui::text_disabled(ctx, "move the camera: the edges extracted and their time per frame are plotted here");
+    return;
+  }
+  float* xs = plot_x_;
+  float(*edges)[kEdgeHistory] = plot_edges_;
+  float(*ms)[kEdgeHistory] = plot_ms_;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int i = 0; i < n; ++i) {
+    const int f = edge_count_ - n + i;
+    const EdgeSample& e = edge_samples_[f % kEdgeHistory];
+    xs[i] = static_cast<float>(f);
+    for (int k = 0; k < 2; ++k) {
+      const bool mine = e.adaptive == (k == 0);
+      edges[k][i] = mine ? e.edges : nan;
+      ms[k][i] = mine ? e.extract_ms : nan;
+    }
+  }
+  ui::PlotAxes axes;
+  axes.x_label = "frame (camera moving)";
+  axes.log_y = true;
+  axes.y_label = "edges";
+  if (ui::begin_plot(ctx, "silhouette edges extracted", {width, height}, axes)) {
+    ui::plot_line(ctx, "adaptive", xs, edges[0], n);
+    ui::plot_line(ctx, "full resolution", xs, edges[1], n);
+    ui::end_plot(ctx);
+  }
+  tip(ctx, "Per viewport frame drawn while the camera moved (the last 400): the silhouette edges found. Adaptive: "
+           "extracted from a coarser level of the progressive hull (Viewport: adaptive), whose outline is within tau "
+           "pixels of the original's; full resolution: from the original's forest.");
+  ui::same_line(ctx);
+  axes.y_label = "ms";
+  if (ui::begin_plot(ctx, "extraction time (CPU)", {width, height}, axes)) {
+    ui::plot_line(ctx, "adaptive", xs, ms[0], n);
+    ui::plot_line(ctx, "full resolution", xs, ms[1], n);
+    ui::end_plot(ctx);
+  }
+  tip(ctx, "The same frames: milliseconds of the forest's extraction (paper 5) on the CPU, adaptive against full resolution.");
+}
 
 void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   if (v.last_frame_ms >= 0.0f) frame_ms_[frames_++ % kHistory] = v.last_frame_ms;
+  record_silhouette(s, v);
   v.last_frame_ms = -1.0f;  // each frame once
   char buf[200];
   what_is_this(ctx, "5-6, Table 1", "where the frame's time went",
@@ -65,11 +153,12 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   tip(ctx, "The preprocessing, once per model: load (and close holes), the progressive hulls inner and outer (paper 3), "
                         "the forest of anchored cones (5), the upload of the scene to the GPU.");
   const FrameStats& st = v.stats;
-  // The table takes the panel's height left above the two lines under it (at least four rows):
-  // its rows scroll inside it, so in a short panel nothing runs past the window's edge.
+  // The table takes about half the panel's height left (at least four rows), the two lines under
+  // it and the plots the rest: its rows scroll inside it, so in a short panel nothing runs past
+  // the window's edge.
   const ui::WindowState& win = *ctx.current_window();
   const float line = ctx.font().line_height() + ctx.metrics().item_spacing_y;
-  const float rows_h = std::max(5.0f * line, win.content_rect.y1 - win.cursor_y - 2.0f * line - 4.0f);
+  const float rows_h = std::max(5.0f * line, 0.5f * (win.content_rect.y1 - win.cursor_y - 2.0f * line - 4.0f));
   if (ui::begin_table(ctx, "passes", 3, {0.0f, rows_h}, ui::kTableRowBg)) {
     ui::table_setup_column(ctx, "step");
     ui::table_setup_column(ctx, "CPU ms", 0.6f);
@@ -142,10 +231,14 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   axes.y_label = "ms";
   axes.legend = false;
   const float h = std::max(ctx.frame_height() * 5.0f, ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y - 4.0f);
-  if (n > 1 && ui::begin_plot(ctx, "time to make and show a frame (idle waits excluded)", {0.0f, h}, axes)) {
+  // Three plots side by side: the frame's time, the silhouette's edges and their extraction time.
+  const float w = std::max(ctx.frame_height() * 6.0f, (ui::content_width(ctx) - 2.0f * ctx.metrics().item_spacing_x) / 3.0f);
+  if (n > 1 && ui::begin_plot(ctx, "time to make and show a frame (idle waits excluded)", {w, h}, axes)) {
     ui::plot_line(ctx, "frame", xs, ys, n);
     ui::end_plot(ctx);
+    ui::same_line(ctx);
   }
+  silhouette_plots(ctx, w, h);
 }
 
 }  // namespace

@@ -18,11 +18,18 @@
 // clipped modes the hull where the ray meets the original (inside its silhouette), nothing
 // elsewhere. The hover read-out is the same pick at most 20 times a second while the mouse
 // moves; an idle frame picks nothing.
+//
+// Adaptive (the "adaptive" checkbox and the tau slider, saved with the layout as Viewport.adaptive
+// and Viewport.tau): the silhouette is extracted from the coarsest level of the session's ladder
+// whose deviation projects to at most tau pixels for this camera (Session::set_adaptive), capped
+// at the hull level shown; a line over the picture says which levels the frame used and the
+// projected error, or in one line why the original's silhouette was used instead.
 #include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "background_job.h"
@@ -67,6 +74,7 @@ class ViewportPanel final : public Panel {
   const char* name() const override { return "Viewport"; }
 
   void ui(ui::Context& ctx, Session& s, SharedView& v) override {
+    s.set_adaptive(adaptive_, tau_);
     controls(ctx, s, v);
     ui::WindowState& w = *ctx.current_window();
     const float top = w.cursor_y;
@@ -216,6 +224,18 @@ class ViewportPanel final : public Panel {
     // view: a view string (render/view_flags.h) put on the camera once the model is ready
     // (`silclip view --set Viewport.view=...`); not saved, the camera is not part of the layout.
     if (const std::string* view = find_option(in, "view")) pending_view_ = *view;
+    read_bool_option(in, "adaptive", &adaptive_);
+    if (const std::string* t = find_option(in, "tau")) {  // px, kTauMin..kTauMax; anything else keeps the default
+      char* end = nullptr;
+      const double x = std::strtod(t->c_str(), &end);
+      if (end && *end == '\0' && !t->empty() && std::isfinite(x) && x >= kTauMin && x <= kTauMax) tau_ = x;
+    }
+  }
+  void save_options(PanelOptions& out) const override {
+    out.emplace_back("adaptive", adaptive_ ? "1" : "0");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", tau_);
+    out.emplace_back("tau", buf);
   }
 
  private:
@@ -227,6 +247,74 @@ class ViewportPanel final : public Panel {
   static int hull_key_of(const Session& s) { return s.view_key(); }
 
   // ---- the controls above the picture ---------------------------------------------------------
+
+  // The tau slider's track is logarithmic: kTauMin at the left end, kTauMax at the right.
+  static constexpr double kTauMin = 0.1, kTauMax = 8.0;
+  static double tau_position(double tau) { return std::log(tau / kTauMin) / std::log(kTauMax / kTauMin); }
+  static double tau_at(double position) { return kTauMin * std::pow(kTauMax / kTauMin, std::clamp(position, 0.0, 1.0)); }
+
+  // The adaptive row: the checkbox, the tau slider, and what the ladder is (said here once).
+  void adaptive_controls(ui::Context& ctx, const Session& s) {
+    ui::checkbox(ctx, "adaptive", &adaptive_);
+    ui::item_tooltip(ctx, "View-adaptive silhouette levels: the silhouette is extracted from the coarsest outer level of\n"
+                          "the progressive hull whose deviation from the original projects to at most tau pixels for this\n"
+                          "camera (an upper bound), instead of the original. Far away a level of a few thousand faces gives\n"
+                          "the same outline within tau. The hull drawn stays the level shown, with its bake; a level coarser\n"
+                          "than it is never used (the hull must enclose the silhouette mesh). The levels are built in the\n"
+                          "background once the model is ready.");
+    ui::same_line(ctx);
+    char shown[48], typed[32];
+    std::snprintf(shown, sizeof shown, "tau %.2g px", tau_);
+    std::snprintf(typed, sizeof typed, "%.4g", tau_);
+    const ui::SliderSteps r = ui::slider_steps(ctx, "tau##adaptive", tau_position(tau_), shown, typed);
+    ui::item_tooltip(ctx, "tau: the largest error allowed along the outline, in pixels (0.1 to 8, a logarithmic track);\n"
+                          "Left/Right or the wheel: one step (40 across the track); ctrl-click: type it");
+    if (r.dragged) tau_ = tau_at(r.position);
+    if (r.step != 0) tau_ = tau_at(tau_position(tau_) + r.step / 40.0);
+    if (r.typed) tau_ = std::clamp(std::isfinite(r.typed_value) ? r.typed_value : 0.5, kTauMin, kTauMax);
+    ui::same_line(ctx);
+    char buf[300];
+    const SilhouetteLadder* ladder = s.ready() ? s.ladder() : nullptr;
+    if (!s.ready()) {
+      std::snprintf(buf, sizeof buf, "levels: after the hulls");
+    } else if (ladder && ladder->levels.size() >= 2) {
+      std::snprintf(buf, sizeof buf, "levels: %zu, %zu to %zu faces (%.1f s)", ladder->levels.size(),
+                    ladder->levels.front().faces, ladder->levels.back().faces, s.ladder_s);
+    } else if (ladder) {
+      std::snprintf(buf, sizeof buf, "levels: the original alone%s%s", ladder->note.empty() ? "" : ": ", ladder->note.c_str());
+    } else if (s.ladder_pending()) {
+      std::snprintf(buf, sizeof buf, "levels: building, %.0f %%", 100.0 * s.ladder_fraction());
+    } else {
+      std::snprintf(buf, sizeof buf, "levels: %s%s", s.ladder_error().empty() ? "not built" : s.ladder_error().c_str(),
+                    s.ladder_error() == "cancelled" ? " (turn adaptive on to build them again)" : "");
+    }
+    ui::text_disabled(ctx, buf);
+    ctx.log_item(std::string("adaptive-levels: ") + buf, ctx.current_window()->last_item);
+  }
+
+  // The line over the picture: the levels this frame used and the projected error, or why not.
+  static std::string adaptive_line(const Session& s) {
+    const AdaptiveFrame& f = s.adaptive_frame();
+    if (!f.asked) return {};
+    char buf[400];
+    std::snprintf(buf, sizeof buf, "adaptive, tau %.2g px: ", s.tau_px());
+    std::string line = buf;
+    if (!f.applied) return line + f.reason;
+    const SilhouetteLadder* ladder = s.ladder();
+    const std::size_t n = ladder ? ladder->levels.size() : 0;
+    if (f.level == 0)
+      std::snprintf(buf, sizeof buf, "silhouette from the original (%zu faces)", f.faces);
+    else
+      std::snprintf(buf, sizeof buf, "silhouette from level %zu of %zu (%zu faces, hull level %d), error %.2g px", f.level,
+                    n > 0 ? n - 1 : 0, f.faces, f.hull_level, f.error_px);
+    line += buf;
+    if (f.capped)
+      std::snprintf(buf, sizeof buf, "; hull: the level shown (%zu faces), which caps the silhouette (the view allows level %zu)",
+                    f.hull_faces, f.wanted);
+    else
+      std::snprintf(buf, sizeof buf, "; hull: the level shown (%zu faces)", f.hull_faces);
+    return line + buf;
+  }
 
   void controls(ui::Context& ctx, Session& s, SharedView& v) {
     static const char* const kModes[] = {"original", "coarse", "clipped", "clipped-aa", "stencil", "contours"};
@@ -256,6 +344,7 @@ class ViewportPanel final : public Panel {
                          std::string(s.external() >= 0 ? "an external" : "an inner") + " hull)";
       view_refused_ = false;
     }
+    adaptive_controls(ctx, s);
     // Every row is there on every frame (empty when it has nothing to say), so the picture
     // keeps its size while messages come and go; the read-outs are drawn over the picture.
     char buf[400];
@@ -304,10 +393,11 @@ class ViewportPanel final : public Panel {
       std::snprintf(buf, sizeof buf, "under the mouse: %s face %u", hover_.on_hull ? "hull" : "original", hover_.face);
       hover = buf;
     }
+    const std::string adaptive = adaptive_line(s);
     const struct {
       const std::string* text;
       bool dim;
-    } lines[] = {{&camera, true}, {&pick_line, false}, {&pick_.text2, false}, {&hover, true}};
+    } lines[] = {{&adaptive, false}, {&camera, true}, {&pick_line, false}, {&pick_.text2, false}, {&hover, true}};
     const ui::Font& font = ctx.font();
     const float lh = font.line_height(), pad = 4.0f;
     int n = 0;
@@ -322,6 +412,7 @@ class ViewportPanel final : public Panel {
       dl.add_rect_filled(band, ui::rgba(20, 22, 26, 190), 2.0f);
       dl.add_text(font, {band.x0 + pad * 0.5f, y + 1.0f}, l.dim ? ctx.metrics().text_disabled : ctx.metrics().text, shown);
       if (l.text == &pick_line) ctx.log_item(pick_line + (pick_.text2.empty() ? "" : "; " + pick_.text2), band);
+      if (l.text == &adaptive) ctx.log_item("adaptive: " + adaptive, band);
       if (l.text == &camera && ctx.item_log_enabled) {  // for scripted input (tests/viewer_mouse.py): every digit
         const std::string flags = format_view_flags(view_flags_of(v.orbit, v.viewport_w, v.viewport_h));
         ctx.log_item("camera: " + flags + (v.orbit.free_orbit ? " free 1" : " free 0") + " node " +
@@ -331,7 +422,6 @@ class ViewportPanel final : public Panel {
       y += lh + 2.0f;
     }
     dl.pop_clip_rect();
-    (void)s;
   }
 
   // Puts a view string on the camera, or says why not.
@@ -559,6 +649,10 @@ class ViewportPanel final : public Panel {
   }
 
   ViewTexture picture_;
+
+  // Adaptive silhouette levels (saved: Viewport.adaptive, Viewport.tau).
+  bool adaptive_ = false;
+  double tau_ = 0.5;
 
   // The view field and what the last Copy or restore said.
   std::string view_text_, view_message_, pending_view_;

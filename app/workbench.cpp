@@ -600,7 +600,7 @@ struct App {
   // text beside it changes (phase, fraction).
   void menu_bar_status() {
     static const char* const kCancel[] = {"Cancel##build", "Cancel##bake", "Cancel##nesting", "Cancel##inspection",
-                                          "Cancel##hull"};
+                                          "Cancel##hull", "Cancel##ladder"};
     bool build_shown = false;
     for (const Session::JobInfo& j : session->jobs()) {
       char tail[48];
@@ -890,10 +890,12 @@ int run_workbench(const WorkbenchOptions& o) {
           app.build_frame(win);
           if (session.stage() == Session::Stage::Failed) throw InputError(session.status());
           if (!app.node_error.empty()) throw InputError(app.node_error);
-          // Counted once the model is ready and no bake a panel asked for is pending, from the
-          // second such frame on (the first made the panels' textures).
+          // Counted once the model is ready and no bake a panel asked for is pending (nor the
+          // silhouette levels, with Viewport.adaptive on), from the second such frame on (the
+          // first made the panels' textures).
           const bool idle = session.ready() && !session.bake_pending() && !session.nesting_pending() &&
-                            !session.inspection_pending() && !session.external_loading() && !app.verify_pending;
+                            !session.inspection_pending() && !session.external_loading() && !app.verify_pending &&
+                            !(session.adaptive() && session.ladder_pending());
           if (idle && was_idle) {
             ++after_ready;
             frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_t0).count());

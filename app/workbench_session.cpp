@@ -1,6 +1,8 @@
 #include "workbench_session.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -97,6 +99,7 @@ void Session::cancel() {
   nesting_job_.cancel();
   inspect_job_.cancel();
   external_job_.cancel();
+  ladder_job_.cancel();
 }
 
 void Session::release_gl() {
@@ -125,7 +128,117 @@ std::string Session::status() const {
 
 FrameStats Session::draw(RenderMode mode, const RenderCamera& camera) {
   if (!drawable()) return {};
-  return render_frame(scene_, mode, camera);
+  adaptive_frame_ = choose_levels(mode, camera);
+  if (!adaptive_frame_.applied || adaptive_frame_.level == 0) return render_frame(scene_, mode, camera);
+  const SilhouetteLevel& lv = ladder_->levels[adaptive_frame_.level];
+  FrameOptions fo;
+  fo.source = {&lv.silhouette_mesh, &lv.forest, &lv.mesh};
+  const FrameStats st = render_frame(scene_, mode, camera, fo);
+  if (st.adaptive_fallback) {
+    adaptive_frame_.applied = false;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "the eye is inside the convex hull of silhouette level %zu (%s faces): the original's silhouette this frame",
+                  adaptive_frame_.level, with_commas(adaptive_frame_.faces).c_str());
+    adaptive_frame_.reason = buf;
+  }
+  return st;
+}
+
+void Session::set_adaptive(bool on, double tau_px) {
+  if (!std::isfinite(tau_px)) tau_px = 0.5;
+  tau_px = std::max(0.1, std::min(8.0, tau_px));
+  if (tau_px != chooser_.tau_px()) chooser_ = LevelChooser(tau_px, std::max(4.0, tau_px), 0.2);
+  if (on && !adaptive_) {
+    chooser_.reset();  // a jump: no previous choice to keep
+    if (!ladder_ && !ladder_job_.running() && ladder_error_ == "cancelled" && !cancelled_) {
+      ladder_error_.clear();
+      start_ladder();
+    }
+  }
+  adaptive_ = on;
+}
+
+AdaptiveFrame Session::choose_levels(RenderMode mode, const RenderCamera& camera) {
+  AdaptiveFrame f;
+  f.asked = adaptive_;
+  f.faces = original_faces_;
+  f.hull_faces = coarse_.face_count();
+  if (!adaptive_ || !ready()) return f;
+  if (mode == RenderMode::Original || mode == RenderMode::Coarse) {
+    f.reason = std::string("the ") + render_mode_name(mode) + " mode extracts no silhouette";
+    return f;
+  }
+  char buf[300];
+  if (!ladder_) {
+    if (ladder_job_.running()) {
+      std::snprintf(buf, sizeof buf, "the silhouette levels are being built (%.0f %%): the original's silhouette meanwhile",
+                    100.0 * ladder_job_.fraction());
+      f.reason = buf;
+    } else {
+      f.reason = "no silhouette levels (" + (ladder_error_.empty() ? std::string("not built") : ladder_error_) +
+                 "): the original's silhouette";
+    }
+    return f;
+  }
+  const std::vector<SilhouetteLevel>& levels = ladder_->levels;
+  if (levels.size() < 2) {
+    f.reason = "the ladder has the original alone" + (ladder_->note.empty() ? std::string() : " (" + ladder_->note + ")");
+    return f;
+  }
+  ViewForLevels view;
+  view.eye[0] = camera.eye.x, view.eye[1] = camera.eye.y, view.eye[2] = camera.eye.z;
+  view.fov_y_deg = camera.fov_y_deg;
+  view.width = camera.width, view.height = camera.height;
+  const LevelChoice c = chooser_.choose(view, ladder_->centre, ladder_->radius, ladder_deviations_);
+  f.wanted = c.silhouette;
+  if (c.near) {
+    f.reason = "the eye is near the model (within its radius and the levels' deviation): the original's silhouette";
+    return f;
+  }
+  // The hull drawn must enclose the silhouette mesh (paper 8: M^i encloses M^j for i >= j): a
+  // level of the outer sequence no coarser than the hull shown.
+  std::size_t cap = 0;
+  if (external_ < 0 && level_ > 0)
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      if (levels[k].hull_level <= level_) cap = k;
+  if (c.silhouette > 0 && cap == 0 && (external_ >= 0 || level_ <= 0)) {
+    f.reason = external_ >= 0 ? "the hull shown is an external hull: no silhouette level is known to lie inside it"
+               : level_ < 0  ? "the hull shown is an inner hull: no silhouette level lies inside it"
+                             : "the hull shown is the original: no silhouette level lies inside it";
+    return f;
+  }
+  f.applied = true;
+  f.level = std::min(c.silhouette, cap);
+  f.capped = c.silhouette > cap;
+  f.hull_level = levels[f.level].hull_level;
+  f.faces = levels[f.level].faces;
+  f.error_px = f.level == c.silhouette
+                   ? c.silhouette_error_px
+                   : projected_length_px(view, ladder_->centre, ladder_->radius + ladder_deviations_[f.level],
+                                         ladder_deviations_[f.level]);
+  return f;
+}
+
+void Session::start_ladder() {
+  if (!ready() || cancelled_ || !ladder_hull_ || ladder_ || ladder_job_.running()) return;
+  std::shared_ptr<ProgressiveHull> hull = ladder_hull_;
+  const RawMesh* original = &prep_->original;
+  SilhouetteLadderOptions lo;
+  lo.face_ratio = 0.5;
+  // Down to about the hull level shown: a silhouette level coarser than the hull drawn is never
+  // used (the hull must enclose it).
+  lo.coarsest_faces = level_ > 0 && external_ < 0 ? coarse_.face_count() : options_.faces;
+  lo.forest.k_e = options_.edge_cost;
+  lo.deviation_tolerance = 0.05;
+  ladder_job_.start([hull, original, lo](const CancelFlag& cancel, JobProgress& progress) mutable {
+    lower_this_threads_priority();  // the interactive frame and the bake keep their time
+    progress.set(0.0, "building the silhouette levels (view-adaptive clipping, paper 8)");
+    lo.cancel = &cancel;
+    lo.progress = [&progress](double f) { progress.set(f); };
+    SilhouetteLadder ladder = build_silhouette_ladder(*original, *hull, lo);
+    progress.set(1.0);
+    return ladder;
+  });
 }
 
 std::string Session::picture_note() const {
@@ -155,6 +268,8 @@ std::vector<Session::JobInfo> Session::jobs() const {
     out.push_back({JobKind::Inspection, inspect_job_.phase(), inspect_job_.fraction(), inspect_job_.elapsed_s()});
   if (external_job_.running() && !external_job_.finished())
     out.push_back({JobKind::ExternalHull, external_job_.phase(), -1.0, external_job_.elapsed_s()});
+  if (ladder_job_.running() && !ladder_job_.finished())
+    out.push_back({JobKind::Ladder, ladder_job_.phase(), ladder_job_.fraction(), ladder_job_.elapsed_s()});
   return out;
 }
 
@@ -165,6 +280,7 @@ void Session::cancel_job(JobKind kind) {
     case JobKind::NestingCheck: cancel_nesting_check(); break;
     case JobKind::Inspection: cancel_inspection(); break;
     case JobKind::ExternalHull: external_job_.cancel(); break;
+    case JobKind::Ladder: cancel_ladder(); break;
   }
 }
 
@@ -180,6 +296,7 @@ Session::Prepared Session::build(Prepared& prep, const CancelFlag& cancel, JobPr
   ho.cancel = &cancel;
   ho.progress = [&progress](double f) { progress.set(kHullShare * f); };
   prep.hull = ProgressiveHull::build(prep.original, ho);
+  prep.ladder_hull = std::make_shared<ProgressiveHull>(prep.hull);  // walked by the ladder job, not the slider's
   hull_s = seconds_since(t0);
 
   stage_ = Stage::Forest;
@@ -210,12 +327,14 @@ void Session::poll() {
       note_level_for_faces(options_.faces);
       create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
       scene_created_ = true;
+      ladder_hull_ = std::move(prep_->ladder_hull);
       scene_s = seconds_since(t0);
       for (ExternalHull& e : externals_) e.outer = e.volume >= original_volume_;
       set_status("ready");
       stage_ = Stage::Ready;
       shown_at_ = std::chrono::steady_clock::time_point{};  // the first level's bake starts at once
       if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
+      start_ladder();  // the scene is up: the first clipped frame does not wait for it
       break;
     }
     case BackgroundJob<Prepared>::Outcome::Failed:
@@ -274,6 +393,23 @@ void Session::poll() {
       break;
     case BackgroundJob<ExternalHull>::Outcome::Cancelled:
     case BackgroundJob<ExternalHull>::Outcome::None:
+      break;
+  }
+  switch (ladder_job_.poll()) {
+    case BackgroundJob<SilhouetteLadder>::Outcome::Done:
+      ladder_ = ladder_job_.take_result();
+      ladder_deviations_ = ladder_->deviations();
+      ladder_s = ladder_job_.seconds();
+      ladder_hull_.reset();  // its copy of the sequence is no longer needed
+      chooser_.reset();
+      break;
+    case BackgroundJob<SilhouetteLadder>::Outcome::Failed:
+      ladder_error_ = "failed: " + ladder_job_.error();
+      break;
+    case BackgroundJob<SilhouetteLadder>::Outcome::Cancelled:
+      ladder_error_ = "cancelled";
+      break;
+    case BackgroundJob<SilhouetteLadder>::Outcome::None:
       break;
   }
   switch (bake_job_.poll()) {

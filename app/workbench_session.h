@@ -9,7 +9,10 @@
 // GL context current, completes the scene. Then the bake of the level shown (4) starts by itself
 // in the background, whatever panel shows, and again each time the level shown has stayed put
 // for kBakeDebounceS (a dragged slider starts no bake per frame); the hull is drawn with its
-// normal and colour maps once it is done. Other work is lazy, each a job of its own: the nesting
+// normal and colour maps once it is done. The silhouette ladder (view-adaptive silhouette levels,
+// silhouette/silhouette_levels.h) is a job of its own too, started once ready(); with the
+// Viewport's adaptive option each draw() takes its silhouette from the level LevelChooser picks
+// for the camera. Other work is lazy, each a job of its own: the nesting
 // check of the current level (request_nesting_check), the inspection (request_inspection).
 // Moving the hull slider (set_level) re-uploads only the coarse mesh and cancels the jobs of the
 // level it leaves. jobs() lists what runs, each with its fraction done, for the menu bar.
@@ -38,8 +41,26 @@
 #include "hull/progressive_hull.h"
 #include "mesh/raw_mesh.h"
 #include "render/silhouette_clipping.h"
+#include "silhouette/level_choice.h"
+#include "silhouette/silhouette_levels.h"
 
 namespace silclip {
+
+// What a frame did with the view-adaptive silhouette levels (paper §8 made concrete by
+// silhouette/silhouette_levels.h and level_choice.h): which ladder level gave the silhouette,
+// against which hull, and why the original's silhouette was used when adaptive was asked for.
+struct AdaptiveFrame {
+  bool asked = false;          // adaptive is on
+  bool applied = false;        // the silhouette came from the chooser's level (maybe capped)
+  std::string reason;          // asked and not applied: why, in one line
+  std::size_t level = 0;       // the ladder level drawn as the silhouette mesh (0: the original)
+  std::size_t wanted = 0;      // the level the chooser asked for (> level when capped)
+  bool capped = false;         // that level is coarser than the hull shown: capped at the hull's
+  int hull_level = 0;          // the silhouette level's ProgressiveHull level (0: the original)
+  std::size_t faces = 0;       // the silhouette mesh's faces
+  std::size_t hull_faces = 0;  // the hull drawn (the level shown, with its bake)
+  double error_px = 0;         // the silhouette level's deviation projected in pixels (a bound)
+};
 
 // A hull from a file (another simplifier, a cage tool, a hand edit), shown beside the built
 // sequence: checked and inspected against the original like a built level.
@@ -100,7 +121,8 @@ class Session {
   bool busy() const { return build_.running(); }
   // Any job started and not yet collected by poll().
   bool any_work_pending() const {
-    return busy() || bake_pending() || nesting_pending() || inspection_pending() || external_loading();
+    return busy() || bake_pending() || nesting_pending() || inspection_pending() || external_loading() ||
+           ladder_pending();
   }
   // Any job's worker still executing: freeing the session now would wait for it (one that has
   // ended is joined at once).
@@ -108,7 +130,8 @@ class Session {
     return (build_.running() && !build_.finished()) || (bake_job_.running() && !bake_job_.finished()) ||
            (nesting_job_.running() && !nesting_job_.finished()) ||
            (inspect_job_.running() && !inspect_job_.finished()) ||
-           (external_job_.running() && !external_job_.finished());
+           (external_job_.running() && !external_job_.finished()) ||
+           (ladder_job_.running() && !ladder_job_.finished());
   }
   ~Session();
   Session(const Session&) = delete;
@@ -133,7 +156,7 @@ class Session {
 
   // --- every job running, for the menu bar: what it does, its fraction done (< 0: not known,
   // the seconds so far say how long), and how to stop it ---
-  enum class JobKind { Build, Bake, NestingCheck, Inspection, ExternalHull };
+  enum class JobKind { Build, Bake, NestingCheck, Inspection, ExternalHull, Ladder };
   struct JobInfo {
     JobKind kind;
     std::string what;
@@ -235,6 +258,31 @@ class Session {
   double nesting_elapsed_s() const { return nesting_job_.elapsed_s(); }
   double nesting_s = 0;
 
+  // --- view-adaptive silhouette levels ---
+  // Once ready(), the ladder (build_silhouette_ladder: the original, then outer levels of the
+  // sequence each with at most half the previous one's faces, down to about the hull level
+  // shown, each with its deviation bound and forest) is built by a job of its own at nice 19,
+  // after the first clipped frame's scene is up: nothing waits for it. Cancelled with the model
+  // (cancel()) or by its Cancel button; set_adaptive(true, ...) starts it again after a cancel.
+  const SilhouetteLadder* ladder() const { return ladder_.get(); }
+  bool ladder_pending() const { return ladder_job_.running(); }
+  double ladder_fraction() const { return ladder_job_.fraction(); }
+  double ladder_s = 0;  // seconds the ladder took (0 until built)
+  void cancel_ladder() { ladder_job_.cancel(); }
+  // Why there is no ladder once its job has ended without one ("cancelled", "failed: ..."); "".
+  const std::string& ladder_error() const { return ladder_error_; }
+  // The Viewport panel's options, applied by every draw(): with `on`, the silhouette of the
+  // clipped, stencil and contours modes comes from the ladder level LevelChooser picks for the
+  // camera at `tau_px` (0.1 to 8; another value is clamped), capped at the hull level shown.
+  void set_adaptive(bool on, double tau_px);
+  bool adaptive() const { return adaptive_; }
+  double tau_px() const { return chooser_.tau_px(); }
+  // The levels draw() would use for this camera, advancing the chooser's hysteresis as a drawn
+  // frame does (draw() calls it; the GL tests call it alone).
+  AdaptiveFrame choose_levels(RenderMode mode, const RenderCamera& camera);
+  // What the last draw() did.
+  const AdaptiveFrame& adaptive_frame() const { return adaptive_frame_; }
+
   // Seconds each stage took (0 until it ran).
   double load_s = 0, hull_s = 0, forest_s = 0, scene_s = 0, bake_s = 0;
   std::string model_name;  // the model as given
@@ -245,6 +293,7 @@ class Session {
     ImageRGBA8 texture;  // the model's base-colour texture (bake_inputs.h), maybe empty
     ProgressiveHull hull;
     SceneForest forest;
+    std::shared_ptr<ProgressiveHull> ladder_hull;  // a copy of `hull` the ladder job walks
   };
   // The build job's work: the hulls, then the forest, of `prep` (moved into the result).
   Prepared build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress);
@@ -253,6 +302,7 @@ class Session {
   // The note of a hull asked for `faces` faces and shown at the current level.
   void note_level_for_faces(std::size_t faces);  // the hull shown changed: drop what was of the old one
   void set_status(const std::string& s);
+  void start_ladder();
 
   SessionOptions options_;
   std::atomic<Stage> stage_{Stage::Loading};
@@ -286,12 +336,21 @@ class Session {
   int nesting_level_ = 1 << 30;
   std::unique_ptr<NestingReport> nesting_;  // in use (of nesting_level_)
 
+  std::shared_ptr<ProgressiveHull> ladder_hull_;  // handed to the ladder job
+  std::unique_ptr<SilhouetteLadder> ladder_;
+  std::vector<double> ladder_deviations_;
+  std::string ladder_error_;
+  bool adaptive_ = false;
+  LevelChooser chooser_{0.5, 4.0, 0.2};
+  AdaptiveFrame adaptive_frame_;
+
   // Last: destroyed (cancelled and joined) before the state their workers read.
   BackgroundJob<Prepared> build_;
   BackgroundJob<BakeResult> bake_job_;
   BackgroundJob<NestingReport> nesting_job_;
   BackgroundJob<HullInspection> inspect_job_;
   BackgroundJob<ExternalHull> external_job_;
+  BackgroundJob<SilhouetteLadder> ladder_job_;
 };
 
 }  // namespace silclip

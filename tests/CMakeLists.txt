@@ -66,6 +66,14 @@ if(XVFB_RUN AND XDOTOOL AND Python3_Interpreter_FOUND)
            ${CMAKE_CURRENT_BINARY_DIR}/workbench-mouse)
   set_tests_properties(workbench_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 240
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # The Viewport's view-adaptive silhouette levels by mouse (tests/adaptive_mouse.py): the
+  # adaptive checkbox, the tau slider, the line over the picture as the wheel dollies out and back
+  # in, the options saved. Screenshots in BUILD/tests/adaptive-mouse/.
+  add_test(NAME adaptive_mouse COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_mouse.py $<TARGET_FILE:silclip>
+           ${CMAKE_CURRENT_BINARY_DIR}/adaptive-mouse)
+  set_tests_properties(adaptive_mouse PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 150
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
   # The Viewport panel by mouse and keys (tests/viewer_mouse.py): pick, background, double-click
   # pivot, Escape and F, axis views, free orbit, Copy view, the view field. Screenshots in
   # BUILD/tests/viewer-mouse/.
