@@ -5,6 +5,7 @@
 // and the extraction's CPU time, each frame marked adaptive (a coarser silhouette level of the
 // session's ladder) or full resolution (the original's forest), plotted as two series.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -40,6 +41,8 @@ class StatsPanel final : public Panel {
  public:
   const char* name() const override { return "Stats"; }
   void ui(ui::Context& ctx, Session& s, SharedView& v) override;
+  void save_options(PanelOptions& out) const override { out.emplace_back("plot", std::to_string(plot_)); }
+  void load_options(const PanelOptions& in) override { read_int_option(in, "plot", 0, 1, &plot_); }
 
  private:
   // What each of the last frames took to make and show (UI, views, the UI drawn, the swap), the
@@ -63,6 +66,9 @@ class StatsPanel final : public Panel {
   int seen_count_ = 0;
   float plot_x_[kEdgeHistory] = {}, plot_edges_[2][kEdgeHistory] = {}, plot_ms_[2][kEdgeHistory] = {};  // the series as plotted
   void record_silhouette(const Session& s, const SharedView& v);
+  void steps(ui::Context& ctx, const SharedView& v, float height);
+  void plots(ui::Context& ctx, float width, float height);
+  int plot_ = 0;  // 0: the silhouette's edges and extraction time, 1: the frame's time (option "plot")
   void silhouette_plots(ui::Context& ctx, float width, float height);
 };
 
@@ -152,13 +158,33 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   ui::text_disabled(ctx, buf);
   tip(ctx, "The preprocessing, once per model: load (and close holes), the progressive hulls inner and outer (paper 3), "
                         "the forest of anchored cones (5), the upload of the scene to the GPU.");
-  const FrameStats& st = v.stats;
-  // The table takes about half the panel's height left (at least four rows), the two lines under
-  // it and the plots the rest: its rows scroll inside it, so in a short panel nothing runs past
-  // the window's edge.
+  // A wide panel: the steps on the left, the plots on the right, each the panel's height left; a
+  // narrow one: the steps, then the plots under them (the panel scrolls).
   const ui::WindowState& win = *ctx.current_window();
   const float line = ctx.font().line_height() + ctx.metrics().item_spacing_y;
-  const float rows_h = std::max(5.0f * line, 0.5f * (win.content_rect.y1 - win.cursor_y - 2.0f * line - 4.0f));
+  const float avail_w = ui::content_width(ctx);
+  const float avail_h = std::max(8.0f * line, win.content_rect.y1 - win.cursor_y - 2.0f);
+  if (avail_w >= 30.0f * ctx.frame_height()) {
+    const float left_w = std::floor(0.42f * avail_w);
+    ui::begin_child(ctx, "##steps", {left_w, avail_h}, false);
+    steps(ctx, v, avail_h);
+    ui::end_child(ctx);
+    ui::same_line(ctx);
+    ui::begin_child(ctx, "##plots", {avail_w - left_w - ctx.metrics().item_spacing_x, avail_h}, false);
+    plots(ctx, ui::content_width(ctx), avail_h - 4.0f);
+    ui::end_child(ctx);
+  } else {
+    steps(ctx, v, std::max(9.0f * line, 0.5f * avail_h));
+    plots(ctx, avail_w, std::max(10.0f * ctx.frame_height(), 0.5f * avail_h - 4.0f));
+  }
+}
+
+// The table of the steps (its rows scroll inside it) and the two lines under it, `height` in all.
+void StatsPanel::steps(ui::Context& ctx, const SharedView& v, float height) {
+  char buf[200];
+  const FrameStats& st = v.stats;
+  const float line = ctx.font().line_height() + ctx.metrics().item_spacing_y;
+  const float rows_h = std::max(5.0f * line, height - 2.0f * line - 4.0f);
   if (ui::begin_table(ctx, "passes", 3, {0.0f, rows_h}, ui::kTableRowBg)) {
     ui::table_setup_column(ctx, "step");
     ui::table_setup_column(ctx, "CPU ms", 0.6f);
@@ -218,6 +244,19 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   tip(ctx, "CPU time of every panel's GL work this frame (the viewport and any offscreen picture). GPU times are "
                         "measured per pass with GL_TIME_ELAPSED queries around a glFinish; under llvmpipe (software GL) the "
                         "'GPU' is the CPU too.");
+}
+
+// A choice of plot, then the plot(s) in width x height: the frame's time, or the silhouette's
+// edges and their extraction time side by side.
+void StatsPanel::plots(ui::Context& ctx, float width, float height) {
+  ui::radio_button(ctx, "silhouette edges and extraction time", &plot_, 0);
+  ui::same_line(ctx);
+  ui::radio_button(ctx, "frame time", &plot_, 1);
+  const float h = std::max(6.0f * ctx.frame_height(), height - ctx.frame_height() - ctx.metrics().item_spacing_y);
+  if (plot_ == 0) {
+    silhouette_plots(ctx, std::floor(0.5f * (width - ctx.metrics().item_spacing_x)), h);
+    return;
+  }
 
   const int n = std::min(frames_, kHistory);
   float xs[kHistory], ys[kHistory];
@@ -230,15 +269,10 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   axes.x_label = "frame";
   axes.y_label = "ms";
   axes.legend = false;
-  const float h = std::max(ctx.frame_height() * 5.0f, ctx.current_window()->content_rect.y1 - ctx.current_window()->cursor_y - 4.0f);
-  // Three plots side by side: the frame's time, the silhouette's edges and their extraction time.
-  const float w = std::max(ctx.frame_height() * 6.0f, (ui::content_width(ctx) - 2.0f * ctx.metrics().item_spacing_x) / 3.0f);
-  if (n > 1 && ui::begin_plot(ctx, "time to make and show a frame (idle waits excluded)", {w, h}, axes)) {
+  if (n > 1 && ui::begin_plot(ctx, "time to make and show a frame (idle waits excluded)", {width, h}, axes)) {
     ui::plot_line(ctx, "frame", xs, ys, n);
     ui::end_plot(ctx);
-    ui::same_line(ctx);
   }
-  silhouette_plots(ctx, w, h);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "gl_test_context.h"
+#include "panel.h"
 #include "render/offscreen_target.h"
 #include "workbench_session.h"
 
@@ -63,6 +64,38 @@ void ready_with_ladder(Session& s) {
 }
 
 }  // namespace
+
+// The Viewport's adaptive options as the layout file keeps them (Viewport.adaptive, .tau): a
+// value set comes back from save_options, one the panel cannot use keeps the default.
+TEST(AdaptiveApp, TheViewportsAdaptiveOptionsRoundTripAndBadValuesKeepTheDefault) {
+  auto viewport = [] {
+    std::vector<std::unique_ptr<Panel>> panels = make_panels();
+    EXPECT_STREQ(panels[0]->name(), "Viewport");
+    return std::move(panels[0]);
+  };
+  auto value = [](const Panel& p, const std::string& key) {
+    PanelOptions o;
+    p.save_options(o);
+    const std::string* v = find_option(o, key);
+    return v ? *v : std::string("(none)");
+  };
+  std::unique_ptr<Panel> p = viewport();
+  EXPECT_EQ(value(*p, "adaptive"), "0") << "off by default";
+  EXPECT_EQ(value(*p, "tau"), "0.5");
+  p->load_options({{"adaptive", "1"}, {"tau", "2"}});
+  EXPECT_EQ(value(*p, "adaptive"), "1");
+  EXPECT_EQ(value(*p, "tau"), "2");
+  p->load_options({{"tau", "0.1"}});
+  EXPECT_EQ(value(*p, "tau"), "0.1") << "the slider's left end";
+  p->load_options({{"tau", "8"}});
+  EXPECT_EQ(value(*p, "tau"), "8") << "and its right end";
+  for (const char* bad : {"0", "-1", "0.05", "9", "1e9", "nan", "inf", "abc", "2px", ""}) {
+    std::unique_ptr<Panel> q = viewport();
+    q->load_options({{"adaptive", "yes"}, {"tau", bad}});
+    EXPECT_EQ(value(*q, "tau"), "0.5") << "tau=" << bad;
+    EXPECT_EQ(value(*q, "adaptive"), "0");
+  }
+}
 
 // The ladder is built after ready(), in the background, and a clipped frame drawn meanwhile uses
 // the original's silhouette and says why; once built, the level grows coarser with the distance
