@@ -45,6 +45,15 @@
 namespace silclip {
 namespace {
 
+// 69674 as "69,674".
+std::string with_commas(std::size_t n) {
+  std::string d = std::to_string(n), out;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (i > 0 && (d.size() - i) % 3 == 0) out += ',';
+    out += d[i];
+  }
+  return out;
+}
 
 // What a pick found.
 struct Pick {
@@ -273,23 +282,38 @@ class ViewportPanel final : public Panel {
     if (r.step != 0) tau_ = tau_at(tau_position(tau_) + r.step / 40.0);
     if (r.typed) tau_ = std::clamp(std::isfinite(r.typed_value) ? r.typed_value : 0.5, kTauMin, kTauMax);
     ui::same_line(ctx);
+    // Short, to fit beside the slider; the tooltip says the rest.
     char buf[300];
+    std::string more;
     const SilhouetteLadder* ladder = s.ready() ? s.ladder() : nullptr;
     if (!s.ready()) {
       std::snprintf(buf, sizeof buf, "levels: after the hulls");
     } else if (ladder && ladder->levels.size() >= 2) {
-      std::snprintf(buf, sizeof buf, "levels: %zu, %zu to %zu faces (%.1f s)", ladder->levels.size(),
-                    ladder->levels.front().faces, ladder->levels.back().faces, s.ladder_s);
+      std::snprintf(buf, sizeof buf, "levels: %zu, %s to %s faces", ladder->levels.size(),
+                    with_commas(ladder->levels.front().faces).c_str(), with_commas(ladder->levels.back().faces).c_str());
+      char m[200];
+      std::snprintf(m, sizeof m, "the silhouette levels: built in %.1f s, their forests %.1f MB", s.ladder_s,
+                    static_cast<double>(ladder->forest_bytes()) / (1024.0 * 1024.0));
+      more = m;
+      for (std::size_t k = 0; k < ladder->levels.size(); ++k) {
+        std::snprintf(m, sizeof m, "\nlevel %zu: %s faces (hull level %d), deviation %.3g%% of the radius", k,
+                      with_commas(ladder->levels[k].faces).c_str(), ladder->levels[k].hull_level,
+                      100.0 * ladder->levels[k].deviation / std::max(ladder->radius, 1e-300));
+        more += m;
+      }
+      if (!ladder->note.empty()) more += "\n" + ladder->note;
     } else if (ladder) {
-      std::snprintf(buf, sizeof buf, "levels: the original alone%s%s", ladder->note.empty() ? "" : ": ", ladder->note.c_str());
+      std::snprintf(buf, sizeof buf, "levels: the original alone");
+      more = ladder->note;
     } else if (s.ladder_pending()) {
       std::snprintf(buf, sizeof buf, "levels: building, %.0f %%", 100.0 * s.ladder_fraction());
     } else {
-      std::snprintf(buf, sizeof buf, "levels: %s%s", s.ladder_error().empty() ? "not built" : s.ladder_error().c_str(),
-                    s.ladder_error() == "cancelled" ? " (turn adaptive on to build them again)" : "");
+      std::snprintf(buf, sizeof buf, "levels: %s", s.ladder_error().empty() ? "not built" : s.ladder_error().c_str());
+      if (s.ladder_error() == "cancelled") more = "turn adaptive off and on to build them again";
     }
     ui::text_disabled(ctx, buf);
-    ctx.log_item(std::string("adaptive-levels: ") + buf, ctx.current_window()->last_item);
+    if (!more.empty()) ui::item_tooltip(ctx, more);
+    ctx.log_item(std::string("adaptive-levels: ") + buf + (more.empty() ? "" : "; " + more), ctx.current_window()->last_item);
   }
 
   // The line over the picture: the levels this frame used and the projected error, or why not.
@@ -303,16 +327,16 @@ class ViewportPanel final : public Panel {
     const SilhouetteLadder* ladder = s.ladder();
     const std::size_t n = ladder ? ladder->levels.size() : 0;
     if (f.level == 0)
-      std::snprintf(buf, sizeof buf, "silhouette from the original (%zu faces)", f.faces);
+      std::snprintf(buf, sizeof buf, "silhouette from the original (%s faces)", with_commas(f.faces).c_str());
     else
-      std::snprintf(buf, sizeof buf, "silhouette from level %zu of %zu (%zu faces, hull level %d), error %.2g px", f.level,
-                    n > 0 ? n - 1 : 0, f.faces, f.hull_level, f.error_px);
+      std::snprintf(buf, sizeof buf, "silhouette from level %zu of %zu (%s faces), error %.2g px", f.level,
+                    n > 0 ? n - 1 : 0, with_commas(f.faces).c_str(), f.error_px);
     line += buf;
     if (f.capped)
-      std::snprintf(buf, sizeof buf, "; hull: the level shown (%zu faces), which caps the silhouette (the view allows level %zu)",
-                    f.hull_faces, f.wanted);
+      std::snprintf(buf, sizeof buf, "; hull: the level shown (%s faces), which caps the silhouette (the view allows level %zu)",
+                    with_commas(f.hull_faces).c_str(), f.wanted);
     else
-      std::snprintf(buf, sizeof buf, "; hull: the level shown (%zu faces)", f.hull_faces);
+      std::snprintf(buf, sizeof buf, "; hull: the level shown (%s faces)", with_commas(f.hull_faces).c_str());
     return line + buf;
   }
 

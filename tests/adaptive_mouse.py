@@ -2,7 +2,7 @@
 """The Viewport's view-adaptive silhouette levels by mouse (run under Xvfb by ctest):
 
   silclip view builtin:sphere?level=4 --faces 200 --set Viewport.tau=2 --geometry FILE, then
-  1. the levels are built in the background  -> "levels: N, 5120 to ... faces" beside the
+  1. the levels are built in the background  -> "levels: N, 5,120 to ... faces" beside the
                                                 checkbox; no adaptive line over the picture
                                                 while adaptive is off; the slider shows the
                                                 --set value (tau 2 px);
@@ -43,7 +43,7 @@ def line(g):
 
 def level_of(text):
     """(level, error px) from the adaptive line, level 0 for the original, None otherwise."""
-    m = re.search(r"silhouette from level (\d+) of \d+ \((\d+) faces, hull level -?\d+\), error ([0-9.e+-]+) px", text)
+    m = re.search(r"silhouette from level (\d+) of \d+ \(([0-9,]+) faces\), error ([0-9.e+-]+) px", text)
     if m:
         return int(m.group(1)), float(m.group(3))
     if "silhouette from the original" in text:
@@ -70,7 +70,7 @@ def main():
     try:
         # 1. The levels, built once the model is ready.
         g = w.wait_for(lambda g: g["state"].get("ready") == "1" and
-                       re.match(r"adaptive-levels: levels: \d+, 5120 to", item_starting(g, "adaptive-levels: ")[0] or ""),
+                       re.match(r"adaptive-levels: levels: \d+, 5,120 to", item_starting(g, "adaptive-levels: ")[0] or ""),
                        "the silhouette levels built", 90)
         said = item_starting(g, "adaptive-levels: ")[0]
         n = int(re.match(r"adaptive-levels: levels: (\d+)", said).group(1))
