@@ -84,6 +84,7 @@ class ViewportPanel final : public Panel {
 
   void ui(ui::Context& ctx, Session& s, SharedView& v) override {
     s.set_adaptive(adaptive_, tau_);
+    if (s.ready()) s.set_scene_instances(scene_);
     controls(ctx, s, v);
     ui::WindowState& w = *ctx.current_window();
     const float top = w.cursor_y;
@@ -234,6 +235,7 @@ class ViewportPanel final : public Panel {
     // (`silclip view --set Viewport.view=...`); not saved, the camera is not part of the layout.
     if (const std::string* view = find_option(in, "view")) pending_view_ = *view;
     read_bool_option(in, "adaptive", &adaptive_);
+    read_int_option(in, "scene", 0, Session::kMaxSceneInstances, &scene_);
     if (const std::string* t = find_option(in, "tau")) {  // px, kTauMin..kTauMax; anything else keeps the default
       char* end = nullptr;
       const double x = std::strtod(t->c_str(), &end);
@@ -245,6 +247,7 @@ class ViewportPanel final : public Panel {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.4g", tau_);
     out.emplace_back("tau", buf);
+    out.emplace_back("scene", std::to_string(scene_));
   }
 
  private:
@@ -316,8 +319,69 @@ class ViewportPanel final : public Panel {
     ctx.log_item(std::string("adaptive-levels: ") + buf + (more.empty() ? "" : "; " + more), ctx.current_window()->last_item);
   }
 
+  // The scene option on the buttons' row: off, or that many instances receding behind the model.
+  void scene_controls(ui::Context& ctx, SharedView& v) {
+    ui::same_line(ctx, 3.0f * ctx.metrics().item_spacing_x);
+    ui::text_disabled(ctx, "scene:");
+    ui::item_tooltip(ctx, "The model and copies of it receding behind it, to about 100 times its distance (a golden-angle\n"
+                          "spiral along -Z; turned on, the view is the front one from three times as far), drawn far to\n"
+                          "near; with adaptive on each copy takes the silhouette level its own distance allows. Picking and\n"
+                          "the panels' overlays are of the model itself. The stencil mode draws the model alone.");
+    static const int kCounts[] = {0, 16, 64, 256};
+    for (int c : kCounts) {
+      ui::same_line(ctx);
+      char label[32];
+      std::snprintf(label, sizeof label, c == 0 ? "off##scene" : "%d##scene", c);
+      if (ui::radio_button(ctx, label, scene_ == c)) {
+        // Turned on: the front view from three times as far, where the copies show around the model.
+        if (scene_ == 0 && c > 0) {
+          set_axis_view(v.orbit, AxisView::Front, false);
+          zoom(v.orbit, -std::log(3.0) / 0.15);
+        }
+        scene_ = c;
+      }
+    }
+  }
+
+  // The line over the picture in a scene: how many instances took which silhouette level.
+  static std::string scene_line(const Session& s) {
+    const std::vector<AdaptiveFrame>& frames = s.scene_frames();
+    if (frames.empty()) return {};
+    char buf[200];
+    if (!s.adaptive()) {
+      std::snprintf(buf, sizeof buf, "scene of %zu instances: every silhouette from the original (adaptive is off)",
+                    frames.size());
+      return buf;
+    }
+    std::snprintf(buf, sizeof buf, "scene of %zu instances, tau %.2g px; silhouette levels (faces: instances):",
+                  frames.size(), s.tau_px());
+    std::string line = buf;
+    const SilhouetteLadder* ladder = s.ladder();
+    const std::size_t levels = ladder ? ladder->levels.size() : 1;
+    std::vector<std::size_t> count(levels, 0);
+    std::size_t refused = 0;
+    for (const AdaptiveFrame& f : frames) {
+      if (f.applied && f.level < levels) ++count[f.level];
+      else ++refused;
+    }
+    bool first = true;
+    for (std::size_t k = 0; k < levels; ++k) {
+      if (count[k] == 0) continue;
+      std::snprintf(buf, sizeof buf, "%s %s: %zu", first ? "" : ",", with_commas(ladder->levels[k].faces).c_str(), count[k]);
+      line += buf;
+      first = false;
+    }
+    if (refused > 0) {  // near, inside a level's hull, the ladder not built: the model's own says why
+      std::snprintf(buf, sizeof buf, "%s the original's, adaptive not applying: %zu", first ? "" : ";", refused);
+      line += buf;
+      if (!frames.front().applied && !frames.front().reason.empty()) line += " (the model's: " + frames.front().reason + ")";
+    }
+    return line;
+  }
+
   // The line over the picture: the levels this frame used and the projected error, or why not.
   static std::string adaptive_line(const Session& s) {
+    if (!s.scene_frames().empty()) return scene_line(s);
     const AdaptiveFrame& f = s.adaptive_frame();
     if (!f.asked) return {};
     char buf[400];
@@ -368,6 +432,7 @@ class ViewportPanel final : public Panel {
                          std::string(s.external() >= 0 ? "an external" : "an inner") + " hull)";
       view_refused_ = false;
     }
+    scene_controls(ctx, v);
     adaptive_controls(ctx, s);
     // Every row is there on every frame (empty when it has nothing to say), so the picture
     // keeps its size while messages come and go; the read-outs are drawn over the picture.
@@ -677,6 +742,7 @@ class ViewportPanel final : public Panel {
   // Adaptive silhouette levels (saved: Viewport.adaptive, Viewport.tau).
   bool adaptive_ = false;
   double tau_ = 0.5;
+  int scene_ = 0;  // instances in the scene (Viewport.scene); 0: the model alone
 
   // The view field and what the last Copy or restore said.
   std::string view_text_, view_message_, pending_view_;

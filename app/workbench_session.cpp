@@ -128,6 +128,8 @@ std::string Session::status() const {
 
 FrameStats Session::draw(RenderMode mode, const RenderCamera& camera) {
   if (!drawable()) return {};
+  scene_frames_.clear();
+  if (ready() && scene_offsets_.size() >= 2 && mode != RenderMode::Stencil) return draw_scene(mode, camera);
   adaptive_frame_ = choose_levels(mode, camera);
   if (!adaptive_frame_.applied || adaptive_frame_.level == 0) return render_frame(scene_, mode, camera);
   const SilhouetteLevel& lv = ladder_->levels[adaptive_frame_.level];
@@ -150,6 +152,7 @@ void Session::set_adaptive(bool on, double tau_px) {
   if (tau_px != chooser_.tau_px()) chooser_ = LevelChooser(tau_px, std::max(4.0, tau_px), 0.2);
   if (on && !adaptive_) {
     chooser_.reset();  // a jump: no previous choice to keep
+    for (LevelChooser& c : scene_choosers_) c.reset();
     if (!ladder_ && !ladder_job_.running() && ladder_error_ == "cancelled" && !cancelled_) {
       ladder_error_.clear();
       start_ladder();
@@ -159,6 +162,102 @@ void Session::set_adaptive(bool on, double tau_px) {
 }
 
 AdaptiveFrame Session::choose_levels(RenderMode mode, const RenderCamera& camera) {
+  return choose_with(chooser_, mode, camera);
+}
+
+std::vector<glm::dvec3> Session::scene_offsets(int n, double radius) {
+  std::vector<glm::dvec3> out;
+  if (n < 1) return out;
+  out.emplace_back(0.0);
+  const double near = 3.0 * radius;  // about the default view's distance
+  for (int k = 1; k < n; ++k) {
+    const double d = near * std::pow(100.0, static_cast<double>(k) / (n - 1));  // from an eye at `near` in front
+    const double around = 2.39996322972865332 * k;  // the golden angle
+    // Seen from the front at 9 R (2 near before the eye at `near`): from 0.32 rad off the axis for
+    // the nearest to 0.16 for the farthest (so the far ones show inside the near ones' ring),
+    // +-0.02, off the model's disc (0.11 rad and the copy's own) and in the 40 degree view (0.36).
+    const double t = std::log(d / near) / std::log(100.0);
+    const double off = 0.32 - 0.16 * t + 0.04 * (std::fmod(0.6180339887498949 * k, 1.0) - 0.5);
+    const double rho = (2.0 * near + d) * std::tan(off);
+    out.emplace_back(rho * std::cos(around), rho * std::sin(around), -(d - near));
+  }
+  return out;
+}
+
+void Session::set_scene_instances(int n) {
+  n = std::max(0, std::min(kMaxSceneInstances, n));
+  if (n < 2) n = 0;
+  if (static_cast<std::size_t>(n) == scene_offsets_.size() && (n == 0 || scene_radius_ == view_radius())) return;
+  scene_radius_ = view_radius();
+  scene_offsets_ = scene_offsets(n, scene_radius_);
+  scene_choosers_.assign(scene_offsets_.size(), LevelChooser(chooser_.tau_px(), chooser_.tau_interior_px(), 0.2));
+  scene_frames_.clear();
+}
+
+// The instances far to near, each a frame composited over the ones before (clear_colour off);
+// the stats summed.
+FrameStats Session::draw_scene(RenderMode mode, const RenderCamera& camera) {
+  const std::size_t n = scene_offsets_.size();
+  if (scene_choosers_.size() != n || scene_choosers_.front().tau_px() != chooser_.tau_px())
+    scene_choosers_.assign(n, LevelChooser(chooser_.tau_px(), chooser_.tau_interior_px(), 0.2));
+  const glm::dvec3 centre(view_centre()[0], view_centre()[1], view_centre()[2]);
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return glm::length(camera.eye - centre - scene_offsets_[a]) > glm::length(camera.eye - centre - scene_offsets_[b]);
+  });
+  glViewport(0, 0, camera.width, camera.height);
+  // Clipped-aa leaves each instance's coverage in alpha: composited over an opaque background
+  // (the window's), made opaque again at the end.
+  const bool aa = mode == RenderMode::ClippedAA;
+  glClearColor(aa ? 30.0f / 255 : 0.0f, aa ? 32.0f / 255 : 0.0f, aa ? 36.0f / 255 : 0.0f, aa ? 1.0f : 0.0f);
+  glClearDepth(1.0);
+  glClearStencil(0);
+  glStencilMask(0xFF);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  scene_frames_.assign(n, AdaptiveFrame{});
+  FrameStats sum;
+  for (std::size_t i : order) {
+    const RenderCamera cam = instance_camera(camera, scene_offsets_[i]);
+    AdaptiveFrame f = choose_with(scene_choosers_[i], mode, cam);
+    FrameOptions fo;
+    fo.clear_colour = false;
+    if (f.applied && f.level > 0) {
+      const SilhouetteLevel& lv = ladder_->levels[f.level];
+      fo.source = {&lv.silhouette_mesh, &lv.forest, &lv.mesh};
+    }
+    const FrameStats st = render_frame(scene_, mode, cam, fo);
+    if (st.adaptive_fallback) {
+      f.applied = false;
+      f.reason = "the eye is inside the convex hull of the silhouette level: the original's silhouette this frame";
+    }
+    scene_frames_[i] = f;
+    sum.fallback = sum.fallback || st.fallback;
+    sum.adaptive_fallback = sum.adaptive_fallback || st.adaptive_fallback;
+    sum.silhouette_edges += st.silhouette_edges;
+    sum.contours += st.contours;
+    sum.loops += st.loops;
+    sum.fan_triangles += st.fan_triangles;
+    sum.tested_edges += st.tested_edges;
+    sum.tested_nodes += st.tested_nodes;
+    sum.silhouette_faces += st.silhouette_faces;
+    sum.hull_faces += st.hull_faces;
+    for (double FrameStats::*t : {&FrameStats::cpu_extract_ms, &FrameStats::cpu_contours_ms, &FrameStats::cpu_fans_ms,
+                                  &FrameStats::cpu_hull_test_ms, &FrameStats::gpu_original_ms, &FrameStats::gpu_stencil_ms,
+                                  &FrameStats::gpu_coarse_ms, &FrameStats::gpu_antialias_ms})
+      sum.*t += st.*t;
+  }
+  if (aa) {
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
+  adaptive_frame_ = scene_frames_.front();
+  return sum;
+}
+
+AdaptiveFrame Session::choose_with(LevelChooser& chooser, RenderMode mode, const RenderCamera& camera) {
   AdaptiveFrame f;
   f.asked = adaptive_;
   f.faces = original_faces_;
@@ -189,7 +288,7 @@ AdaptiveFrame Session::choose_levels(RenderMode mode, const RenderCamera& camera
   view.eye[0] = camera.eye.x, view.eye[1] = camera.eye.y, view.eye[2] = camera.eye.z;
   view.fov_y_deg = camera.fov_y_deg;
   view.width = camera.width, view.height = camera.height;
-  const LevelChoice c = chooser_.choose(view, ladder_->centre, ladder_->radius, ladder_deviations_);
+  const LevelChoice c = chooser.choose(view, ladder_->centre, ladder_->radius, ladder_deviations_);
   f.wanted = c.silhouette;
   if (c.near) {
     f.reason = "the eye is near the model (within its radius and the levels' deviation): the original's silhouette";

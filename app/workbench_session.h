@@ -280,8 +280,29 @@ class Session {
   // The levels draw() would use for this camera, advancing the chooser's hysteresis as a drawn
   // frame does (draw() calls it; the GL tests call it alone).
   AdaptiveFrame choose_levels(RenderMode mode, const RenderCamera& camera);
-  // What the last draw() did.
+  // What the last draw() did (in a scene, the model's own instance: the one at offset 0).
   const AdaptiveFrame& adaptive_frame() const { return adaptive_frame_; }
+
+  // --- a scene of translated copies (the Viewport's scene option) ---
+  // n >= 2: draw() draws n instances of the model in the clipped, clipped-aa, coarse, original
+  // and contours modes (stencil mode draws the model alone: one stencil holds one instance's
+  // winding numbers), the first where the model is and the others receding behind it
+  // (scene_offsets), far to near in painter's order (FrameOptions::clear_colour = false), each
+  // with the silhouette level its own LevelChooser picks when adaptive is on (its own
+  // hysteresis). The frame's stats are the instances' sums; clipped-aa is composited over the
+  // window's background, opaque. 0 (or 1): the model alone. Clamped to kMaxSceneInstances.
+  void set_scene_instances(int n);
+  int scene_instances() const { return static_cast<int>(scene_offsets_.size()); }
+  static constexpr int kMaxSceneInstances = 256;
+  // Where instance k is: the model translated by offsets[k] (offsets[0] = 0). Instance k >= 1 at
+  // d = 3 R · 100^(k / (n - 1)) from an eye 3 R in front of the model on +Z (the default view's
+  // distance), so from 1 to 100 times the model's distance, on a golden-angle spiral about the Z
+  // axis seen from 0.34 rad (the nearest) to 0.14 rad (the farthest) off the axis from the front
+  // at 9 R (where the Viewport puts the camera when the scene is turned on): off the model's disc
+  // there and within a 40 degree view.
+  static std::vector<glm::dvec3> scene_offsets(int n, double radius);
+  // Per instance, what the last scene draw did (empty when the model was drawn alone).
+  const std::vector<AdaptiveFrame>& scene_frames() const { return scene_frames_; }
 
   // Seconds each stage took (0 until it ran).
   double load_s = 0, hull_s = 0, forest_s = 0, scene_s = 0, bake_s = 0;
@@ -303,6 +324,8 @@ class Session {
   void note_level_for_faces(std::size_t faces);  // the hull shown changed: drop what was of the old one
   void set_status(const std::string& s);
   void start_ladder();
+  AdaptiveFrame choose_with(LevelChooser& chooser, RenderMode mode, const RenderCamera& camera);
+  FrameStats draw_scene(RenderMode mode, const RenderCamera& camera);
 
   SessionOptions options_;
   std::atomic<Stage> stage_{Stage::Loading};
@@ -343,6 +366,10 @@ class Session {
   bool adaptive_ = false;
   LevelChooser chooser_{0.5, 4.0, 0.2};
   AdaptiveFrame adaptive_frame_;
+  std::vector<glm::dvec3> scene_offsets_;     // empty: the model alone
+  double scene_radius_ = 0;                   // the radius they were laid out for
+  std::vector<LevelChooser> scene_choosers_;  // one per instance
+  std::vector<AdaptiveFrame> scene_frames_;
 
   // Last: destroyed (cancelled and joined) before the state their workers read.
   BackgroundJob<Prepared> build_;

@@ -289,3 +289,79 @@ TEST(AdaptiveApp, TheLadderJobIsCancelledAndBuiltAgainWhenAsked) {
   poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
   s.release_gl();
 }
+
+// The scene's instances: the model first, the others receding from 1 to 100 times its distance,
+// each within the view from the front at 9 R and off the model's disc there.
+TEST(AdaptiveApp, TheSceneRecedesFromTheModelToAHundredTimesItsDistance) {
+  const double r = 0.7;
+  for (int n : {2, 16, 64, 256}) {
+    const std::vector<glm::dvec3> o = Session::scene_offsets(n, r);
+    ASSERT_EQ(o.size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(o[0], glm::dvec3(0.0));
+    for (int k = 1; k < n; ++k) {
+      EXPECT_LT(o[k].z, o[k - 1].z) << "instance " << k << " behind the one before";
+      const glm::dvec3 eye(0.0, 0.0, 9.0 * r);
+      const glm::dvec3 to = o[k] - eye;
+      const double off_axis = std::hypot(to.x, to.y) / -to.z;
+      EXPECT_LT(off_axis, std::tan(20.0 * 3.14159265358979 / 180.0)) << "instance " << k << " of " << n << " in view";
+      // Off the model's disc seen from there (the model's angular radius about r / 9 r).
+      EXPECT_GT(std::atan(off_axis), std::asin(1.0 / 9.0) + std::asin(r / glm::length(to))) << "instance " << k;
+    }
+    EXPECT_NEAR(-o[n - 1].z, 3.0 * r * 99.0, 1e-9) << "the last at 100 times the model's distance";
+  }
+}
+
+// A scene draws every instance far to near, each with the level its own distance allows: the far
+// ones coarser than the model, more pixels covered and more edges than the model alone.
+TEST(AdaptiveApp, ASceneDrawsEveryInstanceWithItsOwnLevel) {
+  silclip_test::GlTestContext gl;
+  ASSERT_TRUE(gl.ok);
+  Session s(sphere(5, 200));
+  ready_with_ladder(s);
+  s.set_adaptive(true, 0.5);
+  const int w = 480, h = 300;
+  OffscreenTarget t = create_offscreen_target(w, h);
+  RenderCamera cam;
+  cam.target = glm::dvec3(s.view_centre()[0], s.view_centre()[1], s.view_centre()[2]);
+  cam.eye = cam.target + glm::dvec3(0.0, 0.0, 9.0 * s.view_radius());
+  cam.width = w, cam.height = h;
+  auto covered = [&] {
+    const std::vector<std::uint8_t> px = read_rgba(t);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < px.size() / 4; ++i) n += px[4 * i + 3] > 127;
+    return n;
+  };
+  bind_offscreen_target(t);
+  const FrameStats alone = s.draw(RenderMode::Clipped, cam);
+  const std::size_t alone_px = covered();
+  EXPECT_TRUE(s.scene_frames().empty());
+  s.set_scene_instances(16);
+  ASSERT_EQ(s.scene_instances(), 16);
+  bind_offscreen_target(t);
+  const FrameStats scene = s.draw(RenderMode::Clipped, cam);
+  const std::size_t scene_px = covered();
+  ASSERT_EQ(s.scene_frames().size(), 16u);
+  EXPECT_GT(scene.silhouette_edges, alone.silhouette_edges);
+  EXPECT_GT(scene_px, alone_px + alone_px / 5) << "the copies show beside the model";
+  const AdaptiveFrame& model = s.scene_frames().front();
+  const AdaptiveFrame& farthest = s.scene_frames().back();
+  ASSERT_TRUE(farthest.applied) << farthest.reason;
+  EXPECT_GT(farthest.level, model.level) << "the farthest copy takes a coarser level";
+  for (const AdaptiveFrame& f : s.scene_frames())
+    if (f.applied) {
+      EXPECT_LE(f.error_px, s.tau_px() + 1e-9);
+    }
+  // Stencil mode draws the model alone; 0 instances, the model alone again.
+  bind_offscreen_target(t);
+  s.draw(RenderMode::Stencil, cam);
+  EXPECT_TRUE(s.scene_frames().empty());
+  s.set_scene_instances(0);
+  bind_offscreen_target(t);
+  const FrameStats again = s.draw(RenderMode::Clipped, cam);
+  EXPECT_EQ(again.silhouette_edges, alone.silhouette_edges);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  destroy_offscreen_target(t);
+  s.cancel();
+  poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+  s.release_gl();
+}
