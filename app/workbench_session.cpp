@@ -262,7 +262,11 @@ AdaptiveFrame Session::choose_with(LevelChooser& chooser, RenderMode mode, const
   f.asked = adaptive_;
   f.faces = original_faces_;
   f.hull_faces = coarse_.face_count();
-  if (!adaptive_ || !ready()) return f;
+  if (!adaptive_) return f;
+  if (!ready()) {
+    f.reason = "the model's hulls and forest are being built: the original alone meanwhile";
+    return f;
+  }
   if (mode == RenderMode::Original || mode == RenderMode::Coarse) {
     f.reason = std::string("the ") + render_mode_name(mode) + " mode extracts no silhouette";
     return f;
@@ -331,7 +335,7 @@ void Session::start_ladder() {
   lo.deviation_tolerance = 0.05;
   ladder_job_.start([hull, original, lo](const CancelFlag& cancel, JobProgress& progress) mutable {
     lower_this_threads_priority();  // the interactive frame and the bake keep their time
-    progress.set(0.0, "building the silhouette levels (view-adaptive clipping, paper 8)");
+    progress.set(0.0, "building the silhouette levels for view-adaptive clipping");
     lo.cancel = &cancel;
     lo.progress = [&progress](double f) { progress.set(f); };
     SilhouetteLadder ladder = build_silhouette_ladder(*original, *hull, lo);
