@@ -153,7 +153,9 @@ TEST(DeviationBound, HoldsWhereTheLargestDistanceIsInsideAFace) {
     EXPECT_GE(b.upper, analytic) << tolerance;
     EXPECT_GE(b.upper, brute) << tolerance;
     EXPECT_LE(b.lower, b.upper) << tolerance;
-    if (tolerance > 0) EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(coarse)) << tolerance;
+    if (tolerance > 0) {
+      EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(coarse)) << tolerance;
+    }
   }
 }
 
@@ -189,8 +191,33 @@ TEST(DeviationBound, FindsAHoleFarFromEveryCornerAndCentroid) {
     const DeviationBound b = deviation_bound(from, distance, tolerance, 0, nullptr);
     EXPECT_GE(b.upper, at_x) << tolerance;
     EXPECT_GE(b.upper, brute) << tolerance;
-    EXPECT_GT(b.lower, 0.9 * at_x) << tolerance << ": the branch and bound missed the hole";
-    if (tolerance > 0) EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
+    EXPECT_GT(b.lower, at_x / (1 + tolerance) - 1e-5) << tolerance << ": the branch and bound missed the hole";
+    if (tolerance > 0) {
+      EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
+    }
+  }
+}
+
+TEST(DeviationBound, HoldsOverAValleyWhereTheMaximumIsAlongItsEdge) {
+  // `to` two faces meeting in a valley along the y axis (z = |x| tan 30°), `from` a triangle
+  // flat above it: the distance is largest, h cos 30°, on the line above the valley's edge,
+  // which no sample need hit exactly, and every cell across it is bounded by the hinge cut.
+  const double slope = std::tan(30 * M_PI / 180), h = 0.5;
+  RawMesh to;
+  to.positions = {0, -3, 0, 0, 3, 0, -3, 0, 3 * slope, 3, 0, 3 * slope};
+  to.triangles = {0, 1, 2, 1, 0, 3};
+  RawMesh from;
+  from.positions = {-0.37, -0.41, h, 0.29, -0.33, h, 0.05, 0.47, h};
+  from.triangles = {0, 1, 2};
+  const SurfaceDistance distance(to, 0, nullptr);
+  const double on_line[3] = {0, 0, h};
+  const double largest = distance.distance(on_line);
+  ASSERT_NEAR(largest, h * std::cos(30 * M_PI / 180), 1e-12);
+  for (double tolerance : {0.0, 0.05, 0.5}) {
+    const DeviationBound b = deviation_bound(from, distance, tolerance, 0, nullptr);
+    EXPECT_GE(b.upper, largest) << tolerance;
+    EXPECT_LE(b.lower, largest * (1 + 1e-12)) << tolerance;
+    EXPECT_LE(b.upper, (1 + tolerance) * b.lower + 1e-5 * box_diagonal(from)) << tolerance;
   }
 }
 
