@@ -132,9 +132,8 @@ FrameStats Session::draw(RenderMode mode, const RenderCamera& camera) {
   if (ready() && scene_offsets_.size() >= 2 && mode != RenderMode::Stencil) return draw_scene(mode, camera);
   adaptive_frame_ = choose_levels(mode, camera);
   if (!adaptive_frame_.applied || adaptive_frame_.level == 0) return render_frame(scene_, mode, camera);
-  const SilhouetteLevel& lv = ladder_->levels[adaptive_frame_.level];
   FrameOptions fo;
-  fo.source = {&lv.silhouette_mesh, &lv.forest, &lv.mesh};
+  fo.source = silhouette_source(ladder_->levels[adaptive_frame_.level]);
   const FrameStats st = render_frame(scene_, mode, camera, fo);
   if (st.adaptive_fallback) {
     adaptive_frame_.applied = false;
@@ -222,10 +221,7 @@ FrameStats Session::draw_scene(RenderMode mode, const RenderCamera& camera) {
     AdaptiveFrame f = choose_with(scene_choosers_[i], mode, cam);
     FrameOptions fo;
     fo.clear_colour = false;
-    if (f.applied && f.level > 0) {
-      const SilhouetteLevel& lv = ladder_->levels[f.level];
-      fo.source = {&lv.silhouette_mesh, &lv.forest, &lv.mesh};
-    }
+    if (f.applied && f.level > 0) fo.source = silhouette_source(ladder_->levels[f.level]);
     const FrameStats st = render_frame(scene_, mode, cam, fo);
     if (st.adaptive_fallback) {
       f.applied = false;
