@@ -55,7 +55,7 @@ ImageRGBA8 shot(const std::string& dir, const std::string& name, const std::stri
 }
 
 // The viewport's picture (left part, below its controls).
-constexpr int kVx0 = 40, kVy0 = 110, kVx1 = 580, kVy1 = 400;
+constexpr int kVx0 = 40, kVy0 = 130, kVx1 = 580, kVy1 = 400;
 
 }  // namespace
 

@@ -392,11 +392,11 @@ TEST(Workbench, SpotsViewportShowsItsTexture) {
   const Shot original = screenshot(dir, "original.png", args + " --mode original");
   ASSERT_EQ(original.run.exit_code, 0) << original.run.err;
   // The picture's part of the 1000x640 window: below the Viewport panel's rows of controls
-  // (mode, buttons, counts, the view field), above its read-outs.
+  // (mode, buttons, adaptive, counts, the view field), above its read-outs.
   const std::uint8_t* bg = &plain.image.pixels[4 * (static_cast<std::size_t>(300) * plain.image.width + 20)];
-  const double c_plain = chroma_spread(plain.image, bg, 40, 160, 580, 400);
-  const double c_hull = chroma_spread(hull.image, bg, 40, 160, 580, 400);
-  const double c_original = chroma_spread(original.image, bg, 40, 160, 580, 400);
+  const double c_plain = chroma_spread(plain.image, bg, 40, 180, 580, 400);
+  const double c_hull = chroma_spread(hull.image, bg, 40, 180, 580, 400);
+  const double c_original = chroma_spread(original.image, bg, 40, 180, 580, 400);
   std::printf("chroma spread: plain hull %.1f, hull with its colour map %.1f, original with its texture %.1f\n", c_plain,
               c_hull, c_original);
   EXPECT_GT(c_hull, c_plain + 15.0) << "the hull carries spot's colours";
