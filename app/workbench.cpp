@@ -965,6 +965,10 @@ int run_workbench(const WorkbenchOptions& o) {
           std::printf("view: level %d (%zu faces): %s\n", session.level(), session.coarse().face_count(), r->message().c_str());
       }
       std::fputs(shot_timing.c_str(), stdout);
+      if (const SilhouetteLadder* l = session.ladder())  // waited for with Viewport.adaptive on
+        std::printf("view: %zu silhouette levels, %zu to %zu faces, built in %.1f s%s%s\n", l->levels.size(),
+                    l->levels.front().faces, l->levels.back().faces, session.ladder_s, l->note.empty() ? "" : ": ",
+                    l->note.c_str());
       if (const BakeResult* b = session.bake())
         std::printf("view: level %d baked: %dx%d atlas, normal%s map\n", session.level(), b->layout.width, b->layout.height,
                     b->color_map.empty() ? "" : " and colour");

@@ -4,8 +4,9 @@
 // coarser as the eye moves away and finer as it comes back, never coarser than the hull shown
 // (the hull must enclose the silhouette mesh), the original near the model; the frame drawn from
 // a coarse level extracts fewer edges; the ladder's job is listed, cancelled with the model and
-// by its own Cancel, and built again when adaptive is turned on after that. Run by ctest through
-// xvfb-run with the other GL tests.
+// by its own Cancel, and built again when adaptive is turned on after that; a ladder of the
+// original alone is said; the scene's copies recede in view, each with its own level; the
+// Viewport's options round trip. Run by ctest through xvfb-run with the other GL tests.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -361,6 +362,25 @@ TEST(AdaptiveApp, ASceneDrawsEveryInstanceWithItsOwnLevel) {
   EXPECT_EQ(again.silhouette_edges, alone.silhouette_edges);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   destroy_offscreen_target(t);
+  s.cancel();
+  poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+  s.release_gl();
+}
+
+// A ladder with the original alone (no outer level between the hull shown and half the
+// original's faces) is said, and adaptive then uses the original's silhouette with that reason.
+TEST(AdaptiveApp, ALadderOfTheOriginalAloneIsSaid) {
+  silclip_test::GlTestContext gl;
+  ASSERT_TRUE(gl.ok);
+  Session s(sphere(2, 200));  // 320 faces, its hull shown at 200: nothing at or below 160 faces
+  s.set_adaptive(true, 0.5);
+  ready_with_ladder(s);
+  ASSERT_EQ(s.ladder()->levels.size(), 1u);
+  EXPECT_NE(s.ladder()->note.find("the original alone"), std::string::npos) << s.ladder()->note;
+  const AdaptiveFrame f = s.choose_levels(RenderMode::ClippedAA, camera_at(s, 500.0));
+  EXPECT_FALSE(f.applied);
+  EXPECT_NE(f.reason.find("the original alone"), std::string::npos) << f.reason;
+  EXPECT_NE(f.reason.find(s.ladder()->note), std::string::npos) << "the ladder's note, said with it";
   s.cancel();
   poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
   s.release_gl();
