@@ -18,11 +18,18 @@
 // clipped modes the hull where the ray meets the original (inside its silhouette), nothing
 // elsewhere. The hover read-out is the same pick at most 20 times a second while the mouse
 // moves; an idle frame picks nothing.
+//
+// Adaptive (the "adaptive" checkbox and the tau slider, saved with the layout as Viewport.adaptive
+// and Viewport.tau): the silhouette is extracted from the coarsest level of the session's ladder
+// whose deviation projects to at most tau pixels for this camera (Session::set_adaptive), capped
+// at the hull level shown; a line over the picture says which levels the frame used and the
+// projected error, or in one line why the original's silhouette was used instead.
 #include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "background_job.h"
@@ -38,6 +45,15 @@
 namespace silclip {
 namespace {
 
+// 69674 as "69,674".
+std::string with_commas(std::size_t n) {
+  std::string d = std::to_string(n), out;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (i > 0 && (d.size() - i) % 3 == 0) out += ',';
+    out += d[i];
+  }
+  return out;
+}
 
 // What a pick found.
 struct Pick {
@@ -67,6 +83,8 @@ class ViewportPanel final : public Panel {
   const char* name() const override { return "Viewport"; }
 
   void ui(ui::Context& ctx, Session& s, SharedView& v) override {
+    s.set_adaptive(adaptive_, tau_);
+    if (s.ready()) s.set_scene_instances(scene_);
     controls(ctx, s, v);
     ui::WindowState& w = *ctx.current_window();
     const float top = w.cursor_y;
@@ -216,6 +234,20 @@ class ViewportPanel final : public Panel {
     // view: a view string (render/view_flags.h) put on the camera once the model is ready
     // (`silclip view --set Viewport.view=...`); not saved, the camera is not part of the layout.
     if (const std::string* view = find_option(in, "view")) pending_view_ = *view;
+    read_bool_option(in, "adaptive", &adaptive_);
+    read_int_option(in, "scene", 0, Session::kMaxSceneInstances, &scene_);
+    if (const std::string* t = find_option(in, "tau")) {  // px, kTauMin..kTauMax; anything else keeps the default
+      char* end = nullptr;
+      const double x = std::strtod(t->c_str(), &end);
+      if (end && *end == '\0' && !t->empty() && std::isfinite(x) && x >= kTauMin && x <= kTauMax) tau_ = x;
+    }
+  }
+  void save_options(PanelOptions& out) const override {
+    out.emplace_back("adaptive", adaptive_ ? "1" : "0");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", tau_);
+    out.emplace_back("tau", buf);
+    out.emplace_back("scene", std::to_string(scene_));
   }
 
  private:
@@ -227,6 +259,150 @@ class ViewportPanel final : public Panel {
   static int hull_key_of(const Session& s) { return s.view_key(); }
 
   // ---- the controls above the picture ---------------------------------------------------------
+
+  // The tau slider's track is logarithmic: kTauMin at the left end, kTauMax at the right.
+  static constexpr double kTauMin = 0.1, kTauMax = 8.0;
+  static double tau_position(double tau) { return std::log(tau / kTauMin) / std::log(kTauMax / kTauMin); }
+  static double tau_at(double position) { return kTauMin * std::pow(kTauMax / kTauMin, std::clamp(position, 0.0, 1.0)); }
+
+  // The adaptive row: the checkbox, the tau slider, and what the ladder is (said here once).
+  void adaptive_controls(ui::Context& ctx, const Session& s) {
+    ui::checkbox(ctx, "adaptive", &adaptive_);
+    ui::item_tooltip(ctx, "View-adaptive silhouette levels: the silhouette is extracted from the coarsest outer level of\n"
+                          "the progressive hull whose deviation from the original projects to at most tau pixels for this\n"
+                          "camera (an upper bound), instead of the original. Far away a level of a few thousand faces gives\n"
+                          "the same outline within tau. The hull drawn stays the level shown, with its bake; a level coarser\n"
+                          "than it is never used (the hull must enclose the silhouette mesh). The levels are built in the\n"
+                          "background once the model is ready.");
+    ui::same_line(ctx);
+    char shown[48], typed[32];
+    std::snprintf(shown, sizeof shown, "tau %.2g px", tau_);
+    std::snprintf(typed, sizeof typed, "%.4g", tau_);
+    const ui::SliderSteps r = ui::slider_steps(ctx, "tau##adaptive", tau_position(tau_), shown, typed);
+    ui::item_tooltip(ctx, "tau: the largest error allowed along the outline, in pixels (0.1 to 8, a logarithmic track);\n"
+                          "Left/Right or the wheel: one step (40 across the track); ctrl-click: type it");
+    if (r.dragged) tau_ = tau_at(r.position);
+    if (r.step != 0) tau_ = tau_at(tau_position(tau_) + r.step / 40.0);
+    if (r.typed) tau_ = std::clamp(std::isfinite(r.typed_value) ? r.typed_value : 0.5, kTauMin, kTauMax);
+    ui::same_line(ctx);
+    // Short, to fit beside the slider; the tooltip says the rest.
+    char buf[300];
+    std::string more;
+    const SilhouetteLadder* ladder = s.ready() ? s.ladder() : nullptr;
+    if (!s.ready()) {
+      std::snprintf(buf, sizeof buf, "levels: after the hulls");
+    } else if (ladder && ladder->levels.size() >= 2) {
+      std::snprintf(buf, sizeof buf, "levels: %zu, %s to %s faces", ladder->levels.size(),
+                    with_commas(ladder->levels.front().faces).c_str(), with_commas(ladder->levels.back().faces).c_str());
+      char m[200];
+      std::snprintf(m, sizeof m, "the silhouette levels: built in %.1f s, their forests %.1f MB", s.ladder_s,
+                    static_cast<double>(ladder->forest_bytes()) / (1024.0 * 1024.0));
+      more = m;
+      for (std::size_t k = 0; k < ladder->levels.size(); ++k) {
+        std::snprintf(m, sizeof m, "\nlevel %zu: %s faces (hull level %d), deviation %.3g%% of the radius", k,
+                      with_commas(ladder->levels[k].faces).c_str(), ladder->levels[k].hull_level,
+                      100.0 * ladder->levels[k].deviation / std::max(ladder->radius, 1e-300));
+        more += m;
+      }
+      if (!ladder->note.empty()) more += "\n" + ladder->note;
+    } else if (ladder) {
+      std::snprintf(buf, sizeof buf, "levels: the original alone");
+      more = ladder->note;
+    } else if (s.ladder_pending()) {
+      std::snprintf(buf, sizeof buf, "levels: building, %.0f %%", 100.0 * s.ladder_fraction());
+    } else {
+      std::snprintf(buf, sizeof buf, "levels: %s", s.ladder_error().empty() ? "not built" : s.ladder_error().c_str());
+      if (s.ladder_error() == "cancelled") more = "turn adaptive off and on to build them again";
+    }
+    ui::text_disabled(ctx, buf);
+    if (!more.empty()) ui::item_tooltip(ctx, more);
+    ctx.log_item(std::string("adaptive-levels: ") + buf + (more.empty() ? "" : "; " + more), ctx.current_window()->last_item);
+  }
+
+  // The scene option on the buttons' row: off, or that many instances receding behind the model.
+  void scene_controls(ui::Context& ctx, SharedView& v) {
+    ui::same_line(ctx, 3.0f * ctx.metrics().item_spacing_x);
+    ui::text_disabled(ctx, "scene:");
+    ui::item_tooltip(ctx, "The model and copies of it receding behind it, to about 100 times its distance (a golden-angle\n"
+                          "spiral along -Z; turned on, the view is the front one from three times as far), drawn far to\n"
+                          "near; with adaptive on each copy takes the silhouette level its own distance allows. Picking and\n"
+                          "the panels' overlays are of the model itself. The stencil mode draws the model alone.");
+    static const int kCounts[] = {0, 16, 64, 256};
+    for (int c : kCounts) {
+      ui::same_line(ctx);
+      char label[32];
+      std::snprintf(label, sizeof label, c == 0 ? "off##scene" : "%d##scene", c);
+      if (ui::radio_button(ctx, label, scene_ == c)) {
+        // Turned on: the front view from three times as far, where the copies show around the model.
+        if (scene_ == 0 && c > 0) {
+          set_axis_view(v.orbit, AxisView::Front, false);
+          zoom(v.orbit, -std::log(3.0) / 0.15);
+        }
+        scene_ = c;
+      }
+    }
+  }
+
+  // The line over the picture in a scene: how many instances took which silhouette level.
+  static std::string scene_line(const Session& s) {
+    const std::vector<AdaptiveFrame>& frames = s.scene_frames();
+    if (frames.empty()) return {};
+    char buf[200];
+    if (!s.adaptive()) {
+      std::snprintf(buf, sizeof buf, "scene of %zu instances: every silhouette from the original (adaptive is off)",
+                    frames.size());
+      return buf;
+    }
+    std::snprintf(buf, sizeof buf, "scene of %zu instances, tau %.2g px; silhouette levels (faces: instances):",
+                  frames.size(), s.tau_px());
+    std::string line = buf;
+    const SilhouetteLadder* ladder = s.ladder();
+    const std::size_t levels = ladder ? ladder->levels.size() : 1;
+    std::vector<std::size_t> count(levels, 0);
+    std::size_t refused = 0;
+    for (const AdaptiveFrame& f : frames) {
+      if (f.applied && f.level < levels) ++count[f.level];
+      else ++refused;
+    }
+    bool first = true;
+    for (std::size_t k = 0; k < levels; ++k) {
+      if (count[k] == 0) continue;
+      std::snprintf(buf, sizeof buf, "%s %s: %zu", first ? "" : ",", with_commas(ladder->levels[k].faces).c_str(), count[k]);
+      line += buf;
+      first = false;
+    }
+    if (refused > 0) {  // near, inside a level's hull, the ladder not built: the model's own says why
+      std::snprintf(buf, sizeof buf, "%s the original's, adaptive not applying: %zu", first ? "" : ";", refused);
+      line += buf;
+      if (!frames.front().applied && !frames.front().reason.empty()) line += " (the model's: " + frames.front().reason + ")";
+    }
+    return line;
+  }
+
+  // The line over the picture: the levels this frame used and the projected error, or why not.
+  static std::string adaptive_line(const Session& s) {
+    if (!s.scene_frames().empty()) return scene_line(s);
+    const AdaptiveFrame& f = s.adaptive_frame();
+    if (!f.asked) return {};
+    char buf[400];
+    std::snprintf(buf, sizeof buf, "adaptive, tau %.2g px: ", s.tau_px());
+    std::string line = buf;
+    if (!f.applied) return line + f.reason;
+    const SilhouetteLadder* ladder = s.ladder();
+    const std::size_t n = ladder ? ladder->levels.size() : 0;
+    if (f.level == 0)
+      std::snprintf(buf, sizeof buf, "silhouette from the original (%s faces)", with_commas(f.faces).c_str());
+    else
+      std::snprintf(buf, sizeof buf, "silhouette from level %zu of %zu (%s faces), error %.2g px", f.level,
+                    n > 0 ? n - 1 : 0, with_commas(f.faces).c_str(), f.error_px);
+    line += buf;
+    if (f.capped)
+      std::snprintf(buf, sizeof buf, "; hull: the level shown (%s faces), which caps the silhouette (the view allows level %zu)",
+                    with_commas(f.hull_faces).c_str(), f.wanted);
+    else
+      std::snprintf(buf, sizeof buf, "; hull: the level shown (%s faces)", with_commas(f.hull_faces).c_str());
+    return line + buf;
+  }
 
   void controls(ui::Context& ctx, Session& s, SharedView& v) {
     static const char* const kModes[] = {"original", "coarse", "clipped", "clipped-aa", "stencil", "contours"};
@@ -256,6 +432,8 @@ class ViewportPanel final : public Panel {
                          std::string(s.external() >= 0 ? "an external" : "an inner") + " hull)";
       view_refused_ = false;
     }
+    scene_controls(ctx, v);
+    adaptive_controls(ctx, s);
     // Every row is there on every frame (empty when it has nothing to say), so the picture
     // keeps its size while messages come and go; the read-outs are drawn over the picture.
     char buf[400];
@@ -304,10 +482,11 @@ class ViewportPanel final : public Panel {
       std::snprintf(buf, sizeof buf, "under the mouse: %s face %u", hover_.on_hull ? "hull" : "original", hover_.face);
       hover = buf;
     }
+    const std::string adaptive = adaptive_line(s);
     const struct {
       const std::string* text;
       bool dim;
-    } lines[] = {{&camera, true}, {&pick_line, false}, {&pick_.text2, false}, {&hover, true}};
+    } lines[] = {{&adaptive, false}, {&camera, true}, {&pick_line, false}, {&pick_.text2, false}, {&hover, true}};
     const ui::Font& font = ctx.font();
     const float lh = font.line_height(), pad = 4.0f;
     int n = 0;
@@ -322,6 +501,7 @@ class ViewportPanel final : public Panel {
       dl.add_rect_filled(band, ui::rgba(20, 22, 26, 190), 2.0f);
       dl.add_text(font, {band.x0 + pad * 0.5f, y + 1.0f}, l.dim ? ctx.metrics().text_disabled : ctx.metrics().text, shown);
       if (l.text == &pick_line) ctx.log_item(pick_line + (pick_.text2.empty() ? "" : "; " + pick_.text2), band);
+      if (l.text == &adaptive) ctx.log_item("adaptive: " + adaptive, band);
       if (l.text == &camera && ctx.item_log_enabled) {  // for scripted input (tests/viewer_mouse.py): every digit
         const std::string flags = format_view_flags(view_flags_of(v.orbit, v.viewport_w, v.viewport_h));
         ctx.log_item("camera: " + flags + (v.orbit.free_orbit ? " free 1" : " free 0") + " node " +
@@ -331,7 +511,6 @@ class ViewportPanel final : public Panel {
       y += lh + 2.0f;
     }
     dl.pop_clip_rect();
-    (void)s;
   }
 
   // Puts a view string on the camera, or says why not.
@@ -559,6 +738,11 @@ class ViewportPanel final : public Panel {
   }
 
   ViewTexture picture_;
+
+  // Adaptive silhouette levels (saved: Viewport.adaptive, Viewport.tau).
+  bool adaptive_ = false;
+  double tau_ = 0.5;
+  int scene_ = 0;  // instances in the scene (Viewport.scene); 0: the model alone
 
   // The view field and what the last Copy or restore said.
   std::string view_text_, view_message_, pending_view_;

@@ -1,6 +1,8 @@
 #include "workbench_session.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -97,6 +99,7 @@ void Session::cancel() {
   nesting_job_.cancel();
   inspect_job_.cancel();
   external_job_.cancel();
+  ladder_job_.cancel();
 }
 
 void Session::release_gl() {
@@ -125,7 +128,216 @@ std::string Session::status() const {
 
 FrameStats Session::draw(RenderMode mode, const RenderCamera& camera) {
   if (!drawable()) return {};
-  return render_frame(scene_, mode, camera);
+  scene_frames_.clear();
+  if (ready() && scene_offsets_.size() >= 2 && mode != RenderMode::Stencil) return draw_scene(mode, camera);
+  adaptive_frame_ = choose_levels(mode, camera);
+  if (!adaptive_frame_.applied || adaptive_frame_.level == 0) return render_frame(scene_, mode, camera);
+  FrameOptions fo;
+  fo.source = silhouette_source(ladder_->levels[adaptive_frame_.level]);
+  const FrameStats st = render_frame(scene_, mode, camera, fo);
+  if (st.adaptive_fallback) {
+    adaptive_frame_.applied = false;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "the eye is inside the convex hull of silhouette level %zu (%s faces): the original's silhouette this frame",
+                  adaptive_frame_.level, with_commas(adaptive_frame_.faces).c_str());
+    adaptive_frame_.reason = buf;
+  }
+  return st;
+}
+
+void Session::set_adaptive(bool on, double tau_px) {
+  if (!std::isfinite(tau_px)) tau_px = 0.5;
+  tau_px = std::max(0.1, std::min(8.0, tau_px));
+  if (tau_px != chooser_.tau_px()) chooser_ = LevelChooser(tau_px, std::max(4.0, tau_px), 0.2);
+  if (on && !adaptive_) {
+    chooser_.reset();  // a jump: no previous choice to keep
+    for (LevelChooser& c : scene_choosers_) c.reset();
+    if (!ladder_ && !ladder_job_.running() && ladder_error_ == "cancelled" && !cancelled_) {
+      ladder_error_.clear();
+      start_ladder();
+    }
+  }
+  adaptive_ = on;
+}
+
+AdaptiveFrame Session::choose_levels(RenderMode mode, const RenderCamera& camera) {
+  return choose_with(chooser_, mode, camera);
+}
+
+std::vector<glm::dvec3> Session::scene_offsets(int n, double radius) {
+  std::vector<glm::dvec3> out;
+  if (n < 1) return out;
+  out.emplace_back(0.0);
+  const double near = 3.0 * radius;  // about the default view's distance
+  for (int k = 1; k < n; ++k) {
+    const double d = near * std::pow(100.0, static_cast<double>(k) / (n - 1));  // from an eye at `near` in front
+    const double around = 2.39996322972865332 * k;  // the golden angle
+    // Seen from the front at 9 R (2 near before the eye at `near`): from 0.32 rad off the axis for
+    // the nearest to 0.16 for the farthest (so the far ones show inside the near ones' ring),
+    // +-0.02, off the model's disc (0.11 rad and the copy's own) and in the 40 degree view (0.36).
+    const double t = std::log(d / near) / std::log(100.0);
+    const double off = 0.32 - 0.16 * t + 0.04 * (std::fmod(0.6180339887498949 * k, 1.0) - 0.5);
+    const double rho = (2.0 * near + d) * std::tan(off);
+    out.emplace_back(rho * std::cos(around), rho * std::sin(around), -(d - near));
+  }
+  return out;
+}
+
+void Session::set_scene_instances(int n) {
+  n = std::max(0, std::min(kMaxSceneInstances, n));
+  if (n < 2) n = 0;
+  if (static_cast<std::size_t>(n) == scene_offsets_.size() && (n == 0 || scene_radius_ == view_radius())) return;
+  scene_radius_ = view_radius();
+  scene_offsets_ = scene_offsets(n, scene_radius_);
+  scene_choosers_.assign(scene_offsets_.size(), LevelChooser(chooser_.tau_px(), chooser_.tau_interior_px(), 0.2));
+  scene_frames_.clear();
+}
+
+// The instances far to near, each a frame composited over the ones before (clear_colour off);
+// the stats summed.
+FrameStats Session::draw_scene(RenderMode mode, const RenderCamera& camera) {
+  const std::size_t n = scene_offsets_.size();
+  if (scene_choosers_.size() != n || scene_choosers_.front().tau_px() != chooser_.tau_px())
+    scene_choosers_.assign(n, LevelChooser(chooser_.tau_px(), chooser_.tau_interior_px(), 0.2));
+  const glm::dvec3 centre(view_centre()[0], view_centre()[1], view_centre()[2]);
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return glm::length(camera.eye - centre - scene_offsets_[a]) > glm::length(camera.eye - centre - scene_offsets_[b]);
+  });
+  glViewport(0, 0, camera.width, camera.height);
+  // Clipped-aa leaves each instance's coverage in alpha: composited over an opaque background
+  // (the window's), made opaque again at the end.
+  const bool aa = mode == RenderMode::ClippedAA;
+  glClearColor(aa ? 30.0f / 255 : 0.0f, aa ? 32.0f / 255 : 0.0f, aa ? 36.0f / 255 : 0.0f, aa ? 1.0f : 0.0f);
+  glClearDepth(1.0);
+  glClearStencil(0);
+  glStencilMask(0xFF);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  scene_frames_.assign(n, AdaptiveFrame{});
+  FrameStats sum;
+  for (std::size_t i : order) {
+    const RenderCamera cam = instance_camera(camera, scene_offsets_[i]);
+    AdaptiveFrame f = choose_with(scene_choosers_[i], mode, cam);
+    FrameOptions fo;
+    fo.clear_colour = false;
+    if (f.applied && f.level > 0) fo.source = silhouette_source(ladder_->levels[f.level]);
+    const FrameStats st = render_frame(scene_, mode, cam, fo);
+    if (st.adaptive_fallback) {
+      f.applied = false;
+      f.reason = "the eye is inside the convex hull of the silhouette level: the original's silhouette this frame";
+    }
+    scene_frames_[i] = f;
+    sum.fallback = sum.fallback || st.fallback;
+    sum.adaptive_fallback = sum.adaptive_fallback || st.adaptive_fallback;
+    sum.silhouette_edges += st.silhouette_edges;
+    sum.contours += st.contours;
+    sum.loops += st.loops;
+    sum.fan_triangles += st.fan_triangles;
+    sum.tested_edges += st.tested_edges;
+    sum.tested_nodes += st.tested_nodes;
+    sum.silhouette_faces += st.silhouette_faces;
+    sum.hull_faces += st.hull_faces;
+    for (double FrameStats::*t : {&FrameStats::cpu_extract_ms, &FrameStats::cpu_contours_ms, &FrameStats::cpu_fans_ms,
+                                  &FrameStats::cpu_hull_test_ms, &FrameStats::gpu_original_ms, &FrameStats::gpu_stencil_ms,
+                                  &FrameStats::gpu_coarse_ms, &FrameStats::gpu_antialias_ms})
+      sum.*t += st.*t;
+  }
+  if (aa) {
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
+  adaptive_frame_ = scene_frames_.front();
+  return sum;
+}
+
+AdaptiveFrame Session::choose_with(LevelChooser& chooser, RenderMode mode, const RenderCamera& camera) {
+  AdaptiveFrame f;
+  f.asked = adaptive_;
+  f.faces = original_faces_;
+  f.hull_faces = coarse_.face_count();
+  if (!adaptive_) return f;
+  if (!ready()) {
+    f.reason = "the model's hulls and forest are being built: the original alone meanwhile";
+    return f;
+  }
+  if (mode == RenderMode::Original || mode == RenderMode::Coarse) {
+    f.reason = std::string("the ") + render_mode_name(mode) + " mode extracts no silhouette";
+    return f;
+  }
+  char buf[300];
+  if (!ladder_) {
+    if (ladder_job_.running()) {
+      std::snprintf(buf, sizeof buf, "the silhouette levels are being built (%.0f %%): the original's silhouette meanwhile",
+                    100.0 * ladder_job_.fraction());
+      f.reason = buf;
+    } else {
+      f.reason = "no silhouette levels (" + (ladder_error_.empty() ? std::string("not built") : ladder_error_) +
+                 "): the original's silhouette";
+    }
+    return f;
+  }
+  const std::vector<SilhouetteLevel>& levels = ladder_->levels;
+  if (levels.size() < 2) {
+    f.reason = "the ladder has the original alone" + (ladder_->note.empty() ? std::string() : " (" + ladder_->note + ")");
+    return f;
+  }
+  ViewForLevels view;
+  view.eye[0] = camera.eye.x, view.eye[1] = camera.eye.y, view.eye[2] = camera.eye.z;
+  view.fov_y_deg = camera.fov_y_deg;
+  view.width = camera.width, view.height = camera.height;
+  const LevelChoice c = chooser.choose(view, ladder_->centre, ladder_->radius, ladder_deviations_);
+  f.wanted = c.silhouette;
+  if (c.near) {
+    f.reason = "the eye is near the model (within its radius and the levels' deviation): the original's silhouette";
+    return f;
+  }
+  // The hull drawn must enclose the silhouette mesh (paper 8: M^i encloses M^j for i >= j): a
+  // level of the outer sequence no coarser than the hull shown.
+  std::size_t cap = 0;
+  if (external_ < 0 && level_ > 0)
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      if (levels[k].hull_level <= level_) cap = k;
+  if (c.silhouette > 0 && cap == 0 && (external_ >= 0 || level_ <= 0)) {
+    f.reason = external_ >= 0 ? "the hull shown is an external hull: no silhouette level is known to lie inside it"
+               : level_ < 0  ? "the hull shown is an inner hull: no silhouette level lies inside it"
+                             : "the hull shown is the original: no silhouette level lies inside it";
+    return f;
+  }
+  f.applied = true;
+  f.level = std::min(c.silhouette, cap);
+  f.capped = c.silhouette > cap;
+  f.hull_level = levels[f.level].hull_level;
+  f.faces = levels[f.level].faces;
+  f.error_px = f.level == c.silhouette
+                   ? c.silhouette_error_px
+                   : projected_length_px(view, ladder_->centre, ladder_->radius + ladder_deviations_[f.level],
+                                         ladder_deviations_[f.level]);
+  return f;
+}
+
+void Session::start_ladder() {
+  if (!ready() || cancelled_ || !ladder_hull_ || ladder_ || ladder_job_.running()) return;
+  std::shared_ptr<ProgressiveHull> hull = ladder_hull_;
+  const RawMesh* original = &prep_->original;
+  SilhouetteLadderOptions lo;
+  lo.face_ratio = 0.5;
+  // Down to about the hull level shown: a silhouette level coarser than the hull drawn is never
+  // used (the hull must enclose it).
+  lo.coarsest_faces = level_ > 0 && external_ < 0 ? coarse_.face_count() : options_.faces;
+  lo.forest.k_e = options_.edge_cost;
+  lo.deviation_tolerance = 0.05;
+  ladder_job_.start([hull, original, lo](const CancelFlag& cancel, JobProgress& progress) mutable {
+    lower_this_threads_priority();  // the interactive frame and the bake keep their time
+    progress.set(0.0, "building the silhouette levels for view-adaptive clipping");
+    lo.cancel = &cancel;
+    lo.progress = [&progress](double f) { progress.set(f); };
+    SilhouetteLadder ladder = build_silhouette_ladder(*original, *hull, lo);
+    progress.set(1.0);
+    return ladder;
+  });
 }
 
 std::string Session::picture_note() const {
@@ -155,6 +367,8 @@ std::vector<Session::JobInfo> Session::jobs() const {
     out.push_back({JobKind::Inspection, inspect_job_.phase(), inspect_job_.fraction(), inspect_job_.elapsed_s()});
   if (external_job_.running() && !external_job_.finished())
     out.push_back({JobKind::ExternalHull, external_job_.phase(), -1.0, external_job_.elapsed_s()});
+  if (ladder_job_.running() && !ladder_job_.finished())
+    out.push_back({JobKind::Ladder, ladder_job_.phase(), ladder_job_.fraction(), ladder_job_.elapsed_s()});
   return out;
 }
 
@@ -165,6 +379,7 @@ void Session::cancel_job(JobKind kind) {
     case JobKind::NestingCheck: cancel_nesting_check(); break;
     case JobKind::Inspection: cancel_inspection(); break;
     case JobKind::ExternalHull: external_job_.cancel(); break;
+    case JobKind::Ladder: cancel_ladder(); break;
   }
 }
 
@@ -180,6 +395,7 @@ Session::Prepared Session::build(Prepared& prep, const CancelFlag& cancel, JobPr
   ho.cancel = &cancel;
   ho.progress = [&progress](double f) { progress.set(kHullShare * f); };
   prep.hull = ProgressiveHull::build(prep.original, ho);
+  prep.ladder_hull = std::make_shared<ProgressiveHull>(prep.hull);  // walked by the ladder job, not the slider's
   hull_s = seconds_since(t0);
 
   stage_ = Stage::Forest;
@@ -210,12 +426,14 @@ void Session::poll() {
       note_level_for_faces(options_.faces);
       create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
       scene_created_ = true;
+      ladder_hull_ = std::move(prep_->ladder_hull);
       scene_s = seconds_since(t0);
       for (ExternalHull& e : externals_) e.outer = e.volume >= original_volume_;
       set_status("ready");
       stage_ = Stage::Ready;
       shown_at_ = std::chrono::steady_clock::time_point{};  // the first level's bake starts at once
       if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
+      start_ladder();  // the scene is up: the first clipped frame does not wait for it
       break;
     }
     case BackgroundJob<Prepared>::Outcome::Failed:
@@ -274,6 +492,23 @@ void Session::poll() {
       break;
     case BackgroundJob<ExternalHull>::Outcome::Cancelled:
     case BackgroundJob<ExternalHull>::Outcome::None:
+      break;
+  }
+  switch (ladder_job_.poll()) {
+    case BackgroundJob<SilhouetteLadder>::Outcome::Done:
+      ladder_ = ladder_job_.take_result();
+      ladder_deviations_ = ladder_->deviations();
+      ladder_s = ladder_job_.seconds();
+      ladder_hull_.reset();  // its copy of the sequence is no longer needed
+      chooser_.reset();
+      break;
+    case BackgroundJob<SilhouetteLadder>::Outcome::Failed:
+      ladder_error_ = "failed: " + ladder_job_.error();
+      break;
+    case BackgroundJob<SilhouetteLadder>::Outcome::Cancelled:
+      ladder_error_ = "cancelled";
+      break;
+    case BackgroundJob<SilhouetteLadder>::Outcome::None:
       break;
   }
   switch (bake_job_.poll()) {
