@@ -152,8 +152,11 @@ void Session::set_adaptive(bool on, double tau_px) {
   if (on && !adaptive_) {
     chooser_.reset();  // a jump: no previous choice to keep
     for (LevelChooser& c : scene_choosers_) c.reset();
-    if (!ladder_ && !ladder_job_.running() && ladder_error_ == "cancelled" && !cancelled_) {
+    // Built when first asked for (a model seldom viewed adaptively costs nothing), and again
+    // after a cancel.
+    if (!ladder_ && !ladder_job_.running() && (ladder_error_.empty() || ladder_error_ == "cancelled") && !cancelled_) {
       ladder_error_.clear();
+      adaptive_ = true;
       start_ladder();
     }
   }
@@ -433,7 +436,7 @@ void Session::poll() {
       stage_ = Stage::Ready;
       shown_at_ = std::chrono::steady_clock::time_point{};  // the first level's bake starts at once
       if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
-      start_ladder();  // the scene is up: the first clipped frame does not wait for it
+      if (adaptive_) start_ladder();  // the scene is up: the first clipped frame does not wait for it
       break;
     }
     case BackgroundJob<Prepared>::Outcome::Failed:

@@ -10,9 +10,9 @@
 // in the background, whatever panel shows, and again each time the level shown has stayed put
 // for kBakeDebounceS (a dragged slider starts no bake per frame); the hull is drawn with its
 // normal and colour maps once it is done. The silhouette ladder (view-adaptive silhouette levels,
-// silhouette/silhouette_levels.h) is a job of its own too, started once ready(); with the
-// Viewport's adaptive option each draw() takes its silhouette from the level LevelChooser picks
-// for the camera. Other work is lazy, each a job of its own: the nesting
+// silhouette/silhouette_levels.h) is a job of its own too, started once ready() and the
+// Viewport's adaptive option is on; then each draw() takes its silhouette from the level
+// LevelChooser picks for the camera. Other work is lazy, each a job of its own: the nesting
 // check of the current level (request_nesting_check), the inspection (request_inspection).
 // Moving the hull slider (set_level) re-uploads only the coarse mesh and cancels the jobs of the
 // level it leaves. jobs() lists what runs, each with its fraction done, for the menu bar.
@@ -259,11 +259,13 @@ class Session {
   double nesting_s = 0;
 
   // --- view-adaptive silhouette levels ---
-  // Once ready(), the ladder (build_silhouette_ladder: the original, then outer levels of the
-  // sequence each with at most half the previous one's faces, down to about the hull level
-  // shown, each with its deviation bound and forest) is built by a job of its own at nice 19,
-  // after the first clipped frame's scene is up: nothing waits for it. Cancelled with the model
-  // (cancel()) or by its Cancel button; set_adaptive(true, ...) starts it again after a cancel.
+  // Once ready() and adaptive is asked for (set_adaptive(true, ...), before or after), the
+  // ladder (build_silhouette_ladder: the original, then outer levels of the sequence each with
+  // at most half the previous one's faces, down to about the hull level shown, each with its
+  // deviation bound and forest) is built by a job of its own at nice 19, after the first
+  // clipped frame's scene is up: nothing waits for it, and a model never viewed adaptively
+  // costs nothing. Cancelled with the model (cancel()) or by its Cancel button;
+  // set_adaptive(true, ...) starts it again after a cancel.
   const SilhouetteLadder* ladder() const { return ladder_.get(); }
   bool ladder_pending() const { return ladder_job_.running(); }
   double ladder_fraction() const { return ladder_job_.fraction(); }

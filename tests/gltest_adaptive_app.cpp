@@ -55,13 +55,17 @@ RenderCamera camera_at(const Session& s, double distance, int size = 400) {
   return c;
 }
 
-// A session of the sphere made ready, with its ladder built.
+// A session of the sphere made ready, with its ladder built (asked for by turning adaptive on,
+// then off again: the ladder stays).
 void ready_with_ladder(Session& s) {
+  const bool was = s.adaptive();
+  s.set_adaptive(true, s.tau_px());
   s.start();
   poll_until(s, [&] { return s.ready() || s.stage() == Session::Stage::Failed; }, 120.0);
   ASSERT_TRUE(s.ready()) << s.status();
   poll_until(s, [&] { return s.ladder() != nullptr || !s.ladder_pending(); }, 120.0);
   ASSERT_NE(s.ladder(), nullptr) << s.ladder_error();
+  s.set_adaptive(was, s.tau_px());
 }
 
 }  // namespace
@@ -252,12 +256,13 @@ TEST(AdaptiveApp, AFarFrameIsDrawnFromTheCoarseLevel) {
 }
 
 // The ladder's job is cancelled with the model (what File > Open does) within a moment, and by
-// its own Cancel; turning adaptive on again builds it again.
+// its own Cancel; turning adaptive on again builds it again. Never asked for, it is never built.
 TEST(AdaptiveApp, TheLadderJobIsCancelledAndBuiltAgainWhenAsked) {
   silclip_test::GlTestContext gl;
   ASSERT_TRUE(gl.ok);
   {
     Session s(sphere(6, 200));  // 81,920 faces: seconds of levels
+    s.set_adaptive(true, 0.5);
     s.start();
     poll_until(s, [&] { return s.ready() || s.stage() == Session::Stage::Failed; }, 180.0);
     ASSERT_TRUE(s.ready()) << s.status();
@@ -274,6 +279,7 @@ TEST(AdaptiveApp, TheLadderJobIsCancelledAndBuiltAgainWhenAsked) {
     s.release_gl();
   }
   Session s(sphere(5, 200));
+  s.set_adaptive(true, 0.5);
   s.start();
   poll_until(s, [&] { return s.ready() || s.stage() == Session::Stage::Failed; }, 120.0);
   ASSERT_TRUE(s.ready()) << s.status();
@@ -282,13 +288,27 @@ TEST(AdaptiveApp, TheLadderJobIsCancelledAndBuiltAgainWhenAsked) {
   poll_until(s, [&] { return !s.ladder_pending(); }, 30.0);
   EXPECT_EQ(s.ladder(), nullptr);
   EXPECT_EQ(s.ladder_error(), "cancelled");
-  s.set_adaptive(true, 0.5);  // turned on: built again
+  s.set_adaptive(false, 0.5);
+  s.set_adaptive(true, 0.5);  // turned off and on: built again
   EXPECT_TRUE(s.ladder_pending());
   poll_until(s, [&] { return s.ladder() != nullptr || !s.ladder_pending(); }, 120.0);
   EXPECT_NE(s.ladder(), nullptr) << s.ladder_error();
   s.cancel();
   poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
   s.release_gl();
+  // A model never viewed adaptively builds no ladder; turning adaptive on builds it.
+  Session never(sphere(4, 200));
+  never.start();
+  poll_until(never, [&] { return never.ready() || never.stage() == Session::Stage::Failed; }, 120.0);
+  ASSERT_TRUE(never.ready()) << never.status();
+  poll_until(never, [&] { return !never.any_work_pending(); }, 60.0);
+  EXPECT_FALSE(never.ladder_pending());
+  EXPECT_EQ(never.ladder(), nullptr);
+  never.set_adaptive(true, 0.5);
+  EXPECT_TRUE(never.ladder_pending());
+  poll_until(never, [&] { return never.ladder() != nullptr || !never.ladder_pending(); }, 120.0);
+  EXPECT_NE(never.ladder(), nullptr) << never.ladder_error();
+  never.release_gl();
 }
 
 // The scene's instances: the model first, the others receding from 1 to 100 times its distance,
