@@ -70,17 +70,20 @@ std::vector<CloseUp> close_up_views(const SilhouetteMesh& sm, const RawMesh& mes
 // `silhouette --close-up F`: the culled extraction against the whole silhouette on the same
 // close-ups, timed in turns of 64 views (as time_views does), and checked against brute force
 // in the frustum. Fills j; returns the exit status.
+// With spatial chunks, chunk_roots gives the bounds their chunk records (empty: none) and
+// `unchunked` is the forest without chunks, whose whole silhouette is timed in the same turns.
 int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& sm, const FlatForest& flat,
+                  const std::vector<std::uint32_t>& chunk_roots, const FlatForest* unchunked,
                   BruteForceSilhouette& brute, double fraction, std::size_t count, std::uint64_t seed,
                   nlohmann::ordered_json& j) {
   const auto t_bounds = Clock::now();
-  const FrustumBounds bounds = build_frustum_bounds(flat, mesh, sm.centre);
+  const FrustumBounds bounds = build_frustum_bounds(flat, mesh, sm.centre, 0, chunk_roots);
   const double bounds_s = seconds_since(t_bounds);
   const std::vector<CloseUp> views = close_up_views(sm, mesh, fraction, count, seed);
   std::vector<std::uint64_t> buffer(sm.edge_count() + 1), ref(sm.edge_count() + 1);
-  std::vector<double> culled_ns, whole_ns, fovs;
+  std::vector<double> culled_ns, whole_ns, unchunked_ns, fovs;
   double found = 0, found_whole = 0, tested = 0, tested_whole = 0, nodes = 0, nodes_whole = 0, culled_nodes = 0,
-         culled_subtrees = 0, segment_tests = 0;
+         culled_subtrees = 0, segment_tests = 0, culled_chunks = 0;
   std::vector<float> local(3 * count);
   for (std::size_t i = 0; i < count; ++i) eye_to_local(sm, views[i].eye, &local[3 * i]), fovs.push_back(views[i].fov_y_deg);
   constexpr std::size_t kTurn = 64;
@@ -95,6 +98,7 @@ int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& s
       found += static_cast<double>(st.silhouette_edges), tested += static_cast<double>(st.tested_edges);
       nodes += static_cast<double>(st.tested_nodes), culled_nodes += static_cast<double>(cs.culled_nodes);
       culled_subtrees += static_cast<double>(cs.culled_subtrees), segment_tests += static_cast<double>(cs.segment_tests);
+      culled_chunks += static_cast<double>(cs.culled_chunks);
     }
     for (std::size_t i = begin; i < end; ++i) {
       ExtractionStats st;
@@ -104,6 +108,12 @@ int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& s
       found_whole += static_cast<double>(st.silhouette_edges), tested_whole += static_cast<double>(st.tested_edges);
       nodes_whole += static_cast<double>(st.tested_nodes);
     }
+    if (unchunked)
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto t = Clock::now();
+        extract_silhouette(*unchunked, &local[3 * i], buffer.data());
+        unchunked_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t).count());
+      }
   }
   // The same close-ups as consecutive frames of one view see them: each extracted twice in a
   // row, the second timed, so what it reads is in the caches (turns as above).
@@ -168,6 +178,17 @@ int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& s
                    {"culled_nodes_avg", culled_nodes / k},
                    {"segment_tests_avg", segment_tests / k},
                    {"mismatched_views", mismatched}};
+  if (!chunk_roots.empty()) {
+    j["close_up"]["chunk_records"] = bounds.chunks.size();
+    j["close_up"]["culled_chunks_avg"] = culled_chunks / k;
+  }
+  double unchunked_med = 0;
+  if (unchunked) {
+    unchunked_med = median(unchunked_ns);
+    j["close_up"]["unchunked_whole_ns_per_view"] = unchunked_med;
+    j["close_up"]["unchunked_nodes"] = unchunked->nodes;
+    j["close_up"]["time_ratio_to_unchunked_whole"] = culled_med > 0 ? unchunked_med / culled_med : 0.0;
+  }
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json")) {
     print_json(j);
@@ -182,6 +203,9 @@ int run_close_ups(const CliArgs& a, const RawMesh& mesh, const SilhouetteMesh& s
                 whole_med / 1e3, found_whole / k, tested_whole / k, nodes_whole / k);
     std::printf("  %.2fx less extraction time; views where the culled set differs from brute force in the frustum: %zu of %zu\n",
                 ratio, mismatched, count);
+    if (unchunked)
+      std::printf("  the whole silhouette by the forest without chunks: %.1f us per view (median), %.2fx the culled time\n",
+                  unchunked_med / 1e3, culled_med > 0 ? unchunked_med / culled_med : 0.0);
     std::printf("  each view again at once (its data in the caches, as the next frame of a close-up): culled %.1f us, whole %.1f us, %.2fx\n",
                 culled_warm / 1e3, whole_warm / 1e3, warm_ratio);
   }
@@ -194,9 +218,10 @@ const char* const kSilhouetteHelp =
     "usage: silclip silhouette MODEL [--views K] [--seed S] [--orbit] [--adversarial A] [--faces N]\n"
     "                          [--close-holes] [--split-vertices] [--cluster-faces C]\n"
     "                          [--cone-estimate E] [--probability P] [--edge-cost K]\n"
-    "                          [--compare-edge-cost K2] [--threads T] [--json]\n"
+    "                          [--compare-edge-cost K2] [--spatial-chunks C] [--threads T] [--json]\n"
     "       silclip silhouette MODEL --eye x,y,z -o EDGES.obj [--faces N] [--close-holes] [--json]\n"
-    "       silclip silhouette MODEL --close-up F [--views K] [--seed S] [--faces N] [--close-holes] [--json]\n"
+    "       silclip silhouette MODEL --close-up F [--spatial-chunks C [--no-chunk-records]] [--views K] [--seed S]\n"
+    "                          [--faces N] [--close-holes] [--json]\n"
     "\n"
     "Builds the search forest of anchored cones over MODEL's edges (paper section 5) and\n"
     "extracts the silhouette for K random views (eye uniform on the sphere of 3 bounding\n"
@@ -225,6 +250,15 @@ const char* const kSilhouetteHelp =
     "  --compare-edge-cost K2  also build the forest with edge cost K2 (3: the paper's) and\n"
     "                     time it in the same turns: JSON compared{nodes, tested_edges_avg,\n"
     "                     tested_nodes_avg, ns_per_view, speedup, mismatched_views, ...}\n"
+    "  --spatial-chunks C cut the edges into C spatial chunks (boxes of equal edge counts, a\n"
+    "                     k-d split of their midpoints) and build each chunk's forest by itself\n"
+    "                     (default 0 or 1: one forest over all edges). With --close-up, the\n"
+    "                     frustum tests each chunk's sphere first, and the forest without chunks\n"
+    "                     is built too and its whole silhouette timed in the same turns: JSON\n"
+    "                     close_up{unchunked_whole_ns_per_view, time_ratio_to_unchunked_whole,\n"
+    "                     chunk_records, culled_chunks_avg}\n"
+    "  --no-chunk-records with --spatial-chunks and --close-up: no chunk records, the traversal\n"
+    "                     starts at the chunks' roots\n"
     "  --threads T        threads for the cones (default 0: all cores)\n"
     "  --eye x,y,z        one view: the eye point, in the model's coordinates\n"
     "  --close-up F       K close-ups whose frustum holds the fraction F (0 < F <= 1) of the\n"
@@ -250,7 +284,8 @@ int cmd_silhouette(const Args& argv) {
                                       {"--eye", true}, {"--output", true}, {"--adversarial", true},
                                       {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true},
                                       {"--edge-cost", true}, {"--compare-edge-cost", true},
-                                      {"--orbit", false}, {"--close-up", true}});
+                                      {"--orbit", false}, {"--close-up", true}, {"--spatial-chunks", true},
+                                      {"--no-chunk-records", false}});
   const bool one_view = a.has("--eye");
   if (one_view && !a.has("--output")) throw InputError("silhouette --eye needs -o EDGES.obj; see silclip silhouette --help");
   if (!one_view && a.has("--output")) throw InputError("silhouette -o needs --eye x,y,z (one view); see silclip silhouette --help");
@@ -287,6 +322,10 @@ int cmd_silhouette(const Args& argv) {
   const bool compare = a.has("--compare-edge-cost");
   if (compare && one_view) throw InputError("silhouette --compare-edge-cost is for --views K, not --eye");
   const double compare_k_e = a.number("--compare-edge-cost", 3.0, 0.01, 64.0);
+  fo.spatial_chunks = static_cast<std::size_t>(a.integer("--spatial-chunks", 0, 0, 1 << 20));
+  if (one_view && a.has("--spatial-chunks")) throw InputError("silhouette --spatial-chunks is for --views K or --close-up F, not --eye");
+  if (a.flag("--no-chunk-records") && !(close_up && fo.spatial_chunks > 1))
+    throw InputError("silhouette --no-chunk-records is for --close-up F with --spatial-chunks C (C > 1)");
   const std::string estimate = a.value("--cone-estimate", "support");
   if (estimate == "merged")
     fo.estimate = ConeEstimate::MergedCones;
@@ -336,11 +375,21 @@ int cmd_silhouette(const Args& argv) {
                  {"exact_evaluations", bs.exact_evaluations},
                  {"predicted_cost", bs.predicted_cost},
                  {"predicted_cost_brute", bs.predicted_cost_leaves},
+                 {"spatial_chunks", forest.chunk_roots.empty() ? 1 : forest.chunk_roots.size() - 1},
                  {"memory_mb", static_cast<double>(flat.bytes()) / (1024.0 * 1024.0)}};
 
-  if (close_up)
-    return run_close_ups(a, mesh, sm, flat, brute, fraction, static_cast<std::size_t>(views),
-                         static_cast<std::uint64_t>(seed), j);
+  if (close_up) {
+    FlatForest unchunked;
+    if (!forest.chunk_roots.empty()) {
+      ForestBuildOptions uo = fo;
+      uo.spatial_chunks = 0;
+      unchunked = flatten_forest(sm, build_silhouette_forest(sm, uo), static_cast<unsigned>(threads));
+    }
+    const std::vector<std::uint32_t> no_records;
+    return run_close_ups(a, mesh, sm, flat, a.flag("--no-chunk-records") ? no_records : forest.chunk_roots,
+                         forest.chunk_roots.empty() ? nullptr : &unchunked, brute, fraction,
+                         static_cast<std::size_t>(views), static_cast<std::uint64_t>(seed), j);
+  }
 
   if (one_view) {
     float e[3];

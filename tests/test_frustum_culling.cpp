@@ -23,7 +23,9 @@ using namespace silclip;
 
 namespace {
 
-// A model with its forest, the forest's bounds and brute force.
+// A model with its forest, the forest's bounds and brute force; chunks > 1: the forest of that
+// many spatial chunks (ForestBuildOptions::spatial_chunks), with the chunk records in the bounds
+// unless records is false.
 struct Culled {
   RawMesh raw;
   SilhouetteMesh sm;
@@ -32,9 +34,15 @@ struct Culled {
   std::unique_ptr<BruteForceSilhouette> brute;
   std::vector<std::uint64_t> a, b;
 
-  explicit Culled(RawMesh m) : raw(std::move(m)), sm(make_silhouette_mesh(raw)) {
-    forest = flatten_forest(sm, build_silhouette_forest(sm));
-    bounds = build_frustum_bounds(forest, raw, sm.centre);
+  std::vector<std::uint32_t> chunk_roots;
+
+  explicit Culled(RawMesh m, std::size_t chunks = 0, bool records = true) : raw(std::move(m)), sm(make_silhouette_mesh(raw)) {
+    ForestBuildOptions o;
+    o.spatial_chunks = chunks;
+    const SilhouetteForest built = build_silhouette_forest(sm, o);
+    chunk_roots = built.chunk_roots;
+    forest = flatten_forest(sm, built);
+    bounds = build_frustum_bounds(forest, raw, sm.centre, 0, records ? chunk_roots : std::vector<std::uint32_t>{});
     brute = std::make_unique<BruteForceSilhouette>(sm);
     a.resize(sm.edge_count() + 1);
     b.resize(sm.edge_count() + 1);
@@ -94,7 +102,7 @@ void random_up(std::mt19937_64& rng, const double f[3], double up[3]) {
 }
 
 struct CloseUpTally {
-  std::size_t views = 0, mismatches = 0, found = 0, whole = 0, tested_edges = 0, culled_nodes = 0;
+  std::size_t views = 0, mismatches = 0, found = 0, whole = 0, tested_edges = 0, culled_nodes = 0, culled_chunks = 0;
 };
 
 // `views` close-ups: the eye at 1.5–4 R from the centre in a random direction, looking at a
@@ -128,6 +136,7 @@ CloseUpTally close_ups(Culled& c, std::size_t views, std::uint64_t seed) {
       ADD_FAILURE() << "view " << i << ": culled " << got.size() << " edges, brute force in the frustum " << ref.size();
     }
     t.views++, t.found += got.size(), t.whole += whole, t.tested_edges += st.tested_edges, t.culled_nodes += cs.culled_nodes;
+    t.culled_chunks += cs.culled_chunks;
   }
   return t;
 }
@@ -278,32 +287,42 @@ TEST(FrustumCulling, CloseUpsOfTheClosedBunnyAreExact) {
 
 // The whole bounding sphere in view (eye at 3R, 60° vertical, aspect >= 1: the sphere subtends
 // 2·asin(1/3) = 39°): the culled set is the whole silhouette; looking away gives nothing.
+// Also with spatial chunks, with and without chunk records (looking away, the chunk records are
+// what is culled).
 TEST(FrustumCulling, WideViewsGiveTheWholeSilhouetteAndLookingAwayNothing) {
-  Culled c(make_icosphere(5));
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> aspect(1.0, 2.0);
-  for (int i = 0; i < 200; ++i) {
-    double u[3], eye[3], away[3], up[3], f[3];
-    random_unit(rng, u);
-    for (int k = 0; k < 3; ++k) {
-      eye[k] = c.sm.centre[k] + 3 * c.sm.radius * u[k];
-      away[k] = eye[k] + u[k];
-      f[k] = -u[k];
+  for (const auto& [chunks, records] : {std::pair<std::size_t, bool>{0, true}, {16, true}, {16, false}}) {
+    SCOPED_TRACE(testing::Message() << chunks << " chunks, records " << records);
+    Culled c(make_icosphere(5), chunks, records);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> aspect(1.0, 2.0);
+    for (int i = 0; i < 200; ++i) {
+      double u[3], eye[3], away[3], up[3], f[3];
+      random_unit(rng, u);
+      for (int k = 0; k < 3; ++k) {
+        eye[k] = c.sm.centre[k] + 3 * c.sm.radius * u[k];
+        away[k] = eye[k] + u[k];
+        f[k] = -u[k];
+      }
+      random_up(rng, f, up);
+      const ViewFrustum wide = make_view_frustum(c.sm.centre, eye, c.sm.centre, up, 60.0, aspect(rng));
+      ExtractionStats st;
+      const auto got = c.culled(wide, eye, &st);
+      ASSERT_EQ(got, c.whole(eye)) << "view " << i;
+      ASSERT_EQ(got, c.reference(wide, eye)) << "view " << i;
+      // Looking away: every root's sphere is behind the near plane, so nothing is tested.
+      const ViewFrustum back = make_view_frustum(c.sm.centre, eye, away, up, 60.0, aspect(rng));
+      FrustumCullStats cs;
+      const auto none = c.culled(back, eye, &st, &cs);
+      EXPECT_TRUE(none.empty()) << "view " << i;
+      EXPECT_EQ(st.tested_edges, 0u);
+      EXPECT_EQ(cs.culled_nodes, c.forest.nodes);
+      if (c.bounds.chunks.empty()) {
+        EXPECT_EQ(cs.culled_subtrees, c.forest.roots);
+      } else {
+        EXPECT_EQ(cs.culled_chunks, c.bounds.chunks.size());
+        EXPECT_EQ(cs.culled_subtrees, 0u);
+      }
     }
-    random_up(rng, f, up);
-    const ViewFrustum wide = make_view_frustum(c.sm.centre, eye, c.sm.centre, up, 60.0, aspect(rng));
-    ExtractionStats st;
-    const auto got = c.culled(wide, eye, &st);
-    ASSERT_EQ(got, c.whole(eye)) << "view " << i;
-    ASSERT_EQ(got, c.reference(wide, eye)) << "view " << i;
-    // Looking away: every root's sphere is behind the near plane, so nothing is tested.
-    const ViewFrustum back = make_view_frustum(c.sm.centre, eye, away, up, 60.0, aspect(rng));
-    FrustumCullStats cs;
-    const auto none = c.culled(back, eye, &st, &cs);
-    EXPECT_TRUE(none.empty()) << "view " << i;
-    EXPECT_EQ(st.tested_edges, 0u);
-    EXPECT_EQ(cs.culled_nodes, c.forest.nodes);
-    EXPECT_EQ(cs.culled_subtrees, c.forest.roots);
   }
 }
 
@@ -311,86 +330,156 @@ TEST(FrustumCulling, WideViewsGiveTheWholeSilhouetteAndLookingAwayNothing) {
 // vertices of those faces; frustum planes moved to pass through vertices; tiny fields of view
 // aimed at a vertex.
 TEST(FrustumCulling, HardCasesAreExact) {
-  Culled c(silclip_test::gridded_cube(16));  // [0, 1]³, centre 0.5: exact in the local frame
-  std::mt19937_64 rng(12);
-  std::uniform_int_distribution<std::size_t> vertex(0, c.raw.vertex_count() - 1);
-  std::uniform_real_distribution<double> fov(0.001, 40.0), fine(1e-4, 1e-2), aspect(0.5, 2.0);
-  std::size_t views = 0, found = 0;
-  auto check = [&](const ViewFrustum& f, const double eye[3], const char* what) {
-    const auto got = c.culled(f, eye);
-    EXPECT_EQ(got, c.reference(f, eye)) << what << ", view " << views;
-    ++views, found += got.size();
-  };
-  for (int i = 0; i < 400; ++i) {
-    // An eye on the plane z = 1 (the top face's), outside the cube, looking at a top vertex.
-    const double eye[3] = {-0.5 - (i % 7) * 0.25, 0.125 * (i % 9), 1.0};
-    std::size_t v = vertex(rng);
-    while (c.raw.positions[3 * v + 2] != 1.0) v = vertex(rng);
-    const double* t = &c.raw.positions[3 * v];
-    const double up[3] = {0, 0, 1};
-    check(make_view_frustum(c.sm.centre, eye, t, up, fov(rng), aspect(rng)), eye, "eye on a face plane");
-    check(make_view_frustum(c.sm.centre, eye, t, up, fine(rng), aspect(rng)), eye, "eye on a face plane, tiny fov");
-    // Each side plane moved to pass through a vertex: its value there rounds to about 0.
-    ViewFrustum f = make_view_frustum(c.sm.centre, eye, t, up, fov(rng), aspect(rng));
-    for (int k = 0; k < 4; ++k) {
-      double p[3];
-      local_point(c.raw, c.sm.centre, static_cast<std::uint32_t>(vertex(rng)), p);
-      f.plane[k][3] = -(f.plane[k][0] * p[0] + f.plane[k][1] * p[1] + f.plane[k][2] * p[2]);
+  for (std::size_t chunks : {0, 8}) {
+    SCOPED_TRACE(testing::Message() << chunks << " spatial chunks");
+    Culled c(silclip_test::gridded_cube(16), chunks);  // [0, 1]³, centre 0.5: exact in the local frame
+    std::mt19937_64 rng(12);
+    std::uniform_int_distribution<std::size_t> vertex(0, c.raw.vertex_count() - 1);
+    std::uniform_real_distribution<double> fov(0.001, 40.0), fine(1e-4, 1e-2), aspect(0.5, 2.0);
+    std::size_t views = 0, found = 0;
+    auto check = [&](const ViewFrustum& f, const double eye[3], const char* what) {
+      const auto got = c.culled(f, eye);
+      EXPECT_EQ(got, c.reference(f, eye)) << what << ", view " << views;
+      ++views, found += got.size();
+    };
+    for (int i = 0; i < 400; ++i) {
+      // An eye on the plane z = 1 (the top face's), outside the cube, looking at a top vertex.
+      const double eye[3] = {-0.5 - (i % 7) * 0.25, 0.125 * (i % 9), 1.0};
+      std::size_t v = vertex(rng);
+      while (c.raw.positions[3 * v + 2] != 1.0) v = vertex(rng);
+      const double* t = &c.raw.positions[3 * v];
+      const double up[3] = {0, 0, 1};
+      check(make_view_frustum(c.sm.centre, eye, t, up, fov(rng), aspect(rng)), eye, "eye on a face plane");
+      check(make_view_frustum(c.sm.centre, eye, t, up, fine(rng), aspect(rng)), eye, "eye on a face plane, tiny fov");
+      // Each side plane moved to pass through a vertex: its value there rounds to about 0.
+      ViewFrustum f = make_view_frustum(c.sm.centre, eye, t, up, fov(rng), aspect(rng));
+      for (int k = 0; k < 4; ++k) {
+        double p[3];
+        local_point(c.raw, c.sm.centre, static_cast<std::uint32_t>(vertex(rng)), p);
+        f.plane[k][3] = -(f.plane[k][0] * p[0] + f.plane[k][1] * p[1] + f.plane[k][2] * p[2]);
+      }
+      check(f, eye, "planes through vertices");
     }
-    check(f, eye, "planes through vertices");
+    EXPECT_GT(found, 0u);
   }
-  EXPECT_GT(found, 0u);
 }
 
 // Pinholes (fields of view down to 1e-5°) aimed at vertices of a fine sphere: the frustum's
 // planes pass within rounding of the vertex and its edges.
 TEST(FrustumCulling, PinholesAimedAtVerticesAreExact) {
-  Culled c(make_icosphere(6));
-  std::mt19937_64 rng(5);
-  std::uniform_int_distribution<std::size_t> vertex(0, c.raw.vertex_count() - 1);
-  std::uniform_real_distribution<double> fov(1e-5, 0.05);
-  std::size_t found = 0;
-  for (int i = 0; i < 1000; ++i) {
-    double u[3], eye[3], up[3], f[3];
-    random_unit(rng, u);
-    const std::size_t v = vertex(rng);
-    const double* t = &c.raw.positions[3 * v];
-    for (int k = 0; k < 3; ++k) eye[k] = c.sm.centre[k] + 2 * c.sm.radius * u[k], f[k] = t[k] - eye[k];
-    random_up(rng, f, up);
-    const ViewFrustum fr = make_view_frustum(c.sm.centre, eye, t, up, fov(rng), 1.0);
-    const auto got = c.culled(fr, eye);
-    ASSERT_EQ(got, c.reference(fr, eye)) << "view " << i;
-    found += got.size();
+  for (std::size_t chunks : {0, 64}) {
+    SCOPED_TRACE(testing::Message() << chunks << " spatial chunks");
+    Culled c(make_icosphere(6), chunks);
+    std::mt19937_64 rng(5);
+    std::uniform_int_distribution<std::size_t> vertex(0, c.raw.vertex_count() - 1);
+    std::uniform_real_distribution<double> fov(1e-5, 0.05);
+    std::size_t found = 0;
+    for (int i = 0; i < 1000; ++i) {
+      double u[3], eye[3], up[3], f[3];
+      random_unit(rng, u);
+      const std::size_t v = vertex(rng);
+      const double* t = &c.raw.positions[3 * v];
+      for (int k = 0; k < 3; ++k) eye[k] = c.sm.centre[k] + 2 * c.sm.radius * u[k], f[k] = t[k] - eye[k];
+      random_up(rng, f, up);
+      const ViewFrustum fr = make_view_frustum(c.sm.centre, eye, t, up, fov(rng), 1.0);
+      const auto got = c.culled(fr, eye);
+      ASSERT_EQ(got, c.reference(fr, eye)) << "view " << i;
+      found += got.size();
+    }
+    EXPECT_GT(found, 0u) << "some pinhole must see a silhouette edge (near the vertex or behind it on the ray)";
   }
-  EXPECT_GT(found, 0u) << "some pinhole must see a silhouette edge (near the vertex or behind it on the ray)";
 }
 
 TEST(FrustumCulling, FarFromTheOriginAndTinyModelsAreExact) {
   RawMesh far = make_icosphere(4), tiny = make_icosphere(4);
   for (std::size_t i = 0; i < far.positions.size(); ++i) far.positions[i] += (i % 3 == 1 ? 1e6 : 0.5e6);
   for (double& x : tiny.positions) x *= 1e-6;
-  for (RawMesh* m : {&far, &tiny}) {
-    Culled c(*m);
-    expect_exact_close_ups(c, 1000, 7);
-  }
+  for (RawMesh* m : {&far, &tiny})
+    for (std::size_t chunks : {0, 16}) {
+      Culled c(*m, chunks);
+      expect_exact_close_ups(c, 1000, 7);
+    }
   // An eye 1e17 radii away (planes' offsets beyond what the float sphere test takes): nothing
   // is culled by a sphere, every edge found is segment-tested, and the set is still exact.
-  Culled c(make_icosphere(4));
-  std::mt19937_64 rng(8);
-  std::size_t found = 0;
-  for (int i = 0; i < 50; ++i) {
-    double u[3], eye[3], up[3];
-    random_unit(rng, u);
-    for (int k = 0; k < 3; ++k) eye[k] = c.sm.centre[k] + 1e17 * c.sm.radius * u[k];
-    random_up(rng, u, up);
-    const ViewFrustum f = make_view_frustum(c.sm.centre, eye, c.sm.centre, up, 3e-15, 1.0);
-    FrustumCullStats cs;
-    const auto got = c.culled(f, eye, nullptr, &cs);
-    ASSERT_EQ(got, c.reference(f, eye)) << "view " << i;
-    EXPECT_EQ(cs.culled_nodes, 0u);
-    found += got.size();
+  for (std::size_t chunks : {0, 16}) {
+    Culled c(make_icosphere(4), chunks);
+    std::mt19937_64 rng(8);
+    std::size_t found = 0;
+    for (int i = 0; i < 50; ++i) {
+      double u[3], eye[3], up[3];
+      random_unit(rng, u);
+      for (int k = 0; k < 3; ++k) eye[k] = c.sm.centre[k] + 1e17 * c.sm.radius * u[k];
+      random_up(rng, u, up);
+      const ViewFrustum f = make_view_frustum(c.sm.centre, eye, c.sm.centre, up, 3e-15, 1.0);
+      FrustumCullStats cs;
+      const auto got = c.culled(f, eye, nullptr, &cs);
+      ASSERT_EQ(got, c.reference(f, eye)) << "view " << i;
+      EXPECT_EQ(cs.culled_nodes, 0u);
+      found += got.size();
+    }
+    EXPECT_GT(found, 0u);
   }
-  EXPECT_GT(found, 0u);
+}
+
+// Spatial chunks: each chunk record's sphere holds every endpoint of its nodes' edges, the
+// records cover the ordinals once in stream order, and chunk offsets that do not fit the
+// forest's roots are refused.
+TEST(FrustumChunks, RecordsHoldTheirNodesAndCoverTheForest) {
+  Culled c(make_builtin_model("builtin:knot"), 32);
+  ASSERT_EQ(c.bounds.chunks.size(), 32u);
+  std::size_t next = 0;
+  for (const FrustumChunkBounds& ch : c.bounds.chunks) {
+    ASSERT_EQ(ch.first_node, next);
+    ASSERT_GT(ch.nodes, 0u);
+    next += ch.nodes;
+    const double cc[3] = {ch.sphere[0], ch.sphere[1], ch.sphere[2]};
+    for (std::size_t i = ch.first_node; i < next; ++i) {
+      const FrustumNodeBounds& b = c.bounds.nodes[i];
+      for (std::uint32_t l = b.first_edge; l < b.first_edge + b.edge_count; ++l)
+        for (int s = 0; s < 2; ++s) {
+          double p[3];
+          local_point(c.raw, c.sm.centre, c.forest.edge_vertices[2 * l + s], p);
+          const double d = std::sqrt((p[0] - cc[0]) * (p[0] - cc[0]) + (p[1] - cc[1]) * (p[1] - cc[1]) +
+                                     (p[2] - cc[2]) * (p[2] - cc[2]));
+          ASSERT_LE(d, ch.sphere[3]) << "chunk at ordinal " << ch.first_node;
+        }
+    }
+    // A chunk is one region of the knot, far smaller than the whole.
+    EXPECT_LT(ch.sphere[3], 0.6 * c.sm.radius);
+  }
+  EXPECT_EQ(next, c.forest.nodes);
+  std::vector<std::uint32_t> bad = c.chunk_roots;
+  bad.back() += 1;
+  EXPECT_THROW(build_frustum_bounds(c.forest, c.raw, c.sm.centre, 0, bad), std::invalid_argument);
+  bad = c.chunk_roots;
+  std::swap(bad[1], bad[2]);
+  EXPECT_THROW(build_frustum_bounds(c.forest, c.raw, c.sm.centre, 0, bad), std::invalid_argument);
+  EXPECT_THROW(build_frustum_bounds(c.forest, c.raw, c.sm.centre, 0, {0}), std::invalid_argument);
+}
+
+// The chunked forests' close-ups: exact with and without chunk records, and whole chunks culled.
+TEST(FrustumChunks, CloseUpsOfChunkedForestsAreExact) {
+  for (std::size_t chunks : {8, 64}) {
+    SCOPED_TRACE(testing::Message() << chunks << " spatial chunks");
+    Culled c(make_icosphere(5), chunks);
+    expect_exact_close_ups(c, 800, 21);
+    EXPECT_GT(close_ups(c, 200, 22).culled_chunks, 0u) << "close-ups must cull whole chunks";
+    Culled bare(make_icosphere(5), chunks, false);
+    expect_exact_close_ups(bare, 800, 21);
+  }
+  Culled knot(make_builtin_model("builtin:knot"), 32);
+  expect_exact_close_ups(knot, 800, 23);
+  Culled holes(make_builtin_model("builtin:holes3"), 16);
+  expect_exact_close_ups(holes, 800, 24);
+}
+
+TEST(FrustumChunks, CloseUpsOfTheChunkedClosedBunnyAreExact) {
+  SILCLIP_REQUIRE_SHARED(bunny, "stanford-bunny.obj");
+  LoadOptions lo;
+  lo.close_holes = true;
+  lo.require_closed = true;
+  Culled c(load_mesh(bunny, lo).mesh, 32);
+  expect_exact_close_ups(c, 1000, 4);
 }
 
 }  // namespace

@@ -360,6 +360,111 @@ TEST(SilhouetteForest, SharedModelsExact) {
   expect_exact(load_mesh(fandisk, lo).mesh, 500, 2000);
 }
 
+// Spatial chunks (ForestBuildOptions::spatial_chunks): the forest of C chunks against brute
+// force on random and adversarial views (its own adversarial views: its cones' boundaries).
+void expect_exact_chunked(const RawMesh& raw, std::size_t chunks, std::size_t views, std::size_t adversarial) {
+  const SilhouetteMesh m = make_silhouette_mesh(raw);
+  ForestBuildOptions options;
+  options.spatial_chunks = chunks;
+  const FlatForest forest = flatten_forest(m, build_silhouette_forest(m, options));
+  BruteForceSilhouette brute(m);
+  std::vector<double> eyes = random_view_eyes(m.centre, m.radius, views, 13);
+  const std::vector<double> hard = adversarial_view_eyes(m, forest, adversarial, 6);
+  eyes.insert(eyes.end(), hard.begin(), hard.end());
+  std::vector<std::uint64_t> a(m.edge_count() + 1), b(m.edge_count() + 1);
+  std::size_t found = 0;
+  for (std::size_t i = 0; i < eyes.size() / 3; ++i) {
+    float e[3];
+    eye_to_local(m, &eyes[3 * i], e);
+    const std::size_t nb = brute.extract(e, b.data());
+    ASSERT_EQ(sorted(a, extract_silhouette(forest, e, a.data())), sorted(b, nb))
+        << chunks << " chunks: the forest differs from brute force on view " << i;
+    found += nb;
+  }
+  EXPECT_GT(found, 0u);
+}
+
+TEST(SpatialChunks, ChunkedForestsAreExact) {
+  for (std::size_t chunks : {2, 8, 64}) expect_exact_chunked(make_icosphere(4), chunks, 1000, 1500);
+  expect_exact_chunked(silclip_test::gridded_cube(24), 16, 500, 1500);
+  expect_exact_chunked(make_builtin_model("builtin:knot"), 32, 200, 400);
+  expect_exact_chunked(make_builtin_model("builtin:holes3"), 64, 200, 400);
+  // More chunks than edges: one edge each.
+  expect_exact_chunked(make_icosphere(0), 1000, 300, 300);
+}
+
+TEST(SpatialChunks, SharedModelsExact) {
+  SILCLIP_REQUIRE_SHARED(bunny, "stanford-bunny.obj");
+  LoadOptions lo;
+  lo.close_holes = true;
+  lo.require_closed = true;
+  expect_exact_chunked(load_mesh(bunny, lo).mesh, 32, 300, 1000);
+}
+
+// 0 and 1 chunk are the forest without the option, node for node.
+TEST(SpatialChunks, OneChunkIsTheUnchunkedForest) {
+  const SilhouetteMesh m = make_silhouette_mesh(make_builtin_model("builtin:knot?along=256&around=16"));
+  const SilhouetteForest plain = build_silhouette_forest(m);
+  for (std::size_t chunks : {0, 1}) {
+    ForestBuildOptions o;
+    o.spatial_chunks = chunks;
+    const SilhouetteForest f = build_silhouette_forest(m, o);
+    EXPECT_EQ(f.node_edges, plain.node_edges);
+    EXPECT_EQ(f.node_children, plain.node_children);
+    EXPECT_EQ(f.node_axis, plain.node_axis);
+    EXPECT_EQ(f.roots, plain.roots);
+    EXPECT_TRUE(f.chunk_roots.empty());
+  }
+}
+
+// The chunks partition the edges into C runs whose sizes differ by at most one, each root's
+// subtree lies in one chunk (its roots grouped by chunk_roots), and a chunk is a compact region:
+// its edges' midpoints lie far closer to their mean than the model's do.
+TEST(SpatialChunks, ChunksAreCompactRunsOfEqualSize) {
+  const SilhouetteMesh m = make_silhouette_mesh(make_icosphere(5));
+  constexpr std::size_t kChunks = 48;
+  ForestBuildOptions o;
+  o.spatial_chunks = kChunks;
+  const SilhouetteForest f = build_silhouette_forest(m, o);
+  ASSERT_EQ(f.chunk_roots.size(), kChunks + 1);
+  EXPECT_EQ(f.chunk_roots.front(), 0u);
+  EXPECT_EQ(f.chunk_roots.back(), f.roots.size());
+  std::vector<int> seen(m.edge_count(), 0);
+  std::vector<std::size_t> sizes;
+  double spread = 0;
+  for (std::size_t c = 0; c < kChunks; ++c) {
+    ASSERT_LE(f.chunk_roots[c], f.chunk_roots[c + 1]);
+    std::vector<std::uint32_t> edges, stack(f.roots.begin() + f.chunk_roots[c], f.roots.begin() + f.chunk_roots[c + 1]);
+    while (!stack.empty()) {
+      const std::uint32_t n = stack.back();
+      stack.pop_back();
+      edges.insert(edges.end(), f.node_edges[n].begin(), f.node_edges[n].end());
+      stack.insert(stack.end(), f.node_children[n].begin(), f.node_children[n].end());
+    }
+    sizes.push_back(edges.size());
+    double mean[3] = {0, 0, 0}, far = 0;
+    auto mid = [&](std::uint32_t e, int k) {
+      return 0.5 * (m.centroids[3 * std::size_t{m.edge_faces[2 * e]} + k] + m.centroids[3 * std::size_t{m.edge_faces[2 * e + 1]} + k]);
+    };
+    for (std::uint32_t e : edges) {
+      ++seen[e];
+      for (int k = 0; k < 3; ++k) mean[k] += mid(e, k) / static_cast<double>(edges.size());
+    }
+    for (std::uint32_t e : edges) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) d2 += (mid(e, k) - mean[k]) * (mid(e, k) - mean[k]);
+      far = std::max(far, std::sqrt(d2));
+    }
+    spread = std::max(spread, far);
+  }
+  for (int s : seen) ASSERT_EQ(s, 1);
+  const auto [lo, hi] = std::minmax_element(sizes.begin(), sizes.end());
+  EXPECT_LE(*hi - *lo, 1u);
+  // 48 chunks of a sphere's surface: pieces of about 1/48 of the area, a cap of that area has
+  // radius 0.29 R; the boxes are not round, so allow twice that.
+  EXPECT_LT(spread, 0.6 * m.radius);
+}
+
 }  // namespace
 
 // The application cancels the forest of a model it no longer shows (core/cancellation.h): the

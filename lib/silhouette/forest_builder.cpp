@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <queue>
 
 #include "geom/gilbert_closest_point.h"
@@ -117,6 +118,51 @@ struct Builder {
   std::vector<std::vector<std::uint32_t>> faces;
   std::vector<double> prob_sampled;
   std::vector<float> sample_eyes;
+  // Spatial chunks (spatial_chunks > 1): per edge and per node its chunk.
+  bool chunked = false;
+  std::size_t chunk_count = 1;
+  std::vector<std::uint32_t> edge_chunk, node_chunk;
+
+  // The chunks of forest_builder.h: the edges' midpoints split at the median-by-count of the
+  // longest axis of their bounding box, recursively, into chunk_count boxes of equal counts.
+  void assign_chunks(std::size_t ne) {
+    std::vector<double> mid(3 * ne);
+    for (std::size_t e = 0; e < ne; ++e)
+      for (int k = 0; k < 3; ++k)
+        mid[3 * e + k] = 0.5 * (mesh.centroids[3 * std::size_t{mesh.edge_faces[2 * e]} + k] +
+                                mesh.centroids[3 * std::size_t{mesh.edge_faces[2 * e + 1]} + k]);
+    chunk_count = std::min(opt.spatial_chunks, ne);
+    std::vector<std::uint32_t> order(ne);
+    for (std::size_t e = 0; e < ne; ++e) order[e] = static_cast<std::uint32_t>(e);
+    edge_chunk.assign(ne, 0);
+    std::uint32_t next_chunk = 0;
+    // Edges order[begin, end) into `chunks` chunks: the first chunks / 2 of them get
+    // ⌊n·(chunks / 2) / chunks⌋ edges, so every chunk ends with ⌊E / C⌋ or ⌈E / C⌉ edges.
+    std::function<void(std::size_t, std::size_t, std::size_t)> split = [&](std::size_t begin, std::size_t end,
+                                                                         std::size_t chunks) {
+      if (chunks == 1) {
+        for (std::size_t i = begin; i < end; ++i) edge_chunk[order[i]] = next_chunk;
+        ++next_chunk;
+        return;
+      }
+      double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+      for (std::size_t i = begin; i < end; ++i)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], mid[3 * order[i] + k]), hi[k] = std::max(hi[k], mid[3 * order[i] + k]);
+      int axis = 0;
+      for (int k = 1; k < 3; ++k)
+        if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+      const std::size_t left = chunks / 2, cut = begin + (end - begin) * left / chunks;
+      // Ties by edge index, so the split does not depend on the library's nth_element.
+      std::nth_element(order.begin() + static_cast<std::ptrdiff_t>(begin), order.begin() + static_cast<std::ptrdiff_t>(cut),
+                       order.begin() + static_cast<std::ptrdiff_t>(end), [&](std::uint32_t x, std::uint32_t y) {
+                         const double mx = mid[3 * std::size_t{x} + axis], my = mid[3 * std::size_t{y} + axis];
+                         return mx < my || (mx == my && x < y);
+                       });
+      split(begin, cut, left);
+      split(cut, end, chunks - left);
+    };
+    split(0, ne, chunk_count);
+  }
 
   double reported = 0;  // the largest fraction reported: progress never goes back
   void report(double f) {
@@ -181,6 +227,7 @@ struct Builder {
     fwd.push_back(id);
     is_root.push_back(1);
     nbrs.emplace_back();
+    if (chunked) node_chunk.push_back(0);
     return id;
   }
 
@@ -247,6 +294,8 @@ struct Builder {
     }
     forest.node_edges.reserve(2 * ne);
     forest.node_children.reserve(2 * ne);
+    chunked = opt.spatial_chunks > 1 && ne > 0;
+    if (chunked) assign_chunks(ne);
     // Leaves: the normal cone of an edge's two faces.
     for (std::size_t e = 0; e < ne; ++e) {
       if (e % 4096 == 0) {
@@ -255,6 +304,7 @@ struct Builder {
       }
       const std::uint32_t id = add_node();
       forest.node_edges[id].push_back(static_cast<std::uint32_t>(e));
+      if (chunked) node_chunk[id] = edge_chunk[e];
       double n[2][3];
       bool zero = false;
       for (int s = 0; s < 2; ++s) {
@@ -301,7 +351,7 @@ struct Builder {
         for (int s = 0; s < 2; ++s) {
           const std::uint32_t v = mesh.edge_vertices[2 * e + s];
           for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
-            if (list[i] != e) nbrs[e].push_back(list[i]);
+            if (list[i] != e && (!chunked || edge_chunk[list[i]] == edge_chunk[e])) nbrs[e].push_back(list[i]);
         }
         std::sort(nbrs[e].begin(), nbrs[e].end());
         nbrs[e].erase(std::unique(nbrs[e].begin(), nbrs[e].end()), nbrs[e].end());
@@ -350,6 +400,7 @@ struct Builder {
         case Join::Parent: {
           r = add_node();
           forest.node_children[r] = {c.a, c.b};
+          if (chunked) node_chunk[r] = node_chunk[c.a];
           is_root[c.a] = is_root[c.b] = 0;
           fwd[c.a] = fwd[c.b] = r;
           absorb_neighbours(r, c.a);
@@ -402,6 +453,14 @@ struct Builder {
     std::vector<double> parent_prob(cone.size(), 1.0);
     for (std::uint32_t n = 0; n < cone.size(); ++n)
       if (is_root[n]) forest.roots.push_back(n);
+    if (chunked) {
+      // Chunk by chunk (each chunk's roots in the order of their ids, as without chunks).
+      std::stable_sort(forest.roots.begin(), forest.roots.end(),
+                       [&](std::uint32_t x, std::uint32_t y) { return node_chunk[x] < node_chunk[y]; });
+      forest.chunk_roots.assign(chunk_count + 1, 0);
+      for (std::uint32_t r : forest.roots) ++forest.chunk_roots[node_chunk[r] + 1];
+      for (std::size_t c = 0; c < chunk_count; ++c) forest.chunk_roots[c + 1] += forest.chunk_roots[c];
+    }
     std::vector<std::uint32_t> stack(forest.roots.begin(), forest.roots.end());
     while (!stack.empty()) {
       const std::uint32_t n = stack.back();

@@ -30,6 +30,10 @@ struct SilhouetteForest {
   std::vector<std::vector<std::uint32_t>> node_children;  // per node: its children
   std::vector<double> node_axis;                          // 3 per node: the build's normal-cone axis (hint)
   std::vector<std::uint32_t> roots;
+  // With spatial chunks (ForestBuildOptions::spatial_chunks > 1): chunk c's roots are
+  // roots[chunk_roots[c] .. chunk_roots[c + 1]), chunks in the split's order; C + 1 entries. Empty
+  // without chunks.
+  std::vector<std::uint32_t> chunk_roots;
 };
 
 // How the build bounds a candidate join's normal cone (its α, hence P):
@@ -56,6 +60,15 @@ struct ForestBuildOptions {
   ConeEstimate estimate = ConeEstimate::SupportSet;
   ProbabilityModel probability = ProbabilityModel::FarField;
   std::size_t sample_views = 128;
+  // Spatial chunks under the cones: C > 1 splits the edges' midpoints (the midpoint of the two
+  // faces' centroids) at the median of the longest axis of their bounding box, recursively (a
+  // k-d split, ties by edge index), into C boxes of ⌊E / C⌋ or ⌈E / C⌉ edges, and builds the
+  // forest of each chunk by itself with the greedy above (a join is only considered between
+  // roots of one chunk), the roots grouped by chunk in the split's order (chunk_roots). Every
+  // node's edges then lie in one box of the model, so its bounding sphere is small and a view
+  // frustum culls whole chunks (frustum_culling.h). 0 or 1: one chunk, the forest as without this
+  // option, node for node. More chunks than edges: one edge each.
+  std::size_t spatial_chunks = 0;
   const CancelFlag* cancel = nullptr;  // set from another thread: the build throws Cancelled
   // Called on the build's thread now and then with the fraction done, in [0, 1] and never
   // decreasing: the leaves to 0.05, the candidate graph to 0.15, then the joins by the heap's

@@ -278,7 +278,7 @@ bool segment_in_frustum(const ViewFrustum& f, const double a[3], const double b[
 }
 
 FrustumBounds build_frustum_bounds(const FlatForest& forest, const RawMesh& mesh, const double centre[3],
-                                   unsigned threads) {
+                                   unsigned threads, const std::vector<std::uint32_t>& chunk_roots) {
   std::vector<NodeRecord> nodes;
   nodes.reserve(forest.nodes);
   for (std::size_t u = 0; u < forest.stream.size(); u = forest.next_record(u)) {
@@ -336,6 +336,35 @@ FrustumBounds build_frustum_bounds(const FlatForest& forest, const RawMesh& mesh
       reach[i] = std::max(reach[i], reach_of(&out.group_spheres[4 * (g0 + j)]));
   });
   for (double x : reach) out.extent = std::max(out.extent, x);
+  if (chunk_roots.empty()) return out;
+  // The chunk records: the roots' ordinals, then each chunk's run of them.
+  std::vector<std::size_t> root_ordinal;
+  for (std::size_t i = 0; i < nn; i += out.nodes[i].subtree_nodes) root_ordinal.push_back(i);
+  const std::size_t nr = root_ordinal.size();
+  for (std::size_t c = 0; c + 1 < chunk_roots.size(); ++c)
+    if (chunk_roots[c] > chunk_roots[c + 1])
+      throw std::invalid_argument("build_frustum_bounds: the chunks' root offsets decrease");
+  if (chunk_roots.size() < 2 || chunk_roots.front() != 0 || chunk_roots.back() != nr)
+    throw std::invalid_argument("build_frustum_bounds: the chunks do not cover the forest's " + std::to_string(nr) + " roots");
+  root_ordinal.push_back(nn);
+  out.chunks.assign(chunk_roots.size() - 1, FrustumChunkBounds{});
+  for (std::size_t c = 0; c < out.chunks.size(); ++c) {
+    FrustumChunkBounds& ch = out.chunks[c];
+    ch.first_node = static_cast<std::uint32_t>(root_ordinal[chunk_roots[c]]);
+    ch.nodes = static_cast<std::uint32_t>(root_ordinal[chunk_roots[c + 1]] - ch.first_node);
+  }
+  parallel_for(out.chunks.size(), chunked_options(threads, nullptr, 1), [&](std::size_t c) {
+    const std::size_t begin = out.chunks[c].first_node, end = begin + out.chunks[c].nodes;
+    bounding_sphere(forest, mesh, centre, [&nodes, begin, end](auto&& fn) {
+      for (std::size_t j = begin; j < end; ++j)
+        for (std::size_t l = nodes[j].first_edge; l < std::size_t{nodes[j].first_edge} + nodes[j].edge_count; ++l) fn(l);
+    }, out.chunks[c].sphere);
+  });
+  for (const FrustumChunkBounds& ch : out.chunks)
+    if (ch.sphere[3] >= 0) {
+      const double c[3] = {ch.sphere[0], ch.sphere[1], ch.sphere[2]};
+      out.extent = std::max(out.extent, std::sqrt(dot3(c, c)) + ch.sphere[3]);
+    }
   return out;
 }
 
@@ -343,7 +372,8 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
                                           const ViewFrustum& frustum, const RawMesh& mesh, const double centre[3],
                                           const float eye[3], std::uint64_t* out, ExtractionStats* stats,
                                           FrustumCullStats* cull) {
-  if (bounds.nodes.size() != forest.nodes || bounds.group_spheres.size() != forest.edge_vertices.size() / 2)
+  if (bounds.nodes.size() != forest.nodes || bounds.group_spheres.size() != forest.edge_vertices.size() / 2 ||
+      (!bounds.chunks.empty() && std::size_t{bounds.chunks.back().first_node} + bounds.chunks.back().nodes != forest.nodes))
     throw std::invalid_argument("extract_silhouette_in_frustum: the bounds are not this forest's");
   const FloatPlanes planes = float_planes(frustum, bounds.extent);
   const StreamUnit* s = forest.stream.data();
@@ -351,74 +381,90 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
   const FrustumNodeBounds* nb = bounds.nodes.data();
   const float* group_spheres = bounds.group_spheres.data();
   const std::size_t nn = forest.nodes;
-  std::size_t count = 0, tested_nodes = 0, tested_edges = 0, culled_subtrees = 0, culled_nodes = 0, segment_tests = 0;
-  // By ordinal, over the side records: the stream is read only for the groups classified.
-  std::size_t i = 0;
-  while (i < nn) {
-    ++tested_nodes;
-    const FrustumNodeBounds& b = nb[i];
-    const std::size_t after = i + b.subtree_nodes;
-    unsigned crossing = kAllPlanes;
-    if (planes.usable && sphere_outside(planes, b.sphere, &crossing)) {
-      ++culled_subtrees;
-      culled_nodes += b.subtree_nodes;
-      i = after;
-      continue;
-    }
-    // The cones (the record's own floats, copied): inside either, no silhouette edge below.
-    const bool in_front = in_anchored_cone(b.front_apex, b.scaled_axis, eye, 1.0f);
-    const bool in_back = in_anchored_cone(b.back_apex, b.scaled_axis, eye, -1.0f);
-    if (in_front | in_back) {
-      i = after;
-      continue;
-    }
-    // The node's own edges: their own sphere may be outside where the subtree's is not.
-    unsigned own = crossing;
-    if (crossing && planes.usable && sphere_outside(planes, b.own_sphere, &own)) {
-      ++i;
-      continue;
-    }
-    const std::uint32_t groups = edge_groups(b.edge_count);
-    const std::uint32_t* v = ev + 2 * static_cast<std::size_t>(b.first_edge);
-    const StreamUnit* g = s + b.unit + 3;  // the groups after the node's record
-    tested_edges += b.edge_count;
-    if (!own) {
-      // Inside the frustum: the node's edges as extract_silhouette takes them.
-      for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
-        unsigned left, right;
-        classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye, &left, &right);
-        emit_lanes(v, left, left ^ right, out, count);
-      }
-      ++i;
-      continue;
-    }
-    // Crossing the frustum's boundary: group by group, a group's sphere may be outside; the
-    // edges found where it crosses a plane are kept when they meet the frustum (the planes the
-    // sphere crosses suffice: segment_in_planes).
-    const float* gs = group_spheres + b.first_edge;  // 4 floats per group, groups at lane / 4
-    for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
-      unsigned crossing_group = own;
-      if (planes.usable && sphere_outside(planes, gs + 4 * j, &crossing_group)) {
-        tested_edges -= std::min<std::size_t>(kGroupLanes, b.edge_count - kGroupLanes * j);
+  std::size_t count = 0, tested_nodes = 0, tested_edges = 0, culled_subtrees = 0, culled_nodes = 0, segment_tests = 0,
+              culled_chunks = 0;
+  // Chunk by chunk (one range over every ordinal without chunk records), then by ordinal over
+  // the side records: the stream is read only for the groups classified.
+  const std::size_t ranges = bounds.chunks.empty() ? 1 : bounds.chunks.size();
+  for (std::size_t r = 0; r < ranges; ++r) {
+    std::size_t i = 0, stop = nn;
+    if (!bounds.chunks.empty()) {
+      const FrustumChunkBounds& ch = bounds.chunks[r];
+      unsigned crossing = kAllPlanes;
+      if (planes.usable && sphere_outside(planes, ch.sphere, &crossing)) {
+        ++culled_chunks;
+        culled_nodes += ch.nodes;
         continue;
       }
-      unsigned left, right;
-      classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye, &left, &right);
-      const std::size_t from = count;
-      emit_lanes(v, left, left ^ right, out, count);
-      if (crossing_group && from < count) {
-        std::size_t kept = from;
-        for (std::size_t e = from; e < count; ++e) {
-          double a[3], b[3];
-          local_point(mesh, centre, directed_source(out[e]), a);
-          local_point(mesh, centre, directed_target(out[e]), b);
-          if (segment_in_planes(frustum, crossing_group, a, b)) out[kept++] = out[e];
-        }
-        segment_tests += count - from;
-        count = kept;
-      }
+      i = ch.first_node;
+      stop = i + ch.nodes;
     }
-    ++i;
+    while (i < stop) {
+      ++tested_nodes;
+      const FrustumNodeBounds& b = nb[i];
+      const std::size_t after = i + b.subtree_nodes;
+      unsigned crossing = kAllPlanes;
+      if (planes.usable && sphere_outside(planes, b.sphere, &crossing)) {
+        ++culled_subtrees;
+        culled_nodes += b.subtree_nodes;
+        i = after;
+        continue;
+      }
+      // The cones (the record's own floats, copied): inside either, no silhouette edge below.
+      const bool in_front = in_anchored_cone(b.front_apex, b.scaled_axis, eye, 1.0f);
+      const bool in_back = in_anchored_cone(b.back_apex, b.scaled_axis, eye, -1.0f);
+      if (in_front | in_back) {
+        i = after;
+        continue;
+      }
+      // The node's own edges: their own sphere may be outside where the subtree's is not.
+      unsigned own = crossing;
+      if (crossing && planes.usable && sphere_outside(planes, b.own_sphere, &own)) {
+        ++i;
+        continue;
+      }
+      const std::uint32_t groups = edge_groups(b.edge_count);
+      const std::uint32_t* v = ev + 2 * static_cast<std::size_t>(b.first_edge);
+      const StreamUnit* g = s + b.unit + 3;  // the groups after the node's record
+      tested_edges += b.edge_count;
+      if (!own) {
+        // Inside the frustum: the node's edges as extract_silhouette takes them.
+        for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
+          unsigned left, right;
+          classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye, &left, &right);
+          emit_lanes(v, left, left ^ right, out, count);
+        }
+        ++i;
+        continue;
+      }
+      // Crossing the frustum's boundary: group by group, a group's sphere may be outside; the
+      // edges found where it crosses a plane are kept when they meet the frustum (the planes the
+      // sphere crosses suffice: segment_in_planes).
+      const float* gs = group_spheres + b.first_edge;  // 4 floats per group, groups at lane / 4
+      for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
+        unsigned crossing_group = own;
+        if (planes.usable && sphere_outside(planes, gs + 4 * j, &crossing_group)) {
+          tested_edges -= std::min<std::size_t>(kGroupLanes, b.edge_count - kGroupLanes * j);
+          continue;
+        }
+        unsigned left, right;
+        classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye, &left, &right);
+        const std::size_t from = count;
+        emit_lanes(v, left, left ^ right, out, count);
+        if (crossing_group && from < count) {
+          std::size_t kept = from;
+          for (std::size_t e = from; e < count; ++e) {
+            double a[3], b[3];
+            local_point(mesh, centre, directed_source(out[e]), a);
+            local_point(mesh, centre, directed_target(out[e]), b);
+            if (segment_in_planes(frustum, crossing_group, a, b)) out[kept++] = out[e];
+          }
+          segment_tests += count - from;
+          count = kept;
+        }
+      }
+      ++i;
+    }
   }
   if (stats) {
     stats->silhouette_edges = count;
@@ -429,6 +475,7 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
     cull->culled_subtrees = culled_subtrees;
     cull->culled_nodes = culled_nodes;
     cull->segment_tests = segment_tests;
+    cull->culled_chunks = culled_chunks;
   }
   return count;
 }

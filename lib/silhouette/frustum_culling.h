@@ -64,23 +64,42 @@ struct alignas(32) FrustumNodeBounds {
 };
 static_assert(sizeof(FrustumNodeBounds) == 96, "one node's bounds: 96 bytes");
 
+// A spatial chunk of a forest built with ForestBuildOptions::spatial_chunks: the ordinals
+// first_node … first_node + nodes − 1 (its roots' subtrees, consecutive in the stream) and the
+// sphere of their edges' endpoints (as a node's, radius −1 when empty). A chunk whose sphere lies
+// outside one plane is skipped with all its nodes by one test. 32 bytes.
+struct FrustumChunkBounds {
+  float sphere[4];
+  std::uint32_t first_node = 0, nodes = 0;
+  std::uint32_t unused[2] = {0, 0};
+};
+static_assert(sizeof(FrustumChunkBounds) == 32, "one chunk's bounds: 32 bytes");
+
 // nodes: per ordinal, as above; group_spheres: 4 floats per edge group of the stream (group g
 // holds lanes 4g … 4g + 3), the sphere of its edges' endpoints, so a node that crosses the
 // frustum's boundary tests its groups one by one. extent: the largest |centre| + radius over
 // every sphere, which scales the run-time test's rounding slack. 96 bytes a node and 4 a lane:
-// 0.56 MB beside the bunny's 4.2 MB forest.
+// 0.56 MB beside the bunny's 4.2 MB forest. chunks: empty, or the forest's spatial chunks in
+// stream order, covering every ordinal once.
 struct FrustumBounds {
   std::vector<FrustumNodeBounds> nodes;
   std::vector<float> group_spheres;
+  std::vector<FrustumChunkBounds> chunks;
   double extent = 0;
-  std::size_t bytes() const { return nodes.size() * sizeof(FrustumNodeBounds) + group_spheres.size() * sizeof(float); }
+  std::size_t bytes() const {
+    return nodes.size() * sizeof(FrustumNodeBounds) + group_spheres.size() * sizeof(float) +
+           chunks.size() * sizeof(FrustumChunkBounds);
+  }
 };
 
 // The bounds of `forest`, built from `mesh` (the RawMesh the forest's SilhouetteMesh was made
 // from: its vertex indices are the stream's) and centre (SilhouetteMesh::centre). Linear in the
-// edges times the forest's depth; threads as parallel_for (0: all cores).
+// edges times the forest's depth; threads as parallel_for (0: all cores). chunk_roots: the
+// SilhouetteForest's chunk_roots the forest was flattened from (its roots are the stream's, in
+// order), which adds one chunk record per spatial chunk; empty: none (the traversal starts at the
+// roots). Throws std::invalid_argument when chunk_roots does not fit the forest's roots.
 FrustumBounds build_frustum_bounds(const FlatForest& forest, const RawMesh& mesh, const double centre[3],
-                                   unsigned threads = 0);
+                                   unsigned threads = 0, const std::vector<std::uint32_t>& chunk_roots = {});
 
 // The local-frame endpoint of vertex v: positions[v] − centre, each coordinate rounded once.
 // The one conversion both the culled traversal and any reference filter use.
@@ -99,13 +118,16 @@ struct FrustumCullStats {
   std::size_t culled_subtrees = 0;   // nodes whose sphere was outside a plane (each with its subtree)
   std::size_t culled_nodes = 0;      // nodes inside those subtrees, the roots included
   std::size_t segment_tests = 0;     // silhouette edges given to the segment test
+  std::size_t culled_chunks = 0;     // chunk records outside a plane (their nodes are in culled_nodes)
 };
 
 // The directed silhouette edges for a local float eye (eye_to_local) that meet the frustum,
 // packed as in silhouette_mesh.h, written to out (room for every edge and one more, as for
 // extract_silhouette); returns how many, in the forest's order. The set is exactly brute
 // force's edges for that eye whose segment (source, target, by local_point) segment_in_frustum
-// accepts. mesh, centre: as given to build_frustum_bounds. The traversal: by node ordinal, a
+// accepts. mesh, centre: as given to build_frustum_bounds. The traversal: chunk by chunk where
+// the bounds have chunk records, a chunk's sphere outside a plane skipping its nodes unread; then
+// within a chunk (or over the whole forest) by node ordinal, a
 // node's subtree sphere outside a plane skips the subtree unread; then its cones as
 // extract_silhouette; then its own edges' sphere, and where that crosses the boundary each edge
 // group's, and the segment test on the silhouette edges of groups whose sphere crosses a
