@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <string>
 
 #include "core/input_error.h"
 #include "mesh/builtin_models.h"
@@ -483,3 +485,35 @@ TEST(FrustumChunks, CloseUpsOfTheChunkedClosedBunnyAreExact) {
 }
 
 }  // namespace
+
+// `silhouette --spatial-chunks C` as a user meets it: close-ups of the chunked forest checked
+// against brute force, the forest without chunks timed beside it, and the plain statistics on
+// the chunked forest; options that do not fit are refused with one line.
+TEST(FrustumChunks, TheCommandMeasuresChunkedForests) {
+  using silclip_test::run_silclip;
+  const auto r = run_silclip("silhouette 'builtin:sphere?level=4' --close-up 0.2 --views 200 --spatial-chunks 8 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["forest"]["spatial_chunks"], 8);
+  const auto& c = j["close_up"];
+  EXPECT_EQ(c["mismatched_views"], 0);
+  EXPECT_EQ(c["chunk_records"], 8);
+  EXPECT_GT(c["culled_chunks_avg"].get<double>(), 0);
+  EXPECT_GT(c["unchunked_whole_ns_per_view"].get<double>(), 0);
+  EXPECT_GT(c["unchunked_nodes"].get<double>(), 0);
+  const auto bare = run_silclip("silhouette 'builtin:sphere?level=4' --close-up 0.2 --views 100 --spatial-chunks 8 --no-chunk-records --json");
+  ASSERT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_FALSE(nlohmann::json::parse(bare.out)["close_up"].contains("chunk_records"));
+  const auto stats = run_silclip("silhouette 'builtin:sphere?level=4' --views 200 --adversarial 200 --spatial-chunks 16 --json");
+  ASSERT_EQ(stats.exit_code, 0) << stats.err;
+  const auto s = nlohmann::json::parse(stats.out);
+  EXPECT_EQ(s["forest"]["spatial_chunks"], 16);
+  EXPECT_EQ(s["mismatched_views"], 0);
+  EXPECT_EQ(s["adversarial_mismatched"], 0);
+  for (const char* bad : {"--spatial-chunks -1", "--spatial-chunks two", "--no-chunk-records",
+                          "--eye 0,0,5 -o x.obj --spatial-chunks 4"}) {
+    const auto b = run_silclip(std::string("silhouette builtin:sphere ") + bad);
+    EXPECT_EQ(b.exit_code, 2) << bad;
+    EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << bad << ": " << b.err;
+  }
+}
