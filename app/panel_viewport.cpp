@@ -311,7 +311,8 @@ class ViewportPanel final : public Panel {
     } else if (s.ladder_pending()) {
       std::snprintf(buf, sizeof buf, "levels: building, %.0f %%", 100.0 * s.ladder_fraction());
     } else {
-      std::snprintf(buf, sizeof buf, "levels: %s", s.ladder_error().empty() ? "not built" : s.ladder_error().c_str());
+      std::snprintf(buf, sizeof buf, "levels: %s",
+                    s.ladder_error().empty() ? "built when adaptive is turned on" : s.ladder_error().c_str());
       if (s.ladder_error() == "cancelled") more = "turn adaptive off and on to build them again";
     }
     ui::text_disabled(ctx, buf);

@@ -131,8 +131,11 @@ FrameStats Session::draw(RenderMode mode, const RenderCamera& camera) {
   scene_frames_.clear();
   if (ready() && scene_offsets_.size() >= 2 && mode != RenderMode::Stencil) return draw_scene(mode, camera);
   adaptive_frame_ = choose_levels(mode, camera);
-  if (!adaptive_frame_.applied || adaptive_frame_.level == 0) return render_frame(scene_, mode, camera);
+  // The original's silhouette is extracted as far as the view shows it (frustum culling, the
+  // contours closed off screen): the same picture, a close-up pays for what it shows.
   FrameOptions fo;
+  fo.frustum_culling = true;
+  if (!adaptive_frame_.applied || adaptive_frame_.level == 0) return render_frame(scene_, mode, camera, fo);
   fo.source = silhouette_source(ladder_->levels[adaptive_frame_.level]);
   const FrameStats st = render_frame(scene_, mode, camera, fo);
   if (st.adaptive_fallback) {
@@ -224,6 +227,7 @@ FrameStats Session::draw_scene(RenderMode mode, const RenderCamera& camera) {
     AdaptiveFrame f = choose_with(scene_choosers_[i], mode, cam);
     FrameOptions fo;
     fo.clear_colour = false;
+    fo.frustum_culling = true;
     if (f.applied && f.level > 0) fo.source = silhouette_source(ladder_->levels[f.level]);
     const FrameStats st = render_frame(scene_, mode, cam, fo);
     if (st.adaptive_fallback) {

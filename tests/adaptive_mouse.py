@@ -2,12 +2,15 @@
 """The Viewport's view-adaptive silhouette levels by mouse (run under Xvfb by ctest):
 
   silclip view builtin:sphere?level=4 --faces 200 --set Viewport.tau=2 --geometry FILE, then
-  1. the levels are built in the background  -> "levels: N, 5,120 to ... faces" beside the
-                                                checkbox; no adaptive line over the picture
-                                                while adaptive is off; the slider shows the
+  1. the model ready, adaptive off           -> "levels: built when adaptive is turned on"
+                                                beside the checkbox (nothing is built for a
+                                                model never viewed adaptively); no adaptive
+                                                line over the picture; the slider shows the
                                                 --set value (tau 2 px);
-  2. a click on "adaptive"                   -> the line over the picture says which silhouette
-                                                level and which hull this frame uses and the
+  2. a click on "adaptive"                   -> the levels are built in the background
+                                                ("levels: N, 5,120 to ... faces"), then the line
+                                                over the picture says which silhouette level
+                                                and which hull this frame uses and the
                                                 projected error;
   3. the tau slider dragged to its left end  -> tau 0.1 px in the line, a level no coarser;
   4. the wheel dollies out, notch by notch   -> the silhouette level grows coarser (never finer
@@ -68,14 +71,11 @@ def main():
                 "--layout", layout, "--reset-layout", "--set", "Viewport.tau=2"], os.path.join(out, "geometry.txt"),
                "silclip - builtin:sphere", cwd=out)
     try:
-        # 1. The levels, built once the model is ready.
+        # 1. The model ready, adaptive off: no levels built.
         g = w.wait_for(lambda g: g["state"].get("ready") == "1" and
-                       re.match(r"adaptive-levels: levels: \d+, 5,120 to", item_starting(g, "adaptive-levels: ")[0] or ""),
-                       "the silhouette levels built", 90)
-        said = item_starting(g, "adaptive-levels: ")[0]
-        n = int(re.match(r"adaptive-levels: levels: (\d+)", said).group(1))
-        if n < 3:
-            fail("the sphere's ladder should have several levels: " + said)
+                       (item_starting(g, "adaptive-levels: ")[0] or "").startswith(
+                           "adaptive-levels: levels: built when adaptive is turned on"),
+                       "the model ready, its levels not built", 90)
         if line(g):
             fail("an adaptive line while adaptive is off: " + line(g))
         box = g["item"].get("adaptive")
@@ -84,8 +84,15 @@ def main():
             fail("no adaptive checkbox or tau slider among the items")
         vp = g["item"]["viewport"]
 
-        # 2. Adaptive on: the line over the picture, at the --set tau.
+        # 2. Adaptive on: the levels built, then the line over the picture, at the --set tau.
         w.click(center(box))
+        g = w.wait_for(lambda g: re.match(r"adaptive-levels: levels: \d+, 5,120 to",
+                                          item_starting(g, "adaptive-levels: ")[0] or ""),
+                       "the silhouette levels built", 90)
+        said = item_starting(g, "adaptive-levels: ")[0]
+        n = int(re.match(r"adaptive-levels: levels: (\d+)", said).group(1))
+        if n < 3:
+            fail("the sphere's ladder should have several levels: " + said)
         g = w.wait_for(lambda g: line(g).startswith("adaptive: adaptive, tau 2 px: "), "the adaptive line", 20)
         w.move(*center(vp))  # a frame drawn with the mouse over the picture
         g = w.wait_for(lambda g: level_of(line(g)) is not None, "a level in the line", 20)
