@@ -15,6 +15,7 @@
 #include "core/input_error.h"
 #include "geom/parallel_for.h"
 #include "silhouette/anchored_cones.h"
+#include "silhouette/edge_group.h"
 
 namespace silclip {
 
@@ -109,32 +110,6 @@ inline unsigned sphere_outside(const FloatPlanes& p, const float* sp, unsigned* 
 #endif
 }
 
-// Bits q of (left, right): lane q's left / right face is front-facing, each lane evaluated as
-// face_front() evaluates it (((a·x + b·y) + c·z) + d > 0 in float, no FMA: the library is built
-// with -ffp-contract=off), so the culled traversal classifies every edge as brute force does.
-inline void classify_lanes(const StreamEdgeGroup& g, const float eye[3], unsigned* left, unsigned* right) {
-#if defined(__SSE2__)
-  const __m128 x = _mm_set1_ps(eye[0]), y = _mm_set1_ps(eye[1]), z = _mm_set1_ps(eye[2]), zero = _mm_setzero_ps();
-  auto facing = [&](const float (*p)[4]) {
-    __m128 v = _mm_mul_ps(_mm_load_ps(p[0]), x);
-    v = _mm_add_ps(v, _mm_mul_ps(_mm_load_ps(p[1]), y));
-    v = _mm_add_ps(v, _mm_mul_ps(_mm_load_ps(p[2]), z));
-    v = _mm_add_ps(v, _mm_load_ps(p[3]));
-    return static_cast<unsigned>(_mm_movemask_ps(_mm_cmpgt_ps(v, zero)));
-  };
-  *left = facing(g.left);
-  *right = facing(g.right);
-#else
-  *left = *right = 0;
-  for (unsigned q = 0; q < kGroupLanes; ++q) {
-    const float l[4] = {g.left[0][q], g.left[1][q], g.left[2][q], g.left[3][q]};
-    const float r[4] = {g.right[0][q], g.right[1][q], g.right[2][q], g.right[3][q]};
-    *left |= static_cast<unsigned>(face_front(l, eye)) << q;
-    *right |= static_cast<unsigned>(face_front(r, eye)) << q;
-  }
-#endif
-}
-
 // segment_in_frustum over the planes of `planes` (bit k: plane k) alone. A plane left out at
 // whose value both endpoints are >= 0 changes nothing in the full test (it neither rejects nor
 // clips, and the interval's ends are a max and a min, which do not depend on the order), so
@@ -152,35 +127,6 @@ inline bool segment_in_planes(const ViewFrustum& f, unsigned planes, const doubl
       t1 = std::min(t1, va / (va - vb));
   }
   return t0 <= t1;
-}
-
-// Writes a group's four directed edges at out[count…] and advances count past the silhouette
-// ones (bits of sil): lane q's vertex pair (v[2q], v[2q+1]) as it is when its left face is the
-// front one (bit q of left), swapped otherwise. Every lane is written, so there is no branch on
-// the classification; out has room for a whole group past any count reached.
-inline void emit_lanes(const std::uint32_t* v, unsigned left, unsigned sil, std::uint64_t* out, std::size_t& count) {
-#if defined(__SSE2__)
-  // Two lanes per 128 bits: a (src, dst) pair read as one 64-bit word is the packed edge
-  // src -> dst (source in the low half, little-endian x86), its halves swapped dst -> src.
-  alignas(16) static const std::uint32_t select[4][4] = {
-      {0, 0, 0, 0}, {~0u, ~0u, 0, 0}, {0, 0, ~0u, ~0u}, {~0u, ~0u, ~0u, ~0u}};
-  for (unsigned h = 0; h < 2; ++h) {
-    const __m128i as_is = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v + 4 * h));
-    const __m128i reversed = _mm_shuffle_epi32(as_is, _MM_SHUFFLE(2, 3, 0, 1));
-    const __m128i m = _mm_load_si128(reinterpret_cast<const __m128i*>(select[(left >> (2 * h)) & 3u]));
-    const __m128i e = _mm_or_si128(_mm_and_si128(m, as_is), _mm_andnot_si128(m, reversed));
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + count), e);
-    count += (sil >> (2 * h)) & 1u;
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + count), _mm_unpackhi_epi64(e, e));
-    count += (sil >> (2 * h + 1)) & 1u;
-  }
-#else
-  for (unsigned q = 0; q < kGroupLanes; ++q) {
-    const unsigned l = (left >> q) & 1u;
-    out[count] = pack_directed_edge(v[2 * q + 1 - l], v[2 * q + l]);
-    count += (sil >> q) & 1u;
-  }
-#endif
 }
 
 // The stream's nodes in order: unit offset, own lanes.
@@ -430,9 +376,9 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
       if (!own) {
         // Inside the frustum: the node's edges as extract_silhouette takes them.
         for (std::uint32_t j = 0; j < groups; ++j, v += 2 * kGroupLanes, g += 8) {
-          unsigned left, right;
-          classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye, &left, &right);
-          emit_lanes(v, left, left ^ right, out, count);
+          const edge_group::GroupFacing f =
+              edge_group::classify_group(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye);
+          edge_group::emit_group(v, f.left, f.left ^ f.right, out, count);
         }
         ++i;
         continue;
@@ -447,10 +393,10 @@ std::size_t extract_silhouette_in_frustum(const FlatForest& forest, const Frustu
           tested_edges -= std::min<std::size_t>(kGroupLanes, b.edge_count - kGroupLanes * j);
           continue;
         }
-        unsigned left, right;
-        classify_lanes(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye, &left, &right);
+        const edge_group::GroupFacing f =
+            edge_group::classify_group(*std::launder(reinterpret_cast<const StreamEdgeGroup*>(g)), eye);
         const std::size_t from = count;
-        emit_lanes(v, left, left ^ right, out, count);
+        edge_group::emit_group(v, f.left, f.left ^ f.right, out, count);
         if (crossing_group && from < count) {
           std::size_t kept = from;
           for (std::size_t e = from; e < count; ++e) {
