@@ -274,7 +274,7 @@ TEST(FrustumCulling, CloseUpsOfTheKnotAreExact) {
 }
 
 TEST(FrustumCulling, CloseUpsOfHoles3AreExact) {
-  Culled c(make_builtin_model("builtin:holes3"));
+  Culled c(make_builtin_model("builtin:holes3?level=4"));  // 47,104 faces: the full size adds time, not cases
   expect_exact_close_ups(c, 1000, 3);
 }
 
@@ -427,7 +427,7 @@ TEST(FrustumCulling, FarFromTheOriginAndTinyModelsAreExact) {
 // records cover the ordinals once in stream order, and chunk offsets that do not fit the
 // forest's roots are refused.
 TEST(FrustumChunks, RecordsHoldTheirNodesAndCoverTheForest) {
-  Culled c(make_builtin_model("builtin:knot"), 32);
+  Culled c(make_builtin_model("builtin:knot?along=600&around=32"), 32);
   ASSERT_EQ(c.bounds.chunks.size(), 32u);
   std::size_t next = 0;
   for (const FrustumChunkBounds& ch : c.bounds.chunks) {
@@ -469,9 +469,9 @@ TEST(FrustumChunks, CloseUpsOfChunkedForestsAreExact) {
     Culled bare(make_icosphere(5), chunks, false);
     expect_exact_close_ups(bare, 800, 21);
   }
-  Culled knot(make_builtin_model("builtin:knot"), 32);
+  Culled knot(make_builtin_model("builtin:knot?along=600&around=32"), 32);
   expect_exact_close_ups(knot, 800, 23);
-  Culled holes(make_builtin_model("builtin:holes3"), 16);
+  Culled holes(make_builtin_model("builtin:holes3?level=3"), 16);
   expect_exact_close_ups(holes, 800, 24);
 }
 

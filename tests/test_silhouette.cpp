@@ -387,8 +387,8 @@ void expect_exact_chunked(const RawMesh& raw, std::size_t chunks, std::size_t vi
 TEST(SpatialChunks, ChunkedForestsAreExact) {
   for (std::size_t chunks : {2, 8, 64}) expect_exact_chunked(make_icosphere(4), chunks, 1000, 1500);
   expect_exact_chunked(silclip_test::gridded_cube(24), 16, 500, 1500);
-  expect_exact_chunked(make_builtin_model("builtin:knot"), 32, 200, 400);
-  expect_exact_chunked(make_builtin_model("builtin:holes3"), 64, 200, 400);
+  expect_exact_chunked(make_builtin_model("builtin:knot?along=600&around=32"), 32, 200, 400);
+  expect_exact_chunked(make_builtin_model("builtin:holes3?level=4"), 64, 200, 400);
   // More chunks than edges: one edge each.
   expect_exact_chunked(make_icosphere(0), 1000, 300, 300);
 }
