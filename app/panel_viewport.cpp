@@ -45,16 +45,6 @@
 namespace silclip {
 namespace {
 
-// 69674 as "69,674".
-std::string with_commas(std::size_t n) {
-  std::string d = std::to_string(n), out;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    if (i > 0 && (d.size() - i) % 3 == 0) out += ',';
-    out += d[i];
-  }
-  return out;
-}
-
 // What a pick found.
 struct Pick {
   bool valid = false;      // a ray was cast (the model was ready)

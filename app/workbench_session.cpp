@@ -33,7 +33,8 @@ void lower_this_threads_priority() {
 #endif
 }
 
-// 69674 as "69,674".
+}  // namespace
+
 std::string with_commas(std::size_t n) {
   std::string d = std::to_string(n), out;
   for (std::size_t i = 0; i < d.size(); ++i) {
@@ -42,8 +43,6 @@ std::string with_commas(std::size_t n) {
   }
   return out;
 }
-
-}  // namespace
 
 Session::Session(SessionOptions options) : options_(std::move(options)) {
   model_name = options_.model;

@@ -76,6 +76,9 @@ struct ExternalHull {
 // outward and not empty, else an InputError naming the file and why. Any thread.
 ExternalHull load_external_hull(const std::string& path, std::size_t original_faces, double original_volume);
 
+// A count as the session's messages and the panels write it: 69674 as "69,674".
+std::string with_commas(std::size_t n);
+
 struct SessionOptions {
   std::string model = "builtin:knot";
   bool close_holes = false;
