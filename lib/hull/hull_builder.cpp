@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <queue>
 
 #include "geom/robust_predicates.h"
@@ -242,7 +243,9 @@ struct HullBuilder {
       }
     }
     auto hits = [&](std::uint32_t g, const double* gb) {  // gb: g's box in the tree
+#ifdef SILCLIP_CHECK_FACE_VERTICES
       const TriMesh::FaceHandle gh(static_cast<int>(g));
+#endif
       if (in_patch[g] == patch_mark) return false;  // dead faces have empty boxes in the tree
       std::uint32_t ids[3];
       double p[9];
@@ -252,13 +255,17 @@ struct HullBuilder {
         const double* bx = &new_boxes[6 * f];
         if (bx[0] > gb[3] || bx[3] < gb[0] || bx[1] > gb[4] || bx[4] < gb[1] || bx[2] > gb[5] || bx[5] < gb[2]) continue;
         if (!loaded) {
-          auto hg = m.halfedge_handle(gh);
-          for (int k = 0; k < 3; ++k, hg = m.next_halfedge_handle(hg)) {
-            const auto w = m.to_vertex_handle(hg);
-            const auto& pt = m.point(w);
-            ids[k] = static_cast<std::uint32_t>(w.idx());
+          const std::uint32_t* fv = &face_vertices[3 * std::size_t{g}];
+          for (int k = 0; k < 3; ++k) {
+            const auto& pt = m.point(TriMesh::VertexHandle(static_cast<int>(fv[k])));
+            ids[k] = fv[k];
             p[3 * k] = pt[0], p[3 * k + 1] = pt[1], p[3 * k + 2] = pt[2];
           }
+#ifdef SILCLIP_CHECK_FACE_VERTICES
+          auto hg = m.halfedge_handle(gh);
+          for (int k = 0; k < 3; ++k, hg = m.next_halfedge_handle(hg))
+            if (ids[k] != static_cast<std::uint32_t>(m.to_vertex_handle(hg).idx())) std::abort();
+#endif
           g_plane = Orient3dPlane(p, p + 3, p + 6);
           loaded = true;
         }
@@ -307,6 +314,17 @@ struct HullBuilder {
   std::vector<std::uint32_t> in_patch;  // per face id: patch_mark when in the current F^{i+1}
   std::uint32_t patch_mark = 0;
   std::size_t live_faces = 0;
+  // Per face id: its corners in the order halfedge_handle(f), next, next gives them, kept for
+  // the faces a collapse changes. The intersection test reads a face's corners from here with
+  // one load instead of three dependent loads through the half-edges: at a million faces those
+  // were the build's largest cost (cache misses in the hierarchy's callback).
+  std::vector<std::uint32_t> face_vertices;
+
+  void store_face_vertices(TriMesh::FaceHandle fh) {
+    auto hg = m.halfedge_handle(fh);
+    std::uint32_t* fv = &face_vertices[3 * static_cast<std::size_t>(fh.idx())];
+    for (int k = 0; k < 3; ++k, hg = m.next_halfedge_handle(hg)) fv[k] = static_cast<std::uint32_t>(m.to_vertex_handle(hg).idx());
+  }
 
   void face_box(TriMesh::FaceHandle fh, double lo[3], double hi[3]) const {
     for (int k = 0; k < 3; ++k) lo[k] = HUGE_VAL, hi[k] = -HUGE_VAL;
@@ -361,6 +379,7 @@ struct HullBuilder {
       for (std::uint32_t f : r.removed)
         if (f != UINT32_MAX) tree.remove(f);
       for (auto fh : m.vf_range(to)) {
+        store_face_vertices(fh);
         double lo[3], hi[3];
         face_box(fh, lo, hi);
         tree.refit(static_cast<std::uint32_t>(fh.idx()), lo, hi);
@@ -381,6 +400,8 @@ struct HullBuilder {
     live_faces = m.n_faces();
     if (opt.check_intersections) {
       in_patch.assign(m.n_faces(), 0);
+      face_vertices.assign(3 * m.n_faces(), 0);
+      for (auto fh : m.faces()) store_face_vertices(fh);
       rebuild_tree();
     }
     evaluate_all();
