@@ -146,6 +146,26 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
       out.edge_vertices[2 * (lane_of[i] + j) + 1] = mesh.edge_vertices[2 * e + 1];
     }
   }
+  // The wavefront copy: breadth first over the depth-first order (node i's children are i + 1,
+  // then each child's skip while inside i's subtree).
+  std::vector<std::uint32_t> order;  // depth-first index of each wavefront node
+  order.reserve(nn);
+  for (std::uint32_t r = 0; r < nn; r = nodes[r].skip) order.push_back(r);
+  out.wavefront.resize(nn);
+  for (std::size_t head = 0; head < order.size(); ++head) {
+    const std::uint32_t i = order[head];
+    const OrderedNode& n = nodes[i];
+    WavefrontNode& w = out.wavefront[head];
+    for (int k = 0; k < 3; ++k) {
+      w.front_apex[k] = n.front_apex[k];
+      w.back_apex[k] = n.back_apex[k];
+      w.scaled_axis[k] = n.scaled_axis[k];
+    }
+    w.unit = unit_of[i];
+    w.first_child = static_cast<std::uint32_t>(order.size());
+    w.child_count = 0;
+    for (std::uint32_t c = i + 1; c < n.skip; c = nodes[c].skip) order.push_back(c), ++w.child_count;
+  }
   out.nodes = nn;
   out.edges = ne;
   return out;

@@ -2,8 +2,10 @@
 // node by node, for teaching: which nodes the extraction visits, in its order, what it decides
 // at each, and which edges it tests and finds.
 //
-// Contract: trace_forest_traversal(f, eye) walks f.stream exactly as extract_silhouette(f, eye)
-// does (flat_forest.h) — the same forward order, the same run-time cone test
+// Contract: trace_forest_traversal(f, eye) walks f.stream exactly as
+// extract_silhouette_depth_first(f, eye) does (flat_forest.h; the wavefront walk that
+// extract_silhouette takes for a large stream tests the same nodes, level by level, and writes
+// the same edges in the same order) — the same forward order, the same run-time cone test
 // (in_anchored_cone, front then back), the same per-lane face test (face_front on the stream's
 // float planes, which is what the SIMD lanes compute, operation for operation) — so
 //   visits.size()       == ExtractionStats::tested_nodes   (every node the walk reaches)
