@@ -2,6 +2,7 @@
 // force and flat clusters on the same views. The model is $SILCLIP_BENCH_MODEL (a file or
 // builtin:…, default builtin:holes3); hole closing is applied when it has holes.
 //   build/bin/silclip_bench --benchmark_filter=Silhouette --benchmark_repetitions=5
+// (SilhouetteForestDepthFirst / SilhouetteForestWavefront: the forest's two walks on one build.)
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -72,7 +73,18 @@ void BM_SilhouetteFlatClusters(benchmark::State& state) {
   run_views(state, [](Scene& s, const float* e) { return extract_silhouette(s.clusters, e, s.out.data()); });
 }
 
+// The forest's two walks by themselves (BM_SilhouetteForest takes the one extract_silhouette
+// chooses by the stream's size): the depth-first stream walk and the breadth-first wavefront.
+void BM_SilhouetteForestDepthFirst(benchmark::State& state) {
+  run_views(state, [](Scene& s, const float* e) { return extract_silhouette_depth_first(s.forest, e, s.out.data()); });
+}
+void BM_SilhouetteForestWavefront(benchmark::State& state) {
+  run_views(state, [](Scene& s, const float* e) { return extract_silhouette_wavefront(s.forest, e, s.out.data()); });
+}
+
 BENCHMARK(BM_SilhouetteForest)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SilhouetteForestDepthFirst)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SilhouetteForestWavefront)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SilhouetteBruteForce)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SilhouetteBruteForcePerEdge)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SilhouetteFlatClusters)->Unit(benchmark::kMicrosecond);

@@ -6,6 +6,11 @@
 #include <new>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "geom/parallel_for.h"
 #include "silhouette/anchored_cones.h"
@@ -17,6 +22,27 @@ const StreamNode& FlatForest::node_at(std::size_t unit) const {
 }
 
 namespace {
+
+// Sizes v to n elements (value-initialised) with its storage on transparent huge pages where the
+// system grants them for the asking (Linux, THP "madvise" mode): the advice is given before the
+// pages are first touched, so the kernel can back them with 2 MiB pages from the start. A view
+// of a million-face forest touches a few thousand scattered records of a 250 MB stream, one TLB
+// miss each on 4 KiB pages (docs/benchmarks.md, "Extraction at a million faces"). Only the
+// aligned 2 MiB pieces inside the allocation are advised; elsewhere, or without the advice, the
+// pages are ordinary ones.
+template <typename T>
+void resize_on_huge_pages(std::vector<T>& v, std::size_t n) {
+  v.clear();
+  v.reserve(n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t end = begin + n * sizeof(T);
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
+#endif
+  v.resize(n);
+}
 
 // The build-time view of one node: its place in depth-first order and its own edges.
 struct OrderedNode {
@@ -120,8 +146,8 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
     lanes += kGroupLanes * std::size_t{groups};
   }
   unit_of[nn] = static_cast<std::uint32_t>(units);
-  out.stream.resize(units);
-  out.edge_vertices.assign(2 * lanes, 0);
+  resize_on_huge_pages(out.stream, units);
+  resize_on_huge_pages(out.edge_vertices, 2 * lanes);
   for (std::size_t i = 0; i < nn; ++i) {
     const OrderedNode& n = nodes[i];
     StreamNode* sn = new (&out.stream[unit_of[i]]) StreamNode;
@@ -151,7 +177,7 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
   std::vector<std::uint32_t> order;  // depth-first index of each wavefront node
   order.reserve(nn);
   for (std::uint32_t r = 0; r < nn; r = nodes[r].skip) order.push_back(r);
-  out.wavefront.resize(nn);
+  resize_on_huge_pages(out.wavefront, nn);
   for (std::size_t head = 0; head < order.size(); ++head) {
     const std::uint32_t i = order[head];
     const OrderedNode& n = nodes[i];
