@@ -172,29 +172,36 @@ FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& fo
       out.edge_vertices[2 * (lane_of[i] + j) + 1] = mesh.edge_vertices[2 * e + 1];
     }
   }
-  // The wavefront copy: breadth first over the depth-first order (node i's children are i + 1,
-  // then each child's skip while inside i's subtree).
-  std::vector<std::uint32_t> order;  // depth-first index of each wavefront node
-  order.reserve(nn);
-  for (std::uint32_t r = 0; r < nn; r = nodes[r].skip) order.push_back(r);
-  resize_on_huge_pages(out.wavefront, nn);
+  out.nodes = nn;
+  out.edges = ne;
+  build_wavefront(out);
+  return out;
+}
+
+void build_wavefront(FlatForest& f) {
+  // Breadth first over the stream's depth-first records: a record's children start right after
+  // its own edge groups, and each child's skip is its next sibling while inside the parent's
+  // subtree; the roots follow each other by their skips from unit 0.
+  std::vector<std::uint32_t> order;  // stream unit of each wavefront node
+  order.reserve(f.nodes);
+  const std::size_t end = f.stream.size();
+  for (std::size_t u = 0; u < end; u = f.node_at(u).skip) order.push_back(static_cast<std::uint32_t>(u));
+  resize_on_huge_pages(f.wavefront, f.nodes);
   for (std::size_t head = 0; head < order.size(); ++head) {
-    const std::uint32_t i = order[head];
-    const OrderedNode& n = nodes[i];
-    WavefrontNode& w = out.wavefront[head];
+    const std::uint32_t u = order[head];
+    const StreamNode& n = f.node_at(u);
+    WavefrontNode& w = f.wavefront[head];
     for (int k = 0; k < 3; ++k) {
       w.front_apex[k] = n.front_apex[k];
       w.back_apex[k] = n.back_apex[k];
       w.scaled_axis[k] = n.scaled_axis[k];
     }
-    w.unit = unit_of[i];
+    w.unit = u;
     w.first_child = static_cast<std::uint32_t>(order.size());
     w.child_count = 0;
-    for (std::uint32_t c = i + 1; c < n.skip; c = nodes[c].skip) order.push_back(c), ++w.child_count;
+    for (std::size_t c = f.next_record(u); c < n.skip; c = f.node_at(c).skip)
+      order.push_back(static_cast<std::uint32_t>(c)), ++w.child_count;
   }
-  out.nodes = nn;
-  out.edges = ne;
-  return out;
 }
 
 }  // namespace silclip

@@ -88,6 +88,11 @@ struct FlatForest {
 FlatForest flatten_forest(const SilhouetteMesh& mesh, const SilhouetteForest& forest, unsigned threads = 0,
                           const CancelFlag* cancel = nullptr);
 
+// Fills forest.wavefront from its stream and `nodes` (what flatten_forest does last; a forest
+// read back from a file rebuilds it so instead of trusting a stored copy). The stream must be
+// well formed: every skip beyond its record and within its parent's subtree, `nodes` records.
+void build_wavefront(FlatForest& forest);
+
 // The directed silhouette edges for a local float eye (eye_to_local), packed as in
 // silhouette_mesh.h, written to out (room for every edge); returns how many. stats optional.
 // The edges come in stream order (the nodes depth first, each node's lanes in order) whether
