@@ -5,10 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <queue>
+#include <string>
 
+#include "core/input_error.h"
 #include "geom/gilbert_closest_point.h"
+#include "geom/parallel_for.h"
 #include "silhouette/anchored_cones.h"
+#include "silhouette/join_heap.h"
 
 namespace silclip {
 
@@ -93,36 +96,65 @@ inline double not_culled(const NormalCone& c) { return c.alpha >= M_PI / 2 ? 1.0
 
 enum class Join : std::uint8_t { Parent, AdoptAintoB, AdoptBintoA, Merge };
 
-struct Candidate {
+constexpr std::uint32_t kNone = 0xffffffffu;
+// A root's stamp is the join that last changed it (0: none yet); a node that is no longer a root
+// has kRetired, above every stamp. A candidate pushed at join t is stale once either of its
+// roots has a stamp above t.
+constexpr std::uint32_t kRetired = 0xffffffffu;
+// The tag of a CandidateJoin: op in bits 0–1, bit 2 set for a sampled (exact) candidate, the
+// stamp (or, for an exact candidate, the index of its record in Builder::exact) above.
+constexpr int kTagShift = 3;
+constexpr std::uint64_t kMaxStamp = (std::uint64_t{1} << (32 - kTagShift)) - 1;
+
+inline Join tag_op(std::uint32_t tag) { return static_cast<Join>(tag & 3u); }
+inline bool tag_exact(std::uint32_t tag) { return (tag & 4u) != 0; }
+
+// A candidate before it is packed into the heap's 20 bytes.
+struct Evaluated {
   double delta;
-  std::uint32_t a, b, va, vb;
   Join op;
-  bool exact = false;     // delta from the sampled model (SampledViews)
-  double p_joined = 1;    // with exact: the joined cluster's sampled P
-  bool operator<(const Candidate& o) const { return delta > o.delta; }  // min-heap on delta
 };
 
 struct Builder {
   const SilhouetteMesh& mesh;
   ForestBuildOptions opt;
-  SilhouetteForest& forest;
-  std::vector<NormalCone> cone;
-  std::vector<Support> support;
-  std::vector<double> prob;
-  std::vector<std::uint32_t> version, fwd;
-  std::vector<std::uint8_t> is_root;
-  std::vector<std::vector<std::uint32_t>> nbrs;
-  std::priority_queue<Candidate> heap;
+  ParallelOptions parallel;
+  // Per node (ids: the leaves are the edges, then every parent in the order made).
+  std::vector<double> axis;   // 3 per node: the cone's axis
+  std::vector<double> alpha;  // the cone's half-angle (>= 90°: none)
+  std::vector<double> prob;   // far-field P of the cone
+  std::vector<std::uint32_t> fwd, stamp, slot;
+  std::vector<std::uint32_t> edge_count, child_count;
+  std::vector<std::uint32_t> edge_head, edge_tail, next_edge;  // own edges: a list through next_edge (per edge)
+  std::vector<std::uint32_t> child_head, child_tail, next_sibling;  // children: a list through next_sibling
+  std::vector<std::uint8_t> merged;  // merged into another node: gone from the result
+  // Per root that has been joined (leaves have none: their support and neighbours follow from
+  // the mesh): its support set and its neighbour list; slots of retired roots are reused.
+  struct Slot {
+    Support support;
+    std::vector<std::uint32_t> nbrs;
+  };
+  std::vector<Slot> slots;
+  std::vector<std::uint32_t> free_slots;
+  // The candidate graph's leaves: the edges around each vertex (CSR).
+  std::vector<std::uint32_t> vstart, vedges;
+  JoinHeap heap;
+  std::uint32_t joins = 0;
   ForestBuildStats st;
-  // SampledViews: per root its sorted faces and sampled P; the sample eyes (local frame).
+  // SampledViews: per node its sorted faces and sampled P; the sample eyes (local frame); the
+  // records of exact candidates (the stamp they were made at, their joined P).
   std::vector<std::vector<std::uint32_t>> faces;
   std::vector<double> prob_sampled;
   std::vector<float> sample_eyes;
+  struct ExactRecord {
+    std::uint32_t stamp;
+    double p_joined;
+  };
+  std::vector<ExactRecord> exact;
   // Spatial chunks (spatial_chunks > 1): per edge and per node its chunk.
   bool chunked = false;
   std::size_t chunk_count = 1;
   std::vector<std::uint32_t> edge_chunk, node_chunk;
-
   // The chunks of forest_builder.h: the edges' midpoints split at the median-by-count of the
   // longest axis of their bounding box, recursively, into chunk_count boxes of equal counts.
   void assign_chunks(std::size_t ne) {
@@ -206,7 +238,9 @@ struct Builder {
     return u;
   }
 
-  Builder(const SilhouetteMesh& m, const ForestBuildOptions& o, SilhouetteForest& f) : mesh(m), opt(o), forest(f) {}
+  Builder(const SilhouetteMesh& m, const ForestBuildOptions& o) : mesh(m), opt(o) {
+    parallel = chunked_options(o.threads, o.cancel, 4096);
+  }
 
   std::uint32_t find(std::uint32_t x) {
     while (fwd[x] != x) {
@@ -216,38 +250,112 @@ struct Builder {
     return x;
   }
 
+  // The two unit normals of edge e's faces (as doubles); false when a face is degenerate.
+  bool edge_normals(std::size_t e, double n[2][3]) const {
+    bool zero = false;
+    for (int s = 0; s < 2; ++s) {
+      const float* pl = &mesh.planes[4 * mesh.edge_faces[2 * e + s]];
+      double len = 0;
+      for (int k = 0; k < 3; ++k) n[s][k] = pl[k], len += n[s][k] * n[s][k];
+      len = std::sqrt(len);
+      zero |= !(len > 0);
+      for (int k = 0; k < 3; ++k) n[s][k] = len > 0 ? n[s][k] / len : 0;
+    }
+    return !zero;
+  }
+
+  // A leaf's support set: its edge's two face normals (none with a degenerate face).
+  void leaf_support(std::uint32_t e, Support* out) const {
+    double n[2][3];
+    out->n = edge_normals(e, n) ? 2 : 0;
+    for (int t = 0; t < out->n; ++t)
+      for (int k = 0; k < 3; ++k) out->v[t][k] = static_cast<float>(n[t][k]);
+  }
+
+  const Support& support_of(std::uint32_t n, Support* scratch) const {
+    if (slot[n] != kNone) return slots[slot[n]].support;
+    leaf_support(n, scratch);
+    return *scratch;
+  }
+
+  NormalCone cone_of(std::uint32_t n) const {
+    NormalCone c;
+    for (int k = 0; k < 3; ++k) c.u[k] = axis[3 * std::size_t{n} + k];
+    c.alpha = alpha[n];
+    return c;
+  }
+
+  // Leaf e's neighbours in the candidate graph: the other edges at its two vertices (of its chunk).
+  template <class F>
+  void for_leaf_neighbours(std::uint32_t e, F&& f) const {
+    for (int s = 0; s < 2; ++s) {
+      const std::uint32_t v = mesh.edge_vertices[2 * std::size_t{e} + s];
+      for (std::uint32_t i = vstart[v]; i < vstart[v + 1]; ++i) {
+        const std::uint32_t x = vedges[i];
+        if (x != e && (!chunked || edge_chunk[x] == edge_chunk[e])) f(x);
+      }
+    }
+  }
+
+  std::uint32_t take_slot(std::uint32_t n) {
+    std::uint32_t s;
+    if (!free_slots.empty()) {
+      s = free_slots.back();
+      free_slots.pop_back();
+    } else {
+      s = static_cast<std::uint32_t>(slots.size());
+      slots.emplace_back();
+    }
+    slot[n] = s;
+    return s;
+  }
+
+  void release_slot(std::uint32_t n) {
+    if (slot[n] == kNone) return;
+    Slot& s = slots[slot[n]];
+    std::vector<std::uint32_t>().swap(s.nbrs);
+    free_slots.push_back(slot[n]);
+    slot[n] = kNone;
+  }
+
   std::uint32_t add_node() {
-    const std::uint32_t id = static_cast<std::uint32_t>(cone.size());
-    forest.node_edges.emplace_back();
-    forest.node_children.emplace_back();
-    cone.emplace_back();
-    support.emplace_back();
+    const std::uint32_t id = static_cast<std::uint32_t>(alpha.size());
+    for (int k = 0; k < 3; ++k) axis.push_back(k == 2 ? 1.0 : 0.0);
+    alpha.push_back(M_PI);
     prob.push_back(1);
-    version.push_back(0);
     fwd.push_back(id);
-    is_root.push_back(1);
-    nbrs.emplace_back();
+    stamp.push_back(0);
+    slot.push_back(kNone);
+    edge_count.push_back(0);
+    child_count.push_back(0);
+    edge_head.push_back(kNone);
+    edge_tail.push_back(kNone);
+    child_head.push_back(kNone);
+    child_tail.push_back(kNone);
+    next_sibling.push_back(kNone);
+    merged.push_back(0);
     if (chunked) node_chunk.push_back(0);
     return id;
   }
 
   double load(std::uint32_t n) const {  // k_e·|edges| + k_a·|children|: what P multiplies
-    return opt.k_e * static_cast<double>(forest.node_edges[n].size()) +
-           opt.k_a * static_cast<double>(forest.node_children[n].size());
+    return opt.k_e * static_cast<double>(edge_count[n]) + opt.k_a * static_cast<double>(child_count[n]);
   }
 
-  // The best join of roots a, b and its change of the expected cost (forest_builder.h's sum).
+  // The normal cone of the join of roots a, b by the build's estimate; with out, the joined
+  // support set (left empty when the cone is none or the estimate is MergedCones).
   NormalCone joined(std::uint32_t a, std::uint32_t b, Support* out) const {
-    if (cone[a].alpha >= M_PI / 2 || cone[b].alpha >= M_PI / 2) return NormalCone{};
-    if (opt.estimate == ConeEstimate::MergedCones) return merge_cones(cone[a], cone[b]);
-    return join_supports(support[a], support[b], out);
+    if (alpha[a] >= M_PI / 2 || alpha[b] >= M_PI / 2) return NormalCone{};
+    if (opt.estimate == ConeEstimate::MergedCones) return merge_cones(cone_of(a), cone_of(b));
+    Support sa, sb;
+    return join_supports(support_of(a, &sa), support_of(b, &sb), out);
   }
 
   // The best join of roots with not-culled probabilities pa, pb and pm once joined, and its
   // change of the expected cost (forest_builder.h's sum).
-  Candidate best_join(std::uint32_t a, std::uint32_t b, double pa, double pb, double pm) const {
+  Evaluated best_join(std::uint32_t a, std::uint32_t b, double pa, double pb, double pm) const {
     const double ka = opt.k_a;
-    Candidate c{2 * ka * pm - ka, a, b, version[a], version[b], Join::Parent};
+    Evaluated c{2 * ka * pm - ka, Join::Parent};
     const double adopt_ab = (pm - pb) * load(b) + ka * (pm - 1);  // a becomes b's child
     const double adopt_ba = (pm - pa) * load(a) + ka * (pm - 1);
     const double merge = -ka + (pm - pa) * load(a) + (pm - pb) * load(b);
@@ -257,116 +365,241 @@ struct Builder {
     return c;
   }
 
-  Candidate evaluate(std::uint32_t a, std::uint32_t b) const {
+  Evaluated evaluate(std::uint32_t a, std::uint32_t b) const {
     return best_join(a, b, prob[a], prob[b], not_culled(joined(a, b, nullptr)));
   }
 
-  void push(std::uint32_t a, std::uint32_t b) {
-    const Candidate c = evaluate(a, b);
-    if (c.delta < -1e-12 * opt.k_a) {
-      heap.push(c);
-      ++st.heap_pushes;
-    }
+  bool worth_pushing(double delta) const { return delta < -1e-12 * opt.k_a; }
+
+  static CandidateJoin pack(std::uint32_t a, std::uint32_t b, const Evaluated& e, std::uint32_t stamp_or_record,
+                            bool exact_flag) {
+    CandidateJoin c;
+    c.set_delta(e.delta);
+    c.a = a;
+    c.b = b;
+    c.tag = (stamp_or_record << kTagShift) | (exact_flag ? 4u : 0u) | static_cast<std::uint32_t>(e.op);
+    return c;
   }
 
-  // Resolves r's neighbour list to current roots (sorted, unique, without r) and queues every pair.
+  bool stale(const CandidateJoin& c) const {
+    const std::uint32_t t = tag_exact(c.tag) ? exact[c.tag >> kTagShift].stamp : c.tag >> kTagShift;
+    return stamp[c.a] > t || stamp[c.b] > t;
+  }
+
+  // Resolves r's neighbour list to current roots (sorted, unique, without r) and queues every
+  // pair; a long list is evaluated on all cores (the pushes are the same on any thread count).
+  std::vector<Evaluated> scratch_eval;
   void refresh(std::uint32_t r) {
-    std::vector<std::uint32_t>& l = nbrs[r];
+    std::vector<std::uint32_t>& l = slots[slot[r]].nbrs;
     for (std::uint32_t& x : l) x = find(x);
     std::sort(l.begin(), l.end());
     l.erase(std::unique(l.begin(), l.end()), l.end());
     l.erase(std::remove(l.begin(), l.end(), r), l.end());
-    for (std::uint32_t x : l) push(r, x);
+    constexpr std::size_t kParallelList = 512;
+    if (l.size() >= kParallelList && parallel_workers(l.size(), parallel_list_options()) > 1) {
+      scratch_eval.resize(l.size());
+      parallel_for(l.size(), parallel_list_options(), [&](std::size_t i) { scratch_eval[i] = evaluate(r, l[i]); });
+      for (std::size_t i = 0; i < l.size(); ++i) push_evaluated(r, l[i], scratch_eval[i]);
+    } else {
+      for (std::uint32_t x : l) push_evaluated(r, x, evaluate(r, x));
+    }
+  }
+  ParallelOptions parallel_list_options() const {
+    ParallelOptions p = parallel;
+    p.chunk = 64;
+    p.min_per_worker = 256;
+    p.cancel = nullptr;  // polled by the join loop
+    return p;
   }
 
+  void push_evaluated(std::uint32_t a, std::uint32_t b, const Evaluated& e) {
+    if (!worth_pushing(e.delta)) return;
+    heap.push(pack(a, b, e, joins, false));
+    ++st.heap_pushes;
+  }
+
+  // into takes over from's neighbour list (from's slot, if any, is released).
   void absorb_neighbours(std::uint32_t into, std::uint32_t from) {
-    nbrs[into].insert(nbrs[into].end(), nbrs[from].begin(), nbrs[from].end());
-    std::vector<std::uint32_t>().swap(nbrs[from]);
+    std::vector<std::uint32_t>& l = slots[slot[into]].nbrs;
+    if (slot[from] != kNone) {
+      const std::vector<std::uint32_t>& f = slots[slot[from]].nbrs;
+      l.insert(l.end(), f.begin(), f.end());
+      release_slot(from);
+    } else {
+      for_leaf_neighbours(from, [&](std::uint32_t x) { l.push_back(x); });
+    }
   }
 
-  void run() {
+  // r is the result of a join: give it a slot, its leaf's neighbour list if it was a leaf.
+  void ensure_slot(std::uint32_t r) {
+    if (slot[r] != kNone) return;
+    const std::uint32_t s = take_slot(r);
+    for_leaf_neighbours(r, [&](std::uint32_t x) { slots[s].nbrs.push_back(x); });
+  }
+
+  void append_edges(std::uint32_t into, std::uint32_t from) {
+    if (edge_head[from] == kNone) return;
+    if (edge_head[into] == kNone)
+      edge_head[into] = edge_head[from];
+    else
+      next_edge[edge_tail[into]] = edge_head[from];
+    edge_tail[into] = edge_tail[from];
+    edge_count[into] += edge_count[from];
+    edge_head[from] = edge_tail[from] = kNone;
+    edge_count[from] = 0;
+  }
+
+  void append_child(std::uint32_t into, std::uint32_t child) {
+    if (child_head[into] == kNone)
+      child_head[into] = child;
+    else
+      next_sibling[child_tail[into]] = child;
+    child_tail[into] = child;
+    ++child_count[into];
+  }
+
+  void append_children(std::uint32_t into, std::uint32_t from) {
+    if (child_head[from] == kNone) return;
+    if (child_head[into] == kNone)
+      child_head[into] = child_head[from];
+    else
+      next_sibling[child_tail[into]] = child_head[from];
+    child_tail[into] = child_tail[from];
+    child_count[into] += child_count[from];
+    child_head[from] = child_tail[from] = kNone;
+    child_count[from] = 0;
+  }
+
+  // The leaves, in parallel: each edge's normal cone (its two faces') and, sampled, its P.
+  void make_leaves(std::size_t ne, bool sampled) {
+    for (std::size_t e = 0; e < ne; ++e) add_node();
+    next_edge.assign(ne, kNone);
+    for (std::size_t e = 0; e < ne; ++e) {
+      edge_head[e] = edge_tail[e] = static_cast<std::uint32_t>(e);
+      edge_count[e] = 1;
+      if (chunked) node_chunk[e] = edge_chunk[e];
+    }
+    constexpr std::size_t kBlock = 1 << 16;
+    for (std::size_t b0 = 0; b0 < ne; b0 += kBlock) {
+      throw_if_cancelled(opt.cancel);
+      report(0.05 * static_cast<double>(b0) / static_cast<double>(ne));
+      parallel_for(std::min(kBlock, ne - b0), parallel, [&](std::size_t i) {
+        const std::size_t e = b0 + i;
+        double n[2][3];
+        NormalCone c;
+        if (edge_normals(e, n)) {
+          NormalCone a, b;
+          for (int k = 0; k < 3; ++k) a.u[k] = n[0][k], b.u[k] = n[1][k];
+          a.alpha = b.alpha = 0;
+          c = merge_cones(a, b);
+          if (c.alpha == 0) c = a;
+        }
+        for (int k = 0; k < 3; ++k) axis[3 * e + k] = c.u[k];
+        alpha[e] = c.alpha;
+        prob[e] = not_culled(c);
+        if (sampled) {
+          const std::uint32_t f0 = mesh.edge_faces[2 * e], f1 = mesh.edge_faces[2 * e + 1];
+          faces[e] = {std::min(f0, f1), std::max(f0, f1)};
+          prob_sampled[e] = sampled_probability(faces[e]);
+        }
+      });
+    }
+    for (std::size_t e = 0; e < ne; ++e) st.predicted_cost_leaves += opt.k_a + prob[e] * opt.k_e;
+    st.leaves = ne;
+  }
+
+  // The candidate graph (edges that share a vertex) and its joins, evaluated in parallel and
+  // heapified at once.
+  void make_candidates(std::size_t ne) {
+    vstart.assign(mesh.vertex_count + 1, 0);
+    vedges.resize(2 * ne);
+    for (std::size_t i = 0; i < 2 * ne; ++i) ++vstart[mesh.edge_vertices[i] + 1];
+    for (std::size_t v = 0; v < mesh.vertex_count; ++v) vstart[v + 1] += vstart[v];
+    {
+      std::vector<std::uint32_t> fill(vstart.begin(), vstart.end() - 1);
+      for (std::size_t i = 0; i < 2 * ne; ++i) vedges[fill[mesh.edge_vertices[i]]++] = static_cast<std::uint32_t>(i / 2);
+    }
+    // Per edge e its neighbours x > e, sorted and unique: counted, then evaluated in place.
+    auto neighbours_above = [&](std::uint32_t e, std::vector<std::uint32_t>& out) {
+      out.clear();
+      for_leaf_neighbours(e, [&](std::uint32_t x) {
+        if (x > e) out.push_back(x);
+      });
+      std::sort(out.begin(), out.end());
+      out.erase(std::unique(out.begin(), out.end()), out.end());
+    };
+    const unsigned workers = parallel_workers(ne, parallel);
+    std::vector<std::vector<std::uint32_t>> scratch(workers);
+    std::vector<std::size_t> offset(ne + 1, 0);
+    parallel_for_workers(ne, parallel, [&](std::size_t e, unsigned w) {
+      neighbours_above(static_cast<std::uint32_t>(e), scratch[w]);
+      offset[e + 1] = scratch[w].size();
+    });
+    for (std::size_t e = 0; e < ne; ++e) offset[e + 1] += offset[e];
+    std::vector<CandidateJoin> all(offset[ne]);
+    constexpr std::size_t kBlock = 1 << 15;
+    for (std::size_t b0 = 0; b0 < ne; b0 += kBlock) {
+      throw_if_cancelled(opt.cancel);
+      report(0.05 + 0.10 * static_cast<double>(b0) / static_cast<double>(ne));
+      parallel_for_workers(std::min(kBlock, ne - b0), parallel, [&](std::size_t i, unsigned w) {
+        const std::uint32_t e = static_cast<std::uint32_t>(b0 + i);
+        neighbours_above(e, scratch[w]);
+        CandidateJoin* out = &all[offset[e]];
+        for (std::uint32_t x : scratch[w]) {
+          const Evaluated v = evaluate(e, x);
+          *out = pack(e, x, v, 0, false);
+          if (!worth_pushing(v.delta)) out->a = kNone;  // dropped below
+          ++out;
+        }
+      });
+    }
+    std::vector<std::size_t>().swap(offset);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all[i].a != kNone) all[k++] = all[i];
+    all.resize(k);
+    st.heap_pushes += k;
+    heap.assign(std::move(all));
+  }
+
+  void run(SilhouetteForest& forest) {
     const std::size_t ne = mesh.edge_count();
+    if (2 * std::uint64_t{ne} > kMaxStamp)
+      throw InputError("the forest build takes at most " + std::to_string(kMaxStamp / 2) + " edges; this mesh has " +
+                       std::to_string(ne) + " (build a coarser level)");
     const bool sampled = opt.probability == ProbabilityModel::SampledViews;
     if (sampled) {
       make_samples();
       faces.resize(ne);
       prob_sampled.assign(ne, 1.0);
     }
-    forest.node_edges.reserve(2 * ne);
-    forest.node_children.reserve(2 * ne);
     chunked = opt.spatial_chunks > 1 && ne > 0;
     if (chunked) assign_chunks(ne);
-    // Leaves: the normal cone of an edge's two faces.
-    for (std::size_t e = 0; e < ne; ++e) {
-      if (e % 4096 == 0) {
-        throw_if_cancelled(opt.cancel);
-        report(0.05 * static_cast<double>(e) / static_cast<double>(ne));
-      }
-      const std::uint32_t id = add_node();
-      forest.node_edges[id].push_back(static_cast<std::uint32_t>(e));
-      if (chunked) node_chunk[id] = edge_chunk[e];
-      double n[2][3];
-      bool zero = false;
-      for (int s = 0; s < 2; ++s) {
-        const float* pl = &mesh.planes[4 * mesh.edge_faces[2 * e + s]];
-        double len = 0;
-        for (int k = 0; k < 3; ++k) n[s][k] = pl[k], len += n[s][k] * n[s][k];
-        len = std::sqrt(len);
-        zero |= !(len > 0);
-        for (int k = 0; k < 3; ++k) n[s][k] = len > 0 ? n[s][k] / len : 0;
-      }
-      NormalCone c;
-      if (!zero) {
-        NormalCone a, b;
-        for (int k = 0; k < 3; ++k) a.u[k] = n[0][k], b.u[k] = n[1][k];
-        a.alpha = b.alpha = 0;
-        c = merge_cones(a, b);
-        if (c.alpha == 0) c = a;
-      }
-      cone[id] = c;
-      prob[id] = not_culled(c);
-      support[id].n = zero ? 0 : 2;
-      for (int t = 0; t < support[id].n; ++t)
-        for (int k = 0; k < 3; ++k) support[id].v[t][k] = static_cast<float>(n[t][k]);
-      st.predicted_cost_leaves += opt.k_a + prob[id] * opt.k_e;
-      if (sampled) {
-        const std::uint32_t f0 = mesh.edge_faces[2 * e], f1 = mesh.edge_faces[2 * e + 1];
-        faces[id] = {std::min(f0, f1), std::max(f0, f1)};
-        prob_sampled[id] = sampled_probability(faces[id]);
-      }
-    }
-    st.leaves = ne;
-    // The candidate graph: edges that share a vertex.
-    {
-      std::vector<std::uint32_t> start(mesh.vertex_count + 1, 0), list(2 * ne);
-      for (std::size_t i = 0; i < 2 * ne; ++i) ++start[mesh.edge_vertices[i] + 1];
-      for (std::size_t v = 0; v < mesh.vertex_count; ++v) start[v + 1] += start[v];
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::size_t i = 0; i < 2 * ne; ++i) list[fill[mesh.edge_vertices[i]]++] = static_cast<std::uint32_t>(i / 2);
-      for (std::size_t e = 0; e < ne; ++e) {
-        if (e % 4096 == 0) {
-          throw_if_cancelled(opt.cancel);
-          report(0.05 + 0.10 * static_cast<double>(e) / static_cast<double>(ne));
-        }
-        for (int s = 0; s < 2; ++s) {
-          const std::uint32_t v = mesh.edge_vertices[2 * e + s];
-          for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
-            if (list[i] != e && (!chunked || edge_chunk[list[i]] == edge_chunk[e])) nbrs[e].push_back(list[i]);
-        }
-        std::sort(nbrs[e].begin(), nbrs[e].end());
-        nbrs[e].erase(std::unique(nbrs[e].begin(), nbrs[e].end()), nbrs[e].end());
-        for (std::uint32_t x : nbrs[e])
-          if (x > e) push(static_cast<std::uint32_t>(e), x);
-      }
-    }
+    // Room for the leaves and a parent per two of them (a larger build grows).
+    const std::size_t room = ne + ne / 2;
+    for (auto* v : {&fwd, &stamp, &slot, &edge_count, &child_count, &edge_head, &edge_tail, &child_head, &child_tail,
+                    &next_sibling})
+      v->reserve(room);
+    axis.reserve(3 * room);
+    alpha.reserve(room);
+    prob.reserve(room);
+    merged.reserve(room);
+    make_leaves(ne, sampled);
+    make_candidates(ne);
+    std::size_t purge_at = std::max<std::size_t>(2 * heap.size(), 1 << 20);
     for (std::size_t step = 0; !heap.empty(); ++step) {
       if (step % 256 == 0) {
         throw_if_cancelled(opt.cancel);
         report(0.15 + 0.85 * static_cast<double>(step) / static_cast<double>(step + heap.size()));
       }
-      const Candidate c = heap.top();
+      if (heap.size() >= purge_at) {
+        heap.purge([&](const CandidateJoin& c) { return stale(c); });
+        purge_at = std::max<std::size_t>(2 * heap.size(), 1 << 20);
+      }
+      st.heap_peak_entries = std::max(st.heap_peak_entries, heap.size());
+      const CandidateJoin c = heap.top();
       heap.pop();
-      if (!is_root[c.a] || !is_root[c.b] || version[c.a] != c.va || version[c.b] != c.vb) {
+      if (stale(c)) {
         ++st.stale_pops;
         continue;
       }
@@ -374,34 +607,40 @@ struct Builder {
       const NormalCone m = joined(c.a, c.b, &ms);
       std::vector<std::uint32_t> joined_faces;
       double p_sampled = 1;
-      Join op = c.op;
+      Join op = tag_op(c.tag);
       if (sampled) {
         // Lazy evaluation with the exact cones of the joined cluster.
         joined_faces = united(faces[c.a], faces[c.b]);
-        if (!c.exact) {
+        if (!tag_exact(c.tag)) {
           const double pm = sampled_probability(joined_faces);
-          Candidate x = best_join(c.a, c.b, prob_sampled[c.a], prob_sampled[c.b], pm);
+          const Evaluated x = best_join(c.a, c.b, prob_sampled[c.a], prob_sampled[c.b], pm);
           ++st.exact_evaluations;
-          if (!(x.delta < -1e-12 * opt.k_a)) continue;
-          x.exact = true;
-          x.p_joined = pm;
-          if (!heap.empty() && x.delta > heap.top().delta) {
-            heap.push(x);
+          if (!worth_pushing(x.delta)) continue;
+          if (exact.size() > kMaxStamp) throw InputError("the sampled forest build ran out of candidate records");
+          const CandidateJoin xc = pack(c.a, c.b, x, static_cast<std::uint32_t>(exact.size()), true);
+          exact.push_back({joins, pm});
+          while (!heap.empty() && stale(heap.top())) heap.pop(), ++st.stale_pops;
+          if (!heap.empty() && join_before(heap.top(), xc)) {
+            heap.push(xc);
             continue;
           }
           op = x.op;
-          p_sampled = x.p_joined;
+          p_sampled = pm;
         } else {
-          p_sampled = c.p_joined;
+          p_sampled = exact[c.tag >> kTagShift].p_joined;
         }
       }
+      ++joins;
       std::uint32_t r = 0;
       switch (op) {
         case Join::Parent: {
           r = add_node();
-          forest.node_children[r] = {c.a, c.b};
+          take_slot(r);
+          append_child(r, c.a);
+          append_child(r, c.b);
+          next_sibling[c.b] = kNone;
           if (chunked) node_chunk[r] = node_chunk[c.a];
-          is_root[c.a] = is_root[c.b] = 0;
+          stamp[c.a] = stamp[c.b] = kRetired;
           fwd[c.a] = fwd[c.b] = r;
           absorb_neighbours(r, c.a);
           absorb_neighbours(r, c.b);
@@ -412,8 +651,10 @@ struct Builder {
         case Join::AdoptBintoA: {
           const std::uint32_t child = op == Join::AdoptAintoB ? c.a : c.b;
           r = op == Join::AdoptAintoB ? c.b : c.a;
-          forest.node_children[r].push_back(child);
-          is_root[child] = 0;
+          ensure_slot(r);
+          append_child(r, child);
+          next_sibling[child] = kNone;
+          stamp[child] = kRetired;
           fwd[child] = r;
           absorb_neighbours(r, child);
           ++st.adoptions;
@@ -421,24 +662,21 @@ struct Builder {
         }
         case Join::Merge: {
           r = c.a;
-          auto& e = forest.node_edges[r];
-          auto& eb = forest.node_edges[c.b];
-          e.insert(e.end(), eb.begin(), eb.end());
-          std::vector<std::uint32_t>().swap(eb);
-          auto& ch = forest.node_children[r];
-          auto& chb = forest.node_children[c.b];
-          ch.insert(ch.end(), chb.begin(), chb.end());
-          std::vector<std::uint32_t>().swap(chb);
-          is_root[c.b] = 0;  // dead: its edges and children now belong to r
+          ensure_slot(r);
+          append_edges(r, c.b);
+          append_children(r, c.b);
+          stamp[c.b] = kRetired;  // dead: its edges and children now belong to r
+          merged[c.b] = 1;
           fwd[c.b] = r;
           absorb_neighbours(r, c.b);
           ++st.merges;
           break;
         }
       }
-      cone[r] = m;
-      support[r] = ms;
+      for (int k = 0; k < 3; ++k) axis[3 * std::size_t{r} + k] = m.u[k];
+      alpha[r] = m.alpha;
       prob[r] = not_culled(m);
+      slots[slot[r]].support = ms;
       if (sampled) {
         if (r >= faces.size()) faces.resize(r + 1), prob_sampled.resize(r + 1, 1.0);
         faces[r] = std::move(joined_faces);
@@ -446,34 +684,73 @@ struct Builder {
         for (std::uint32_t x : {c.a, c.b})
           if (x != r) std::vector<std::uint32_t>().swap(faces[x]);
       }
-      ++version[r];
+      stamp[r] = joins;
       refresh(r);
     }
-    // Roots, and the expected cost of the result by the same model.
-    std::vector<double> parent_prob(cone.size(), 1.0);
-    for (std::uint32_t n = 0; n < cone.size(); ++n)
-      if (is_root[n]) forest.roots.push_back(n);
+    st.heap_bytes = heap.bytes();
+    finish(forest);
+  }
+
+  // The result, without the nodes merged away (ids renumbered in order, so the roots' and the
+  // children's order is kept), and its expected cost by the same model.
+  void finish(SilhouetteForest& forest) {
+    // The build's working state goes first, so the result does not add to its peak.
+    heap.release();
+    std::vector<Slot>().swap(slots);
+    std::vector<std::uint32_t>().swap(free_slots);
+    std::vector<std::uint32_t>().swap(vstart);
+    std::vector<std::uint32_t>().swap(vedges);
+    std::vector<std::vector<std::uint32_t>>().swap(faces);
+    const std::size_t nn = alpha.size();
+    std::vector<std::uint32_t> id(nn, kNone);
+    std::uint32_t kept = 0;
+    for (std::size_t n = 0; n < nn; ++n)
+      if (!merged[n]) id[n] = kept++;
+    forest.node_edges.resize(kept);
+    forest.node_children.resize(kept);
+    forest.node_axis.resize(3 * std::size_t{kept});
+    std::vector<double> kept_prob(kept);
+    for (std::size_t n = 0; n < nn; ++n) {
+      const std::uint32_t i = id[n];
+      if (i == kNone) continue;
+      auto& e = forest.node_edges[i];
+      e.reserve(edge_count[n]);
+      for (std::uint32_t x = edge_head[n]; x != kNone; x = next_edge[x]) {
+        e.push_back(x);
+        if (x == edge_tail[n]) break;
+      }
+      auto& ch = forest.node_children[i];
+      ch.reserve(child_count[n]);
+      for (std::uint32_t x = child_head[n]; x != kNone; x = next_sibling[x]) {
+        ch.push_back(id[x]);
+        if (x == child_tail[n]) break;
+      }
+      for (int k = 0; k < 3; ++k) forest.node_axis[3 * std::size_t{i} + k] = axis[3 * n + k];
+      kept_prob[i] = prob[n];
+      if (stamp[n] != kRetired) forest.roots.push_back(i);
+    }
     if (chunked) {
       // Chunk by chunk (each chunk's roots in the order of their ids, as without chunks).
+      std::vector<std::uint32_t> kept_chunk(kept);
+      for (std::size_t n = 0; n < nn; ++n)
+        if (id[n] != kNone) kept_chunk[id[n]] = node_chunk[n];
       std::stable_sort(forest.roots.begin(), forest.roots.end(),
-                       [&](std::uint32_t x, std::uint32_t y) { return node_chunk[x] < node_chunk[y]; });
+                       [&](std::uint32_t x, std::uint32_t y) { return kept_chunk[x] < kept_chunk[y]; });
       forest.chunk_roots.assign(chunk_count + 1, 0);
-      for (std::uint32_t r : forest.roots) ++forest.chunk_roots[node_chunk[r] + 1];
+      for (std::uint32_t r : forest.roots) ++forest.chunk_roots[kept_chunk[r] + 1];
       for (std::size_t c = 0; c < chunk_count; ++c) forest.chunk_roots[c + 1] += forest.chunk_roots[c];
     }
+    std::vector<double> parent_prob(kept, 1.0);
     std::vector<std::uint32_t> stack(forest.roots.begin(), forest.roots.end());
     while (!stack.empty()) {
       const std::uint32_t n = stack.back();
       stack.pop_back();
-      st.predicted_cost += parent_prob[n] * opt.k_a + prob[n] * opt.k_e * static_cast<double>(forest.node_edges[n].size());
+      st.predicted_cost += parent_prob[n] * opt.k_a + kept_prob[n] * opt.k_e * static_cast<double>(forest.node_edges[n].size());
       for (std::uint32_t ch : forest.node_children[n]) {
-        parent_prob[ch] = prob[n];
+        parent_prob[ch] = kept_prob[n];
         stack.push_back(ch);
       }
     }
-    forest.node_axis.resize(3 * cone.size());
-    for (std::size_t n = 0; n < cone.size(); ++n)
-      for (int k = 0; k < 3; ++k) forest.node_axis[3 * n + k] = cone[n].u[k];
   }
 };
 
@@ -483,11 +760,13 @@ SilhouetteForest build_silhouette_forest(const SilhouetteMesh& mesh, const Fores
                                          ForestBuildStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   SilhouetteForest forest;
-  Builder b(mesh, options, forest);
-  b.run();
-  b.report(1.0);
-  b.st.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (stats) *stats = b.st;
+  {
+    Builder b(mesh, options);
+    b.run(forest);
+    b.report(1.0);
+    b.st.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (stats) *stats = b.st;
+  }
   return forest;
 }
 

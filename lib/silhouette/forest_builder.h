@@ -70,6 +70,9 @@ struct ForestBuildOptions {
   // option, node for node. More chunks than edges: one edge each.
   std::size_t spatial_chunks = 0;
   const CancelFlag* cancel = nullptr;  // set from another thread: the build throws Cancelled
+  // Threads for the leaves, the candidate graph's joins and long neighbour lists (0: all cores);
+  // the forest is the same for any count (the joins are made in one order: join_heap.h).
+  unsigned threads = 0;
   // Called on the build's thread now and then with the fraction done, in [0, 1] and never
   // decreasing: the leaves to 0.05, the candidate graph to 0.15, then the joins by the heap's
   // candidates popped over those pushed so far (an estimate: later pushes add work). Null: not
@@ -84,6 +87,8 @@ struct ForestBuildStats {
   double predicted_cost_leaves = 0;  // expected cost per view of the flat list of edges
   double predicted_cost = 0;         // of the final forest (by the build's cone bounds)
   double build_s = 0;
+  std::size_t heap_peak_entries = 0;  // the most candidates (valid and stale) held at once
+  std::size_t heap_bytes = 0;         // the heap's storage at the end of the joins
 };
 
 SilhouetteForest build_silhouette_forest(const SilhouetteMesh& mesh, const ForestBuildOptions& options = {},
