@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <string>
 
@@ -133,12 +134,18 @@ struct Builder {
   struct Slot {
     Support support;
     std::vector<std::uint32_t> nbrs;
+    std::vector<QueuedJoin> queue;  // its candidates (join_heap.h), made at its stamp
   };
   std::vector<Slot> slots;
   std::vector<std::uint32_t> free_slots;
   // The candidate graph's leaves: the edges around each vertex (CSR).
   std::vector<std::uint32_t> vstart, vedges;
-  JoinHeap heap;
+  // The leaves' first candidates: leaf e's heap is leaf_queue[leaf_off[e], + leaf_len[e]).
+  std::vector<QueuedJoin> leaf_queue;
+  std::vector<std::size_t> leaf_off;
+  std::vector<std::uint32_t> leaf_len;
+  JoinHeap heap;  // per root with candidates, its best (a tag_exact entry: a sampled candidate)
+  std::size_t queued = 0;  // candidates in the roots' heaps
   std::uint32_t joins = 0;
   ForestBuildStats st;
   // SampledViews: per node its sorted faces and sampled P; the sample eyes (local frame); the
@@ -314,6 +321,8 @@ struct Builder {
     if (slot[n] == kNone) return;
     Slot& s = slots[slot[n]];
     std::vector<std::uint32_t>().swap(s.nbrs);
+    queued -= s.queue.size();
+    std::vector<QueuedJoin>().swap(s.queue);
     free_slots.push_back(slot[n]);
     slot[n] = kNone;
   }
@@ -381,28 +390,114 @@ struct Builder {
     return c;
   }
 
-  bool stale(const CandidateJoin& c) const {
-    const std::uint32_t t = tag_exact(c.tag) ? exact[c.tag >> kTagShift].stamp : c.tag >> kTagShift;
+  // A sampled candidate is stale once either root changed after it was made.
+  bool exact_stale(const CandidateJoin& c) const {
+    const std::uint32_t t = exact[c.tag >> kTagShift].stamp;
     return stamp[c.a] > t || stamp[c.b] > t;
   }
 
-  // Resolves r's neighbour list to current roots (sorted, unique, without r) and queues every
-  // pair; a long list is evaluated on all cores (the pushes are the same on any thread count).
+  // Queues root a's best candidate in the build's heap (if it has one).
+  void push_head(std::uint32_t a) {
+    std::size_t n;
+    const QueuedJoin* q;
+    if (stamp[a] == 0) {
+      n = leaf_len[a];
+      q = &leaf_queue[leaf_off[a]];
+    } else {
+      const std::vector<QueuedJoin>& v = slots[slot[a]].queue;
+      n = v.size();
+      q = v.data();
+    }
+    if (n == 0) return;
+    CandidateJoin c;
+    std::memcpy(c.delta_bits, q[0].delta_bits, sizeof c.delta_bits);
+    c.a = a;
+    c.b = q[0].partner_op >> 2;
+    c.tag = (stamp[a] << kTagShift) | (q[0].partner_op & 3u);
+    heap.push(c);
+  }
+
+  // Removes root a's best candidate from its heap and queues the next best.
+  void advance(std::uint32_t a) {
+    if (stamp[a] == 0) {
+      std::size_t n = leaf_len[a];
+      heap4_pop(&leaf_queue[leaf_off[a]], n, queued_before);
+      leaf_len[a] = static_cast<std::uint32_t>(n);
+    } else {
+      std::vector<QueuedJoin>& q = slots[slot[a]].queue;
+      std::size_t n = q.size();
+      heap4_pop(q.data(), n, queued_before);
+      q.pop_back();
+      if (q.empty()) std::vector<QueuedJoin>().swap(q);
+    }
+    --queued;
+    push_head(a);
+  }
+
+  // Drops a leaf's first candidates (it changed or stopped being a root).
+  void drop_leaf_queue(std::uint32_t a) {
+    if (stamp[a] != 0) return;
+    queued -= leaf_len[a];
+    leaf_len[a] = 0;
+  }
+
+  // Makes the heap's top a valid candidate: entries of roots whose heaps were replaced or
+  // dropped are discarded, stale candidates taken out of their roots' heaps. False: none left.
+  bool settle() {
+    while (!heap.empty()) {
+      const CandidateJoin g = heap.top();
+      if (tag_exact(g.tag)) {
+        if (!exact_stale(g)) return true;
+        heap.pop();
+        ++st.stale_pops;
+        continue;
+      }
+      const std::uint32_t t = g.tag >> kTagShift;
+      if (stamp[g.a] != t) {  // g.a changed or retired: its heap is gone
+        heap.pop();
+        continue;
+      }
+      if (stamp[g.b] <= t) return true;
+      heap.pop();
+      ++st.stale_pops;
+      advance(g.a);
+    }
+    return false;
+  }
+
+  // Takes the (settled) top candidate.
+  CandidateJoin take() {
+    const CandidateJoin g = heap.top();
+    heap.pop();
+    if (!tag_exact(g.tag)) advance(g.a);
+    return g;
+  }
+
+  // Resolves r's neighbour list to current roots (sorted, unique, without r) and makes its heap of
+  // candidates (r, x); a long list is evaluated on all cores (the same candidates on any count).
   std::vector<Evaluated> scratch_eval;
   void refresh(std::uint32_t r) {
-    std::vector<std::uint32_t>& l = slots[slot[r]].nbrs;
+    Slot& s = slots[slot[r]];
+    std::vector<std::uint32_t>& l = s.nbrs;
     for (std::uint32_t& x : l) x = find(x);
     std::sort(l.begin(), l.end());
     l.erase(std::unique(l.begin(), l.end()), l.end());
     l.erase(std::remove(l.begin(), l.end(), r), l.end());
+    scratch_eval.resize(l.size());
     constexpr std::size_t kParallelList = 512;
-    if (l.size() >= kParallelList && parallel_workers(l.size(), parallel_list_options()) > 1) {
-      scratch_eval.resize(l.size());
+    if (l.size() >= kParallelList && parallel_workers(l.size(), parallel_list_options()) > 1)
       parallel_for(l.size(), parallel_list_options(), [&](std::size_t i) { scratch_eval[i] = evaluate(r, l[i]); });
-      for (std::size_t i = 0; i < l.size(); ++i) push_evaluated(r, l[i], scratch_eval[i]);
-    } else {
-      for (std::uint32_t x : l) push_evaluated(r, x, evaluate(r, x));
-    }
+    else
+      for (std::size_t i = 0; i < l.size(); ++i) scratch_eval[i] = evaluate(r, l[i]);
+    queued -= s.queue.size();
+    s.queue.clear();
+    for (std::size_t i = 0; i < l.size(); ++i)
+      if (worth_pushing(scratch_eval[i].delta)) s.queue.push_back(queued_join(l[i], scratch_eval[i]));
+    heap4_make(s.queue.data(), s.queue.size(), queued_before);
+    st.heap_pushes += s.queue.size();
+    queued += s.queue.size();
+    st.queued_peak = std::max(st.queued_peak, queued);
+    push_head(r);
   }
   ParallelOptions parallel_list_options() const {
     ParallelOptions p = parallel;
@@ -412,10 +507,11 @@ struct Builder {
     return p;
   }
 
-  void push_evaluated(std::uint32_t a, std::uint32_t b, const Evaluated& e) {
-    if (!worth_pushing(e.delta)) return;
-    heap.push(pack(a, b, e, joins, false));
-    ++st.heap_pushes;
+  static QueuedJoin queued_join(std::uint32_t partner, const Evaluated& e) {
+    QueuedJoin q;
+    write_delta(q.delta_bits, e.delta);
+    q.partner_op = (partner << 2) | static_cast<std::uint32_t>(e.op);
+    return q;
   }
 
   // into takes over from's neighbour list (from's slot, if any, is released).
@@ -536,7 +632,8 @@ struct Builder {
       offset[e + 1] = scratch[w].size();
     });
     for (std::size_t e = 0; e < ne; ++e) offset[e + 1] += offset[e];
-    std::vector<CandidateJoin> all(offset[ne]);
+    leaf_queue.resize(offset[ne]);
+    leaf_len.assign(ne, 0);
     constexpr std::size_t kBlock = 1 << 15;
     for (std::size_t b0 = 0; b0 < ne; b0 += kBlock) {
       throw_if_cancelled(opt.cancel);
@@ -544,22 +641,33 @@ struct Builder {
       parallel_for_workers(std::min(kBlock, ne - b0), parallel, [&](std::size_t i, unsigned w) {
         const std::uint32_t e = static_cast<std::uint32_t>(b0 + i);
         neighbours_above(e, scratch[w]);
-        CandidateJoin* out = &all[offset[e]];
+        QueuedJoin* q = &leaf_queue[offset[e]];
+        std::size_t n = 0;
         for (std::uint32_t x : scratch[w]) {
           const Evaluated v = evaluate(e, x);
-          *out = pack(e, x, v, 0, false);
-          if (!worth_pushing(v.delta)) out->a = kNone;  // dropped below
-          ++out;
+          if (worth_pushing(v.delta)) q[n++] = queued_join(x, v);
         }
+        heap4_make(q, n, queued_before);
+        leaf_len[e] = static_cast<std::uint32_t>(n);
       });
     }
-    std::vector<std::size_t>().swap(offset);
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < all.size(); ++i)
-      if (all[i].a != kNone) all[k++] = all[i];
-    all.resize(k);
-    st.heap_pushes += k;
-    heap.assign(std::move(all));
+    leaf_off = std::move(offset);
+    std::vector<CandidateJoin> heads;
+    heads.reserve(ne);
+    for (std::size_t e = 0; e < ne; ++e) {
+      queued += leaf_len[e];
+      if (leaf_len[e] == 0) continue;
+      const QueuedJoin& q = leaf_queue[leaf_off[e]];
+      CandidateJoin c;
+      std::memcpy(c.delta_bits, q.delta_bits, sizeof c.delta_bits);
+      c.a = static_cast<std::uint32_t>(e);
+      c.b = q.partner_op >> 2;
+      c.tag = q.partner_op & 3u;  // stamp 0
+      heads.push_back(c);
+    }
+    st.heap_pushes += queued;
+    st.queued_peak = queued;
+    heap.assign(std::move(heads));
   }
 
   void run(SilhouetteForest& forest) {
@@ -586,23 +694,14 @@ struct Builder {
     merged.reserve(room);
     make_leaves(ne, sampled);
     make_candidates(ne);
-    std::size_t purge_at = std::max<std::size_t>(2 * heap.size(), 1 << 20);
-    for (std::size_t step = 0; !heap.empty(); ++step) {
+    for (std::size_t step = 0;; ++step) {
       if (step % 256 == 0) {
         throw_if_cancelled(opt.cancel);
-        report(0.15 + 0.85 * static_cast<double>(step) / static_cast<double>(step + heap.size()));
+        report(0.15 + 0.85 * static_cast<double>(step) / static_cast<double>(step + queued));
       }
-      if (heap.size() >= purge_at) {
-        heap.purge([&](const CandidateJoin& c) { return stale(c); });
-        purge_at = std::max<std::size_t>(2 * heap.size(), 1 << 20);
-      }
-      st.heap_peak_entries = std::max(st.heap_peak_entries, heap.size());
-      const CandidateJoin c = heap.top();
-      heap.pop();
-      if (stale(c)) {
-        ++st.stale_pops;
-        continue;
-      }
+      st.heap_peak = std::max(st.heap_peak, heap.size());
+      if (!settle()) break;
+      const CandidateJoin c = take();
       Support ms;
       const NormalCone m = joined(c.a, c.b, &ms);
       std::vector<std::uint32_t> joined_faces;
@@ -619,8 +718,7 @@ struct Builder {
           if (exact.size() > kMaxStamp) throw InputError("the sampled forest build ran out of candidate records");
           const CandidateJoin xc = pack(c.a, c.b, x, static_cast<std::uint32_t>(exact.size()), true);
           exact.push_back({joins, pm});
-          while (!heap.empty() && stale(heap.top())) heap.pop(), ++st.stale_pops;
-          if (!heap.empty() && join_before(heap.top(), xc)) {
+          if (settle() && join_before(heap.top(), xc)) {
             heap.push(xc);
             continue;
           }
@@ -640,6 +738,8 @@ struct Builder {
           append_child(r, c.b);
           next_sibling[c.b] = kNone;
           if (chunked) node_chunk[r] = node_chunk[c.a];
+          drop_leaf_queue(c.a);
+          drop_leaf_queue(c.b);
           stamp[c.a] = stamp[c.b] = kRetired;
           fwd[c.a] = fwd[c.b] = r;
           absorb_neighbours(r, c.a);
@@ -654,6 +754,8 @@ struct Builder {
           ensure_slot(r);
           append_child(r, child);
           next_sibling[child] = kNone;
+          drop_leaf_queue(r);
+          drop_leaf_queue(child);
           stamp[child] = kRetired;
           fwd[child] = r;
           absorb_neighbours(r, child);
@@ -665,6 +767,8 @@ struct Builder {
           ensure_slot(r);
           append_edges(r, c.b);
           append_children(r, c.b);
+          drop_leaf_queue(r);
+          drop_leaf_queue(c.b);
           stamp[c.b] = kRetired;  // dead: its edges and children now belong to r
           merged[c.b] = 1;
           fwd[c.b] = r;
@@ -687,7 +791,6 @@ struct Builder {
       stamp[r] = joins;
       refresh(r);
     }
-    st.heap_bytes = heap.bytes();
     finish(forest);
   }
 
@@ -700,6 +803,9 @@ struct Builder {
     std::vector<std::uint32_t>().swap(free_slots);
     std::vector<std::uint32_t>().swap(vstart);
     std::vector<std::uint32_t>().swap(vedges);
+    std::vector<QueuedJoin>().swap(leaf_queue);
+    std::vector<std::size_t>().swap(leaf_off);
+    std::vector<std::uint32_t>().swap(leaf_len);
     std::vector<std::vector<std::uint32_t>>().swap(faces);
     const std::size_t nn = alpha.size();
     std::vector<std::uint32_t> id(nn, kNone);

@@ -87,8 +87,8 @@ struct ForestBuildStats {
   double predicted_cost_leaves = 0;  // expected cost per view of the flat list of edges
   double predicted_cost = 0;         // of the final forest (by the build's cone bounds)
   double build_s = 0;
-  std::size_t heap_peak_entries = 0;  // the most candidates (valid and stale) held at once
-  std::size_t heap_bytes = 0;         // the heap's storage at the end of the joins
+  std::size_t queued_peak = 0;  // the most candidates queued at once (join_heap.h: every root's heap)
+  std::size_t heap_peak = 0;    // the most entries in the heap of the roots' best candidates
 };
 
 SilhouetteForest build_silhouette_forest(const SilhouetteMesh& mesh, const ForestBuildOptions& options = {},

@@ -1,16 +1,19 @@
-// silclip — the heap of candidate joins of the forest build (forest_builder.h, Sander et al.
-// 2000 §5.2): a 4-ary min-heap of 20-byte entries.
+// silclip — the queue of candidate joins of the forest build (forest_builder.h, Sander et al.
+// 2000 §5.2): per root a small heap of the candidates it made, and one heap over the roots'
+// best candidates.
 //
-// Order: by (delta, a, b), a total order on the entries that can be valid at one time (the
-// build keeps at most one valid candidate per pair of roots), so the sequence of valid entries
-// popped depends only on the set of valid entries pushed — not on the order of the pushes, the
-// heap's shape, a batch built at once (assign) or the stale entries dropped (purge). That is
-// what lets the build compute its candidates on several threads and still give one forest for
-// any thread count.
+// Order: by (delta, a, b), a total order on the candidates that can be valid at one time (the
+// build keeps at most one valid candidate per pair of roots), so the sequence of valid
+// candidates taken depends only on the set of valid candidates queued — not on the order they
+// were queued in, on the heaps' shapes or on candidates dropped as stale. That lets the build
+// evaluate its candidates on several threads and still give one forest for any thread count.
 //
-// Layout: delta as two 32-bit words (no 8-byte alignment: 20 bytes an entry instead of 24), the
-// roots a, b, and a tag the builder packs (its op and staleness stamp). Four children a level:
-// half the depth of a binary heap, and a node's four children lie in 80 contiguous bytes.
+// Two levels: the candidates a root makes when it changes are all (root, x) for its neighbours
+// x, and all of them go stale at once when the root changes again. So each root keeps its own
+// in a 4-ary heap of 12-byte entries (QueuedJoin: delta, partner, op), replaced whole when the
+// root changes or dropped when it stops being a root, and the build's heap (JoinHeap) holds one
+// 20-byte entry per root with candidates: the best of them. A root's candidates that go stale
+// are never sifted through a heap of every candidate; the large heap is one entry per root.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -19,21 +22,68 @@
 
 namespace silclip {
 
+// The 4-ary heap on v[0, n) with `before` the order (the first element first).
+template <class T, class Before>
+void heap4_sift_down(T* v, std::size_t n, std::size_t i, const T c, Before before) {
+  for (;;) {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n) break;
+    std::size_t best = first;
+    const std::size_t end = first + 4 < n ? first + 4 : n;
+    for (std::size_t j = first + 1; j < end; ++j)
+      if (before(v[j], v[best])) best = j;
+    if (!before(v[best], c)) break;
+    v[i] = v[best];
+    i = best;
+  }
+  v[i] = c;
+}
+
+template <class T, class Before>
+void heap4_make(T* v, std::size_t n, Before before) {
+  if (n < 2) return;
+  for (std::size_t i = (n - 2) / 4 + 1; i-- > 0;) heap4_sift_down(v, n, i, v[i], before);
+}
+
+// Removes v[0]: n becomes n − 1.
+template <class T, class Before>
+void heap4_pop(T* v, std::size_t& n, Before before) {
+  --n;
+  if (n > 0) heap4_sift_down(v, n, 0, v[n], before);
+}
+
+inline double read_delta(const std::uint32_t bits[2]) {
+  double d;
+  std::memcpy(&d, bits, sizeof d);
+  return d;
+}
+inline void write_delta(std::uint32_t bits[2], double d) { std::memcpy(bits, &d, sizeof d); }
+
+// One candidate in its root's heap: the partner root and the join's op (partner << 2 | op).
+struct QueuedJoin {
+  std::uint32_t delta_bits[2];
+  std::uint32_t partner_op;
+  double delta() const { return read_delta(delta_bits); }
+};
+static_assert(sizeof(QueuedJoin) == 12, "a queued join is 12 bytes");
+
+// In one root's heap a is the root: (delta, b) is the order (delta, a, b).
+inline bool queued_before(const QueuedJoin& x, const QueuedJoin& y) {
+  const double dx = x.delta(), dy = y.delta();
+  if (dx != dy) return dx < dy;
+  return x.partner_op < y.partner_op;  // the partner in the high bits
+}
+
+// An entry of the build's heap: a root's best candidate (a the root, b the partner).
 struct CandidateJoin {
-  std::uint32_t delta_bits[2];  // the double delta, by memcpy
+  std::uint32_t delta_bits[2];
   std::uint32_t a, b;
   std::uint32_t tag;  // the builder's: op, exact flag and stamp
-
-  double delta() const {
-    double d;
-    std::memcpy(&d, delta_bits, sizeof d);
-    return d;
-  }
-  void set_delta(double d) { std::memcpy(delta_bits, &d, sizeof d); }
+  double delta() const { return read_delta(delta_bits); }
+  void set_delta(double d) { write_delta(delta_bits, d); }
 };
 static_assert(sizeof(CandidateJoin) == 20, "a candidate join is 20 bytes");
 
-// x before y in the heap's total order.
 inline bool join_before(const CandidateJoin& x, const CandidateJoin& y) {
   const double dx = x.delta(), dy = y.delta();
   if (dx != dy) return dx < dy;
@@ -60,59 +110,21 @@ class JoinHeap {
   }
 
   void pop() {
-    const CandidateJoin last = v_.back();
+    std::size_t n = v_.size();
+    heap4_pop(v_.data(), n, join_before);
     v_.pop_back();
-    if (!v_.empty()) sift_down(0, last);
   }
 
   // Replaces the contents by `entries` (taken over), heapified bottom-up in linear time.
   void assign(std::vector<CandidateJoin>&& entries) {
     v_ = std::move(entries);
-    heapify();
-  }
-
-  // Drops every entry for which stale(entry) holds and heapifies the rest; the storage shrinks
-  // to the survivors (with room for as many pushes again) when that frees more than half.
-  template <class Stale>
-  void purge(Stale&& stale) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < v_.size(); ++i)
-      if (!stale(v_[i])) v_[k++] = v_[i];
-    v_.resize(k);
-    if (v_.capacity() > 4 * k + 1024) {
-      std::vector<CandidateJoin> smaller;
-      smaller.reserve(2 * k + 1024);
-      smaller.assign(v_.begin(), v_.end());
-      v_.swap(smaller);
-    }
-    heapify();
+    heap4_make(v_.data(), v_.size(), join_before);
   }
 
   std::size_t bytes() const { return v_.capacity() * sizeof(CandidateJoin); }
   void release() { std::vector<CandidateJoin>().swap(v_); }  // empty, and its storage freed
 
  private:
-  void sift_down(std::size_t i, const CandidateJoin c) {  // c by value: it may be v_[i]
-    const std::size_t n = v_.size();
-    for (;;) {
-      const std::size_t first = 4 * i + 1;
-      if (first >= n) break;
-      std::size_t best = first;
-      const std::size_t end = first + 4 < n ? first + 4 : n;
-      for (std::size_t j = first + 1; j < end; ++j)
-        if (join_before(v_[j], v_[best])) best = j;
-      if (!join_before(v_[best], c)) break;
-      v_[i] = v_[best];
-      i = best;
-    }
-    v_[i] = c;
-  }
-
-  void heapify() {
-    if (v_.size() < 2) return;
-    for (std::size_t i = (v_.size() - 2) / 4 + 1; i-- > 0;) sift_down(i, v_[i]);
-  }
-
   std::vector<CandidateJoin> v_;
 };
 
