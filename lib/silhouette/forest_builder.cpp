@@ -122,10 +122,17 @@ struct Builder {
   ParallelOptions parallel;
   // Per node (ids: the leaves are the edges, then every parent in the order made).
   std::vector<double> axis;   // 3 per node: the cone's axis
-  std::vector<double> alpha;  // the cone's half-angle (>= 90°: none)
-  std::vector<double> prob;   // far-field P of the cone
-  std::vector<std::uint32_t> fwd, stamp, slot;
-  std::vector<std::uint32_t> edge_count, child_count;
+  // What evaluating a candidate reads of a root, in one 32-byte record.
+  struct NodeState {
+    double alpha;  // the cone's half-angle (>= 90°: none)
+    double prob;   // far-field P of the cone
+    std::uint32_t edge_count, child_count;
+    std::uint32_t slot;   // kNone: a leaf not joined yet
+    std::uint32_t stamp;  // see kRetired
+  };
+  std::vector<NodeState> node;
+  std::vector<std::uint32_t> fwd;
+  std::vector<float> leaf_normals;  // 6 per edge: its faces' unit normals, as its support set holds them
   std::vector<std::uint32_t> edge_head, edge_tail, next_edge;  // own edges: a list through next_edge (per edge)
   std::vector<std::uint32_t> child_head, child_tail, next_sibling;  // children: a list through next_sibling
   std::vector<std::uint8_t> merged;  // merged into another node: gone from the result
@@ -271,16 +278,15 @@ struct Builder {
     return !zero;
   }
 
-  // A leaf's support set: its edge's two face normals (none with a degenerate face).
+  // A leaf's support set: its edge's two face normals. (Only read for a leaf with a cone, whose
+  // faces are not degenerate.)
   void leaf_support(std::uint32_t e, Support* out) const {
-    double n[2][3];
-    out->n = edge_normals(e, n) ? 2 : 0;
-    for (int t = 0; t < out->n; ++t)
-      for (int k = 0; k < 3; ++k) out->v[t][k] = static_cast<float>(n[t][k]);
+    out->n = 2;
+    std::memcpy(out->v, &leaf_normals[6 * std::size_t{e}], 6 * sizeof(float));
   }
 
   const Support& support_of(std::uint32_t n, Support* scratch) const {
-    if (slot[n] != kNone) return slots[slot[n]].support;
+    if (node[n].slot != kNone) return slots[node[n].slot].support;
     leaf_support(n, scratch);
     return *scratch;
   }
@@ -288,7 +294,7 @@ struct Builder {
   NormalCone cone_of(std::uint32_t n) const {
     NormalCone c;
     for (int k = 0; k < 3; ++k) c.u[k] = axis[3 * std::size_t{n} + k];
-    c.alpha = alpha[n];
+    c.alpha = node[n].alpha;
     return c;
   }
 
@@ -313,30 +319,25 @@ struct Builder {
       s = static_cast<std::uint32_t>(slots.size());
       slots.emplace_back();
     }
-    slot[n] = s;
+    node[n].slot = s;
     return s;
   }
 
   void release_slot(std::uint32_t n) {
-    if (slot[n] == kNone) return;
-    Slot& s = slots[slot[n]];
+    if (node[n].slot == kNone) return;
+    Slot& s = slots[node[n].slot];
     std::vector<std::uint32_t>().swap(s.nbrs);
     queued -= s.queue.size();
     std::vector<QueuedJoin>().swap(s.queue);
-    free_slots.push_back(slot[n]);
-    slot[n] = kNone;
+    free_slots.push_back(node[n].slot);
+    node[n].slot = kNone;
   }
 
   std::uint32_t add_node() {
-    const std::uint32_t id = static_cast<std::uint32_t>(alpha.size());
+    const std::uint32_t id = static_cast<std::uint32_t>(node.size());
     for (int k = 0; k < 3; ++k) axis.push_back(k == 2 ? 1.0 : 0.0);
-    alpha.push_back(M_PI);
-    prob.push_back(1);
+    node.push_back({M_PI, 1.0, 0, 0, kNone, 0});
     fwd.push_back(id);
-    stamp.push_back(0);
-    slot.push_back(kNone);
-    edge_count.push_back(0);
-    child_count.push_back(0);
     edge_head.push_back(kNone);
     edge_tail.push_back(kNone);
     child_head.push_back(kNone);
@@ -348,13 +349,13 @@ struct Builder {
   }
 
   double load(std::uint32_t n) const {  // k_e·|edges| + k_a·|children|: what P multiplies
-    return opt.k_e * static_cast<double>(edge_count[n]) + opt.k_a * static_cast<double>(child_count[n]);
+    return opt.k_e * static_cast<double>(node[n].edge_count) + opt.k_a * static_cast<double>(node[n].child_count);
   }
 
   // The normal cone of the join of roots a, b by the build's estimate; with out, the joined
   // support set (left empty when the cone is none or the estimate is MergedCones).
   NormalCone joined(std::uint32_t a, std::uint32_t b, Support* out) const {
-    if (alpha[a] >= M_PI / 2 || alpha[b] >= M_PI / 2) return NormalCone{};
+    if (node[a].alpha >= M_PI / 2 || node[b].alpha >= M_PI / 2) return NormalCone{};
     if (opt.estimate == ConeEstimate::MergedCones) return merge_cones(cone_of(a), cone_of(b));
     Support sa, sb;
     return join_supports(support_of(a, &sa), support_of(b, &sb), out);
@@ -375,7 +376,7 @@ struct Builder {
   }
 
   Evaluated evaluate(std::uint32_t a, std::uint32_t b) const {
-    return best_join(a, b, prob[a], prob[b], not_culled(joined(a, b, nullptr)));
+    return best_join(a, b, node[a].prob, node[b].prob, not_culled(joined(a, b, nullptr)));
   }
 
   bool worth_pushing(double delta) const { return delta < -1e-12 * opt.k_a; }
@@ -393,18 +394,18 @@ struct Builder {
   // A sampled candidate is stale once either root changed after it was made.
   bool exact_stale(const CandidateJoin& c) const {
     const std::uint32_t t = exact[c.tag >> kTagShift].stamp;
-    return stamp[c.a] > t || stamp[c.b] > t;
+    return node[c.a].stamp > t || node[c.b].stamp > t;
   }
 
   // Queues root a's best candidate in the build's heap (if it has one).
   void push_head(std::uint32_t a) {
     std::size_t n;
     const QueuedJoin* q;
-    if (stamp[a] == 0) {
+    if (node[a].stamp == 0) {
       n = leaf_len[a];
       q = &leaf_queue[leaf_off[a]];
     } else {
-      const std::vector<QueuedJoin>& v = slots[slot[a]].queue;
+      const std::vector<QueuedJoin>& v = slots[node[a].slot].queue;
       n = v.size();
       q = v.data();
     }
@@ -413,18 +414,18 @@ struct Builder {
     std::memcpy(c.delta_bits, q[0].delta_bits, sizeof c.delta_bits);
     c.a = a;
     c.b = q[0].partner_op >> 2;
-    c.tag = (stamp[a] << kTagShift) | (q[0].partner_op & 3u);
+    c.tag = (node[a].stamp << kTagShift) | (q[0].partner_op & 3u);
     heap.push(c);
   }
 
   // Removes root a's best candidate from its heap and queues the next best.
   void advance(std::uint32_t a) {
-    if (stamp[a] == 0) {
+    if (node[a].stamp == 0) {
       std::size_t n = leaf_len[a];
       heap4_pop(&leaf_queue[leaf_off[a]], n, queued_before);
       leaf_len[a] = static_cast<std::uint32_t>(n);
     } else {
-      std::vector<QueuedJoin>& q = slots[slot[a]].queue;
+      std::vector<QueuedJoin>& q = slots[node[a].slot].queue;
       std::size_t n = q.size();
       heap4_pop(q.data(), n, queued_before);
       q.pop_back();
@@ -436,7 +437,7 @@ struct Builder {
 
   // Drops a leaf's first candidates (it changed or stopped being a root).
   void drop_leaf_queue(std::uint32_t a) {
-    if (stamp[a] != 0) return;
+    if (node[a].stamp != 0) return;
     queued -= leaf_len[a];
     leaf_len[a] = 0;
   }
@@ -453,11 +454,17 @@ struct Builder {
         continue;
       }
       const std::uint32_t t = g.tag >> kTagShift;
-      if (stamp[g.a] != t) {  // g.a changed or retired: its heap is gone
+      if (opt.one_heap) {  // every candidate its own entry
+        if (node[g.a].stamp <= t && node[g.b].stamp <= t) return true;
+        heap.pop();
+        ++st.stale_pops;
+        continue;
+      }
+      if (node[g.a].stamp != t) {  // g.a changed or retired: its heap is gone
         heap.pop();
         continue;
       }
-      if (stamp[g.b] <= t) return true;
+      if (node[g.b].stamp <= t) return true;
       heap.pop();
       ++st.stale_pops;
       advance(g.a);
@@ -469,7 +476,7 @@ struct Builder {
   CandidateJoin take() {
     const CandidateJoin g = heap.top();
     heap.pop();
-    if (!tag_exact(g.tag)) advance(g.a);
+    if (!tag_exact(g.tag) && !opt.one_heap) advance(g.a);
     return g;
   }
 
@@ -477,7 +484,7 @@ struct Builder {
   // candidates (r, x); a long list is evaluated on all cores (the same candidates on any count).
   std::vector<Evaluated> scratch_eval;
   void refresh(std::uint32_t r) {
-    Slot& s = slots[slot[r]];
+    Slot& s = slots[node[r].slot];
     std::vector<std::uint32_t>& l = s.nbrs;
     for (std::uint32_t& x : l) x = find(x);
     std::sort(l.begin(), l.end());
@@ -489,6 +496,16 @@ struct Builder {
       parallel_for(l.size(), parallel_list_options(), [&](std::size_t i) { scratch_eval[i] = evaluate(r, l[i]); });
     else
       for (std::size_t i = 0; i < l.size(); ++i) scratch_eval[i] = evaluate(r, l[i]);
+    if (opt.one_heap) {
+      for (std::size_t i = 0; i < l.size(); ++i)
+        if (worth_pushing(scratch_eval[i].delta)) {
+          CandidateJoin c = pack(r, l[i], scratch_eval[i], joins, false);
+          heap.push(c);
+          ++st.heap_pushes;
+        }
+      st.heap_peak = std::max(st.heap_peak, heap.size());
+      return;
+    }
     queued -= s.queue.size();
     s.queue.clear();
     for (std::size_t i = 0; i < l.size(); ++i)
@@ -516,9 +533,9 @@ struct Builder {
 
   // into takes over from's neighbour list (from's slot, if any, is released).
   void absorb_neighbours(std::uint32_t into, std::uint32_t from) {
-    std::vector<std::uint32_t>& l = slots[slot[into]].nbrs;
-    if (slot[from] != kNone) {
-      const std::vector<std::uint32_t>& f = slots[slot[from]].nbrs;
+    std::vector<std::uint32_t>& l = slots[node[into].slot].nbrs;
+    if (node[from].slot != kNone) {
+      const std::vector<std::uint32_t>& f = slots[node[from].slot].nbrs;
       l.insert(l.end(), f.begin(), f.end());
       release_slot(from);
     } else {
@@ -528,7 +545,7 @@ struct Builder {
 
   // r is the result of a join: give it a slot, its leaf's neighbour list if it was a leaf.
   void ensure_slot(std::uint32_t r) {
-    if (slot[r] != kNone) return;
+    if (node[r].slot != kNone) return;
     const std::uint32_t s = take_slot(r);
     for_leaf_neighbours(r, [&](std::uint32_t x) { slots[s].nbrs.push_back(x); });
   }
@@ -540,9 +557,9 @@ struct Builder {
     else
       next_edge[edge_tail[into]] = edge_head[from];
     edge_tail[into] = edge_tail[from];
-    edge_count[into] += edge_count[from];
+    node[into].edge_count += node[from].edge_count;
     edge_head[from] = edge_tail[from] = kNone;
-    edge_count[from] = 0;
+    node[from].edge_count = 0;
   }
 
   void append_child(std::uint32_t into, std::uint32_t child) {
@@ -551,7 +568,7 @@ struct Builder {
     else
       next_sibling[child_tail[into]] = child;
     child_tail[into] = child;
-    ++child_count[into];
+    ++node[into].child_count;
   }
 
   void append_children(std::uint32_t into, std::uint32_t from) {
@@ -561,18 +578,19 @@ struct Builder {
     else
       next_sibling[child_tail[into]] = child_head[from];
     child_tail[into] = child_tail[from];
-    child_count[into] += child_count[from];
+    node[into].child_count += node[from].child_count;
     child_head[from] = child_tail[from] = kNone;
-    child_count[from] = 0;
+    node[from].child_count = 0;
   }
 
   // The leaves, in parallel: each edge's normal cone (its two faces') and, sampled, its P.
   void make_leaves(std::size_t ne, bool sampled) {
     for (std::size_t e = 0; e < ne; ++e) add_node();
     next_edge.assign(ne, kNone);
+    leaf_normals.resize(6 * ne);
     for (std::size_t e = 0; e < ne; ++e) {
       edge_head[e] = edge_tail[e] = static_cast<std::uint32_t>(e);
-      edge_count[e] = 1;
+      node[e].edge_count = 1;
       if (chunked) node_chunk[e] = edge_chunk[e];
     }
     constexpr std::size_t kBlock = 1 << 16;
@@ -583,7 +601,10 @@ struct Builder {
         const std::size_t e = b0 + i;
         double n[2][3];
         NormalCone c;
-        if (edge_normals(e, n)) {
+        const bool normals = edge_normals(e, n);
+        for (int t = 0; t < 2; ++t)
+          for (int k = 0; k < 3; ++k) leaf_normals[6 * e + 3 * t + k] = normals ? static_cast<float>(n[t][k]) : 0.0f;
+        if (normals) {
           NormalCone a, b;
           for (int k = 0; k < 3; ++k) a.u[k] = n[0][k], b.u[k] = n[1][k];
           a.alpha = b.alpha = 0;
@@ -591,8 +612,8 @@ struct Builder {
           if (c.alpha == 0) c = a;
         }
         for (int k = 0; k < 3; ++k) axis[3 * e + k] = c.u[k];
-        alpha[e] = c.alpha;
-        prob[e] = not_culled(c);
+        node[e].alpha = c.alpha;
+        node[e].prob = not_culled(c);
         if (sampled) {
           const std::uint32_t f0 = mesh.edge_faces[2 * e], f1 = mesh.edge_faces[2 * e + 1];
           faces[e] = {std::min(f0, f1), std::max(f0, f1)};
@@ -600,7 +621,7 @@ struct Builder {
         }
       });
     }
-    for (std::size_t e = 0; e < ne; ++e) st.predicted_cost_leaves += opt.k_a + prob[e] * opt.k_e;
+    for (std::size_t e = 0; e < ne; ++e) st.predicted_cost_leaves += opt.k_a + node[e].prob * opt.k_e;
     st.leaves = ne;
   }
 
@@ -653,6 +674,23 @@ struct Builder {
     }
     leaf_off = std::move(offset);
     std::vector<CandidateJoin> heads;
+    if (opt.one_heap) {  // every first candidate its own entry
+      for (std::size_t e = 0; e < ne; ++e)
+        for (std::uint32_t i = 0; i < leaf_len[e]; ++i) {
+          const QueuedJoin& q = leaf_queue[leaf_off[e] + i];
+          CandidateJoin c;
+          std::memcpy(c.delta_bits, q.delta_bits, sizeof c.delta_bits);
+          c.a = static_cast<std::uint32_t>(e);
+          c.b = q.partner_op >> 2;
+          c.tag = q.partner_op & 3u;
+          heads.push_back(c);
+        }
+      st.heap_pushes += heads.size();
+      std::vector<QueuedJoin>().swap(leaf_queue);
+      leaf_len.assign(ne, 0);
+      heap.assign(std::move(heads));
+      return;
+    }
     heads.reserve(ne);
     for (std::size_t e = 0; e < ne; ++e) {
       queued += leaf_len[e];
@@ -685,12 +723,11 @@ struct Builder {
     if (chunked) assign_chunks(ne);
     // Room for the leaves and a parent per two of them (a larger build grows).
     const std::size_t room = ne + ne / 2;
-    for (auto* v : {&fwd, &stamp, &slot, &edge_count, &child_count, &edge_head, &edge_tail, &child_head, &child_tail,
+    for (auto* v : {&fwd, &edge_head, &edge_tail, &child_head, &child_tail,
                     &next_sibling})
       v->reserve(room);
     axis.reserve(3 * room);
-    alpha.reserve(room);
-    prob.reserve(room);
+    node.reserve(room);
     merged.reserve(room);
     make_leaves(ne, sampled);
     make_candidates(ne);
@@ -740,7 +777,7 @@ struct Builder {
           if (chunked) node_chunk[r] = node_chunk[c.a];
           drop_leaf_queue(c.a);
           drop_leaf_queue(c.b);
-          stamp[c.a] = stamp[c.b] = kRetired;
+          node[c.a].stamp = node[c.b].stamp = kRetired;
           fwd[c.a] = fwd[c.b] = r;
           absorb_neighbours(r, c.a);
           absorb_neighbours(r, c.b);
@@ -756,7 +793,7 @@ struct Builder {
           next_sibling[child] = kNone;
           drop_leaf_queue(r);
           drop_leaf_queue(child);
-          stamp[child] = kRetired;
+          node[child].stamp = kRetired;
           fwd[child] = r;
           absorb_neighbours(r, child);
           ++st.adoptions;
@@ -769,7 +806,7 @@ struct Builder {
           append_children(r, c.b);
           drop_leaf_queue(r);
           drop_leaf_queue(c.b);
-          stamp[c.b] = kRetired;  // dead: its edges and children now belong to r
+          node[c.b].stamp = kRetired;  // dead: its edges and children now belong to r
           merged[c.b] = 1;
           fwd[c.b] = r;
           absorb_neighbours(r, c.b);
@@ -778,9 +815,9 @@ struct Builder {
         }
       }
       for (int k = 0; k < 3; ++k) axis[3 * std::size_t{r} + k] = m.u[k];
-      alpha[r] = m.alpha;
-      prob[r] = not_culled(m);
-      slots[slot[r]].support = ms;
+      node[r].alpha = m.alpha;
+      node[r].prob = not_culled(m);
+      slots[node[r].slot].support = ms;
       if (sampled) {
         if (r >= faces.size()) faces.resize(r + 1), prob_sampled.resize(r + 1, 1.0);
         faces[r] = std::move(joined_faces);
@@ -788,7 +825,7 @@ struct Builder {
         for (std::uint32_t x : {c.a, c.b})
           if (x != r) std::vector<std::uint32_t>().swap(faces[x]);
       }
-      stamp[r] = joins;
+      node[r].stamp = joins;
       refresh(r);
     }
     finish(forest);
@@ -804,10 +841,11 @@ struct Builder {
     std::vector<std::uint32_t>().swap(vstart);
     std::vector<std::uint32_t>().swap(vedges);
     std::vector<QueuedJoin>().swap(leaf_queue);
+    std::vector<float>().swap(leaf_normals);
     std::vector<std::size_t>().swap(leaf_off);
     std::vector<std::uint32_t>().swap(leaf_len);
     std::vector<std::vector<std::uint32_t>>().swap(faces);
-    const std::size_t nn = alpha.size();
+    const std::size_t nn = node.size();
     std::vector<std::uint32_t> id(nn, kNone);
     std::uint32_t kept = 0;
     for (std::size_t n = 0; n < nn; ++n)
@@ -820,20 +858,20 @@ struct Builder {
       const std::uint32_t i = id[n];
       if (i == kNone) continue;
       auto& e = forest.node_edges[i];
-      e.reserve(edge_count[n]);
+      e.reserve(node[n].edge_count);
       for (std::uint32_t x = edge_head[n]; x != kNone; x = next_edge[x]) {
         e.push_back(x);
         if (x == edge_tail[n]) break;
       }
       auto& ch = forest.node_children[i];
-      ch.reserve(child_count[n]);
+      ch.reserve(node[n].child_count);
       for (std::uint32_t x = child_head[n]; x != kNone; x = next_sibling[x]) {
         ch.push_back(id[x]);
         if (x == child_tail[n]) break;
       }
       for (int k = 0; k < 3; ++k) forest.node_axis[3 * std::size_t{i} + k] = axis[3 * n + k];
-      kept_prob[i] = prob[n];
-      if (stamp[n] != kRetired) forest.roots.push_back(i);
+      kept_prob[i] = node[n].prob;
+      if (node[n].stamp != kRetired) forest.roots.push_back(i);
     }
     if (chunked) {
       // Chunk by chunk (each chunk's roots in the order of their ids, as without chunks).

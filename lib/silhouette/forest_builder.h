@@ -73,6 +73,10 @@ struct ForestBuildOptions {
   // Threads for the leaves, the candidate graph's joins and long neighbour lists (0: all cores);
   // the forest is the same for any count (the joins are made in one order: join_heap.h).
   unsigned threads = 0;
+  // Every candidate its own entry of one heap instead of per root a heap of its own candidates
+  // (join_heap.h): the same forest, with more memory and time; the reference the two-level
+  // queue is tested against.
+  bool one_heap = false;
   // Called on the build's thread now and then with the fraction done, in [0, 1] and never
   // decreasing: the leaves to 0.05, the candidate graph to 0.15, then the joins by the heap's
   // candidates popped over those pushed so far (an estimate: later pushes add work). Null: not
