@@ -850,29 +850,37 @@ struct Builder {
     std::uint32_t kept = 0;
     for (std::size_t n = 0; n < nn; ++n)
       if (!merged[n]) id[n] = kept++;
-    forest.node_edges.resize(kept);
-    forest.node_children.resize(kept);
+    std::vector<std::uint8_t>().swap(merged);
+    // One array at a time, each freed once copied: the axes, the roots and P, the own edges, the
+    // children.
     forest.node_axis.resize(3 * std::size_t{kept});
+    for (std::size_t n = 0; n < nn; ++n)
+      if (id[n] != kNone)
+        for (int k = 0; k < 3; ++k) forest.node_axis[3 * std::size_t{id[n]} + k] = axis[3 * n + k];
+    std::vector<double>().swap(axis);
     std::vector<double> kept_prob(kept);
     for (std::size_t n = 0; n < nn; ++n) {
-      const std::uint32_t i = id[n];
-      if (i == kNone) continue;
-      auto& e = forest.node_edges[i];
-      e.reserve(node[n].edge_count);
-      for (std::uint32_t x = edge_head[n]; x != kNone; x = next_edge[x]) {
-        e.push_back(x);
-        if (x == edge_tail[n]) break;
-      }
-      auto& ch = forest.node_children[i];
-      ch.reserve(node[n].child_count);
-      for (std::uint32_t x = child_head[n]; x != kNone; x = next_sibling[x]) {
-        ch.push_back(id[x]);
-        if (x == child_tail[n]) break;
-      }
-      for (int k = 0; k < 3; ++k) forest.node_axis[3 * std::size_t{i} + k] = axis[3 * n + k];
-      kept_prob[i] = node[n].prob;
-      if (node[n].stamp != kRetired) forest.roots.push_back(i);
+      if (id[n] == kNone) continue;
+      kept_prob[id[n]] = node[n].prob;
+      if (node[n].stamp != kRetired) forest.roots.push_back(id[n]);
     }
+    forest.node_edges.resize(kept);
+    for (std::size_t n = 0; n < nn; ++n) {
+      if (id[n] == kNone) continue;
+      auto& e = forest.node_edges[id[n]];
+      e.reserve(node[n].edge_count);
+      for (std::uint32_t x = edge_head[n]; x != kNone; x = next_edge[x]) e.push_back(x);
+    }
+    for (auto* v : {&edge_head, &edge_tail, &next_edge}) std::vector<std::uint32_t>().swap(*v);
+    forest.node_children.resize(kept);
+    for (std::size_t n = 0; n < nn; ++n) {
+      if (id[n] == kNone) continue;
+      auto& ch = forest.node_children[id[n]];
+      ch.reserve(node[n].child_count);
+      for (std::uint32_t x = child_head[n]; x != kNone; x = next_sibling[x]) ch.push_back(id[x]);
+    }
+    for (auto* v : {&child_head, &child_tail, &next_sibling, &fwd}) std::vector<std::uint32_t>().swap(*v);
+    std::vector<NodeState>().swap(node);
     if (chunked) {
       // Chunk by chunk (each chunk's roots in the order of their ids, as without chunks).
       std::vector<std::uint32_t> kept_chunk(kept);
