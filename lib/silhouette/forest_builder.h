@@ -6,7 +6,9 @@
 //   adopt(a, b)   a becomes a child of b (and adopt(b, a) the other way);
 //   merge(a, b)   one node with the edges of both and the children of both.
 // A heap orders the possible joins by the predicted decrease in the expected extraction cost;
-// joins are made while one decreases it. Cost of a node visited by the traversal:
+// joins are made while one decreases it. Equal decreases are taken in the order of the two
+// roots' ids (join_heap.h), so the forest does not depend on the order candidates were queued
+// in or on the thread count. Cost of a node visited by the traversal:
 //   cost(node) = k_a + P(node | parent not culled) · (k_e·|edges| + Σ cost(children)),
 // k_a the cost of the cone test, k_e of an edge test, P the probability that a random eye is in
 // neither of the node's cones (far field: P = sin α, α the half-angle of a bound of the node's
@@ -25,6 +27,9 @@
 
 namespace silclip {
 
+// Node ids in the order the nodes were made (the leaves by their edges, then the parents the
+// joins made); a node merged into another is not kept, so every node is a root or the child of
+// exactly one node.
 struct SilhouetteForest {
   std::vector<std::vector<std::uint32_t>> node_edges;     // per node: its own edges
   std::vector<std::vector<std::uint32_t>> node_children;  // per node: its children
