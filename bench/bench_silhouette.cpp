@@ -72,10 +72,28 @@ void BM_SilhouetteFlatClusters(benchmark::State& state) {
   run_views(state, [](Scene& s, const float* e) { return extract_silhouette(s.clusters, e, s.out.data()); });
 }
 
+// The forest build itself (one build an iteration) on one thread and on all cores: the same
+// forest either way (ForestBuildOptions::threads); the leaves and the first candidates are what
+// the cores share.
+void BM_ForestBuild(benchmark::State& state) {
+  Scene& s = scene();
+  ForestBuildOptions o;
+  o.threads = static_cast<unsigned>(state.range(0));
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const SilhouetteForest f = build_silhouette_forest(s.mesh, o);
+    nodes = f.node_edges.size();
+    benchmark::DoNotOptimize(nodes);
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+  state.counters["edges"] = static_cast<double>(s.mesh.edge_count());
+}
+
 BENCHMARK(BM_SilhouetteForest)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SilhouetteBruteForce)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SilhouetteBruteForcePerEdge)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SilhouetteFlatClusters)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForestBuild)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
