@@ -91,6 +91,8 @@ struct ForestBuildOptions {
 
 struct ForestBuildStats {
   std::size_t leaves = 0, parents = 0, adoptions = 0, merges = 0;
+  // heap_pushes: candidates queued; stale_pops: those found stale when they came to the top (a
+  // root's candidates that leave with its heap when it changes are not popped, so not counted).
   std::size_t heap_pushes = 0, stale_pops = 0;
   std::size_t exact_evaluations = 0;  // SampledViews: joins evaluated with exact cones
   double predicted_cost_leaves = 0;  // expected cost per view of the flat list of edges
