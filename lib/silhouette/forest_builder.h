@@ -6,7 +6,9 @@
 //   adopt(a, b)   a becomes a child of b (and adopt(b, a) the other way);
 //   merge(a, b)   one node with the edges of both and the children of both.
 // A heap orders the possible joins by the predicted decrease in the expected extraction cost;
-// joins are made while one decreases it. Cost of a node visited by the traversal:
+// joins are made while one decreases it. Equal decreases are taken in the order of the two
+// roots' ids (join_heap.h), so the forest does not depend on the order candidates were queued
+// in or on the thread count. Cost of a node visited by the traversal:
 //   cost(node) = k_a + P(node | parent not culled) · (k_e·|edges| + Σ cost(children)),
 // k_a the cost of the cone test, k_e of an edge test, P the probability that a random eye is in
 // neither of the node's cones (far field: P = sin α, α the half-angle of a bound of the node's
@@ -25,6 +27,9 @@
 
 namespace silclip {
 
+// Node ids in the order the nodes were made (the leaves by their edges, then the parents the
+// joins made); a node merged into another is not kept, so every node is a root or the child of
+// exactly one node.
 struct SilhouetteForest {
   std::vector<std::vector<std::uint32_t>> node_edges;     // per node: its own edges
   std::vector<std::vector<std::uint32_t>> node_children;  // per node: its children
@@ -70,6 +75,13 @@ struct ForestBuildOptions {
   // option, node for node. More chunks than edges: one edge each.
   std::size_t spatial_chunks = 0;
   const CancelFlag* cancel = nullptr;  // set from another thread: the build throws Cancelled
+  // Threads for the leaves, the candidate graph's joins and long neighbour lists (0: all cores);
+  // the forest is the same for any count (the joins are made in one order: join_heap.h).
+  unsigned threads = 0;
+  // Every candidate its own entry of one heap instead of per root a heap of its own candidates
+  // (join_heap.h): the same forest, with more memory and time; the reference the two-level
+  // queue is tested against.
+  bool one_heap = false;
   // Called on the build's thread now and then with the fraction done, in [0, 1] and never
   // decreasing: the leaves to 0.05, the candidate graph to 0.15, then the joins by the heap's
   // candidates popped over those pushed so far (an estimate: later pushes add work). Null: not
@@ -79,11 +91,15 @@ struct ForestBuildOptions {
 
 struct ForestBuildStats {
   std::size_t leaves = 0, parents = 0, adoptions = 0, merges = 0;
+  // heap_pushes: candidates queued; stale_pops: those found stale when they came to the top (a
+  // root's candidates that leave with its heap when it changes are not popped, so not counted).
   std::size_t heap_pushes = 0, stale_pops = 0;
   std::size_t exact_evaluations = 0;  // SampledViews: joins evaluated with exact cones
   double predicted_cost_leaves = 0;  // expected cost per view of the flat list of edges
   double predicted_cost = 0;         // of the final forest (by the build's cone bounds)
   double build_s = 0;
+  std::size_t queued_peak = 0;  // the most candidates queued at once (join_heap.h: every root's heap)
+  std::size_t heap_peak = 0;    // the most entries in the heap of the roots' best candidates
 };
 
 SilhouetteForest build_silhouette_forest(const SilhouetteMesh& mesh, const ForestBuildOptions& options = {},
