@@ -47,6 +47,8 @@ target_link_libraries(silclip_core
           embree CGAL::CGAL Threads::Threads PkgConfig::STB ${CMAKE_DL_LIBS})
 # libpng encodes every PNG the project writes (lib/io/png_encode.h).
 target_link_libraries(silclip_core PRIVATE PNG::PNG)
+# XXH3 hashes the preprocessing cache's keys and checks its entries (lib/io/preprocess_cache.h).
+target_link_libraries(silclip_core PRIVATE PkgConfig::XXHASH)
 # The version a glTF export records in its asset (lib/io/baked_hull_gltf.cpp).
 set_source_files_properties(lib/io/baked_hull_gltf.cpp PROPERTIES COMPILE_DEFINITIONS SILCLIP_VERSION="${PROJECT_VERSION}")
 set_target_properties(silclip_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

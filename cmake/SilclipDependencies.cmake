@@ -37,6 +37,8 @@ silclip_require_pkgconfig(EPOXY epoxy libepoxy-dev)
 silclip_require_pkgconfig(STB stb libstb-dev)
 # libpng: the project's PNG files at zlib's best compression (lib/io/png_encode.h).
 silclip_require_package(PNG libpng-dev)
+# libxxhash: XXH3, the preprocessing cache's keys and checksums (lib/io/preprocess_cache.h).
+silclip_require_pkgconfig(XXHASH libxxhash libxxhash-dev)
 if(SILCLIP_TESTS)
   silclip_require_package(GTest libgtest-dev)
 endif()

@@ -9,7 +9,7 @@ PACKAGES=(
   libglfw3-dev libglm-dev libopenmesh-dev libembree-dev libopenimageio-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev
   libepoxy-dev libcgal-dev libgmp-dev libmpfr-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libpng-dev
+  libpng-dev libxxhash-dev
   fonts-dejavu-core xvfb xauth xdotool libgl1-mesa-dri libglx-mesa0 libegl-mesa0
 )
 

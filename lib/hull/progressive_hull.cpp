@@ -130,20 +130,20 @@ void put_vec(std::string& s, const std::vector<T>& v) {
 }
 
 template <class T>
-std::vector<T> get_vec(const std::string& s, std::size_t& at, const std::string& path) {
+std::vector<T> get_vec(std::string_view s, std::size_t& at, const std::string& what) {
   std::uint64_t n = 0;
-  if (at + 8 > s.size()) throw InputError(path + ": truncated progressive hull file");
+  if (s.size() < 8 || at > s.size() - 8) throw InputError(what + ": truncated progressive hull file");
   std::memcpy(&n, s.data() + at, 8);
   at += 8;
-  if (n > (s.size() - at) / sizeof(T)) throw InputError(path + ": truncated progressive hull file");
+  if (n > (s.size() - at) / sizeof(T)) throw InputError(what + ": truncated progressive hull file");
   std::vector<T> v(n);
-  std::memcpy(v.data(), s.data() + at, n * sizeof(T));
+  if (n) std::memcpy(v.data(), s.data() + at, n * sizeof(T));
   at += n * sizeof(T);
   return v;
 }
 }  // namespace
 
-void ProgressiveHull::save(const std::string& path) const {
+std::string ProgressiveHull::to_bytes() const {
   std::string s(kMagic, 8);
   put_vec(s, original_.positions);
   put_vec(s, original_.triangles);
@@ -151,44 +151,61 @@ void ProgressiveHull::save(const std::string& path) const {
   put_vec(s, outer_changed_);
   put_vec(s, inner_);
   put_vec(s, inner_changed_);
-  write_text_atomically(path, s);
+  return s;
 }
+
+void ProgressiveHull::save(const std::string& path) const { write_text_atomically(path, to_bytes()); }
 
 ProgressiveHull ProgressiveHull::load(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path + ": cannot open for reading");
   const std::string s((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return from_bytes(s, path);
+}
+
+ProgressiveHull ProgressiveHull::from_bytes(std::string_view s, const std::string& what) {
   if (s.size() < 8 || std::memcmp(s.data(), kMagic, 8) != 0)
-    throw InputError(path + ": not a silclip progressive hull file");
+    throw InputError(what + ": not a silclip progressive hull file");
   ProgressiveHull h;
   std::size_t at = 8;
-  h.original_.positions = get_vec<double>(s, at, path);
-  h.original_.triangles = get_vec<std::uint32_t>(s, at, path);
-  h.outer_ = get_vec<CollapseRecord>(s, at, path);
-  h.outer_changed_ = get_vec<std::uint32_t>(s, at, path);
-  h.inner_ = get_vec<CollapseRecord>(s, at, path);
-  h.inner_changed_ = get_vec<std::uint32_t>(s, at, path);
+  h.original_.positions = get_vec<double>(s, at, what);
+  h.original_.triangles = get_vec<std::uint32_t>(s, at, what);
+  h.outer_ = get_vec<CollapseRecord>(s, at, what);
+  h.outer_changed_ = get_vec<std::uint32_t>(s, at, what);
+  h.inner_ = get_vec<CollapseRecord>(s, at, what);
+  h.inner_changed_ = get_vec<std::uint32_t>(s, at, what);
+  if (at != s.size()) throw InputError(what + ": corrupt progressive hull file (bytes after the records)");
   // Every index must be in range before any record is applied.
   const std::size_t nv = h.original_.vertex_count(), nf = h.original_.face_count();
   if (h.original_.positions.size() % 3 || h.original_.triangles.size() % 3)
-    throw InputError(path + ": corrupt progressive hull file");
+    throw InputError(what + ": corrupt progressive hull file");
   for (std::uint32_t v : h.original_.triangles)
-    if (v >= nv) throw InputError(path + ": corrupt progressive hull file (face index)");
+    if (v >= nv) throw InputError(what + ": corrupt progressive hull file (face index)");
   for (auto* pair : {&h.outer_, &h.inner_}) {
     const auto& changed = pair == &h.outer_ ? h.outer_changed_ : h.inner_changed_;
+    // A face is removed at most once along a direction, so the live face count never wraps.
+    std::vector<std::uint8_t> removed(nf, 0);
     for (const auto& r : *pair) {
       if (r.from >= nv || r.to >= nv || r.changed_begin > r.changed_end || r.changed_end > changed.size() ||
           (r.removed[0] != UINT32_MAX && r.removed[0] >= nf) || (r.removed[1] != UINT32_MAX && r.removed[1] >= nf))
-        throw InputError(path + ": corrupt progressive hull file (record)");
+        throw InputError(what + ": corrupt progressive hull file (record)");
+      for (std::uint32_t f : r.removed)
+        if (f != UINT32_MAX && removed[f]++)
+          throw InputError(what + ": corrupt progressive hull file (a face removed twice)");
     }
     for (std::uint32_t f : changed)
-      if (f >= nf) throw InputError(path + ": corrupt progressive hull file (face id)");
+      if (f >= nf) throw InputError(what + ": corrupt progressive hull file (face id)");
   }
   h.positions_ = h.original_.positions;
   h.triangles_ = h.original_.triangles;
   h.alive_.assign(nf, 1);
   h.live_faces_ = nf;
   return h;
+}
+
+void ProgressiveHull::set_stats(const HullBuildStats& outer, const HullBuildStats& inner) {
+  outer_stats_ = outer;
+  inner_stats_ = inner;
 }
 
 RawMesh outer_hull_mesh(const RawMesh& original, std::size_t faces) {

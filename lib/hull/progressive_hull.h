@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hull/collapse_record.h"
@@ -89,6 +90,13 @@ class ProgressiveHull {
   // Binary file: the original mesh and both record lists. Written atomically.
   void save(const std::string& path) const;
   static ProgressiveHull load(const std::string& path);
+  // The same format in memory (save/load go through these). from_bytes checks every size and
+  // index before anything is applied (InputError "<what>: …"). The build statistics are not part
+  // of the format; set_stats() gives a hull read back the statistics of its build (the cache
+  // keeps them beside the bytes).
+  std::string to_bytes() const;
+  static ProgressiveHull from_bytes(std::string_view bytes, const std::string& what);
+  void set_stats(const HullBuildStats& outer, const HullBuildStats& inner);
 
  private:
   void apply(const CollapseRecord& r, const std::vector<std::uint32_t>& changed, bool forward);

@@ -29,6 +29,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -67,7 +68,14 @@ struct CacheOptions {
   std::string folder;                        // "" : default_cache_folder()
   std::uint64_t limit_bytes = kDefaultCacheLimitBytes;
   std::function<void(const std::string&)> notice;  // one line each; null: stderr "silclip: note: …"
+  // The version written into (and expected in) each entry's header; another value is only for
+  // tests that write an entry as another version would.
+  std::uint32_t format_version = kCacheFormatVersion;
 };
+
+// The limit from $SILCLIP_CACHE_LIMIT_MB (a whole number of MiB, 0 stores nothing), else
+// kDefaultCacheLimitBytes. Throws InputError (one line) for a value that is not such a number.
+std::uint64_t cache_limit_from_environment();
 
 struct CacheEntryInfo {
   std::string file;          // the entry's file name
@@ -90,10 +98,22 @@ class PreprocessCache {
   // large, or the folder cannot be written (one notice the first time).
   bool put(const CacheKey& key, std::string_view payload, std::string_view source = {});
 
+  // An entry whose payload failed its decoder (cache_formats.h): the notice ("cache entry … :
+  // why; rebuilding") and the file removed.
+  void reject(const CacheKey& key, const std::string& why);
+
   std::vector<CacheEntryInfo> list() const;  // most recently used first
   std::uint64_t total_bytes() const;
-  // Removes every entry (and stale temporaries); returns how many entries were removed.
-  std::size_t clear();
+  // Removes every entry (and stale temporaries); returns how many entries were removed, and
+  // their bytes in *bytes_freed when given.
+  std::size_t clear(std::uint64_t* bytes_freed = nullptr);
+
+ private:
+  struct State;
+  void notice(const std::string& line) const;
+  void trim();
+  CacheOptions options_;
+  std::shared_ptr<State> state_;  // shared by copies: the one-notice flag, a lock for it
 };
 
 }  // namespace silclip
