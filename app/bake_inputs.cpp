@@ -14,7 +14,7 @@ std::vector<OptionSpec> bake_option_specs(std::vector<OptionSpec> more) {
   std::vector<OptionSpec> s = {{"--faces", true},       {"--texels", true},         {"--sampler", true},
                                {"--close-holes", false}, {"--split-vertices", false}, {"--texture", true},
                                {"--max-distance", true}, {"--output", true},          {"--json", false},
-                               {"--gutter", true}};
+                               {"--gutter", true},       {"--no-cache", false}};
   s.insert(s.end(), more.begin(), more.end());
   return s;
 }

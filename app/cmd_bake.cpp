@@ -8,7 +8,9 @@
 #include "bake/bake_maps.h"
 #include "bake_inputs.h"
 #include "cli_args.h"
+#include "command_cache.h"
 #include "commands.h"
+#include "io/cached_preprocessing.h"
 #include "json_output.h"
 #include "hull/progressive_hull.h"
 #include "core/atomic_file.h"
@@ -21,7 +23,7 @@ namespace silclip {
 const char* const kBakeHelp =
     "usage: silclip bake MODEL --faces N [--texels T] [--sampler normal|closest] [--texture FILE]\n"
     "                    [--max-distance F] [--gutter N|auto] [--close-holes] [--split-vertices]\n"
-    "                    -o DIR [--json]\n"
+    "                    [--no-cache] -o DIR [--json]\n"
     "\n"
     "Bakes the original's look onto its outer progressive hull with N faces (paper section 4):\n"
     "one right-triangle tile per coarse face in one atlas, each texel sampled by shooting along\n"
@@ -43,6 +45,8 @@ const char* const kBakeHelp =
     "  --texture FILE     the original's texture (read from the model when it names one)\n"
     "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
     "                     with --sampler closest)\n"
+    "  --no-cache         build the hull and the bake even when the preprocessing cache has\n"
+    "                     them, and store nothing (silclip cache --help)\n"
     "  --json             time_s, rays, rays_per_s, fallback_fraction, discontinuities, width, height,\n"
     "                     gutter, mip_exact_levels, mip_mixed_fraction (per mip level: the share of\n"
     "                     the tiles' area whose bilinear lookup reads another tile), peak_estimate_mb\n";
@@ -74,10 +78,14 @@ int cmd_bake(const Args& argv) {
   const std::string& sampler = in.sampler;
   const long long faces = static_cast<long long>(in.faces);
   const auto t_hull = std::chrono::steady_clock::now();
-  const RawMesh coarse = outer_hull_mesh(lm.mesh, static_cast<std::size_t>(faces));
+  CommandCache cache(a);
+  const RawMesh coarse = cache.outer_hull_mesh(lm.mesh, static_cast<std::size_t>(faces));
   const double hull_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_hull).count();
 
-  const BakeResult r = bake_maps(lm.mesh, coarse, bo);
+  bool bake_hit = false;
+  const BakeResult r = bake_maps_cached(cache.store(), lm.mesh, coarse, bo, &bake_hit);
+  cache.count(bake_hit, "the bake");
+  cache.note_hits();
   {
     std::error_code ec;
     if (!fs::exists(dir) && !fs::create_directory(dir, ec) && ec)
@@ -139,6 +147,7 @@ int cmd_bake(const Args& argv) {
   j["color_map"] = !r.color_map.empty();
   j["hull_s"] = hull_s;
   j["output"] = dir.string();
+  j["cache"] = cache.state();
   j["peak_rss_mb"] = peak_rss_mb();
   j["peak_estimate_mb"] =
       static_cast<double>(bake_peak_bytes(r.layout, !r.color_map.empty(), lm.mesh.face_count())) / (1024.0 * 1024.0);

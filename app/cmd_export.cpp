@@ -14,7 +14,9 @@
 #include "bake/bake_maps.h"
 #include "bake_inputs.h"
 #include "cli_args.h"
+#include "command_cache.h"
 #include "commands.h"
+#include "io/cached_preprocessing.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "hull/one_sided_distance.h"
@@ -29,7 +31,7 @@ const char* const kExportHelp =
     "usage: silclip export MODEL (--faces N | --lod N1,N2,... [--lod-nodes]) [--texels T]\n"
     "                      [--sampler normal|closest] [--texture FILE] [--max-distance F]\n"
     "                      [--gutter G|auto] [--mipmaps] [--png-level L] [--close-holes]\n"
-    "                      [--split-vertices]"
+    "                      [--split-vertices] [--no-cache]"
     " -o OUT.glb|OUT.gltf [--json]\n"
     "\n"
     "The outer progressive hull with N faces and the maps baked from the original (as silclip\n"
@@ -62,6 +64,8 @@ const char* const kExportHelp =
     "  --texture FILE     the original's texture (read from the model when it names one)\n"
     "  --max-distance F   normal shooting's reach, x bounding-box diagonal (default 0.05; not\n"
     "                     with --sampler closest)\n"
+    "  --no-cache         build the hulls and bakes even when the preprocessing cache has\n"
+    "                     them, and store nothing (silclip cache --help)\n"
     "  --json             faces, width, height, levels (faces requested and built, deviation,\n"
     "                     screen coverage), files (path, bytes), bytes, hull_s, bake_s, time_s\n"
     "\n"
@@ -144,18 +148,21 @@ int cmd_export(const Args& argv) {
   }
 
   // The hulls, finest first: one sequence gives every level.
+  CommandCache cache(a);
   const auto t_hull = std::chrono::steady_clock::now();
   std::vector<std::size_t> requested;
   std::vector<RawMesh> hulls;
   if (lod.empty()) {
     requested.push_back(in.faces);
-    hulls.push_back(outer_hull_mesh(lm.mesh, in.faces));
+    hulls.push_back(cache.outer_hull_mesh(lm.mesh, in.faces));
   } else {
     HullOptions o;
     o.target_faces = lod.front();
     o.outer = true;
     o.inner = false;
-    ProgressiveHull h = ProgressiveHull::build(lm.mesh, o);
+    bool hull_hit = false;
+    ProgressiveHull h = build_hull_cached(cache.store(), lm.mesh, o, &hull_hit);
+    cache.count(hull_hit, "the hull sequence");
     const std::string why = h.why_stopped(false, lod.front());
     if (!why.empty())
       throw InputError("--lod " + a.value("--lod") + ": " + why + "; give a coarsest level of at least " +
@@ -176,9 +183,12 @@ int cmd_export(const Args& argv) {
   std::vector<BakeResult> bakes;
   double bake_s = 0;
   for (const RawMesh& hull : hulls) {
-    bakes.push_back(bake_maps(lm.mesh, hull, in.options));
+    bool bake_hit = false;
+    bakes.push_back(bake_maps_cached(cache.store(), lm.mesh, hull, in.options, &bake_hit));
+    cache.count(bake_hit, "the bake of " + std::to_string(hull.face_count()) + " faces");
     bake_s += bakes.back().time_s;
   }
+  cache.note_hits();
   const auto t_dev = std::chrono::steady_clock::now();
   const SurfaceDistance to_original(lm.mesh, 0, nullptr);
   std::vector<double> deviation;
@@ -238,6 +248,7 @@ int cmd_export(const Args& argv) {
   j["write_s"] = write_s;
   j["time_s"] = seconds_since(t0);
   j["output"] = out;
+  j["cache"] = cache.state();
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json")) {
     print_json(j);

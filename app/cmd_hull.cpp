@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_args.h"
+#include "command_cache.h"
 #include "commands.h"
+#include "io/cached_preprocessing.h"
 #include "json_output.h"
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
@@ -28,7 +30,7 @@ nlohmann::ordered_json refusals_json(const HullRefusals& r) {
 const char* const kHullHelp =
     "usage: silclip hull MODEL --faces N [--inner] [--close-holes] [--split-vertices] [--verify]\n"
     "                    [--no-intersection-check] [--max-valence K] [--max-normal-change DEG]\n"
-    "                    -o OUT.obj|OUT.ply [--json]\n"
+    "                    [--no-cache] -o OUT.obj|OUT.ply [--json]\n"
     "\n"
     "Writes the progressive hull of MODEL with N faces (paper section 3): edge collapses by\n"
     "increasing volume, each merged vertex placed on or outside every face plane around it,\n"
@@ -47,6 +49,9 @@ const char* const kHullHelp =
     "                            no limit)\n"
     "  --max-normal-change DEG   refuse collapses that turn a face by more than DEG degrees\n"
     "                            (default 0: no limit)\n"
+    "  --no-cache                neither read nor write the preprocessing cache (silclip cache\n"
+    "                            --help); a sequence read back from it is said on stderr and\n"
+    "                            as \"cache\": \"hit\"\n"
     "  -o FILE                   the hull, .obj or .ply, written atomically\n"
     "  --json                    print one JSON object: time_s, faces, vertices, volume,\n"
     "                            original_volume, collapses, refused, self_intersections,\n"
@@ -57,12 +62,13 @@ int cmd_hull(const Args& argv) {
       "hull", argv,
       {{"--faces", true}, {"--inner", false}, {"--close-holes", false}, {"--split-vertices", false},
        {"--verify", false}, {"--output", true}, {"--json", false}, {"--no-intersection-check", false},
-       {"--max-valence", true}, {"--max-normal-change", true}});
+       {"--max-valence", true}, {"--max-normal-change", true}, {"--no-cache", false}});
   if (!a.has("--faces")) throw InputError("hull needs --faces N (the hull's face count); see silclip hull --help");
   if (!a.has("--output")) throw InputError("hull needs -o OUT.obj (or .ply); see silclip hull --help");
   // Refused before the work, not after it.
   const std::string out = output_file_option(a, "--output", {".obj", ".ply"}, "cannot write this format; use .obj or .ply");
-  const LoadedMesh lm = load_closed_model(a);
+  CommandCache cache(a);
+  const LoadedMesh lm = cache.load_closed_model(a);
   const std::size_t n_faces = lm.mesh.face_count();
   const std::size_t input_pairs = count_self_intersections(lm.mesh.positions.data(), lm.mesh.vertex_count(),
                                                            lm.mesh.triangles.data(), n_faces,
@@ -80,7 +86,10 @@ int cmd_hull(const Args& argv) {
   ho.check_intersections = !a.flag("--no-intersection-check");
   ho.max_valence = static_cast<std::size_t>(a.integer("--max-valence", 0, 0, 100000));
   ho.max_normal_change_deg = a.number("--max-normal-change", 0, 0, 180);
-  ProgressiveHull hull = ProgressiveHull::build(lm.mesh, ho);
+  bool hull_hit = false;
+  ProgressiveHull hull = build_hull_cached(cache.store(), lm.mesh, ho, &hull_hit);
+  cache.count(hull_hit, "the hull sequence");
+  cache.note_hits();
   hull.set_level(hull.level_for_faces(ho.target_faces, ho.inner));
   const RawMesh coarse = hull.mesh();
   const HullBuildStats& st = ho.inner ? hull.inner_stats() : hull.outer_stats();
@@ -121,6 +130,7 @@ int cmd_hull(const Args& argv) {
                    {"edges_crossing", nr.edges_crossing}};
   }
   j["output"] = out;
+  j["cache"] = cache.state();
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json")) {
     print_json(j);

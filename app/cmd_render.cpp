@@ -12,7 +12,9 @@
 #include <sstream>
 
 #include "cli_args.h"
+#include "command_cache.h"
 #include "commands.h"
+#include "io/cached_preprocessing.h"
 #include "json_output.h"
 #include "gl_context.h"
 #include "hull/progressive_hull.h"
@@ -69,7 +71,8 @@ const char* const kRenderHelp =
     "usage: silclip render MODEL --mode M --eye x,y,z [--faces N] [--target x,y,z] [--fov DEG]\n"
     "                      [--up x,y,z] [--size WxH] [--max-loop L] [--frames K] [--vertex-normals]\n"
     "                      [--texels T] [--close-holes] [--split-vertices] [--fans K]\n"
-    "                      [--background transparent|dark|white] [--cull] -o OUT.png [--json]\n"
+    "                      [--background transparent|dark|white] [--cull] [--no-cache] -o OUT.png\n"
+    "                      [--json]\n"
     "\n"
     "Renders one headless image (paper sections 5 and 6) with a transparent background (alpha =\n"
     "coverage). M is one of\n"
@@ -106,6 +109,8 @@ const char* const kRenderHelp =
     "  --vertex-normals  shade the coarse hull by its vertex normals, not the normal map\n"
     "                 baked from the original (silclip bake); --texels T for that map (512)\n"
     "  -o OUT.png     written atomically\n"
+    "  --no-cache     build the hull, bake and forest even when the preprocessing cache has\n"
+    "                 them, and store nothing (silclip cache --help)\n"
     "  --json         times per stage (cpu_ms, gpu_ms from GL_TIME_ELAPSED), silhouette_edges,\n"
     "                 contours, loops, fans (one per loop), fan_triangles, fallback\n";
 
@@ -115,7 +120,8 @@ int cmd_render(const Args& argv) {
                                       {"--fov", true}, {"--up", true}, {"--size", true}, {"--output", true}, {"--json", false},
                                       {"--close-holes", false}, {"--split-vertices", false}, {"--max-loop", true},
                                       {"--frames", true}, {"--vertex-normals", false}, {"--texels", true},
-                                      {"--fans", true}, {"--background", true}, {"--cull", false}});
+                                      {"--fans", true}, {"--background", true}, {"--cull", false},
+                                      {"--no-cache", false}});
   RenderMode mode = RenderMode::Stencil;
   if (!a.has("--mode"))
     throw InputError("render needs --mode original|coarse|clipped|clipped-aa|stencil|contours|lines");
@@ -160,7 +166,8 @@ int cmd_render(const Args& argv) {
   if (max_loop > 0 && max_loop < 3) throw InputError("--max-loop is 0 (no decomposition) or at least 3");
 
   const auto t_load = Clock::now();
-  const LoadedMesh lm = load_closed_model(a);
+  CommandCache cache(a);
+  const LoadedMesh lm = cache.load_closed_model(a);
   const double load_s = seconds_since(t_load);
   const glm::dvec3 centre(lm.report.bbox.centre()[0], lm.report.bbox.centre()[1], lm.report.bbox.centre()[2]);
   cam.target = a.has("--target") ? parse_vec3("--target", a.value("--target")) : centre;
@@ -176,7 +183,7 @@ int cmd_render(const Args& argv) {
   if (needs_hull && !a.has("--faces")) throw InputError("render --mode " + a.value("--mode") + " needs --faces N (the coarse hull)");
   const auto t_hull = Clock::now();
   RawMesh coarse = lm.mesh;
-  if (needs_hull) coarse = outer_hull_mesh(lm.mesh, static_cast<std::size_t>(faces));
+  if (needs_hull) coarse = cache.outer_hull_mesh(lm.mesh, static_cast<std::size_t>(faces));
   const double hull_s = seconds_since(t_hull);
   // The coarse hull's normal map (paper §4), unless plain vertex normals are asked for.
   const bool draws_coarse = !lines && (mode == RenderMode::Coarse || mode == RenderMode::Clipped || mode == RenderMode::ClippedAA);
@@ -187,7 +194,9 @@ int cmd_render(const Args& argv) {
     BakeOptions bo;
     bo.texels_per_face = static_cast<int>(a.integer("--texels", 512, 8, 1 << 20));
     const auto t_bake = Clock::now();
-    bake = bake_maps(lm.mesh, coarse, bo);
+    bool bake_hit = false;
+    bake = bake_maps_cached(cache.store(), lm.mesh, coarse, bo, &bake_hit);
+    cache.count(bake_hit, "the bake");
     bake_s = seconds_since(t_bake);
   }
 
@@ -205,7 +214,14 @@ int cmd_render(const Args& argv) {
     OffscreenTarget target = create_offscreen_target(cam.width, cam.height);
     SilhouetteClippingScene scene;
     const auto t_scene = Clock::now();
-    create_scene(scene, lm.mesh, coarse, normal_mapped ? &bake : nullptr);
+    // The original's forest and frustum bounds through the cache; the face hierarchy is built.
+    bool forest_hit = false;
+    ForestParts parts = build_forest_cached(cache.store(), lm.mesh, ForestBuildOptions{}, &forest_hit);
+    cache.count(forest_hit, "the forest");
+    cache.note_hits();
+    SceneForest sf{std::move(parts.mesh), std::move(parts.forest), CullingData{std::move(parts.bounds), FaceBvh()}};
+    sf.culling.faces.build(lm.mesh.positions.data(), lm.mesh.triangles.data(), lm.mesh.face_count(), FaceBvhOptions());
+    create_scene(scene, lm.mesh, std::move(sf), coarse, normal_mapped ? &bake : nullptr);
     scene_s = seconds_since(t_scene);
     scene.max_loop_length = static_cast<std::size_t>(max_loop);
     bind_offscreen_target(target);
@@ -369,6 +385,7 @@ int cmd_render(const Args& argv) {
   j["bake_s"] = bake_s;
   j["scene_s"] = scene_s;
   j["output"] = out;
+  j["cache"] = cache.state();
   j["peak_rss_mb"] = peak_rss_mb();
   if (a.flag("--json")) {
     print_json(j);

@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "cli_args.h"
+#include "command_cache.h"
 #include "commands.h"
+#include "io/cached_preprocessing.h"
 #include "json_output.h"
 #include "hull/progressive_hull.h"
 #include "core/atomic_file.h"
@@ -218,7 +220,8 @@ const char* const kSilhouetteHelp =
     "usage: silclip silhouette MODEL [--views K] [--seed S] [--orbit] [--adversarial A] [--faces N]\n"
     "                          [--close-holes] [--split-vertices] [--cluster-faces C]\n"
     "                          [--cone-estimate E] [--probability P] [--edge-cost K]\n"
-    "                          [--compare-edge-cost K2] [--spatial-chunks C] [--threads T] [--json]\n"
+    "                          [--compare-edge-cost K2] [--spatial-chunks C] [--threads T] [--no-cache]\n"
+    "                          [--json]\n"
     "       silclip silhouette MODEL --eye x,y,z -o EDGES.obj [--faces N] [--close-holes] [--json]\n"
     "       silclip silhouette MODEL --close-up F [--spatial-chunks C [--no-chunk-records]] [--views K] [--seed S]\n"
     "                          [--faces N] [--close-holes] [--json]\n"
@@ -260,6 +263,9 @@ const char* const kSilhouetteHelp =
     "  --no-chunk-records with --spatial-chunks and --close-up: no chunk records, the traversal\n"
     "                     starts at the chunks' roots\n"
     "  --threads T        threads for the cones (default 0: all cores)\n"
+    "  --no-cache         build the model's forest (and hull) even when the preprocessing cache\n"
+    "                     has them, and store nothing (silclip cache --help); build_s is then\n"
+    "                     the build's, else the time to read the forest back on a hit\n"
     "  --eye x,y,z        one view: the eye point, in the model's coordinates\n"
     "  --close-up F       K close-ups whose frustum holds the fraction F (0 < F <= 1) of the\n"
     "                     bounding sphere's cross-section at the target (eye at 3R looking at a\n"
@@ -285,7 +291,7 @@ int cmd_silhouette(const Args& argv) {
                                       {"--cluster-faces", true}, {"--threads", true}, {"--cone-estimate", true}, {"--probability", true},
                                       {"--edge-cost", true}, {"--compare-edge-cost", true},
                                       {"--orbit", false}, {"--close-up", true}, {"--spatial-chunks", true},
-                                      {"--no-chunk-records", false}});
+                                      {"--no-chunk-records", false}, {"--no-cache", false}});
   const bool one_view = a.has("--eye");
   if (one_view && !a.has("--output")) throw InputError("silhouette --eye needs -o EDGES.obj; see silclip silhouette --help");
   if (!one_view && a.has("--output")) throw InputError("silhouette -o needs --eye x,y,z (one view); see silclip silhouette --help");
@@ -337,11 +343,12 @@ int cmd_silhouette(const Args& argv) {
   else if (probability != "farfield")
     throw InputError("--probability is farfield or sampled, got '" + probability + "'");
 
-  LoadedMesh lm = load_closed_model(a);
+  CommandCache cache(a);
+  LoadedMesh lm = cache.load_closed_model(a);
   RawMesh mesh = std::move(lm.mesh);
   if (a.has("--faces")) {
     const long long target = a.integer("--faces", 0, 4, static_cast<long long>(mesh.face_count()));
-    mesh = outer_hull_mesh(mesh, static_cast<std::size_t>(target));
+    mesh = cache.outer_hull_mesh(mesh, static_cast<std::size_t>(target));
   }
 
   nlohmann::ordered_json j;
@@ -351,14 +358,18 @@ int cmd_silhouette(const Args& argv) {
   j["edges"] = sm.edge_count();
 
   const auto t_build = Clock::now();
-  ForestBuildStats bs;
-  const SilhouetteForest forest = build_silhouette_forest(sm, fo, &bs);
-  const FlatForest flat = flatten_forest(sm, forest, static_cast<unsigned>(threads));
+  bool forest_hit = false;
+  const ForestParts built = build_forest_cached(cache.store(), mesh, fo, &forest_hit, static_cast<unsigned>(threads));
+  cache.count(forest_hit, "the forest");
+  cache.note_hits();
+  const ForestBuildStats& bs = built.stats;
+  const FlatForest& flat = built.forest;
   const double build_s = seconds_since(t_build);
   BruteForceSilhouette brute(sm);
   std::vector<std::uint64_t> buffer(sm.edge_count() + 1);
 
   j["build_s"] = build_s;
+  j["cache"] = cache.state();
   j["forest"] = {{"heap_s", bs.build_s},
                  {"cones_s", flat.cones_s},
                  {"nodes", flat.nodes},
@@ -375,19 +386,19 @@ int cmd_silhouette(const Args& argv) {
                  {"exact_evaluations", bs.exact_evaluations},
                  {"predicted_cost", bs.predicted_cost},
                  {"predicted_cost_brute", bs.predicted_cost_leaves},
-                 {"spatial_chunks", forest.chunk_roots.empty() ? 1 : forest.chunk_roots.size() - 1},
+                 {"spatial_chunks", built.chunk_roots.empty() ? 1 : built.chunk_roots.size() - 1},
                  {"memory_mb", static_cast<double>(flat.bytes()) / (1024.0 * 1024.0)}};
 
   if (close_up) {
     FlatForest unchunked;
-    if (!forest.chunk_roots.empty()) {
+    if (!built.chunk_roots.empty()) {
       ForestBuildOptions uo = fo;
       uo.spatial_chunks = 0;
       unchunked = flatten_forest(sm, build_silhouette_forest(sm, uo), static_cast<unsigned>(threads));
     }
     const std::vector<std::uint32_t> no_records;
-    return run_close_ups(a, mesh, sm, flat, a.flag("--no-chunk-records") ? no_records : forest.chunk_roots,
-                         forest.chunk_roots.empty() ? nullptr : &unchunked, brute, fraction,
+    return run_close_ups(a, mesh, sm, flat, a.flag("--no-chunk-records") ? no_records : built.chunk_roots,
+                         built.chunk_roots.empty() ? nullptr : &unchunked, brute, fraction,
                          static_cast<std::size_t>(views), static_cast<std::uint64_t>(seed), j);
   }
 

@@ -19,6 +19,7 @@ int cmd_bake(const Args& args);
 int cmd_export(const Args& args);
 int cmd_bench(const Args& args);
 int cmd_ui_demo(const Args& args);
+int cmd_cache(const Args& args);
 
 // Each command's --help text, printed as it is: defined beside the command, in its cmd_*.cpp.
 extern const char* const kInfoHelp;
@@ -31,6 +32,7 @@ extern const char* const kBakeHelp;
 extern const char* const kExportHelp;
 extern const char* const kBenchHelp;
 extern const char* const kUiDemoHelp;
+extern const char* const kCacheHelp;
 
 struct CommandInfo {
   const char* name;

@@ -121,6 +121,7 @@ const std::vector<CommandInfo>& commands() {
       {"render", "a headless image: original, coarse, clipped, clipped-aa, stencil or contours", kRenderHelp,
        cmd_render},
       {"ui-demo", "the UI toolkit's widgets in docked panels (or --screenshot FILE.png)", kUiDemoHelp, cmd_ui_demo},
+      {"cache", "the preprocessing cache: list what it holds, or clear it", kCacheHelp, cmd_cache},
   };
   return list;
 }

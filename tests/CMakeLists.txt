@@ -11,7 +11,9 @@ target_compile_definitions(silclip_tests PRIVATE
   SILCLIP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
   SILCLIP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 add_dependencies(silclip_tests silclip)
-gtest_discover_tests(silclip_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
+# The commands the tests run keep their preprocessing cache in the build tree, not the user's.
+gtest_discover_tests(silclip_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu
+                     ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/tmp/xdg-cache")
 
 # UI toolkit tests: uitest_<part>.cpp, headless (scripted input, draw lists). They link only
 # silclip_ui, which depends on nothing in lib/, so they build in seconds.

@@ -361,6 +361,14 @@ std::string encode_forest_parts(const ForestParts& p) {
   encode_silhouette_mesh(w, p.mesh);
   encode_flat_forest(w, p.forest);
   encode_frustum_bounds(w, p.bounds);
+  const ForestBuildStats& st = p.stats;
+  for (std::size_t v : {st.leaves, st.parents, st.adoptions, st.merges, st.heap_pushes, st.stale_pops,
+                        st.exact_evaluations})
+    w.u64(v);
+  w.f64(st.predicted_cost_leaves);
+  w.f64(st.predicted_cost);
+  w.f64(st.build_s);
+  w.vec(p.chunk_roots);
   return std::move(w.bytes());
 }
 
@@ -372,6 +380,21 @@ ForestParts decode_forest_parts(std::string_view bytes) {
   p.forest = decode_flat_forest(r, p.mesh.vertex_count);
   check(p.forest.edges == p.mesh.edge_count(), "forest", "not the silhouette mesh's edges");
   p.bounds = decode_frustum_bounds(r, p.forest);
+  ForestBuildStats& st = p.stats;
+  for (std::size_t* v : {&st.leaves, &st.parents, &st.adoptions, &st.merges, &st.heap_pushes, &st.stale_pops,
+                         &st.exact_evaluations})
+    *v = r.size("forest statistics");
+  st.predicted_cost_leaves = r.f64("forest statistics");
+  st.predicted_cost = r.f64("forest statistics");
+  st.build_s = r.f64("forest statistics");
+  p.chunk_roots = r.vec<std::uint32_t>("forest chunks");
+  // C + 1 root offsets, non-decreasing from 0 to the roots, one chunk record each (or none at all).
+  if (!p.chunk_roots.empty()) {
+    check(p.chunk_roots.size() >= 2 && p.chunk_roots.front() == 0 && p.chunk_roots.back() == p.forest.roots &&
+              std::is_sorted(p.chunk_roots.begin(), p.chunk_roots.end()) &&
+              (p.bounds.chunks.empty() || p.bounds.chunks.size() == p.chunk_roots.size() - 1),
+          "forest chunks", "root offsets out of range");
+  }
   r.expect_end("forest");
   return p;
 }

@@ -230,7 +230,7 @@ ProgressiveHull build_hull_cached(PreprocessCache& cache, const RawMesh& origina
 }
 
 ForestParts build_forest_cached(PreprocessCache& cache, const RawMesh& original, const ForestBuildOptions& options,
-                                bool* hit) {
+                                bool* hit, unsigned threads) {
   if (hit) *hit = false;
   CacheKey key("forest");
   if (cache.enabled()) {
@@ -251,10 +251,12 @@ ForestParts build_forest_cached(PreprocessCache& cache, const RawMesh& original,
   }
   ForestParts p;
   p.mesh = make_silhouette_mesh(original);
-  const SilhouetteForest forest = build_silhouette_forest(p.mesh, options);
-  p.forest = flatten_forest(p.mesh, forest, 0, options.cancel);
+  const SilhouetteForest forest = build_silhouette_forest(p.mesh, options, &p.stats);
+  p.forest = flatten_forest(p.mesh, forest, threads, options.cancel);
   throw_if_cancelled(options.cancel);
-  p.bounds = build_frustum_bounds(p.forest, original, p.mesh.centre, 0, forest.chunk_roots);
+  p.bounds = build_frustum_bounds(p.forest, original, p.mesh.centre, threads, forest.chunk_roots);
+  p.chunk_roots = forest.chunk_roots;
+  p.mesh.centroids = std::vector<double>();  // build time only: a hit has none either
   if (cache.enabled()) cache.put(key, encode_forest_parts(p), "forest of " + describe(original));
   return p;
 }
@@ -262,7 +264,11 @@ ForestParts build_forest_cached(PreprocessCache& cache, const RawMesh& original,
 SilhouetteLadder build_ladder_cached(PreprocessCache& cache, const RawMesh& original, ProgressiveHull& hull,
                                      const SilhouetteLadderOptions& options, bool* hit) {
   if (hit) *hit = false;
-  if (!cache.enabled()) return build_silhouette_ladder(original, hull, options);
+  if (!cache.enabled()) {
+    SilhouetteLadder ladder = build_silhouette_ladder(original, hull, options);
+    for (SilhouetteLevel& l : ladder.levels) l.silhouette_mesh.centroids = std::vector<double>();  // as a hit
+    return ladder;
+  }
   CacheKey key("ladder");
   key.add(content_key(original));
   key.add(hull.to_bytes());  // the sequence's own records
@@ -281,6 +287,7 @@ SilhouetteLadder build_ladder_cached(PreprocessCache& cache, const RawMesh& orig
     return std::move(*back);
   }
   SilhouetteLadder ladder = build_silhouette_ladder(original, hull, options);
+  for (SilhouetteLevel& l : ladder.levels) l.silhouette_mesh.centroids = std::vector<double>();  // as a hit
   cache.put(key, encode_silhouette_ladder(ladder),
             "silhouette ladder of " + describe(original) + ", " + std::to_string(ladder.levels.size()) + " levels");
   return ladder;

@@ -45,17 +45,22 @@ ProgressiveHull build_hull_cached(PreprocessCache& cache, const RawMesh& origina
 
 // The original's forest as the renderer needs it: make_silhouette_mesh, build_silhouette_forest +
 // flatten_forest, build_frustum_bounds (key: content_key, k_a, k_e, estimate, probability,
-// sample_views, spatial_chunks). SilhouetteMesh::centroids (build time only) is empty on a hit.
+// sample_views, spatial_chunks; not threads, cancel nor progress). SilhouetteMesh::centroids
+// (build time only: flatten_forest reads them) is empty, on a hit and after a build alike.
+// stats and chunk_roots are the build's (SilhouetteForest::chunk_roots), kept with the entry.
 struct ForestParts {
   SilhouetteMesh mesh;
   FlatForest forest;
   FrustumBounds bounds;
+  ForestBuildStats stats;
+  std::vector<std::uint32_t> chunk_roots;
 };
 ForestParts build_forest_cached(PreprocessCache& cache, const RawMesh& original, const ForestBuildOptions& options,
-                                bool* hit = nullptr);
+                                bool* hit = nullptr, unsigned threads = 0);
 
 // build_silhouette_ladder(original, hull, options) (key: content_key, the hull sequence's own
 // content — its records —, face_ratio, coarsest_faces, deviation_tolerance, the forest options).
+// Each level's SilhouetteMesh::centroids is empty, on a hit and after a build alike.
 SilhouetteLadder build_ladder_cached(PreprocessCache& cache, const RawMesh& original, ProgressiveHull& hull,
                                      const SilhouetteLadderOptions& options, bool* hit = nullptr);
 
