@@ -21,7 +21,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HOSTILE_BUILD:-$ROOT/build-hostile}"
 JOBS="${HOSTILE_JOBS:-2}"
 TESTS="${HOSTILE_TESTS:-}"
-TARGETS=(obj ply off stl gltf glb load_mesh)
+TARGETS=(obj ply off stl gltf glb load_mesh cache_entry)
 
 if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
   echo "ci-hostile: clang and libFuzzer's runtime are needed: apt-get install clang libclang-rt-14-dev" >&2
@@ -63,7 +63,7 @@ if [ "$SECONDS_PER_TARGET" != "0" ]; then
   # a cap), so a failing run is rerun with the same command; open-ended fuzzing is fuzz.sh's.
   export FUZZ_PREBUILT=1 FUZZ_BUILD="$BUILD" FUZZ_SEED="${FUZZ_SEED:-20001}" FUZZ_RUNS="${FUZZ_RUNS:-100000}"
   "$ROOT/scripts/fuzz.sh" "$SECONDS_PER_TARGET" obj off gltf load_mesh & lane=$!
-  "$ROOT/scripts/fuzz.sh" "$SECONDS_PER_TARGET" ply stl glb || status=1
+  "$ROOT/scripts/fuzz.sh" "$SECONDS_PER_TARGET" ply stl glb cache_entry || status=1
   wait "$lane" || status=1
 fi
 t3=$(date +%s)

@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets of fuzz/ with clang (-fsanitize=fuzzer,address,undefined) in their
 # own build folder and runs each for N seconds from the seed corpus in tests/fuzz_corpus/.
 #
-#   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      (default 60 s; all seven targets)
+#   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      (default 60 s; all eight targets)
 #
 # Environment: FUZZ_SEED and FUZZ_RUNS (set both for a reproducible pass: libFuzzer's seed and
 # the number of inputs per target, SECONDS_PER_TARGET then only a cap; the same commit, seed and
@@ -22,7 +22,7 @@ BUILD="${FUZZ_BUILD:-$ROOT/build-fuzz}"
 JOBS="${FUZZ_JOBS:-2}"
 CXX_BIN="${CLANGXX:-/usr/bin/clang++}"
 CC_BIN="${CLANG:-/usr/bin/clang}"
-ALL_TARGETS=(obj ply off stl gltf glb load_mesh)
+ALL_TARGETS=(obj ply off stl gltf glb load_mesh cache_entry)
 TARGETS=("$@")
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=("${ALL_TARGETS[@]}")
 

@@ -590,7 +590,7 @@ TEST(CacheFormats, DecodersTakeHostileBytes) {
   mutate_every_byte(encode_forest_parts(parts), [](const std::string& s) {
     // What a traversal of a decoded forest reads must lie inside it.
     const ForestParts p = decode_forest_parts(s);
-    std::vector<std::uint64_t> out(p.forest.edge_vertices.size() / 2 + 1);
+    std::vector<std::uint64_t> out(p.forest.edges + 1);  // as the renderer sizes it
     const float eye[3] = {0.5f, 3.0f, 1.0f};
     extract_silhouette(p.forest, eye, out.data());
   });
@@ -615,4 +615,26 @@ TEST(CacheFormats, RoundTripsAreExact) {
   EXPECT_THROW(decode_forest_parts(kinds[0]), InputError);
   EXPECT_THROW(decode_bake_result(kinds[0]), InputError);
   EXPECT_THROW(decode_silhouette_ladder(kinds[0]), InputError);
+}
+
+TEST(CacheFormats, TheFuzzSeedsDecode) {
+  // tests/fuzz_corpus/cache_entry: byte 0 the payload's kind (fuzz/fuzz_cache_entry.cpp), then a
+  // real payload of that kind, which its decoder takes.
+  const fs::path dir = fs::path(SILCLIP_SCRIPTS_DIR) / ".." / "tests" / "fuzz_corpus" / "cache_entry";
+  std::size_t seeds = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string s = read_all(e.path().string());
+    ASSERT_FALSE(s.empty());
+    const std::string_view payload = std::string_view(s).substr(1);
+    const std::string name = e.path().filename().string();
+    switch (s[0]) {
+      case 0: EXPECT_NO_THROW(decode_loaded_mesh(payload)) << name; break;
+      case 1: EXPECT_NO_THROW(decode_progressive_hull(payload)) << name; break;
+      case 2: EXPECT_NO_THROW(decode_forest_parts(payload)) << name; break;
+      case 3: EXPECT_NO_THROW(decode_silhouette_ladder(payload)) << name; break;
+      default: EXPECT_NO_THROW(decode_bake_result(payload)) << name; break;
+    }
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 5u);
 }

@@ -305,6 +305,14 @@ FlatForest decode_flat_forest(ByteReader& r, std::size_t vertex_count) {
           "edge groups beyond the stream's end");
     check(std::size_t{n.first_edge} <= lanes && kGroupLanes * groups <= lanes - n.first_edge, "forest stream",
           "lanes out of range");
+    // A group's unused lanes hold the plane (0, 0, 0, 0), never front-facing, so a traversal
+    // writes at most `edges` silhouette edges (the buffer its callers allocate).
+    if (n.edge_count % kGroupLanes) {
+      const StreamEdgeGroup& last = *reinterpret_cast<const StreamEdgeGroup*>(&f.stream[u + 3 + 8 * (groups - 1)]);
+      for (std::uint32_t q = n.edge_count % kGroupLanes; q < kGroupLanes; ++q)
+        for (int k = 0; k < 4; ++k)
+          check(last.left[k][q] == 0.0f && last.right[k][q] == 0.0f, "forest stream", "a padding lane with a plane");
+    }
     record_at[u] = 1;
     ++nodes;
     edges += n.edge_count;
