@@ -315,6 +315,23 @@ TEST(PreprocessCache, TwoProcessesWritingOneKeyNeverExposeAPartialEntry) {
   EXPECT_TRUE((*last)[0] == 'c' || (*last)[0] == 'p');
 }
 
+TEST(PreprocessCache, TemporariesOfDeadWritersAreRemoved) {
+  const std::string dir = silclip_test::temp_dir("cache_stale");
+  PreprocessCache cache(options_in(dir, nullptr));
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) _exit(0);
+  ASSERT_EQ(waitpid(child, nullptr, 0), child);  // a writer killed before its rename
+  const std::string entry = CacheKey("hull").add("x").hex() + ".hull";
+  const std::string dead = silclip_test::write_file(dir, ".tmp-" + std::to_string(child) + "-0-" + entry, "half");
+  const std::string live = silclip_test::write_file(dir, ".tmp-" + std::to_string(::getpid()) + "-7-" + entry, "mine");
+  ASSERT_TRUE(cache.put(CacheKey("hull").add("another"), "payload", "src"));  // any put trims the folder
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live)) << "a live writer's temporary is never touched";
+  EXPECT_EQ(cache.list().size(), 1u) << "temporaries are not entries";
+  fs::remove(live);
+}
+
 TEST(PreprocessCache, AFolderThatCannotBeWrittenGivesOneNoticeAndCorrectResults) {
   const std::string dir = silclip_test::temp_dir("cache_unwritable");
   const std::string file = silclip_test::write_file(dir, "a-file", "not a folder");

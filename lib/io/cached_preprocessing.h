@@ -5,10 +5,11 @@
 //
 // Keys: the content of the original as loaded (content_key: positions, triangles, colours,
 // texture coordinates, the texture's pixels) and every option that changes the result, plus
-// kCacheFormatVersion. A "mesh" entry (load_mesh_cached) is keyed by the model file's bytes
-// (a built-in: its name) and the load options, and records the other files the model named
-// (glTF buffers, OBJ material libraries, textures) with their own hashes: a hit needs each of
-// them unchanged.
+// kCacheFormatVersion. A "mesh" entry (load_mesh_cached) is keyed by the model's name as given
+// (with the current folder when it is relative: the paths the mesh records depend on it), the
+// file's bytes (a built-in: its name alone) and the load options, and records the other files
+// the model named (glTF buffers and images, OBJ material libraries, the texture) with their own
+// hashes: a hit needs each of them unchanged, else it is a miss and the entry is replaced.
 //
 // Every function builds on a miss, on a disabled cache, and when an entry fails its checks
 // (then with the cache's notice); what cannot be stored (a read-only folder) is only a notice.

@@ -123,6 +123,22 @@ std::vector<EntryFile> entry_files(const std::string& folder) {
 
 bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
+// Temporaries of writers that died before their rename (".tmp-<pid>-<k>-<entry name>", as
+// core/atomic_file.h names them); a live writer's stays.
+void remove_dead_temporaries(const std::string& folder) {
+  std::error_code ec;
+  fs::directory_iterator it(folder, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(".tmp-", 0) != 0) continue;
+    char* after = nullptr;
+    const long pid = std::strtol(name.c_str() + 5, &after, 10);
+    if (after == name.c_str() + 5 || *after != '-' || process_alive(pid)) continue;
+    std::error_code rm;
+    fs::remove(it->path(), rm);
+  }
+}
+
 }  // namespace
 
 // --- the folder and the limit ------------------------------------------------------------
@@ -324,6 +340,7 @@ void PreprocessCache::reject(const CacheKey& key, const std::string& why) {
 }
 
 void PreprocessCache::trim() {
+  remove_dead_temporaries(options_.folder);
   std::vector<EntryFile> files = entry_files(options_.folder);
   std::uint64_t total = 0;
   for (const auto& f : files) total += f.bytes;
@@ -388,18 +405,7 @@ std::size_t PreprocessCache::clear(std::uint64_t* bytes_freed) {
         bytes += f.bytes;
       }
     }
-    // Temporaries of writers that died before their rename (".tmp-<pid>-…"); a live writer's stays.
-    std::error_code ec;
-    fs::directory_iterator it(options_.folder, ec), end;
-    for (; !ec && it != end; it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      if (name.rfind(".tmp-", 0) != 0) continue;
-      char* after = nullptr;
-      const long pid = std::strtol(name.c_str() + 5, &after, 10);
-      if (after == name.c_str() + 5 || *after != '-' || process_alive(pid)) continue;
-      std::error_code rm;
-      fs::remove(it->path(), rm);
-    }
+    remove_dead_temporaries(options_.folder);
   }
   if (bytes_freed) *bytes_freed = bytes;
   return removed;

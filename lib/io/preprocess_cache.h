@@ -20,8 +20,12 @@
 // options, and kCacheFormatVersion; CacheKey builds it field by field.
 //
 // Size: after every put() the folder is trimmed to CacheOptions::limit_bytes by removing the
-// least recently used entries (a hit refreshes an entry's modification time). A single entry
-// larger than the limit is not stored.
+// least recently used entries (a hit refreshes an entry's modification time), and the
+// temporaries of writers that died before their rename are removed. A single entry larger than
+// the limit is not stored (a notice says so).
+//
+// Two processes preparing the same model at once each build it and each store it; the second
+// rename replaces the first whole entry with an equal one, and neither reads a partial entry.
 //
 // Failure is never fatal: a folder that cannot be made or written (read-only, full disk) gives
 // one notice for the cache's life and every put() after it is skipped; work goes on uncached.
@@ -60,7 +64,8 @@ class CacheKey {
 
  private:
   std::string kind_;
-  std::string fields_;  // hashed on hex(): the fields themselves, or a running hash of long ones
+  std::string fields_;  // hashed on hex(): each field's length, then its bytes, or for a field over
+                        // 256 bytes its own XXH3-128 (a million-face mesh is hashed, not copied)
 };
 
 struct CacheOptions {
