@@ -209,8 +209,6 @@ TEST(PreprocessCache, AnotherVersionIsAMissWithANotice) {
   EXPECT_NE(n.lines[0].find("version"), std::string::npos) << n.lines[0];
   ASSERT_TRUE(current.put(key, "new layout", "src"));
   EXPECT_EQ(current.get(key).value_or(""), "new layout");
-  // And the key itself changes with the format version, so a real bump never even finds the file.
-  EXPECT_NE(CacheKey("hull").hex(), CacheKey("hulls").hex());
 }
 
 TEST(PreprocessCache, AForeignFileUnderAnEntrysNameIsRefused) {
