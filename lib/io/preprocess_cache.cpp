@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -232,17 +233,43 @@ void PreprocessCache::notice(const std::string& line) const {
   else std::fprintf(stderr, "silclip: note: %s\n", line.c_str());
 }
 
+namespace {
+// Reads n bytes at the descriptor's position; false when the file ends (or fails) first.
+bool read_exactly(int fd, char* out, std::size_t n) {
+  while (n > 0) {
+    const ssize_t got = ::read(fd, out, n);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    out += got;
+    n -= static_cast<std::size_t>(got);
+  }
+  return true;
+}
+
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+}  // namespace
+
 std::optional<std::string> PreprocessCache::get(const CacheKey& key) {
   if (!options_.enabled || options_.folder.empty()) return std::nullopt;
   const std::string name = key.hex() + "." + key.kind();
   const std::string path = options_.folder + "/" + name;
+  // Read as any input file is (core/bounded_file.h): a regular file, checked on the open
+  // descriptor; O_NONBLOCK, so a FIFO put in its place does not wait for a writer.
+  Fd in;
+  in.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (in.fd < 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return std::nullopt;  // a plain miss
+    notice("cache entry " + name + " cannot be read (" + std::strerror(errno) + "); rebuilding");
+    return std::nullopt;
+  }
   struct stat st;
-  if (::stat(path.c_str(), &st) != 0) return std::nullopt;  // a plain miss
-  std::string s;
-  try {
-    s = read_regular_file(path, FileRole{"cache entry", UINT64_MAX, true});
-  } catch (const InputError& e) {
-    notice(std::string("cache entry ") + name + " cannot be read (" + e.what() + "); rebuilding");
+  if (::fstat(in.fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    notice("cache entry " + name + " is not a regular file; rebuilding");
     return std::nullopt;
   }
   auto bad = [&](const std::string& why) -> std::optional<std::string> {
@@ -251,24 +278,40 @@ std::optional<std::string> PreprocessCache::get(const CacheKey& key) {
     fs::remove(path, ec);
     return std::nullopt;
   };
-  if (s.size() < kFixedHeader) return bad("is truncated (" + std::to_string(s.size()) + " bytes)");
-  if (std::memcmp(s.data(), kMagic, 8) != 0) return bad("is not a silclip cache entry");
-  const Header h = read_fixed_header(s.data());
-  const std::uint64_t rest = s.size() - kFixedHeader;
+  const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
+  char fixed[kFixedHeader];
+  if (size < kFixedHeader || !read_exactly(in.fd, fixed, kFixedHeader))
+    return bad("is truncated (" + std::to_string(size) + " bytes)");
+  if (std::memcmp(fixed, kMagic, 8) != 0) return bad("is not a silclip cache entry");
+  const Header h = read_fixed_header(fixed);
+  const std::uint64_t rest = size - kFixedHeader;
   if (h.kind_len > kMaxKind || h.key_len > kMaxKey || h.source_len > kMaxSource ||
       std::uint64_t{h.kind_len} + h.key_len + h.source_len > rest ||
       h.payload != rest - h.kind_len - h.key_len - h.source_len)
-    return bad("is truncated or has a bad size (" + std::to_string(s.size()) + " bytes)");
-  if (XXH3_64bits(s.data() + 16, s.size() - 16) != h.checksum) return bad("is corrupt (checksum)");
+    return bad("is truncated or has a bad size (" + std::to_string(size) + " bytes)");
+  // The names and the payload straight into their strings: a large entry is copied once.
+  std::string names(std::size_t{h.kind_len} + h.key_len + h.source_len, '\0');
+  std::string payload(static_cast<std::size_t>(h.payload), '\0');
+  char extra;
+  if (!read_exactly(in.fd, &names[0], names.size()) || !read_exactly(in.fd, &payload[0], payload.size()) ||
+      ::read(in.fd, &extra, 1) != 0)
+    return bad("changed size while it was read");
+  XXH3_state_t* xs = XXH3_createState();
+  XXH3_64bits_reset(xs);
+  XXH3_64bits_update(xs, fixed + 16, kFixedHeader - 16);
+  XXH3_64bits_update(xs, names.data(), names.size());
+  XXH3_64bits_update(xs, payload.data(), payload.size());
+  const std::uint64_t sum = XXH3_64bits_digest(xs);
+  XXH3_freeState(xs);
+  if (sum != h.checksum) return bad("is corrupt (checksum)");
   if (h.version != options_.format_version)
     return bad("was written by cache format version " + std::to_string(h.version) + ", not " +
                std::to_string(options_.format_version));
-  const std::string_view kind(s.data() + kFixedHeader, h.kind_len), stored_key(kind.data() + h.kind_len, h.key_len);
+  const std::string_view kind(names.data(), h.kind_len), stored_key(names.data() + h.kind_len, h.key_len);
   if (kind != key.kind() || stored_key != key.hex()) return bad("belongs to another key (a foreign file)");
   // A hit is a use: the entry becomes the most recently used.
-  ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);
-  s.erase(0, s.size() - h.payload);
-  return s;
+  ::futimens(in.fd, nullptr);
+  return payload;
 }
 
 bool PreprocessCache::put(const CacheKey& key, std::string_view payload, std::string_view source) {
