@@ -5,10 +5,11 @@
 //
 // Keys: the content of the original as loaded (content_key: positions, triangles, colours,
 // texture coordinates, the texture's pixels) and every option that changes the result, plus
-// kCacheFormatVersion. A "mesh" entry (load_mesh_cached) is keyed by the model file's bytes
-// (a built-in: its name) and the load options, and records the other files the model named
-// (glTF buffers, OBJ material libraries, textures) with their own hashes: a hit needs each of
-// them unchanged.
+// kCacheFormatVersion. A "mesh" entry (load_mesh_cached) is keyed by the model's name as given
+// (with the current folder when it is relative: the paths the mesh records depend on it), the
+// file's bytes (a built-in: its name alone) and the load options, and records the other files
+// the model named (glTF buffers and images, OBJ material libraries, the texture) with their own
+// hashes: a hit needs each of them unchanged, else it is a miss and the entry is replaced.
 //
 // Every function builds on a miss, on a disabled cache, and when an entry fails its checks
 // (then with the cache's notice); what cannot be stored (a read-only folder) is only a notice.
@@ -45,17 +46,22 @@ ProgressiveHull build_hull_cached(PreprocessCache& cache, const RawMesh& origina
 
 // The original's forest as the renderer needs it: make_silhouette_mesh, build_silhouette_forest +
 // flatten_forest, build_frustum_bounds (key: content_key, k_a, k_e, estimate, probability,
-// sample_views, spatial_chunks). SilhouetteMesh::centroids (build time only) is empty on a hit.
+// sample_views, spatial_chunks; not threads, cancel nor progress). SilhouetteMesh::centroids
+// (build time only: flatten_forest reads them) is empty, on a hit and after a build alike.
+// stats and chunk_roots are the build's (SilhouetteForest::chunk_roots), kept with the entry.
 struct ForestParts {
   SilhouetteMesh mesh;
   FlatForest forest;
   FrustumBounds bounds;
+  ForestBuildStats stats;
+  std::vector<std::uint32_t> chunk_roots;
 };
 ForestParts build_forest_cached(PreprocessCache& cache, const RawMesh& original, const ForestBuildOptions& options,
-                                bool* hit = nullptr);
+                                bool* hit = nullptr, unsigned threads = 0);
 
 // build_silhouette_ladder(original, hull, options) (key: content_key, the hull sequence's own
 // content — its records —, face_ratio, coarsest_faces, deviation_tolerance, the forest options).
+// Each level's SilhouetteMesh::centroids is empty, on a hit and after a build alike.
 SilhouetteLadder build_ladder_cached(PreprocessCache& cache, const RawMesh& original, ProgressiveHull& hull,
                                      const SilhouetteLadderOptions& options, bool* hit = nullptr);
 

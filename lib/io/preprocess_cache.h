@@ -20,8 +20,12 @@
 // options, and kCacheFormatVersion; CacheKey builds it field by field.
 //
 // Size: after every put() the folder is trimmed to CacheOptions::limit_bytes by removing the
-// least recently used entries (a hit refreshes an entry's modification time). A single entry
-// larger than the limit is not stored.
+// least recently used entries (a hit refreshes an entry's modification time), and the
+// temporaries of writers that died before their rename are removed. A single entry larger than
+// the limit is not stored (a notice says so).
+//
+// Two processes preparing the same model at once each build it and each store it; the second
+// rename replaces the first whole entry with an equal one, and neither reads a partial entry.
 //
 // Failure is never fatal: a folder that cannot be made or written (read-only, full disk) gives
 // one notice for the cache's life and every put() after it is skipped; work goes on uncached.
@@ -29,6 +33,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -59,7 +64,8 @@ class CacheKey {
 
  private:
   std::string kind_;
-  std::string fields_;  // hashed on hex(): the fields themselves, or a running hash of long ones
+  std::string fields_;  // hashed on hex(): each field's length, then its bytes, or for a field over
+                        // 256 bytes its own XXH3-128 (a million-face mesh is hashed, not copied)
 };
 
 struct CacheOptions {
@@ -67,7 +73,14 @@ struct CacheOptions {
   std::string folder;                        // "" : default_cache_folder()
   std::uint64_t limit_bytes = kDefaultCacheLimitBytes;
   std::function<void(const std::string&)> notice;  // one line each; null: stderr "silclip: note: …"
+  // The version written into (and expected in) each entry's header; another value is only for
+  // tests that write an entry as another version would.
+  std::uint32_t format_version = kCacheFormatVersion;
 };
+
+// The limit from $SILCLIP_CACHE_LIMIT_MB (a whole number of MiB, 0 stores nothing), else
+// kDefaultCacheLimitBytes. Throws InputError (one line) for a value that is not such a number.
+std::uint64_t cache_limit_from_environment();
 
 struct CacheEntryInfo {
   std::string file;          // the entry's file name
@@ -90,10 +103,22 @@ class PreprocessCache {
   // large, or the folder cannot be written (one notice the first time).
   bool put(const CacheKey& key, std::string_view payload, std::string_view source = {});
 
+  // An entry whose payload failed its decoder (cache_formats.h): the notice ("cache entry … :
+  // why; rebuilding") and the file removed.
+  void reject(const CacheKey& key, const std::string& why);
+
   std::vector<CacheEntryInfo> list() const;  // most recently used first
   std::uint64_t total_bytes() const;
-  // Removes every entry (and stale temporaries); returns how many entries were removed.
-  std::size_t clear();
+  // Removes every entry (and stale temporaries); returns how many entries were removed, and
+  // their bytes in *bytes_freed when given.
+  std::size_t clear(std::uint64_t* bytes_freed = nullptr);
+
+ private:
+  struct State;
+  void notice(const std::string& line) const;
+  void trim();
+  CacheOptions options_;
+  std::shared_ptr<State> state_;  // shared by copies: the one-notice flag, a lock for it
 };
 
 }  // namespace silclip
