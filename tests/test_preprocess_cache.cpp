@@ -416,6 +416,9 @@ TEST(CachedPreprocessing, ForestHitIsTheFreshBuild) {
   EXPECT_EQ(bytes_of(back.forest.stream), bytes_of(first.forest.stream));
   EXPECT_EQ(back.forest.edge_vertices, first.forest.edge_vertices);
   EXPECT_EQ(back.forest.nodes, first.forest.nodes);
+  // The breadth-first copy is rebuilt from the stream on reading, never stored: the same bytes.
+  ASSERT_EQ(back.forest.wavefront.size(), first.forest.nodes);
+  EXPECT_EQ(bytes_of(back.forest.wavefront), bytes_of(first.forest.wavefront));
   EXPECT_EQ(bytes_of(back.mesh.planes), bytes_of(first.mesh.planes));
   EXPECT_EQ(back.mesh.edge_faces, first.mesh.edge_faces);
   EXPECT_EQ(back.mesh.edge_vertices, first.mesh.edge_vertices);
@@ -608,6 +611,7 @@ TEST(CacheFormats, DecodersTakeHostileBytes) {
     std::vector<std::uint64_t> out(p.forest.edges + 1);  // as the renderer sizes it
     const float eye[3] = {0.5f, 3.0f, 1.0f};
     extract_silhouette(p.forest, eye, out.data());
+    extract_silhouette_wavefront(p.forest, eye, out.data());  // the breadth-first copy rebuilt on reading
   });
   ProgressiveHull hull = ProgressiveHull::build(sphere(2), ho);
   SilhouetteLadderOptions lo;
@@ -618,6 +622,29 @@ TEST(CacheFormats, DecodersTakeHostileBytes) {
   bo.texels_per_face = 8;
   mutate_every_byte(encode_bake_result(bake_maps(original, outer_hull_mesh(original, 20), bo)),
                     [](const std::string& s) { decode_bake_result(s); });
+}
+
+TEST(CacheFormats, AStreamWhoseSubtreeLeavesItsParentIsRefused) {
+  // Every skip landing on a record is not enough: a child's subtree running past its parent's
+  // would make one record a child of two nodes, and the breadth-first copy longer than the nodes.
+  PreprocessCache off(disabled());
+  ForestParts parts = build_forest_cached(off, sphere(4), ForestBuildOptions{});
+  FlatForest& f = parts.forest;
+  bool changed = false;
+  for (std::size_t u = 0; u < f.stream.size() && !changed; u = f.next_record(u)) {
+    const std::size_t child = f.next_record(u);
+    const std::uint32_t parent_end = f.node_at(u).skip;
+    if (child >= parent_end || parent_end >= f.stream.size()) continue;  // a leaf, or the last subtree
+    reinterpret_cast<StreamNode&>(f.stream[child]).skip = f.node_at(parent_end).skip;  // past the parent's end
+    changed = true;
+  }
+  ASSERT_TRUE(changed);
+  try {
+    decode_forest_parts(encode_forest_parts(parts));
+    FAIL() << "decoded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a subtree beyond its parent's"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CacheFormats, RoundTripsAreExact) {

@@ -319,13 +319,21 @@ FlatForest decode_flat_forest(ByteReader& r, std::size_t vertex_count) {
     u += 3 + 8 * groups;
   }
   record_at[units] = 1;
+  // Subtrees nest: each record's skip lies within its parent's (the enclosing record whose
+  // subtree has not ended yet), so every record is in exactly one subtree chain and the
+  // breadth-first copy below meets each record once.
+  std::vector<std::uint32_t> open_ends;
   for (std::size_t u = 0; u < units; u = f.next_record(u)) {
     const std::uint32_t skip = f.node_at(u).skip;
     check(skip > u && skip <= units && record_at[skip], "forest stream", "a skip off the records");
+    while (!open_ends.empty() && open_ends.back() <= u) open_ends.pop_back();
+    check(open_ends.empty() || skip <= open_ends.back(), "forest stream", "a subtree beyond its parent's");
+    open_ends.push_back(skip);
   }
   check(nodes == f.nodes && edges == f.edges, "forest", "counts do not match the stream");
   check(f.roots <= f.nodes && f.nodes_without_cones <= f.nodes && f.max_depth <= f.nodes, "forest",
         "counts out of range");
+  build_wavefront(f);  // derived from the checked stream, never stored
   return f;
 }
 
