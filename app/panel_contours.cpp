@@ -55,6 +55,10 @@ void ContoursPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
     ui::text_disabled(ctx, s.status());
     return;
   }
+  if (!s.has_forest()) {  // no silhouette without it
+    ui::text_wrapped_disabled(ctx, s.hull_note());
+    return;
+  }
   SilhouetteClippingScene& sc = s.scene();
   int max_loop = static_cast<int>(sc.max_loop_length);
   if (ui::slider_int(ctx, "loop length", &max_loop, 0, 512, max_loop < 3 ? "no decomposition" : "%d edges"))

@@ -381,6 +381,10 @@ void ForestPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
                  "forest waiting");
     return;
   }
+  if (!s.has_forest()) {
+    wrapped_text(ctx, "No forest: " + s.hull_note(), true, nullptr, "forest waiting");
+    return;
+  }
   const FlatForest& f = s.scene().forest;
   v.forest_records.count(f);
   const RenderCamera cam = view_camera(v, std::max(v.viewport_w, 1), std::max(v.viewport_h, 1));
@@ -546,6 +550,7 @@ void ForestPanel::rebuild_cache(Session& s, const glm::dvec3& origin) {
 }
 
 void ForestPanel::overlay(Session& s, SharedView& v, Overlay& o) {
+  if (!s.has_forest()) return;
   SilhouetteClippingScene& sc = s.scene();
   const FlatForest& f = sc.forest;
   // The step, while the panel shows it.

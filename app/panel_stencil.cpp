@@ -68,6 +68,10 @@ class StencilPanel final : public Panel {
       ui::text_disabled(ctx, s.status());
       return;
     }
+    if (!s.has_forest()) {  // no silhouette, no fans
+      ui::text_wrapped_disabled(ctx, s.hull_note());
+      return;
+    }
     update_steps(s, v);
     controls(ctx, v);
     char buf[320];
@@ -93,7 +97,7 @@ class StencilPanel final : public Panel {
   }
 
   void render_gl(Session& s, SharedView& /*v*/) override {
-    if (!s.ready() || !have_steps_ || steps_.empty()) return;
+    if (!s.has_forest() || !have_steps_ || steps_.empty()) return;
     PictureKey want = view_key_;
     want.hull = s.view_key();
     want.bake = s.bake();

@@ -121,6 +121,10 @@ class ViewportPanel final : public Panel {
       w.draw_list.add_text(ctx.font(), {r.x0 + 10.0f, r.y0 + 10.0f}, ctx.metrics().text_disabled, s.picture_note());
       return;
     }
+    // A part of the preparation cancelled or failed: what the picture lacks (the forest: no clipping).
+    const std::string lacks = s.hull_note();
+    if (!lacks.empty())
+      w.draw_list.add_text(ctx.font(), {r.x0 + 10.0f, r.y1 - 10.0f - ctx.frame_height()}, ctx.metrics().text_disabled, lacks);
     // Stencil mode: which colour is which winding number (the Stencil panel's palette).
     if (picture_.texture != 0 && v.mode == RenderMode::Stencil && !v.stats.fallback) {
       bool painted = false;  // the Nesting panel's X-ray or gap map is shown instead

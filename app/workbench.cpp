@@ -599,8 +599,8 @@ struct App {
   // else the last message. Each button comes before its text, so it stays where it is while the
   // text beside it changes (phase, fraction).
   void menu_bar_status() {
-    static const char* const kCancel[] = {"Cancel##build", "Cancel##bake", "Cancel##nesting", "Cancel##inspection",
-                                          "Cancel##hull", "Cancel##ladder"};
+    static const char* const kCancel[] = {"Cancel##outer", "Cancel##inner", "Cancel##forest", "Cancel##bake",
+                                          "Cancel##nesting", "Cancel##inspection", "Cancel##hull", "Cancel##ladder"};
     bool build_shown = false;
     for (const Session::JobInfo& j : session->jobs()) {
       char tail[48];
@@ -614,7 +614,8 @@ struct App {
         if (j.kind == Session::JobKind::Bake && export_pending) cancel_export();  // it waited for this bake
       }
       ui::menu_bar_text(ctx, j.what + tail);
-      build_shown = build_shown || j.kind == Session::JobKind::Build;
+      build_shown = build_shown || j.kind == Session::JobKind::OuterHull || j.kind == Session::JobKind::InnerHull ||
+                    j.kind == Session::JobKind::Forest;
     }
     if (!session->ready()) {
       if (!build_shown) ui::menu_bar_text(ctx, session->status());
@@ -664,7 +665,7 @@ struct App {
       session->request_nesting_check();
       verify_pending = false;
     }
-    if (node_check_pending && session->ready()) {
+    if (node_check_pending && session->ready() && session->has_forest()) {
       node_check_pending = false;
       const FlatForest& f = session->scene().forest;
       const long long u = shared.selected_node;

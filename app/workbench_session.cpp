@@ -48,8 +48,8 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   model_name = options_.model;
   // Loading is quick and its errors are the user's (a missing file, an open mesh): it runs
   // here, so they surface as InputError before any window opens. The rest runs on the worker.
-  const auto t0 = std::chrono::steady_clock::now();
-  auto prep = std::make_shared<Prepared>();
+  const auto t0 = opened_at_ = std::chrono::steady_clock::now();
+  auto prep = std::make_unique<Prepared>();
   LoadOptions lo;
   lo.close_holes = options_.close_holes;
   lo.split_vertices = options_.split_vertices;
@@ -71,29 +71,30 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
     }
   }
   load_s = seconds_since(t0);
-  loaded_ = std::move(prep);
+  prep_ = std::move(prep);
   stage_ = Stage::Hull;
   status_ = "building the progressive hulls";
 }
 
 void Session::start() {
-  if (!loaded_ || build_.running()) return;
+  if (started_) return;
+  started_ = true;
+  started_at_ = std::chrono::steady_clock::now();
   // The original is drawn from now on, before the build's minute on a large model.
   SceneTexture tex;
-  if (!loaded_->texture.pixels.empty())
-    tex = {loaded_->texture.pixels.data(), loaded_->texture.width, loaded_->texture.height};
-  create_original_scene(scene_, loaded_->original, tex);
+  if (!prep_->texture.pixels.empty()) tex = {prep_->texture.pixels.data(), prep_->texture.width, prep_->texture.height};
+  create_original_scene(scene_, prep_->original, tex);
   scene_created_ = true;
-  std::shared_ptr<Prepared> prep = std::move(loaded_);
-  build_.start([this, prep](const CancelFlag& cancel, JobProgress& progress) {
-    Prepared p = std::move(*prep);
-    return build(p, cancel, progress);
-  });
+  // Three jobs at once: each reads the original only (prep_ outlives them: the jobs are
+  // destroyed first) and returns its own result.
+  outer_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(false, cancel, progress); });
+  inner_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(true, cancel, progress); });
+  forest_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_forest(cancel, progress); });
 }
 
 void Session::cancel() {
   cancelled_ = true;
-  build_.cancel();
+  cancel_build();
   bake_job_.cancel();
   nesting_job_.cancel();
   inspect_job_.cancel();
@@ -114,19 +115,46 @@ void Session::set_status(const std::string& s) {
 }
 
 std::string Session::status() const {
-  if (build_.running() && !build_.finished()) {
-    const std::string phase = build_.phase();
-    if (!phase.empty()) return phase;
+  if (!ready() && stage() != Stage::Failed && busy()) {
+    // What the first clipped frame waits for, and how far each part is.
+    std::string out = "building";
+    char buf[64];
+    auto part = [&](const BackgroundJob<ProgressiveHull>* hull_job, const char* what) {
+      const bool running = hull_job ? hull_job->running() && !hull_job->finished()
+                                    : forest_job_.running() && !forest_job_.finished();
+      if (!running) return;
+      std::snprintf(buf, sizeof buf, "%s %s %.0f %%", out == "building" ? "" : ",", what,
+                    100.0 * (hull_job ? hull_job->fraction() : forest_job_.fraction()));
+      out += buf;
+    };
+    part(&outer_job_, "the outer progressive hulls");
+    part(&inner_job_, "the inner hulls");
+    part(nullptr, "the forest");
+    if (out != "building") return out + " (at once)";
   }
   std::lock_guard<std::mutex> lock(mutex_);
   return status_;
 }
 
-// kHullShare, the hulls' share of the build's fraction, the forest taking the rest: the two take
-// about as long (the closed bunny 23 s each here, the 5120-face sphere 0.6 s and 0.7 s).
+double Session::build_fraction() const {
+  if (!started_) return 0.0;
+  return (outer_fraction() + inner_fraction() + forest_fraction()) / 3.0;
+}
+
+std::string Session::hull_note() const {
+  std::string out;
+  if (ready() && !forest_built_) out = forest_missing_;
+  if (!inner_missing_.empty()) out += (out.empty() ? "" : "; ") + inner_missing_;
+  return out;
+}
 
 FrameStats Session::draw(RenderMode mode, const RenderCamera& camera) {
   if (!drawable()) return {};
+  // Without the forest nothing can be clipped: the hull is drawn as it is (hull_note says why).
+  if (ready() && !forest_built_ && mode != RenderMode::Original) mode = RenderMode::Coarse;
+  if (first_clipped_s < 0 && ready() && forest_built_ &&
+      (mode == RenderMode::Clipped || mode == RenderMode::ClippedAA))
+    first_clipped_s = seconds_since(opened_at_);
   scene_frames_.clear();
   if (ready() && scene_offsets_.size() >= 2 && mode != RenderMode::Stencil) return draw_scene(mode, camera);
   adaptive_frame_ = choose_levels(mode, camera);
@@ -326,6 +354,10 @@ AdaptiveFrame Session::choose_with(LevelChooser& chooser, RenderMode mode, const
 
 void Session::start_ladder() {
   if (!ready() || cancelled_ || !ladder_hull_ || ladder_ || ladder_job_.running()) return;
+  if (!forest_built_) {  // nothing is clipped without the forest: no silhouette levels either
+    ladder_error_ = "no forest";
+    return;
+  }
   std::shared_ptr<ProgressiveHull> hull = ladder_hull_;
   const RawMesh* original = &prep_->original;
   SilhouetteLadderOptions lo;
@@ -350,18 +382,36 @@ std::string Session::picture_note() const {
   if (ready() || !drawable()) return {};
   std::string note = "the original as loaded (" + with_commas(original_faces_) + " faces); ";
   if (stage() == Stage::Failed) return note + "not prepared: " + status();
-  char pct[32];
-  std::snprintf(pct, sizeof pct, ": %.0f %%", 100.0 * build_fraction());
-  const Stage st = stage();
-  note += st == Stage::Hull ? "building the progressive hulls (paper 3)"
-          : st == Stage::Forest ? "building the anchored-cone forest (paper 5)"
-                                : "uploading the hull and the forest";
-  return note + pct + "; the hull and its silhouette clipping follow";
+  if (stage() == Stage::Scene) return note + "uploading the hull and the forest";
+  // The three at once, each with its fraction; the clipped hull follows the outer hulls and the
+  // forest (the inner hulls join the slider when they come).
+  std::string parts;
+  char buf[96];
+  auto part = [&](bool running, double fraction, const char* what) {
+    if (!running) return;
+    std::snprintf(buf, sizeof buf, "%s%s %.0f %%", parts.empty() ? "" : ", ", what, 100.0 * fraction);
+    parts += buf;
+  };
+  part(!outer_ended_, outer_fraction(), "the outer progressive hulls (paper 3)");
+  part(!inner_ended_, inner_fraction(), "the inner hulls");
+  part(!forest_ended_, forest_fraction(), "the anchored-cone forest (paper 5)");
+  return note + "building " + parts + "; the hull and its silhouette clipping follow";
 }
 
 std::vector<Session::JobInfo> Session::jobs() const {
   std::vector<JobInfo> out;
-  if (build_.running() && !build_.finished()) out.push_back({JobKind::Build, status(), build_fraction(), build_.elapsed_s()});
+  char what[160];
+  if (outer_job_.running() && !outer_job_.finished()) {
+    std::snprintf(what, sizeof what, "building the outer hulls of %s faces down to %zu", with_commas(original_faces_).c_str(),
+                  options_.coarsest);
+    out.push_back({JobKind::OuterHull, what, outer_job_.fraction(), outer_job_.elapsed_s()});
+  }
+  if (inner_job_.running() && !inner_job_.finished()) {
+    std::snprintf(what, sizeof what, "the inner hulls down to %zu", options_.coarsest);
+    out.push_back({JobKind::InnerHull, what, inner_job_.fraction(), inner_job_.elapsed_s()});
+  }
+  if (forest_job_.running() && !forest_job_.finished())
+    out.push_back({JobKind::Forest, forest_job_.phase(), forest_job_.fraction(), forest_job_.elapsed_s()});
   if (bake_running()) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "baking the maps of the hull's %zu faces (paper 4)", coarse_.face_count());
@@ -380,7 +430,9 @@ std::vector<Session::JobInfo> Session::jobs() const {
 
 void Session::cancel_job(JobKind kind) {
   switch (kind) {
-    case JobKind::Build: cancel_build(); break;
+    case JobKind::OuterHull: cancel_build(); break;  // nothing is clipped without it
+    case JobKind::InnerHull: inner_job_.cancel(); break;
+    case JobKind::Forest: forest_job_.cancel(); break;
     case JobKind::Bake: cancel_bake(); break;
     case JobKind::NestingCheck: cancel_nesting_check(); break;
     case JobKind::Inspection: cancel_inspection(); break;
@@ -389,70 +441,139 @@ void Session::cancel_job(JobKind kind) {
   }
 }
 
-Session::Prepared Session::build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress) {
+ProgressiveHull Session::build_sequence(bool inner, const CancelFlag& cancel, JobProgress& progress) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "building the progressive hulls of %zu faces down to %zu (paper 3)",
-                prep.original.face_count(), options_.coarsest);
+  std::snprintf(buf, sizeof buf, "building the %s progressive hulls of %zu faces down to %zu (paper 3)",
+                inner ? "inner" : "outer", prep_->original.face_count(), options_.coarsest);
   progress.set(0.0, buf);
-  auto t0 = std::chrono::steady_clock::now();
   HullOptions ho;
   ho.target_faces = options_.coarsest;
-  ho.outer = ho.inner = true;
+  ho.outer = !inner;
+  ho.inner = inner;
   ho.cancel = &cancel;
-  ho.progress = [&progress](double f) { progress.set(kHullShare * f); };
-  prep.hull = ProgressiveHull::build(prep.original, ho);
-  prep.ladder_hull = std::make_shared<ProgressiveHull>(prep.hull);  // walked by the ladder job, not the slider's
-  hull_s = seconds_since(t0);
+  ho.progress = [&progress](double f) { progress.set(f); };
+  ProgressiveHull h = ProgressiveHull::build(prep_->original, ho);
+  progress.set(1.0);
+  return h;
+}
 
-  stage_ = Stage::Forest;
-  progress.set(kHullShare, "building the anchored-cone forest (paper 5)");
-  t0 = std::chrono::steady_clock::now();
+SceneForest Session::build_forest(const CancelFlag& cancel, JobProgress& progress) {
+  progress.set(0.0, "building the anchored-cone forest (paper 5)");
   ForestBuildOptions fo;
   fo.k_e = options_.edge_cost;
   fo.cancel = &cancel;
-  // The forest's own build to 95 % of its share; flattening it the rest.
-  fo.progress = [&progress](double f) { progress.set(kHullShare + (1.0 - kHullShare) * 0.95 * f); };
-  prep.forest = build_scene_forest(prep.original, fo);
-  forest_s = seconds_since(t0);
-  progress.set(1.0, "uploading");
-  return std::move(prep);
+  // The forest's own build to 95 %; flattening it and the culling data the rest.
+  fo.progress = [&progress](double f) { progress.set(0.95 * f); };
+  SceneForest f = build_scene_forest(prep_->original, fo);
+  progress.set(1.0);
+  return f;
+}
+
+// The three jobs' ends: results held until the scene can be made (the outer sequence and the
+// forest, or the forest's end without one) and the inner sequence joined once the scene is up.
+void Session::poll_preparation() {
+  using HullJob = BackgroundJob<ProgressiveHull>;
+  const HullJob::Outcome outer = outer_job_.poll();
+  if (outer == HullJob::Outcome::Done) {
+    outer_ = outer_job_.take_result();
+    outer_s = outer_job_.seconds();
+  }
+  if (outer != HullJob::Outcome::None) {
+    outer_ended_ = true;
+    if (!outer_ && stage() != Stage::Failed) {
+      // Nothing to clip with: the preparation ends here, the original stays drawn.
+      set_status(outer == HullJob::Outcome::Failed ? "the outer hull sequence failed: " + outer_job_.error() : "cancelled");
+      stage_ = Stage::Failed;
+      inner_job_.cancel();
+      forest_job_.cancel();
+    } else if (outer_ && stage() == Stage::Hull) {
+      stage_ = Stage::Forest;
+    }
+  }
+  const HullJob::Outcome inner = inner_job_.poll();
+  if (inner == HullJob::Outcome::Done) {
+    inner_ = inner_job_.take_result();
+    inner_s = inner_job_.seconds();
+  } else if (inner == HullJob::Outcome::Cancelled) {
+    inner_missing_ = "the inner hulls were cancelled: the slider covers the outer sequence only";
+  } else if (inner == HullJob::Outcome::Failed) {
+    inner_missing_ = "the inner hulls failed (" + inner_job_.error() + "): the slider covers the outer sequence only";
+  }
+  if (inner != HullJob::Outcome::None) inner_ended_ = true;
+  using ForestJob = BackgroundJob<SceneForest>;
+  const ForestJob::Outcome forest = forest_job_.poll();
+  if (forest == ForestJob::Outcome::Done) {
+    forest_ = forest_job_.take_result();
+    forest_s = forest_job_.seconds();
+  } else if (forest == ForestJob::Outcome::Cancelled) {
+    forest_missing_ = "the forest was cancelled: the hull is drawn unclipped (open the model again to build it)";
+  } else if (forest == ForestJob::Outcome::Failed) {
+    forest_missing_ = "the forest failed (" + forest_job_.error() + "): the hull is drawn unclipped";
+  }
+  if (forest != ForestJob::Outcome::None) forest_ended_ = true;
+  hull_s = std::max(outer_s, inner_s);
+  if (outer_ended_ && inner_ended_ && forest_ended_ && prepare_s == 0 && started_)
+    prepare_s = seconds_since(started_at_);
+  if (stage() == Stage::Failed) return;
+  if (cancelled_) {  // the model is being replaced or the window closed: nothing more is made
+    if (!ready() && !busy()) {
+      set_status("cancelled");
+      stage_ = Stage::Failed;
+    }
+    return;
+  }
+  if (!ready() && outer_ && forest_ended_) complete_scene();
+  if (ready() && inner_) join_inner();
+}
+
+void Session::complete_scene() {
+  stage_ = Stage::Scene;
+  const auto t0 = std::chrono::steady_clock::now();
+  prep_->hull = std::move(*outer_);
+  outer_.reset();
+  // The ladder walks a copy of the outer sequence (the slider's is walked by set_level); the
+  // inner sequence is never part of it.
+  ladder_hull_ = std::make_shared<ProgressiveHull>(prep_->hull);
+  if (inner_) join_inner();
+  original_volume_ = signed_volume(prep_->original);
+  prep_->hull.set_level(prep_->hull.level_for_faces(options_.faces, false));
+  level_ = prep_->hull.level();
+  coarse_ = prep_->hull.mesh();
+  coarse_volume_ = signed_volume(coarse_);
+  note_level_for_faces(options_.faces);
+  forest_built_ = forest_ != nullptr;
+  SceneForest sf;
+  if (forest_) {
+    sf = std::move(*forest_);
+    forest_.reset();
+  } else {
+    // No forest: the face planes alone (the bounding sphere, the edges' buffer); nothing extracts.
+    sf.silhouette_mesh = make_silhouette_mesh(prep_->original);
+  }
+  create_scene(scene_, prep_->original, std::move(sf), coarse_);
+  scene_created_ = true;
+  scene_s = seconds_since(t0);
+  for (ExternalHull& e : externals_) e.outer = e.volume >= original_volume_;
+  set_status("ready");
+  stage_ = Stage::Ready;
+  shown_at_ = std::chrono::steady_clock::time_point{};  // the first level's bake starts at once
+  if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
+  if (adaptive_) start_ladder();  // the scene is up: the first clipped frame does not wait for it
+}
+
+// The inner sequence joins the slider's: the outer levels are unchanged, so the level shown
+// (and its mesh, bake and checks) stays as it is.
+void Session::join_inner() {
+  ProgressiveHull& h = prep_->hull;
+  const int level = h.level();
+  h = ProgressiveHull::join(std::move(h), std::move(*inner_));
+  inner_.reset();
+  h.set_level(level);
+  inner_joined_ = true;
 }
 
 void Session::poll() {
-  switch (build_.poll()) {
-    case BackgroundJob<Prepared>::Outcome::Done: {
-      prep_ = build_.take_result();
-      stage_ = Stage::Scene;
-      const auto t0 = std::chrono::steady_clock::now();
-      original_volume_ = signed_volume(prep_->original);
-      prep_->hull.set_level(prep_->hull.level_for_faces(options_.faces, false));
-      level_ = prep_->hull.level();
-      coarse_ = prep_->hull.mesh();
-      coarse_volume_ = signed_volume(coarse_);
-      note_level_for_faces(options_.faces);
-      create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
-      scene_created_ = true;
-      ladder_hull_ = std::move(prep_->ladder_hull);
-      scene_s = seconds_since(t0);
-      for (ExternalHull& e : externals_) e.outer = e.volume >= original_volume_;
-      set_status("ready");
-      stage_ = Stage::Ready;
-      shown_at_ = std::chrono::steady_clock::time_point{};  // the first level's bake starts at once
-      if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
-      if (adaptive_) start_ladder();  // the scene is up: the first clipped frame does not wait for it
-      break;
-    }
-    case BackgroundJob<Prepared>::Outcome::Failed:
-      set_status(build_.error());
-      stage_ = Stage::Failed;
-      break;
-    case BackgroundJob<Prepared>::Outcome::Cancelled:
-      set_status("cancelled");
-      stage_ = Stage::Failed;
-      break;
-    case BackgroundJob<Prepared>::Outcome::None:
-      break;
-  }
+  poll_preparation();
   switch (nesting_job_.poll()) {
     case BackgroundJob<NestingReport>::Outcome::Done:
       if (nesting_level_ == view_key()) {

@@ -3,10 +3,22 @@
 //
 // Stages: load (and close holes) on the calling thread; start() uploads the original's buffers
 // (and its texture), so it is drawn at once (draw(): the original whatever the mode, with
-// picture_note() saying what is being built), then one background job (background_job.h) builds
-// the progressive hull sequence, inner and outer (paper 3), and the anchored-cone forest of the
-// original (5), its fraction done rising within each phase; poll(), on the main thread with the
-// GL context current, completes the scene. Then the bake of the level shown (4) starts by itself
+// picture_note() saying what is being built), then three background jobs (background_job.h),
+// independent given the original, run at once: the outer hull sequence and the inner one
+// (paper 3, ProgressiveHull::join makes them one sequence) and the anchored-cone forest of the
+// original (5), each with its own fraction done and its own Cancel. poll(), on the main thread
+// with the GL context current, completes the scene as soon as the outer sequence and the forest
+// are there: the first clipped frame does not wait for the inner sequence, which joins the
+// slider's sequence when it comes (the level shown stays where it is). What a job that is
+// cancelled or fails leaves:
+//   * the outer sequence: nothing to clip with (the hull drawn must enclose the original), so
+//     the other two are cancelled and the stage becomes Failed ("cancelled", or "the outer hull
+//     sequence failed: ..."); the original stays drawn;
+//   * the inner sequence: the slider covers the outer sequence only, hull_note() says why;
+//   * the forest: ready() all the same, has_forest() false: the hull is drawn unclipped (every
+//     mode that would extract a silhouette draws the coarse mode), hull_note() says why, and the
+//     Forest, Stencil and Contours panels say there is no forest.
+// Then the bake of the level shown (4) starts by itself
 // in the background, whatever panel shows, and again each time the level shown has stayed put
 // for kBakeDebounceS (a dragged slider starts no bake per frame); the hull is drawn with its
 // normal and colour maps once it is done. The silhouette ladder (view-adaptive silhouette levels,
@@ -17,8 +29,9 @@
 // Moving the hull slider (set_level) re-uploads only the coarse mesh and cancels the jobs of the
 // level it leaves. jobs() lists what runs, each with its fraction done, for the menu bar.
 //
-// Every job can be cancelled (cancel_build, cancel_bake, cancel_nesting_check, cancel for all of
-// them): the build stops within a step of the hull or forest builder, the bake and the nesting
+// Every job can be cancelled (cancel_job, cancel_build for the three of the preparation,
+// cancel_bake, cancel_nesting_check, cancel for all of them): a build stops within a step of the
+// hull or forest builder, the bake and the nesting
 // check between chunks of their work (each lib call takes the job's CancelFlag); a result that
 // comes anyway is dropped (background_job.h). Nothing here waits for a job: poll() collects the
 // ones that have ended.
@@ -120,8 +133,8 @@ class Session {
   void cancel();
   // Frees the GL objects (context current); the destructor touches no GL.
   void release_gl();
-  // True while the hulls or the forest are being built.
-  bool busy() const { return build_.running(); }
+  // True while a hull sequence or the forest is being built.
+  bool busy() const { return outer_job_.running() || inner_job_.running() || forest_job_.running(); }
   // Any job started and not yet collected by poll().
   bool any_work_pending() const {
     return busy() || bake_pending() || nesting_pending() || inspection_pending() || external_loading() ||
@@ -130,7 +143,8 @@ class Session {
   // Any job's worker still executing: freeing the session now would wait for it (one that has
   // ended is joined at once).
   bool any_work_running() const {
-    return (build_.running() && !build_.finished()) || (bake_job_.running() && !bake_job_.finished()) ||
+    return (outer_job_.running() && !outer_job_.finished()) || (inner_job_.running() && !inner_job_.finished()) ||
+           (forest_job_.running() && !forest_job_.finished()) || (bake_job_.running() && !bake_job_.finished()) ||
            (nesting_job_.running() && !nesting_job_.finished()) ||
            (inspect_job_.running() && !inspect_job_.finished()) ||
            (external_job_.running() && !external_job_.finished()) ||
@@ -149,17 +163,33 @@ class Session {
   std::string status() const;
   const SessionOptions& options() const { return options_; }
 
-  // --- the build (hulls, then forest) ---
-  // Its fraction done, never going back: the hulls to kHullShare by collapses done over
-  // collapses expected, then the forest by its builder's own fraction (forest_builder.h); 1
-  // once it has ended.
-  double build_fraction() const { return build_.running() ? build_.fraction() : 1.0; }
-  void cancel_build() { build_.cancel(); }
-  static constexpr double kHullShare = 0.5;
+  // --- the preparation: the outer and inner hull sequences and the forest, at once ---
+  // Its fraction done, never going back: the mean of the three jobs' own fractions (the hulls by
+  // collapses done over collapses expected, the forest by its builder's, forest_builder.h), a
+  // job counting 1 once it has ended; 1 once all three have.
+  double build_fraction() const;
+  // Each job's fraction (1 once it has ended, however).
+  double outer_fraction() const { return outer_job_.running() ? outer_job_.fraction() : 1.0; }
+  double inner_fraction() const { return inner_job_.running() ? inner_job_.fraction() : 1.0; }
+  double forest_fraction() const { return forest_job_.running() ? forest_job_.fraction() : 1.0; }
+  // Cancels the three (as the outer sequence's cancel does).
+  void cancel_build() {
+    outer_job_.cancel();
+    inner_job_.cancel();
+    forest_job_.cancel();
+  }
+  // The forest is in the scene: false before ready(), and after it when the forest job was
+  // cancelled or failed (the hull drawn unclipped).
+  bool has_forest() const { return ready() && forest_built_; }
+  // The inner sequence is in hull(): false while it is built, and when it was cancelled or failed.
+  bool has_inner() const { return inner_joined_; }
+  // Why the scene lacks the forest or the inner sequence ("the forest was cancelled: the hull is
+  // drawn unclipped"), one line each; empty when it lacks neither (or they are still built).
+  std::string hull_note() const;
 
   // --- every job running, for the menu bar: what it does, its fraction done (< 0: not known,
   // the seconds so far say how long), and how to stop it ---
-  enum class JobKind { Build, Bake, NestingCheck, Inspection, ExternalHull, Ladder };
+  enum class JobKind { OuterHull, InnerHull, Forest, Bake, NestingCheck, Inspection, ExternalHull, Ladder };
   struct JobInfo {
     JobKind kind;
     std::string what;
@@ -309,20 +339,28 @@ class Session {
   // Per instance, what the last scene draw did (empty when the model was drawn alone).
   const std::vector<AdaptiveFrame>& scene_frames() const { return scene_frames_; }
 
-  // Seconds each stage took (0 until it ran).
+  // Seconds each stage took (0 until it ran): hull_s the longer of the two sequences (they run at
+  // once), culling_s the frustum culling's face hierarchy (inside forest_s), prepare_s from
+  // start() until the three jobs had all ended (their wall time together).
   double load_s = 0, hull_s = 0, forest_s = 0, scene_s = 0, bake_s = 0;
+  double outer_s = 0, inner_s = 0, culling_s = 0, prepare_s = 0;
+  // Seconds from the constructor (the load included) to the first frame draw() made with the
+  // original's silhouette clipping the hull; < 0 until one was drawn.
+  double first_clipped_s = -1;
   std::string model_name;  // the model as given
 
  private:
   struct Prepared {
     RawMesh original;
     ImageRGBA8 texture;  // the model's base-colour texture (bake_inputs.h), maybe empty
-    ProgressiveHull hull;
-    SceneForest forest;
-    std::shared_ptr<ProgressiveHull> ladder_hull;  // a copy of `hull` the ladder job walks
+    ProgressiveHull hull;  // the outer sequence, joined with the inner one once it is there
   };
-  // The build job's work: the hulls, then the forest, of `prep` (moved into the result).
-  Prepared build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress);
+  // The three jobs' work, each on its own thread, reading only the original.
+  ProgressiveHull build_sequence(bool inner, const CancelFlag& cancel, JobProgress& progress);
+  SceneForest build_forest(const CancelFlag& cancel, JobProgress& progress);
+  void poll_preparation();
+  void complete_scene();
+  void join_inner();
   void upload_coarse();
   void show_coarse(RawMesh mesh);
   // The note of a hull asked for `faces` faces and shown at the current level.
@@ -337,8 +375,15 @@ class Session {
   std::size_t original_faces_ = 0;
   mutable std::mutex mutex_;
   std::string status_;  // under mutex_
-  std::shared_ptr<Prepared> loaded_;  // the constructor's, handed to the build job
-  std::unique_ptr<Prepared> prep_;    // the build's result, taken by poll()
+  std::unique_ptr<Prepared> prep_;  // the original from the constructor on; the hull once ready()
+  bool started_ = false;
+  std::chrono::steady_clock::time_point opened_at_{}, started_at_{};
+  // The jobs' results, taken by poll() and held until the scene (or the join) takes them.
+  std::unique_ptr<ProgressiveHull> outer_, inner_;
+  std::unique_ptr<SceneForest> forest_;
+  bool outer_ended_ = false, inner_ended_ = false, forest_ended_ = false;
+  bool forest_built_ = false, inner_joined_ = false;
+  std::string inner_missing_, forest_missing_;  // why (hull_note)
 
   bool scene_created_ = false;
   SilhouetteClippingScene scene_;
@@ -377,7 +422,8 @@ class Session {
   std::vector<AdaptiveFrame> scene_frames_;
 
   // Last: destroyed (cancelled and joined) before the state their workers read.
-  BackgroundJob<Prepared> build_;
+  BackgroundJob<ProgressiveHull> outer_job_, inner_job_;
+  BackgroundJob<SceneForest> forest_job_;
   BackgroundJob<BakeResult> bake_job_;
   BackgroundJob<NestingReport> nesting_job_;
   BackgroundJob<HullInspection> inspect_job_;

@@ -63,16 +63,16 @@ TEST(WorkbenchSession, TheBuildReportsItsPhasesAndIsCancelledWithinAStep) {
   Session s(options_for("builtin:sphere?level=6", 500, 512));  // 81920 faces: seconds of hulls
   s.start();
   EXPECT_TRUE(s.busy());
-  EXPECT_LT(s.build_fraction(), 0.5) << "the hulls first";
+  EXPECT_LT(s.build_fraction(), 0.5) << "just started";
   EXPECT_NE(s.status().find("progressive hulls"), std::string::npos) << s.status();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const auto t0 = Clock::now();
   s.cancel();
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 0.01) << "cancel() does not wait";
-  const double took = poll_until(s, [&] { return s.stage() == Session::Stage::Failed; }, 10.0);
+  const double took = poll_until(s, [&] { return s.stage() == Session::Stage::Failed && !s.any_work_pending(); }, 10.0);
   EXPECT_EQ(s.stage(), Session::Stage::Failed);
   EXPECT_EQ(s.status(), "cancelled");
-  EXPECT_LT(took, 2.0) << "within a step of the hull builder";
+  EXPECT_LT(took, 2.0) << "the three within a step of their builders";
   EXPECT_FALSE(s.any_work_pending());
   s.release_gl();
 }
@@ -83,16 +83,17 @@ TEST(WorkbenchSession, ReplacingAModelCancelsItsBakeAndNestingCheck) {
   // 2000 faces at 4096 texels each: an 8-megatexel bake, seconds of work.
   Session s(options_for("builtin:sphere?level=5", 2000, 4096));
   s.start();
-  bool saw_forest = false;  // the second phase, half done (seconds here)
+  bool saw_forest = false;  // the forest's job, half done (seconds here)
   poll_until(s,
              [&] {
-               if (s.busy() && s.status().find("forest") != std::string::npos && s.build_fraction() >= 0.5)
+               if (s.busy() && s.status().find("forest") != std::string::npos && s.forest_fraction() >= 0.5)
                  saw_forest = true;
                return s.ready() || s.stage() == Session::Stage::Failed;
              },
              120.0);
   ASSERT_TRUE(s.ready()) << s.status();
   EXPECT_TRUE(saw_forest);
+  poll_until(s, [&] { return !s.busy(); }, 60.0);  // the inner sequence may come after the scene
   EXPECT_DOUBLE_EQ(s.build_fraction(), 1.0);
   s.request_bake();
   s.request_nesting_check();
@@ -196,41 +197,143 @@ TEST(WorkbenchSession, TheOriginalIsDrawnBeforeTheSceneIsReady) {
   s.release_gl();
 }
 
-// The build's fraction, polled as the menu bar polls it: it rises within each phase (the hulls
-// by collapses done, the forest by its builder's stages and joins) in many small steps, not one
-// per phase, and never goes back.
-TEST(WorkbenchSession, TheBuildFractionRisesMonotonicallyWithinEachPhase) {
+// The preparation's three jobs — the outer hulls, the inner hulls, the forest — run at once, each
+// with its own fraction rising in many small steps (the hulls by collapses done, the forest by
+// its builder's stages and joins); the mean, as the picture's note and the menu bar show it,
+// never goes back.
+TEST(WorkbenchSession, TheThreeJobsRunAtOnceEachWithItsOwnRisingFraction) {
   GlContext gl;
   ASSERT_TRUE(gl.ok);
   Session s(options_for("builtin:sphere?level=5", 500, 512));  // 20480 faces
   s.start();
-  std::set<double> hull_values, forest_values;
+  const std::vector<Session::JobInfo> jobs = s.jobs();
+  ASSERT_EQ(jobs.size(), 3u);
+  EXPECT_EQ(jobs[0].kind, Session::JobKind::OuterHull);
+  EXPECT_EQ(jobs[1].kind, Session::JobKind::InnerHull);
+  EXPECT_EQ(jobs[2].kind, Session::JobKind::Forest);
+  std::set<double> outer_values, inner_values, forest_values;
   double last = 0.0;
-  bool went_back = false;
+  bool went_back = false, all_three_inside = false;
   poll_until(s,
              [&] {
-               const Session::Stage st = s.stage();
-               const double f = s.build_fraction();
+               const double f = s.build_fraction(), fo = s.outer_fraction(), fi = s.inner_fraction(),
+                            ff = s.forest_fraction();
                if (s.busy()) {
                  went_back = went_back || f < last;
                  last = f;
-                 if (st == Session::Stage::Hull) hull_values.insert(f);
-                 if (st == Session::Stage::Forest) forest_values.insert(f);
+                 outer_values.insert(fo), inner_values.insert(fi), forest_values.insert(ff);
+                 all_three_inside = all_three_inside || (fo > 0 && fo < 1 && fi > 0 && fi < 1 && ff > 0 && ff < 1);
                }
-               return s.ready() || st == Session::Stage::Failed;
+               return (s.ready() && !s.busy()) || s.stage() == Session::Stage::Failed;
              },
              120.0);
   ASSERT_TRUE(s.ready()) << s.status();
   EXPECT_FALSE(went_back);
-  for (double f : hull_values) EXPECT_LE(f, Session::kHullShare) << "the hulls' share";
-  for (double f : forest_values) EXPECT_GE(f, Session::kHullShare) << "the forest's share";
-  std::size_t hull_inside = 0, forest_inside = 0;
-  for (double f : hull_values) hull_inside += f > 0.0 && f < Session::kHullShare;
-  for (double f : forest_values) forest_inside += f > Session::kHullShare && f < 1.0;
-  EXPECT_GE(hull_inside, 5u) << "the hulls' fraction moves between the phase's ends";
-  EXPECT_GE(forest_inside, 2u) << "and the forest's";
+  EXPECT_TRUE(all_three_inside) << "the three were under way together";
+  auto inside = [](const std::set<double>& v) {
+    std::size_t n = 0;
+    for (double f : v) n += f > 0.0 && f < 1.0;
+    return n;
+  };
+  EXPECT_GE(inside(outer_values), 5u) << "the outer hulls' fraction moves between its ends";
+  EXPECT_GE(inside(inner_values), 5u) << "and the inner hulls'";
+  EXPECT_GE(inside(forest_values), 2u) << "and the forest's";
+  EXPECT_DOUBLE_EQ(s.build_fraction(), 1.0);
+  EXPECT_TRUE(s.has_forest());
+  EXPECT_TRUE(s.has_inner());
+  EXPECT_LT(s.hull().min_level(), 0) << "the inner sequence joined the slider's";
+  EXPECT_EQ(s.hull_note(), "");
+  EXPECT_GT(s.prepare_s, 0.0);
+  EXPECT_LE(s.prepare_s, s.outer_s + s.inner_s + s.forest_s + 1.0);
   s.cancel();
   poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+  s.release_gl();
+}
+
+namespace {
+
+// The frame a session draws in `mode` from the front, at 160x120: its stats and the pixels covered.
+FrameStats draw_front(Session& s, RenderMode mode, std::size_t* covered) {
+  OffscreenTarget t = create_offscreen_target(160, 120);
+  RenderCamera cam;
+  cam.target = glm::dvec3(s.view_centre()[0], s.view_centre()[1], s.view_centre()[2]);
+  cam.eye = cam.target + glm::dvec3(0.0, 0.0, 3.5 * s.view_radius());
+  cam.width = 160, cam.height = 120;
+  bind_offscreen_target(t);
+  const FrameStats st = s.draw(mode, cam);
+  const std::vector<std::uint8_t> px = read_rgba(t);
+  *covered = 0;
+  for (std::size_t i = 0; i < px.size() / 4; ++i) *covered += px[4 * i + 3] > 0;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  destroy_offscreen_target(t);
+  return st;
+}
+
+}  // namespace
+
+// Each of the three is cancelled alone from the menu bar, with its own outcome: the inner hulls
+// cancelled leave the slider the outer sequence (the scene clipped as ever); the forest cancelled
+// leaves the hull drawn unclipped, said in hull_note(); the outer hulls cancelled end the
+// preparation (nothing encloses the original to clip), the original still drawn.
+TEST(WorkbenchSession, EachOfTheThreeJobsIsCancelledAloneWithItsOwnOutcome) {
+  GlContext gl;
+  ASSERT_TRUE(gl.ok);
+  {
+    Session s(options_for("builtin:sphere?level=6", 500, 512));  // 81920 faces: seconds of each
+    s.start();
+    s.cancel_job(Session::JobKind::InnerHull);
+    poll_until(s, [&] { return (s.ready() && !s.busy()) || s.stage() == Session::Stage::Failed; }, 120.0);
+    ASSERT_TRUE(s.ready()) << s.status();
+    EXPECT_FALSE(s.has_inner());
+    EXPECT_TRUE(s.has_forest());
+    EXPECT_EQ(s.hull().min_level(), 0) << "the outer sequence alone";
+    EXPECT_GT(s.hull().max_level(), 0);
+    EXPECT_NE(s.hull_note().find("inner hulls were cancelled"), std::string::npos) << s.hull_note();
+    std::size_t covered = 0;
+    const FrameStats st = draw_front(s, RenderMode::Clipped, &covered);
+    EXPECT_GT(st.silhouette_edges, 0u) << "clipped as ever";
+    EXPECT_GT(covered, 1000u);
+    s.set_level(-5);
+    EXPECT_EQ(s.level(), 0) << "no inner level to go to";
+    s.cancel();
+    poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+    s.release_gl();
+  }
+  {
+    Session s(options_for("builtin:sphere?level=6", 500, 512));
+    s.start();
+    s.cancel_job(Session::JobKind::Forest);
+    poll_until(s, [&] { return (s.ready() && !s.busy()) || s.stage() == Session::Stage::Failed; }, 120.0);
+    ASSERT_TRUE(s.ready()) << s.status();
+    EXPECT_FALSE(s.has_forest());
+    EXPECT_TRUE(s.has_inner());
+    EXPECT_NE(s.hull_note().find("forest was cancelled: the hull is drawn unclipped"), std::string::npos)
+        << s.hull_note();
+    for (RenderMode mode : {RenderMode::ClippedAA, RenderMode::Stencil, RenderMode::Contours}) {
+      std::size_t covered = 0;
+      const FrameStats st = draw_front(s, mode, &covered);
+      EXPECT_EQ(st.silhouette_edges, 0u) << render_mode_name(mode) << ": nothing extracted";
+      EXPECT_EQ(st.hull_faces, s.coarse().face_count()) << render_mode_name(mode) << ": the hull drawn";
+      EXPECT_GT(covered, 1000u) << render_mode_name(mode);
+    }
+    EXPECT_LT(s.first_clipped_s, 0.0) << "no clipped frame was drawn";
+    s.set_adaptive(true, 1.0);
+    EXPECT_FALSE(s.ladder_pending()) << "no silhouette levels without the forest";
+    s.cancel();
+    poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+    s.release_gl();
+  }
+  Session s(options_for("builtin:sphere?level=6", 500, 512));
+  s.start();
+  s.cancel_job(Session::JobKind::OuterHull);
+  poll_until(s, [&] { return s.stage() == Session::Stage::Failed && !s.busy(); }, 20.0);
+  EXPECT_EQ(s.stage(), Session::Stage::Failed);
+  EXPECT_EQ(s.status(), "cancelled");
+  EXPECT_TRUE(s.jobs().empty()) << "the inner hulls and the forest stopped with it";
+  EXPECT_NE(s.picture_note().find("not prepared: cancelled"), std::string::npos) << s.picture_note();
+  std::size_t covered = 0;
+  EXPECT_TRUE(draw_front(s, RenderMode::ClippedAA, &covered).original_only);
+  EXPECT_GT(covered, 1000u) << "the original still drawn";
   s.release_gl();
 }
 
@@ -285,9 +388,8 @@ TEST(WorkbenchSession, JobsAreListedWithTheirFractionAndUnreachableLevelsAreSaid
     Session s(options_for("builtin:sphere?level=3", 50, 256));  // built down to 200 faces only
     s.start();
     const std::vector<Session::JobInfo> jobs = s.jobs();
-    ASSERT_EQ(jobs.size(), 1u);
-    EXPECT_EQ(jobs[0].kind, Session::JobKind::Build);
-    EXPECT_GE(jobs[0].fraction, 0.0);
+    ASSERT_EQ(jobs.size(), 3u);
+    for (const Session::JobInfo& j : jobs) EXPECT_GE(j.fraction, 0.0);
     poll_until(s, [&] { return s.ready() || s.stage() == Session::Stage::Failed; }, 120.0);
     ASSERT_TRUE(s.ready()) << s.status();
     EXPECT_NE(s.level_note().find("50 faces asked"), std::string::npos) << s.level_note();
@@ -302,8 +404,8 @@ TEST(WorkbenchSession, JobsAreListedWithTheirFractionAndUnreachableLevelsAreSaid
   }
   Session s(options_for("builtin:sphere?level=6", 500, 512));
   s.start();
-  s.cancel_job(Session::JobKind::Build);
-  poll_until(s, [&] { return s.stage() == Session::Stage::Failed; }, 10.0);
+  s.cancel_build();
+  poll_until(s, [&] { return s.stage() == Session::Stage::Failed && !s.busy(); }, 10.0);
   EXPECT_EQ(s.status(), "cancelled");
   EXPECT_TRUE(s.jobs().empty());
   s.release_gl();

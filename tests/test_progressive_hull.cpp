@@ -156,6 +156,44 @@ TEST(ProgressiveHull, SteppingRecordByRecordMatchesAFreshWalk) {
   EXPECT_THROW(ProgressiveHull::load(path), InputError);
 }
 
+TEST(ProgressiveHull, JoiningTheOuterOnlyAndInnerOnlyBuildsGivesTheLevelsOfOneBuildOfBoth) {
+  const RawMesh m = make_torus_knot(60, 8);
+  const ProgressiveHull both = build_both(m, 100);
+  HullOptions o;
+  o.target_faces = 100;
+  o.outer = true, o.inner = false;
+  ProgressiveHull outer = ProgressiveHull::build(m, o);
+  o.outer = false, o.inner = true;
+  ProgressiveHull inner = ProgressiveHull::build(m, o);
+  EXPECT_EQ(outer.min_level(), 0);
+  EXPECT_EQ(inner.max_level(), 0);
+  outer.set_level(outer.max_level() / 2);  // where each was left does not matter
+  ProgressiveHull joined = ProgressiveHull::join(std::move(outer), std::move(inner));
+  EXPECT_EQ(joined.level(), 0);
+  EXPECT_EQ(joined.face_count(), m.face_count());
+  ASSERT_EQ(joined.max_level(), both.max_level());
+  ASSERT_EQ(joined.min_level(), both.min_level());
+  ASSERT_GT(joined.max_level(), 0);
+  ASSERT_LT(joined.min_level(), 0);
+  EXPECT_EQ(joined.outer_stats().collapses, both.outer_stats().collapses);
+  EXPECT_EQ(joined.inner_stats().collapses, both.inner_stats().collapses);
+  ProgressiveHull walk = both;
+  const int step = std::max(1, (joined.max_level() - joined.min_level()) / 12);
+  for (int level = joined.min_level(); level <= joined.max_level(); level += step) {
+    EXPECT_EQ(joined.faces_at_level(level), both.faces_at_level(level)) << level;
+    joined.set_level(level);
+    walk.set_level(level);
+    const RawMesh a = joined.mesh(), b = walk.mesh();
+    EXPECT_EQ(a.positions, b.positions) << "level " << level;
+    EXPECT_EQ(a.triangles, b.triangles) << "level " << level;
+  }
+  // Two different originals are refused, not joined.
+  o.outer = true, o.inner = false;
+  ProgressiveHull other = ProgressiveHull::build(make_torus_knot(61, 8), o);
+  o.outer = false, o.inner = true;
+  EXPECT_THROW(ProgressiveHull::join(std::move(other), ProgressiveHull::build(m, o)), InputError);
+}
+
 TEST(ProgressiveHull, FlatCoplanarCubeIsNestedAndStaysACube) {
   const RawMesh cube = gridded_cube(16);  // 3,072 coplanar-in-sixes triangles
   ProgressiveHull h = build_both(cube, 12);

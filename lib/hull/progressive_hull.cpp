@@ -40,6 +40,26 @@ ProgressiveHull ProgressiveHull::build(const RawMesh& original, const HullOption
   return h;
 }
 
+ProgressiveHull ProgressiveHull::join(ProgressiveHull outer, ProgressiveHull inner) {
+  if (outer.original_.positions != inner.original_.positions || outer.original_.triangles != inner.original_.triangles)
+    throw InputError("cannot join the hull sequences of two different originals (" +
+                     std::to_string(outer.original_.face_count()) + " and " + std::to_string(inner.original_.face_count()) +
+                     " faces, or the same count with other positions or triangles)");
+  ProgressiveHull h;
+  h.original_ = std::move(outer.original_);
+  h.outer_ = std::move(outer.outer_);
+  h.outer_changed_ = std::move(outer.outer_changed_);
+  h.outer_stats_ = outer.outer_stats_;
+  h.inner_ = std::move(inner.inner_);
+  h.inner_changed_ = std::move(inner.inner_changed_);
+  h.inner_stats_ = inner.inner_stats_;
+  h.positions_ = h.original_.positions;
+  h.triangles_ = h.original_.triangles;
+  h.alive_.assign(h.original_.face_count(), 1);
+  h.live_faces_ = h.original_.face_count();
+  return h;
+}
+
 static std::size_t removed_count(const CollapseRecord& r) {
   return (r.removed[0] != UINT32_MAX) + (r.removed[1] != UINT32_MAX);
 }

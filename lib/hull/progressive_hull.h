@@ -86,6 +86,13 @@ class ProgressiveHull {
   std::string why_stopped(bool inner, std::size_t asked) const;
   const RawMesh& original() const { return original_; }
 
+  // One sequence from two builds of the same original: the outer sequence of `outer` (built
+  // with outer only, say) and the inner sequence of `inner` (inner only), with their stats, at
+  // level 0 — the same levels as one build of both directions (the directions are built
+  // independently). The two builds can then run at once. InputError when the originals'
+  // positions or triangles differ.
+  static ProgressiveHull join(ProgressiveHull outer, ProgressiveHull inner);
+
   // Binary file: the original mesh and both record lists. Written atomically.
   void save(const std::string& path) const;
   static ProgressiveHull load(const std::string& path);
