@@ -16,7 +16,7 @@ const char* const kViewHelp =
     "                   [--size WxH] [--scale S] [--edge-cost K] [--texture FILE]\n"
     "                   [--geometry FILE] [--hull FILE ...] [--set PANEL.KEY=VALUE ...]\n"
     "                   [--screenshot FILE.png [--viewport] [--supersample N]\n"
-    "                   [--background transparent|solid]] [--frames N]\n"
+    "                   [--background transparent|solid]] [--frames N] [--no-cache]\n"
     "\n"
     "Opens the desktop application on MODEL (default builtin:knot, which needs no file): every\n"
     "step of silhouette clipping in docked panels. Viewport: the picture (left drag orbits,\n"
@@ -28,8 +28,10 @@ const char* const kViewHelp =
     "Forest: the anchored cones, and the traversal for the viewport's eye stepped node by node.\n"
     "Contours: the silhouette's loops. Stats: where the time goes.\n"
     "Nesting: where the hull leaves the original (X-ray, gap map, violations, one collapse). Slice:\n"
-    "the inner hull's, the original's and the outer hull's sections by a plane. The\n"
-    "hulls and the forest are built in the background (the panels say how far); drag tabs to\n"
+    "the inner hull's, the original's and the outer hull's sections by a plane. The outer\n"
+    "hulls, the inner hulls and the forest are built at once in the background (the menu bar\n"
+    "says how far each is, and cancels each) and kept in the preprocessing cache: a model opened\n"
+    "again is read back, at the hull level it was last shown at. Drag tabs to\n"
     "rearrange the panels; the layout is saved after a change and restored at start. File opens\n"
     "another model (or drop a mesh file on the window) and saves the viewport (transparent\n"
     "background) or the whole window as silclip-MODEL-N.png.\n"
@@ -39,8 +41,11 @@ const char* const kViewHelp =
     "                        (cow.obj needs it)\n"
     "  --texture FILE        the original's colour map, instead of the one the model names (for\n"
     "                        spot_triangulated.obj, whose OBJ names none)\n"
-    "  --faces N             the outer hull level shown first (default 500 faces; the sequences\n"
-    "                        go down to 200)\n"
+    "  --faces N             the outer hull level shown first (default: the level this model was\n"
+    "                        last shown at, else 500 faces; the sequences go down to 200)\n"
+    "  --no-cache            neither read nor write the preprocessing cache: the mesh, the hull\n"
+    "                        sequences, the forest, the bakes and the last level shown are built\n"
+    "                        (or chosen) afresh and kept nowhere\n"
     "  --mode M              the viewport's first mode: original, coarse, clipped, clipped-aa\n"
     "                        (default), stencil, contours\n"
     "  --layout FILE         the layout file (default $XDG_CONFIG_HOME/silclip/view-layout.txt, else\n"
@@ -110,7 +115,8 @@ int cmd_view(const Args& argv_in) {
                                     {"--frames", true}, {"--scale", true}, {"--layout", true}, {"--reset-layout", false},
                                     {"--panel", true}, {"--mode", true}, {"--node", true},
                                     {"--verify", false}, {"--geometry", true}, {"--edge-cost", true}, {"--texture", true},
-                                    {"--viewport", false}, {"--supersample", true}, {"--background", true}});
+                                    {"--viewport", false}, {"--supersample", true}, {"--background", true},
+                                    {"--no-cache", false}});
   if (a.positional.size() > 1) throw InputError("view takes at most one MODEL; see silclip view --help");
   WorkbenchOptions o;
   o.session.model = a.positional.empty() ? "builtin:knot" : a.positional[0];
@@ -118,7 +124,8 @@ int cmd_view(const Args& argv_in) {
   o.session.split_vertices = a.flag("--split-vertices");
   o.session.texture = a.value("--texture");
   o.session.faces = static_cast<std::size_t>(a.integer("--faces", 500, 4, 100000000));
-  o.faces_given = a.has("--faces");
+  o.faces_given = o.session.faces_given = a.has("--faces");
+  o.session.cache = !a.flag("--no-cache");
   o.session.edge_cost = a.number("--edge-cost", o.session.edge_cost, 0.01, 64.0);
   if (a.has("--screenshot")) o.screenshot = png_output_option(a, "--screenshot", "view");
   parse_size_option(a, 64, &o.width, &o.height);

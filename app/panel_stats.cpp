@@ -153,11 +153,18 @@ void StatsPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
     ui::text_disabled(ctx, s.status());
     return;
   }
-  std::snprintf(buf, sizeof buf, "%s: %zu faces; load %.2f s, hulls %.2f s, forest %.2f s, upload %.2f s",
-                s.model_name.c_str(), s.original().face_count(), s.load_s, s.hull_s, s.forest_s, s.scene_s);
-  ui::text_disabled(ctx, buf);
-  tip(ctx, "The preprocessing, once per model: load (and close holes), the progressive hulls inner and outer (paper 3), "
-                        "the forest of anchored cones (5), the upload of the scene to the GPU.");
+  std::snprintf(buf, sizeof buf, "%s: %zu faces; ", s.model_name.c_str(), s.original().face_count());
+  ui::text_wrapped_disabled(ctx, buf + s.preparation_summary());
+  tip(ctx, "The preprocessing, once per model: load (and close holes), the progressive hulls outer and inner (paper 3) "
+                        "and the forest of anchored cones (5), the three built at once, then the upload of the scene to "
+                        "the GPU. Each part read back from the preprocessing cache says so.");
+  const std::string cached = s.cache_summary();
+  if (!cached.empty()) {
+    ui::text_wrapped_disabled(ctx, "cache: " + cached);
+    tip(ctx, "The preprocessing cache ($XDG_CACHE_HOME/silclip/preprocess, else ~/.cache/silclip/preprocess): a "
+                          "model opened again is read back instead of built, and opens at the hull level it was last "
+                          "shown at. silclip view --no-cache reads and writes nothing; silclip cache clear empties it.");
+  }
   // A wide panel: the steps on the left, the plots on the right, each the panel's height left; a
   // narrow one: the steps, then the plots under them (the panel scrolls).
   const ui::WindowState& win = *ctx.current_window();

@@ -22,6 +22,7 @@
 #include "ui_frame.h"
 #include "core/atomic_file.h"
 #include "io/baked_hull_gltf.h"
+#include "io/cached_preprocessing.h"
 #include "io/image_io.h"
 #include "core/input_error.h"
 #include "render/gl_program.h"
@@ -303,9 +304,12 @@ struct App {
     auto original = std::make_shared<const RawMesh>(session->original());
     const std::string texture_file = session->options().texture;
     const std::string name = model_base_name();
+    CacheOptions co;  // the bake read back when this level was exported or shown with these texels before
+    co.enabled = session->options().cache;
+    co.folder = session->options().cache_folder;
     export_note = "exporting " + path;
     saved_message = export_note;
-    export_job.start([path, coarse, original, texture_file, texels, name](const CancelFlag& cancel, JobProgress& progress) {
+    export_job.start([path, coarse, original, texture_file, texels, name, co](const CancelFlag& cancel, JobProgress& progress) {
       progress.set(0.0, "baking the maps");
       ImageRGBA8 texture;
       try {  // the colour map's texture as the session read it; without it, no colour map
@@ -318,7 +322,8 @@ struct App {
       use_texture(texture, &bo);
       bo.cancel = &cancel;
       bo.progress = [&progress](double f) { progress.set(0.8 * f); };  // the bake's stages: 0 .. 0.8
-      const BakeResult r = bake_maps(*original, *coarse, bo);
+      PreprocessCache cache(co);
+      const BakeResult r = bake_maps_cached(cache, *original, *coarse, bo);
       throw_if_cancelled(&cancel);
       progress.set(0.8, "writing " + path);
       const std::string glb = baked_hull_glb(*coarse, r, name);
@@ -394,6 +399,7 @@ struct App {
     so.close_holes = true;
     so.split_vertices = true;
     so.texture.clear();  // --texture was the first model's
+    so.faces_given = false;  // and --faces: this one opens at the level it was last shown at
     std::unique_ptr<Session> next;
     try {
       next = std::make_unique<Session>(so);
@@ -476,6 +482,7 @@ struct App {
     g += buf;
     g += "state model " + s.model_name + "\n";
     if (!s.ready()) g += "state status " + s.status() + "\n";
+    g += "state cache " + s.cache_summary() + "\n";
     if (s.ready()) {
       std::snprintf(buf, sizeof buf, "state level %d\nstate faces %zu\nstate yaw %.4f\nstate pitch %.4f\nstate distance %.6g\n",
                     s.level(), s.coarse().face_count(), shared.orbit.yaw, shared.orbit.pitch, shared.orbit.distance);
@@ -894,7 +901,7 @@ int run_workbench(const WorkbenchOptions& o) {
           // Counted once the model is ready and no bake a panel asked for is pending (nor the
           // silhouette levels, with Viewport.adaptive on), from the second such frame on (the
           // first made the panels' textures).
-          const bool idle = session.ready() && !session.bake_pending() && !session.nesting_pending() &&
+          const bool idle = session.ready() && !session.busy() && !session.bake_pending() && !session.nesting_pending() &&
                             !session.inspection_pending() && !session.external_loading() && !app.verify_pending &&
                             !(session.adaptive() && session.ladder_pending());
           if (idle && was_idle) {
@@ -943,6 +950,9 @@ int run_workbench(const WorkbenchOptions& o) {
         throw;
       }
       write_image_rgba8(o.screenshot, o.width, o.height, image.data());
+      if (session.first_clipped_s >= 0)
+        std::fprintf(stderr, "view: first clipped frame after %.2f s (%s)\n", session.first_clipped_s,
+                     session.preparation_summary().c_str());
       std::printf("view: %s, %lld frames at %dx%d -> %s\n", o.session.model.c_str(), o.frames, o.width, o.height,
                   o.screenshot.c_str());
       if (o.viewport_only)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -14,8 +15,11 @@
 #include "bake_inputs.h"
 #include "commands.h"
 #include "core/input_error.h"
+#include "io/cached_preprocessing.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
+#include "render/culled_silhouette.h"
+#include "silhouette/forest_builder.h"
 
 namespace silclip {
 namespace {
@@ -31,6 +35,19 @@ void lower_this_threads_priority() {
 #ifdef __linux__
   setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19);
 #endif
+}
+
+// CPU seconds of the calling thread, and of the whole process (every thread) so far.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 }  // namespace
@@ -49,12 +66,20 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   // Loading is quick and its errors are the user's (a missing file, an open mesh): it runs
   // here, so they surface as InputError before any window opens. The rest runs on the worker.
   const auto t0 = opened_at_ = std::chrono::steady_clock::now();
+  cache_options_.enabled = options_.cache;
+  cache_options_.folder = options_.cache_folder;
+  cache_options_.notice = [this](const std::string& line) {
+    std::fprintf(stderr, "silclip: note: %s\n", line.c_str());
+    std::lock_guard<std::mutex> lock(notice_mutex_);
+    if (cache_notices_.size() < 8) cache_notices_.push_back(line);
+  };
+  PreprocessCache cache(cache_options_);
   auto prep = std::make_unique<Prepared>();
   LoadOptions lo;
   lo.close_holes = options_.close_holes;
   lo.split_vertices = options_.split_vertices;
   lo.require_closed = true;
-  prep->original = load_mesh(options_.model, lo).mesh;
+  prep->original = load_mesh_cached(cache, options_.model, lo, &mesh_from_cache).mesh;
   original_faces_ = prep->original.face_count();
   // The texture given, or the one the model names, for the bake's colour map. A texture given
   // must be readable and have texture coordinates to be read through (InputError, before any
@@ -70,6 +95,16 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
       defer_notice(std::string("note: ") + e.what() + "; the Atlas has no colour map");
     }
   }
+  // The level this model was last shown at (its content's key: any path to the same mesh).
+  content_key_ = content_key(prep->original);
+  if (std::optional<std::string> v = cache.get(level_state_key())) {
+    char* end = nullptr;
+    const long level = std::strtol(v->c_str(), &end, 10);
+    if (end != v->c_str() && *end == '\0' && level > -static_cast<long>(original_faces_) && level < static_cast<long>(original_faces_)) {
+      have_remembered_ = true;
+      remembered_level_ = stored_level_ = static_cast<int>(level);
+    }
+  }
   load_s = seconds_since(t0);
   prep_ = std::move(prep);
   stage_ = Stage::Hull;
@@ -80,6 +115,7 @@ void Session::start() {
   if (started_) return;
   started_ = true;
   started_at_ = std::chrono::steady_clock::now();
+  started_cpu_s_ = process_cpu_s();
   // The original is drawn from now on, before the build's minute on a large model.
   SceneTexture tex;
   if (!prep_->texture.pixels.empty()) tex = {prep_->texture.pixels.data(), prep_->texture.width, prep_->texture.height};
@@ -139,6 +175,62 @@ std::string Session::status() const {
 double Session::build_fraction() const {
   if (!started_) return 0.0;
   return (outer_fraction() + inner_fraction() + forest_fraction()) / 3.0;
+}
+
+std::string Session::preparation_summary() const {
+  char buf[400];
+  auto from = [](bool hit) { return hit ? " from the cache" : ""; };
+  std::snprintf(buf, sizeof buf, "load%s %.2f s; outer hulls%s %.2f s, inner hulls%s %.2f s, forest%s %.2f s (its culling hierarchy %.2f s)",
+                from(mesh_from_cache), load_s, from(outer_from_cache()), outer_s, from(inner_from_cache()), inner_s,
+                from(forest_from_cache()), forest_s, culling_s);
+  std::string out = buf;
+  if (prepare_s > 0) {
+    std::snprintf(buf, sizeof buf, ", the three at once %.1f s (CPU: %.1f s the process, %.1f s the outer hulls' thread, %.1f s the inner's)",
+                  prepare_s, prepare_cpu_s, outer_cpu_s, inner_cpu_s);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "; scene %.2f s", scene_s);
+  return out + buf;
+}
+
+CacheKey Session::level_state_key() const {
+  CacheKey k("state");
+  k.add(content_key_).add(static_cast<std::uint64_t>(options_.coarsest));
+  return k;
+}
+
+void Session::store_level() {
+  stored_level_ = level_;
+  PreprocessCache cache(cache_options_);
+  cache.put(level_state_key(), std::to_string(level_), model_name);
+}
+
+std::string Session::cache_summary() const {
+  std::string out;
+  if (!options_.cache) {
+    out = "the cache is off (--no-cache): nothing read or stored";
+  } else if (started_ && !busy() && stage() != Stage::Failed) {
+    std::vector<std::string> hits, built;
+    (mesh_from_cache ? hits : built).push_back("the mesh");
+    const bool outer = outer_from_cache(), inner = inner_from_cache();
+    if (outer && inner) hits.push_back("both hull sequences");
+    else if (!outer && !inner) built.push_back("both hull sequences");
+    else (outer ? hits : built).push_back("the outer hulls"), (inner ? hits : built).push_back("the inner hulls");
+    if (forest_ended_) (forest_from_cache() ? hits : built).push_back("the forest");
+    auto list = [](const std::vector<std::string>& v) {
+      std::string l;
+      for (std::size_t i = 0; i < v.size(); ++i) l += (i == 0 ? "" : i + 1 == v.size() ? " and " : ", ") + v[i];
+      return l;
+    };
+    char buf[64];
+    std::snprintf(buf, sizeof buf, ", %.2f s", load_s + prepare_s);
+    if (built.empty()) out = list(hits) + " from the cache" + buf;
+    else if (hits.empty()) out = "built, and stored in the cache for the next open";
+    else out = list(hits) + " from the cache" + buf + "; " + list(built) + " built and stored";
+  }
+  std::lock_guard<std::mutex> lock(notice_mutex_);
+  for (const std::string& n : cache_notices_) out += (out.empty() ? "" : "; ") + n;
+  return out;
 }
 
 std::string Session::hull_note() const {
@@ -367,12 +459,17 @@ void Session::start_ladder() {
   lo.coarsest_faces = level_ > 0 && external_ < 0 ? coarse_.face_count() : options_.faces;
   lo.forest.k_e = options_.edge_cost;
   lo.deviation_tolerance = 0.05;
-  ladder_job_.start([hull, original, lo](const CancelFlag& cancel, JobProgress& progress) mutable {
+  const CacheOptions co = cache_options_;
+  std::atomic<bool>* hit = &ladder_hit_;
+  ladder_job_.start([hull, original, lo, co, hit](const CancelFlag& cancel, JobProgress& progress) mutable {
     lower_this_threads_priority();  // the interactive frame and the bake keep their time
     progress.set(0.0, "building the silhouette levels for view-adaptive clipping");
     lo.cancel = &cancel;
     lo.progress = [&progress](double f) { progress.set(f); };
-    SilhouetteLadder ladder = build_silhouette_ladder(*original, *hull, lo);
+    PreprocessCache cache(co);
+    bool from_cache = false;
+    SilhouetteLadder ladder = build_ladder_cached(cache, *original, *hull, lo, &from_cache);
+    *hit = from_cache;
     progress.set(1.0);
     return ladder;
   });
@@ -452,7 +549,12 @@ ProgressiveHull Session::build_sequence(bool inner, const CancelFlag& cancel, Jo
   ho.inner = inner;
   ho.cancel = &cancel;
   ho.progress = [&progress](double f) { progress.set(f); };
-  ProgressiveHull h = ProgressiveHull::build(prep_->original, ho);
+  PreprocessCache cache(cache_options_);
+  bool hit = false;
+  const double cpu0 = thread_cpu_s();  // the hull builder is one thread: this one
+  ProgressiveHull h = build_hull_cached(cache, prep_->original, ho, &hit);
+  (inner ? inner_hit_ : outer_hit_) = hit;
+  (inner ? inner_cpu_worker_s_ : outer_cpu_worker_s_) = thread_cpu_s() - cpu0;
   progress.set(1.0);
   return h;
 }
@@ -464,7 +566,23 @@ SceneForest Session::build_forest(const CancelFlag& cancel, JobProgress& progres
   fo.cancel = &cancel;
   // The forest's own build to 95 %; flattening it and the culling data the rest.
   fo.progress = [&progress](double f) { progress.set(0.95 * f); };
-  SceneForest f = build_scene_forest(prep_->original, fo);
+  PreprocessCache cache(cache_options_);
+  bool hit = false;
+  ForestParts parts = build_forest_cached(cache, prep_->original, fo, &hit);
+  forest_hit_ = hit;
+  throw_if_cancelled(&cancel);
+  SceneForest f;
+  f.silhouette_mesh = std::move(parts.mesh);
+  f.forest = std::move(parts.forest);
+  // The frustum bounds come with the forest; the original's face hierarchy (the line of sight's
+  // crossings, render/culled_silhouette.h) is built again from the original.
+  progress.set(0.97, "the frustum culling's face hierarchy");
+  const auto t0 = std::chrono::steady_clock::now();
+  f.culling.bounds = std::move(parts.bounds);
+  FaceBvhOptions bo;
+  const RawMesh& o = prep_->original;
+  f.culling.faces.build(o.positions.data(), o.triangles.data(), o.face_count(), bo);
+  culling_worker_s_ = seconds_since(t0);  // culling_s once poll() has seen the job end
   progress.set(1.0);
   return f;
 }
@@ -500,11 +618,13 @@ void Session::poll_preparation() {
     inner_missing_ = "the inner hulls failed (" + inner_job_.error() + "): the slider covers the outer sequence only";
   }
   if (inner != HullJob::Outcome::None) inner_ended_ = true;
+  if (inner_ended_ && !inner_) restore_inner_pending_ = false;  // no inner level to go to
   using ForestJob = BackgroundJob<SceneForest>;
   const ForestJob::Outcome forest = forest_job_.poll();
   if (forest == ForestJob::Outcome::Done) {
     forest_ = forest_job_.take_result();
     forest_s = forest_job_.seconds();
+    culling_s = culling_worker_s_.load();
   } else if (forest == ForestJob::Outcome::Cancelled) {
     forest_missing_ = "the forest was cancelled: the hull is drawn unclipped (open the model again to build it)";
   } else if (forest == ForestJob::Outcome::Failed) {
@@ -512,8 +632,12 @@ void Session::poll_preparation() {
   }
   if (forest != ForestJob::Outcome::None) forest_ended_ = true;
   hull_s = std::max(outer_s, inner_s);
-  if (outer_ended_ && inner_ended_ && forest_ended_ && prepare_s == 0 && started_)
+  if (outer_ended_ && inner_ended_ && forest_ended_ && prepare_s == 0 && started_) {
     prepare_s = seconds_since(started_at_);
+    prepare_cpu_s = process_cpu_s() - started_cpu_s_;
+    outer_cpu_s = outer_cpu_worker_s_.load();
+    inner_cpu_s = inner_cpu_worker_s_.load();
+  }
   if (stage() == Stage::Failed) return;
   if (cancelled_) {  // the model is being replaced or the window closed: nothing more is made
     if (!ready() && !busy()) {
@@ -536,11 +660,24 @@ void Session::complete_scene() {
   ladder_hull_ = std::make_shared<ProgressiveHull>(prep_->hull);
   if (inner_) join_inner();
   original_volume_ = signed_volume(prep_->original);
-  prep_->hull.set_level(prep_->hull.level_for_faces(options_.faces, false));
-  level_ = prep_->hull.level();
-  coarse_ = prep_->hull.mesh();
+  // Straight into the level this model was last shown at, unless faces were asked for (an inner
+  // level once the inner sequence is there: meanwhile the level for the faces).
+  ProgressiveHull& h = prep_->hull;
+  int level = h.level_for_faces(options_.faces, false);
+  if (have_remembered_ && !options_.faces_given) {
+    if (remembered_level_ < 0 && !inner_joined_ && !inner_ended_) {
+      restore_inner_pending_ = true;
+    } else {
+      level = std::max(h.min_level(), std::min(h.max_level(), remembered_level_));
+      level_restored_ = true;
+    }
+  }
+  h.set_level(level);
+  level_ = h.level();
+  coarse_ = h.mesh();
   coarse_volume_ = signed_volume(coarse_);
-  note_level_for_faces(options_.faces);
+  if (!level_restored_) note_level_for_faces(options_.faces);
+  first_level_ = level_;
   forest_built_ = forest_ != nullptr;
   SceneForest sf;
   if (forest_) {
@@ -570,6 +707,14 @@ void Session::join_inner() {
   inner_.reset();
   h.set_level(level);
   inner_joined_ = true;
+  // The remembered inner level, unless the user has moved the slider since the scene came.
+  if (restore_inner_pending_ && ready()) {
+    restore_inner_pending_ = false;
+    if (level_ == first_level_ && external_ < 0) {
+      set_level(remembered_level_);
+      level_restored_ = true;
+    }
+  }
 }
 
 void Session::poll() {
@@ -626,6 +771,7 @@ void Session::poll() {
       ladder_ = ladder_job_.take_result();
       ladder_deviations_ = ladder_->deviations();
       ladder_s = ladder_job_.seconds();
+      ladder_from_cache = ladder_hit_.load();
       ladder_hull_.reset();  // its copy of the sequence is no longer needed
       chooser_.reset();
       break;
@@ -643,6 +789,7 @@ void Session::poll() {
       if (bake_level_ == view_key()) {
         bake_ = bake_job_.take_result();
         bake_s = bake_job_.seconds();
+        bake_from_cache = bake_hit_.load();
         upload_coarse();
       }
       break;
@@ -663,6 +810,11 @@ void Session::poll() {
     case BackgroundJob<BakeResult>::Outcome::None:
       break;
   }
+  // The level shown is remembered for this model once it has stayed put (not while the
+  // remembered inner level waits for its sequence).
+  if (ready() && !cancelled_ && external_ < 0 && level_ != stored_level_ && !restore_inner_pending_ &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - shown_at_).count() >= kBakeDebounceS)
+    store_level();
   // The hull shown has its bake started by itself once it has stayed put for the debounce.
   if (bake_scheduled() &&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - shown_at_).count() >= kBakeDebounceS)
@@ -861,7 +1013,9 @@ void Session::request_bake(bool again) {
   const RawMesh* original = &prep_->original;
   const ImageRGBA8* texture = &prep_->texture;
   const int texels = options_.bake_texels;
-  bake_job_.start([coarse, original, texture, texels](const CancelFlag& cancel, JobProgress& progress) {
+  const CacheOptions co = cache_options_;
+  std::atomic<bool>* hit = &bake_hit_;
+  bake_job_.start([coarse, original, texture, texels, co, hit](const CancelFlag& cancel, JobProgress& progress) {
     lower_this_threads_priority();
     progress.set(0.0, "baking the maps (paper 4)");
     BakeOptions bo;
@@ -869,7 +1023,10 @@ void Session::request_bake(bool again) {
     use_texture(*texture, &bo);
     bo.cancel = &cancel;  // stops between its stages and chunks of the sampling
     bo.progress = [&progress](double f) { progress.set(f); };
-    BakeResult r = bake_maps(*original, *coarse, bo);
+    PreprocessCache cache(co);
+    bool from_cache = false;
+    BakeResult r = bake_maps_cached(cache, *original, *coarse, bo, &from_cache);
+    *hit = from_cache;
     progress.set(1.0);
     return r;
   });

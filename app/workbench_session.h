@@ -50,6 +50,7 @@
 #include "workbench_inspect.h"
 #include "bake/bake_maps.h"
 #include "io/image_io.h"
+#include "io/preprocess_cache.h"
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/raw_mesh.h"
@@ -101,6 +102,13 @@ struct SessionOptions {
   std::size_t coarsest = 200;     // the hull sequences are built down to this many faces
   int bake_texels = 512;          // texels per face of the atlas
   double edge_cost = ForestBuildOptions{}.k_e;  // the forest build's k_e, a node's test costing k_a = 4
+  bool faces_given = false;       // `faces` was asked for (--faces): it wins over the level remembered
+  // The preprocessing cache (io/preprocess_cache.h): the mesh as loaded, both hull sequences, the
+  // forest, the bakes and the silhouette levels read back when a model is opened again, and the
+  // hull level last shown. false (--no-cache): nothing is read or written. cache_folder "":
+  // default_cache_folder().
+  bool cache = true;
+  std::string cache_folder;
 };
 
 class Session {
@@ -339,11 +347,35 @@ class Session {
   // Per instance, what the last scene draw did (empty when the model was drawn alone).
   const std::vector<AdaptiveFrame>& scene_frames() const { return scene_frames_; }
 
+  // Where the preparation's time went, one line: "load 0.05 s; outer hulls 0.4 s, ...", each
+  // part read from the cache saying so ("outer hulls from the cache 0.3 s").
+  std::string preparation_summary() const;
+  // What came from the cache, one line once the jobs have ended: "the mesh, both hull sequences
+  // and the forest from the cache, 0.41 s", "built and stored in the cache for the next open",
+  // "the cache is off (--no-cache)"; a notice of the cache's (an entry found corrupt) after it.
+  std::string cache_summary() const;
+  // Each part came from the cache (false: built, or still being built).
+  bool mesh_from_cache = false;
+  bool outer_from_cache() const { return outer_hit_.load(); }
+  bool inner_from_cache() const { return inner_hit_.load(); }
+  bool forest_from_cache() const { return forest_hit_.load(); }
+  bool bake_from_cache = false;  // the bake in use
+  bool ladder_from_cache = false;
+  // The hull level this model was last shown at (by the content of the original: a model opened
+  // again from any path), restored at the first clipped frame unless faces were asked for;
+  // 0 (the original) is a level too. restored_level(): whether one was.
+  bool restored_level() const { return level_restored_; }
+  // content_key of the original (io/cached_preprocessing.h).
+  const std::string& content() const { return content_key_; }
+
   // Seconds each stage took (0 until it ran): hull_s the longer of the two sequences (they run at
   // once), culling_s the frustum culling's face hierarchy (inside forest_s), prepare_s from
   // start() until the three jobs had all ended (their wall time together).
   double load_s = 0, hull_s = 0, forest_s = 0, scene_s = 0, bake_s = 0;
   double outer_s = 0, inner_s = 0, culling_s = 0, prepare_s = 0;
+  // CPU seconds over prepare_s: the whole process's (every thread, the window's drawing too), and
+  // each hull sequence's (one thread each).
+  double prepare_cpu_s = 0, outer_cpu_s = 0, inner_cpu_s = 0;
   // Seconds from the constructor (the load included) to the first frame draw() made with the
   // original's silhouette clipping the hull; < 0 until one was drawn.
   double first_clipped_s = -1;
@@ -383,6 +415,22 @@ class Session {
   std::unique_ptr<SceneForest> forest_;
   bool outer_ended_ = false, inner_ended_ = false, forest_ended_ = false;
   bool forest_built_ = false, inner_joined_ = false;
+  std::atomic<double> culling_worker_s_{0};  // written by the forest's job
+  std::atomic<double> outer_cpu_worker_s_{0}, inner_cpu_worker_s_{0};  // by the hull jobs
+  double started_cpu_s_ = 0;
+  CacheOptions cache_options_;  // each job opens its own PreprocessCache with these
+  std::string content_key_;
+  std::atomic<bool> outer_hit_{false}, inner_hit_{false}, forest_hit_{false}, bake_hit_{false}, ladder_hit_{false};
+  mutable std::mutex notice_mutex_;
+  std::vector<std::string> cache_notices_;  // under notice_mutex_
+  // The hull level remembered per model (a "state" entry of the cache): read in the constructor,
+  // restored by complete_scene (an inner level once the inner sequence joins), written once a
+  // level has stayed put for kBakeDebounceS.
+  bool have_remembered_ = false, level_restored_ = false, restore_inner_pending_ = false;
+  int remembered_level_ = 0, stored_level_ = 1 << 30;
+  int first_level_ = 0;  // the level the scene started at
+  CacheKey level_state_key() const;
+  void store_level();
   std::string inner_missing_, forest_missing_;  // why (hull_note)
 
   bool scene_created_ = false;
