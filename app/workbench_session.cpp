@@ -37,12 +37,7 @@ void lower_this_threads_priority() {
 #endif
 }
 
-// CPU seconds of the calling thread, and of the whole process (every thread) so far.
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+// CPU seconds of the whole process (every thread) so far.
 double process_cpu_s() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -109,23 +104,25 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   prep_ = std::move(prep);
   stage_ = Stage::Hull;
   status_ = "building the progressive hulls";
+  // The three jobs at once, from now on (they need no GL: the window opens meanwhile, and a
+  // cached model is read back while it does). Each reads the original only (prep_ outlives
+  // them: the jobs are destroyed first) and returns its own result.
+  jobs_started_at_ = std::chrono::steady_clock::now();
+  jobs_started_cpu_s_ = process_cpu_s();
+  outer_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(false, cancel, progress); });
+  inner_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(true, cancel, progress); });
+  forest_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_forest(cancel, progress); });
 }
 
 void Session::start() {
   if (started_) return;
   started_ = true;
-  started_at_ = std::chrono::steady_clock::now();
-  started_cpu_s_ = process_cpu_s();
+  window_s = seconds_since(opened_at_) - load_s;
   // The original is drawn from now on, before the build's minute on a large model.
   SceneTexture tex;
   if (!prep_->texture.pixels.empty()) tex = {prep_->texture.pixels.data(), prep_->texture.width, prep_->texture.height};
   create_original_scene(scene_, prep_->original, tex);
   scene_created_ = true;
-  // Three jobs at once: each reads the original only (prep_ outlives them: the jobs are
-  // destroyed first) and returns its own result.
-  outer_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(false, cancel, progress); });
-  inner_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(true, cancel, progress); });
-  forest_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_forest(cancel, progress); });
 }
 
 void Session::cancel() {
@@ -173,7 +170,6 @@ std::string Session::status() const {
 }
 
 double Session::build_fraction() const {
-  if (!started_) return 0.0;
   return (outer_fraction() + inner_fraction() + forest_fraction()) / 3.0;
 }
 
@@ -185,11 +181,10 @@ std::string Session::preparation_summary() const {
                 from(forest_from_cache()), forest_s, culling_s);
   std::string out = buf;
   if (prepare_s > 0) {
-    std::snprintf(buf, sizeof buf, ", the three at once %.1f s (CPU: %.1f s the process, %.1f s the outer hulls' thread, %.1f s the inner's)",
-                  prepare_s, prepare_cpu_s, outer_cpu_s, inner_cpu_s);
+    std::snprintf(buf, sizeof buf, ", the three at once %.2f s (the process's CPU meanwhile %.1f s)", prepare_s, prepare_cpu_s);
     out += buf;
   }
-  std::snprintf(buf, sizeof buf, "; scene %.2f s", scene_s);
+  std::snprintf(buf, sizeof buf, "; the window %.2f s meanwhile; scene %.2f s", window_s, scene_s);
   return out + buf;
 }
 
@@ -209,7 +204,7 @@ std::string Session::cache_summary() const {
   std::string out;
   if (!options_.cache) {
     out = "the cache is off (--no-cache): nothing read or stored";
-  } else if (started_ && !busy() && stage() != Stage::Failed) {
+  } else if (!busy() && stage() != Stage::Failed) {
     std::vector<std::string> hits, built;
     (mesh_from_cache ? hits : built).push_back("the mesh");
     const bool outer = outer_from_cache(), inner = inner_from_cache();
@@ -551,10 +546,8 @@ ProgressiveHull Session::build_sequence(bool inner, const CancelFlag& cancel, Jo
   ho.progress = [&progress](double f) { progress.set(f); };
   PreprocessCache cache(cache_options_);
   bool hit = false;
-  const double cpu0 = thread_cpu_s();  // the hull builder is one thread: this one
   ProgressiveHull h = build_hull_cached(cache, prep_->original, ho, &hit);
   (inner ? inner_hit_ : outer_hit_) = hit;
-  (inner ? inner_cpu_worker_s_ : outer_cpu_worker_s_) = thread_cpu_s() - cpu0;
   progress.set(1.0);
   return h;
 }
@@ -632,11 +625,9 @@ void Session::poll_preparation() {
   }
   if (forest != ForestJob::Outcome::None) forest_ended_ = true;
   hull_s = std::max(outer_s, inner_s);
-  if (outer_ended_ && inner_ended_ && forest_ended_ && prepare_s == 0 && started_) {
-    prepare_s = seconds_since(started_at_);
-    prepare_cpu_s = process_cpu_s() - started_cpu_s_;
-    outer_cpu_s = outer_cpu_worker_s_.load();
-    inner_cpu_s = inner_cpu_worker_s_.load();
+  if (outer_ended_ && inner_ended_ && forest_ended_ && prepare_s == 0) {
+    prepare_s = seconds_since(jobs_started_at_);
+    prepare_cpu_s = process_cpu_s() - jobs_started_cpu_s_;
   }
   if (stage() == Stage::Failed) return;
   if (cancelled_) {  // the model is being replaced or the window closed: nothing more is made
@@ -646,7 +637,7 @@ void Session::poll_preparation() {
     }
     return;
   }
-  if (!ready() && outer_ && forest_ended_) complete_scene();
+  if (!ready() && outer_ && forest_ended_ && started_) complete_scene();  // the original uploaded first
   if (ready() && inner_) join_inner();
 }
 

@@ -1,16 +1,19 @@
 // silclip — the desktop application's model: one loaded mesh and everything the panels show of
 // it, built in the background so the window never freezes.
 //
-// Stages: load (and close holes) on the calling thread; start() uploads the original's buffers
-// (and its texture), so it is drawn at once (draw(): the original whatever the mode, with
-// picture_note() saying what is being built), then three background jobs (background_job.h),
-// independent given the original, run at once: the outer hull sequence and the inner one
-// (paper 3, ProgressiveHull::join makes them one sequence) and the anchored-cone forest of the
-// original (5), each with its own fraction done and its own Cancel. poll(), on the main thread
-// with the GL context current, completes the scene as soon as the outer sequence and the forest
-// are there: the first clipped frame does not wait for the inner sequence, which joins the
-// slider's sequence when it comes (the level shown stays where it is). What a job that is
-// cancelled or fails leaves:
+// Stages: load (and close holes) on the calling thread, through the preprocessing cache
+// (io/cached_preprocessing.h); then three background jobs (background_job.h), started by the
+// constructor and independent given the original, run at once — the outer hull sequence and
+// the inner one (paper 3, ProgressiveHull::join makes them one sequence) and the anchored-cone
+// forest of the original (5) — each with its own fraction done and its own Cancel, each read
+// back from the cache when the model was prepared before. Meanwhile the window opens and
+// start() uploads the original's buffers (and its texture), so it is drawn at once (draw(): the
+// original whatever the mode, with picture_note() saying what is being built). poll(), on the
+// main thread with the GL context current, completes the scene as soon as the outer sequence
+// and the forest are there, at the hull level this model was last shown at (a "state" entry of
+// the cache, by the original's content) unless faces were asked for: the first clipped frame
+// does not wait for the inner sequence, which joins the slider's sequence when it comes (the
+// level shown stays where it is). What a job that is cancelled or fails leaves:
 //   * the outer sequence: nothing to clip with (the hull drawn must enclose the original), so
 //     the other two are cancelled and the stage becomes Failed ("cancelled", or "the outer hull
 //     sequence failed: ..."); the original stays drawn;
@@ -105,9 +108,10 @@ struct SessionOptions {
   bool faces_given = false;       // `faces` was asked for (--faces): it wins over the level remembered
   // The preprocessing cache (io/preprocess_cache.h): the mesh as loaded, both hull sequences, the
   // forest, the bakes and the silhouette levels read back when a model is opened again, and the
-  // hull level last shown. false (--no-cache): nothing is read or written. cache_folder "":
-  // default_cache_folder().
-  bool cache = true;
+  // hull level last shown. false (the default here, so that a Session made by a test or a tool
+  // touches no disk; silclip view turns it on, --no-cache leaves it off): nothing is read or
+  // written, no level remembered. cache_folder "": default_cache_folder().
+  bool cache = false;
   std::string cache_folder;
 };
 
@@ -116,8 +120,9 @@ class Session {
   enum class Stage { Loading, Hull, Forest, Scene, Ready, Failed };
 
   // Loads the model (throws InputError: missing file, garbage, an open mesh without
-  // close_holes). start() then uploads the original (GL context current) and begins the build:
-  // call it once nothing else can fail (the window is open).
+  // close_holes) and begins the three jobs of the preparation (no GL: the window may open
+  // meanwhile). start() then uploads the original (GL context current): call it once nothing
+  // else can fail (the window is open); the scene is completed by the first poll() after both.
   explicit Session(SessionOptions options);
   void start();
 
@@ -373,9 +378,10 @@ class Session {
   // start() until the three jobs had all ended (their wall time together).
   double load_s = 0, hull_s = 0, forest_s = 0, scene_s = 0, bake_s = 0;
   double outer_s = 0, inner_s = 0, culling_s = 0, prepare_s = 0;
-  // CPU seconds over prepare_s: the whole process's (every thread, the window's drawing too), and
-  // each hull sequence's (one thread each).
-  double prepare_cpu_s = 0, outer_cpu_s = 0, inner_cpu_s = 0;
+  // CPU seconds over prepare_s, the whole process's (every thread, the window's drawing too): far
+  // below twice prepare_s on two cores, the machine was shared meanwhile. window_s: from the
+  // load's end to start() (the window and its GL context), while the jobs already run.
+  double prepare_cpu_s = 0, window_s = 0;
   // Seconds from the constructor (the load included) to the first frame draw() made with the
   // original's silhouette clipping the hull; < 0 until one was drawn.
   double first_clipped_s = -1;
@@ -409,15 +415,14 @@ class Session {
   std::string status_;  // under mutex_
   std::unique_ptr<Prepared> prep_;  // the original from the constructor on; the hull once ready()
   bool started_ = false;
-  std::chrono::steady_clock::time_point opened_at_{}, started_at_{};
+  std::chrono::steady_clock::time_point opened_at_{}, jobs_started_at_{};
   // The jobs' results, taken by poll() and held until the scene (or the join) takes them.
   std::unique_ptr<ProgressiveHull> outer_, inner_;
   std::unique_ptr<SceneForest> forest_;
   bool outer_ended_ = false, inner_ended_ = false, forest_ended_ = false;
   bool forest_built_ = false, inner_joined_ = false;
   std::atomic<double> culling_worker_s_{0};  // written by the forest's job
-  std::atomic<double> outer_cpu_worker_s_{0}, inner_cpu_worker_s_{0};  // by the hull jobs
-  double started_cpu_s_ = 0;
+  double jobs_started_cpu_s_ = 0;
   CacheOptions cache_options_;  // each job opens its own PreprocessCache with these
   std::string content_key_;
   std::atomic<bool> outer_hit_{false}, inner_hit_{false}, forest_hit_{false}, bake_hit_{false}, ladder_hit_{false};

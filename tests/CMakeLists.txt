@@ -47,7 +47,9 @@ if(SILCLIP_GLTEST_SOURCES)
     message(WARNING "xvfb-run not found (apt-get install xvfb): GL tests run on the current display")
     add_test(NAME gl_tests COMMAND $<TARGET_FILE:silclip_gl_tests>)
   endif()
-  set_tests_properties(gl_tests PROPERTIES LABELS gl ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # The windows the GL tests open keep their preprocessing cache in the build tree, not the user's.
+  set_tests_properties(gl_tests PROPERTIES LABELS gl
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/tmp/xdg-cache-gl")
 endif()
 
 # Docking by mouse in the real demo window: X events from xdotool under Xvfb

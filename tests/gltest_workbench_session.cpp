@@ -11,6 +11,9 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <functional>
 #include <set>
 #include <thread>
@@ -20,6 +23,7 @@
 #include "gl_test_context.h"
 #include "mesh/load_mesh.h"
 #include "render/offscreen_target.h"
+#include "test_support.h"
 
 namespace silclip {
 // What the executable's main.cpp defines for the commands; the Session's notices are not tested.
@@ -409,4 +413,138 @@ TEST(WorkbenchSession, JobsAreListedWithTheirFractionAndUnreachableLevelsAreSaid
   EXPECT_EQ(s.status(), "cancelled");
   EXPECT_TRUE(s.jobs().empty());
   s.release_gl();
+}
+
+namespace {
+
+SessionOptions cached_options(const std::string& model, std::size_t faces) {
+  SessionOptions o = options_for(model, faces, 256);
+  o.cache = true;  // in default_cache_folder(): under XDG_CACHE_HOME, set by the test
+  return o;
+}
+
+void wait_prepared(Session& s) {
+  poll_until(s, [&] { return (s.ready() && !s.busy()) || s.stage() == Session::Stage::Failed; }, 120.0);
+}
+
+}  // namespace
+
+// A model opened twice with the preprocessing cache under XDG_CACHE_HOME: the second open reads
+// the mesh, both hull sequences and the forest back — the same levels, meshes and forest as the
+// build — says so, and opens at the level the first was left at (an explicit faces count wins;
+// an inner level too; --no-cache neither reads nor remembers).
+TEST(WorkbenchSession, AModelOpenedAgainComesFromTheCacheAtItsLastLevel) {
+  GlContext gl;
+  ASSERT_TRUE(gl.ok);
+  const std::string xdg = silclip_test::temp_dir("session_cache_xdg");
+  const char* old = std::getenv("XDG_CACHE_HOME");
+  const std::string saved = old ? old : "";
+  setenv("XDG_CACHE_HOME", xdg.c_str(), 1);
+  const std::string model = "builtin:sphere?level=4";  // 5120 faces
+  std::vector<std::size_t> faces_built;
+  std::vector<RawMesh> meshes_built;
+  FlatForest forest_built;
+  int left_at = 0;
+  {
+    Session s(cached_options(model, 500));
+    s.start();
+    wait_prepared(s);
+    ASSERT_TRUE(s.ready()) << s.status();
+    EXPECT_FALSE(s.mesh_from_cache || s.outer_from_cache() || s.inner_from_cache() || s.forest_from_cache());
+    EXPECT_FALSE(s.restored_level());
+    EXPECT_NE(s.cache_summary().find("built, and stored in the cache"), std::string::npos) << s.cache_summary();
+    for (int level = s.hull().min_level(); level <= s.hull().max_level(); level += 97) {
+      faces_built.push_back(s.hull().faces_at_level(level));
+      meshes_built.push_back(s.mesh_at_level(level));
+    }
+    forest_built = s.scene().forest;
+    left_at = s.hull().level_for_faces(1000, false);
+    ASSERT_NE(left_at, s.level());
+    s.set_level(left_at);
+    poll_until(s, [&] { return false; }, 2 * Session::kBakeDebounceS);  // stays put: remembered
+    s.cancel();
+    poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+    s.release_gl();
+  }
+  EXPECT_FALSE(std::filesystem::is_empty(xdg + "/silclip/preprocess")) << "stored under XDG_CACHE_HOME";
+  {
+    Session s(cached_options(model, 500));
+    s.start();
+    wait_prepared(s);
+    ASSERT_TRUE(s.ready()) << s.status();
+    EXPECT_TRUE(s.mesh_from_cache);
+    EXPECT_TRUE(s.outer_from_cache());
+    EXPECT_TRUE(s.inner_from_cache());
+    EXPECT_TRUE(s.forest_from_cache());
+    EXPECT_NE(s.cache_summary().find("the mesh, both hull sequences and the forest from the cache"), std::string::npos)
+        << s.cache_summary();
+    EXPECT_NE(s.preparation_summary().find("outer hulls from the cache"), std::string::npos) << s.preparation_summary();
+    std::size_t k = 0;
+    for (int level = s.hull().min_level(); level <= s.hull().max_level(); level += 97, ++k) {
+      ASSERT_LT(k, faces_built.size());
+      EXPECT_EQ(s.hull().faces_at_level(level), faces_built[k]) << level;
+      const RawMesh m = s.mesh_at_level(level);
+      EXPECT_EQ(m.positions, meshes_built[k].positions) << level;
+      EXPECT_EQ(m.triangles, meshes_built[k].triangles) << level;
+    }
+    EXPECT_EQ(k, faces_built.size());
+    const FlatForest& f = s.scene().forest;
+    EXPECT_EQ(f.nodes, forest_built.nodes);
+    EXPECT_EQ(f.edges, forest_built.edges);
+    ASSERT_EQ(f.stream.size(), forest_built.stream.size());
+    EXPECT_EQ(std::memcmp(f.stream.data(), forest_built.stream.data(), f.stream.size() * sizeof(StreamUnit)), 0);
+    EXPECT_EQ(f.edge_vertices, forest_built.edge_vertices);
+    EXPECT_FALSE(s.scene().culling.empty()) << "the frustum culling's data is there";
+    EXPECT_TRUE(s.restored_level());
+    EXPECT_EQ(s.level(), left_at) << "straight into the level it was left at";
+    std::size_t covered = 0;
+    EXPECT_GT(draw_front(s, RenderMode::ClippedAA, &covered).silhouette_edges, 0u);
+    EXPECT_GE(s.first_clipped_s, 0.0);
+    s.set_level(-10);  // an inner level, remembered too
+    poll_until(s, [&] { return false; }, 2 * Session::kBakeDebounceS);
+    s.cancel();
+    poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+    s.release_gl();
+  }
+  {
+    Session s(cached_options(model, 500));
+    s.start();
+    wait_prepared(s);
+    ASSERT_TRUE(s.ready()) << s.status();
+    EXPECT_EQ(s.level(), -10) << "the inner level remembered";
+    s.cancel();
+    poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+    s.release_gl();
+  }
+  {
+    SessionOptions o = cached_options(model, 500);
+    o.faces_given = true;  // --faces 500 wins over the level remembered
+    Session s(o);
+    s.start();
+    wait_prepared(s);
+    ASSERT_TRUE(s.ready()) << s.status();
+    EXPECT_FALSE(s.restored_level());
+    EXPECT_EQ(s.level(), s.hull().level_for_faces(500, false));
+    EXPECT_TRUE(s.outer_from_cache());
+    s.cancel();
+    poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+    s.release_gl();
+  }
+  {
+    SessionOptions o = cached_options(model, 500);
+    o.cache = false;  // --no-cache
+    Session s(o);
+    s.start();
+    wait_prepared(s);
+    ASSERT_TRUE(s.ready()) << s.status();
+    EXPECT_FALSE(s.mesh_from_cache || s.outer_from_cache() || s.inner_from_cache() || s.forest_from_cache());
+    EXPECT_FALSE(s.restored_level());
+    EXPECT_EQ(s.level(), s.hull().level_for_faces(500, false));
+    EXPECT_NE(s.cache_summary().find("--no-cache"), std::string::npos) << s.cache_summary();
+    s.cancel();
+    poll_until(s, [&] { return !s.any_work_pending(); }, 30.0);
+    s.release_gl();
+  }
+  if (old) setenv("XDG_CACHE_HOME", saved.c_str(), 1);
+  else unsetenv("XDG_CACHE_HOME");
 }

@@ -5,9 +5,12 @@ tabs, drop targets, splitters and items are, or its state, changes. Window reads
 real X events with xdotool (mouse moves in small steps, presses, releases), so the program sees
 what it would see from a hand on a mouse.
 """
+import atexit
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 
@@ -62,8 +65,13 @@ class Window:
         self.geometry = geometry
         if os.path.exists(geometry):
             os.remove(geometry)
+        # A preprocessing cache of its own, empty: nothing of the user's read or written, and no
+        # hull level remembered from an earlier run.
+        self.cache = tempfile.mkdtemp(prefix="silclip-test-cache-")
+        atexit.register(shutil.rmtree, self.cache, True)
+        env = dict(os.environ, XDG_CACHE_HOME=self.cache)
         self.proc = subprocess.Popen(argv + ["--geometry", geometry], stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, text=True, cwd=cwd)
+                                     stderr=subprocess.PIPE, text=True, cwd=cwd, env=env)
         self.wait_for(lambda g: g is not None, "the first geometry")
         out = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--name", window_name],
                              capture_output=True, text=True, timeout=20).stdout.split()
