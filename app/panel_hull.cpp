@@ -211,6 +211,12 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   char buf[400];
   std::snprintf(buf, sizeof buf, "%d inner levels, original, %d outer levels", -h.min_level(), h.max_level());
   ui::text_disabled(ctx, buf);
+  if (!s.has_inner()) {  // still being built (it joins the slider when it comes), or cancelled
+    const std::string note = s.hull_note();
+    ui::text_wrapped_disabled(ctx, note.find("inner") != std::string::npos
+                                       ? note
+                                       : std::string("the inner hulls are still being built: they join the slider when they come"));
+  }
   slider(ctx, s);
   // Shortcuts to the sizes a sequence holds: below the original, not below its coarsest level.
   const double full = static_cast<double>(h.faces_at_level(0));
@@ -260,8 +266,9 @@ void HullPanel::ui(ui::Context& ctx, Session& s, SharedView& v) {
   ui::text_wrapped(ctx, buf);
   std::snprintf(buf, sizeof buf, "volume %.6g, %.4f times the original's", s.coarse_volume(), ratio);
   ui::text_wrapped(ctx, buf);
-  std::snprintf(buf, sizeof buf, "built in %.2f s (outer %zu collapses, inner %zu)", s.hull_s,
-                h.outer_stats().collapses, h.inner_stats().collapses);
+  std::snprintf(buf, sizeof buf, "outer %zu collapses %s %.2f s, inner %zu %s %.2f s, the two at once", h.outer_stats().collapses,
+                s.outer_from_cache() ? "read from the cache in" : "built in", s.outer_s, h.inner_stats().collapses,
+                s.inner_from_cache() ? "read from the cache in" : "built in", s.inner_s);
   ui::text_wrapped_disabled(ctx, buf);
   ui::checkbox(ctx, "hull edges over the viewport", &show_hull_edges_);
   step_through(ctx, s, v);
