@@ -144,11 +144,22 @@ class ViewportPanel final : public Panel {
     bind_offscreen_target(picture_.target);
     const RenderCamera cam = view_camera(v, v.viewport_w, v.viewport_h);
     if (!s.ready()) {  // the original alone until the scene is ready
+      // Drawn again only when the view changed: while a large model is prepared the window's
+      // frames (the jobs' progress) would otherwise redraw the same picture, taking the cores
+      // from the jobs.
+      const OriginalView key{cam.eye, cam.target, cam.up, cam.fov_y_deg, cam.width, cam.height, &s};
+      if (original_drawn_ && key == original_view_) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return;
+      }
       v.stats = s.draw(v.mode, cam);
       publish_view_texture(picture_);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      original_drawn_ = true;
+      original_view_ = key;
       return;
     }
+    original_drawn_ = false;
     bool painted = false;
     v.stats = draw_viewport_picture(s, v, cam, v.mode, &painted);
     if (!painted && v.mode == RenderMode::Stencil && !v.stats.fallback) {
@@ -214,6 +225,7 @@ class ViewportPanel final : public Panel {
   void release_gl() override { destroy_view_texture(picture_); }
 
   void model_replaced() override {
+    original_drawn_ = false;
     // The jobs read copies only; cancelled, their results are dropped.
     original_job_.cancel();
     hull_job_.cancel();
@@ -733,6 +745,19 @@ class ViewportPanel final : public Panel {
   }
 
   ViewTexture picture_;
+  // The view the original alone was last drawn for (before the scene is ready).
+  struct OriginalView {
+    glm::dvec3 eye, target, up;
+    double fov = 0;
+    int width = 0, height = 0;
+    const Session* session = nullptr;
+    bool operator==(const OriginalView& o) const {
+      return eye == o.eye && target == o.target && up == o.up && fov == o.fov && width == o.width &&
+             height == o.height && session == o.session;
+    }
+  };
+  bool original_drawn_ = false;
+  OriginalView original_view_;
 
   // Adaptive silhouette levels (saved: Viewport.adaptive, Viewport.tau).
   bool adaptive_ = false;
