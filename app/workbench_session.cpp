@@ -107,7 +107,6 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   // The three jobs at once, from now on (they need no GL: the window opens meanwhile, and a
   // cached model is read back while it does). Each reads the original only (prep_ outlives
   // them: the jobs are destroyed first) and returns its own result.
-  jobs_started_at_ = std::chrono::steady_clock::now();
   jobs_started_cpu_s_ = process_cpu_s();
   outer_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(false, cancel, progress); });
   inner_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(true, cancel, progress); });
@@ -626,7 +625,9 @@ void Session::poll_preparation() {
   if (forest != ForestJob::Outcome::None) forest_ended_ = true;
   hull_s = std::max(outer_s, inner_s);
   if (outer_ended_ && inner_ended_ && forest_ended_ && prepare_s == 0) {
-    prepare_s = seconds_since(jobs_started_at_);
+    // The three started together: the last to end, by its own clock (poll() may see the ends
+    // later, while the window is still opening).
+    prepare_s = std::max({outer_job_.seconds(), inner_job_.seconds(), forest_job_.seconds()});
     prepare_cpu_s = process_cpu_s() - jobs_started_cpu_s_;
   }
   if (stage() == Stage::Failed) return;

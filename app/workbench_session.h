@@ -374,8 +374,8 @@ class Session {
   const std::string& content() const { return content_key_; }
 
   // Seconds each stage took (0 until it ran): hull_s the longer of the two sequences (they run at
-  // once), culling_s the frustum culling's face hierarchy (inside forest_s), prepare_s from
-  // start() until the three jobs had all ended (their wall time together).
+  // once), culling_s the frustum culling's face hierarchy (inside forest_s), prepare_s from the
+  // three jobs' start until the last of them ended (their wall time together).
   double load_s = 0, hull_s = 0, forest_s = 0, scene_s = 0, bake_s = 0;
   double outer_s = 0, inner_s = 0, culling_s = 0, prepare_s = 0;
   // CPU seconds over prepare_s, the whole process's (every thread, the window's drawing too): far
@@ -415,7 +415,7 @@ class Session {
   std::string status_;  // under mutex_
   std::unique_ptr<Prepared> prep_;  // the original from the constructor on; the hull once ready()
   bool started_ = false;
-  std::chrono::steady_clock::time_point opened_at_{}, jobs_started_at_{};
+  std::chrono::steady_clock::time_point opened_at_{};
   // The jobs' results, taken by poll() and held until the scene (or the join) takes them.
   std::unique_ptr<ProgressiveHull> outer_, inner_;
   std::unique_ptr<SceneForest> forest_;
