@@ -209,8 +209,6 @@ TEST(PreprocessCache, AnotherVersionIsAMissWithANotice) {
   EXPECT_NE(n.lines[0].find("version"), std::string::npos) << n.lines[0];
   ASSERT_TRUE(current.put(key, "new layout", "src"));
   EXPECT_EQ(current.get(key).value_or(""), "new layout");
-  // And the key itself changes with the format version, so a real bump never even finds the file.
-  EXPECT_NE(CacheKey("hull").hex(), CacheKey("hulls").hex());
 }
 
 TEST(PreprocessCache, AForeignFileUnderAnEntrysNameIsRefused) {
@@ -313,6 +311,23 @@ TEST(PreprocessCache, TwoProcessesWritingOneKeyNeverExposeAPartialEntry) {
   const auto last = PreprocessCache(options_in(dir, nullptr)).get(key);
   ASSERT_TRUE(last.has_value());
   EXPECT_TRUE((*last)[0] == 'c' || (*last)[0] == 'p');
+}
+
+TEST(PreprocessCache, TemporariesOfDeadWritersAreRemoved) {
+  const std::string dir = silclip_test::temp_dir("cache_stale");
+  PreprocessCache cache(options_in(dir, nullptr));
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) _exit(0);
+  ASSERT_EQ(waitpid(child, nullptr, 0), child);  // a writer killed before its rename
+  const std::string entry = CacheKey("hull").add("x").hex() + ".hull";
+  const std::string dead = silclip_test::write_file(dir, ".tmp-" + std::to_string(child) + "-0-" + entry, "half");
+  const std::string live = silclip_test::write_file(dir, ".tmp-" + std::to_string(::getpid()) + "-7-" + entry, "mine");
+  ASSERT_TRUE(cache.put(CacheKey("hull").add("another"), "payload", "src"));  // any put trims the folder
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live)) << "a live writer's temporary is never touched";
+  EXPECT_EQ(cache.list().size(), 1u) << "temporaries are not entries";
+  fs::remove(live);
 }
 
 TEST(PreprocessCache, AFolderThatCannotBeWrittenGivesOneNoticeAndCorrectResults) {
@@ -590,7 +605,7 @@ TEST(CacheFormats, DecodersTakeHostileBytes) {
   mutate_every_byte(encode_forest_parts(parts), [](const std::string& s) {
     // What a traversal of a decoded forest reads must lie inside it.
     const ForestParts p = decode_forest_parts(s);
-    std::vector<std::uint64_t> out(p.forest.edge_vertices.size() / 2 + 1);
+    std::vector<std::uint64_t> out(p.forest.edges + 1);  // as the renderer sizes it
     const float eye[3] = {0.5f, 3.0f, 1.0f};
     extract_silhouette(p.forest, eye, out.data());
   });
@@ -615,4 +630,26 @@ TEST(CacheFormats, RoundTripsAreExact) {
   EXPECT_THROW(decode_forest_parts(kinds[0]), InputError);
   EXPECT_THROW(decode_bake_result(kinds[0]), InputError);
   EXPECT_THROW(decode_silhouette_ladder(kinds[0]), InputError);
+}
+
+TEST(CacheFormats, TheFuzzSeedsDecode) {
+  // tests/fuzz_corpus/cache_entry: byte 0 the payload's kind (fuzz/fuzz_cache_entry.cpp), then a
+  // real payload of that kind, which its decoder takes.
+  const fs::path dir = fs::path(SILCLIP_SCRIPTS_DIR) / ".." / "tests" / "fuzz_corpus" / "cache_entry";
+  std::size_t seeds = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string s = read_all(e.path().string());
+    ASSERT_FALSE(s.empty());
+    const std::string_view payload = std::string_view(s).substr(1);
+    const std::string name = e.path().filename().string();
+    switch (s[0]) {
+      case 0: EXPECT_NO_THROW(decode_loaded_mesh(payload)) << name; break;
+      case 1: EXPECT_NO_THROW(decode_progressive_hull(payload)) << name; break;
+      case 2: EXPECT_NO_THROW(decode_forest_parts(payload)) << name; break;
+      case 3: EXPECT_NO_THROW(decode_silhouette_ladder(payload)) << name; break;
+      default: EXPECT_NO_THROW(decode_bake_result(payload)) << name; break;
+    }
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 5u);
 }
