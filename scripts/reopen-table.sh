@@ -7,7 +7,10 @@
 # whole run's wall time and peak memory.
 # Usage: scripts/reopen-table.sh BUILD 'MODEL [FLAGS]' ...
 #   e.g. scripts/reopen-table.sh build "$SILCLIP_DATA_DIR/stanford-bunny.obj --close-holes" /work/big/bunny_sub2.obj
-# Default models: the shared closed bunny and builtin:knot.
+# Default models: the shared closed bunny and builtin:knot. REOPEN_CACHE=DIR: that folder as
+# XDG_CACHE_HOME instead of a fresh one, kept afterwards (its "cold" row is then cold only when
+# DIR starts empty; a second run times the cached open again without rebuilding).
+#
 set -euo pipefail
 bin="$(cd "${1:-build}" && pwd)/bin/silclip"
 shift || true
@@ -20,7 +23,7 @@ trap 'rm -rf "$work"' EXIT
 echo "| model | faces | open | first clipped frame (s) | whole run (s) | peak memory (MB) | where the time went |"
 echo "| --- | ---: | --- | ---: | ---: | ---: | --- |"
 for spec in "${models[@]}"; do
-  export XDG_CACHE_HOME="$work/cache-$RANDOM$RANDOM"  # a fresh, empty cache for each model
+  export XDG_CACHE_HOME="${REOPEN_CACHE:-$work/cache-$RANDOM$RANDOM}"  # a fresh, empty cache for each model
   mkdir -p "$XDG_CACHE_HOME"
   for run in cold warm; do
     # shellcheck disable=SC2086
