@@ -951,7 +951,7 @@ int run_workbench(const WorkbenchOptions& o) {
       }
       write_image_rgba8(o.screenshot, o.width, o.height, image.data());
       if (session.first_clipped_s >= 0)
-        std::fprintf(stderr, "view: first clipped frame after %.2f s, %s faces (%s); cache: %s\n", session.first_clipped_s,
+        std::printf("view: first clipped frame after %.2f s, %s faces (%s); cache: %s\n", session.first_clipped_s,
                      with_commas(session.original_faces()).c_str(), session.preparation_summary().c_str(),
                      session.cache_summary().c_str());
       std::printf("view: %s, %lld frames at %dx%d -> %s\n", o.session.model.c_str(), o.frames, o.width, o.height,

@@ -659,6 +659,8 @@ void Session::complete_scene() {
   if (have_remembered_ && !options_.faces_given) {
     if (remembered_level_ < 0 && !inner_joined_ && !inner_ended_) {
       restore_inner_pending_ = true;
+    } else if (remembered_level_ < 0 && !inner_joined_) {
+      // An inner level, and the inner sequence cancelled or failed: the level for the faces.
     } else {
       level = std::max(h.min_level(), std::min(h.max_level(), remembered_level_));
       level_restored_ = true;

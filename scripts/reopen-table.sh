@@ -3,7 +3,8 @@
 # application opened twice with a fresh preprocessing cache (XDG_CACHE_HOME pointed at an empty
 # folder), `silclip view MODEL --screenshot OUT.png` under xvfb-run — cold (everything built, then
 # stored), then warm (everything read back) — and the time to the first clipped frame the
-# application prints ("view: first clipped frame after T s (load ...; outer hulls ...)"), with the
+# application prints on stdout ("view: first clipped frame after T s, N faces (load ...; outer
+# hulls ...); cache: ..."), with the
 # whole run's wall time and peak memory.
 # Usage: scripts/reopen-table.sh BUILD 'MODEL [FLAGS]' ...
 #   e.g. scripts/reopen-table.sh build "$SILCLIP_DATA_DIR/stanford-bunny.obj --close-holes" /work/big/bunny_sub2.obj
@@ -33,10 +34,10 @@ for spec in "${models[@]}"; do
       echo "| ${spec%% *} | | $run | failed: $(tail -n 1 "$work/err") | | | |"
       continue
     fi
-    python3 - "$spec" "$run" "$work/err" "$work/time" <<'EOF'
+    python3 - "$spec" "$run" "$work/out" "$work/time" <<'EOF'
 import re, sys
-spec, run, err, tm = sys.argv[1:5]
-text = open(err).read()
+spec, run, out, tm = sys.argv[1:5]
+text = open(out).read()
 m = re.search(r"first clipped frame after ([0-9.]+) s, ([0-9,]+) faces \((.*)\); cache: (.*)", text)
 t = re.search(r"time ([0-9.]+) s ([0-9]+) KB", open(tm).read())
 name = spec.split()[0].split("/")[-1]
