@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -14,8 +15,11 @@
 #include "bake_inputs.h"
 #include "commands.h"
 #include "core/input_error.h"
+#include "io/cached_preprocessing.h"
 #include "mesh/load_mesh.h"
 #include "mesh/mesh_measures.h"
+#include "render/culled_silhouette.h"
+#include "silhouette/forest_builder.h"
 
 namespace silclip {
 namespace {
@@ -33,6 +37,14 @@ void lower_this_threads_priority() {
 #endif
 }
 
+// CPU seconds of the whole process (every thread) so far.
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 }  // namespace
 
 std::string with_commas(std::size_t n) {
@@ -48,13 +60,21 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
   model_name = options_.model;
   // Loading is quick and its errors are the user's (a missing file, an open mesh): it runs
   // here, so they surface as InputError before any window opens. The rest runs on the worker.
-  const auto t0 = std::chrono::steady_clock::now();
-  auto prep = std::make_shared<Prepared>();
+  const auto t0 = opened_at_ = std::chrono::steady_clock::now();
+  cache_options_.enabled = options_.cache;
+  cache_options_.folder = options_.cache_folder;
+  cache_options_.notice = [this](const std::string& line) {
+    std::fprintf(stderr, "silclip: note: %s\n", line.c_str());
+    std::lock_guard<std::mutex> lock(notice_mutex_);
+    if (cache_notices_.size() < 8) cache_notices_.push_back(line);
+  };
+  PreprocessCache cache(cache_options_);
+  auto prep = std::make_unique<Prepared>();
   LoadOptions lo;
   lo.close_holes = options_.close_holes;
   lo.split_vertices = options_.split_vertices;
   lo.require_closed = true;
-  prep->original = load_mesh(options_.model, lo).mesh;
+  prep->original = load_mesh_cached(cache, options_.model, lo, &mesh_from_cache).mesh;
   original_faces_ = prep->original.face_count();
   // The texture given, or the one the model names, for the bake's colour map. A texture given
   // must be readable and have texture coordinates to be read through (InputError, before any
@@ -70,30 +90,43 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
       defer_notice(std::string("note: ") + e.what() + "; the Atlas has no colour map");
     }
   }
+  // The level this model was last shown at (its content's key: any path to the same mesh).
+  content_key_ = content_key(prep->original);
+  if (std::optional<std::string> v = cache.get(level_state_key())) {
+    char* end = nullptr;
+    const long level = std::strtol(v->c_str(), &end, 10);
+    if (end != v->c_str() && *end == '\0' && level > -static_cast<long>(original_faces_) && level < static_cast<long>(original_faces_)) {
+      have_remembered_ = true;
+      remembered_level_ = stored_level_ = static_cast<int>(level);
+    }
+  }
   load_s = seconds_since(t0);
-  loaded_ = std::move(prep);
+  prep_ = std::move(prep);
   stage_ = Stage::Hull;
   status_ = "building the progressive hulls";
+  // The three jobs at once, from now on (they need no GL: the window opens meanwhile, and a
+  // cached model is read back while it does). Each reads the original only (prep_ outlives
+  // them: the jobs are destroyed first) and returns its own result.
+  jobs_started_cpu_s_ = process_cpu_s();
+  outer_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(false, cancel, progress); });
+  inner_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_sequence(true, cancel, progress); });
+  forest_job_.start([this](const CancelFlag& cancel, JobProgress& progress) { return build_forest(cancel, progress); });
 }
 
 void Session::start() {
-  if (!loaded_ || build_.running()) return;
+  if (started_) return;
+  started_ = true;
+  window_s = seconds_since(opened_at_) - load_s;
   // The original is drawn from now on, before the build's minute on a large model.
   SceneTexture tex;
-  if (!loaded_->texture.pixels.empty())
-    tex = {loaded_->texture.pixels.data(), loaded_->texture.width, loaded_->texture.height};
-  create_original_scene(scene_, loaded_->original, tex);
+  if (!prep_->texture.pixels.empty()) tex = {prep_->texture.pixels.data(), prep_->texture.width, prep_->texture.height};
+  create_original_scene(scene_, prep_->original, tex);
   scene_created_ = true;
-  std::shared_ptr<Prepared> prep = std::move(loaded_);
-  build_.start([this, prep](const CancelFlag& cancel, JobProgress& progress) {
-    Prepared p = std::move(*prep);
-    return build(p, cancel, progress);
-  });
 }
 
 void Session::cancel() {
   cancelled_ = true;
-  build_.cancel();
+  cancel_build();
   bake_job_.cancel();
   nesting_job_.cancel();
   inspect_job_.cancel();
@@ -114,19 +147,100 @@ void Session::set_status(const std::string& s) {
 }
 
 std::string Session::status() const {
-  if (build_.running() && !build_.finished()) {
-    const std::string phase = build_.phase();
-    if (!phase.empty()) return phase;
+  if (!ready() && stage() != Stage::Failed && busy()) {
+    // What the first clipped frame waits for, and how far each part is.
+    std::string out = "building";
+    char buf[64];
+    auto part = [&](const BackgroundJob<ProgressiveHull>* hull_job, const char* what) {
+      const bool running = hull_job ? hull_job->running() && !hull_job->finished()
+                                    : forest_job_.running() && !forest_job_.finished();
+      if (!running) return;
+      std::snprintf(buf, sizeof buf, "%s %s %.0f %%", out == "building" ? "" : ",", what,
+                    100.0 * (hull_job ? hull_job->fraction() : forest_job_.fraction()));
+      out += buf;
+    };
+    part(&outer_job_, "the outer progressive hulls");
+    part(&inner_job_, "the inner hulls");
+    part(nullptr, "the forest");
+    if (out != "building") return out + " (at once)";
   }
   std::lock_guard<std::mutex> lock(mutex_);
   return status_;
 }
 
-// kHullShare, the hulls' share of the build's fraction, the forest taking the rest: the two take
-// about as long (the closed bunny 23 s each here, the 5120-face sphere 0.6 s and 0.7 s).
+double Session::build_fraction() const {
+  return (outer_fraction() + inner_fraction() + forest_fraction()) / 3.0;
+}
+
+std::string Session::preparation_summary() const {
+  char buf[400];
+  auto from = [](bool hit) { return hit ? " from the cache" : ""; };
+  std::snprintf(buf, sizeof buf, "load%s %.2f s; outer hulls%s %.2f s, inner hulls%s %.2f s, forest%s %.2f s (its culling hierarchy %.2f s)",
+                from(mesh_from_cache), load_s, from(outer_from_cache()), outer_s, from(inner_from_cache()), inner_s,
+                from(forest_from_cache()), forest_s, culling_s);
+  std::string out = buf;
+  if (prepare_s > 0) {
+    std::snprintf(buf, sizeof buf, ", the three at once %.2f s (the process's CPU meanwhile %.1f s)", prepare_s, prepare_cpu_s);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "; the window %.2f s meanwhile; scene %.2f s", window_s, scene_s);
+  return out + buf;
+}
+
+CacheKey Session::level_state_key() const {
+  CacheKey k("state");
+  k.add(content_key_).add(static_cast<std::uint64_t>(options_.coarsest));
+  return k;
+}
+
+void Session::store_level() {
+  stored_level_ = level_;
+  PreprocessCache cache(cache_options_);
+  cache.put(level_state_key(), std::to_string(level_), model_name);
+}
+
+std::string Session::cache_summary() const {
+  std::string out;
+  if (!options_.cache) {
+    out = "the cache is off (--no-cache): nothing read or stored";
+  } else if (!busy() && stage() != Stage::Failed) {
+    std::vector<std::string> hits, built;
+    (mesh_from_cache ? hits : built).push_back("the mesh");
+    const bool outer = outer_from_cache(), inner = inner_from_cache();
+    if (outer && inner) hits.push_back("both hull sequences");
+    else if (!outer && !inner) built.push_back("both hull sequences");
+    else (outer ? hits : built).push_back("the outer hulls"), (inner ? hits : built).push_back("the inner hulls");
+    if (forest_ended_) (forest_from_cache() ? hits : built).push_back("the forest");
+    auto list = [](const std::vector<std::string>& v) {
+      std::string l;
+      for (std::size_t i = 0; i < v.size(); ++i) l += (i == 0 ? "" : i + 1 == v.size() ? " and " : ", ") + v[i];
+      return l;
+    };
+    char buf[64];
+    std::snprintf(buf, sizeof buf, ", %.2f s", load_s + prepare_s);
+    if (built.empty()) out = list(hits) + " from the cache" + buf;
+    else if (hits.empty()) out = "built, and stored in the cache for the next open";
+    else out = list(hits) + " from the cache" + buf + "; " + list(built) + " built and stored";
+  }
+  std::lock_guard<std::mutex> lock(notice_mutex_);
+  for (const std::string& n : cache_notices_) out += (out.empty() ? "" : "; ") + n;
+  return out;
+}
+
+std::string Session::hull_note() const {
+  std::string out;
+  if (ready() && !forest_built_) out = forest_missing_;
+  if (!inner_missing_.empty()) out += (out.empty() ? "" : "; ") + inner_missing_;
+  return out;
+}
 
 FrameStats Session::draw(RenderMode mode, const RenderCamera& camera) {
   if (!drawable()) return {};
+  // Without the forest nothing can be clipped: the hull is drawn as it is (hull_note says why).
+  if (ready() && !forest_built_ && mode != RenderMode::Original) mode = RenderMode::Coarse;
+  if (first_clipped_s < 0 && ready() && forest_built_ &&
+      (mode == RenderMode::Clipped || mode == RenderMode::ClippedAA))
+    first_clipped_s = seconds_since(opened_at_);
   scene_frames_.clear();
   if (ready() && scene_offsets_.size() >= 2 && mode != RenderMode::Stencil) return draw_scene(mode, camera);
   adaptive_frame_ = choose_levels(mode, camera);
@@ -326,6 +440,10 @@ AdaptiveFrame Session::choose_with(LevelChooser& chooser, RenderMode mode, const
 
 void Session::start_ladder() {
   if (!ready() || cancelled_ || !ladder_hull_ || ladder_ || ladder_job_.running()) return;
+  if (!forest_built_) {  // nothing is clipped without the forest: no silhouette levels either
+    ladder_error_ = "no forest";
+    return;
+  }
   std::shared_ptr<ProgressiveHull> hull = ladder_hull_;
   const RawMesh* original = &prep_->original;
   SilhouetteLadderOptions lo;
@@ -335,12 +453,17 @@ void Session::start_ladder() {
   lo.coarsest_faces = level_ > 0 && external_ < 0 ? coarse_.face_count() : options_.faces;
   lo.forest.k_e = options_.edge_cost;
   lo.deviation_tolerance = 0.05;
-  ladder_job_.start([hull, original, lo](const CancelFlag& cancel, JobProgress& progress) mutable {
+  const CacheOptions co = cache_options_;
+  std::atomic<bool>* hit = &ladder_hit_;
+  ladder_job_.start([hull, original, lo, co, hit](const CancelFlag& cancel, JobProgress& progress) mutable {
     lower_this_threads_priority();  // the interactive frame and the bake keep their time
     progress.set(0.0, "building the silhouette levels for view-adaptive clipping");
     lo.cancel = &cancel;
     lo.progress = [&progress](double f) { progress.set(f); };
-    SilhouetteLadder ladder = build_silhouette_ladder(*original, *hull, lo);
+    PreprocessCache cache(co);
+    bool from_cache = false;
+    SilhouetteLadder ladder = build_ladder_cached(cache, *original, *hull, lo, &from_cache);
+    *hit = from_cache;
     progress.set(1.0);
     return ladder;
   });
@@ -350,18 +473,36 @@ std::string Session::picture_note() const {
   if (ready() || !drawable()) return {};
   std::string note = "the original as loaded (" + with_commas(original_faces_) + " faces); ";
   if (stage() == Stage::Failed) return note + "not prepared: " + status();
-  char pct[32];
-  std::snprintf(pct, sizeof pct, ": %.0f %%", 100.0 * build_fraction());
-  const Stage st = stage();
-  note += st == Stage::Hull ? "building the progressive hulls (paper 3)"
-          : st == Stage::Forest ? "building the anchored-cone forest (paper 5)"
-                                : "uploading the hull and the forest";
-  return note + pct + "; the hull and its silhouette clipping follow";
+  if (stage() == Stage::Scene) return note + "uploading the hull and the forest";
+  // The three at once, each with its fraction; the clipped hull follows the outer hulls and the
+  // forest (the inner hulls join the slider when they come).
+  std::string parts;
+  char buf[96];
+  auto part = [&](bool running, double fraction, const char* what) {
+    if (!running) return;
+    std::snprintf(buf, sizeof buf, "%s%s %.0f %%", parts.empty() ? "" : ", ", what, 100.0 * fraction);
+    parts += buf;
+  };
+  part(!outer_ended_, outer_fraction(), "the outer progressive hulls (paper 3)");
+  part(!inner_ended_, inner_fraction(), "the inner hulls");
+  part(!forest_ended_, forest_fraction(), "the anchored-cone forest (paper 5)");
+  return note + "building " + parts + "; the hull and its silhouette clipping follow";
 }
 
 std::vector<Session::JobInfo> Session::jobs() const {
   std::vector<JobInfo> out;
-  if (build_.running() && !build_.finished()) out.push_back({JobKind::Build, status(), build_fraction(), build_.elapsed_s()});
+  char what[160];
+  if (outer_job_.running() && !outer_job_.finished()) {
+    std::snprintf(what, sizeof what, "building the outer hulls of %s faces down to %zu", with_commas(original_faces_).c_str(),
+                  options_.coarsest);
+    out.push_back({JobKind::OuterHull, what, outer_job_.fraction(), outer_job_.elapsed_s()});
+  }
+  if (inner_job_.running() && !inner_job_.finished()) {
+    std::snprintf(what, sizeof what, "the inner hulls down to %zu", options_.coarsest);
+    out.push_back({JobKind::InnerHull, what, inner_job_.fraction(), inner_job_.elapsed_s()});
+  }
+  if (forest_job_.running() && !forest_job_.finished())
+    out.push_back({JobKind::Forest, forest_job_.phase(), forest_job_.fraction(), forest_job_.elapsed_s()});
   if (bake_running()) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "baking the maps of the hull's %zu faces (paper 4)", coarse_.face_count());
@@ -380,7 +521,9 @@ std::vector<Session::JobInfo> Session::jobs() const {
 
 void Session::cancel_job(JobKind kind) {
   switch (kind) {
-    case JobKind::Build: cancel_build(); break;
+    case JobKind::OuterHull: cancel_build(); break;  // nothing is clipped without it
+    case JobKind::InnerHull: inner_job_.cancel(); break;
+    case JobKind::Forest: forest_job_.cancel(); break;
     case JobKind::Bake: cancel_bake(); break;
     case JobKind::NestingCheck: cancel_nesting_check(); break;
     case JobKind::Inspection: cancel_inspection(); break;
@@ -389,70 +532,187 @@ void Session::cancel_job(JobKind kind) {
   }
 }
 
-Session::Prepared Session::build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress) {
+ProgressiveHull Session::build_sequence(bool inner, const CancelFlag& cancel, JobProgress& progress) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "building the progressive hulls of %zu faces down to %zu (paper 3)",
-                prep.original.face_count(), options_.coarsest);
+  std::snprintf(buf, sizeof buf, "building the %s progressive hulls of %zu faces down to %zu (paper 3)",
+                inner ? "inner" : "outer", prep_->original.face_count(), options_.coarsest);
   progress.set(0.0, buf);
-  auto t0 = std::chrono::steady_clock::now();
   HullOptions ho;
   ho.target_faces = options_.coarsest;
-  ho.outer = ho.inner = true;
+  ho.outer = !inner;
+  ho.inner = inner;
   ho.cancel = &cancel;
-  ho.progress = [&progress](double f) { progress.set(kHullShare * f); };
-  prep.hull = ProgressiveHull::build(prep.original, ho);
-  prep.ladder_hull = std::make_shared<ProgressiveHull>(prep.hull);  // walked by the ladder job, not the slider's
-  hull_s = seconds_since(t0);
+  ho.progress = [&progress](double f) { progress.set(f); };
+  PreprocessCache cache(cache_options_);
+  bool hit = false;
+  ProgressiveHull h = build_hull_cached(cache, prep_->original, ho, &hit);
+  (inner ? inner_hit_ : outer_hit_) = hit;
+  progress.set(1.0);
+  return h;
+}
 
-  stage_ = Stage::Forest;
-  progress.set(kHullShare, "building the anchored-cone forest (paper 5)");
-  t0 = std::chrono::steady_clock::now();
+SceneForest Session::build_forest(const CancelFlag& cancel, JobProgress& progress) {
+  progress.set(0.0, "building the anchored-cone forest (paper 5)");
   ForestBuildOptions fo;
   fo.k_e = options_.edge_cost;
   fo.cancel = &cancel;
-  // The forest's own build to 95 % of its share; flattening it the rest.
-  fo.progress = [&progress](double f) { progress.set(kHullShare + (1.0 - kHullShare) * 0.95 * f); };
-  prep.forest = build_scene_forest(prep.original, fo);
-  forest_s = seconds_since(t0);
-  progress.set(1.0, "uploading");
-  return std::move(prep);
+  // The forest's own build to 95 %; flattening it and the culling data the rest.
+  fo.progress = [&progress](double f) { progress.set(0.95 * f); };
+  PreprocessCache cache(cache_options_);
+  bool hit = false;
+  ForestParts parts = build_forest_cached(cache, prep_->original, fo, &hit);
+  forest_hit_ = hit;
+  throw_if_cancelled(&cancel);
+  SceneForest f;
+  f.silhouette_mesh = std::move(parts.mesh);
+  f.forest = std::move(parts.forest);
+  // The frustum bounds come with the forest; the original's face hierarchy (the line of sight's
+  // crossings, render/culled_silhouette.h) is built again from the original.
+  progress.set(0.97, "the frustum culling's face hierarchy");
+  const auto t0 = std::chrono::steady_clock::now();
+  f.culling.bounds = std::move(parts.bounds);
+  FaceBvhOptions bo;
+  const RawMesh& o = prep_->original;
+  f.culling.faces.build(o.positions.data(), o.triangles.data(), o.face_count(), bo);
+  culling_worker_s_ = seconds_since(t0);  // culling_s once poll() has seen the job end
+  progress.set(1.0);
+  return f;
+}
+
+// The three jobs' ends: results held until the scene can be made (the outer sequence and the
+// forest, or the forest's end without one) and the inner sequence joined once the scene is up.
+void Session::poll_preparation() {
+  using HullJob = BackgroundJob<ProgressiveHull>;
+  const HullJob::Outcome outer = outer_job_.poll();
+  if (outer == HullJob::Outcome::Done) {
+    outer_ = outer_job_.take_result();
+    outer_s = outer_job_.seconds();
+  }
+  if (outer != HullJob::Outcome::None) {
+    outer_ended_ = true;
+    if (!outer_ && stage() != Stage::Failed) {
+      // Nothing to clip with: the preparation ends here, the original stays drawn.
+      set_status(outer == HullJob::Outcome::Failed ? "the outer hull sequence failed: " + outer_job_.error() : "cancelled");
+      stage_ = Stage::Failed;
+      inner_job_.cancel();
+      forest_job_.cancel();
+    } else if (outer_ && stage() == Stage::Hull) {
+      stage_ = Stage::Forest;
+    }
+  }
+  const HullJob::Outcome inner = inner_job_.poll();
+  if (inner == HullJob::Outcome::Done) {
+    inner_ = inner_job_.take_result();
+    inner_s = inner_job_.seconds();
+  } else if (inner == HullJob::Outcome::Cancelled) {
+    inner_missing_ = "the inner hulls were cancelled: the slider covers the outer sequence only";
+  } else if (inner == HullJob::Outcome::Failed) {
+    inner_missing_ = "the inner hulls failed (" + inner_job_.error() + "): the slider covers the outer sequence only";
+  }
+  if (inner != HullJob::Outcome::None) inner_ended_ = true;
+  if (inner_ended_ && !inner_) restore_inner_pending_ = false;  // no inner level to go to
+  using ForestJob = BackgroundJob<SceneForest>;
+  const ForestJob::Outcome forest = forest_job_.poll();
+  if (forest == ForestJob::Outcome::Done) {
+    forest_ = forest_job_.take_result();
+    forest_s = forest_job_.seconds();
+    culling_s = culling_worker_s_.load();
+  } else if (forest == ForestJob::Outcome::Cancelled) {
+    forest_missing_ = "the forest was cancelled: the hull is drawn unclipped (open the model again to build it)";
+  } else if (forest == ForestJob::Outcome::Failed) {
+    forest_missing_ = "the forest failed (" + forest_job_.error() + "): the hull is drawn unclipped";
+  }
+  if (forest != ForestJob::Outcome::None) forest_ended_ = true;
+  hull_s = std::max(outer_s, inner_s);
+  if (outer_ended_ && inner_ended_ && forest_ended_ && prepare_s == 0) {
+    // The three started together: the last to end, by its own clock (poll() may see the ends
+    // later, while the window is still opening).
+    prepare_s = std::max({outer_job_.seconds(), inner_job_.seconds(), forest_job_.seconds()});
+    prepare_cpu_s = process_cpu_s() - jobs_started_cpu_s_;
+  }
+  if (stage() == Stage::Failed) return;
+  if (cancelled_) {  // the model is being replaced or the window closed: nothing more is made
+    if (!ready() && !busy()) {
+      set_status("cancelled");
+      stage_ = Stage::Failed;
+    }
+    return;
+  }
+  if (!ready() && outer_ && forest_ended_ && started_) complete_scene();  // the original uploaded first
+  if (ready() && inner_) join_inner();
+}
+
+void Session::complete_scene() {
+  stage_ = Stage::Scene;
+  const auto t0 = std::chrono::steady_clock::now();
+  prep_->hull = std::move(*outer_);
+  outer_.reset();
+  // The ladder walks a copy of the outer sequence (the slider's is walked by set_level); the
+  // inner sequence is never part of it.
+  ladder_hull_ = std::make_shared<ProgressiveHull>(prep_->hull);
+  if (inner_) join_inner();
+  original_volume_ = signed_volume(prep_->original);
+  // Straight into the level this model was last shown at, unless faces were asked for (an inner
+  // level once the inner sequence is there: meanwhile the level for the faces).
+  ProgressiveHull& h = prep_->hull;
+  int level = h.level_for_faces(options_.faces, false);
+  if (have_remembered_ && !options_.faces_given) {
+    if (remembered_level_ < 0 && !inner_joined_ && !inner_ended_) {
+      restore_inner_pending_ = true;
+    } else if (remembered_level_ < 0 && !inner_joined_) {
+      // An inner level, and the inner sequence cancelled or failed: the level for the faces.
+    } else {
+      level = std::max(h.min_level(), std::min(h.max_level(), remembered_level_));
+      level_restored_ = true;
+    }
+  }
+  h.set_level(level);
+  level_ = h.level();
+  coarse_ = h.mesh();
+  coarse_volume_ = signed_volume(coarse_);
+  if (!level_restored_) note_level_for_faces(options_.faces);
+  first_level_ = level_;
+  forest_built_ = forest_ != nullptr;
+  SceneForest sf;
+  if (forest_) {
+    sf = std::move(*forest_);
+    forest_.reset();
+  } else {
+    // No forest: the face planes alone (the bounding sphere, the edges' buffer); nothing extracts.
+    sf.silhouette_mesh = make_silhouette_mesh(prep_->original);
+  }
+  create_scene(scene_, prep_->original, std::move(sf), coarse_);
+  scene_created_ = true;
+  scene_s = seconds_since(t0);
+  for (ExternalHull& e : externals_) e.outer = e.volume >= original_volume_;
+  set_status("ready");
+  stage_ = Stage::Ready;
+  shown_at_ = std::chrono::steady_clock::time_point{};  // the first level's bake starts at once
+  if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
+  if (adaptive_) start_ladder();  // the scene is up: the first clipped frame does not wait for it
+}
+
+// The inner sequence joins the slider's: the outer levels are unchanged, so the level shown
+// (and its mesh, bake and checks) stays as it is.
+void Session::join_inner() {
+  ProgressiveHull& h = prep_->hull;
+  const int level = h.level();
+  h = ProgressiveHull::join(std::move(h), std::move(*inner_));
+  inner_.reset();
+  h.set_level(level);
+  inner_joined_ = true;
+  // The remembered inner level, unless the user has moved the slider since the scene came.
+  if (restore_inner_pending_ && ready()) {
+    restore_inner_pending_ = false;
+    if (level_ == first_level_ && external_ < 0) {
+      set_level(remembered_level_);
+      level_restored_ = true;
+    }
+  }
 }
 
 void Session::poll() {
-  switch (build_.poll()) {
-    case BackgroundJob<Prepared>::Outcome::Done: {
-      prep_ = build_.take_result();
-      stage_ = Stage::Scene;
-      const auto t0 = std::chrono::steady_clock::now();
-      original_volume_ = signed_volume(prep_->original);
-      prep_->hull.set_level(prep_->hull.level_for_faces(options_.faces, false));
-      level_ = prep_->hull.level();
-      coarse_ = prep_->hull.mesh();
-      coarse_volume_ = signed_volume(coarse_);
-      note_level_for_faces(options_.faces);
-      create_scene(scene_, prep_->original, std::move(prep_->forest), coarse_);
-      scene_created_ = true;
-      ladder_hull_ = std::move(prep_->ladder_hull);
-      scene_s = seconds_since(t0);
-      for (ExternalHull& e : externals_) e.outer = e.volume >= original_volume_;
-      set_status("ready");
-      stage_ = Stage::Ready;
-      shown_at_ = std::chrono::steady_clock::time_point{};  // the first level's bake starts at once
-      if (!externals_.empty()) select_external(0);  // the command line's first hull, shown first
-      if (adaptive_) start_ladder();  // the scene is up: the first clipped frame does not wait for it
-      break;
-    }
-    case BackgroundJob<Prepared>::Outcome::Failed:
-      set_status(build_.error());
-      stage_ = Stage::Failed;
-      break;
-    case BackgroundJob<Prepared>::Outcome::Cancelled:
-      set_status("cancelled");
-      stage_ = Stage::Failed;
-      break;
-    case BackgroundJob<Prepared>::Outcome::None:
-      break;
-  }
+  poll_preparation();
   switch (nesting_job_.poll()) {
     case BackgroundJob<NestingReport>::Outcome::Done:
       if (nesting_level_ == view_key()) {
@@ -505,6 +765,7 @@ void Session::poll() {
       ladder_ = ladder_job_.take_result();
       ladder_deviations_ = ladder_->deviations();
       ladder_s = ladder_job_.seconds();
+      ladder_from_cache = ladder_hit_.load();
       ladder_hull_.reset();  // its copy of the sequence is no longer needed
       chooser_.reset();
       break;
@@ -522,6 +783,7 @@ void Session::poll() {
       if (bake_level_ == view_key()) {
         bake_ = bake_job_.take_result();
         bake_s = bake_job_.seconds();
+        bake_from_cache = bake_hit_.load();
         upload_coarse();
       }
       break;
@@ -542,6 +804,11 @@ void Session::poll() {
     case BackgroundJob<BakeResult>::Outcome::None:
       break;
   }
+  // The level shown is remembered for this model once it has stayed put (not while the
+  // remembered inner level waits for its sequence).
+  if (ready() && !cancelled_ && external_ < 0 && level_ != stored_level_ && !restore_inner_pending_ &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - shown_at_).count() >= kBakeDebounceS)
+    store_level();
   // The hull shown has its bake started by itself once it has stayed put for the debounce.
   if (bake_scheduled() &&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - shown_at_).count() >= kBakeDebounceS)
@@ -740,7 +1007,9 @@ void Session::request_bake(bool again) {
   const RawMesh* original = &prep_->original;
   const ImageRGBA8* texture = &prep_->texture;
   const int texels = options_.bake_texels;
-  bake_job_.start([coarse, original, texture, texels](const CancelFlag& cancel, JobProgress& progress) {
+  const CacheOptions co = cache_options_;
+  std::atomic<bool>* hit = &bake_hit_;
+  bake_job_.start([coarse, original, texture, texels, co, hit](const CancelFlag& cancel, JobProgress& progress) {
     lower_this_threads_priority();
     progress.set(0.0, "baking the maps (paper 4)");
     BakeOptions bo;
@@ -748,7 +1017,10 @@ void Session::request_bake(bool again) {
     use_texture(*texture, &bo);
     bo.cancel = &cancel;  // stops between its stages and chunks of the sampling
     bo.progress = [&progress](double f) { progress.set(f); };
-    BakeResult r = bake_maps(*original, *coarse, bo);
+    PreprocessCache cache(co);
+    bool from_cache = false;
+    BakeResult r = bake_maps_cached(cache, *original, *coarse, bo, &from_cache);
+    *hit = from_cache;
     progress.set(1.0);
     return r;
   });

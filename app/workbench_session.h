@@ -1,12 +1,27 @@
 // silclip — the desktop application's model: one loaded mesh and everything the panels show of
 // it, built in the background so the window never freezes.
 //
-// Stages: load (and close holes) on the calling thread; start() uploads the original's buffers
-// (and its texture), so it is drawn at once (draw(): the original whatever the mode, with
-// picture_note() saying what is being built), then one background job (background_job.h) builds
-// the progressive hull sequence, inner and outer (paper 3), and the anchored-cone forest of the
-// original (5), its fraction done rising within each phase; poll(), on the main thread with the
-// GL context current, completes the scene. Then the bake of the level shown (4) starts by itself
+// Stages: load (and close holes) on the calling thread, through the preprocessing cache
+// (io/cached_preprocessing.h); then three background jobs (background_job.h), started by the
+// constructor and independent given the original, run at once — the outer hull sequence and
+// the inner one (paper 3, ProgressiveHull::join makes them one sequence) and the anchored-cone
+// forest of the original (5) — each with its own fraction done and its own Cancel, each read
+// back from the cache when the model was prepared before. Meanwhile the window opens and
+// start() uploads the original's buffers (and its texture), so it is drawn at once (draw(): the
+// original whatever the mode, with picture_note() saying what is being built). poll(), on the
+// main thread with the GL context current, completes the scene as soon as the outer sequence
+// and the forest are there, at the hull level this model was last shown at (a "state" entry of
+// the cache, by the original's content) unless faces were asked for: the first clipped frame
+// does not wait for the inner sequence, which joins the slider's sequence when it comes (the
+// level shown stays where it is). What a job that is cancelled or fails leaves:
+//   * the outer sequence: nothing to clip with (the hull drawn must enclose the original), so
+//     the other two are cancelled and the stage becomes Failed ("cancelled", or "the outer hull
+//     sequence failed: ..."); the original stays drawn;
+//   * the inner sequence: the slider covers the outer sequence only, hull_note() says why;
+//   * the forest: ready() all the same, has_forest() false: the hull is drawn unclipped (every
+//     mode that would extract a silhouette draws the coarse mode), hull_note() says why, and the
+//     Forest, Stencil and Contours panels say there is no forest.
+// Then the bake of the level shown (4) starts by itself
 // in the background, whatever panel shows, and again each time the level shown has stayed put
 // for kBakeDebounceS (a dragged slider starts no bake per frame); the hull is drawn with its
 // normal and colour maps once it is done. The silhouette ladder (view-adaptive silhouette levels,
@@ -17,8 +32,9 @@
 // Moving the hull slider (set_level) re-uploads only the coarse mesh and cancels the jobs of the
 // level it leaves. jobs() lists what runs, each with its fraction done, for the menu bar.
 //
-// Every job can be cancelled (cancel_build, cancel_bake, cancel_nesting_check, cancel for all of
-// them): the build stops within a step of the hull or forest builder, the bake and the nesting
+// Every job can be cancelled (cancel_job, cancel_build for the three of the preparation,
+// cancel_bake, cancel_nesting_check, cancel for all of them): a build stops within a step of the
+// hull or forest builder, the bake and the nesting
 // check between chunks of their work (each lib call takes the job's CancelFlag); a result that
 // comes anyway is dropped (background_job.h). Nothing here waits for a job: poll() collects the
 // ones that have ended.
@@ -37,6 +53,7 @@
 #include "workbench_inspect.h"
 #include "bake/bake_maps.h"
 #include "io/image_io.h"
+#include "io/preprocess_cache.h"
 #include "hull/nesting_check.h"
 #include "hull/progressive_hull.h"
 #include "mesh/raw_mesh.h"
@@ -88,6 +105,14 @@ struct SessionOptions {
   std::size_t coarsest = 200;     // the hull sequences are built down to this many faces
   int bake_texels = 512;          // texels per face of the atlas
   double edge_cost = ForestBuildOptions{}.k_e;  // the forest build's k_e, a node's test costing k_a = 4
+  bool faces_given = false;       // `faces` was asked for (--faces): it wins over the level remembered
+  // The preprocessing cache (io/preprocess_cache.h): the mesh as loaded, both hull sequences, the
+  // forest, the bakes and the silhouette levels read back when a model is opened again, and the
+  // hull level last shown. false (the default here, so that a Session made by a test or a tool
+  // touches no disk; silclip view turns it on, --no-cache leaves it off): nothing is read or
+  // written, no level remembered. cache_folder "": default_cache_folder().
+  bool cache = false;
+  std::string cache_folder;
 };
 
 class Session {
@@ -95,8 +120,9 @@ class Session {
   enum class Stage { Loading, Hull, Forest, Scene, Ready, Failed };
 
   // Loads the model (throws InputError: missing file, garbage, an open mesh without
-  // close_holes). start() then uploads the original (GL context current) and begins the build:
-  // call it once nothing else can fail (the window is open).
+  // close_holes) and begins the three jobs of the preparation (no GL: the window may open
+  // meanwhile). start() then uploads the original (GL context current): call it once nothing
+  // else can fail (the window is open); the scene is completed by the first poll() after both.
   explicit Session(SessionOptions options);
   void start();
 
@@ -120,8 +146,8 @@ class Session {
   void cancel();
   // Frees the GL objects (context current); the destructor touches no GL.
   void release_gl();
-  // True while the hulls or the forest are being built.
-  bool busy() const { return build_.running(); }
+  // True while a hull sequence or the forest is being built.
+  bool busy() const { return outer_job_.running() || inner_job_.running() || forest_job_.running(); }
   // Any job started and not yet collected by poll().
   bool any_work_pending() const {
     return busy() || bake_pending() || nesting_pending() || inspection_pending() || external_loading() ||
@@ -130,7 +156,8 @@ class Session {
   // Any job's worker still executing: freeing the session now would wait for it (one that has
   // ended is joined at once).
   bool any_work_running() const {
-    return (build_.running() && !build_.finished()) || (bake_job_.running() && !bake_job_.finished()) ||
+    return (outer_job_.running() && !outer_job_.finished()) || (inner_job_.running() && !inner_job_.finished()) ||
+           (forest_job_.running() && !forest_job_.finished()) || (bake_job_.running() && !bake_job_.finished()) ||
            (nesting_job_.running() && !nesting_job_.finished()) ||
            (inspect_job_.running() && !inspect_job_.finished()) ||
            (external_job_.running() && !external_job_.finished()) ||
@@ -149,17 +176,33 @@ class Session {
   std::string status() const;
   const SessionOptions& options() const { return options_; }
 
-  // --- the build (hulls, then forest) ---
-  // Its fraction done, never going back: the hulls to kHullShare by collapses done over
-  // collapses expected, then the forest by its builder's own fraction (forest_builder.h); 1
-  // once it has ended.
-  double build_fraction() const { return build_.running() ? build_.fraction() : 1.0; }
-  void cancel_build() { build_.cancel(); }
-  static constexpr double kHullShare = 0.5;
+  // --- the preparation: the outer and inner hull sequences and the forest, at once ---
+  // Its fraction done, never going back: the mean of the three jobs' own fractions (the hulls by
+  // collapses done over collapses expected, the forest by its builder's, forest_builder.h), a
+  // job counting 1 once it has ended; 1 once all three have.
+  double build_fraction() const;
+  // Each job's fraction (1 once it has ended, however).
+  double outer_fraction() const { return outer_job_.running() ? outer_job_.fraction() : 1.0; }
+  double inner_fraction() const { return inner_job_.running() ? inner_job_.fraction() : 1.0; }
+  double forest_fraction() const { return forest_job_.running() ? forest_job_.fraction() : 1.0; }
+  // Cancels the three (as the outer sequence's cancel does).
+  void cancel_build() {
+    outer_job_.cancel();
+    inner_job_.cancel();
+    forest_job_.cancel();
+  }
+  // The forest is in the scene: false before ready(), and after it when the forest job was
+  // cancelled or failed (the hull drawn unclipped).
+  bool has_forest() const { return ready() && forest_built_; }
+  // The inner sequence is in hull(): false while it is built, and when it was cancelled or failed.
+  bool has_inner() const { return inner_joined_; }
+  // Why the scene lacks the forest or the inner sequence ("the forest was cancelled: the hull is
+  // drawn unclipped"), one line each; empty when it lacks neither (or they are still built).
+  std::string hull_note() const;
 
   // --- every job running, for the menu bar: what it does, its fraction done (< 0: not known,
   // the seconds so far say how long), and how to stop it ---
-  enum class JobKind { Build, Bake, NestingCheck, Inspection, ExternalHull, Ladder };
+  enum class JobKind { OuterHull, InnerHull, Forest, Bake, NestingCheck, Inspection, ExternalHull, Ladder };
   struct JobInfo {
     JobKind kind;
     std::string what;
@@ -309,20 +352,53 @@ class Session {
   // Per instance, what the last scene draw did (empty when the model was drawn alone).
   const std::vector<AdaptiveFrame>& scene_frames() const { return scene_frames_; }
 
-  // Seconds each stage took (0 until it ran).
+  // Where the preparation's time went, one line: "load 0.05 s; outer hulls 0.4 s, ...", each
+  // part read from the cache saying so ("outer hulls from the cache 0.3 s").
+  std::string preparation_summary() const;
+  // What came from the cache, one line once the jobs have ended: "the mesh, both hull sequences
+  // and the forest from the cache, 0.41 s", "built and stored in the cache for the next open",
+  // "the cache is off (--no-cache)"; a notice of the cache's (an entry found corrupt) after it.
+  std::string cache_summary() const;
+  // Each part came from the cache (false: built, or still being built).
+  bool mesh_from_cache = false;
+  bool outer_from_cache() const { return outer_hit_.load(); }
+  bool inner_from_cache() const { return inner_hit_.load(); }
+  bool forest_from_cache() const { return forest_hit_.load(); }
+  bool bake_from_cache = false;  // the bake in use
+  bool ladder_from_cache = false;
+  // The hull level this model was last shown at (by the content of the original: a model opened
+  // again from any path), restored at the first clipped frame unless faces were asked for;
+  // 0 (the original) is a level too. restored_level(): whether one was.
+  bool restored_level() const { return level_restored_; }
+  // content_key of the original (io/cached_preprocessing.h).
+  const std::string& content() const { return content_key_; }
+
+  // Seconds each stage took (0 until it ran): hull_s the longer of the two sequences (they run at
+  // once), culling_s the frustum culling's face hierarchy (inside forest_s), prepare_s from the
+  // three jobs' start until the last of them ended (their wall time together).
   double load_s = 0, hull_s = 0, forest_s = 0, scene_s = 0, bake_s = 0;
+  double outer_s = 0, inner_s = 0, culling_s = 0, prepare_s = 0;
+  // CPU seconds over prepare_s, the whole process's (every thread, the window's drawing too): far
+  // below twice prepare_s on two cores, the machine was shared meanwhile. window_s: from the
+  // load's end to start() (the window and its GL context), while the jobs already run.
+  double prepare_cpu_s = 0, window_s = 0;
+  // Seconds from the constructor (the load included) to the first frame draw() made with the
+  // original's silhouette clipping the hull; < 0 until one was drawn.
+  double first_clipped_s = -1;
   std::string model_name;  // the model as given
 
  private:
   struct Prepared {
     RawMesh original;
     ImageRGBA8 texture;  // the model's base-colour texture (bake_inputs.h), maybe empty
-    ProgressiveHull hull;
-    SceneForest forest;
-    std::shared_ptr<ProgressiveHull> ladder_hull;  // a copy of `hull` the ladder job walks
+    ProgressiveHull hull;  // the outer sequence, joined with the inner one once it is there
   };
-  // The build job's work: the hulls, then the forest, of `prep` (moved into the result).
-  Prepared build(Prepared& prep, const CancelFlag& cancel, JobProgress& progress);
+  // The three jobs' work, each on its own thread, reading only the original.
+  ProgressiveHull build_sequence(bool inner, const CancelFlag& cancel, JobProgress& progress);
+  SceneForest build_forest(const CancelFlag& cancel, JobProgress& progress);
+  void poll_preparation();
+  void complete_scene();
+  void join_inner();
   void upload_coarse();
   void show_coarse(RawMesh mesh);
   // The note of a hull asked for `faces` faces and shown at the current level.
@@ -337,8 +413,30 @@ class Session {
   std::size_t original_faces_ = 0;
   mutable std::mutex mutex_;
   std::string status_;  // under mutex_
-  std::shared_ptr<Prepared> loaded_;  // the constructor's, handed to the build job
-  std::unique_ptr<Prepared> prep_;    // the build's result, taken by poll()
+  std::unique_ptr<Prepared> prep_;  // the original from the constructor on; the hull once ready()
+  bool started_ = false;
+  std::chrono::steady_clock::time_point opened_at_{};
+  // The jobs' results, taken by poll() and held until the scene (or the join) takes them.
+  std::unique_ptr<ProgressiveHull> outer_, inner_;
+  std::unique_ptr<SceneForest> forest_;
+  bool outer_ended_ = false, inner_ended_ = false, forest_ended_ = false;
+  bool forest_built_ = false, inner_joined_ = false;
+  std::atomic<double> culling_worker_s_{0};  // written by the forest's job
+  double jobs_started_cpu_s_ = 0;
+  CacheOptions cache_options_;  // each job opens its own PreprocessCache with these
+  std::string content_key_;
+  std::atomic<bool> outer_hit_{false}, inner_hit_{false}, forest_hit_{false}, bake_hit_{false}, ladder_hit_{false};
+  mutable std::mutex notice_mutex_;
+  std::vector<std::string> cache_notices_;  // under notice_mutex_
+  // The hull level remembered per model (a "state" entry of the cache): read in the constructor,
+  // restored by complete_scene (an inner level once the inner sequence joins), written once a
+  // level has stayed put for kBakeDebounceS.
+  bool have_remembered_ = false, level_restored_ = false, restore_inner_pending_ = false;
+  int remembered_level_ = 0, stored_level_ = 1 << 30;
+  int first_level_ = 0;  // the level the scene started at
+  CacheKey level_state_key() const;
+  void store_level();
+  std::string inner_missing_, forest_missing_;  // why (hull_note)
 
   bool scene_created_ = false;
   SilhouetteClippingScene scene_;
@@ -377,7 +475,8 @@ class Session {
   std::vector<AdaptiveFrame> scene_frames_;
 
   // Last: destroyed (cancelled and joined) before the state their workers read.
-  BackgroundJob<Prepared> build_;
+  BackgroundJob<ProgressiveHull> outer_job_, inner_job_;
+  BackgroundJob<SceneForest> forest_job_;
   BackgroundJob<BakeResult> bake_job_;
   BackgroundJob<NestingReport> nesting_job_;
   BackgroundJob<HullInspection> inspect_job_;
