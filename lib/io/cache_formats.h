@@ -22,6 +22,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/huge_pages.h"
+
 #include "bake/bake_maps.h"
 #include "hull/progressive_hull.h"
 #include "mesh/load_mesh.h"
@@ -77,7 +79,8 @@ class ByteReader {
   std::vector<T> vec(const char* what) {
     const std::uint64_t n = u64(what);
     if (n > (s_.size() - at_) / sizeof(T)) fail(what, "count beyond the entry's end");
-    std::vector<T> v(static_cast<std::size_t>(n));
+    std::vector<T> v;
+    resize_on_huge_pages(v, static_cast<std::size_t>(n));  // a large array: one fault per 2 MiB
     if (n) std::memcpy(v.data(), s_.data() + at_, static_cast<std::size_t>(n) * sizeof(T));
     at_ += static_cast<std::size_t>(n) * sizeof(T);
     return v;

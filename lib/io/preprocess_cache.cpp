@@ -1,5 +1,7 @@
 #include "io/preprocess_cache.h"
 
+#include "core/huge_pages.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/types.h>
@@ -291,7 +293,8 @@ std::optional<std::string> PreprocessCache::get(const CacheKey& key) {
     return bad("is truncated or has a bad size (" + std::to_string(size) + " bytes)");
   // The names and the payload straight into their strings: a large entry is copied once.
   std::string names(std::size_t{h.kind_len} + h.key_len + h.source_len, '\0');
-  std::string payload(static_cast<std::size_t>(h.payload), '\0');
+  std::string payload;
+  resize_on_huge_pages(payload, static_cast<std::size_t>(h.payload));
   char extra;
   if (!read_exactly(in.fd, &names[0], names.size()) || !read_exactly(in.fd, &payload[0], payload.size()) ||
       ::read(in.fd, &extra, 1) != 0)

@@ -8,10 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
+#include "core/huge_pages.h"
 #include "geom/parallel_for.h"
 #include "silhouette/anchored_cones.h"
 
@@ -22,27 +19,6 @@ const StreamNode& FlatForest::node_at(std::size_t unit) const {
 }
 
 namespace {
-
-// Sizes v to n elements (value-initialised) with its storage on transparent huge pages where the
-// system grants them for the asking (Linux, THP "madvise" mode): the advice is given before the
-// pages are first touched, so the kernel can back them with 2 MiB pages from the start. A view
-// of a million-face forest touches a few thousand scattered records of a 250 MB stream, one TLB
-// miss each on 4 KiB pages (docs/benchmarks.md, "Extraction at a million faces"). Only the
-// aligned 2 MiB pieces inside the allocation are advised; elsewhere, or without the advice, the
-// pages are ordinary ones.
-template <typename T>
-void resize_on_huge_pages(std::vector<T>& v, std::size_t n) {
-  v.clear();
-  v.reserve(n);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t end = begin + n * sizeof(T);
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // advice only
-#endif
-  v.resize(n);
-}
 
 // The build-time view of one node: its place in depth-first order and its own edges.
 struct OrderedNode {
