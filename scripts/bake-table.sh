@@ -15,7 +15,7 @@ echo "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |"
 for spec in "${models[@]}"; do
   for s in normal closest; do
     # shellcheck disable=SC2086
-    j=$("$bin" bake $spec --faces "$faces" --texels "$texels" --sampler "$s" -o "$out/m" --json 2>/dev/null || true)
+    j=$("$bin" bake $spec --no-cache --faces "$faces" --texels "$texels" --sampler "$s" -o "$out/m" --json 2>/dev/null || true)
     [ -z "$j" ] && { echo "| ${spec%% *} | $s | failed |"; continue; }
     python3 -c "
 import json,sys

@@ -38,8 +38,8 @@ bunny="$data/stanford-bunny.obj" spot="$data/spot/spot_triangulated.obj"
 for f in "$bunny" "$spot" "$data/spot/spot_texture.png"; do
   [ -f "$f" ] || { echo "export-table: no $f (set SILCLIP_DATA_DIR to the models' folder)" >&2; exit 2; }
 done
-"$bin" export "$bunny" --close-holes --faces 500 ${EXPORT_OPTIONS:-} -o bunny.glb 2>/dev/null
-"$bin" export "$spot" --texture "$data/spot/spot_texture.png" --faces 1000 ${EXPORT_OPTIONS:-} -o spot.glb 2>/dev/null
+"$bin" export "$bunny" --close-holes --no-cache --faces 500 ${EXPORT_OPTIONS:-} -o bunny.glb 2>/dev/null
+"$bin" export "$spot" --no-cache --texture "$data/spot/spot_texture.png" --faces 1000 ${EXPORT_OPTIONS:-} -o spot.glb 2>/dev/null
 # The originals as the export read them (the bunny with its holes closed): every face kept.
 faces() { "$bin" info "$@" --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["faces"])'; }
 "$bin" hull "$bunny" --close-holes --faces "$(faces "$bunny" --close-holes)" -o bunny_original.obj >/dev/null 2>&1

@@ -10,7 +10,7 @@ data="${SILCLIP_DATA_DIR:-../shared/models}"
 here="$(cd "$(dirname "$0")" && pwd)"
 tmp=$(mktemp)
 for n in 500 4000 20000 50000 69674; do
-  "$bin" silhouette "$data/stanford-bunny.obj" --close-holes --faces "$n" --views "$views" --adversarial 200 --json \
+  "$bin" silhouette "$data/stanford-bunny.obj" --close-holes --no-cache --faces "$n" --views "$views" --adversarial 200 --json \
     2>/dev/null | python3 -c "import json,sys; print(json.dumps(json.load(sys.stdin)))" >> "$tmp"
 done
 python3 "$here/plot_figure9.py" "$tmp" "$here/../docs/figures/figure9.svg"

@@ -14,7 +14,7 @@ for spec in "${models[@]}"; do
     for n in 500 2000; do
       flag=""; [ "$dir" = inner ] && flag="--inner"
       # shellcheck disable=SC2086
-      j=$("$bin" hull $spec --faces $n $flag --verify --json -o "$out/h.obj" 2>/dev/null || true)
+      j=$("$bin" hull $spec --no-cache --faces $n $flag --verify --json -o "$out/h.obj" 2>/dev/null || true)
       [ -z "$j" ] && { echo "| ${spec##*/} | $dir | $n | failed | | | | | |"; continue; }
       python3 -c "
 import json,sys

@@ -5,6 +5,7 @@
 #   hull     silclip hull MODEL --faces 500 (outer), and with --inner
 #   forest   silclip silhouette MODEL --views 1 (load, forest build, flattened stream, brute force)
 #   bake     silclip bake MODEL --faces 500 (default texels)
+# Each built, not read back: --no-cache (the preprocessing cache would answer the second run).
 # Retained: what the stage keeps afterwards, where a command reports it — the loaded mesh
 # (24 bytes a vertex and 12 a face) and the forest's run-time stream (forest.memory_mb).
 # Usage: scripts/memory-table.sh BUILD MODEL [LOAD OPTIONS...]
@@ -24,10 +25,10 @@ run() {  # run NAME ARGS...: the command's JSON in $out/NAME.json, its peak KB i
   cut -d' ' -f2 "$out/$name.time" > "$out/$name.s"
 }
 run load info "$model" "${opts[@]}"
-run outer hull "$model" "${opts[@]}" --faces 500 -o "$out/outer.obj"
-run inner hull "$model" "${opts[@]}" --faces 500 --inner -o "$out/inner.obj"
-run forest silhouette "$model" "${opts[@]}" --views 1
-run bake bake "$model" "${opts[@]}" --faces 500 -o "$out/bake"
+run outer hull "$model" "${opts[@]}" --no-cache --faces 500 -o "$out/outer.obj"
+run inner hull "$model" "${opts[@]}" --no-cache --faces 500 --inner -o "$out/inner.obj"
+run forest silhouette "$model" "${opts[@]}" --no-cache --views 1
+run bake bake "$model" "${opts[@]}" --no-cache --faces 500 -o "$out/bake"
 python3 - "$out" "$model" <<'PY'
 import json, os, sys
 out, model = sys.argv[1], sys.argv[2]

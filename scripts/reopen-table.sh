@@ -7,7 +7,7 @@
 # hulls ...); cache: ..."), with the
 # whole run's wall time and peak memory.
 # Usage: scripts/reopen-table.sh BUILD 'MODEL [FLAGS]' ...
-#   e.g. scripts/reopen-table.sh build "$SILCLIP_DATA_DIR/stanford-bunny.obj --close-holes" /work/big/bunny_sub2.obj
+#   e.g. scripts/reopen-table.sh build "$SILCLIP_DATA_DIR/stanford-bunny.obj --close-holes" bunny_sub2.obj
 # Default models: the shared closed bunny and builtin:knot. REOPEN_CACHE=DIR: that folder as
 # XDG_CACHE_HOME instead of a fresh one, kept afterwards (its "cold" row is then cold only when
 # DIR starts empty; a second run times the cached open again without rebuilding).

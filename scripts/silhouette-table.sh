@@ -15,7 +15,7 @@ echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---
 paper_rows=()
 for spec in "${models[@]}"; do
   # shellcheck disable=SC2086
-  j=$("$bin" silhouette $spec --views "$views" --compare-edge-cost 3 --json 2>/dev/null || true)
+  j=$("$bin" silhouette $spec --no-cache --views "$views" --compare-edge-cost 3 --json 2>/dev/null || true)
   [ -z "$j" ] && { echo "| ${spec##*/} | failed |"; continue; }
   [ -n "${OUT_JSON:-}" ] && echo "$j" | python3 -c "import json,sys; print(json.dumps(json.load(sys.stdin)))" >> "$OUT_JSON"
   python3 -c "
