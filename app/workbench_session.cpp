@@ -533,6 +533,12 @@ void Session::cancel_job(JobKind kind) {
 }
 
 ProgressiveHull Session::build_sequence(bool inner, const CancelFlag& cancel, JobProgress& progress) {
+  // The first clipped frame needs the outer sequence and the forest, not the inner one: it takes
+  // the cores they leave (nice 19), so they are not slowed by a third job on two cores. On the
+  // 1.1M-face bunny, cold, the three at once gave the first clipped frame at 61 s with the two
+  // others sharing the cores three ways; reopened, the forest's entry is read while the inner
+  // one waits (docs/benchmarks.md, "Opening a model: cold and cached").
+  if (inner) lower_this_threads_priority();
   char buf[160];
   std::snprintf(buf, sizeof buf, "building the %s progressive hulls of %zu faces down to %zu (paper 3)",
                 inner ? "inner" : "outer", prep_->original.face_count(), options_.coarsest);

@@ -13,6 +13,12 @@ import sys
 import tempfile
 import time
 
+# Every command a mouse test runs beside its windows (silclip silhouette --eye, silclip render)
+# reads and writes a preprocessing cache of its own too: nothing of the user's, and no entry an
+# older build of the program left there.
+os.environ["XDG_CACHE_HOME"] = tempfile.mkdtemp(prefix="silclip-test-commands-cache-")
+atexit.register(shutil.rmtree, os.environ["XDG_CACHE_HOME"], True)
+
 
 def fail(msg):
     print("FAIL: " + msg)

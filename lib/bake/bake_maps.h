@@ -40,6 +40,9 @@
 
 namespace silclip {
 
+// As kHullBuildVersion (hull/progressive_hull.h), for the maps a bake gives.
+constexpr std::uint32_t kBakeVersion = 1;
+
 enum class BakeSampler { NormalShooting, ClosestPoint };
 
 struct BakeOptions {

@@ -60,6 +60,11 @@ struct HullBuildStats {
   double time_s = 0;
 };
 
+// What a build of this code gives, as far as the preprocessing cache knows it (io/cached_preprocessing.h
+// keys every entry with it): raise it with any change to the sequence a build gives (the queue's
+// order, the placement, a check), so no entry an older build stored is read back.
+constexpr std::uint32_t kHullBuildVersion = 1;
+
 class ProgressiveHull {
  public:
   // The original must be closed, oriented and manifold (load_mesh with require_closed).

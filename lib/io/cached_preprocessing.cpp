@@ -207,6 +207,7 @@ ProgressiveHull build_hull_cached(PreprocessCache& cache, const RawMesh& origina
   if (hit) *hit = false;
   if (!cache.enabled()) return ProgressiveHull::build(original, options);
   CacheKey key("hull");
+  key.add(std::uint64_t{kHullBuildVersion});
   key.add(content_key(original));
   key.add(std::uint64_t(options.target_faces)).add(std::uint64_t(options.outer)).add(std::uint64_t(options.inner));
   key.add(std::uint64_t(options.check_intersections)).add(std::uint64_t(options.max_valence));
@@ -233,6 +234,7 @@ ForestParts build_forest_cached(PreprocessCache& cache, const RawMesh& original,
                                 bool* hit, unsigned threads) {
   if (hit) *hit = false;
   CacheKey key("forest");
+  key.add(std::uint64_t{kForestBuildVersion});
   if (cache.enabled()) {
     key.add(content_key(original));
     add_forest_options(key, options);
@@ -270,6 +272,7 @@ SilhouetteLadder build_ladder_cached(PreprocessCache& cache, const RawMesh& orig
     return ladder;
   }
   CacheKey key("ladder");
+  key.add(std::uint64_t{kLadderBuildVersion}).add(std::uint64_t{kHullBuildVersion}).add(std::uint64_t{kForestBuildVersion});
   key.add(content_key(original));
   key.add(hull.to_bytes());  // the sequence's own records
   key.add(options.face_ratio).add(std::uint64_t(options.coarsest_faces)).add(options.deviation_tolerance);
@@ -298,6 +301,7 @@ BakeResult bake_maps_cached(PreprocessCache& cache, const RawMesh& original, con
   if (hit) *hit = false;
   if (!cache.enabled()) return bake_maps(original, coarse, options);
   CacheKey key("bake");
+  key.add(std::uint64_t{kBakeVersion});
   key.add(content_key(original)).add(content_key(coarse));
   key.add(std::uint64_t(options.texels_per_face)).add(std::uint64_t(std::int64_t(options.gutter)));
   key.add(std::uint64_t(options.sampler)).add(options.max_distance);

@@ -41,8 +41,11 @@
 
 namespace silclip {
 
-// Bumped whenever any payload's layout or any build's output changes (a new hull rule, a new
-// forest cost): every entry written by another version is then a miss, rebuilt with a notice.
+// Bumped whenever any payload's layout changes: an entry of another format version is then
+// refused with a notice and rebuilt. What each build gives has its own version beside its code
+// (kHullBuildVersion, kForestBuildVersion, kLadderBuildVersion, kBakeVersion), which the keys
+// hold: an entry an older build stored is then simply never asked for again, and the limit's
+// least-recently-used trimming removes it in time.
 constexpr std::uint32_t kCacheFormatVersion = 1;
 constexpr std::uint64_t kDefaultCacheLimitBytes = std::uint64_t{2} << 30;  // 2 GiB
 

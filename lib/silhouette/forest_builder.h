@@ -30,6 +30,11 @@ namespace silclip {
 // Node ids in the order the nodes were made (the leaves by their edges, then the parents the
 // joins made); a node merged into another is not kept, so every node is a root or the child of
 // exactly one node.
+// What a build of this code gives, as far as the preprocessing cache knows it (io/cached_preprocessing.h
+// keys every entry with it): raise it with any change to the forest a build gives, its
+// flattening or its frustum bounds. 2: joins of equal cost taken in the order of the roots' ids.
+constexpr std::uint32_t kForestBuildVersion = 2;
+
 struct SilhouetteForest {
   std::vector<std::vector<std::uint32_t>> node_edges;     // per node: its own edges
   std::vector<std::vector<std::uint32_t>> node_children;  // per node: its children

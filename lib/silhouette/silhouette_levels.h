@@ -29,6 +29,10 @@
 
 namespace silclip {
 
+// As kForestBuildVersion, for the ladder's own choices (its levels, their deviation bounds); the
+// cache keys a ladder with this, kHullBuildVersion and kForestBuildVersion.
+constexpr std::uint32_t kLadderBuildVersion = 1;
+
 struct SilhouetteLevel {
   int hull_level = 0;            // ProgressiveHull level: 0 the original, +k outer after k collapses
   std::size_t faces = 0;
