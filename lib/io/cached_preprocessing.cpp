@@ -226,7 +226,10 @@ ProgressiveHull build_hull_cached(PreprocessCache& cache, const RawMesh& origina
   }
   ProgressiveHull hull = ProgressiveHull::build(original, options);
   cache.put(key, encode_progressive_hull(hull),
-            "hull of " + describe(original) + " to " + std::to_string(options.target_faces) + " faces");
+            std::string(options.outer && options.inner ? "outer and inner hulls"
+                        : options.inner                  ? "inner hulls"
+                                                         : "outer hulls") +
+                " of " + describe(original) + " to " + std::to_string(options.target_faces) + " faces");
   return hull;
 }
 

@@ -403,7 +403,7 @@ struct Builder {
     const QueuedJoin* q;
     if (node[a].stamp == 0) {
       n = leaf_len[a];
-      q = &leaf_queue[leaf_off[a]];
+      q = leaf_queue.data() + leaf_off[a];  // may be the end when the leaf has no candidate
     } else {
       const std::vector<QueuedJoin>& v = slots[node[a].slot].queue;
       n = v.size();
@@ -422,7 +422,7 @@ struct Builder {
   void advance(std::uint32_t a) {
     if (node[a].stamp == 0) {
       std::size_t n = leaf_len[a];
-      heap4_pop(&leaf_queue[leaf_off[a]], n, queued_before);
+      heap4_pop(leaf_queue.data() + leaf_off[a], n, queued_before);
       leaf_len[a] = static_cast<std::uint32_t>(n);
     } else {
       std::vector<QueuedJoin>& q = slots[node[a].slot].queue;
@@ -662,7 +662,7 @@ struct Builder {
       parallel_for_workers(std::min(kBlock, ne - b0), parallel, [&](std::size_t i, unsigned w) {
         const std::uint32_t e = static_cast<std::uint32_t>(b0 + i);
         neighbours_above(e, scratch[w]);
-        QueuedJoin* q = &leaf_queue[offset[e]];
+        QueuedJoin* q = leaf_queue.data() + offset[e];  // offset[e] may be the end (no candidates)
         std::size_t n = 0;
         for (std::uint32_t x : scratch[w]) {
           const Evaluated v = evaluate(e, x);
