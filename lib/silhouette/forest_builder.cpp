@@ -550,15 +550,22 @@ struct Builder {
     for_leaf_neighbours(r, [&](std::uint32_t x) { slots[s].nbrs.push_back(x); });
   }
 
+  // Moves list `from` (head, tail per list; next per element) onto the end of list `into`: own
+  // edges and children are both such lists.
+  static void splice_list(std::vector<std::uint32_t>& head, std::vector<std::uint32_t>& tail,
+                          std::vector<std::uint32_t>& next, std::uint32_t into, std::uint32_t from) {
+    if (head[into] == kNone)
+      head[into] = head[from];
+    else
+      next[tail[into]] = head[from];
+    tail[into] = tail[from];
+    head[from] = tail[from] = kNone;
+  }
+
   void append_edges(std::uint32_t into, std::uint32_t from) {
     if (edge_head[from] == kNone) return;
-    if (edge_head[into] == kNone)
-      edge_head[into] = edge_head[from];
-    else
-      next_edge[edge_tail[into]] = edge_head[from];
-    edge_tail[into] = edge_tail[from];
+    splice_list(edge_head, edge_tail, next_edge, into, from);
     node[into].edge_count += node[from].edge_count;
-    edge_head[from] = edge_tail[from] = kNone;
     node[from].edge_count = 0;
   }
 
@@ -573,13 +580,8 @@ struct Builder {
 
   void append_children(std::uint32_t into, std::uint32_t from) {
     if (child_head[from] == kNone) return;
-    if (child_head[into] == kNone)
-      child_head[into] = child_head[from];
-    else
-      next_sibling[child_tail[into]] = child_head[from];
-    child_tail[into] = child_tail[from];
+    splice_list(child_head, child_tail, next_sibling, into, from);
     node[into].child_count += node[from].child_count;
-    child_head[from] = child_tail[from] = kNone;
     node[from].child_count = 0;
   }
 
