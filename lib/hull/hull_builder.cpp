@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <queue>
 
 #include "geom/robust_predicates.h"
@@ -243,9 +242,6 @@ struct HullBuilder {
       }
     }
     auto hits = [&](std::uint32_t g, const double* gb) {  // gb: g's box in the tree
-#ifdef SILCLIP_CHECK_FACE_VERTICES
-      const TriMesh::FaceHandle gh(static_cast<int>(g));
-#endif
       if (in_patch[g] == patch_mark) return false;  // dead faces have empty boxes in the tree
       std::uint32_t ids[3];
       double p[9];
@@ -261,11 +257,6 @@ struct HullBuilder {
             ids[k] = fv[k];
             p[3 * k] = pt[0], p[3 * k + 1] = pt[1], p[3 * k + 2] = pt[2];
           }
-#ifdef SILCLIP_CHECK_FACE_VERTICES
-          auto hg = m.halfedge_handle(gh);
-          for (int k = 0; k < 3; ++k, hg = m.next_halfedge_handle(hg))
-            if (ids[k] != static_cast<std::uint32_t>(m.to_vertex_handle(hg).idx())) std::abort();
-#endif
           g_plane = Orient3dPlane(p, p + 3, p + 6);
           loaded = true;
         }
