@@ -201,8 +201,8 @@ TEST(WorkbenchSession, TheOriginalIsDrawnBeforeTheSceneIsReady) {
   s.release_gl();
 }
 
-// The preparation's three jobs — the outer hulls, the inner hulls, the forest — run at once, each
-// with its own fraction rising in many small steps (the hulls by collapses done, the forest by
+// The preparation's three jobs — the outer hulls, the inner hulls, the forest — are started at
+// once, each with its own fraction rising in many small steps (the hulls by collapses done, the forest by
 // its builder's stages and joins); the mean, as the picture's note and the menu bar show it,
 // never goes back.
 TEST(WorkbenchSession, TheThreeJobsRunAtOnceEachWithItsOwnRisingFraction) {
@@ -217,7 +217,9 @@ TEST(WorkbenchSession, TheThreeJobsRunAtOnceEachWithItsOwnRisingFraction) {
   EXPECT_EQ(jobs[2].kind, Session::JobKind::Forest);
   std::set<double> outer_values, inner_values, forest_values;
   double last = 0.0;
-  bool went_back = false, all_three_inside = false;
+  // The inner sequence yields the cores to the two the first clipped frame needs (nice 19), so it
+  // may move only once they are done: the outer hulls and the forest are what run side by side.
+  bool went_back = false, outer_and_forest_inside = false;
   poll_until(s,
              [&] {
                const double f = s.build_fraction(), fo = s.outer_fraction(), fi = s.inner_fraction(),
@@ -226,14 +228,14 @@ TEST(WorkbenchSession, TheThreeJobsRunAtOnceEachWithItsOwnRisingFraction) {
                  went_back = went_back || f < last;
                  last = f;
                  outer_values.insert(fo), inner_values.insert(fi), forest_values.insert(ff);
-                 all_three_inside = all_three_inside || (fo > 0 && fo < 1 && fi > 0 && fi < 1 && ff > 0 && ff < 1);
+                 outer_and_forest_inside = outer_and_forest_inside || (fo > 0 && fo < 1 && ff > 0 && ff < 1);
                }
                return (s.ready() && !s.busy()) || s.stage() == Session::Stage::Failed;
              },
              120.0);
   ASSERT_TRUE(s.ready()) << s.status();
   EXPECT_FALSE(went_back);
-  EXPECT_TRUE(all_three_inside) << "the three were under way together";
+  EXPECT_TRUE(outer_and_forest_inside) << "the outer hulls and the forest were under way together";
   auto inside = [](const std::set<double>& v) {
     std::size_t n = 0;
     for (double f : v) n += f > 0.0 && f < 1.0;
